@@ -1,0 +1,47 @@
+//
+// far_polar -- Bi-3 C^2 polar subdivision on OpenSubdiv Far.
+//
+#ifndef FAR_POLAR_OBJ_IO_H
+#define FAR_POLAR_OBJ_IO_H
+
+#include "far_polar/controlMesh.h"
+
+#include <string>
+#include <vector>
+
+namespace far_polar {
+
+/// \brief Reads an OBJ file into a ControlMesh, building it through OpenMesh.
+///
+/// Accepts `v x y z [w]`, `f` with any polygon size in the `i`, `i/t`, `i//n`,
+/// `i/t/n` forms (negative indices count back from the last vertex), comments,
+/// and the OpenSubdiv regression-shape tags `t crease 2/1/0 A B S`,
+/// `t corner 1/1/0 A S` and `t interpolateboundary 1/0/0 K` (K: 0 none,
+/// 1 edge-and-corner, 2 edge-only). `vt`, `vn`, `g`, `o`, `s`, `usemtl`,
+/// `mtllib` lines are accepted and ignored; unknown `t` tags are ignored and
+/// listed in \p warnings.
+///
+/// @param[in]  path      the file to read
+/// @param[out] warnings  if not null, receives one line per ignored construct
+///
+/// \note Throws far_polar::Error "PATH:LINE: problem" for an unreadable file,
+///       a malformed line, an index out of range, a face with fewer than 3
+///       (distinct) vertices, non-manifold or inconsistently oriented edges,
+///       bowtie vertices, and NaN or Inf coordinates.
+ControlMesh ReadObj(std::string const& path, std::vector<std::string>* warnings = nullptr);
+
+/// \brief Writes positions (3 doubles per vertex, "%.17g") and faces as OBJ,
+/// atomically (a temporary file renamed over \p path).
+///
+/// @param[in] normals  optional, 3 per vertex; written as `vn` and referenced
+///                     as `f v//n`
+/// \note Throws far_polar::Error when the file cannot be written; no partial
+///       file is left behind.
+void WriteObj(std::string const& path, std::vector<double> const& positions,
+              std::vector<int> const& faceSizes, std::vector<int> const& faceVertices,
+              std::vector<double> const* normals = nullptr,
+              std::string const& header = std::string());
+
+}  // namespace far_polar
+
+#endif  // FAR_POLAR_OBJ_IO_H

@@ -1,0 +1,62 @@
+//
+// far_polar -- Bi-3 C^2 polar subdivision on OpenSubdiv Far.
+//
+#ifndef FAR_POLAR_POLAR_LIMIT_H
+#define FAR_POLAR_POLAR_LIMIT_H
+
+#include "far_polar/polarRefiner.h"
+#include "far_polar/polarScheme.h"
+#include "far_polar/sparseRows.h"
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace far_polar {
+
+/// \brief How the limit of a level-L vertex was obtained.
+enum class LimitKind : uint8_t {
+    Pole = 0,      ///< closed form of eq. (32) (PoleJet); curvature exact
+    Bicubic = 1,   ///< one more step, then the bi-3 rule at a knot-line crossing
+                   ///< (section 7); position, derivatives and curvature exact
+    Catmark = 2,   ///< Far's Catmull-Clark limit masks after one more step
+                   ///< (extraordinary, boundary or sharp vertices): position and
+                   ///< tangents; no second derivatives (curvature unavailable)
+};
+
+/// \brief Limit stencils of every level-L vertex over the level's extended
+/// space S_L (level-L vertices, then its moments).
+///
+/// Row v gives the limit position; du..dvv hold the derivative weights with
+/// the same sparsity as position.weights. Derivatives are with respect to the
+/// parameter of level L+1 (one unit per level-(L+1) edge) for Bicubic rows,
+/// of eq. (32) for Pole rows, and Far's tangent masks for Catmark rows; du x dv
+/// points to the side the faces wind counter-clockwise around.
+struct LimitRows {
+    SparseRows position;
+    std::vector<double> du, dv, duu, duv, dvv;
+    std::vector<LimitKind> kind;  ///< one per level-L vertex
+};
+
+/// \brief Builds the limit rows of level \p level (one temporary C^2PS step
+/// beyond it is taken internally).
+/// \note Refine first: 0 <= level <= refiner.GetMaxLevel().
+LimitRows CreateLimitRows(PolarRefiner const& refiner, int level);
+
+/// \brief Limit values of every level-L vertex from extended level-L values.
+struct VertexLimits {
+    std::vector<double> position, normal;  ///< 3 per vertex; normal is unit (0 where undefined)
+    std::vector<double> gaussian, mean;    ///< per vertex; 0 where kind is Catmark
+    std::vector<LimitKind> kind;
+};
+
+/// \brief Applies \p rows to \p extended (3 doubles per element of S_L).
+VertexLimits EvaluateLimits(LimitRows const& rows, std::vector<double> const& extended);
+
+/// \brief The jets of all poles from control positions (uses the Fourier operator).
+std::vector<PoleJet> ComputePoleJets(PolarRefiner const& refiner,
+                                     std::vector<double> const& controlPositions);
+
+}  // namespace far_polar
+
+#endif  // FAR_POLAR_POLAR_LIMIT_H

@@ -1,0 +1,160 @@
+//
+// far_polar -- Bi-3 C^2 polar subdivision on OpenSubdiv Far.
+//
+#ifndef FAR_POLAR_POLAR_REFINER_H
+#define FAR_POLAR_POLAR_REFINER_H
+
+#include "far_polar/controlMesh.h"
+#include "far_polar/sparseRows.h"
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace far_polar {
+
+/// \brief One polar configuration at one level: the pole, its fan and two links.
+///
+/// link1[h] and link1[h+1] are the rim of fan triangle fanFaces[h], wound
+/// (pole, link1[h], link1[h+1]); link2[h] is the radial neighbour of link1[h].
+struct PolarConfig {
+    int pole = -1;              ///< the polar vertex q_00
+    std::vector<int> link1;     ///< q_{1h}, h = 0..n-1
+    std::vector<int> link2;     ///< q_{2h}
+    std::vector<int> fanFaces;  ///< triangle (pole, link1[h], link1[h+1])
+    int GetValence() const { return (int)link1.size(); }
+};
+
+/// \brief A vertex examined by polar detection, with the verdict.
+struct PoleCandidate {
+    int vertex = -1;      ///< control vertex index
+    int valence = 0;      ///< number of incident faces
+    bool accepted = false;
+    int poleIndex = -1;   ///< index into PolarLevel::poles when accepted
+    std::string reason;   ///< why it was rejected (empty when accepted)
+};
+
+/// \brief The topology of one refinement level.
+struct PolarLevel {
+    int numVertices = 0;
+    std::vector<int> faceSizes;                ///< vertices per face
+    std::vector<int> faceVertices;             ///< face vertex indices, concatenated
+    std::vector<uint8_t> poleTriangle;         ///< 1 for a face of a polar fan
+    std::vector<PolarConfig> poles;            ///< configurations, valence n * 2^m
+    std::vector<int> creaseVertexPairs;        ///< sharp edges carried to the next level
+    std::vector<float> creaseSharpness;
+    std::vector<int> cornerVertices;           ///< sharp vertices carried to the next level
+    std::vector<float> cornerSharpness;
+
+    int GetNumFaces() const { return (int)faceSizes.size(); }
+    /// \brief Auxiliary moment rows of this level (five per pole, see Moment).
+    int GetNumMoments() const { return 5 * (int)poles.size(); }
+    /// \brief The level's extended space: vertices, then the moment rows.
+    int GetExtendedSize() const { return numVertices + GetNumMoments(); }
+    /// \brief Index of moment k of pole p in the extended space.
+    int GetMomentIndex(int p, int k) const { return numVertices + 5 * p + k; }
+};
+
+/// \brief Estimated size of a uniform refinement, computed before any of it is
+/// allocated (see PolarRefiner::EstimateRefinement()).
+struct RefinementEstimate {
+    int64_t vertices = 0;  ///< level-L vertices
+    int64_t faces = 0;     ///< level-L faces
+    int64_t weights = 0;   ///< upper bound on per-level table weights, all levels
+    int64_t bytes = 0;     ///< upper bound on what refinement and tables allocate
+};
+
+/// \brief The C^2PS refiner stage: detects polar configurations and refines
+/// level by level, Catmull-Clark through Far everywhere, C^2PS rules (1)-(3)
+/// at the pole, 1-link and 2-link, doubling the polar valence each step.
+///
+/// Each level m is rebuilt as a Far::TopologyRefiner (same Sdc options, edge
+/// and vertex sharpness read from the refined level), refined once by Far, and
+/// its stencils (Far::StencilTableFactoryReal<double>) are kept except the
+/// polar rows, which are replaced by the Fourier forms of PolarScheme. The quad
+/// of every fan corner is split along the diagonal (new pole, face point) and
+/// the configuration is carried, not re-detected.
+///
+/// Index spaces: level m has GetLevel(m).numVertices vertices, numbered as
+/// Far numbers the child vertices of level m-1. Its extended space appends the
+/// five moment rows of each pole (PolarLevel::GetMomentIndex()).
+class PolarRefiner {
+public:
+    /// \brief Which rules refine the detected configurations.
+    enum class Scheme {
+        C2PS,     ///< Myles & Peters rules at poles, Catmull-Clark elsewhere
+        Catmark,  ///< plain Far Catmull-Clark everywhere (detection still reported)
+    };
+
+    struct Options {
+        Scheme scheme = Scheme::C2PS;  ///< rules at the poles
+        bool uniformFirstStep = true;  ///< section 6: uniform bi-3 rule for the 2-link in step 1
+        int minValence = 3;            ///< smallest polar valence accepted
+        int64_t maxBytes = int64_t(2) << 30;  ///< RefineUniform() refuses larger refinements
+    };
+
+    /// Largest level RefineUniform() accepts.
+    static constexpr int kMaxLevel = 12;
+
+    /// \brief Validates \p mesh, builds the base level and detects poles.
+    /// \note Throws far_polar::Error for invalid meshes (ValidateControlMesh).
+    explicit PolarRefiner(ControlMesh const& mesh, Options options = Options());
+    ~PolarRefiner();
+    PolarRefiner(PolarRefiner const&) = delete;
+    PolarRefiner& operator=(PolarRefiner const&) = delete;
+
+    /// \brief The size of a refinement to \p level, computed from the base
+    /// level's counts alone (nothing is allocated).
+    RefinementEstimate EstimateRefinement(int level) const;
+
+    /// \brief Refines uniformly to \p level (levels already built are kept).
+    /// \note Throws far_polar::Error when level < 0, level > kMaxLevel or the
+    ///       estimate exceeds Options::maxBytes; nothing is allocated then.
+    void RefineUniform(int level);
+
+    int GetMaxLevel() const { return (int)_levels.size() - 1; }
+    Options const& GetOptions() const { return _options; }
+    ControlMesh const& GetControlMesh() const { return _mesh; }
+
+    /// \brief Level m, 0 <= m <= GetMaxLevel().
+    PolarLevel const& GetLevel(int m) const { return _levels.at(m); }
+
+    /// \brief Every vertex examined by detection, accepted or rejected.
+    std::vector<PoleCandidate> const& GetCandidates() const { return _candidates; }
+
+    /// \brief Number of accepted configurations (0 with Scheme::Catmark).
+    int GetNumPoles() const { return (int)_levels[0].poles.size(); }
+
+    /// \brief Control vertices -> level-0 moments (5 * GetNumPoles() rows,
+    /// GetLevel(0).numVertices columns).
+    SparseRows const& GetFourierOperator() const { return _fourier; }
+
+    /// \brief Level m's extended space -> level m+1's extended space, m < GetMaxLevel().
+    SparseRows const& GetLevelOperator(int m) const { return _operators.at(m); }
+
+private:
+    void buildBaseLevel();
+    void detectPoles();
+    void refineOneLevel();
+
+    ControlMesh _mesh;
+    Options _options;
+    std::vector<PolarLevel> _levels;
+    std::vector<SparseRows> _operators;
+    SparseRows _fourier;
+    std::vector<PoleCandidate> _candidates;
+};
+
+/// \brief Level-L positions (3 doubles per vertex) from control positions,
+/// through the per-level operators in double precision.
+std::vector<double> RefinePositions(PolarRefiner const& refiner, std::vector<double> const& control,
+                                    int level);
+
+/// \brief The extended level-L values (vertices then moments), as RefinePositions().
+std::vector<double> RefineExtended(PolarRefiner const& refiner, std::vector<double> const& control,
+                                   int level);
+
+}  // namespace far_polar
+
+#endif  // FAR_POLAR_POLAR_REFINER_H

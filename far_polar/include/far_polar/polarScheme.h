@@ -1,0 +1,108 @@
+//
+// far_polar -- Bi-3 C^2 polar subdivision on OpenSubdiv Far.
+//
+#ifndef FAR_POLAR_POLAR_SCHEME_H
+#define FAR_POLAR_POLAR_SCHEME_H
+
+#include <array>
+#include <vector>
+
+namespace far_polar {
+
+/// \brief The five Fourier moments of a pole's 1-link q_{1h}, h = 0..n-1:
+///   a0 = (1/n) sum q_{1h},
+///   a1 = (1/n) sum c_{h/n} q_{1h},   b1 = (1/n) sum s_{h/n} q_{1h},
+///   a2 = (1/n) sum c_{2h/n} q_{1h},  b2 = (1/n) sum s_{2h/n} q_{1h},
+/// with c_t = cos(2 pi t), s_t = sin(2 pi t). Stencil tables store them as five
+/// auxiliary rows per pole, in this order.
+enum Moment : int { kMean = 0, kCos1 = 1, kSin1 = 2, kCos2 = 3, kSin2 = 4, kNumMoments = 5 };
+
+/// \brief Coefficients of one refined polar vertex on the old polar vertex and
+/// the five moments of the old 1-link (eq. 1-3 rewritten through eq. 4's
+/// trigonometric sums; see polarScheme.cpp for the derivation).
+struct FourierRow {
+    double pole = 0.0;                        ///< weight of q_00^m
+    std::array<double, kNumMoments> moment{}; ///< weights of a0, a1, b1, a2, b2
+};
+
+/// \brief Mesh-free rules of C^2PS (Myles & Peters 2009, section 3).
+///
+/// Everything here depends only on the valence n = n_m of the level being
+/// refined; the refined level has valence 2n. Index conventions: the 1-link
+/// q_{1h} is listed in the winding order of the fan triangles
+/// (pole, q_{1h}, q_{1,h+1}); the refined 1-link q'_{1j}, j = 0..2n-1, has
+/// j = 2h at the edge point of (pole, q_{1h}) and j = 2h+1 at the face point of
+/// fan triangle h.
+class PolarScheme {
+public:
+    /// \brief b_g of eq. (4) (g may be a half-integer, as in b_{h - j/2}).
+    static double B(int n, double g);
+
+    /// \brief d_g of eq. (4).
+    static double D(int n, double g);
+
+    /// \brief Weight of 1-link vertex h in moment k (see Moment).
+    static double MomentWeight(Moment k, int n, int h);
+
+    /// \brief Rule (1): q'_00 = 3/4 q_00 + 1/4 a0.
+    static FourierRow PoleRule();
+
+    /// \brief Rule (2) for q'_{1j}: 1/2 q_00 + sum_h b_{h-j/2} q_{1h}
+    ///        = 1/2 q_00 + 1/2 a0 + c a1 + s b1 + 1/2 (c2 a2 + s2 b2),
+    ///        c = c_{j/2n}, s = s_{j/2n}, c2 = c_{2j/2n}, s2 = s_{2j/2n}.
+    static FourierRow LinkRule(int n, int j);
+
+    /// \brief The Fourier term of rule (3) for q'_{2j}:
+    ///        sum_h d_{h-j/2} q_{1h} = -1/6 (c_{j/2n} a1 + s_{j/2n} b1).
+    static FourierRow TwoLinkFourierTerm(int n, int j);
+
+    /// \brief The moments of the refined 1-link (valence 2n) as combinations of
+    ///        q_00 and the old moments: a0' = (q_00 + a0)/2, a1' = a1/2,
+    ///        b1' = b1/2, a2' = a2/4, b2' = b2/4 (exact for 2n >= 5).
+    static FourierRow RefinedMoment(Moment k);
+
+    /// \brief Dense rule (2) weights on the n old 1-link vertices (the pole's
+    ///        weight 1/2 not included). O(n); for checks and small tables.
+    static std::vector<double> LinkRuleDense(int n, int j);
+
+    /// \brief Dense weights of sum_h d_{h-j/2} q_{1h} on the old 1-link.
+    static std::vector<double> TwoLinkFourierTermDense(int n, int j);
+};
+
+/// \brief Eigencoefficients p0..p5 of a pole and the quadratic Taylor expansion
+/// of eq. (32): x(u,v) = p0 + p1 u + p2 v + p3 (u^2+v^2) + p4 (u^2-v^2) + p5 2uv.
+///
+/// p0, p1, p2 are as printed in eq. (27). p3, p4, p5 use the forms consistent
+/// with Table 1's left eigenvectors and with eq. (34): p3 = -q00 + a0,
+/// p4 = 3 a2, p5 = 3 b2 (eq. 27 as printed has p3 scaled by 2/3 and p4, p5 by 1/3).
+struct PoleJet {
+    using Vec3 = std::array<double, 3>;
+    std::array<Vec3, 6> p{};  ///< p0 .. p5
+    Vec3 limit{};             ///< p0, the pole's limit point
+    Vec3 du{}, dv{};          ///< x_u = p1, x_v = p2
+    Vec3 duu{}, duv{}, dvv{}; ///< 2(p3+p4), 2 p5, 2(p3-p4)
+    Vec3 normal{};            ///< unit (p1 x p2); orientation follows the fan winding
+    double gaussian = 0.0;    ///< Gaussian curvature at the pole
+    double mean = 0.0;        ///< mean curvature, sign w.r.t. normal (sphere with outward normal: < 0)
+
+    /// \brief The jet from the pole position and its 1-link (3n doubles, winding order).
+    static PoleJet FromLink(Vec3 const& q00, std::vector<double> const& link1);
+
+    /// \brief The jet from the pole position and the five moments (see Moment).
+    static PoleJet FromMoments(Vec3 const& q00, std::array<Vec3, kNumMoments> const& m);
+
+    /// \brief The jet's weights: p_k = pole weight * q00 + sum moment weights.
+    static FourierRow EigenRow(int k);
+};
+
+/// \brief Gaussian and mean curvature from first and second derivatives
+/// (mean curvature sign w.r.t. the normal du x dv). Returns false, leaving
+/// K = H = 0, where du x dv vanishes.
+bool CurvatureFromDerivatives(std::array<double, 3> const& du, std::array<double, 3> const& dv,
+                              std::array<double, 3> const& duu, std::array<double, 3> const& duv,
+                              std::array<double, 3> const& dvv, double* gaussian, double* mean,
+                              std::array<double, 3>* normal = nullptr);
+
+}  // namespace far_polar
+
+#endif  // FAR_POLAR_POLAR_SCHEME_H
