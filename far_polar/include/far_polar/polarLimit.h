@@ -29,9 +29,10 @@ enum class LimitKind : uint8_t {
 ///
 /// Row v gives the limit position; du..dvv hold the derivative weights with
 /// the same sparsity as position.weights. Derivatives are with respect to the
-/// parameter of level L+1 (one unit per level-(L+1) edge) for Bicubic rows,
-/// of eq. (32) for Pole rows, and Far's tangent masks for Catmark rows; du x dv
-/// points to the side the faces wind counter-clockwise around.
+/// parameters of level L+1: one unit per level-(L+1) edge for Bicubic rows,
+/// eq. (32) with the level-(L+1) eigencoefficients for Pole rows, Far's
+/// tangent masks for Catmark rows. du x dv points to the side from which the
+/// faces wind counter-clockwise.
 struct LimitRows {
     SparseRows position;
     std::vector<double> du, dv, duu, duv, dvv;

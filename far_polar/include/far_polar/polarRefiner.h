@@ -65,6 +65,20 @@ struct RefinementEstimate {
     int64_t bytes = 0;     ///< upper bound on what refinement and tables allocate
 };
 
+/// \brief Which rules refine the detected configurations.
+enum class SubdivisionScheme {
+    C2PS,     ///< Myles & Peters rules at poles, Catmull-Clark elsewhere
+    Catmark,  ///< plain Far Catmull-Clark everywhere (detection still reported)
+};
+
+/// \brief Options of PolarRefiner.
+struct PolarRefinerOptions {
+    SubdivisionScheme scheme = SubdivisionScheme::C2PS;  ///< rules at the poles
+    bool uniformFirstStep = true;  ///< section 6: uniform bi-3 rule for the 2-link in step 1
+    int minValence = 3;            ///< smallest polar valence accepted
+    int64_t maxBytes = int64_t(2) << 30;  ///< RefineUniform() refuses larger refinements
+};
+
 /// \brief The C^2PS refiner stage: detects polar configurations and refines
 /// level by level, Catmull-Clark through Far everywhere, C^2PS rules (1)-(3)
 /// at the pole, 1-link and 2-link, doubling the polar valence each step.
@@ -81,18 +95,8 @@ struct RefinementEstimate {
 /// five moment rows of each pole (PolarLevel::GetMomentIndex()).
 class PolarRefiner {
 public:
-    /// \brief Which rules refine the detected configurations.
-    enum class Scheme {
-        C2PS,     ///< Myles & Peters rules at poles, Catmull-Clark elsewhere
-        Catmark,  ///< plain Far Catmull-Clark everywhere (detection still reported)
-    };
-
-    struct Options {
-        Scheme scheme = Scheme::C2PS;  ///< rules at the poles
-        bool uniformFirstStep = true;  ///< section 6: uniform bi-3 rule for the 2-link in step 1
-        int minValence = 3;            ///< smallest polar valence accepted
-        int64_t maxBytes = int64_t(2) << 30;  ///< RefineUniform() refuses larger refinements
-    };
+    using Scheme = SubdivisionScheme;
+    using Options = PolarRefinerOptions;
 
     /// Largest level RefineUniform() accepts.
     static constexpr int kMaxLevel = 12;

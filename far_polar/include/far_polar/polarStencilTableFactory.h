@@ -39,6 +39,12 @@ struct PolarBufferLayout {
     explicit PolarBufferLayout(PolarRefiner const& refiner, int level = -1);
 };
 
+/// \brief Options of PolarStencilTableFactoryReal::CreateComposedTable().
+struct PolarStencilTableOptions {
+    bool flattenMoments = false;  ///< composed table over control vertices alone (O(n) polar rows)
+    double dropTolerance = 0.0;   ///< weights with |w| <= this are dropped when composing
+};
+
 /// \brief Builds real Far stencil tables from a refined PolarRefiner.
 ///
 /// Three kinds of tables, all Far::StencilTableReal<REAL> (Far::StencilTable
@@ -58,10 +64,7 @@ public:
     using Table = internal::FarStencilTableBase<REAL>;
     using LimitTable = internal::FarLimitStencilTableBase<REAL>;
 
-    struct Options {
-        bool flattenMoments = false;  ///< composed table over control vertices alone
-        double dropTolerance = 0.0;   ///< weights with |w| <= this are dropped when composing
-    };
+    using Options = PolarStencilTableOptions;
 
     /// \brief Control vertices -> level-0 moments; rows = 5 * GetNumPoles()
     /// (an empty table when there are no poles).

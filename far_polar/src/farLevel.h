@@ -1,0 +1,118 @@
+//
+// far_polar -- Bi-3 C^2 polar subdivision on OpenSubdiv Far. (private header)
+//
+// Building a Far::TopologyRefiner for one level, and recording the weights
+// Far's PrimvarRefiner applies, as rows.
+//
+#ifndef FAR_POLAR_SRC_FAR_LEVEL_H
+#define FAR_POLAR_SRC_FAR_LEVEL_H
+
+#include "far_polar/error.h"
+#include "far_polar/polarRefiner.h"
+#include "far_polar/sparseRows.h"
+
+#include <opensubdiv/far/primvarRefiner.h>
+#include <opensubdiv/far/topologyDescriptor.h>
+#include <opensubdiv/far/topologyRefiner.h>
+#include <opensubdiv/far/topologyRefinerFactory.h>
+
+#include <memory>
+#include <vector>
+
+namespace far_polar {
+namespace internal {
+
+namespace Far = OpenSubdiv::Far;
+namespace Sdc = OpenSubdiv::Sdc;
+
+/// A Catmull-Clark refiner over one level's faces and sharpness.
+std::unique_ptr<Far::TopologyRefiner> CreateFarRefiner(PolarLevel const& level,
+                                                       Sdc::Options const& sdc,
+                                                       std::string const& name);
+
+/// One refinement step of a level: the next level's topology and
+/// configurations, the operator S_m -> S_m+1, and Far's refiner (refined once)
+/// that produced the Catmull-Clark rows.
+struct StepResult {
+    PolarLevel next;
+    SparseRows op;
+    std::unique_ptr<Far::TopologyRefiner> refiner;
+};
+
+/// Refines \p cur once (see polarRefiner.cpp for the rules).
+StepResult StepLevel(PolarLevel const& cur, Sdc::Options const& sdc, std::string const& name,
+                     bool uniform2Link);
+
+/// Records the weights of PrimvarRefiner::Interpolate / Limit: rows arrive one
+/// at a time (Clear, then its AddWithWeight calls), may refer to rows recorded
+/// earlier (edge and vertex points use face points), and are merged so that
+/// each source column appears once.
+class RowRecorder {
+public:
+    struct Src {
+        int index;
+    };
+    struct SrcArray {
+        Src operator[](int i) const { return Src{i}; }
+    };
+    struct Row {
+        RowRecorder* rec;
+        int row;
+        void Clear() { rec->open(row); }
+        void AddWithWeight(Src const& s, double w) { rec->add(row, s.index, w); }
+        void AddWithWeight(Row const& other, double w) { rec->addRow(row, other.row, w); }
+    };
+    struct RowArray {
+        RowRecorder* rec;
+        Row operator[](int i) { return Row{rec, i}; }
+    };
+
+    RowRecorder(int numRows, int numColumns)
+        : _start(numRows, -1), _size(numRows, 0), _mark(numColumns, -1), _pos(numColumns, 0) {}
+
+    RowArray Rows() { return RowArray{this}; }
+
+    /// Row r's entries (valid after Finish()).
+    int Size(int r) const { return _size[r]; }
+    int const* Indices(int r) const { return _idx.data() + _start[r]; }
+    double const* Weights(int r) const { return _w.data() + _start[r]; }
+    bool Has(int r) const { return _start[r] >= 0; }
+
+    void Finish() { close(); }
+
+private:
+    void open(int r) {
+        close();
+        _open = r;
+        _start[r] = (int)_idx.size();
+        _size[r] = 0;
+    }
+    void add(int r, int c, double w) {
+        FAR_POLAR_CHECK(r == _open, "PrimvarRefiner wrote rows out of order");
+        _idx.push_back(c);
+        _w.push_back(w);
+    }
+    void addRow(int r, int other, double w) {
+        FAR_POLAR_CHECK(r == _open && other != r && _start[other] >= 0,
+                        "PrimvarRefiner referred to a row not yet recorded");
+        int b = _start[other], n = _size[other];
+        for (int k = 0; k < n; ++k) {
+            int c = _idx[b + k];
+            double x = _w[b + k] * w;
+            _idx.push_back(c);
+            _w.push_back(x);
+        }
+    }
+    void close();
+
+    std::vector<int> _start, _size;
+    std::vector<int> _idx;
+    std::vector<double> _w;
+    std::vector<int> _mark, _pos;
+    int _open = -1;
+};
+
+}  // namespace internal
+}  // namespace far_polar
+
+#endif

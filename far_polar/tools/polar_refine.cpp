@@ -1,0 +1,182 @@
+//
+// polar_refine -- refine an OBJ with C^2 polar subdivision (or plain Far
+// Catmull-Clark), write the level-L mesh and report the poles.
+//
+// Usage: polar_refine IN.obj --level L [--scheme c2ps|catmark]
+//            [--no-uniform-first-step] [--out OUT.obj] [--report]
+//            [--max-memory MIB]
+//
+#include "far_polar/error.h"
+#include "far_polar/objIO.h"
+#include "far_polar/polarLimit.h"
+#include "far_polar/polarRefiner.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+using namespace far_polar;
+
+namespace {
+
+[[noreturn]] void fail(std::string const& msg) {
+    std::fprintf(stderr, "polar_refine: %s\n", msg.c_str());
+    std::exit(2);
+}
+
+void usage(FILE* to) {
+    std::fprintf(to,
+                 "usage: polar_refine IN.obj --level L [--scheme c2ps|catmark]\n"
+                 "                    [--no-uniform-first-step] [--out OUT.obj] [--report]\n"
+                 "                    [--max-memory MIB]\n"
+                 "  --level L                 refinement level, 0..%d\n"
+                 "  --scheme c2ps|catmark     C^2 polar subdivision at poles (default) or plain\n"
+                 "                            OpenSubdiv Catmull-Clark everywhere\n"
+                 "  --no-uniform-first-step   use rule (3) for the 2-link in the first step too\n"
+                 "                            (default: uniform bi-3 there, as in section 6)\n"
+                 "  --out OUT.obj             write the level-L mesh (positions in double, %%.17g)\n"
+                 "  --report                  print a JSON report of poles and rejected candidates\n"
+                 "  --max-memory MIB          refuse refinements estimated above MIB (default 2048)\n",
+                 PolarRefiner::kMaxLevel);
+}
+
+long parseLong(char const* s, char const* what) {
+    char* end = nullptr;
+    errno = 0;
+    long v = std::strtol(s, &end, 10);
+    if (!*s || *end || errno) fail(std::string("invalid ") + what + " '" + s + "'");
+    return v;
+}
+
+std::string jsonString(std::string const& s) {
+    std::string out = "\"";
+    for (char c : s) {
+        if (c == '"' || c == '\\') {
+            out += '\\';
+            out += c;
+        } else if ((unsigned char)c < 0x20) {
+            char buf[8];
+            std::snprintf(buf, sizeof buf, "\\u%04x", c);
+            out += buf;
+        } else {
+            out += c;
+        }
+    }
+    return out + "\"";
+}
+
+std::string num(double x) {
+    if (!std::isfinite(x)) return "null";
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.17g", x);
+    return buf;
+}
+
+std::string vec(std::array<double, 3> const& v) {
+    return "[" + num(v[0]) + "," + num(v[1]) + "," + num(v[2]) + "]";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    std::string in, out;
+    long level = -1;
+    bool report = false;
+    long maxMiB = 2048;
+    PolarRefiner::Options options;
+    for (int i = 1; i < argc; ++i) {
+        std::string a = argv[i];
+        auto value = [&](char const* flag) -> char const* {
+            if (i + 1 >= argc) fail(std::string(flag) + " needs a value");
+            return argv[++i];
+        };
+        if (a == "--help" || a == "-h") {
+            usage(stdout);
+            return 0;
+        } else if (a == "--level") {
+            level = parseLong(value("--level"), "level");
+        } else if (a == "--scheme") {
+            std::string s = value("--scheme");
+            if (s == "c2ps")
+                options.scheme = PolarRefiner::Scheme::C2PS;
+            else if (s == "catmark")
+                options.scheme = PolarRefiner::Scheme::Catmark;
+            else
+                fail("unknown scheme '" + s + "' (c2ps or catmark)");
+        } else if (a == "--no-uniform-first-step") {
+            options.uniformFirstStep = false;
+        } else if (a == "--out") {
+            out = value("--out");
+        } else if (a == "--report") {
+            report = true;
+        } else if (a == "--max-memory") {
+            maxMiB = parseLong(value("--max-memory"), "memory limit");
+            if (maxMiB <= 0) fail("--max-memory must be positive");
+        } else if (!a.empty() && a[0] == '-') {
+            fail("unknown option '" + a + "' (see --help)");
+        } else if (in.empty()) {
+            in = a;
+        } else {
+            fail("more than one input file ('" + in + "', '" + a + "')");
+        }
+    }
+    if (in.empty()) {
+        usage(stderr);
+        return 2;
+    }
+    if (level < 0) fail(level == -1 ? "--level L is required" : "level must be >= 0");
+    if (level > PolarRefiner::kMaxLevel)
+        fail("level " + std::to_string(level) + " is above the maximum " +
+             std::to_string(PolarRefiner::kMaxLevel));
+    options.maxBytes = int64_t(maxMiB) << 20;
+
+    try {
+        ControlMesh mesh = ReadObj(in);
+        PolarRefiner refiner(mesh, options);
+        refiner.RefineUniform((int)level);
+        PolarLevel const& L = refiner.GetLevel((int)level);
+        if (!out.empty()) {
+            std::vector<double> pos = RefinePositions(refiner, mesh.positions, (int)level);
+            WriteObj(out, pos, L.faceSizes, L.faceVertices, nullptr,
+                     "# polar_refine " + in + " level " + std::to_string(level) + " scheme " +
+                         (options.scheme == PolarRefiner::Scheme::C2PS ? "c2ps" : "catmark") +
+                         "\n");
+        }
+        if (report) {
+            std::vector<PoleJet> jets = ComputePoleJets(refiner, mesh.positions);
+            std::string s = "{\"poles\":[";
+            PolarLevel const& L0 = refiner.GetLevel(0);
+            for (size_t p = 0; p < jets.size(); ++p) {
+                PoleJet const& j = jets[p];
+                if (p) s += ",";
+                s += "{\"vertex\":" + std::to_string(L0.poles[p].pole) +
+                     ",\"valence\":" + std::to_string(L0.poles[p].GetValence()) +
+                     ",\"limit\":" + vec(j.limit) + ",\"normal\":" + vec(j.normal) +
+                     ",\"gaussian\":" + num(j.gaussian) + ",\"mean\":" + num(j.mean) + "}";
+            }
+            s += "],\"rejected\":[";
+            bool first = true;
+            for (PoleCandidate const& c : refiner.GetCandidates()) {
+                if (c.accepted) continue;
+                if (!first) s += ",";
+                first = false;
+                s += "{\"vertex\":" + std::to_string(c.vertex) +
+                     ",\"reason\":" + jsonString(c.reason) + "}";
+            }
+            s += "],\"level\":" + std::to_string(level) +
+                 ",\"vertices\":" + std::to_string(L.numVertices) +
+                 ",\"faces\":" + std::to_string(L.GetNumFaces()) + "}\n";
+            std::fputs(s.c_str(), stdout);
+        }
+    } catch (Error const& e) {
+        fail(e.what());
+    } catch (std::bad_alloc const&) {
+        fail(in + ": out of memory (try a lower --level)");
+    } catch (std::exception const& e) {
+        fail(in + ": " + e.what());
+    }
+    return 0;
+}

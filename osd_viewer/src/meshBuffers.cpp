@@ -1,0 +1,169 @@
+//
+// far_polar osd_viewer -- GL buffers of the scene, uploaded when dirty.
+//
+#include "meshBuffers.h"
+#include "glApi.h"
+#include "osdGlCompute.h"
+#include "scene.h"
+
+#include <algorithm>
+#include <chrono>
+#include <exception>
+
+namespace far_polar {
+namespace viewer {
+
+namespace {
+
+unsigned makeBuffer(GLenum target, size_t bytes, void const* data) {
+    unsigned b = 0;
+    gl.GenBuffers(1, &b);
+    gl.BindBuffer(target, b);
+    gl.BufferData(target, GLsizeiptr(bytes), data, GL_DYNAMIC_DRAW);
+    return b;
+}
+
+void attrib(unsigned index, unsigned buffer, int size, size_t byteOffset = 0) {
+    gl.BindBuffer(GL_ARRAY_BUFFER, buffer);
+    gl.EnableVertexAttribArray(index);
+    gl.VertexAttribPointer(index, size, GL_FLOAT, GL_FALSE, 0,
+                           reinterpret_cast<void const*>(byteOffset));
+}
+
+void deleteBuffer(unsigned* b) {
+    if (*b) gl.DeleteBuffers(1, b);
+    *b = 0;
+}
+
+}  // namespace
+
+MeshBuffers::~MeshBuffers() { release(); }
+
+void MeshBuffers::release() {
+    for (auto& s : _surfaces) {
+        s->gpu.reset();
+        for (unsigned* b : {&s->positions, &s->normals, &s->curvature, &s->triangles, &s->edges})
+            deleteBuffer(b);
+        gl.DeleteVertexArrays(1, &s->vao);
+        gl.DeleteVertexArrays(1, &s->lineVao);
+    }
+    _surfaces.clear();
+    if (_cageVao) gl.DeleteVertexArrays(1, &_cageVao);
+    _cageVao = 0;
+    deleteBuffer(&_cagePositions);
+    deleteBuffer(&_cageEdges);
+}
+
+void MeshBuffers::uploadTopology(Scene const& scene) {
+    release();
+    for (int i = 0; i < scene.GetNumSurfaces(); ++i) {
+        Surface const& surf = scene.GetSurface(i);
+        auto b = std::make_unique<SurfaceBuffers>();
+        size_t n = size_t(surf.GetNumVertices());
+        b->positions = makeBuffer(GL_ARRAY_BUFFER, n * 12, nullptr);
+        b->normals = makeBuffer(GL_ARRAY_BUFFER, n * 12, nullptr);
+        b->curvature = makeBuffer(GL_ARRAY_BUFFER, n * 12, nullptr);
+        auto const& tri = surf.GetTriangles();
+        auto const& edges = surf.GetEdges();
+        b->numTriangleIndices = (int)tri.size();
+        b->numEdgeIndices = (int)edges.size();
+        gl.GenVertexArrays(1, &b->vao);
+        gl.BindVertexArray(b->vao);
+        b->triangles = makeBuffer(GL_ELEMENT_ARRAY_BUFFER, tri.size() * 4, tri.data());
+        attrib(0, b->positions, 3);
+        attrib(1, b->normals, 3);
+        attrib(2, b->curvature, 3);
+        gl.GenVertexArrays(1, &b->lineVao);
+        gl.BindVertexArray(b->lineVao);
+        b->edges = makeBuffer(GL_ELEMENT_ARRAY_BUFFER, edges.size() * 4, edges.data());
+        attrib(0, b->positions, 3);
+        _surfaces.push_back(std::move(b));
+    }
+    auto const& cage = scene.GetCageEdges();
+    _numCageIndices = (int)cage.size();
+    _numCageVertices = scene.GetMesh().numVertices;
+    gl.GenVertexArrays(1, &_cageVao);
+    gl.BindVertexArray(_cageVao);
+    _cageEdges = makeBuffer(GL_ELEMENT_ARRAY_BUFFER, cage.size() * 4, cage.data());
+    _cagePositions = makeBuffer(GL_ARRAY_BUFFER, size_t(_numCageVertices) * 12, nullptr);
+    attrib(0, _cagePositions, 3);
+    gl.BindVertexArray(0);
+    CheckGl("MeshBuffers::uploadTopology");
+}
+
+void MeshBuffers::uploadValues(Scene const& scene, ViewerState& state) {
+    auto const& control = scene.GetControlPositions();
+    gl.BindBuffer(GL_ARRAY_BUFFER, _cagePositions);
+    gl.BufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(control.size() * 4), control.data());
+    bool useGpu = state.evaluator == EvaluatorKind::GLCompute;
+    if (useGpu && !_osdGL) {
+        _gpuNote = "GLComputeEvaluator needs a GLX context with GL 4.3 (CPU used)";
+        state.evaluator = EvaluatorKind::Cpu;
+        useGpu = false;
+    }
+    _gpuMs = -1;
+    for (int i = 0; i < scene.GetNumSurfaces(); ++i) {
+        Surface const& surf = scene.GetSurface(i);
+        SurfaceValues const& v = surf.GetValues();
+        SurfaceBuffers& b = *_surfaces[i];
+        size_t n = size_t(surf.GetNumVertices());
+        std::vector<float> curv(3 * n);
+        for (size_t k = 0; k < n; ++k) {
+            curv[3 * k] = v.gaussian[k];
+            curv[3 * k + 1] = v.mean[k];
+            curv[3 * k + 2] = v.hasCurvature[k] ? 1.0f : 0.0f;
+        }
+        gl.BindBuffer(GL_ARRAY_BUFFER, b.normals);
+        gl.BufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(n * 12), v.normals.data());
+        gl.BindBuffer(GL_ARRAY_BUFFER, b.curvature);
+        gl.BufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(n * 12), curv.data());
+        if (useGpu && !b.gpu) {
+            try {
+                b.gpu = std::make_unique<OsdGlCompute>(surf);
+            } catch (std::exception const& e) {
+                _gpuNote = e.what();
+                state.evaluator = EvaluatorKind::Cpu;
+                useGpu = false;
+            }
+        }
+        if (useGpu) {
+            gl.Finish();
+            auto t0 = std::chrono::steady_clock::now();
+            b.gpu->Evaluate(control.data());
+            gl.Finish();
+            _gpuMs = std::max(_gpuMs, 0.0) +
+                     std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() -
+                                                               t0)
+                         .count();
+            // Draw straight from Osd's GL buffer: the level-L block of the chain.
+            for (unsigned vao : {b.vao, b.lineVao}) {
+                gl.BindVertexArray(vao);
+                attrib(0, b.gpu->GetVBO(), 3, b.gpu->GetLevelByteOffset());
+            }
+        } else {
+            b.gpu.reset();
+            gl.BindBuffer(GL_ARRAY_BUFFER, b.positions);
+            gl.BufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(n * 12), v.positions.data());
+            for (unsigned vao : {b.vao, b.lineVao}) {
+                gl.BindVertexArray(vao);
+                attrib(0, b.positions, 3);
+            }
+        }
+    }
+    gl.BindVertexArray(0);
+    CheckGl("MeshBuffers::uploadValues");
+}
+
+void MeshBuffers::Update(Scene const& scene, ViewerState& state) {
+    bool topology = scene.GetTopologyVersion() != _topologyVersion;
+    bool values = topology || scene.GetPositionsVersion() != _positionsVersion ||
+                  state.evaluator != _evaluator;
+    if (topology) uploadTopology(scene);
+    if (values) uploadValues(scene, state);
+    _topologyVersion = scene.GetTopologyVersion();
+    _positionsVersion = scene.GetPositionsVersion();
+    _evaluator = state.evaluator;
+}
+
+}  // namespace viewer
+}  // namespace far_polar

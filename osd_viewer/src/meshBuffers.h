@@ -1,0 +1,74 @@
+//
+// far_polar osd_viewer -- GL buffers of the scene, uploaded when dirty.
+//
+// Positions come from Osd: the level-L block of the Osd::CpuVertexBuffer the
+// Surface evaluated (uploaded here), or the Osd::GLVertexBuffer that
+// Osd::GLComputeEvaluator wrote (bound directly, no copy). Normals and
+// curvature come from the Osd-evaluated limit stencils. Nothing here
+// computes geometry.
+//
+#ifndef FAR_POLAR_VIEWER_MESH_BUFFERS_H
+#define FAR_POLAR_VIEWER_MESH_BUFFERS_H
+
+#include "state.h"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace far_polar {
+namespace viewer {
+
+class Scene;
+class OsdGlCompute;
+
+/// \brief The GL objects of one surface.
+struct SurfaceBuffers {
+    unsigned vao = 0, lineVao = 0;
+    unsigned positions = 0, normals = 0, curvature = 0, triangles = 0, edges = 0;
+    int numTriangleIndices = 0, numEdgeIndices = 0;
+    std::unique_ptr<OsdGlCompute> gpu;  ///< set while the GL compute evaluator is in use
+};
+
+class MeshBuffers {
+public:
+    /// \param osdGL  whether libosdGPU's GL classes work in this context (GLX, GL >= 4.3)
+    explicit MeshBuffers(bool osdGL) : _osdGL(osdGL) {}
+    ~MeshBuffers();
+    MeshBuffers(MeshBuffers const&) = delete;
+    MeshBuffers& operator=(MeshBuffers const&) = delete;
+
+    /// \brief Uploads what changed since the last call (topology or positions
+    /// versions of \p scene, or the evaluator choice in \p state).
+    void Update(Scene const& scene, ViewerState& state);
+
+    int GetNumSurfaces() const { return (int)_surfaces.size(); }
+    SurfaceBuffers const& GetSurface(int i) const { return *_surfaces[i]; }
+    unsigned GetCageVao() const { return _cageVao; }
+    int GetNumCageIndices() const { return _numCageIndices; }
+    int GetNumCageVertices() const { return _numCageVertices; }
+
+    /// Milliseconds of the last GL compute evaluation (< 0 when not used).
+    double GetGpuEvalMs() const { return _gpuMs; }
+    /// Why the GL compute evaluator is not available ("" when it is).
+    std::string const& GetGpuNote() const { return _gpuNote; }
+
+private:
+    void release();
+    void uploadTopology(Scene const& scene);
+    void uploadValues(Scene const& scene, ViewerState& state);
+
+    bool _osdGL;
+    std::vector<std::unique_ptr<SurfaceBuffers>> _surfaces;
+    unsigned _cageVao = 0, _cagePositions = 0, _cageEdges = 0;
+    int _numCageIndices = 0, _numCageVertices = 0;
+    int _topologyVersion = -1, _positionsVersion = -1;
+    EvaluatorKind _evaluator = EvaluatorKind::Cpu;
+    double _gpuMs = -1;
+    std::string _gpuNote;
+};
+
+}  // namespace viewer
+}  // namespace far_polar
+
+#endif  // FAR_POLAR_VIEWER_MESH_BUFFERS_H

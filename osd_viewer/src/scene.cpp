@@ -1,0 +1,125 @@
+//
+// far_polar osd_viewer -- the mesh, its surfaces and the shared curvature scale.
+//
+#include "scene.h"
+#include "colormap.h"
+
+#include <far_polar/objIO.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace far_polar {
+namespace viewer {
+
+char const* Scene::GetSurfaceLabel(int i) const { return _labels[i]; }
+
+void Scene::load(std::string const& path) {
+    _mesh = ReadObj(path);
+    _name = path.substr(path.find_last_of('/') + 1);
+    _base.assign(_mesh.positions.begin(), _mesh.positions.end());
+    _control = _base;
+    _bounds = ComputeBounds(_base.data(), _mesh.numVertices);
+    std::vector<std::pair<uint32_t, uint32_t>> edges;
+    int at = 0;
+    for (int n : _mesh.faceSizes) {
+        for (int k = 0; k < n; ++k) {
+            uint32_t a = _mesh.faceVertices[at + k], b = _mesh.faceVertices[at + (k + 1) % n];
+            edges.emplace_back(std::min(a, b), std::max(a, b));
+        }
+        at += n;
+    }
+    std::sort(edges.begin(), edges.end());
+    edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+    _cageEdges.clear();
+    for (auto const& e : edges) _cageEdges.insert(_cageEdges.end(), {e.first, e.second});
+}
+
+void Scene::rebuild(ViewerState const& state) {
+    _surfaces.clear();
+    _labels.clear();
+    if (state.scheme != SchemeMode::Catmark) {
+        _surfaces.push_back(std::make_unique<Surface>(_mesh, PolarRefiner::Scheme::C2PS,
+                                                      state.level));
+        _labels.push_back("C2PS");
+    }
+    if (state.scheme != SchemeMode::C2PS) {
+        _surfaces.push_back(std::make_unique<Surface>(_mesh, PolarRefiner::Scheme::Catmark,
+                                                      state.level));
+        _labels.push_back("Catmull-Clark");
+    }
+    // The colour scale comes from the rest shape, so it stays put while animating,
+    // and from both schemes (even in a single-scheme view: same colours either way).
+    std::vector<std::unique_ptr<Surface>> others;
+    std::vector<Surface*> all;
+    for (auto& s : _surfaces) all.push_back(s.get());
+    if (_surfaces.size() == 1) {
+        auto other = state.scheme == SchemeMode::C2PS ? PolarRefiner::Scheme::Catmark
+                                                      : PolarRefiner::Scheme::C2PS;
+        others.push_back(std::make_unique<Surface>(_mesh, other, state.level));
+        all.push_back(others.back().get());
+    }
+    std::vector<std::vector<float> const*> gauss, mean;
+    std::vector<std::vector<unsigned char> const*> valid;
+    for (Surface* s : all) {
+        s->Evaluate(_base.data());
+        gauss.push_back(&s->GetValues().gaussian);
+        mean.push_back(&s->GetValues().mean);
+        valid.push_back(&s->GetValues().hasCurvature);
+    }
+    _gaussScale = ChooseScale(gauss, valid);
+    _meanScale = ChooseScale(mean, valid);
+    ++_topologyVersion;
+}
+
+void Scene::animate(int frame) {
+    // As glViewer's "animate vertices": a slow twist about the vertical axis,
+    // growing with height, so poles and their 1-links move.
+    float t = float(frame) / 60.0f;
+    Vec3f c = _bounds.Center();
+    float r = _bounds.Radius();
+    float amp = 0.6f * std::sin(1.5f * t);
+    for (int i = 0; i < _mesh.numVertices; ++i) {
+        float const* p = &_base[3 * i];
+        float a = amp * (p[1] - c[1]) / r;
+        float ca = std::cos(a), sa = std::sin(a);
+        float x = p[0] - c[0], z = p[2] - c[2];
+        _control[3 * i + 0] = c[0] + ca * x + sa * z;
+        _control[3 * i + 1] = p[1];
+        _control[3 * i + 2] = c[2] - sa * x + ca * z;
+    }
+}
+
+void Scene::Update(ViewerState& state) {
+    bool evaluate = false;
+    if (state.meshDirty) {
+        state.meshDirty = false;
+        load(state.meshPaths.at(state.meshIndex));
+        state.levelDirty = true;
+    }
+    if (state.levelDirty) {
+        state.levelDirty = false;
+        rebuild(state);
+        evaluate = true;
+    }
+    if (state.animate) {
+        animate(state.frame);
+        evaluate = true;
+        _wasAnimated = true;
+    } else if (_wasAnimated) {
+        _control = _base;
+        _wasAnimated = false;
+        evaluate = true;
+    }
+    if (evaluate) {
+        _evalMs = 0;
+        for (auto& s : _surfaces) {
+            s->Evaluate(_control.data());
+            _evalMs += s->GetRefineMs() + s->GetLimitMs();
+        }
+        ++_positionsVersion;
+    }
+}
+
+}  // namespace viewer
+}  // namespace far_polar

@@ -1,0 +1,71 @@
+//
+// far_polar osd_viewer -- what is shown: the mesh, its surfaces, the shared
+// curvature scale (no GL). Scene::Update() is the one place that rebuilds.
+//
+#ifndef FAR_POLAR_VIEWER_SCENE_H
+#define FAR_POLAR_VIEWER_SCENE_H
+
+#include "camera.h"
+#include "state.h"
+#include "surface.h"
+
+#include <far_polar/controlMesh.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace far_polar {
+namespace viewer {
+
+class Scene {
+public:
+    /// \brief Consumes the state's dirty flags: loads the mesh, rebuilds the
+    /// surfaces, animates the control points and re-evaluates through Osd.
+    /// \note Throws far_polar::Error for a mesh that cannot be read or refined.
+    void Update(ViewerState& state);
+
+    ControlMesh const& GetMesh() const { return _mesh; }
+    std::string const& GetMeshName() const { return _name; }
+    /// The control points as last evaluated (animated), 3 floats each.
+    std::vector<float> const& GetControlPositions() const { return _control; }
+    std::vector<uint32_t> const& GetCageEdges() const { return _cageEdges; }
+
+    /// The shown surfaces: one, or [C2PS, Catmark] in split mode.
+    int GetNumSurfaces() const { return (int)_surfaces.size(); }
+    Surface const& GetSurface(int i) const { return *_surfaces[i]; }
+    char const* GetSurfaceLabel(int i) const;
+
+    Bounds const& GetBounds() const { return _bounds; }
+    /// Symmetric colour scales shared by all surfaces (from the unanimated mesh).
+    float GetGaussScale() const { return _gaussScale; }
+    float GetMeanScale() const { return _meanScale; }
+
+    /// Bumped when the drawn topology changes / when positions change.
+    int GetTopologyVersion() const { return _topologyVersion; }
+    int GetPositionsVersion() const { return _positionsVersion; }
+    /// Milliseconds of the last Osd CPU evaluation (all surfaces, refine + limit).
+    double GetEvalMs() const { return _evalMs; }
+
+private:
+    void load(std::string const& path);
+    void rebuild(ViewerState const& state);
+    void animate(int frame);
+
+    ControlMesh _mesh;
+    std::string _name;
+    std::vector<float> _base, _control;
+    std::vector<uint32_t> _cageEdges;
+    std::vector<std::unique_ptr<Surface>> _surfaces;
+    std::vector<char const*> _labels;
+    Bounds _bounds;
+    float _gaussScale = 1, _meanScale = 1;
+    int _topologyVersion = 0, _positionsVersion = 0;
+    double _evalMs = 0;
+    bool _wasAnimated = false;
+};
+
+}  // namespace viewer
+}  // namespace far_polar
+
+#endif  // FAR_POLAR_VIEWER_SCENE_H

@@ -1,0 +1,74 @@
+//
+// far_polar osd_viewer -- the viewer's state as plain data (no GL, no Osd).
+//
+// ui.* edits it, the scene and renderer read it. Changes that need a rebuild
+// are recorded in the dirty flags and handled in one place (Scene::Update()).
+//
+#ifndef FAR_POLAR_VIEWER_STATE_H
+#define FAR_POLAR_VIEWER_STATE_H
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace far_polar {
+namespace viewer {
+
+/// Which refinement rules are shown.
+enum class SchemeMode { C2PS, Catmark, Split };
+
+/// What is drawn on the surface.
+enum class DisplayMode { Cage, Wire, Shaded, Gauss, Mean, Lines };
+
+/// Which Osd evaluator refines the positions that are drawn.
+enum class EvaluatorKind { Cpu, GLCompute };
+
+constexpr int kMinLevel = 0;
+constexpr int kMaxLevel = 6;
+
+/// \brief An orbit camera around a target point (angles in degrees).
+struct Camera {
+    float yaw = 30.0f;     ///< rotation about the up (y) axis
+    float pitch = 30.0f;   ///< elevation above the xz plane
+    float distance = 3.0f; ///< eye to target
+    std::array<float, 3> target{0.0f, 0.0f, 0.0f};
+    float fovY = 35.0f;    ///< vertical field of view
+};
+
+/// \brief Everything the user can change, plus what must be rebuilt.
+struct ViewerState {
+    std::vector<std::string> meshPaths;  ///< the mesh list (command line, or data/*.obj)
+    int meshIndex = 0;                   ///< the mesh shown
+    int level = 3;                       ///< uniform refinement level, kMinLevel..kMaxLevel
+    SchemeMode scheme = SchemeMode::Split;
+    DisplayMode display = DisplayMode::Shaded;
+    EvaluatorKind evaluator = EvaluatorKind::Cpu;
+    Camera camera;
+    bool cameraGiven = false;  ///< keep the camera angles on mesh load (flags gave them)
+    bool animate = false;      ///< move the control points every frame (glViewer's "animate vertices")
+    bool showHud = true;
+    bool showHelp = false;
+    bool showCageOverlay = false;  ///< the control cage over any display mode
+    int frame = 0;                 ///< frames drawn (animation time is frame / 60 s)
+
+    // Requests and dirty flags, consumed by Scene::Update() / the app loop.
+    bool meshDirty = true;     ///< load meshPaths[meshIndex]
+    bool levelDirty = true;    ///< rebuild refiners and tables
+    bool frameRequested = true;  ///< fit the camera to the mesh
+    bool screenshotRequested = false;
+    bool quit = false;
+};
+
+char const* ToString(SchemeMode s);
+char const* ToString(DisplayMode d);
+char const* ToString(EvaluatorKind e);
+
+/// \brief Parses "c2ps", "catmark", "split" (false when unknown).
+bool ParseScheme(std::string const& s, SchemeMode* out);
+/// \brief Parses "cage", "wire", "shaded", "gauss", "mean", "lines" (false when unknown).
+bool ParseDisplay(std::string const& s, DisplayMode* out);
+
+}  // namespace viewer
+}  // namespace far_polar
+
+#endif  // FAR_POLAR_VIEWER_STATE_H

@@ -1,0 +1,169 @@
+//
+// far_polar osd_viewer -- one scheme's refined surface, evaluated through Osd.
+//
+#include "surface.h"
+
+#include <far_polar/polarLimit.h>
+#include <far_polar/polarScheme.h>
+#include <far_polar/polarStencilTableFactory.h>
+
+#include <opensubdiv/osd/bufferDescriptor.h>
+#include <opensubdiv/osd/cpuEvaluator.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <utility>
+
+namespace far_polar {
+namespace viewer {
+
+namespace Osd = OpenSubdiv::Osd;
+
+namespace {
+double msSince(std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
+        .count();
+}
+}  // namespace
+
+Surface::Surface(ControlMesh const& mesh, PolarRefiner::Scheme scheme, int level)
+    : _level(level) {
+    auto t0 = std::chrono::steady_clock::now();
+    PolarRefiner::Options options;
+    options.scheme = scheme;
+    _refiner = std::make_unique<PolarRefiner>(mesh, options);
+    _refiner->RefineUniform(level);
+    _numControl = mesh.numVertices;
+    PolarLevel const& last = _refiner->GetLevel(level);
+    _numVertices = last.numVertices;
+    _numFaces = last.GetNumFaces();
+
+    // The chain [S_0 | ... | S_L]: control points (S_0's vertices) first, then the
+    // Fourier pass fills S_0's moments, then each level table fills S_{m+1}.
+    PolarBufferLayout layout(*_refiner, level);
+    _chainSize = layout.totalSize;
+    _levelOffset = layout.levelOffset[level];
+    _extendedSize = layout.numVertices[level] + layout.numMoments[level];
+    _tables.push_back(PolarStencilTableFactory::CreateFourierTable(*_refiner));
+    _steps.push_back({_tables.back().get(), layout.levelOffset[0],
+                      layout.levelOffset[0] + layout.numVertices[0]});
+    auto levelTables = PolarStencilTableFactory::CreateLevelTables(*_refiner);
+    for (int m = 0; m < level; ++m) {
+        _tables.push_back(std::move(levelTables[m]));
+        _steps.push_back({_tables.back().get(), layout.levelOffset[m], layout.levelOffset[m + 1]});
+    }
+    // Steps without rows (no poles: an empty Fourier table) are dropped.
+    _steps.erase(std::remove_if(_steps.begin(), _steps.end(),
+                                [](EvalStep const& s) { return s.table->GetNumStencils() == 0; }),
+                 _steps.end());
+
+    LimitRows rows = CreateLimitRows(*_refiner, level);
+    _limitTable = PolarStencilTableFactory::FromLimitRows(rows.position, rows.du, rows.dv, rows.duu,
+                                                          rows.duv, rows.dvv);
+    _limitKind.resize(rows.kind.size());
+    for (size_t i = 0; i < rows.kind.size(); ++i) _limitKind[i] = uint8_t(rows.kind[i]);
+
+    _chain.reset(Osd::CpuVertexBuffer::Create(3, _chainSize));
+    for (auto& b : _limit) b.reset(Osd::CpuVertexBuffer::Create(3, _numVertices));
+    buildTopology();
+    _buildMs = msSince(t0);
+}
+
+Surface::~Surface() = default;
+
+void Surface::buildTopology() {
+    PolarLevel const& lv = _refiner->GetLevel(_level);
+    std::vector<std::pair<uint32_t, uint32_t>> edges;
+    int at = 0;
+    for (int f = 0; f < lv.GetNumFaces(); ++f) {
+        int n = lv.faceSizes[f];
+        int const* v = &lv.faceVertices[at];
+        for (int k = 1; k + 1 < n; ++k) _triangles.insert(_triangles.end(), {uint32_t(v[0]),
+                                                                           uint32_t(v[k]),
+                                                                           uint32_t(v[k + 1])});
+        for (int k = 0; k < n; ++k) {
+            uint32_t a = v[k], b = v[(k + 1) % n];
+            edges.emplace_back(std::min(a, b), std::max(a, b));
+        }
+        at += n;
+    }
+    std::sort(edges.begin(), edges.end());
+    edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+    _edges.reserve(2 * edges.size());
+    for (auto const& e : edges) _edges.insert(_edges.end(), {e.first, e.second});
+}
+
+void Surface::Evaluate(float const* control) {
+    auto t0 = std::chrono::steady_clock::now();
+    _chain->UpdateData(control, 0, _numControl);
+    for (EvalStep const& s : _steps) {
+        Osd::BufferDescriptor src(3 * s.srcOffset, 3, 3), dst(3 * s.dstOffset, 3, 3);
+        Osd::CpuEvaluator::EvalStencils(_chain.get(), src, _chain.get(), dst, s.table);
+    }
+    _refineMs = msSince(t0);
+
+    t0 = std::chrono::steady_clock::now();
+    Osd::BufferDescriptor src(3 * _levelOffset, 3, 3), dst(0, 3, 3);
+    Osd::CpuEvaluator::EvalStencils(_chain.get(), src, _limit[0].get(), dst, _limit[1].get(), dst,
+                                    _limit[2].get(), dst, _limit[3].get(), dst, _limit[4].get(),
+                                    dst, _limit[5].get(), dst, _limitTable.get());
+
+    int const n = _numVertices;
+    float const* level = _chain->BindCpuBuffer() + 3 * _levelOffset;
+    _values.positions.assign(level, level + 3 * n);
+    _values.normals.assign(3 * n, 0.0f);
+    _values.gaussian.assign(n, 0.0f);
+    _values.mean.assign(n, 0.0f);
+    _values.hasCurvature.assign(n, 0);
+    float const* d[5];
+    for (int k = 0; k < 5; ++k) d[k] = _limit[k + 1]->BindCpuBuffer();
+    bool missingNormals = false;
+    for (int i = 0; i < n; ++i) {
+        std::array<double, 3> du, dv, duu, duv, dvv, nrm{0, 0, 0};
+        for (int c = 0; c < 3; ++c) {
+            du[c] = d[0][3 * i + c], dv[c] = d[1][3 * i + c], duu[c] = d[2][3 * i + c];
+            duv[c] = d[3][3 * i + c], dvv[c] = d[4][3 * i + c];
+        }
+        double K = 0, H = 0;
+        bool ok = CurvatureFromDerivatives(du, dv, duu, duv, dvv, &K, &H, &nrm);
+        if (!ok) {
+            // du x dv vanishes (or Far gave no tangents): take the mesh normal below.
+            missingNormals = true;
+        }
+        for (int c = 0; c < 3; ++c) _values.normals[3 * i + c] = float(nrm[c]);
+        if (ok && _limitKind[i] != uint8_t(LimitKind::Catmark) && std::isfinite(K) &&
+            std::isfinite(H)) {
+            _values.gaussian[i] = float(K);
+            _values.mean[i] = float(-H);  // far_polar: sphere < 0; shown convex-positive
+            _values.hasCurvature[i] = 1;
+        }
+    }
+    if (missingNormals) {
+        // Area-weighted face normals of the refined mesh, only where the limit gave none.
+        std::vector<float> acc(3 * n, 0.0f);
+        float const* p = _values.positions.data();
+        for (size_t t = 0; t < _triangles.size(); t += 3) {
+            uint32_t a = _triangles[t], b = _triangles[t + 1], c = _triangles[t + 2];
+            float e1[3], e2[3];
+            for (int k = 0; k < 3; ++k) e1[k] = p[3 * b + k] - p[3 * a + k];
+            for (int k = 0; k < 3; ++k) e2[k] = p[3 * c + k] - p[3 * a + k];
+            float fn[3] = {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2],
+                           e1[0] * e2[1] - e1[1] * e2[0]};
+            for (uint32_t v : {a, b, c})
+                for (int k = 0; k < 3; ++k) acc[3 * v + k] += fn[k];
+        }
+        for (int i = 0; i < n; ++i) {
+            float* nn = &_values.normals[3 * i];
+            if (nn[0] != 0 || nn[1] != 0 || nn[2] != 0) continue;
+            float l = std::sqrt(acc[3 * i] * acc[3 * i] + acc[3 * i + 1] * acc[3 * i + 1] +
+                                acc[3 * i + 2] * acc[3 * i + 2]);
+            if (l > 0)
+                for (int k = 0; k < 3; ++k) nn[k] = acc[3 * i + k] / l;
+        }
+    }
+    _limitMs = msSince(t0);
+}
+
+}  // namespace viewer
+}  // namespace far_polar

@@ -1,0 +1,99 @@
+//
+// far_polar osd_viewer -- one scheme's refined surface, evaluated through Osd (no GL).
+//
+// A Surface owns a far_polar::PolarRefiner for one control mesh, scheme and
+// level, the Far stencil tables built from it, and Osd::CpuVertexBuffers.
+// Evaluate() runs Osd::CpuEvaluator::EvalStencils over the chained layout
+// [S_0 | S_1 | ... | S_L] (PolarBufferLayout): control points, the Fourier
+// table (moments of S_0), then one table per level. The limit stencils of the
+// level-L vertices (CreateLimitRows -> FromLimitRows, a Far::LimitStencilTable
+// over S_L) are evaluated by the same evaluator into position, du, dv, duu,
+// duv and dvv buffers; curvature comes from those derivatives.
+//
+#ifndef FAR_POLAR_VIEWER_SURFACE_H
+#define FAR_POLAR_VIEWER_SURFACE_H
+
+#include <far_polar/controlMesh.h>
+#include <far_polar/polarRefiner.h>
+
+#include <opensubdiv/far/stencilTable.h>
+#include <opensubdiv/osd/cpuVertexBuffer.h>
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+namespace far_polar {
+namespace viewer {
+
+/// \brief One stencil pass in the chained buffer (offsets in elements of 3 floats).
+struct EvalStep {
+    OpenSubdiv::Far::StencilTable const* table = nullptr;
+    int srcOffset = 0;  ///< first element the table's control indices count from
+    int dstOffset = 0;  ///< first element written
+};
+
+/// \brief The per-vertex values of level L, all from Osd evaluation.
+struct SurfaceValues {
+    std::vector<float> positions;  ///< refined level-L positions (3 per vertex)
+    std::vector<float> normals;    ///< unit limit normals (du x dv), 3 per vertex
+    std::vector<float> gaussian;   ///< limit Gaussian curvature
+    std::vector<float> mean;       ///< limit mean curvature, > 0 where convex (sphere > 0)
+    std::vector<unsigned char> hasCurvature;  ///< 0 at Catmark-kind vertices (no 2nd derivatives)
+};
+
+class Surface {
+public:
+    /// \brief Refines \p mesh to \p level with \p scheme and builds the tables.
+    /// \note Throws far_polar::Error for a mesh the refiner rejects.
+    Surface(ControlMesh const& mesh, PolarRefiner::Scheme scheme, int level);
+    ~Surface();
+
+    /// \brief Evaluates everything from \p control (3 floats per control vertex).
+    void Evaluate(float const* control);
+
+    SurfaceValues const& GetValues() const { return _values; }
+    PolarRefiner const& GetRefiner() const { return *_refiner; }
+    int GetLevel() const { return _level; }
+    int GetNumControlVertices() const { return _numControl; }
+    int GetNumVertices() const { return _numVertices; }
+    int GetNumFaces() const { return _numFaces; }
+    int GetNumPoles() const { return _refiner->GetNumPoles(); }
+
+    /// Triangles of the level-L faces (quads split in two, pole triangles as they are).
+    std::vector<uint32_t> const& GetTriangles() const { return _triangles; }
+    /// Unique edges of the level-L faces, 2 indices each.
+    std::vector<uint32_t> const& GetEdges() const { return _edges; }
+
+    /// The stencil passes that take control points to level L, in order.
+    std::vector<EvalStep> const& GetSteps() const { return _steps; }
+    int GetChainSize() const { return _chainSize; }      ///< elements of [S_0 | ... | S_L]
+    int GetLevelOffset() const { return _levelOffset; }  ///< first element of level L
+
+    /// Milliseconds of the last Evaluate(): refinement stencils, limit stencils.
+    double GetRefineMs() const { return _refineMs; }
+    double GetLimitMs() const { return _limitMs; }
+    double GetBuildMs() const { return _buildMs; }  ///< refiner + tables
+
+private:
+    void buildTopology();
+
+    int _level = 0;
+    int _numControl = 0, _numVertices = 0, _numFaces = 0;
+    std::unique_ptr<PolarRefiner> _refiner;
+    std::vector<std::unique_ptr<OpenSubdiv::Far::StencilTable const>> _tables;
+    std::unique_ptr<OpenSubdiv::Far::LimitStencilTable const> _limitTable;
+    std::vector<EvalStep> _steps;
+    int _chainSize = 0, _levelOffset = 0, _extendedSize = 0;
+    std::unique_ptr<OpenSubdiv::Osd::CpuVertexBuffer> _chain;
+    std::unique_ptr<OpenSubdiv::Osd::CpuVertexBuffer> _limit[6];  // P, du, dv, duu, duv, dvv
+    std::vector<uint8_t> _limitKind;
+    std::vector<uint32_t> _triangles, _edges;
+    SurfaceValues _values;
+    double _refineMs = 0, _limitMs = 0, _buildMs = 0;
+};
+
+}  // namespace viewer
+}  // namespace far_polar
+
+#endif  // FAR_POLAR_VIEWER_SURFACE_H

@@ -1,0 +1,74 @@
+//
+// far_polar tests -- shared helpers (paths, meshes, comparisons).
+//
+#ifndef FAR_POLAR_TESTS_TEST_UTILS_H
+#define FAR_POLAR_TESTS_TEST_UTILS_H
+
+#include "far_polar/controlMesh.h"
+#include "far_polar/objIO.h"
+
+#include <array>
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace far_polar {
+namespace test {
+
+/// A file of the OpenSubdiv regression shapes copied into tests/data.
+inline std::string ShapePath(std::string const& name) {
+    return std::string(FAR_POLAR_SOURCE_DIR) + "/tests/data/opensubdiv-shapes/" + name;
+}
+
+/// A file under data/.
+inline std::string DataPath(std::string const& name) {
+    return std::string(FAR_POLAR_SOURCE_DIR) + "/data/" + name;
+}
+
+inline ControlMesh LoadShape(std::string const& name) { return ReadObj(ShapePath(name)); }
+
+/// A polar cap: a pole of valence n at the origin, `rings` rings of quads
+/// around it (radii 1, 2, ...), heights z(r, theta) from \p height. Vertex 0
+/// is the pole; ring i (1-based) has vertices 1 + (i-1) n .. i n, link index j
+/// at angle 2 pi j / n. The outer ring is the boundary.
+template <class HeightFn>
+ControlMesh PolarCap(int n, int rings, HeightFn height) {
+    ControlMesh m;
+    m.numVertices = 1 + rings * n;
+    m.positions = {0.0, 0.0, height(0.0, 0.0)};
+    for (int i = 1; i <= rings; ++i)
+        for (int j = 0; j < n; ++j) {
+            double t = 2.0 * M_PI * j / n;
+            m.positions.insert(m.positions.end(),
+                               {i * std::cos(t), i * std::sin(t), height(double(i), t)});
+        }
+    auto vid = [n](int i, int j) { return i == 0 ? 0 : 1 + (i - 1) * n + ((j % n) + n) % n; };
+    for (int j = 0; j < n; ++j) {
+        m.faceSizes.push_back(3);
+        m.faceVertices.insert(m.faceVertices.end(), {0, vid(1, j), vid(1, j + 1)});
+    }
+    for (int i = 1; i < rings; ++i)
+        for (int j = 0; j < n; ++j) {
+            m.faceSizes.push_back(4);
+            m.faceVertices.insert(m.faceVertices.end(),
+                                  {vid(i, j), vid(i + 1, j), vid(i + 1, j + 1), vid(i, j + 1)});
+        }
+    m.name = "cap" + std::to_string(n);
+    return m;
+}
+
+inline ControlMesh FlatCap(int n, int rings = 4) {
+    return PolarCap(n, rings, [](double, double) { return 0.0; });
+}
+
+/// Max |a - b| over two equally long arrays.
+inline double MaxAbsDiff(std::vector<double> const& a, std::vector<double> const& b) {
+    double d = 0.0;
+    for (size_t i = 0; i < a.size() && i < b.size(); ++i) d = std::max(d, std::fabs(a[i] - b[i]));
+    return a.size() == b.size() ? d : INFINITY;
+}
+
+}  // namespace test
+}  // namespace far_polar
+
+#endif
