@@ -196,3 +196,106 @@ TEST(PoleLimit, CurvatureOfParaboloidAndSaddle) {
         EXPECT_NEAR(jet.mean, 2.0 * a, 1e-13);
     }
 }
+
+namespace {
+// The RTS subdivision matrix of Definition 1 (eq. 9-12) on 6 links, the pole
+// listed n times ("distributing the contribution of the polar vertex among its
+// n copies"); index (i, j) -> i * n + j.
+std::vector<double> RtsMatrix(int n) {
+    int N = 6 * n;
+    std::vector<double> A((size_t)N * N, 0.0);
+    auto at = [&](int i, int j, int k, int l) -> double& {
+        return A[(size_t)(i * n + ((j % n) + n) % n) * N + k * n + ((l % n) + n) % n];
+    };
+    for (int j = 0; j < n; ++j) {
+        for (int h = 0; h < n; ++h) {
+            at(0, j, 0, h) += 0.75 / n;                    // (9)
+            at(0, j, 1, h) += 0.25 / n;
+            at(1, j, 0, h) += 0.5 / n;                     // (10)
+            at(1, j, 1, h) += PolarScheme::B(n, h - j);
+            at(2, j, 1, h) += PolarScheme::D(n, h - j);    // (11)
+        }
+        at(2, j, 1, j) += 11.0 / 12.0;
+        at(2, j, 2, j) += 1.0 / 12.0;
+        at(3, j, 1, j) += 0.5;                             // (12)
+        at(3, j, 2, j) += 0.5;
+        at(4, j, 1, j) += 0.125;
+        at(4, j, 2, j) += 0.75;
+        at(4, j, 3, j) += 0.125;
+        at(5, j, 2, j) += 0.5;
+        at(5, j, 3, j) += 0.5;
+    }
+    return A;
+}
+
+// Table 1: right eigenvectors v_k (all six links) and left eigenvectors w_k.
+void Table1Vectors(int k, int n, std::vector<double>& v, std::vector<double>& w) {
+    static const double vhat[6][6] = {{1, 1, 1, 1, 1, 1},
+                                      {0, 1, 2, 3, 4, 5},
+                                      {0, 1, 2, 3, 4, 5},
+                                      {-1.0 / 3, 2.0 / 3, 11.0 / 3, 26.0 / 3, 47.0 / 3, 74.0 / 3},
+                                      {0, 2.0 / 3, 11.0 / 3, 26.0 / 3, 47.0 / 3, 74.0 / 3},
+                                      {0, 2.0 / 3, 11.0 / 3, 26.0 / 3, 47.0 / 3, 74.0 / 3}};
+    static const double what[6][2] = {{2.0 / 3, 1.0 / 3}, {0, 2}, {0, 2}, {-1, 1}, {0, 3}, {0, 3}};
+    v.assign(6 * n, 0.0);
+    w.assign(6 * n, 0.0);
+    for (int j = 0; j < n; ++j) {
+        double t = double(j) / n;
+        double op = k == 0 || k == 3 ? 1.0 : k == 1 ? c(t) : k == 2 ? s(t) : k == 4 ? c(2 * t) : s(2 * t);
+        for (int i = 0; i < 6; ++i) v[i * n + j] = vhat[k][i] * op;
+        for (int i = 0; i < 2; ++i) w[i * n + j] = what[k][i] * op / n;
+    }
+}
+}  // namespace
+
+TEST(RtsSpectrum, LeadingEigenvaluesAreThoseOfTable1) {
+    const double lambda[6] = {1.0, 0.5, 0.5, 0.25, 0.25, 0.25};
+    for (int n : {5, 8, 13}) {
+        int N = 6 * n;
+        std::vector<double> A = RtsMatrix(n);
+        std::vector<std::vector<double>> V(6), W(6);
+        for (int k = 0; k < 6; ++k) {
+            Table1Vectors(k, n, V[k], W[k]);
+            for (int r = 0; r < N; ++r) {  // A v = lambda v
+                double av = 0.0;
+                for (int col = 0; col < N; ++col) av += A[(size_t)r * N + col] * V[k][col];
+                EXPECT_NEAR(av, lambda[k] * V[k][r], 1e-12) << "n=" << n << " v" << k << " row " << r;
+            }
+            for (int col = 0; col < N; ++col) {  // w^T A = lambda w^T
+                double wa = 0.0;
+                for (int r = 0; r < N; ++r) wa += W[k][r] * A[(size_t)r * N + col];
+                EXPECT_NEAR(wa, lambda[k] * W[k][col], 1e-12) << "n=" << n << " w" << k;
+            }
+        }
+        for (int k = 0; k < 6; ++k)
+            for (int l = 0; l < 6; ++l) {
+                double d = 0.0;
+                for (int r = 0; r < N; ++r) d += W[k][r] * V[l][r];
+                EXPECT_NEAR(d, k == l ? 1.0 : 0.0, 1e-12) << "w" << k << ".v" << l;
+            }
+        // The rest of the spectrum lies below mu = 1/4: power iteration on A
+        // with the six eigen-directions projected out.
+        std::mt19937 rng(1);
+        std::uniform_real_distribution<double> u(-1, 1);
+        std::vector<double> x(N), y(N);
+        for (double& e : x) e = u(rng);
+        double rate = 0.0;
+        for (int it = 0; it < 400; ++it) {
+            for (int r = 0; r < N; ++r) {
+                y[r] = 0.0;
+                for (int col = 0; col < N; ++col) y[r] += A[(size_t)r * N + col] * x[col];
+            }
+            for (int k = 0; k < 6; ++k) {
+                double p = 0.0;
+                for (int r = 0; r < N; ++r) p += W[k][r] * y[r];
+                for (int r = 0; r < N; ++r) y[r] -= p * V[k][r];
+            }
+            double nx = 0.0, ny = 0.0;
+            for (int r = 0; r < N; ++r) nx += x[r] * x[r], ny += y[r] * y[r];
+            rate = std::sqrt(ny / nx);
+            for (int r = 0; r < N; ++r) x[r] = y[r] / std::sqrt(ny);
+        }
+        std::cout << "RTS n=" << n << ": largest remaining |eigenvalue| ~ " << rate << "\n";
+        EXPECT_LT(rate, 0.25 - 1e-3) << "n=" << n;
+    }
+}
