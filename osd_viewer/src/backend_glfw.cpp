@@ -14,13 +14,16 @@ namespace viewer {
 
 namespace {
 
-void* glfwGetProc(char const* name) { return reinterpret_cast<void*>(glfwGetProcAddress(name)); }
+void* glfwGetProc(char const* name) {
+    return reinterpret_cast<void*>(glfwGetProcAddress(name));
+}
 
 class GlfwBackend : public Backend {
 public:
     GlfwBackend(int width, int height, std::string const& title) {
         glfwSetErrorCallback([](int, char const*) {});
-        if (!glfwInit()) throw std::runtime_error("cannot initialise GLFW (is DISPLAY set?)");
+        if (!glfwInit())
+            throw std::runtime_error("cannot initialise GLFW (is DISPLAY set?)");
         // Newest core context first; GLFW windows under Mesa stop at 4.5.
         int const versions[][2] = {{4, 5}, {4, 3}, {3, 3}};
         for (auto const& v : versions) {
@@ -31,7 +34,8 @@ public:
             glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
             glfwWindowHint(GLFW_SAMPLES, 4);
             _window = glfwCreateWindow(width, height, title.c_str(), nullptr, nullptr);
-            if (_window) break;
+            if (_window)
+                break;
         }
         if (!_window) {
             glfwTerminate();
@@ -43,25 +47,30 @@ public:
         glfwSetWindowUserPointer(_window, this);
         glfwSetKeyCallback(_window, [](GLFWwindow* w, int key, int, int action, int mods) {
             auto* self = static_cast<GlfwBackend*>(glfwGetWindowUserPointer(w));
-            if (self->_sink && action != GLFW_RELEASE) self->_sink->OnKey(key, mods);
+            if (self->_sink && action != GLFW_RELEASE)
+                self->_sink->OnKey(key, mods);
         });
         glfwSetCharCallback(_window, [](GLFWwindow* w, unsigned c) {
             auto* self = static_cast<GlfwBackend*>(glfwGetWindowUserPointer(w));
-            if (self->_sink) self->_sink->OnChar(c);
+            if (self->_sink)
+                self->_sink->OnChar(c);
         });
         glfwSetMouseButtonCallback(_window, [](GLFWwindow* w, int button, int action, int mods) {
             auto* self = static_cast<GlfwBackend*>(glfwGetWindowUserPointer(w));
             double x, y;
             glfwGetCursorPos(w, &x, &y);
-            if (self->_sink) self->_sink->OnMouseButton(button, action == GLFW_PRESS, mods, x, y);
+            if (self->_sink)
+                self->_sink->OnMouseButton(button, action == GLFW_PRESS, mods, x, y);
         });
         glfwSetCursorPosCallback(_window, [](GLFWwindow* w, double x, double y) {
             auto* self = static_cast<GlfwBackend*>(glfwGetWindowUserPointer(w));
-            if (self->_sink) self->_sink->OnMouseMove(x, y);
+            if (self->_sink)
+                self->_sink->OnMouseMove(x, y);
         });
         glfwSetScrollCallback(_window, [](GLFWwindow* w, double, double dy) {
             auto* self = static_cast<GlfwBackend*>(glfwGetWindowUserPointer(w));
-            if (self->_sink) self->_sink->OnScroll(dy);
+            if (self->_sink)
+                self->_sink->OnScroll(dy);
         });
     }
     ~GlfwBackend() override {

@@ -32,9 +32,11 @@ struct OsmesaLib {
     void Open() {
         for (char const* name : {"libOSMesa.so.8", "libOSMesa.so.6", "libOSMesa.so"}) {
             handle = dlopen(name, RTLD_NOW | RTLD_LOCAL);
-            if (handle) break;
+            if (handle)
+                break;
         }
-        if (!handle) throw std::runtime_error("cannot load libOSMesa (install libosmesa6)");
+        if (!handle)
+            throw std::runtime_error("cannot load libOSMesa (install libosmesa6)");
         createContextAttribs = reinterpret_cast<decltype(createContextAttribs)>(
             dlsym(handle, "OSMesaCreateContextAttribs"));
         makeCurrent = reinterpret_cast<decltype(makeCurrent)>(dlsym(handle, "OSMesaMakeCurrent"));
@@ -56,7 +58,8 @@ void* osmesaGetProc(char const* name) {
 class OsmesaBackend : public Backend {
 public:
     OsmesaBackend(int width, int height) : _width(width), _height(height) {
-        if (!g_lib.handle) g_lib.Open();
+        if (!g_lib.handle)
+            g_lib.Open();
         _pixels.resize(size_t(width) * height * 4);
         // Ask for the newest core profile first: Mesa returns >= the version asked.
         for (int major : {4, 3}) {
@@ -72,16 +75,19 @@ public:
                              major == 4 ? 5 : 3,
                              0};
             _ctx = g_lib.createContextAttribs(attribs, nullptr);
-            if (_ctx) break;
+            if (_ctx)
+                break;
         }
-        if (!_ctx) throw std::runtime_error("OSMesa cannot create a GL 3.3+ core context");
+        if (!_ctx)
+            throw std::runtime_error("OSMesa cannot create a GL 3.3+ core context");
         if (!g_lib.makeCurrent(_ctx, _pixels.data(), GL_UNSIGNED_BYTE, width, height))
             throw std::runtime_error("OSMesaMakeCurrent failed");
         LoadGl(&osmesaGetProc);
         _start = std::chrono::steady_clock::now();
     }
     ~OsmesaBackend() override {
-        if (_ctx) g_lib.destroyContext(_ctx);
+        if (_ctx)
+            g_lib.destroyContext(_ctx);
     }
     int GetWidth() const override { return _width; }
     int GetHeight() const override { return _height; }

@@ -17,8 +17,9 @@ using Vec3f = std::array<float, 3>;
 /// \brief An axis-aligned box.
 struct Bounds {
     Vec3f min{0, 0, 0}, max{0, 0, 0};
+    float radius = 1e-6f;  ///< largest distance of a point from Center() (set by ComputeBounds)
     Vec3f Center() const;
-    float Radius() const;  ///< half the diagonal
+    float Radius() const { return radius; }
 };
 
 Bounds ComputeBounds(float const* xyz, int count);
@@ -28,7 +29,9 @@ Mat4 Perspective(float fovYDegrees, float aspect, float zNear, float zFar);
 
 /// \brief The eye position of \p cam (world space).
 Vec3f EyePosition(Camera const& cam);
-/// \brief World -> eye transform of \p cam.
+/// \brief Mesh coordinates -> the camera's world, where y is up (Camera::upAxis).
+Vec3f ToViewWorld(Camera const& cam, Vec3f p);
+/// \brief Mesh -> eye transform of \p cam (the up-axis rotation included).
 Mat4 ViewMatrix(Camera const& cam);
 /// \brief View and projection for a viewport of \p aspect (width / height).
 Mat4 ProjectionMatrix(Camera const& cam, float aspect, float sceneRadius);

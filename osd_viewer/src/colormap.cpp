@@ -12,6 +12,7 @@ namespace viewer {
 
 std::array<float, 3> CurvatureColor(float t) {
     t = std::clamp(t, -1.0f, 1.0f);
+    t = t < 0 ? -std::sqrt(-t) : std::sqrt(t);  // signed square root: see RampValue()
     // green (0.15, 0.75, 0.2) at 0, blue (0.1, 0.2, 0.95) at -1, red (0.95, 0.12, 0.1) at +1,
     // through a lighter cyan / yellow half-way so small differences stay visible.
     auto mix = [](std::array<float, 3> a, std::array<float, 3> b, float u) {
@@ -21,7 +22,8 @@ std::array<float, 3> CurvatureColor(float t) {
     std::array<float, 3> const green{0.15f, 0.75f, 0.2f}, cyan{0.1f, 0.7f, 0.85f},
         blue{0.1f, 0.2f, 0.95f}, yellow{0.95f, 0.85f, 0.1f}, red{0.95f, 0.12f, 0.1f};
     float a = std::fabs(t);
-    if (t < 0) return a < 0.5f ? mix(green, cyan, 2 * a) : mix(cyan, blue, 2 * a - 1);
+    if (t < 0)
+        return a < 0.5f ? mix(green, cyan, 2 * a) : mix(cyan, blue, 2 * a - 1);
     return a < 0.5f ? mix(green, yellow, 2 * a) : mix(yellow, red, 2 * a - 1);
 }
 
@@ -32,20 +34,28 @@ float ChooseScale(std::vector<std::vector<float> const*> const& sets,
         for (size_t i = 0; i < sets[s]->size(); ++i)
             if ((*valid[s])[i] && std::isfinite((*sets[s])[i]))
                 mags.push_back(std::fabs((*sets[s])[i]));
-    if (mags.empty()) return 1.0f;
+    if (mags.empty())
+        return 1.0f;
     size_t k = std::min(mags.size() - 1, size_t(0.95 * double(mags.size())));
     std::nth_element(mags.begin(), mags.begin() + k, mags.end());
     double v = mags[k];
-    if (!(v > 1e-12)) return 1.0f;
+    if (!(v > 1e-12))
+        return 1.0f;
     double p = std::pow(10.0, std::floor(std::log10(v)));
-    for (double m : {1.0, 2.0, 5.0, 10.0})
-        if (m * p >= v * (1 - 1e-9)) return float(m * p);
+    for (double m : {1.0, 1.5, 2.0, 2.5, 3.0, 4.0, 5.0, 6.0, 8.0, 10.0})
+        if (m * p >= v * (1 - 1e-3))
+            return float(m * p);
     return float(10 * p);
+}
+
+float RampValue(float u, float scale) {
+    return (u < 0 ? -u * u : u * u) * scale;
 }
 
 std::string FormatTick(float value) {
     char buf[32];
-    if (value == 0.0f) return "0";
+    if (value == 0.0f)
+        return "0";
     float a = std::fabs(value);
     if (a >= 1e4f || a < 1e-3f)
         std::snprintf(buf, sizeof buf, "%.0e", value);

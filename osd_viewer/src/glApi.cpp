@@ -12,9 +12,10 @@ GlApi gl;
 
 void LoadGl(GlGetProc getProc) {
     GlApi api;
-#define FAR_POLAR_VIEWER_GL_LOAD(name, type)                                       \
-    api.name = reinterpret_cast<PFNGL##type##PROC>(getProc("gl" #name));           \
-    if (!api.name) throw std::runtime_error("OpenGL entry point gl" #name " is missing");
+#define FAR_POLAR_VIEWER_GL_LOAD(name, type)                             \
+    api.name = reinterpret_cast<PFNGL##type##PROC>(getProc("gl" #name)); \
+    if (!api.name)                                                       \
+        throw std::runtime_error("OpenGL entry point gl" #name " is missing");
     FAR_POLAR_VIEWER_GL_FUNCTIONS(FAR_POLAR_VIEWER_GL_LOAD)
 #undef FAR_POLAR_VIEWER_GL_LOAD
     api.GetIntegerv(GL_MAJOR_VERSION, &api.majorVersion);

@@ -8,6 +8,7 @@
 #include "state.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 namespace far_polar {
@@ -24,10 +25,21 @@ std::string format(char const* fmt, double a, double b = 0) {
     std::snprintf(buf, sizeof buf, fmt, a, b);
     return buf;
 }
+// Polar configurations detected (also reported with Catmull-Clark rules).
+int countPoles(Surface const& s) {
+    int n = 0;
+    for (auto const& c : s.GetRefiner().GetCandidates())
+        n += c.accepted ? 1 : 0;
+    return n;
+}
 }  // namespace
 
-float Overlay::LineHeight() const { return (kFontHeight + 2) * _scale; }
-float Overlay::CharWidth() const { return kFontWidth * _scale; }
+float Overlay::LineHeight() const {
+    return (kFontHeight + 2) * _scale;
+}
+float Overlay::CharWidth() const {
+    return kFontWidth * _scale;
+}
 
 void Overlay::quad(float x0, float y0, float x1, float y1, float u0, float v0, float u1, float v1,
                    float const c[4], float kind) {
@@ -41,10 +53,13 @@ void Overlay::quad(float x0, float y0, float x1, float y1, float u0, float v0, f
 float Overlay::AddText(float x, float y, std::string const& text, float const rgba[4]) {
     float const cw = CharWidth(), ch = kFontHeight * _scale;
     float const atlasW = 95.0f * kFontWidth;
+    // Whole pixels, so the nearest-sampled glyphs stay crisp.
+    x = std::floor(x), y = std::floor(y);
     float cx = x;
     for (char c : text) {
         int g = (unsigned char)c;
-        if (g < 32 || g > 126) g = '?';
+        if (g < 32 || g > 126)
+            g = '?';
         if (g != ' ') {
             float u0 = float((g - 32) * kFontWidth) / atlasW;
             float u1 = float((g - 31) * kFontWidth) / atlasW;
@@ -82,7 +97,8 @@ std::vector<std::string> const& KeyHelp() {
         "c            control cage over any display",
         "a            animate the control points (re-evaluated through Osd every frame)",
         "e            evaluator: Osd::CpuEvaluator <-> Osd::GLComputeEvaluator (GL 4.3)",
-        "f            frame the mesh",
+        "f            frame the mesh;  u  up axis y <-> z",
+        "o            frame the next pole (after the last: the whole mesh)",
         "x            screenshot (osd_viewer_NNN.png in the working folder)",
         "h            HUD on / off;  ?  this help",
         "mouse        left: orbit, middle or shift+left: pan, right or wheel: zoom",
@@ -102,8 +118,8 @@ void BuildHud(Overlay* o, ViewerState const& state, Scene const& scene, HudTimin
         float x = views[i].x + 0.5f * (views[i].width - w);
         o->AddText(x, pad, label, kYellow);
     }
-    if (scene.GetNumSurfaces() == 2) o->AddRect(width * 0.5f - 0.5f, 0, width * 0.5f + 0.5f,
-                                                height, kDim);
+    if (scene.GetNumSurfaces() == 2)
+        o->AddRect(width * 0.5f - 0.5f, 0, width * 0.5f + 0.5f, height, kDim);
     if (state.showHud) {
         std::vector<std::string> lines;
         lines.push_back(scene.GetMeshName() + "  (" + std::to_string(state.meshIndex + 1) + "/" +
@@ -115,17 +131,19 @@ void BuildHud(Overlay* o, ViewerState const& state, Scene const& scene, HudTimin
             lines.push_back(std::string(scene.GetSurfaceLabel(i)) + ": " +
                             std::to_string(s.GetNumVertices()) + " verts, " +
                             std::to_string(s.GetNumFaces()) + " faces, " +
-                            std::to_string(s.GetNumPoles()) + " poles");
+                            std::to_string(countPoles(s)) + " polar configs");
         }
         lines.push_back(format("Osd::CpuEvaluator %.2f ms (refine + limit)", t.cpuEvalMs));
         if (t.gpuEvalMs >= 0)
             lines.push_back(format("Osd::GLComputeEvaluator %.2f ms (refine)", t.gpuEvalMs));
         else if (!gpuNote.empty())
             lines.push_back(gpuNote);
-        if (t.fps > 0) lines.push_back(format("%.0f fps", t.fps) + (state.animate ? "  animated" : ""));
-        float y = height - pad - lh * lines.size();
-        if (state.display == DisplayMode::Gauss || state.display == DisplayMode::Mean)
-            y -= 3.5f * lh;
+        if (t.fps > 0)
+            lines.push_back(format("%.0f fps", t.fps) + (state.animate ? "  animated" : ""));
+        float y = pad + 1.5f * lh, w = 0;
+        for (auto const& line : lines)
+            w = std::max(w, cw * line.size());
+        o->AddRect(0, y - 0.3f * pad, w + 2 * pad, y + lh * lines.size() + 0.3f * pad, kPanel);
         for (auto const& line : lines) {
             o->AddText(pad, y, line, kWhite);
             y += lh;
@@ -139,7 +157,7 @@ void BuildHud(Overlay* o, ViewerState const& state, Scene const& scene, HudTimin
         o->AddRect(x0 - 1, y0 - 1, x1 + 1, y1 + 1, kWhite);
         o->AddRamp(x0, y0, x1, y1);
         for (int k = -2; k <= 2; ++k) {
-            std::string label = FormatTick(0.5f * k * s);
+            std::string label = FormatTick(RampValue(0.5f * k, s));
             float x = x0 + (x1 - x0) * (k + 2) / 4.0f;
             o->AddRect(x - 0.5f, y1, x + 0.5f, y1 + 0.3f * lh, kWhite);
             o->AddText(x - 0.5f * cw * label.size(), y1 + 0.3f * lh, label, kWhite);
@@ -152,7 +170,8 @@ void BuildHud(Overlay* o, ViewerState const& state, Scene const& scene, HudTimin
     if (state.showHelp) {
         auto const& keys = KeyHelp();
         float w = 0;
-        for (auto const& k : keys) w = std::max(w, cw * k.size());
+        for (auto const& k : keys)
+            w = std::max(w, cw * k.size());
         float x = 0.5f * (width - w), y = 3 * lh;
         o->AddRect(x - pad, y - pad, x + w + pad, y + lh * keys.size() + pad, kPanel);
         for (auto const& k : keys) {

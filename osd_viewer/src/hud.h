@@ -42,9 +42,9 @@ private:
 
 /// \brief Evaluation timings shown in the HUD (milliseconds).
 struct HudTimings {
-    double cpuEvalMs = 0;  ///< Osd::CpuEvaluator, refinement + limit stencils
-    double gpuEvalMs = -1; ///< Osd::GLComputeEvaluator, refinement (< 0: not used)
-    double fps = 0;        ///< 0 offscreen
+    double cpuEvalMs = 0;   ///< Osd::CpuEvaluator, refinement + limit stencils
+    double gpuEvalMs = -1;  ///< Osd::GLComputeEvaluator, refinement (< 0: not used)
+    double fps = 0;         ///< 0 offscreen
 };
 
 /// \brief Viewports of the shown surfaces (pixels, origin bottom left as GL).

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <exception>
 
 namespace far_polar {
@@ -31,13 +32,19 @@ void attrib(unsigned index, unsigned buffer, int size, size_t byteOffset = 0) {
 }
 
 void deleteBuffer(unsigned* b) {
-    if (*b) gl.DeleteBuffers(1, b);
+    if (*b)
+        gl.DeleteBuffers(1, b);
     *b = 0;
 }
 
 }  // namespace
 
-MeshBuffers::~MeshBuffers() { release(); }
+SurfaceBuffers::SurfaceBuffers() = default;
+SurfaceBuffers::~SurfaceBuffers() = default;
+
+MeshBuffers::~MeshBuffers() {
+    release();
+}
 
 void MeshBuffers::release() {
     for (auto& s : _surfaces) {
@@ -48,7 +55,8 @@ void MeshBuffers::release() {
         gl.DeleteVertexArrays(1, &s->lineVao);
     }
     _surfaces.clear();
-    if (_cageVao) gl.DeleteVertexArrays(1, &_cageVao);
+    if (_cageVao)
+        gl.DeleteVertexArrays(1, &_cageVao);
     _cageVao = 0;
     deleteBuffer(&_cagePositions);
     deleteBuffer(&_cageEdges);
@@ -98,6 +106,7 @@ void MeshBuffers::uploadValues(Scene const& scene, ViewerState& state) {
     bool useGpu = state.evaluator == EvaluatorKind::GLCompute;
     if (useGpu && !_osdGL) {
         _gpuNote = "GLComputeEvaluator needs a GLX context with GL 4.3 (CPU used)";
+        std::fprintf(stderr, "osd_viewer: %s\n", _gpuNote.c_str());
         state.evaluator = EvaluatorKind::Cpu;
         useGpu = false;
     }
@@ -122,6 +131,7 @@ void MeshBuffers::uploadValues(Scene const& scene, ViewerState& state) {
                 b.gpu = std::make_unique<OsdGlCompute>(surf);
             } catch (std::exception const& e) {
                 _gpuNote = e.what();
+                std::fprintf(stderr, "osd_viewer: %s (CPU used)\n", _gpuNote.c_str());
                 state.evaluator = EvaluatorKind::Cpu;
                 useGpu = false;
             }
@@ -131,10 +141,9 @@ void MeshBuffers::uploadValues(Scene const& scene, ViewerState& state) {
             auto t0 = std::chrono::steady_clock::now();
             b.gpu->Evaluate(control.data());
             gl.Finish();
-            _gpuMs = std::max(_gpuMs, 0.0) +
-                     std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() -
-                                                               t0)
-                         .count();
+            _gpuMs = std::max(_gpuMs, 0.0) + std::chrono::duration<double, std::milli>(
+                                                 std::chrono::steady_clock::now() - t0)
+                                                 .count();
             // Draw straight from Osd's GL buffer: the level-L block of the chain.
             for (unsigned vao : {b.vao, b.lineVao}) {
                 gl.BindVertexArray(vao);
@@ -158,8 +167,10 @@ void MeshBuffers::Update(Scene const& scene, ViewerState& state) {
     bool topology = scene.GetTopologyVersion() != _topologyVersion;
     bool values = topology || scene.GetPositionsVersion() != _positionsVersion ||
                   state.evaluator != _evaluator;
-    if (topology) uploadTopology(scene);
-    if (values) uploadValues(scene, state);
+    if (topology)
+        uploadTopology(scene);
+    if (values)
+        uploadValues(scene, state);
     _topologyVersion = scene.GetTopologyVersion();
     _positionsVersion = scene.GetPositionsVersion();
     _evaluator = state.evaluator;

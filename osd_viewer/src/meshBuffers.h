@@ -28,6 +28,8 @@ struct SurfaceBuffers {
     unsigned positions = 0, normals = 0, curvature = 0, triangles = 0, edges = 0;
     int numTriangleIndices = 0, numEdgeIndices = 0;
     std::unique_ptr<OsdGlCompute> gpu;  ///< set while the GL compute evaluator is in use
+    SurfaceBuffers();
+    ~SurfaceBuffers();
 };
 
 class MeshBuffers {

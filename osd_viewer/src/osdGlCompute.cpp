@@ -26,7 +26,8 @@ OsdGlCompute::OsdGlCompute(Surface const& surface) : _impl(std::make_unique<Impl
     _levelOffset = surface.GetLevelOffset();
     _impl->numControl = surface.GetNumControlVertices();
     _impl->chain.reset(Osd::GLVertexBuffer::Create(3, surface.GetChainSize()));
-    if (!_impl->chain) throw std::runtime_error("Osd::GLVertexBuffer::Create failed");
+    if (!_impl->chain)
+        throw std::runtime_error("Osd::GLVertexBuffer::Create failed");
     for (EvalStep const& s : surface.GetSteps()) {
         _impl->tables.emplace_back(Osd::GLStencilTableSSBO::Create(s.table));
         _impl->steps.push_back(s);
@@ -35,7 +36,8 @@ OsdGlCompute::OsdGlCompute(Surface const& surface) : _impl(std::make_unique<Impl
     Osd::BufferDescriptor desc(0, 3, 3);
     _impl->evaluator.reset(Osd::GLComputeEvaluator::Create(desc, desc, Osd::BufferDescriptor(),
                                                            Osd::BufferDescriptor()));
-    if (!_impl->evaluator) throw std::runtime_error("Osd::GLComputeEvaluator::Create failed");
+    if (!_impl->evaluator)
+        throw std::runtime_error("Osd::GLComputeEvaluator::Create failed");
 }
 
 OsdGlCompute::~OsdGlCompute() = default;
@@ -50,7 +52,9 @@ void OsdGlCompute::Evaluate(float const* control) {
     }
 }
 
-unsigned OsdGlCompute::GetVBO() const { return _impl->chain->BindVBO(); }
+unsigned OsdGlCompute::GetVBO() const {
+    return _impl->chain->BindVBO();
+}
 
 }  // namespace viewer
 }  // namespace far_polar

@@ -31,7 +31,8 @@ Image ReadFramebuffer(int width, int height) {
 }
 
 Image Downsample(Image const& image, int factor) {
-    if (factor <= 1) return image;
+    if (factor <= 1)
+        return image;
     Image out;
     out.width = image.width / factor;
     out.height = image.height / factor;
@@ -43,9 +44,9 @@ Image Downsample(Image const& image, int factor) {
                 int sum = 0;
                 for (int j = 0; j < factor; ++j)
                     for (int i = 0; i < factor; ++i)
-                        sum += image.rgba[(size_t(y * factor + j) * image.width + x * factor + i) *
-                                              4 +
-                                          c];
+                        sum +=
+                            image.rgba[(size_t(y * factor + j) * image.width + x * factor + i) * 4 +
+                                       c];
                 out.rgba[(size_t(y) * out.width + x) * 4 + c] = uint8_t((sum + n / 2) / n);
             }
     return out;
@@ -63,7 +64,8 @@ void pngWarning(png_structp, png_const_charp) {}
 // whose destructors a longjmp would skip.
 bool writePngFile(FILE* f, Image const& image, std::string* error) {
     png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, error, pngError, pngWarning);
-    if (!png) return false;
+    if (!png)
+        return false;
     png_infop info = png_create_info_struct(png);
     if (!info || setjmp(png_jmpbuf(png))) {
         png_destroy_write_struct(&png, &info);
@@ -83,19 +85,23 @@ bool writePngFile(FILE* f, Image const& image, std::string* error) {
 }  // namespace
 
 void WritePng(std::string const& path, Image const& image) {
-    if (image.width <= 0 || image.height <= 0) throw std::runtime_error(path + ": empty image");
+    if (image.width <= 0 || image.height <= 0)
+        throw std::runtime_error(path + ": empty image");
     Image opaque = image;
-    for (size_t i = 3; i < opaque.rgba.size(); i += 4) opaque.rgba[i] = 255;
+    for (size_t i = 3; i < opaque.rgba.size(); i += 4)
+        opaque.rgba[i] = 255;
     std::string tmp = path + ".tmpXXXXXX";
     std::vector<char> name(tmp.begin(), tmp.end());
     name.push_back('\0');
     int fd = mkstemp(name.data());
-    if (fd < 0) throw std::runtime_error(path + ": cannot create file");
+    if (fd < 0)
+        throw std::runtime_error(path + ": cannot create file");
     fchmod(fd, 0644);  // mkstemp creates 0600; a picture should be readable
     FILE* f = fdopen(fd, "wb");
     std::string error = "write failed";
     bool ok = f && writePngFile(f, opaque, &error);
-    if (f) ok = (std::fclose(f) == 0) && ok;
+    if (f)
+        ok = (std::fclose(f) == 0) && ok;
     if (!ok || std::rename(name.data(), path.c_str()) != 0) {
         std::remove(name.data());
         throw std::runtime_error(path + ": " + error);

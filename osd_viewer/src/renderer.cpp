@@ -53,7 +53,9 @@ unsigned link(std::string const& vs, std::string const& fs, char const* name) {
     return p;
 }
 
-int loc(unsigned program, char const* name) { return gl.GetUniformLocation(program, name); }
+int loc(unsigned program, char const* name) {
+    return gl.GetUniformLocation(program, name);
+}
 
 // Surface fragment modes (shaders/surface.frag).
 enum SurfaceMode { kShaded = 0, kGauss = 1, kMean = 2, kLines = 3, kFlat = 4 };
@@ -131,10 +133,14 @@ void Renderer::Draw(ViewerState const& state, Scene const& scene, MeshBuffers co
         gl.UniformMatrix4fv(loc(_surfaceProgram, "projection"), 1, GL_FALSE, proj.data());
         int mode = kShaded;
         float scale = 1.0f;
-        if (d == DisplayMode::Gauss) mode = kGauss, scale = scene.GetGaussScale();
-        if (d == DisplayMode::Mean) mode = kMean, scale = scene.GetMeanScale();
-        if (d == DisplayMode::Lines) mode = kLines;
-        if (d == DisplayMode::Wire) mode = kFlat;
+        if (d == DisplayMode::Gauss)
+            mode = kGauss, scale = scene.GetGaussScale();
+        if (d == DisplayMode::Mean)
+            mode = kMean, scale = scene.GetMeanScale();
+        if (d == DisplayMode::Lines)
+            mode = kLines;
+        if (d == DisplayMode::Wire)
+            mode = kFlat;
         gl.Uniform1i(loc(_surfaceProgram, "mode"), mode);
         gl.Uniform1f(loc(_surfaceProgram, "scale"), scale);
         gl.Uniform1f(loc(_surfaceProgram, "stripes"), 18.0f);
@@ -182,7 +188,8 @@ void Renderer::Draw(ViewerState const& state, Scene const& scene, MeshBuffers co
 
 void Renderer::drawOverlay(Overlay const& overlay, int width, int height) {
     auto const& v = overlay.GetVertices();
-    if (v.empty()) return;
+    if (v.empty())
+        return;
     gl.Disable(GL_DEPTH_TEST);
     gl.Enable(GL_BLEND);
     gl.BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);

@@ -12,7 +12,9 @@
 namespace far_polar {
 namespace viewer {
 
-char const* Scene::GetSurfaceLabel(int i) const { return _labels[i]; }
+char const* Scene::GetSurfaceLabel(int i) const {
+    return _labels[i];
+}
 
 void Scene::load(std::string const& path) {
     _mesh = ReadObj(path);
@@ -32,27 +34,29 @@ void Scene::load(std::string const& path) {
     std::sort(edges.begin(), edges.end());
     edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
     _cageEdges.clear();
-    for (auto const& e : edges) _cageEdges.insert(_cageEdges.end(), {e.first, e.second});
+    for (auto const& e : edges)
+        _cageEdges.insert(_cageEdges.end(), {e.first, e.second});
 }
 
 void Scene::rebuild(ViewerState const& state) {
     _surfaces.clear();
     _labels.clear();
     if (state.scheme != SchemeMode::Catmark) {
-        _surfaces.push_back(std::make_unique<Surface>(_mesh, PolarRefiner::Scheme::C2PS,
-                                                      state.level));
+        _surfaces.push_back(
+            std::make_unique<Surface>(_mesh, PolarRefiner::Scheme::C2PS, state.level));
         _labels.push_back("C2PS");
     }
     if (state.scheme != SchemeMode::C2PS) {
-        _surfaces.push_back(std::make_unique<Surface>(_mesh, PolarRefiner::Scheme::Catmark,
-                                                      state.level));
+        _surfaces.push_back(
+            std::make_unique<Surface>(_mesh, PolarRefiner::Scheme::Catmark, state.level));
         _labels.push_back("Catmull-Clark");
     }
     // The colour scale comes from the rest shape, so it stays put while animating,
     // and from both schemes (even in a single-scheme view: same colours either way).
     std::vector<std::unique_ptr<Surface>> others;
     std::vector<Surface*> all;
-    for (auto& s : _surfaces) all.push_back(s.get());
+    for (auto& s : _surfaces)
+        all.push_back(s.get());
     if (_surfaces.size() == 1) {
         auto other = state.scheme == SchemeMode::C2PS ? PolarRefiner::Scheme::Catmark
                                                       : PolarRefiner::Scheme::C2PS;
@@ -66,6 +70,30 @@ void Scene::rebuild(ViewerState const& state) {
         gauss.push_back(&s->GetValues().gaussian);
         mean.push_back(&s->GetValues().mean);
         valid.push_back(&s->GetValues().hasCurvature);
+    }
+    // Poles to frame, from the C2PS refiner's detection at level 0.
+    _poles.clear();
+    PolarLevel const& base = all[0]->GetRefiner().GetLevel(0);
+    for (PolarConfig const& pc : base.poles) {
+        auto P = [&](int v) { return Vec3f{_base[3 * v], _base[3 * v + 1], _base[3 * v + 2]}; };
+        Vec3f q = P(pc.pole), n{0, 0, 0};
+        float r = 0;
+        for (int h = 0; h < pc.GetValence(); ++h) {
+            Vec3f a = P(pc.link1[h]), b = P(pc.link1[(h + 1) % pc.GetValence()]);
+            float u[3] = {a[0] - q[0], a[1] - q[1], a[2] - q[2]};
+            float w[3] = {b[0] - q[0], b[1] - q[1], b[2] - q[2]};
+            n[0] += u[1] * w[2] - u[2] * w[1];
+            n[1] += u[2] * w[0] - u[0] * w[2];
+            n[2] += u[0] * w[1] - u[1] * w[0];
+            Vec3f c = P(pc.link2[h]);
+            r = std::max(r,
+                         std::sqrt((c[0] - q[0]) * (c[0] - q[0]) + (c[1] - q[1]) * (c[1] - q[1]) +
+                                   (c[2] - q[2]) * (c[2] - q[2])));
+        }
+        float l = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+        if (l > 0)
+            n = {n[0] / l, n[1] / l, n[2] / l};
+        _poles.push_back({q, n, r});
     }
     _gaussScale = ChooseScale(gauss, valid);
     _meanScale = ChooseScale(mean, valid);

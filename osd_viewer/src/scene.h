@@ -37,6 +37,14 @@ public:
     char const* GetSurfaceLabel(int i) const;
 
     Bounds const& GetBounds() const { return _bounds; }
+
+    /// \brief A detected pole of the control mesh, for framing it.
+    struct PoleView {
+        Vec3f position;  ///< the control pole q00
+        Vec3f normal;    ///< unit sum of its fan's normals (outwards)
+        float radius;    ///< farthest 2-link vertex
+    };
+    std::vector<PoleView> const& GetPoles() const { return _poles; }
     /// Symmetric colour scales shared by all surfaces (from the unanimated mesh).
     float GetGaussScale() const { return _gaussScale; }
     float GetMeanScale() const { return _meanScale; }
@@ -59,6 +67,7 @@ private:
     std::vector<std::unique_ptr<Surface>> _surfaces;
     std::vector<char const*> _labels;
     Bounds _bounds;
+    std::vector<PoleView> _poles;
     float _gaussScale = 1, _meanScale = 1;
     int _topologyVersion = 0, _positionsVersion = 0;
     double _evalMs = 0;

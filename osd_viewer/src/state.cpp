@@ -11,8 +11,12 @@ constexpr char const* kSchemeNames[] = {"c2ps", "catmark", "split"};
 constexpr char const* kDisplayNames[] = {"cage", "wire", "shaded", "gauss", "mean", "lines"};
 }  // namespace
 
-char const* ToString(SchemeMode s) { return kSchemeNames[int(s)]; }
-char const* ToString(DisplayMode d) { return kDisplayNames[int(d)]; }
+char const* ToString(SchemeMode s) {
+    return kSchemeNames[int(s)];
+}
+char const* ToString(DisplayMode d) {
+    return kDisplayNames[int(d)];
+}
 char const* ToString(EvaluatorKind e) {
     return e == EvaluatorKind::Cpu ? "Osd::CpuEvaluator" : "Osd::GLComputeEvaluator";
 }

@@ -28,11 +28,12 @@ constexpr int kMaxLevel = 6;
 
 /// \brief An orbit camera around a target point (angles in degrees).
 struct Camera {
-    float yaw = 30.0f;     ///< rotation about the up (y) axis
-    float pitch = 30.0f;   ///< elevation above the xz plane
-    float distance = 3.0f; ///< eye to target
+    float yaw = 30.0f;      ///< rotation about the up (y) axis
+    float pitch = 40.0f;    ///< elevation above the xz plane
+    float distance = 3.0f;  ///< eye to target
     std::array<float, 3> target{0.0f, 0.0f, 0.0f};
-    float fovY = 35.0f;    ///< vertical field of view
+    float fovY = 35.0f;  ///< vertical field of view
+    int upAxis = 1;      ///< the mesh axis shown upwards: 1 = y, 2 = z
 };
 
 /// \brief Everything the user can change, plus what must be rebuilt.
@@ -44,16 +45,16 @@ struct ViewerState {
     DisplayMode display = DisplayMode::Shaded;
     EvaluatorKind evaluator = EvaluatorKind::Cpu;
     Camera camera;
-    bool cameraGiven = false;  ///< keep the camera angles on mesh load (flags gave them)
-    bool animate = false;      ///< move the control points every frame (glViewer's "animate vertices")
+    int focusPole = -1;    ///< frame this polar configuration (-1: the whole mesh)
+    bool animate = false;  ///< move the control points every frame (glViewer's "animate vertices")
     bool showHud = true;
     bool showHelp = false;
     bool showCageOverlay = false;  ///< the control cage over any display mode
     int frame = 0;                 ///< frames drawn (animation time is frame / 60 s)
 
     // Requests and dirty flags, consumed by Scene::Update() / the app loop.
-    bool meshDirty = true;     ///< load meshPaths[meshIndex]
-    bool levelDirty = true;    ///< rebuild refiners and tables
+    bool meshDirty = true;       ///< load meshPaths[meshIndex]
+    bool levelDirty = true;      ///< rebuild refiners and tables
     bool frameRequested = true;  ///< fit the camera to the mesh
     bool screenshotRequested = false;
     bool quit = false;

@@ -22,13 +22,11 @@ namespace Osd = OpenSubdiv::Osd;
 
 namespace {
 double msSince(std::chrono::steady_clock::time_point t0) {
-    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
-        .count();
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 }  // namespace
 
-Surface::Surface(ControlMesh const& mesh, PolarRefiner::Scheme scheme, int level)
-    : _level(level) {
+Surface::Surface(ControlMesh const& mesh, PolarRefiner::Scheme scheme, int level) : _level(level) {
     auto t0 = std::chrono::steady_clock::now();
     PolarRefiner::Options options;
     options.scheme = scheme;
@@ -62,10 +60,12 @@ Surface::Surface(ControlMesh const& mesh, PolarRefiner::Scheme scheme, int level
     _limitTable = PolarStencilTableFactory::FromLimitRows(rows.position, rows.du, rows.dv, rows.duu,
                                                           rows.duv, rows.dvv);
     _limitKind.resize(rows.kind.size());
-    for (size_t i = 0; i < rows.kind.size(); ++i) _limitKind[i] = uint8_t(rows.kind[i]);
+    for (size_t i = 0; i < rows.kind.size(); ++i)
+        _limitKind[i] = uint8_t(rows.kind[i]);
 
     _chain.reset(Osd::CpuVertexBuffer::Create(3, _chainSize));
-    for (auto& b : _limit) b.reset(Osd::CpuVertexBuffer::Create(3, _numVertices));
+    for (auto& b : _limit)
+        b.reset(Osd::CpuVertexBuffer::Create(3, _numVertices));
     buildTopology();
     _buildMs = msSince(t0);
 }
@@ -79,9 +79,9 @@ void Surface::buildTopology() {
     for (int f = 0; f < lv.GetNumFaces(); ++f) {
         int n = lv.faceSizes[f];
         int const* v = &lv.faceVertices[at];
-        for (int k = 1; k + 1 < n; ++k) _triangles.insert(_triangles.end(), {uint32_t(v[0]),
-                                                                           uint32_t(v[k]),
-                                                                           uint32_t(v[k + 1])});
+        for (int k = 1; k + 1 < n; ++k)
+            _triangles.insert(_triangles.end(),
+                              {uint32_t(v[0]), uint32_t(v[k]), uint32_t(v[k + 1])});
         for (int k = 0; k < n; ++k) {
             uint32_t a = v[k], b = v[(k + 1) % n];
             edges.emplace_back(std::min(a, b), std::max(a, b));
@@ -91,7 +91,8 @@ void Surface::buildTopology() {
     std::sort(edges.begin(), edges.end());
     edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
     _edges.reserve(2 * edges.size());
-    for (auto const& e : edges) _edges.insert(_edges.end(), {e.first, e.second});
+    for (auto const& e : edges)
+        _edges.insert(_edges.end(), {e.first, e.second});
 }
 
 void Surface::Evaluate(float const* control) {
@@ -117,7 +118,8 @@ void Surface::Evaluate(float const* control) {
     _values.mean.assign(n, 0.0f);
     _values.hasCurvature.assign(n, 0);
     float const* d[5];
-    for (int k = 0; k < 5; ++k) d[k] = _limit[k + 1]->BindCpuBuffer();
+    for (int k = 0; k < 5; ++k)
+        d[k] = _limit[k + 1]->BindCpuBuffer();
     bool missingNormals = false;
     for (int i = 0; i < n; ++i) {
         std::array<double, 3> du, dv, duu, duv, dvv, nrm{0, 0, 0};
@@ -131,7 +133,8 @@ void Surface::Evaluate(float const* control) {
             // du x dv vanishes (or Far gave no tangents): take the mesh normal below.
             missingNormals = true;
         }
-        for (int c = 0; c < 3; ++c) _values.normals[3 * i + c] = float(nrm[c]);
+        for (int c = 0; c < 3; ++c)
+            _values.normals[3 * i + c] = float(nrm[c]);
         if (ok && _limitKind[i] != uint8_t(LimitKind::Catmark) && std::isfinite(K) &&
             std::isfinite(H)) {
             _values.gaussian[i] = float(K);
@@ -146,20 +149,25 @@ void Surface::Evaluate(float const* control) {
         for (size_t t = 0; t < _triangles.size(); t += 3) {
             uint32_t a = _triangles[t], b = _triangles[t + 1], c = _triangles[t + 2];
             float e1[3], e2[3];
-            for (int k = 0; k < 3; ++k) e1[k] = p[3 * b + k] - p[3 * a + k];
-            for (int k = 0; k < 3; ++k) e2[k] = p[3 * c + k] - p[3 * a + k];
+            for (int k = 0; k < 3; ++k)
+                e1[k] = p[3 * b + k] - p[3 * a + k];
+            for (int k = 0; k < 3; ++k)
+                e2[k] = p[3 * c + k] - p[3 * a + k];
             float fn[3] = {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2],
                            e1[0] * e2[1] - e1[1] * e2[0]};
             for (uint32_t v : {a, b, c})
-                for (int k = 0; k < 3; ++k) acc[3 * v + k] += fn[k];
+                for (int k = 0; k < 3; ++k)
+                    acc[3 * v + k] += fn[k];
         }
         for (int i = 0; i < n; ++i) {
             float* nn = &_values.normals[3 * i];
-            if (nn[0] != 0 || nn[1] != 0 || nn[2] != 0) continue;
+            if (nn[0] != 0 || nn[1] != 0 || nn[2] != 0)
+                continue;
             float l = std::sqrt(acc[3 * i] * acc[3 * i] + acc[3 * i + 1] * acc[3 * i + 1] +
                                 acc[3 * i + 2] * acc[3 * i + 2]);
             if (l > 0)
-                for (int k = 0; k < 3; ++k) nn[k] = acc[3 * i + k] / l;
+                for (int k = 0; k < 3; ++k)
+                    nn[k] = acc[3 * i + k] / l;
         }
     }
     _limitMs = msSince(t0);
