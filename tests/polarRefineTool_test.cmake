@@ -1,0 +1,1 @@
+add_dependencies(polarRefineTool_test polar_refine)

@@ -1,0 +1,131 @@
+//
+// Tests of the polar_refine tool: --report against the library's closed form,
+// --out against RefinePositions, and failures (exit 2, one line, no file).
+//
+#include "far_polar/polarLimit.h"
+#include "far_polar/polarRefiner.h"
+
+#include "testUtils.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <sys/wait.h>
+
+using namespace far_polar;
+
+namespace {
+
+struct ToolRun {
+    int status;
+    std::string out, err;
+};
+
+ToolRun RunTool(std::string const& args) {
+    std::string errPath = testing::TempDir() + "/polar_refine.err";
+    std::string cmd = std::string(FAR_POLAR_BINARY_DIR) + "/bin/polar_refine " + args + " 2>" + errPath;
+    ToolRun r;
+    FILE* p = popen(cmd.c_str(), "r");
+    char buf[4096];
+    size_t n;
+    while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
+    int st = pclose(p);
+    r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+    std::ifstream e(errPath);
+    std::stringstream ss;
+    ss << e.rdbuf();
+    r.err = ss.str();
+    return r;
+}
+
+std::vector<double> Numbers(std::string const& s) {
+    std::vector<double> v;
+    std::regex num(R"(-?[0-9]+(\.[0-9]+)?([eE][-+]?[0-9]+)?)");
+    for (auto it = std::sregex_iterator(s.begin(), s.end(), num); it != std::sregex_iterator(); ++it)
+        v.push_back(std::stod(it->str()));
+    return v;
+}
+
+bool Exists(std::string const& path) { return std::ifstream(path).good(); }
+
+}  // namespace
+
+TEST(PolarRefineTool, ReportGivesThePolesClosedForm) {
+    std::string in = test::ShapePath("catmark_bishop.obj");
+    ToolRun r = RunTool(in + " --level 2 --report");
+    ASSERT_EQ(r.status, 0) << r.err;
+    ControlMesh m = ReadObj(in);
+    PolarRefiner ref(m);
+    ref.RefineUniform(2);
+    std::vector<PoleJet> jets = ComputePoleJets(ref, m.positions);
+    ASSERT_EQ(jets.size(), 3u);
+    // one JSON object with the documented keys, in order
+    std::regex shape(R"(^\{"poles":\[.*\],"rejected":\[.*\],"level":2,"vertices":[0-9]+,"faces":[0-9]+\}\n$)");
+    EXPECT_TRUE(std::regex_match(r.out, shape)) << r.out.substr(0, 300);
+    for (size_t p = 0; p < jets.size(); ++p) {
+        std::string key = "{\"vertex\":" + std::to_string(ref.GetLevel(0).poles[p].pole) + ",\"valence\":24,";
+        size_t at = r.out.find(key);
+        ASSERT_NE(at, std::string::npos) << key;
+        std::vector<double> v = Numbers(r.out.substr(at, r.out.find('}', at) - at));
+        // vertex, valence, limit xyz, normal xyz, gaussian, mean
+        ASSERT_EQ(v.size(), 10u);
+        for (int c = 0; c < 3; ++c) {
+            EXPECT_DOUBLE_EQ(v[2 + c], jets[p].limit[c]);
+            EXPECT_DOUBLE_EQ(v[5 + c], jets[p].normal[c]);
+        }
+        EXPECT_DOUBLE_EQ(v[8], jets[p].gaussian);
+        EXPECT_DOUBLE_EQ(v[9], jets[p].mean);
+    }
+    EXPECT_NE(r.out.find("{\"vertex\":844,\"reason\":\"crease tag on a fan edge\"}"), std::string::npos);
+    EXPECT_NE(r.out.find("\"vertices\":" + std::to_string(ref.GetLevel(2).numVertices)),
+              std::string::npos);
+}
+
+TEST(PolarRefineTool, OutWritesTheLevelMeshInDouble) {
+    std::string in = test::ShapePath("catmark_pole64.obj");
+    std::string out = testing::TempDir() + "/pole64_l3.obj";
+    std::remove(out.c_str());
+    for (char const* scheme : {"c2ps", "catmark"}) {
+        ToolRun r = RunTool(in + " --level 3 --scheme " + scheme + " --out " + out);
+        ASSERT_EQ(r.status, 0) << r.err;
+        ControlMesh written = ReadObj(out);
+        ControlMesh m = ReadObj(in);
+        PolarRefiner::Options o;
+        o.scheme = std::string(scheme) == "c2ps" ? PolarRefiner::Scheme::C2PS
+                                                 : PolarRefiner::Scheme::Catmark;
+        PolarRefiner ref(m, o);
+        ref.RefineUniform(3);
+        EXPECT_EQ(written.positions, RefinePositions(ref, m.positions, 3));  // %.17g: exact
+        EXPECT_EQ(written.faceSizes, ref.GetLevel(3).faceSizes);
+        EXPECT_EQ(written.faceVertices, ref.GetLevel(3).faceVertices);
+    }
+}
+
+TEST(PolarRefineTool, BadInputFailsWithExit2AndNoOutput) {
+    std::string out = testing::TempDir() + "/should_not_exist.obj";
+    std::remove(out.c_str());
+    std::string good = test::ShapePath("catmark_pole8.obj");
+    struct Case {
+        std::string args, expect;
+    };
+    std::vector<Case> cases = {
+        {test::ShapePath("catmark_fan.obj") + " --level 1 --out " + out, "catmark_fan.obj:64: non-manifold edge"},
+        {good + " --level 13 --out " + out, "level 13 is above the maximum 12"},
+        {good + " --level -1 --out " + out, "level must be >= 0"},
+        {good + " --level two --out " + out, "invalid level 'two'"},
+        {good + " --out " + out, "--level L is required"},
+        {good + " --level 1 --scheme loop --out " + out, "unknown scheme 'loop'"},
+        {"/nonexistent.obj --level 1 --out " + out, "/nonexistent.obj: cannot open"},
+        {test::ShapePath("catmark_car.obj") + " --level 11 --out " + out, "MiB"},
+    };
+    for (Case const& c : cases) {
+        ToolRun r = RunTool(c.args);
+        EXPECT_EQ(r.status, 2) << c.args;
+        EXPECT_NE(r.err.find(c.expect), std::string::npos) << c.args << " -> " << r.err;
+        EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+        EXPECT_FALSE(Exists(out)) << c.args;
+    }
+}
