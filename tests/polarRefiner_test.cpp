@@ -376,3 +376,32 @@ TEST(PolarRefiner, RefusesAbsurdLevelsBeforeAllocating) {
     }
     EXPECT_EQ(r.GetMaxLevel(), 0);
 }
+
+TEST(C2psStep, SdcOptionsPassThroughToFar) {
+    // Boundary interpolation and the creasing method reach Far unchanged:
+    // with those options, the rebuild-per-level stage matches Far's own
+    // multi-level refinement (the C^2PS rows only replace the polar vertices).
+    using O = OpenSubdiv::Sdc::Options;
+    struct Case {
+        char const* shape;
+        O::VtxBoundaryInterpolation boundary;
+        O::CreasingMethod creasing;
+    };
+    for (Case c : {Case{"catmark_pole8.obj", O::VTX_BOUNDARY_NONE, O::CREASE_UNIFORM},
+                   Case{"catmark_pole8.obj", O::VTX_BOUNDARY_EDGE_AND_CORNER, O::CREASE_UNIFORM},
+                   Case{"catmark_cube_creases1.obj", O::VTX_BOUNDARY_EDGE_ONLY, O::CREASE_CHAIKIN},
+                   Case{"catmark_torus_creases0.obj", O::VTX_BOUNDARY_EDGE_ONLY, O::CREASE_CHAIKIN}}) {
+        ControlMesh m = LoadShape(c.shape);
+        m.sdcOptions.SetVtxBoundaryInterpolation(c.boundary);
+        m.sdcOptions.SetCreasingMethod(c.creasing);
+        PolarRefiner::Options o;
+        o.scheme = PolarRefiner::Scheme::Catmark;
+        PolarRefiner r(m, o);
+        r.RefineUniform(3);
+        FarResult far = FarRefine(m, 3);
+        std::vector<double> ours = RefinePositions(r, m.positions, 3);
+        ASSERT_EQ(ours.size(), far.positions[3].size());
+        EXPECT_LE(PointSetDistance(ours, far.positions[3]), 1e-12) << c.shape;
+        EXPECT_LE(PointSetDistance(far.positions[3], ours), 1e-12) << c.shape;
+    }
+}
