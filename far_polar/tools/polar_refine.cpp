@@ -3,13 +3,18 @@
 // Catmull-Clark), write the level-L mesh and report the poles.
 //
 // Usage: polar_refine IN.obj --level L [--scheme c2ps|catmark]
-//            [--no-uniform-first-step] [--out OUT.obj] [--report]
+//            [--no-uniform-first-step] [--out OUT.obj [--limit-positions]] [--report]
 //            [--max-memory MIB]
+//            [--stencils OUT.fps [--per-level | --flatten] [--limit]
+//             [--precision float|double]]
+//
+// Stencil files are described in docs/stencil-format.md.
 //
 #include "far_polar/error.h"
 #include "far_polar/objIO.h"
 #include "far_polar/polarLimit.h"
 #include "far_polar/polarRefiner.h"
+#include "far_polar/stencilIO.h"
 
 #include <cmath>
 #include <cstdio>
@@ -28,26 +33,40 @@ namespace {
 }
 
 void usage(FILE* to) {
-    std::fprintf(to,
-                 "usage: polar_refine IN.obj --level L [--scheme c2ps|catmark]\n"
-                 "                    [--no-uniform-first-step] [--out OUT.obj] [--report]\n"
-                 "                    [--max-memory MIB]\n"
-                 "  --level L                 refinement level, 0..%d\n"
-                 "  --scheme c2ps|catmark     C^2 polar subdivision at poles (default) or plain\n"
-                 "                            OpenSubdiv Catmull-Clark everywhere\n"
-                 "  --no-uniform-first-step   use rule (3) for the 2-link in the first step too\n"
-                 "                            (default: uniform bi-3 there, as in section 6)\n"
-                 "  --out OUT.obj             write the level-L mesh (positions in double, %%.17g)\n"
-                 "  --report                  print a JSON report of poles and rejected candidates\n"
-                 "  --max-memory MIB          refuse refinements estimated above MIB (default 2048)\n",
-                 PolarRefiner::kMaxLevel);
+    std::fprintf(
+        to,
+        "usage: polar_refine IN.obj --level L [--scheme c2ps|catmark]\n"
+        "                    [--no-uniform-first-step] [--out OUT.obj [--limit-positions]]\n"
+        "                    [--report] [--max-memory MIB]\n"
+        "                    [--stencils OUT.fps [--per-level | --flatten] [--limit]\n"
+        "                     [--precision float|double]]\n"
+        "  --level L                 refinement level, 0..%d\n"
+        "  --scheme c2ps|catmark     C^2 polar subdivision at poles (default) or plain\n"
+        "                            OpenSubdiv Catmull-Clark everywhere\n"
+        "  --no-uniform-first-step   use rule (3) for the 2-link in the first step too\n"
+        "                            (default: uniform bi-3 there, as in section 6)\n"
+        "  --out OUT.obj             write the level-L mesh (positions in double, %%.17g)\n"
+        "  --report                  print a JSON report of poles and rejected candidates\n"
+        "  --max-memory MIB          refuse refinements estimated above MIB (default 2048)\n"
+        "  --limit-positions         with --out: move the level-L vertices to the limit\n"
+        "                            surface and write their normals as vn\n"
+        "  --stencils OUT.fps        write stencil tables (docs/stencil-format.md): by\n"
+        "                            default the composed table, level L from the control\n"
+        "                            points (after the Fourier table of the pole moments)\n"
+        "  --per-level               with --stencils: the factorized tables, one per level\n"
+        "  --flatten                 with --stencils: one table, control -> level L\n"
+        "  --limit                   with --stencils: add limit stencils (position, du, dv)\n"
+        "                            of the level-L vertices\n"
+        "  --precision float|double  with --stencils: weight precision (default float)\n",
+        PolarRefiner::kMaxLevel);
 }
 
 long parseLong(char const* s, char const* what) {
     char* end = nullptr;
     errno = 0;
     long v = std::strtol(s, &end, 10);
-    if (!*s || *end || errno) fail(std::string("invalid ") + what + " '" + s + "'");
+    if (!*s || *end || errno)
+        fail(std::string("invalid ") + what + " '" + s + "'");
     return v;
 }
 
@@ -69,7 +88,8 @@ std::string jsonString(std::string const& s) {
 }
 
 std::string num(double x) {
-    if (!std::isfinite(x)) return "null";
+    if (!std::isfinite(x))
+        return "null";
     char buf[40];
     std::snprintf(buf, sizeof buf, "%.17g", x);
     return buf;
@@ -82,15 +102,18 @@ std::string vec(std::array<double, 3> const& v) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    std::string in, out;
+    std::string in, out, stencils;
     long level = -1;
     bool report = false;
+    bool limitPositions = false, perLevel = false, flatten = false, limitStencils = false;
+    bool doublePrecision = false, precisionGiven = false;
     long maxMiB = 2048;
     PolarRefiner::Options options;
     for (int i = 1; i < argc; ++i) {
         std::string a = argv[i];
         auto value = [&](char const* flag) -> char const* {
-            if (i + 1 >= argc) fail(std::string(flag) + " needs a value");
+            if (i + 1 >= argc)
+                fail(std::string(flag) + " needs a value");
             return argv[++i];
         };
         if (a == "--help" || a == "-h") {
@@ -110,11 +133,31 @@ int main(int argc, char** argv) {
             options.uniformFirstStep = false;
         } else if (a == "--out") {
             out = value("--out");
+        } else if (a == "--limit-positions") {
+            limitPositions = true;
+        } else if (a == "--stencils") {
+            stencils = value("--stencils");
+        } else if (a == "--per-level") {
+            perLevel = true;
+        } else if (a == "--flatten") {
+            flatten = true;
+        } else if (a == "--limit") {
+            limitStencils = true;
+        } else if (a == "--precision") {
+            std::string p = value("--precision");
+            if (p == "float")
+                doublePrecision = false;
+            else if (p == "double")
+                doublePrecision = true;
+            else
+                fail("unknown precision '" + p + "' (float or double)");
+            precisionGiven = true;
         } else if (a == "--report") {
             report = true;
         } else if (a == "--max-memory") {
             maxMiB = parseLong(value("--max-memory"), "memory limit");
-            if (maxMiB <= 0) fail("--max-memory must be positive");
+            if (maxMiB <= 0)
+                fail("--max-memory must be positive");
         } else if (!a.empty() && a[0] == '-') {
             fail("unknown option '" + a + "' (see --help)");
         } else if (in.empty()) {
@@ -127,23 +170,62 @@ int main(int argc, char** argv) {
         usage(stderr);
         return 2;
     }
-    if (level < 0) fail(level == -1 ? "--level L is required" : "level must be >= 0");
+    if (level < 0)
+        fail(level == -1 ? "--level L is required" : "level must be >= 0");
     if (level > PolarRefiner::kMaxLevel)
         fail("level " + std::to_string(level) + " is above the maximum " +
              std::to_string(PolarRefiner::kMaxLevel));
     options.maxBytes = int64_t(maxMiB) << 20;
+    if (limitPositions && out.empty())
+        fail("--limit-positions needs --out OUT.obj");
+    if (stencils.empty() && (perLevel || flatten || limitStencils || precisionGiven))
+        fail("--per-level, --flatten, --limit and --precision need --stencils OUT.fps");
+    if (perLevel && flatten)
+        fail("--per-level and --flatten exclude each other");
+    if (!stencils.empty() && stencils == out)
+        fail("--stencils and --out name the same file");
 
     try {
         ControlMesh mesh = ReadObj(in);
         PolarRefiner refiner(mesh, options);
         refiner.RefineUniform((int)level);
         PolarLevel const& L = refiner.GetLevel((int)level);
+        // Everything is computed before anything is written, and a failed
+        // second write removes the first, so an error leaves no output file.
+        std::vector<double> pos, normals;
         if (!out.empty()) {
-            std::vector<double> pos = RefinePositions(refiner, mesh.positions, (int)level);
-            WriteObj(out, pos, L.faceSizes, L.faceVertices, nullptr,
-                     "# polar_refine " + in + " level " + std::to_string(level) + " scheme " +
-                         (options.scheme == PolarRefiner::Scheme::C2PS ? "c2ps" : "catmark") +
-                         "\n");
+            if (limitPositions) {
+                VertexLimits lim =
+                    EvaluateLimits(CreateLimitRows(refiner, (int)level),
+                                   RefineExtended(refiner, mesh.positions, (int)level));
+                pos = std::move(lim.position);
+                normals = std::move(lim.normal);
+            } else {
+                pos = RefinePositions(refiner, mesh.positions, (int)level);
+            }
+        }
+        if (!stencils.empty()) {
+            StencilExportOptions so;
+            so.layout = perLevel  ? StencilFileLayout::PerLevel
+                        : flatten ? StencilFileLayout::Flattened
+                                  : StencilFileLayout::Composed;
+            so.limit = limitStencils;
+            if (doublePrecision)
+                WriteStencils(stencils, CreateStencilFile<double>(refiner, (int)level, so));
+            else
+                WriteStencils(stencils, CreateStencilFile<float>(refiner, (int)level, so));
+        }
+        if (!out.empty()) {
+            try {
+                WriteObj(out, pos, L.faceSizes, L.faceVertices, limitPositions ? &normals : nullptr,
+                         "# polar_refine " + in + " level " + std::to_string(level) + " scheme " +
+                             (options.scheme == PolarRefiner::Scheme::C2PS ? "c2ps" : "catmark") +
+                             (limitPositions ? " limit positions" : "") + "\n");
+            } catch (...) {
+                if (!stencils.empty())
+                    std::remove(stencils.c_str());
+                throw;
+            }
         }
         if (report) {
             std::vector<PoleJet> jets = ComputePoleJets(refiner, mesh.positions);
@@ -151,7 +233,8 @@ int main(int argc, char** argv) {
             PolarLevel const& L0 = refiner.GetLevel(0);
             for (size_t p = 0; p < jets.size(); ++p) {
                 PoleJet const& j = jets[p];
-                if (p) s += ",";
+                if (p)
+                    s += ",";
                 s += "{\"vertex\":" + std::to_string(L0.poles[p].pole) +
                      ",\"valence\":" + std::to_string(L0.poles[p].GetValence()) +
                      ",\"limit\":" + vec(j.limit) + ",\"normal\":" + vec(j.normal) +
@@ -160,8 +243,10 @@ int main(int argc, char** argv) {
             s += "],\"rejected\":[";
             bool first = true;
             for (PoleCandidate const& c : refiner.GetCandidates()) {
-                if (c.accepted) continue;
-                if (!first) s += ",";
+                if (c.accepted)
+                    continue;
+                if (!first)
+                    s += ",";
                 first = false;
                 s += "{\"vertex\":" + std::to_string(c.vertex) +
                      ",\"reason\":" + jsonString(c.reason) + "}";
