@@ -1,0 +1,260 @@
+//
+// consume_stencils -- evaluate a far_polar stencil file with OpenSubdiv alone.
+//
+// Usage: consume_stencils TABLE.fps CONTROL.obj OUT.obj
+//
+// Reads the file format of docs/stencil-format.md with its own reader (no
+// far_polar code), takes the control points from the `v` lines of CONTROL.obj,
+// runs the chain of tables in one buffer and writes the level-L mesh. Float
+// files are evaluated with Osd::CpuEvaluator::EvalStencils on an
+// Osd::CpuVertexBuffer; double files with Far::StencilTableReal<double>::
+// UpdateValues (Osd's CPU evaluator is float only). Errors: one line, exit 2.
+//
+#include <opensubdiv/far/stencilTable.h>
+#include <opensubdiv/osd/bufferDescriptor.h>
+#include <opensubdiv/osd/cpuEvaluator.h>
+#include <opensubdiv/osd/cpuVertexBuffer.h>
+
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+#include <string>
+#include <vector>
+
+using namespace OpenSubdiv;
+
+[[noreturn]] static void fail(std::string const& msg) {
+    std::fprintf(stderr, "consume_stencils: %s\n", msg.c_str());
+    std::exit(2);
+}
+
+// Bounded little-endian reader: every read is checked against the file's end.
+struct Reader {
+    std::vector<unsigned char> d;
+    size_t pos = 0;
+    void need(uint64_t n) {
+        if (n > d.size() - pos)
+            fail("truncated file");
+    }
+    uint64_t le(int bytes) {
+        need(bytes);
+        uint64_t v = 0;
+        for (int i = 0; i < bytes; ++i)
+            v |= uint64_t(d[pos + i]) << (8 * i);
+        pos += bytes;
+        return v;
+    }
+    int count() {  // u32 that must fit an int
+        uint64_t v = le(4);
+        if (v > 0x7fffffff)
+            fail("count out of range");
+        return (int)v;
+    }
+    std::vector<int> ints(int n) {
+        need(4ull * n);
+        std::vector<int> v(n);
+        for (int& x : v)
+            x = (int)le(4);
+        return v;
+    }
+    std::vector<double> reals(int n, int bytes) {  // float or double weights
+        need((uint64_t)bytes * n);
+        std::vector<double> v(n);
+        for (double& x : v) {
+            uint64_t b = le(bytes);
+            uint32_t b32 = (uint32_t)b;
+            float f;
+            std::memcpy(&f, &b32, 4);
+            if (bytes == 4)
+                x = f;
+            else
+                std::memcpy(&x, &b, 8);
+            if (!std::isfinite(x))
+                fail("non-finite weight");
+        }
+        return v;
+    }
+};
+
+static uint32_t crc32(unsigned char const* p, size_t n) {  // IEEE, as zlib's crc32()
+    uint32_t c = 0xFFFFFFFFu;
+    for (size_t i = 0; i < n; ++i) {
+        c ^= p[i];
+        for (int k = 0; k < 8; ++k)
+            c = (c & 1) ? 0xEDB88320u ^ (c >> 1) : c >> 1;
+    }
+    return ~c;
+}
+
+struct Table {
+    int numStencils, numSources, srcOffset, dstOffset;
+    std::vector<int> sizes, offsets, indices;
+    std::vector<double> weights;
+};
+
+// Far's explicit-array constructor is protected; a subclass may fill it.
+struct FarTableD : Far::StencilTableReal<double> {
+    explicit FarTableD(Table const& t) {
+        _numControlVertices = t.numSources;
+        _sizes = t.sizes, _offsets = t.offsets, _indices = t.indices, _weights = t.weights;
+    }
+};
+struct Point {  // Far's UpdateValues interface
+    double p[3];
+    void Clear() { p[0] = p[1] = p[2] = 0; }
+    void AddWithWeight(Point const& s, double w) {
+        for (int i = 0; i < 3; ++i)
+            p[i] += w * s.p[i];
+    }
+};
+
+int main(int argc, char** argv) {
+    if (argc != 4)
+        fail("usage: consume_stencils TABLE.fps CONTROL.obj OUT.obj");
+    Reader in;
+    std::ifstream f(argv[1], std::ios::binary);
+    if (!f)
+        fail(std::string("cannot open ") + argv[1]);
+    in.d.assign(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());
+
+    // Header (72 bytes).
+    in.need(72);
+    if (std::memcmp(in.d.data(), "FPSTENCL", 8) != 0)
+        fail("bad magic");
+    in.pos = 8;
+    if (in.le(4) != 1)
+        fail("unsupported version");
+    int prec = (int)in.le(4);
+    if (prec != 4 && prec != 8)
+        fail("bad precision");
+    if (in.le(8) != in.d.size())
+        fail("file size mismatch (truncated?)");
+    if (in.le(4) != crc32(in.d.data() + 28, in.d.size() - 28))
+        fail("CRC mismatch");
+    in.le(4);  // layout, informational
+    in.le(4);  // level
+    int numControl = in.count(), bufferSize = in.count(), outOffset = in.count();
+    int numOut = in.count(), numTables = in.count(), hasLimit = in.count();
+    int numFaces = in.count(), numFaceVerts = in.count();
+    in.le(4);  // reserved
+    if (numControl < 1 || bufferSize < numControl ||
+        (uint64_t)bufferSize - numControl > in.d.size() / 8 ||  // each stencil takes >= 8 bytes
+        (int64_t)outOffset + numOut > bufferSize)
+        fail("bad buffer layout");
+
+    std::vector<Table> tables(numTables + hasLimit);
+    for (int t = 0; t < numTables + hasLimit; ++t) {
+        Table& T = tables[t];
+        T.numStencils = in.count(), T.numSources = in.count();
+        T.srcOffset = in.count(), T.dstOffset = in.count();
+        int numWeights = in.count();
+        if ((int64_t)T.srcOffset + T.numSources > bufferSize ||
+            (t < numTables && (int64_t)T.dstOffset + T.numStencils > bufferSize))
+            fail("table " + std::to_string(t) + " outside the buffer");
+        T.sizes = in.ints(T.numStencils);
+        T.offsets = in.ints(T.numStencils);
+        int64_t sum = 0;
+        for (int s = 0; s < T.numStencils; ++s) {
+            if (T.sizes[s] < 0 || T.offsets[s] != sum)
+                fail("sizes and offsets disagree");
+            sum += T.sizes[s];
+        }
+        if (sum != numWeights)
+            fail("sizes do not add up to numWeights");
+        T.indices = in.ints(numWeights);
+        for (int i : T.indices)
+            if (i < 0 || i >= T.numSources)
+                fail("stencil index out of range");
+        T.weights = in.reals(numWeights, prec);
+        for (int k = 0; t == numTables && k < 2; ++k)
+            in.reals(numWeights, prec);  // limit du, dv
+    }
+    std::vector<int> faceSizes = in.ints(numFaces);
+    int64_t sum = 0;
+    for (int s : faceSizes) {
+        if (s < 3)
+            fail("bad face size");
+        sum += s;
+    }
+    if (sum != numFaceVerts)
+        fail("face sizes do not add up");
+    std::vector<int> faceVerts = in.ints(numFaceVerts);
+    for (int v : faceVerts)
+        if (v < 0 || v >= numOut)
+            fail("face vertex out of range");
+    in.need(numFaces);  // pole-triangle flags, not used here
+    if (in.pos + numFaces != in.d.size())
+        fail("unexpected bytes at the end");
+
+    // Control points: the `v` lines of CONTROL.obj.
+    std::vector<double> control;
+    std::ifstream obj(argv[2]);
+    if (!obj)
+        fail(std::string("cannot open ") + argv[2]);
+    for (std::string line; std::getline(obj, line);) {
+        std::istringstream ls(line);
+        std::string tag;
+        double x, y, z;
+        if (ls >> tag && tag == "v") {
+            if (!(ls >> x >> y >> z))
+                fail(std::string(argv[2]) + ": bad v line");
+            control.insert(control.end(), {x, y, z});
+        }
+    }
+    if ((int)control.size() != 3 * numControl)
+        fail(std::to_string(control.size() / 3) + " control points, the table expects " +
+             std::to_string(numControl));
+
+    // The chain, in one buffer of bufferSize 3D points.
+    std::vector<double> out(3 * (size_t)numOut);
+    if (prec == 4) {
+        Osd::CpuVertexBuffer* buffer = Osd::CpuVertexBuffer::Create(3, bufferSize);
+        std::vector<float> c(control.begin(), control.end());
+        buffer->UpdateData(c.data(), 0, numControl);
+        for (int t = 0; t < numTables; ++t) {
+            Table const& T = tables[t];
+            if (T.numStencils == 0)
+                continue;
+            std::vector<float> w(T.weights.begin(), T.weights.end());
+            Osd::BufferDescriptor src(3 * T.srcOffset, 3, 3), dst(3 * T.dstOffset, 3, 3);
+            Osd::CpuEvaluator::EvalStencils(buffer->BindCpuBuffer(), src, buffer->BindCpuBuffer(),
+                                            dst, T.sizes.data(), T.offsets.data(), T.indices.data(),
+                                            w.data(), 0, T.numStencils);
+        }
+        float const* b = buffer->BindCpuBuffer() + 3 * (size_t)outOffset;
+        out.assign(b, b + out.size());
+        delete buffer;
+    } else {
+        std::vector<Point> buffer(bufferSize, Point{{0, 0, 0}});
+        std::memcpy(buffer.data(), control.data(), control.size() * sizeof(double));
+        for (int t = 0; t < numTables; ++t) {
+            Point* dst = buffer.data() + tables[t].dstOffset;
+            FarTableD(tables[t]).UpdateValues(buffer.data() + tables[t].srcOffset, dst);
+        }
+        std::memcpy(out.data(), buffer.data() + outOffset, out.size() * sizeof(double));
+    }
+
+    // The level-L mesh, written to a temporary file renamed over OUT.obj.
+    std::string tmp = std::string(argv[3]) + ".tmp";
+    std::FILE* o = std::fopen(tmp.c_str(), "w");
+    if (!o)
+        fail(std::string("cannot write ") + argv[3]);
+    for (int v = 0; v < numOut; ++v)
+        std::fprintf(o, "v %.17g %.17g %.17g\n", out[3 * v], out[3 * v + 1], out[3 * v + 2]);
+    for (int f = 0, k = 0; f < numFaces; ++f) {
+        std::fputc('f', o);
+        for (int j = 0; j < faceSizes[f]; ++j)
+            std::fprintf(o, " %d", faceVerts[k++] + 1);
+        std::fputc('\n', o);
+    }
+    if (std::fclose(o) != 0 || std::rename(tmp.c_str(), argv[3]) != 0) {
+        std::remove(tmp.c_str());
+        fail(std::string("cannot write ") + argv[3]);
+    }
+    return 0;
+}
