@@ -1,0 +1,418 @@
+//
+// far_polar tests -- stencilIO.h: stencil files (docs/stencil-format.md).
+//
+#include "far_polar/stencilIO.h"
+
+#include "far_polar/error.h"
+#include "far_polar/polarLimit.h"
+#include "far_polar/polarRefiner.h"
+#include "far_polar/polarStencilTableFactory.h"
+#include "testUtils.h"
+
+#include <gtest/gtest.h>
+
+#include <dirent.h>
+#include <unistd.h>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <random>
+
+namespace far_polar {
+namespace {
+
+using test::FlatCap;
+using test::LoadShape;
+using test::MaxAbsDiff;
+using test::PolarCap;
+
+std::string TempPath(std::string const& name) {
+    return ::testing::TempDir() + "/stencilIO_" + std::to_string(getpid()) + "_" + name;
+}
+
+std::vector<unsigned char> Slurp(std::string const& path) {
+    std::ifstream f(path, std::ios::binary);
+    return std::vector<unsigned char>(std::istreambuf_iterator<char>(f),
+                                      std::istreambuf_iterator<char>());
+}
+
+void Spit(std::string const& path, std::vector<unsigned char> const& bytes) {
+    std::ofstream f(path, std::ios::binary | std::ios::trunc);
+    f.write(reinterpret_cast<char const*>(bytes.data()), (std::streamsize)bytes.size());
+}
+
+// Independent bitwise CRC-32 (IEEE), to re-seal files the tests tamper with.
+uint32_t Crc(unsigned char const* p, size_t n) {
+    uint32_t c = 0xFFFFFFFFu;
+    for (size_t i = 0; i < n; ++i) {
+        c ^= p[i];
+        for (int k = 0; k < 8; ++k)
+            c = (c >> 1) ^ (0xEDB88320u & (0u - (c & 1)));
+    }
+    return ~c;
+}
+void Put32(std::vector<unsigned char>& b, size_t at, uint32_t v) {
+    for (int i = 0; i < 4; ++i)
+        b[at + i] = (unsigned char)(v >> (8 * i));
+}
+uint32_t Get32(std::vector<unsigned char> const& b, size_t at) {
+    uint32_t v = 0;
+    for (int i = 0; i < 4; ++i)
+        v |= uint32_t(b[at + i]) << (8 * i);
+    return v;
+}
+void Reseal(std::vector<unsigned char>& b) {
+    Put32(b, 24, Crc(b.data() + 28, b.size() - 28));
+}
+
+ControlMesh WavyCap(int n) {
+    return PolarCap(n, 4, [](double r, double t) { return 0.1 * r * r + 0.05 * r * std::cos(t); });
+}
+
+std::vector<StencilFileLayout> const kLayouts = {
+    StencilFileLayout::Composed, StencilFileLayout::Flattened, StencilFileLayout::PerLevel};
+
+template <typename A, typename B>
+void ExpectSameTable(A const& a, B const& b) {
+    EXPECT_EQ(a.GetNumControlVertices(), b.GetNumControlVertices());
+    EXPECT_EQ(a.GetSizes(), b.GetSizes());
+    EXPECT_EQ(a.GetOffsets(), b.GetOffsets());
+    EXPECT_EQ(a.GetControlIndices(), b.GetControlIndices());
+    ASSERT_EQ(a.GetWeights().size(), b.GetWeights().size());
+    // Bit-exact, not merely equal (distinguishes -0.0, would catch any rounding).
+    EXPECT_EQ(0, std::memcmp(a.GetWeights().data(), b.GetWeights().data(),
+                             a.GetWeights().size() * sizeof(a.GetWeights()[0])));
+}
+
+template <typename REAL>
+void RoundTrip(ControlMesh const& mesh, int level) {
+    PolarRefiner r(mesh);
+    r.RefineUniform(level);
+    for (StencilFileLayout layout : kLayouts) {
+        SCOPED_TRACE("layout " + std::to_string((int)layout));
+        StencilExportOptions o;
+        o.layout = layout;
+        o.limit = true;
+        StencilFileReal<REAL> a = CreateStencilFile<REAL>(r, level, o);
+        std::string path = TempPath("roundtrip.fps");
+        WriteStencils(path, a);
+        EXPECT_EQ(GetStencilFileSize(a), Slurp(path).size());
+        StencilFileReal<REAL> b = ReadStencils<REAL>(path);
+        std::remove(path.c_str());
+        EXPECT_EQ(a.layout, b.layout);
+        EXPECT_EQ(a.level, b.level);
+        EXPECT_EQ(a.numControlVertices, b.numControlVertices);
+        EXPECT_EQ(a.bufferSize, b.bufferSize);
+        EXPECT_EQ(a.outputOffset, b.outputOffset);
+        EXPECT_EQ(a.numOutputVertices, b.numOutputVertices);
+        ASSERT_EQ(a.stages.size(), b.stages.size());
+        for (size_t s = 0; s < a.stages.size(); ++s) {
+            EXPECT_EQ(a.stages[s].srcOffset, b.stages[s].srcOffset);
+            EXPECT_EQ(a.stages[s].dstOffset, b.stages[s].dstOffset);
+            ExpectSameTable(*a.stages[s].table, *b.stages[s].table);
+        }
+        ASSERT_TRUE(b.limit);
+        EXPECT_EQ(a.limitSrcOffset, b.limitSrcOffset);
+        ExpectSameTable(*a.limit, *b.limit);
+        EXPECT_EQ(a.limit->GetDuWeights(), b.limit->GetDuWeights());
+        EXPECT_EQ(a.limit->GetDvWeights(), b.limit->GetDvWeights());
+        EXPECT_EQ(a.faceSizes, b.faceSizes);
+        EXPECT_EQ(a.faceVertices, b.faceVertices);
+        EXPECT_EQ(a.poleTriangle, b.poleTriangle);
+        // The topology is the refiner's level L.
+        EXPECT_EQ(b.faceSizes, r.GetLevel(level).faceSizes);
+        EXPECT_EQ(b.faceVertices, r.GetLevel(level).faceVertices);
+        EXPECT_EQ(b.poleTriangle, r.GetLevel(level).poleTriangle);
+    }
+}
+
+TEST(StencilIO, RoundTripIsBitExactFloat) {
+    RoundTrip<float>(WavyCap(6), 2);
+}
+TEST(StencilIO, RoundTripIsBitExactDouble) {
+    RoundTrip<double>(LoadShape("catmark_bishop.obj"), 1);
+}
+
+// The tables in the file are the factory's tables, at the documented offsets.
+TEST(StencilIO, TablesAreTheFactoryTables) {
+    ControlMesh mesh = WavyCap(5);
+    PolarRefiner r(mesh);
+    r.RefineUniform(2);
+    using F = PolarStencilTableFactoryReal<double>;
+    int V0 = r.GetLevel(0).numVertices, M0 = r.GetLevel(0).GetNumMoments();
+    StencilFileReal<double> c = CreateStencilFile<double>(r, 2);
+    ASSERT_EQ(c.stages.size(), 2u);
+    ExpectSameTable(*c.stages[0].table, *F::CreateFourierTable(r));
+    ExpectSameTable(*c.stages[1].table, *F::CreateComposedTable(r, 2));
+    EXPECT_EQ(c.stages[0].dstOffset, V0);
+    EXPECT_EQ(c.stages[1].dstOffset, V0 + M0);
+    EXPECT_EQ(c.outputOffset, V0 + M0);
+
+    StencilExportOptions o;
+    o.layout = StencilFileLayout::PerLevel;
+    StencilFileReal<double> p = CreateStencilFile<double>(r, 2, o);
+    PolarBufferLayout chain(r, 2);
+    ASSERT_EQ(p.stages.size(), 3u);
+    for (int m = 0; m < 2; ++m) {
+        ExpectSameTable(*p.stages[m + 1].table, *F::CreateLevelTable(r, m));
+        EXPECT_EQ(p.stages[m + 1].srcOffset, chain.levelOffset[m]);
+        EXPECT_EQ(p.stages[m + 1].dstOffset, chain.levelOffset[m + 1]);
+    }
+    EXPECT_EQ(p.bufferSize, chain.totalSize);
+    EXPECT_EQ(p.outputOffset, chain.levelOffset[2]);
+}
+
+// Evaluating the chain read back reproduces RefinePositions (double, every layout).
+TEST(StencilIO, ChainReproducesRefinePositions) {
+    for (ControlMesh const& mesh : {WavyCap(7), LoadShape("catmark_bishop.obj")}) {
+        PolarRefiner r(mesh);
+        r.RefineUniform(2);
+        std::vector<double> ref = RefinePositions(r, mesh.positions, 2);
+        for (StencilFileLayout layout : kLayouts) {
+            StencilExportOptions o;
+            o.layout = layout;
+            std::string path = TempPath("eval.fps");
+            WriteStencils(path, CreateStencilFile<double>(r, 2, o));
+            StencilFileReal<double> f = ReadStencils<double>(path);
+            std::remove(path.c_str());
+            std::vector<double> buf = EvaluateStencilFile(f, mesh.positions);
+            std::vector<double> out(buf.begin() + 3 * f.outputOffset,
+                                    buf.begin() + 3 * (f.outputOffset + f.numOutputVertices));
+            EXPECT_LT(MaxAbsDiff(out, ref), 1e-12) << mesh.name << " layout " << (int)layout;
+        }
+    }
+}
+
+// Limit stencils (read back) applied to the evaluated buffer give the limit
+// positions and tangents of EvaluateLimits / CreateLimitRows.
+TEST(StencilIO, LimitStencilsMatchLimitRows) {
+    ControlMesh mesh = LoadShape("catmark_bishop.obj");
+    PolarRefiner r(mesh);
+    r.RefineUniform(1);
+    LimitRows rows = CreateLimitRows(r, 1);
+    std::vector<double> ext = RefineExtended(r, mesh.positions, 1);
+    VertexLimits lim = EvaluateLimits(rows, ext);
+    SparseRows du = rows.position, dv = rows.position;
+    du.weights = rows.du;
+    dv.weights = rows.dv;
+    std::vector<double> refDu(3 * rows.position.GetNumRows()), refDv(refDu.size());
+    du.Apply(ext.data(), refDu.data());
+    dv.Apply(ext.data(), refDv.data());
+    struct P {
+        double v[3];
+        void Clear() { v[0] = v[1] = v[2] = 0; }
+        void AddWithWeight(P const& s, double w) {
+            for (int i = 0; i < 3; ++i)
+                v[i] += w * s.v[i];
+        }
+    };
+    for (StencilFileLayout layout : kLayouts) {
+        StencilExportOptions o;
+        o.layout = layout;
+        o.limit = true;
+        std::string path = TempPath("limit.fps");
+        WriteStencils(path, CreateStencilFile<double>(r, 1, o));
+        StencilFileReal<double> f = ReadStencils<double>(path);
+        std::remove(path.c_str());
+        ASSERT_TRUE(f.limit);
+        std::vector<double> buf = EvaluateStencilFile(f, mesh.positions);
+        int n = f.limit->GetNumStencils();
+        ASSERT_EQ(n, r.GetLevel(1).numVertices);
+        std::vector<P> pos(n), pu(n), pv(n);
+        P const* src = reinterpret_cast<P const*>(buf.data()) + f.limitSrcOffset;
+        P* dst = pos.data();
+        f.limit->UpdateValues(src, dst);
+        P* dstU = pu.data();
+        P* dstV = pv.data();
+        f.limit->UpdateDerivs(src, dstU, dstV);
+        auto flat = [](std::vector<P> const& v) {
+            return std::vector<double>(&v[0].v[0], &v[0].v[0] + 3 * v.size());
+        };
+        EXPECT_LT(MaxAbsDiff(flat(pos), lim.position), 1e-11) << "layout " << (int)layout;
+        EXPECT_LT(MaxAbsDiff(flat(pu), refDu), 1e-9) << "layout " << (int)layout;
+        EXPECT_LT(MaxAbsDiff(flat(pv), refDv), 1e-9) << "layout " << (int)layout;
+    }
+}
+
+TEST(StencilIO, PrecisionMismatchIsRefused) {
+    PolarRefiner r(FlatCap(4, 3));
+    r.RefineUniform(1);
+    std::string path = TempPath("prec.fps");
+    WriteStencils(path, CreateStencilFile<double>(r, 1));
+    EXPECT_EQ(ReadStencilFileInfo(path).precision, StencilPrecision::Double);
+    try {
+        ReadStencils<float>(path);
+        FAIL() << "no error";
+    } catch (Error const& e) {
+        EXPECT_NE(std::string(e.what()).find("double"), std::string::npos) << e.what();
+    }
+    std::remove(path.c_str());
+}
+
+class StencilIOBadFile : public ::testing::Test {
+protected:
+    void SetUp() override {
+        PolarRefiner r(WavyCap(4));
+        r.RefineUniform(1);
+        StencilExportOptions o;
+        o.limit = true;
+        path = TempPath("bad.fps");
+        WriteStencils(path, CreateStencilFile<float>(r, 1, o));
+        good = Slurp(path);
+        numControl = r.GetLevel(0).numVertices;
+    }
+    void TearDown() override { std::remove(path.c_str()); }
+    // Writes \p bytes and expects ReadStencils to refuse them naming \p what.
+    void ExpectRefused(std::vector<unsigned char> const& bytes, std::string const& what) {
+        Spit(path, bytes);
+        try {
+            ReadStencils<float>(path);
+            ADD_FAILURE() << "accepted (expected: " << what << ")";
+        } catch (Error const& e) {
+            std::string msg = e.what();
+            EXPECT_EQ(msg.rfind(path + ": ", 0), 0u) << msg;
+            EXPECT_NE(msg.find(what), std::string::npos) << msg;
+        }
+    }
+    std::string path;
+    std::vector<unsigned char> good;
+    int numControl = 0;
+};
+
+TEST_F(StencilIOBadFile, EveryTruncationIsRefused) {
+    ASSERT_NO_THROW(ReadStencils<float>(path));
+    for (size_t n = 0; n < good.size(); n += (n < 200 ? 1 : 97)) {
+        std::vector<unsigned char> cut(good.begin(), good.begin() + n);
+        Spit(path, cut);
+        EXPECT_THROW(ReadStencils<float>(path), Error) << n << " bytes";
+    }
+    std::vector<unsigned char> cut(good.begin(), good.end() - 1);
+    ExpectRefused(cut, "truncated");
+    std::vector<unsigned char> longer = good;
+    longer.push_back(0);
+    ExpectRefused(longer, "file size");
+}
+
+TEST_F(StencilIOBadFile, FlippedBitsAreRefused) {
+    std::mt19937 rng(7);
+    for (int k = 0; k < 200; ++k) {
+        std::vector<unsigned char> b = good;
+        size_t at = rng() % b.size();
+        b[at] ^= (unsigned char)(1u << (rng() % 8));
+        Spit(path, b);
+        EXPECT_THROW(ReadStencils<float>(path), Error) << "byte " << at;
+    }
+    std::vector<unsigned char> b = good;
+    b[good.size() / 2] ^= 0x10;
+    ExpectRefused(b, "CRC");
+}
+
+TEST_F(StencilIOBadFile, HeaderFieldsAreChecked) {
+    std::vector<unsigned char> b = good;
+    b[0] = 'X';
+    ExpectRefused(b, "magic");
+    b = good;
+    Put32(b, 8, 2);
+    ExpectRefused(b, "version");
+    b = good;
+    Put32(b, 12, 2);
+    ExpectRefused(b, "precision");
+    b = good;
+    Put32(b, 12, 8);  // says double, holds float: sealed, so only the precision is wrong
+    Reseal(b);
+    ExpectRefused(b, "double");
+    b = good;
+    Put32(b, 40, 0x7fffffff);  // bufferSize
+    Reseal(b);
+    ExpectRefused(b, "bufferSize");
+    b = good;
+    Put32(b, 52, Get32(good, 52) + 1);  // numTables
+    Reseal(b);
+    EXPECT_THROW((Spit(path, b), ReadStencils<float>(path)), Error);
+}
+
+// Sealed (valid CRC) files whose content is inconsistent.
+TEST_F(StencilIOBadFile, InconsistentTablesAreRefused) {
+    size_t t0 = 72;  // first table: the Fourier table
+    uint32_t numStencils = Get32(good, t0), numSources = Get32(good, t0 + 4);
+    ASSERT_GT(numStencils, 1u);
+    size_t sizes = t0 + 20, offsets = sizes + 4 * numStencils, indices = offsets + 4 * numStencils;
+
+    std::vector<unsigned char> b = good;
+    Put32(b, indices, numSources);  // index one past the source span
+    Reseal(b);
+    ExpectRefused(b, "index");
+
+    b = good;
+    Put32(b, offsets + 4, Get32(good, offsets + 4) + 1);
+    Reseal(b);
+    ExpectRefused(b, "offset");
+
+    b = good;
+    Put32(b, sizes, Get32(good, sizes) + 1);
+    Reseal(b);
+    ExpectRefused(b, "table 0");
+
+    b = good;
+    Put32(b, t0 + 12, 0);  // dstOffset onto the control points
+    Reseal(b);
+    ExpectRefused(b, "control point");
+
+    b = good;
+    Put32(b, t0 + 8, (uint32_t)numControl);  // srcOffset: reads what nothing wrote yet
+    Reseal(b);
+    ExpectRefused(b, "no earlier table");
+
+    b = good;
+    Put32(b, t0 + 4, 0x7ffffff0);  // numSources beyond the buffer
+    Reseal(b);
+    ExpectRefused(b, "exceeds the buffer");
+}
+
+TEST_F(StencilIOBadFile, BadTopologyIsRefused) {
+    uint32_t numFaces = Get32(good, 60), numFaceVerts = Get32(good, 64);
+    size_t flags = good.size() - numFaces, fv = flags - 4 * numFaceVerts;
+    std::vector<unsigned char> b = good;
+    Put32(b, fv, Get32(good, 48));  // numOutputVertices: one past the last vertex
+    Reseal(b);
+    ExpectRefused(b, "face vertex");
+    b = good;
+    b[flags] = 2;
+    Reseal(b);
+    ExpectRefused(b, "pole-triangle");
+}
+
+TEST(StencilIO, WritesAreAtomic) {
+    PolarRefiner r(FlatCap(5, 3));
+    r.RefineUniform(1);
+    StencilFile f = CreateStencilFile<float>(r, 1);
+    // Unwritable: throws, nothing created.
+    std::string bad = TempPath("no/such/dir/x.fps");
+    EXPECT_THROW(WriteStencils(bad, f), Error);
+    // Over an existing file: replaced whole, no temporary left beside it.
+    std::string dir = ::testing::TempDir() + "/stencilIO_atomic_" + std::to_string(getpid());
+    ASSERT_EQ(0, system(("mkdir -p '" + dir + "'").c_str()));
+    std::string path = dir + "/t.fps";
+    Spit(path, std::vector<unsigned char>(10, 'x'));
+    WriteStencils(path, f);
+    EXPECT_NO_THROW(ReadStencils<float>(path));
+    int entries = 0;
+    if (DIR* d = opendir(dir.c_str())) {
+        while (dirent* e = readdir(d))
+            entries += e->d_name[0] != '.';
+        closedir(d);
+    }
+    EXPECT_EQ(entries, 1);
+    // An inconsistent table is refused before anything is written.
+    StencilFile broken = CreateStencilFile<float>(r, 1);
+    broken.faceVertices[0] = broken.numOutputVertices;
+    std::vector<unsigned char> before = Slurp(path);
+    EXPECT_THROW(WriteStencils(path, broken), Error);
+    EXPECT_EQ(Slurp(path), before);
+    std::remove(path.c_str());
+    rmdir(dir.c_str());
+}
+
+}  // namespace
+}  // namespace far_polar
