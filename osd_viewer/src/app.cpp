@@ -37,7 +37,7 @@ void frameCamera(ViewerState& s, Scene const& scene, int width, int height, floa
         s.camera.pitch = std::clamp(std::asin(std::clamp(nrm[1], -1.0f, 1.0f)) * 57.29578f - 25.0f,
                                     -89.0f, 89.0f);
         s.camera.yaw = std::atan2(nrm[0], nrm[2]) * 57.29578f;
-        s.camera.distance = 2.2f * p.radius / std::sin(s.camera.fovY * 0.5f / 57.29578f);
+        s.camera.distance = 1.5f * p.radius / std::sin(s.camera.fovY * 0.5f / 57.29578f);
     }
     s.camera.distance *= zoom;
     s.frameRequested = false;

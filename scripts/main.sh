@@ -1,0 +1,74 @@
+#!/usr/bin/env bash
+# The README's main command: builds everything into build/ and, for every mesh in
+# data/, renders C2PS beside Catmull-Clark with the Gaussian-curvature map of the
+# limit surface into out/NAME.png (osd_viewer --offscreen, OSMesa: no display
+# needed) and writes out/NAME.report.json (polar_refine --report).
+#
+#   scripts/main.sh            all of data/*.obj
+#   scripts/main.sh data/globe.obj ...   only these
+#
+# Environment: JOBS (parallel build jobs, default 2), LEVEL (render level, default 4),
+# SIZE (WxH, default 1280x640). Exits non-zero when the build or any mesh fails
+# (the other meshes are still rendered); PNGs and reports are written atomically.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+bash scripts/setup-deps.sh  # installs only missing Debian packages (apt-get update once)
+
+JOBS="${JOBS:-2}"
+LEVEL="${LEVEL:-4}"
+SIZE="${SIZE:-1280x640}"
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
+cmake --build build -j"$JOBS"
+
+# Camera per mesh: the defaults look from 40 degrees above the y-up horizon.
+view_flags() {
+    case "$1" in
+        catmark_bishop) echo "--up z" ;;
+        globe) echo "--pitch 55" ;;
+        catmark_pole64) echo "--pitch -55" ;;  # the pole points down (-y)
+        saddle3 | saddle4) echo "--pitch 50" ;;
+        *) echo "" ;;
+    esac
+}
+
+mkdir -p out
+meshes=("$@")
+[ ${#meshes[@]} -gt 0 ] || meshes=(data/*.obj)
+failed=()
+for obj in "${meshes[@]}"; do
+    name="$(basename "$obj" .obj)"
+    # shellcheck disable=SC2046
+    if ! build/bin/osd_viewer --offscreen "out/$name.png" --scheme split --display gauss \
+        --level "$LEVEL" --width "${SIZE%x*}" --height "${SIZE#*x}" $(view_flags "$name") "$obj"; then
+        failed+=("$name (render)")
+    fi
+    if build/bin/polar_refine "$obj" --level 3 --report >"out/$name.report.json.tmp"; then
+        mv "out/$name.report.json.tmp" "out/$name.report.json"
+    else
+        rm -f "out/$name.report.json.tmp"
+        failed+=("$name (report)")
+    fi
+    echo "main: $name -> out/$name.png, out/$name.report.json"
+done
+
+# Close-ups of single poles (also used in docs/images/).
+if [ $# -eq 0 ]; then
+    for spec in "catmark_bishop:2:--up z" "globe:0:" "finger_tips:1:"; do
+        IFS=: read -r name pole flags <<<"$spec"
+        # shellcheck disable=SC2086
+        build/bin/osd_viewer --offscreen "out/${name}_pole$pole.png" --scheme split \
+            --display gauss --level "$LEVEL" --width "${SIZE%x*}" --height "${SIZE#*x}" \
+            --pole "$pole" $flags "data/$name.obj" || failed+=("${name}_pole$pole")
+        # shellcheck disable=SC2086
+        build/bin/osd_viewer --offscreen "out/${name}_pole${pole}_lines.png" --scheme split \
+            --display lines --level "$LEVEL" --width "${SIZE%x*}" --height "${SIZE#*x}" \
+            --pole "$pole" $flags "data/$name.obj" || failed+=("${name}_pole${pole}_lines")
+    done
+fi
+
+if [ ${#failed[@]} -gt 0 ]; then
+    echo "main: FAILED: ${failed[*]}" >&2
+    exit 1
+fi
+echo "main: done, ${#meshes[@]} meshes in out/"
