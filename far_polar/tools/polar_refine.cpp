@@ -17,6 +17,7 @@
 #include "far_polar/stencilIO.h"
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -104,6 +105,7 @@ std::string vec(std::array<double, 3> const& v) {
 int main(int argc, char** argv) {
     std::string in, out, stencils;
     long level = -1;
+    bool levelGiven = false;
     bool report = false;
     bool limitPositions = false, perLevel = false, flatten = false, limitStencils = false;
     bool doublePrecision = false, precisionGiven = false;
@@ -121,6 +123,7 @@ int main(int argc, char** argv) {
             return 0;
         } else if (a == "--level") {
             level = parseLong(value("--level"), "level");
+            levelGiven = true;
         } else if (a == "--scheme") {
             std::string s = value("--scheme");
             if (s == "c2ps")
@@ -170,12 +173,15 @@ int main(int argc, char** argv) {
         usage(stderr);
         return 2;
     }
+    if (!levelGiven)
+        fail("--level L is required");
     if (level < 0)
-        fail(level == -1 ? "--level L is required" : "level must be >= 0");
+        fail("level must be >= 0");
     if (level > PolarRefiner::kMaxLevel)
         fail("level " + std::to_string(level) + " is above the maximum " +
              std::to_string(PolarRefiner::kMaxLevel));
-    options.maxBytes = int64_t(maxMiB) << 20;
+    // MiB -> bytes without overflow (a huge limit means no limit).
+    options.maxBytes = maxMiB > (INT64_MAX >> 20) ? INT64_MAX : int64_t(maxMiB) << 20;
     if (limitPositions && out.empty())
         fail("--limit-positions needs --out OUT.obj");
     if (stencils.empty() && (perLevel || flatten || limitStencils || precisionGiven))
