@@ -53,13 +53,17 @@ TEST(InstallPackage, FindPackageBuildsAndRunsAnOutOfTreeProject) {
                           "lib/cmake/far_polar/FindOpenSubdiv.cmake", "bin/polar_refine"})
         EXPECT_EQ(0, access((prefix + "/" + f).c_str(), F_OK)) << f;
 
+    std::string const flags = FAR_POLAR_SANITIZE_FLAGS;
+    std::string const sanitize = flags.empty() ? std::string()
+                                               : " -DCMAKE_CXX_FLAGS=" + Quote(flags) +
+                                                     " -DCMAKE_EXE_LINKER_FLAGS=" + Quote(flags);
     // Configure against the prefix alone (the build tree is not on any path).
     ASSERT_EQ(0, Shell(cmake + " -S " +
                            Quote(std::string(FAR_POLAR_SOURCE_DIR) + "/tests/install_project") +
                            " -B " + Quote(build) + " -DCMAKE_BUILD_TYPE=Release" +
                            " -DCMAKE_CXX_COMPILER=" + Quote(FAR_POLAR_CXX_COMPILER) +
                            " -DCMAKE_PREFIX_PATH=" + Quote(prefix) +
-                           " -DCMAKE_FIND_PACKAGE_NO_PACKAGE_REGISTRY=ON",
+                           " -DCMAKE_FIND_PACKAGE_NO_PACKAGE_REGISTRY=ON" + sanitize,
                        log))
         << ReadText(log);
     ASSERT_EQ(0, Shell(cmake + " --build " + Quote(build) + " -j2", log)) << ReadText(log);
