@@ -31,7 +31,9 @@ std::string Tmp(std::string const& name) {
 }
 
 int Shell(std::string const& cmd) {
-    int rc = std::system((cmd + " 2>" + Tmp("stderr.txt")).c_str());
+    std::string err = Tmp("stderr.txt");
+    int rc = std::system((cmd + " 2>'" + err + "'").c_str());
+    std::remove(err.c_str());
     return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
 }
 
