@@ -6,6 +6,8 @@
 #include "far_polar/error.h"
 #include "meshChecks.h"
 
+#include <opensubdiv/far/types.h>
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -16,10 +18,13 @@ namespace far_polar {
 namespace internal {
 
 namespace {
-inline uint64_t edgeKey(int a, int b) { return (uint64_t(uint32_t(a)) << 32) | uint32_t(b); }
+inline uint64_t edgeKey(int a, int b) {
+    return (uint64_t(uint32_t(a)) << 32) | uint32_t(b);
+}
 
 int findRoot(std::vector<int>& parent, int i) {
-    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    while (parent[i] != i)
+        i = parent[i] = parent[parent[i]];
     return i;
 }
 }  // namespace
@@ -41,27 +46,34 @@ std::string FindTopologyProblem(int numVertices, std::vector<int> const& faceSiz
         return "faceVertices has " + std::to_string(faceVertices.size()) +
                " entries, faceSizes add up to " + std::to_string(total);
 
-    // Ranges and repeated vertices first, then at most two faces per edge,
-    // then unique directed edges (a repeat means a duplicated face or
-    // inconsistent orientation).
+    // Sizes and ranges and repeated vertices first (O(total) with a mark per
+    // vertex), then at most two faces per edge, then unique directed edges (a
+    // repeat means a duplicated face or inconsistent orientation).
     std::unordered_map<uint64_t, int> directed;
     directed.reserve(total * 2);
+    std::vector<int> seenIn(numVertices > 0 ? numVertices : 0, -1);
+    std::vector<int> facesAt(seenIn.size(), 0), edgesAt(seenIn.size(), 0);
     size_t base = 0;
     for (size_t f = 0; f < faceSizes.size(); ++f) {
         int n = faceSizes[f];
         int const* fv = &faceVertices[base];
+        if (n > OpenSubdiv::Far::VALENCE_LIMIT) {
+            *where = (int)f;
+            return "face has " + std::to_string(n) + " vertices, above OpenSubdiv's limit of " +
+                   std::to_string(OpenSubdiv::Far::VALENCE_LIMIT);
+        }
         for (int i = 0; i < n; ++i) {
             if (fv[i] < 0 || fv[i] >= numVertices) {
                 *where = (int)f;
                 return "vertex index " + std::to_string(fv[i]) + " out of range (mesh has " +
                        std::to_string(numVertices) + " vertices)";
             }
-            for (int j = 0; j < i; ++j)
-                if (fv[j] == fv[i]) {
-                    *where = (int)f;
-                    return "face repeats vertex " + std::to_string(fv[i]) +
-                           " (degenerate face)";
-                }
+            if (seenIn[fv[i]] == (int)f) {
+                *where = (int)f;
+                return "face repeats vertex " + std::to_string(fv[i]) + " (degenerate face)";
+            }
+            seenIn[fv[i]] = (int)f;
+            ++facesAt[fv[i]];
         }
         base += (size_t)n;
     }
@@ -73,10 +85,29 @@ std::string FindTopologyProblem(int numVertices, std::vector<int> const& faceSiz
         int const* fv = &faceVertices[base];
         for (int i = 0; i < n; ++i) {
             int a = std::min(fv[i], fv[(i + 1) % n]), b = std::max(fv[i], fv[(i + 1) % n]);
-            if (++facesOnEdge[edgeKey(a, b)] == 3) {
+            int& count = ++facesOnEdge[edgeKey(a, b)];
+            if (count == 1)
+                ++edgesAt[a], ++edgesAt[b];
+            if (count == 3) {
                 *where = (int)f;
                 return "non-manifold edge " + std::to_string(a) + "-" + std::to_string(b) +
                        " (shared by more than two faces)";
+            }
+        }
+        base += (size_t)n;
+    }
+    // Far refuses a vertex with more than VALENCE_LIMIT incident edges or faces.
+    base = 0;
+    for (size_t f = 0; f < faceSizes.size(); ++f) {
+        int n = faceSizes[f];
+        for (int i = 0; i < n; ++i) {
+            int v = faceVertices[base + i];
+            int valence = std::max(facesAt[v], edgesAt[v]);
+            if (valence > OpenSubdiv::Far::VALENCE_LIMIT) {
+                *where = (int)f;
+                return "vertex " + std::to_string(v) + " has valence " + std::to_string(valence) +
+                       ", above OpenSubdiv's limit of " +
+                       std::to_string(OpenSubdiv::Far::VALENCE_LIMIT);
             }
         }
         base += (size_t)n;
@@ -127,7 +158,8 @@ std::string FindTopologyProblem(int numVertices, std::vector<int> const& faceSiz
             auto it = outCorner.find(edgeKey(v, prev));
             if (it != outCorner.end()) {
                 int a = findRoot(parent, (int)(base + i)), b = findRoot(parent, it->second);
-                if (a != b) parent[a] = b;
+                if (a != b)
+                    parent[a] = b;
             }
         }
         base += (size_t)n;
@@ -151,17 +183,24 @@ std::string FindTopologyProblem(int numVertices, std::vector<int> const& faceSiz
 
 void ValidateControlMesh(ControlMesh const& mesh) {
     std::string const& name = mesh.name.empty() ? std::string("mesh") : mesh.name;
-    if (mesh.numVertices <= 0) throw Error(name, 0, "mesh has no vertices");
-    if (mesh.faceSizes.empty()) throw Error(name, 0, "mesh has no faces");
+    if (mesh.numVertices <= 0)
+        throw Error(name, 0, "mesh has no vertices");
+    if (mesh.faceSizes.empty())
+        throw Error(name, 0, "mesh has no faces");
     if (mesh.positions.size() != 3 * (size_t)mesh.numVertices)
         throw Error(name, 0,
                     "positions has " + std::to_string(mesh.positions.size()) +
                         " values, expected 3 per vertex (" +
                         std::to_string(3 * (size_t)mesh.numVertices) + ")");
-    for (size_t i = 0; i < mesh.positions.size(); ++i)
+    for (size_t i = 0; i < mesh.positions.size(); ++i) {
         if (!std::isfinite(mesh.positions[i]))
             throw Error(name, 0,
                         "vertex " + std::to_string(i / 3) + " has a non-finite coordinate");
+        if (std::fabs(mesh.positions[i]) > ControlMesh::kMaxCoordinate)
+            throw Error(name, 0,
+                        "vertex " + std::to_string(i / 3) +
+                            " has a coordinate above 1e30 in magnitude (not supported)");
+    }
     int where = -1;
     std::string problem =
         internal::FindTopologyProblem(mesh.numVertices, mesh.faceSizes, mesh.faceVertices, &where);
@@ -178,9 +217,11 @@ void ValidateControlMesh(ControlMesh const& mesh) {
         if (v < 0 || v >= mesh.numVertices)
             throw Error(name, 0, "corner vertex " + std::to_string(v) + " out of range");
     for (float s : mesh.creaseSharpness)
-        if (!std::isfinite(s) || s < 0.0f) throw Error(name, 0, "crease sharpness must be >= 0");
+        if (!std::isfinite(s) || s < 0.0f)
+            throw Error(name, 0, "crease sharpness must be >= 0");
     for (float s : mesh.cornerSharpness)
-        if (!std::isfinite(s) || s < 0.0f) throw Error(name, 0, "corner sharpness must be >= 0");
+        if (!std::isfinite(s) || s < 0.0f)
+            throw Error(name, 0, "corner sharpness must be >= 0");
 }
 
 }  // namespace far_polar

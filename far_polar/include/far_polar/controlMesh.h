@@ -27,6 +27,10 @@ struct ControlMesh {
     std::vector<double> positions;       ///< 3 * numVertices coordinates (x, y, z)
     std::string name;                    ///< used in messages (the file path when read)
 
+    /// Largest coordinate magnitude accepted: far_polar forms products of up
+    /// to four coordinates (curvature at the poles), which stay finite below it.
+    static constexpr double kMaxCoordinate = 1e30;
+
     /// Sdc options passed unchanged to Far. Default as OpenSubdiv's regression
     /// shape utilities: boundary interpolation edge-only.
     OpenSubdiv::Sdc::Options sdcOptions = DefaultSdcOptions();
@@ -42,9 +46,11 @@ struct ControlMesh {
 };
 
 /// \brief Checks a mesh given through the API: sizes agree, indices in range,
-/// faces have >= 3 distinct vertices, coordinates finite, sharpness finite and
-/// >= 0, and the mesh is manifold (each edge in at most two faces, consistently
-/// oriented, no bowtie vertices).
+/// faces have >= 3 distinct vertices, coordinates finite and at most
+/// ControlMesh::kMaxCoordinate in magnitude, sharpness finite and >= 0, face
+/// sizes and vertex valences within OpenSubdiv's limit (65535), and the mesh is
+/// manifold (each edge in at most two faces, consistently oriented, no bowtie
+/// vertices).
 ///
 /// \note Throws far_polar::Error naming the first problem found.
 void ValidateControlMesh(ControlMesh const& mesh);

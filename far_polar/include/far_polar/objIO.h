@@ -27,8 +27,21 @@ namespace far_polar {
 /// \note Throws far_polar::Error "PATH:LINE: problem" for an unreadable file,
 ///       a malformed line, an index out of range, a face with fewer than 3
 ///       (distinct) vertices, non-manifold or inconsistently oriented edges,
-///       bowtie vertices, and NaN or Inf coordinates.
+///       bowtie vertices, NaN or Inf coordinates, coordinates above
+///       ControlMesh::kMaxCoordinate in magnitude, vertex valences or face
+///       sizes above OpenSubdiv's limit (65535), binary data (NUL or control
+///       bytes) and lines longer than 1 MiB. `l` and `p` elements and vertices
+///       in no face are kept out of / in the mesh as they are and listed in
+///       \p warnings.
 ControlMesh ReadObj(std::string const& path, std::vector<std::string>* warnings = nullptr);
+
+/// \brief As ReadObj(), from OBJ text held in memory (no file is opened).
+///
+/// @param[in]  text      the OBJ contents (may hold any bytes; NUL is an error)
+/// @param[in]  name      used as the path in messages and as ControlMesh::name
+/// @param[out] warnings  as ReadObj()
+ControlMesh ReadObjFromString(std::string const& text, std::string const& name = "<string>",
+                              std::vector<std::string>* warnings = nullptr);
 
 /// \brief Writes positions (3 doubles per vertex, "%.17g") and faces as OBJ,
 /// atomically (a temporary file renamed over \p path).
