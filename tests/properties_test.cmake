@@ -1,0 +1,1 @@
+add_dependencies(properties_test polar_refine)
