@@ -34,8 +34,10 @@ struct FarResult {
     std::vector<int> numFaces;                   ///< per level
 };
 
-/// Far's own multi-level uniform Catmull-Clark refinement to \p level.
-inline FarResult FarRefine(ControlMesh const& m, int level) {
+/// Far's own refiner for \p m, refined uniformly to \p level (full topology
+/// in the last level, so that PrimvarRefiner::Limit may run on it).
+inline std::unique_ptr<OpenSubdiv::Far::TopologyRefiner> FarRefiner(ControlMesh const& m,
+                                                                    int level) {
     namespace Far = OpenSubdiv::Far;
     Far::TopologyDescriptor d;
     d.numVertices = m.numVertices;
@@ -54,6 +56,13 @@ inline FarResult FarRefine(ControlMesh const& m, int level) {
     Far::TopologyRefiner::UniformOptions uo(level);
     uo.fullTopologyInLastLevel = true;
     r->RefineUniform(uo);
+    return r;
+}
+
+/// Far's own multi-level uniform Catmull-Clark refinement to \p level.
+inline FarResult FarRefine(ControlMesh const& m, int level) {
+    namespace Far = OpenSubdiv::Far;
+    std::unique_ptr<Far::TopologyRefiner> r = FarRefiner(m, level);
     FarResult out;
     std::vector<Point3> cur(m.numVertices);
     for (int v = 0; v < m.numVertices; ++v)

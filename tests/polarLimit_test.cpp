@@ -19,28 +19,19 @@ using namespace far_polar::test;
 
 namespace {
 
-double c(double t) { return std::cos(2.0 * M_PI * t); }
-double s(double t) { return std::sin(2.0 * M_PI * t); }
-
 using Vec3 = std::array<double, 3>;
 
 // A five-ring polar net sum_k p_k v_k of Table 1's right eigenvectors.
 ControlMesh EigenNet(int n, std::array<Vec3, 6> const& p) {
-    static const double vhat[6][6] = {{1, 1, 1, 1, 1, 1},
-                                      {0, 1, 2, 3, 4, 5},
-                                      {0, 1, 2, 3, 4, 5},
-                                      {-1.0 / 3, 2.0 / 3, 11.0 / 3, 26.0 / 3, 47.0 / 3, 74.0 / 3},
-                                      {0, 2.0 / 3, 11.0 / 3, 26.0 / 3, 47.0 / 3, 74.0 / 3},
-                                      {0, 2.0 / 3, 11.0 / 3, 26.0 / 3, 47.0 / 3, 74.0 / 3}};
+    auto const& vhat = Table1RightEigenvectors();
     ControlMesh m = FlatCap(n, 5);
     for (int i = 0; i <= 5; ++i)
         for (int j = 0; j < (i == 0 ? 1 : n); ++j) {
             double t = double(j) / n;
-            double op[6] = {1, c(t), s(t), 1, c(2 * t), s(2 * t)};
             int v = i == 0 ? 0 : 1 + (i - 1) * n + j;
             for (int a = 0; a < 3; ++a) {
                 double x = 0.0;
-                for (int k = 0; k < 6; ++k) x += p[k][a] * vhat[k][i] * op[k];
+                for (int k = 0; k < 6; ++k) x += p[k][a] * vhat[k][i] * Table1Op(k, t);
                 m.positions[3 * v + a] = x;
             }
         }
@@ -146,20 +137,7 @@ TEST(VertexLimits, RegularLimitsEqualFarsLimitMasks) {
     EXPECT_GT(bicubic, 100);
     // Far: refine to level 2 and take limits there.
     FarResult far = FarRefine(m, 2);
-    Far::TopologyDescriptor d;  // (same descriptor as FarRefine, for the limit call)
-    d.numVertices = m.numVertices;
-    d.numFaces = m.GetNumFaces();
-    d.numVertsPerFace = m.faceSizes.data();
-    d.vertIndicesPerFace = m.faceVertices.data();
-    d.numCreases = (int)m.creaseSharpness.size();
-    d.creaseVertexIndexPairs = m.creaseVertexPairs.data();
-    d.creaseWeights = m.creaseSharpness.data();
-    using Factory = Far::TopologyRefinerFactory<Far::TopologyDescriptor>;
-    std::unique_ptr<Far::TopologyRefiner> fr(
-        Factory::Create(d, Factory::Options(OpenSubdiv::Sdc::SCHEME_CATMARK, m.sdcOptions)));
-    Far::TopologyRefiner::UniformOptions uo(2);
-    uo.fullTopologyInLastLevel = true;
-    fr->RefineUniform(uo);
+    std::unique_ptr<Far::TopologyRefiner> fr = FarRefiner(m, 2);
     std::vector<Point3> src(far.positions[2].size() / 3), pos(src.size()), t1(src.size()), t2(src.size());
     for (size_t v = 0; v < src.size(); ++v)
         for (int a = 0; a < 3; ++a) src[v].p[a] = far.positions[2][3 * v + a];

@@ -5,6 +5,8 @@
 //
 #include "far_polar/polarScheme.h"
 
+#include "testUtils.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -14,7 +16,6 @@ using namespace far_polar;
 
 namespace {
 double c(double t) { return std::cos(2.0 * M_PI * t); }
-double s(double t) { return std::sin(2.0 * M_PI * t); }
 
 // Evaluates a Fourier row on a scalar 1-link directly (moments by their definition).
 double applyRow(FourierRow const& r, double q00, std::vector<double> const& link) {
@@ -120,13 +121,12 @@ namespace {
 // Table 1's right eigenvectors v_k restricted to links 0 and 1 (what p0..p5
 // read): (v_k)_{ij} = (v^_k)_i op_k(j/n).
 void table1Net(int k, int n, double* pole, std::vector<double>& link) {
-    static const double vhat[6][2] = {{1, 1},           {0, 1},          {0, 1},
-                                      {-1.0 / 3, 2.0 / 3}, {0, 2.0 / 3}, {0, 2.0 / 3}};
+    auto const& vhat = test::Table1RightEigenvectors();
     *pole = vhat[k][0];
     link.resize(n);
     for (int j = 0; j < n; ++j) {
         double t = double(j) / n;
-        double op = k == 0 || k == 3 ? 1.0 : k == 1 ? c(t) : k == 2 ? s(t) : k == 4 ? c(2 * t) : s(2 * t);
+        double op = test::Table1Op(k, t);
         link[j] = vhat[k][1] * op;
     }
 }
@@ -230,18 +230,13 @@ std::vector<double> RtsMatrix(int n) {
 
 // Table 1: right eigenvectors v_k (all six links) and left eigenvectors w_k.
 void Table1Vectors(int k, int n, std::vector<double>& v, std::vector<double>& w) {
-    static const double vhat[6][6] = {{1, 1, 1, 1, 1, 1},
-                                      {0, 1, 2, 3, 4, 5},
-                                      {0, 1, 2, 3, 4, 5},
-                                      {-1.0 / 3, 2.0 / 3, 11.0 / 3, 26.0 / 3, 47.0 / 3, 74.0 / 3},
-                                      {0, 2.0 / 3, 11.0 / 3, 26.0 / 3, 47.0 / 3, 74.0 / 3},
-                                      {0, 2.0 / 3, 11.0 / 3, 26.0 / 3, 47.0 / 3, 74.0 / 3}};
+    auto const& vhat = test::Table1RightEigenvectors();
     static const double what[6][2] = {{2.0 / 3, 1.0 / 3}, {0, 2}, {0, 2}, {-1, 1}, {0, 3}, {0, 3}};
     v.assign(6 * n, 0.0);
     w.assign(6 * n, 0.0);
     for (int j = 0; j < n; ++j) {
         double t = double(j) / n;
-        double op = k == 0 || k == 3 ? 1.0 : k == 1 ? c(t) : k == 2 ? s(t) : k == 4 ? c(2 * t) : s(2 * t);
+        double op = test::Table1Op(k, t);
         for (int i = 0; i < 6; ++i) v[i * n + j] = vhat[k][i] * op;
         for (int i = 0; i < 2; ++i) w[i * n + j] = what[k][i] * op / n;
     }

@@ -236,3 +236,30 @@ TEST(PoleLimitStencils, MatchTheClosedFormJets) {
             EXPECT_NEAR(dvv[p].p[c], jets[p].dvv[c], 1e-12);
         }
 }
+
+TEST(PoleLimitStencils, VertexLimitRowsBecomeAFarLimitTable) {
+    // More rows than source columns (every level-1 vertex over S_1): the Far
+    // limit table must hold exactly the rows given.
+    ControlMesh m = LoadShape("catmark_bishop.obj");
+    PolarRefiner r(m);
+    r.RefineUniform(1);
+    LimitRows rows = CreateLimitRows(r, 1);
+    auto table = PolarStencilTableFactoryReal<double>::FromLimitRows(rows.position, rows.du, rows.dv,
+                                                                     rows.duu, rows.duv, rows.dvv);
+    ASSERT_GT(table->GetNumStencils(), table->GetNumControlVertices() / 2);
+    ASSERT_EQ(table->GetNumStencils(), r.GetLevel(1).numVertices);
+    std::vector<double> ext = RefineExtended(r, m.positions, 1);
+    std::vector<Point3> src(ext.size() / 3), pos(table->GetNumStencils()), du(pos.size()), dv(pos.size());
+    for (size_t i = 0; i < src.size(); ++i)
+        for (int c = 0; c < 3; ++c) src[i].p[c] = ext[3 * i + c];
+    table->UpdateValues(src, pos);
+    table->UpdateDerivs(src, du, dv);
+    VertexLimits lim = EvaluateLimits(rows, ext);
+    for (size_t v = 0; v < pos.size(); ++v) {
+        for (int c = 0; c < 3; ++c) ASSERT_NEAR(pos[v].p[c], lim.position[3 * v + c], 1e-12) << v;
+        PoleJet::Vec3 a{du[v].p[0], du[v].p[1], du[v].p[2]}, b{dv[v].p[0], dv[v].p[1], dv[v].p[2]};
+        PoleJet::Vec3 n{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+        double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+        for (int c = 0; c < 3; ++c) ASSERT_NEAR(n[c] / len, lim.normal[3 * v + c], 1e-9) << v;
+    }
+}

@@ -61,6 +61,31 @@ inline ControlMesh FlatCap(int n, int rings = 4) {
     return PolarCap(n, rings, [](double, double) { return 0.0; });
 }
 
+/// Table 1's radial right eigenvectors v^_k (links 0..5), k = 0..5.
+inline std::array<std::array<double, 6>, 6> const& Table1RightEigenvectors() {
+    static const std::array<std::array<double, 6>, 6> v = {{
+        {1, 1, 1, 1, 1, 1},
+        {0, 1, 2, 3, 4, 5},
+        {0, 1, 2, 3, 4, 5},
+        {-1.0 / 3, 2.0 / 3, 11.0 / 3, 26.0 / 3, 47.0 / 3, 74.0 / 3},
+        {0, 2.0 / 3, 11.0 / 3, 26.0 / 3, 47.0 / 3, 74.0 / 3},
+        {0, 2.0 / 3, 11.0 / 3, 26.0 / 3, 47.0 / 3, 74.0 / 3},
+    }};
+    return v;
+}
+
+/// op_k(t) of eq. (14): (1, c_t, s_t, 1, c_2t, s_2t) for k = 0..5.
+inline double Table1Op(int k, double t) {
+    double a = 2.0 * M_PI * t;
+    switch (k) {
+        case 1: return std::cos(a);
+        case 2: return std::sin(a);
+        case 4: return std::cos(2 * a);
+        case 5: return std::sin(2 * a);
+        default: return 1.0;
+    }
+}
+
 /// Max |a - b| over two equally long arrays.
 inline double MaxAbsDiff(std::vector<double> const& a, std::vector<double> const& b) {
     double d = 0.0;

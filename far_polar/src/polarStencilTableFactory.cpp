@@ -50,7 +50,9 @@ public:
                            std::vector<double> const& duv, std::vector<double> const& dvv)
         : Base(v.numColumns, std::vector<int>(v.offsets.begin(), v.offsets.end() - 1), sizesOf(v),
                v.indices, cast(v.weights), cast(du), cast(dv), cast(duu), cast(duv), cast(dvv),
-               /*includeCoarseVerts=*/true, /*firstOffset=*/0) {}
+               // Far's "include coarse verts" copy wraps around after
+               // numControlVerts rows; plain copying is what these rows need.
+               /*includeCoarseVerts=*/false, /*firstOffset=*/0) {}
 };
 
 }  // namespace
