@@ -171,3 +171,74 @@ TEST(VertexLimits, RegularLimitsEqualFarsLimitMasks) {
     EXPECT_LE(worstPos, 1e-12);
     EXPECT_LE(worstNormal, 1e-9);
 }
+
+TEST(VertexLimits, OneLinkLimitsAreOneStepThenTheBicubicRule) {
+    // Section 7, done the long way: refine once more, then the bi-3 knot rule
+    // on the refined 3x3 grid (1-, 2-, 3-link at j-1, j, j+1) of the 2-link
+    // point j = 2h that the 1-link vertex h became.
+    ControlMesh m = PolarCap(7, 4, [](double r, double t) {
+        return 0.2 * r * r + 0.1 * r * std::cos(t) + 0.03 * r * r * std::sin(2 * t);
+    });
+    for (bool uniform : {true, false}) {
+        PolarRefiner::Options o;
+        o.uniformFirstStep = uniform;
+        PolarRefiner r(m, o);
+        r.RefineUniform(3);
+        for (int L = 0; L <= 2; ++L) {
+            VertexLimits lim = LimitsAt(r, m, L);
+            std::vector<double> next = RefinePositions(r, m.positions, L + 1);
+            PolarConfig const& cfg = r.GetLevel(L).poles[0];
+            PolarConfig const& nc = r.GetLevel(L + 1).poles[0];
+            // the refined 3-link: radial neighbours of the refined 2-link
+            PolarLevel const& NL = r.GetLevel(L + 1);
+            int N = nc.GetValence();
+            std::vector<int> link3(N, -1);
+            for (int f = 0, base = 0; f < NL.GetNumFaces(); base += NL.faceSizes[f++]) {
+                if (NL.faceSizes[f] != 4) continue;
+                for (int j = 0; j < N; ++j)
+                    for (int k = 0; k < 4; ++k)
+                        if (NL.faceVertices[base + k] == nc.link2[j]) {
+                            int a = NL.faceVertices[base + (k + 1) % 4], b = NL.faceVertices[base + (k + 3) % 4];
+                            bool aIn = std::find(nc.link1.begin(), nc.link1.end(), a) != nc.link1.end() ||
+                                       std::find(nc.link2.begin(), nc.link2.end(), a) != nc.link2.end();
+                            bool bIn = std::find(nc.link1.begin(), nc.link1.end(), b) != nc.link1.end() ||
+                                       std::find(nc.link2.begin(), nc.link2.end(), b) != nc.link2.end();
+                            if (!aIn) link3[j] = a;
+                            if (!bIn) link3[j] = b;
+                        }
+            }
+            for (int h = 0; h < cfg.GetValence(); ++h) {
+                int j = 2 * h;
+                const double B[3] = {1 / 6.0, 4 / 6.0, 1 / 6.0}, D[3] = {-0.5, 0, 0.5};
+                const double DD[3] = {1, -2, 1};
+                Vec3 x{}, du{}, dv{}, duu{}, duv{}, dvv{};
+                for (int i = 0; i < 3; ++i)
+                    for (int k = 0; k < 3; ++k) {
+                        int jj = (j + k - 1 + N) % N;
+                        int v = i == 0 ? nc.link1[jj] : i == 1 ? nc.link2[jj] : link3[jj];
+                        ASSERT_GE(v, 0);
+                        for (int a = 0; a < 3; ++a) {
+                            double p = next[3 * v + a];
+                            x[a] += B[i] * B[k] * p;
+                            du[a] += D[i] * B[k] * p;
+                            dv[a] += B[i] * D[k] * p;
+                            duu[a] += DD[i] * B[k] * p;
+                            duv[a] += D[i] * D[k] * p;
+                            dvv[a] += B[i] * DD[k] * p;
+                        }
+                    }
+                double K, H;
+                Vec3 n;
+                ASSERT_TRUE(CurvatureFromDerivatives(du, dv, duu, duv, dvv, &K, &H, &n));
+                int v = cfg.link1[h];
+                EXPECT_EQ(lim.kind[v], LimitKind::Bicubic);
+                for (int a = 0; a < 3; ++a) {
+                    EXPECT_NEAR(lim.position[3 * v + a], x[a], 1e-12);
+                    EXPECT_NEAR(lim.normal[3 * v + a], n[a], 1e-10);
+                }
+                EXPECT_NEAR(lim.gaussian[v], K, 1e-9 * std::max(1.0, std::fabs(K)));
+                EXPECT_NEAR(lim.mean[v], H, 1e-9 * std::max(1.0, std::fabs(H)));
+            }
+        }
+    }
+}

@@ -10,6 +10,7 @@
 
 #include "far_polar/error.h"
 #include "farLevel.h"
+#include "polarRows.h"
 
 #include <array>
 #include <cmath>
@@ -90,91 +91,207 @@ bool regularGrid(Far::TopologyLevel const& L, int c, int grid[3][3]) {
 
 }  // namespace
 
+namespace {
+
+// Records only the rows of PrimvarRefiner::Limit that are asked for (Limit
+// writes every vertex of the level; rows never refer to other rows).
+class SelectedRows {
+public:
+    struct Src {
+        int index;
+    };
+    struct SrcArray {
+        Src operator[](int i) const { return Src{i}; }
+    };
+    struct Row {
+        SelectedRows* rec;
+        int row;
+        void Clear() { rec->_current = rec->_wanted[row] ? row : -1; }
+        void AddWithWeight(Src const& s, double w) {
+            if (rec->_current == row) rec->_rows[row].push_back({s.index, w});
+        }
+    };
+    struct RowArray {
+        SelectedRows* rec;
+        Row operator[](int i) { return Row{rec, i}; }
+    };
+    explicit SelectedRows(std::vector<uint8_t> const& wanted)
+        : _wanted(wanted), _rows(wanted.size()) {}
+    RowArray Rows() { return RowArray{this}; }
+    std::vector<std::pair<int, double>> const& Get(int r) const { return _rows[r]; }
+
+private:
+    std::vector<uint8_t> const& _wanted;
+    std::vector<std::vector<std::pair<int, double>>> _rows;
+    int _current = -1;
+};
+
+// Far's Catmull-Clark limit masks (position, two tangents) of the vertices
+// flagged in \p wanted, as rows over the level's extended space. Taken at the
+// level itself when its faces around those vertices are quads (every level
+// after the first); on the control mesh, whose faces may be any polygon, at
+// the child vertices one Far step later, composed with that step.
+void catmarkLimitRows(PolarRefiner const& refiner, int level, std::vector<uint8_t> const& wanted,
+                      std::vector<Row6>& out) {
+    PolarLevel const& cur = refiner.GetLevel(level);
+    ControlMesh const& mesh = refiner.GetControlMesh();
+    bool anyWanted = false;
+    for (uint8_t w : wanted) anyWanted |= w != 0;
+    if (!anyWanted) return;
+    if (level > 0) {
+        auto far = internal::CreateFarRefiner(cur, mesh.sdcOptions, mesh.name);
+        SelectedRows pos(wanted), t1(wanted), t2(wanted);
+        auto p = pos.Rows();
+        auto a = t1.Rows();
+        auto b = t2.Rows();
+        Far::PrimvarRefinerReal<double>(*far).Limit(SelectedRows::SrcArray{}, p, a, b);
+        for (int v = 0; v < cur.numVertices; ++v) {
+            if (!wanted[v]) continue;
+            for (auto const& e : pos.Get(v)) out[v].add(e.first, {e.second, 0, 0, 0, 0, 0});
+            for (auto const& e : t1.Get(v)) out[v].add(e.first, {0, e.second, 0, 0, 0, 0});
+            for (auto const& e : t2.Get(v)) out[v].add(e.first, {0, 0, e.second, 0, 0, 0});
+        }
+        return;
+    }
+    bool uniform2Link = refiner.GetOptions().uniformFirstStep;
+    internal::StepResult step = internal::StepLevel(cur, mesh.sdcOptions, mesh.name, uniform2Link);
+    Far::TopologyLevel const& L0 = step.refiner->GetLevel(0);
+    std::vector<uint8_t> childWanted(step.refiner->GetLevel(1).GetNumVertices(), 0);
+    for (int v = 0; v < cur.numVertices; ++v)
+        if (wanted[v]) childWanted[L0.GetVertexChildVertex(v)] = 1;
+    SelectedRows pos(childWanted), t1(childWanted), t2(childWanted);
+    auto p = pos.Rows();
+    auto a = t1.Rows();
+    auto b = t2.Rows();
+    Far::PrimvarRefinerReal<double>(*step.refiner).Limit(SelectedRows::SrcArray{}, p, a, b);
+    SparseRows const& op = step.op;
+    for (int v = 0; v < cur.numVertices; ++v) {
+        if (!wanted[v]) continue;
+        int c = L0.GetVertexChildVertex(v);
+        int which = 0;
+        for (SelectedRows const* rec : {&pos, &t1, &t2}) {
+            for (auto const& e : rec->Get(c))
+                for (int k = op.offsets[e.first]; k < op.offsets[e.first + 1]; ++k) {
+                    std::array<double, 6> w{};
+                    w[which] = e.second * op.weights[k];
+                    out[v].add(op.indices[k], w);
+                }
+            ++which;
+        }
+    }
+}
+
+}  // namespace
+
 LimitRows CreateLimitRows(PolarRefiner const& refiner, int level) {
     FAR_POLAR_CHECK(level >= 0 && level <= refiner.GetMaxLevel(), "CreateLimitRows: refine first");
     PolarLevel const& cur = refiner.GetLevel(level);
+    ControlMesh const& mesh = refiner.GetControlMesh();
+    int nv = cur.numVertices;
     bool uniform2Link = refiner.GetOptions().uniformFirstStep && level == 0;
-    internal::StepResult step = internal::StepLevel(cur, refiner.GetControlMesh().sdcOptions,
-                                                    refiner.GetControlMesh().name, uniform2Link);
-    Far::TopologyLevel const& L0 = step.refiner->GetLevel(0);
-    Far::TopologyLevel const& L1 = step.refiner->GetLevel(1);
-    int nv = cur.numVertices, V1 = L1.GetNumVertices();
 
-    // Far's limit masks on the once-refined level (Catmull-Clark topology;
-    // only rows whose one-ring the fan split does not touch are used).
-    internal::RowRecorder pos(V1, V1), tan1(V1, V1), tan2(V1, V1);
-    {
-        Far::PrimvarRefinerReal<double> primvar(*step.refiner);
-        internal::RowRecorder::SrcArray src;
-        auto p = pos.Rows();
-        auto t1 = tan1.Rows();
-        auto t2 = tan2.Rows();
-        primvar.Limit(src, p, t1, t2);
-        pos.Finish();
-        tan1.Finish();
-        tan2.Finish();
+    // Role of each vertex in a configuration.
+    std::vector<int> poleOf(nv, -1), linkConfig(nv, -1), linkIndex(nv, -1);
+    for (size_t c = 0; c < cur.poles.size(); ++c) {
+        PolarConfig const& cfg = cur.poles[c];
+        poleOf[cfg.pole] = (int)c;
+        for (int h = 0; h < cfg.GetValence(); ++h) {
+            linkConfig[cfg.link1[h]] = (int)c;
+            linkIndex[cfg.link1[h]] = h;
+        }
     }
-
-    std::vector<int> poleOf(nv, -1);
-    for (size_t c = 0; c < cur.poles.size(); ++c) poleOf[cur.poles[c].pole] = (int)c;
 
     LimitRows out;
     out.kind.resize(nv);
-    // Rows over S_{L+1}, six weights each, then composed with the step's operator.
-    std::array<SparseRows, 6> rows;
-    for (auto& r : rows) r.numColumns = step.next.GetExtendedSize();
-    Row6 row;
+    std::vector<Row6> rows(nv);
+    std::vector<uint8_t> catmark(nv, 0);
+    auto far = internal::CreateFarRefiner(cur, mesh.sdcOptions, mesh.name);
+    Far::TopologyLevel const& L = far->GetLevel(0);
+    // Derivatives are taken in the parameter of level L+1: a level-L bi-3
+    // evaluation scales by 1/2 per derivative order.
+    const double s1 = 0.5, s2 = 0.25;
     for (int v = 0; v < nv; ++v) {
-        row.idx.clear();
-        row.w.clear();
-        int c = L0.GetVertexChildVertex(v);
+        Row6& row = rows[v];
         int grid[3][3];
         if (poleOf[v] >= 0) {
-            // Eq. (32) with the eigencoefficients of level L+1.
+            // Eq. (32) from the level-L eigencoefficients; p_k of level L+1 are
+            // p_k / 2 (k = 1, 2) and p_k / 4 (k = 3, 4, 5) (Lemma 5).
             out.kind[v] = LimitKind::Pole;
             int p = poleOf[v];
             std::array<FourierRow, 6> e;
             for (int k = 0; k < 6; ++k) e[k] = PoleJet::EigenRow(k);
-            auto jetOf = [&](auto get) {
+            auto jet = [&](auto get) {
                 return std::array<double, 6>{get(0),
-                                             get(1),
-                                             get(2),
-                                             2.0 * (get(3) + get(4)),
-                                             2.0 * get(5),
-                                             2.0 * (get(3) - get(4))};
+                                             s1 * get(1),
+                                             s1 * get(2),
+                                             s2 * 2.0 * (get(3) + get(4)),
+                                             s2 * 2.0 * get(5),
+                                             s2 * 2.0 * (get(3) - get(4))};
             };
-            row.add(step.next.poles[p].pole, jetOf([&](int k) { return e[k].pole; }));
+            row.add(cur.poles[p].pole, jet([&](int k) { return e[k].pole; }));
             for (int m = 0; m < kNumMoments; ++m)
-                row.add(step.next.GetMomentIndex(p, m),
-                        jetOf([&](int k) { return e[k].moment[m]; }));
-        } else if (regularGrid(L1, c, grid)) {
+                row.add(cur.GetMomentIndex(p, m), jet([&](int k) { return e[k].moment[m]; }));
+        } else if (linkConfig[v] >= 0) {
+            // Section 7: subdivide once, then the bi-3 rule at the knot-line
+            // crossing of the refined 2-link point j = 2h. Its 3x3 grid is
+            // (radially) the refined 1-, 2- and 3-link at j-1, j, j+1; u runs
+            // outwards, v along the links in the fan's winding.
+            out.kind[v] = LimitKind::Bicubic;
+            int c = linkConfig[v];
+            PolarConfig const& cfg = cur.poles[c];
+            int N = 2 * cfg.GetValence(), j = 2 * linkIndex[v];
+            int base = cur.GetMomentIndex(c, 0);
+            for (int i = 0; i < 3; ++i)
+                for (int k = 0; k < 3; ++k) {
+                    std::array<double, 6> w = {kB[i] * kB[k],  kB1[i] * kB[k], kB[i] * kB1[k],
+                                               kB2[i] * kB[k], kB1[i] * kB1[k], kB[i] * kB2[k]};
+                    int jj = (j + k - 1 + N) % N;
+                    auto add = [&](int col, double x) {
+                        std::array<double, 6> y;
+                        for (int q = 0; q < 6; ++q) y[q] = w[q] * x;
+                        row.add(col, y);
+                    };
+                    if (i == 0)
+                        internal::AddPolarRow(add, cfg, base, internal::PolarRowKind::Link1, jj,
+                                              uniform2Link);
+                    else if (i == 1)
+                        internal::AddPolarRow(add, cfg, base, internal::PolarRowKind::Link2, jj,
+                                              uniform2Link);
+                    else
+                        internal::AddThreeLinkRow(add, cfg, jj);
+                }
+        } else if (regularGrid(L, v, grid)) {
+            // Interior, smooth, 4-valent with four quads: one step refines its
+            // 3x3 grid by the uniform rules into a grid of regular patches, and
+            // the knot evaluation is the same on both grids.
             out.kind[v] = LimitKind::Bicubic;
             for (int i = 0; i < 3; ++i)
-                for (int j = 0; j < 3; ++j)
-                    row.add(grid[i][j], {kB[i] * kB[j], kB1[i] * kB[j], kB[i] * kB1[j],
-                                         kB2[i] * kB[j], kB1[i] * kB1[j], kB[i] * kB2[j]});
+                for (int k = 0; k < 3; ++k)
+                    row.add(grid[i][k], {kB[i] * kB[k], s1 * kB1[i] * kB[k], s1 * kB[i] * kB1[k],
+                                         s2 * kB2[i] * kB[k], s2 * kB1[i] * kB1[k],
+                                         s2 * kB[i] * kB2[k]});
         } else {
             out.kind[v] = LimitKind::Catmark;
-            for (int k = 0; k < pos.Size(c); ++k)
-                row.add(pos.Indices(c)[k], {pos.Weights(c)[k], 0, 0, 0, 0, 0});
-            for (int k = 0; k < tan1.Size(c); ++k)
-                row.add(tan1.Indices(c)[k], {0, tan1.Weights(c)[k], 0, 0, 0, 0});
-            for (int k = 0; k < tan2.Size(c); ++k)
-                row.add(tan2.Indices(c)[k], {0, 0, tan2.Weights(c)[k], 0, 0, 0});
-        }
-        for (int k = 0; k < 6; ++k) {
-            for (size_t i = 0; i < row.idx.size(); ++i) rows[k].Add(row.idx[i], row.w[i][k]);
-            rows[k].EndRow();
+            catmark[v] = 1;
         }
     }
-    std::array<SparseRows, 6> composed;
-    for (int k = 0; k < 6; ++k) composed[k] = Compose(rows[k], step.op, -1.0);  // keep zeros
-    out.position = std::move(composed[0]);
-    out.du = std::move(composed[1].weights);
-    out.dv = std::move(composed[2].weights);
-    out.duu = std::move(composed[3].weights);
-    out.duv = std::move(composed[4].weights);
-    out.dvv = std::move(composed[5].weights);
+    far.reset();
+    catmarkLimitRows(refiner, level, catmark, rows);
+
+    for (auto* a : {&out.du, &out.dv, &out.duu, &out.duv, &out.dvv}) a->clear();
+    out.position.numColumns = cur.GetExtendedSize();
+    for (int v = 0; v < nv; ++v) {
+        for (size_t i = 0; i < rows[v].idx.size(); ++i) {
+            auto const& w = rows[v].w[i];
+            out.position.Add(rows[v].idx[i], w[0]);
+            out.du.push_back(w[1]);
+            out.dv.push_back(w[2]);
+            out.duu.push_back(w[3]);
+            out.duv.push_back(w[4]);
+            out.dvv.push_back(w[5]);
+        }
+        out.position.EndRow();
+    }
     return out;
 }
 

@@ -18,6 +18,7 @@
 #include "far_polar/error.h"
 #include "far_polar/polarScheme.h"
 #include "farLevel.h"
+#include "polarRows.h"
 
 #include <algorithm>
 #include <cmath>
@@ -276,16 +277,6 @@ void PolarRefiner::RefineUniform(int level) {
     while (GetMaxLevel() < level) refineOneLevel();
 }
 
-namespace {
-
-void addFourier(SparseRows& rows, FourierRow const& r, int pole, int momentBase, double scale = 1.0) {
-    if (r.pole != 0.0) rows.Add(pole, scale * r.pole);
-    for (int k = 0; k < kNumMoments; ++k)
-        if (r.moment[k] != 0.0) rows.Add(momentBase + k, scale * r.moment[k]);
-}
-
-}  // namespace
-
 void PolarRefiner::refineOneLevel() {
     int m = GetMaxLevel();
     bool uniform2Link = _options.uniformFirstStep && m == 0;
@@ -375,44 +366,16 @@ StepResult StepLevel(PolarLevel const& cur, Sdc::Options const& sdc, std::string
             op.EndRow();
             continue;
         }
-        PolarConfig const& cfg = cur.poles[pr.config];
-        int n = cfg.GetValence();
-        int moments = cur.GetMomentIndex(pr.config, 0);
-        if (pr.kind == 0) {
-            addFourier(op, PolarScheme::PoleRule(), cfg.pole, moments);  // rule (1)
-        } else if (pr.kind == 1) {
-            addFourier(op, PolarScheme::LinkRule(n, pr.j), cfg.pole, moments);  // rule (2)
-        } else {
-            // Rule (3): 11/12 q~_1j + 1/12 q~_2j + sum_h d_{h-j/2} q_1h, with
-            // q~ the periodic cubic B-spline refinement of eq. (5); or, in the
-            // first step with Options::uniformFirstStep, the uniform bi-3 rule
-            // 1/8 q_00 + 6/8 q~_1j + 1/8 q~_2j (section 6).
-            int h = pr.j / 2;
-            double w1 = uniform2Link ? 0.75 : 11.0 / 12.0;
-            double w2 = uniform2Link ? 0.125 : 1.0 / 12.0;
-            auto spline = [&](std::vector<int> const& link, double w) {
-                if (pr.j % 2 == 0) {
-                    op.Add(link[(h + n - 1) % n], w * 0.125);
-                    op.Add(link[h], w * 0.75);
-                    op.Add(link[(h + 1) % n], w * 0.125);
-                } else {
-                    op.Add(link[h], w * 0.5);
-                    op.Add(link[(h + 1) % n], w * 0.5);
-                }
-            };
-            spline(cfg.link1, w1);
-            spline(cfg.link2, w2);
-            if (uniform2Link)
-                op.Add(cfg.pole, 0.125);
-            else
-                addFourier(op, PolarScheme::TwoLinkFourierTerm(n, pr.j), cfg.pole, moments);
-        }
+        auto add = [&op](int col, double w) { op.Add(col, w); };
+        AddPolarRow(add, cur.poles[pr.config], cur.GetMomentIndex(pr.config, 0),
+                    PolarRowKind(pr.kind), pr.j, uniform2Link);
         op.EndRow();
     }
     for (size_t c = 0; c < cur.poles.size(); ++c)
         for (int k = 0; k < kNumMoments; ++k) {
-            addFourier(op, PolarScheme::RefinedMoment(Moment(k)), cur.poles[c].pole,
-                       cur.GetMomentIndex((int)c, 0));
+            AddFourierRow([&op](int col, double w) { op.Add(col, w); },
+                          PolarScheme::RefinedMoment(Moment(k)), cur.poles[c].pole,
+                          cur.GetMomentIndex((int)c, 0));
             op.EndRow();
         }
 
