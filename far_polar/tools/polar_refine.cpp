@@ -192,7 +192,10 @@ int main(int argc, char** argv) {
         fail("--stencils and --out name the same file");
 
     try {
-        ControlMesh mesh = ReadObj(in);
+        std::vector<std::string> warnings;
+        ControlMesh mesh = ReadObj(in, &warnings);
+        for (std::string const& w : warnings)
+            std::fprintf(stderr, "polar_refine: warning: %s\n", w.c_str());
         PolarRefiner refiner(mesh, options);
         refiner.RefineUniform((int)level);
         PolarLevel const& L = refiner.GetLevel((int)level);
