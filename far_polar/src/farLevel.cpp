@@ -28,27 +28,5 @@ std::unique_ptr<Far::TopologyRefiner> CreateFarRefiner(PolarLevel const& level,
     return refiner;
 }
 
-void RowRecorder::close() {
-    if (_open < 0) return;
-    int r = _open;
-    _open = -1;
-    int b = _start[r], e = (int)_idx.size(), out = b;
-    for (int k = b; k < e; ++k) {
-        int c = _idx[k];
-        if (_mark[c] == r) {
-            _w[_pos[c]] += _w[k];
-        } else {
-            _mark[c] = r;
-            _pos[c] = out;
-            _idx[out] = c;
-            _w[out] = _w[k];
-            ++out;
-        }
-    }
-    _idx.resize(out);
-    _w.resize(out);
-    _size[r] = out - b;
-}
-
 }  // namespace internal
 }  // namespace far_polar

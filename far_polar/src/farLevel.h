@@ -68,7 +68,15 @@ public:
     };
 
     RowRecorder(int numRows, int numColumns)
-        : _start(numRows, -1), _size(numRows, 0), _mark(numColumns, -1), _pos(numColumns, 0) {}
+        : _start(numRows, -1), _size(numRows, 0), _mark(numColumns, -1), _pos(numColumns, 0) {
+        // Catmull-Clark rows average about 6.3 merged weights (face 4, edge 6,
+        // vertex 9 at valence 4) and rows are merged as they are recorded, so
+        // this is the whole footprint and the arrays rarely grow (growth
+        // copies them and touches twice the pages).
+        size_t expect = (size_t)numRows * 8 + 256;
+        _idx.reserve(expect);
+        _w.reserve(expect);
+    }
 
     RowArray Rows() { return RowArray{this}; }
 
@@ -84,32 +92,45 @@ private:
     void open(int r) {
         close();
         _open = r;
+        ++_generation;
         _start[r] = (int)_idx.size();
         _size[r] = 0;
     }
+    // Duplicates merge as they arrive, into the column's first entry and in
+    // arrival order: the sums of the former merge-at-close pass, bit for bit,
+    // without its second sweep over the row.
+    void put(int c, double w) {
+        if (_mark[c] == _generation) {
+            _w[_pos[c]] += w;
+        } else {
+            _mark[c] = _generation;
+            _pos[c] = (int)_idx.size();
+            _idx.push_back(c);
+            _w.push_back(w);
+        }
+    }
     void add(int r, int c, double w) {
         FAR_POLAR_CHECK(r == _open, "PrimvarRefiner wrote rows out of order");
-        _idx.push_back(c);
-        _w.push_back(w);
+        put(c, w);
     }
     void addRow(int r, int other, double w) {
         FAR_POLAR_CHECK(r == _open && other != r && _start[other] >= 0,
                         "PrimvarRefiner referred to a row not yet recorded");
         int b = _start[other], n = _size[other];
-        for (int k = 0; k < n; ++k) {
-            int c = _idx[b + k];
-            double x = _w[b + k] * w;
-            _idx.push_back(c);
-            _w.push_back(x);
-        }
+        for (int k = 0; k < n; ++k) put(_idx[b + k], _w[b + k] * w);
     }
-    void close();
+    void close() {
+        if (_open < 0) return;
+        _size[_open] = (int)_idx.size() - _start[_open];
+        _open = -1;
+    }
 
     std::vector<int> _start, _size;
     std::vector<int> _idx;
     std::vector<double> _w;
-    std::vector<int> _mark, _pos;
+    std::vector<int> _mark, _pos;  // per column: generation of its row, its entry
     int _open = -1;
+    int _generation = 0;
 };
 
 }  // namespace internal
