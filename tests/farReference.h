@@ -25,7 +25,8 @@ struct Point3 {
     double p[3];
     void Clear() { p[0] = p[1] = p[2] = 0.0; }
     void AddWithWeight(Point3 const& s, double w) {
-        for (int c = 0; c < 3; ++c) p[c] += w * s.p[c];
+        for (int c = 0; c < 3; ++c)
+            p[c] += w * s.p[c];
     }
 };
 
@@ -66,7 +67,8 @@ inline FarResult FarRefine(ControlMesh const& m, int level) {
     FarResult out;
     std::vector<Point3> cur(m.numVertices);
     for (int v = 0; v < m.numVertices; ++v)
-        for (int c = 0; c < 3; ++c) cur[v].p[c] = m.positions[3 * v + c];
+        for (int c = 0; c < 3; ++c)
+            cur[v].p[c] = m.positions[3 * v + c];
     Far::PrimvarRefinerReal<double> pr(*r);
     for (int l = 0; l <= level; ++l) {
         if (l > 0) {
@@ -76,7 +78,8 @@ inline FarResult FarRefine(ControlMesh const& m, int level) {
         }
         std::vector<double> flat(3 * cur.size());
         for (size_t v = 0; v < cur.size(); ++v)
-            for (int c = 0; c < 3; ++c) flat[3 * v + c] = cur[v].p[c];
+            for (int c = 0; c < 3; ++c)
+                flat[3 * v + c] = cur[v].p[c];
         out.positions.push_back(std::move(flat));
         out.numFaces.push_back(r->GetLevel(l).GetNumFaces());
     }
@@ -87,7 +90,8 @@ inline FarResult FarRefine(ControlMesh const& m, int level) {
 class PointIndex {
 public:
     PointIndex(std::vector<double> const& pts, double cell) : _pts(pts), _cell(cell) {
-        for (size_t i = 0; i < pts.size() / 3; ++i) _grid[key(&pts[3 * i], 0, 0, 0)].push_back((int)i);
+        for (size_t i = 0; i < pts.size() / 3; ++i)
+            _grid[key(&pts[3 * i], 0, 0, 0)].push_back((int)i);
     }
     /// Distance from \p q to the nearest point (INFINITY if none within a cell).
     double Nearest(double const* q, int* which = nullptr) const {
@@ -96,13 +100,16 @@ public:
             for (int dy = -1; dy <= 1; ++dy)
                 for (int dz = -1; dz <= 1; ++dz) {
                     auto it = _grid.find(key(q, dx, dy, dz));
-                    if (it == _grid.end()) continue;
+                    if (it == _grid.end())
+                        continue;
                     for (int i : it->second) {
                         double d = 0.0;
-                        for (int c = 0; c < 3; ++c) d = std::max(d, std::fabs(_pts[3 * i + c] - q[c]));
+                        for (int c = 0; c < 3; ++c)
+                            d = std::max(d, std::fabs(_pts[3 * i + c] - q[c]));
                         if (d < best) {
                             best = d;
-                            if (which) *which = i;
+                            if (which)
+                                *which = i;
                         }
                     }
                 }
@@ -127,7 +134,8 @@ inline double PointSetDistance(std::vector<double> const& a, std::vector<double>
                                double cell = 1e-7) {
     PointIndex index(b, cell);
     double worst = 0.0;
-    for (size_t i = 0; i < a.size() / 3; ++i) worst = std::max(worst, index.Nearest(&a[3 * i]));
+    for (size_t i = 0; i < a.size() / 3; ++i)
+        worst = std::max(worst, index.Nearest(&a[3 * i]));
     return worst;
 }
 

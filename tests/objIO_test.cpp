@@ -2,8 +2,8 @@
 // Tests of OBJ input/output (far_polar/objIO.h): the accepted forms, the
 // OpenSubdiv tags, errors that name file and line, atomic %.17g output.
 //
-#include "far_polar/error.h"
 #include "far_polar/objIO.h"
+#include "far_polar/error.h"
 
 #include "testUtils.h"
 

@@ -31,7 +31,8 @@ ControlMesh EigenNet(int n, std::array<Vec3, 6> const& p) {
             int v = i == 0 ? 0 : 1 + (i - 1) * n + j;
             for (int a = 0; a < 3; ++a) {
                 double x = 0.0;
-                for (int k = 0; k < 6; ++k) x += p[k][a] * vhat[k][i] * Table1Op(k, t);
+                for (int k = 0; k < 6; ++k)
+                    x += p[k][a] * vhat[k][i] * Table1Op(k, t);
                 m.positions[3 * v + a] = x;
             }
         }
@@ -48,7 +49,7 @@ VertexLimits LimitsAt(PolarRefiner const& r, ControlMesh const& m, int level) {
 TEST(PoleLimit, TaylorReproductionOfEigenNets) {
     // p0 anywhere, p1 = x, p2 = y, quadratic terms along z: eq. (32) says the
     // surface near the pole is z = p0z + p3 (x^2+y^2) + p4 (x^2-y^2) + 2 p5 xy.
-    std::array<Vec3, 6> p = {Vec3{0.1, -0.2, 0.3}, Vec3{1, 0, 0}, Vec3{0, 1, 0},
+    std::array<Vec3, 6> p = {Vec3{0.1, -0.2, 0.3}, Vec3{1, 0, 0},   Vec3{0, 1, 0},
                              Vec3{0, 0, 0.25},     Vec3{0, 0, 0.1}, Vec3{0, 0, -0.05}};
     for (int n : {6, 16}) {
         ControlMesh m = EigenNet(n, p);
@@ -107,9 +108,10 @@ TEST(PoleLimit, RingCurvatureConvergesToTheClosedForm) {
             eK = std::max(eK, std::fabs(lim.gaussian[v] - jet.gaussian) / std::fabs(jet.gaussian));
             eH = std::max(eH, std::fabs(lim.mean[v] - jet.mean) / std::fabs(jet.mean));
         }
-        if (L > 1) rates += " " + std::to_string(eK / prevK);
-        std::cout << "level " << L << ": relative curvature error on the 2-link K " << eK
-                  << ", H " << eH << "\n";
+        if (L > 1)
+            rates += " " + std::to_string(eK / prevK);
+        std::cout << "level " << L << ": relative curvature error on the 2-link K " << eK << ", H "
+                  << eH << "\n";
         // Asymptotically (from level 3 on, past the rings the first step and
         // the control net shape) a C^2 surface's ring curvature error is O(r):
         // a ratio of about 1/2 per level; allow up to 0.6.
@@ -126,21 +128,25 @@ TEST(PoleLimit, RingCurvatureConvergesToTheClosedForm) {
 
 TEST(VertexLimits, RegularLimitsEqualFarsLimitMasks) {
     // Without poles every vertex limit is Catmull-Clark's: compare positions
-    // (all vertices) and normals (regular vertices) with Far's PrimvarRefiner::Limit on Far's own refinement.
+    // (all vertices) and normals (regular vertices) with Far's PrimvarRefiner::Limit on Far's own
+    // refinement.
     namespace Far = OpenSubdiv::Far;
     ControlMesh m = LoadShape("catmark_torus_creases0.obj");
     PolarRefiner r(m);
     r.RefineUniform(2);
     VertexLimits lim = LimitsAt(r, m, 2);
     int bicubic = 0;
-    for (LimitKind k : lim.kind) bicubic += k == LimitKind::Bicubic;
+    for (LimitKind k : lim.kind)
+        bicubic += k == LimitKind::Bicubic;
     EXPECT_GT(bicubic, 100);
     // Far: refine to level 2 and take limits there.
     FarResult far = FarRefine(m, 2);
     std::unique_ptr<Far::TopologyRefiner> fr = FarRefiner(m, 2);
-    std::vector<Point3> src(far.positions[2].size() / 3), pos(src.size()), t1(src.size()), t2(src.size());
+    std::vector<Point3> src(far.positions[2].size() / 3), pos(src.size()), t1(src.size()),
+        t2(src.size());
     for (size_t v = 0; v < src.size(); ++v)
-        for (int a = 0; a < 3; ++a) src[v].p[a] = far.positions[2][3 * v + a];
+        for (int a = 0; a < 3; ++a)
+            src[v].p[a] = far.positions[2][3 * v + a];
     Far::PrimvarRefinerReal<double>(*fr).Limit(src, pos, t1, t2);
     std::vector<double> farLimit(3 * pos.size()), farNormal(3 * pos.size());
     for (size_t v = 0; v < pos.size(); ++v) {
@@ -166,7 +172,8 @@ TEST(VertexLimits, RegularLimitsEqualFarsLimitMasks) {
         }
         // Normals at crease vertices depend on the level the masks are taken at
         // (semi-sharp creases soften per level); compare the regular ones.
-        if (lim.kind[v] == LimitKind::Bicubic) worstNormal = std::max(worstNormal, dn);
+        if (lim.kind[v] == LimitKind::Bicubic)
+            worstNormal = std::max(worstNormal, dn);
     }
     EXPECT_LE(worstPos, 1e-12);
     EXPECT_LE(worstNormal, 1e-9);
@@ -194,17 +201,23 @@ TEST(VertexLimits, OneLinkLimitsAreOneStepThenTheBicubicRule) {
             int N = nc.GetValence();
             std::vector<int> link3(N, -1);
             for (int f = 0, base = 0; f < NL.GetNumFaces(); base += NL.faceSizes[f++]) {
-                if (NL.faceSizes[f] != 4) continue;
+                if (NL.faceSizes[f] != 4)
+                    continue;
                 for (int j = 0; j < N; ++j)
                     for (int k = 0; k < 4; ++k)
                         if (NL.faceVertices[base + k] == nc.link2[j]) {
-                            int a = NL.faceVertices[base + (k + 1) % 4], b = NL.faceVertices[base + (k + 3) % 4];
-                            bool aIn = std::find(nc.link1.begin(), nc.link1.end(), a) != nc.link1.end() ||
-                                       std::find(nc.link2.begin(), nc.link2.end(), a) != nc.link2.end();
-                            bool bIn = std::find(nc.link1.begin(), nc.link1.end(), b) != nc.link1.end() ||
-                                       std::find(nc.link2.begin(), nc.link2.end(), b) != nc.link2.end();
-                            if (!aIn) link3[j] = a;
-                            if (!bIn) link3[j] = b;
+                            int a = NL.faceVertices[base + (k + 1) % 4],
+                                b = NL.faceVertices[base + (k + 3) % 4];
+                            bool aIn =
+                                std::find(nc.link1.begin(), nc.link1.end(), a) != nc.link1.end() ||
+                                std::find(nc.link2.begin(), nc.link2.end(), a) != nc.link2.end();
+                            bool bIn =
+                                std::find(nc.link1.begin(), nc.link1.end(), b) != nc.link1.end() ||
+                                std::find(nc.link2.begin(), nc.link2.end(), b) != nc.link2.end();
+                            if (!aIn)
+                                link3[j] = a;
+                            if (!bIn)
+                                link3[j] = b;
                         }
             }
             for (int h = 0; h < cfg.GetValence(); ++h) {

@@ -9,11 +9,11 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
 #include <cstdio>
 #include <fstream>
 #include <regex>
 #include <sstream>
-#include <sys/wait.h>
 
 using namespace far_polar;
 
@@ -26,12 +26,14 @@ struct ToolRun {
 
 ToolRun RunTool(std::string const& args) {
     std::string errPath = testing::TempDir() + "/polar_refine.err";
-    std::string cmd = std::string(FAR_POLAR_BINARY_DIR) + "/bin/polar_refine " + args + " 2>" + errPath;
+    std::string cmd =
+        std::string(FAR_POLAR_BINARY_DIR) + "/bin/polar_refine " + args + " 2>" + errPath;
     ToolRun r;
     FILE* p = popen(cmd.c_str(), "r");
     char buf[4096];
     size_t n;
-    while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
+    while ((n = fread(buf, 1, sizeof buf, p)) > 0)
+        r.out.append(buf, n);
     int st = pclose(p);
     r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
     std::ifstream e(errPath);
@@ -44,12 +46,15 @@ ToolRun RunTool(std::string const& args) {
 std::vector<double> Numbers(std::string const& s) {
     std::vector<double> v;
     std::regex num(R"(-?[0-9]+(\.[0-9]+)?([eE][-+]?[0-9]+)?)");
-    for (auto it = std::sregex_iterator(s.begin(), s.end(), num); it != std::sregex_iterator(); ++it)
+    for (auto it = std::sregex_iterator(s.begin(), s.end(), num); it != std::sregex_iterator();
+         ++it)
         v.push_back(std::stod(it->str()));
     return v;
 }
 
-bool Exists(std::string const& path) { return std::ifstream(path).good(); }
+bool Exists(std::string const& path) {
+    return std::ifstream(path).good();
+}
 
 }  // namespace
 
@@ -63,10 +68,12 @@ TEST(PolarRefineTool, ReportGivesThePolesClosedForm) {
     std::vector<PoleJet> jets = ComputePoleJets(ref, m.positions);
     ASSERT_EQ(jets.size(), 3u);
     // one JSON object with the documented keys, in order
-    std::regex shape(R"(^\{"poles":\[.*\],"rejected":\[.*\],"level":2,"vertices":[0-9]+,"faces":[0-9]+\}\n$)");
+    std::regex shape(
+        R"(^\{"poles":\[.*\],"rejected":\[.*\],"level":2,"vertices":[0-9]+,"faces":[0-9]+\}\n$)");
     EXPECT_TRUE(std::regex_match(r.out, shape)) << r.out.substr(0, 300);
     for (size_t p = 0; p < jets.size(); ++p) {
-        std::string key = "{\"vertex\":" + std::to_string(ref.GetLevel(0).poles[p].pole) + ",\"valence\":24,";
+        std::string key =
+            "{\"vertex\":" + std::to_string(ref.GetLevel(0).poles[p].pole) + ",\"valence\":24,";
         size_t at = r.out.find(key);
         ASSERT_NE(at, std::string::npos) << key;
         std::vector<double> v = Numbers(r.out.substr(at, r.out.find('}', at) - at));
@@ -79,7 +86,8 @@ TEST(PolarRefineTool, ReportGivesThePolesClosedForm) {
         EXPECT_DOUBLE_EQ(v[8], jets[p].gaussian);
         EXPECT_DOUBLE_EQ(v[9], jets[p].mean);
     }
-    EXPECT_NE(r.out.find("{\"vertex\":844,\"reason\":\"crease tag on a fan edge\"}"), std::string::npos);
+    EXPECT_NE(r.out.find("{\"vertex\":844,\"reason\":\"crease tag on a fan edge\"}"),
+              std::string::npos);
     EXPECT_NE(r.out.find("\"vertices\":" + std::to_string(ref.GetLevel(2).numVertices)),
               std::string::npos);
 }
@@ -112,7 +120,8 @@ TEST(PolarRefineTool, BadInputFailsWithExit2AndNoOutput) {
         std::string args, expect;
     };
     std::vector<Case> cases = {
-        {test::ShapePath("catmark_fan.obj") + " --level 1 --out " + out, "catmark_fan.obj:64: non-manifold edge"},
+        {test::ShapePath("catmark_fan.obj") + " --level 1 --out " + out,
+         "catmark_fan.obj:64: non-manifold edge"},
         {good + " --level 13 --out " + out, "level 13 is above the maximum 12"},
         {good + " --level -1 --out " + out, "level must be >= 0"},
         {good + " --level two --out " + out, "invalid level 'two'"},

@@ -4,8 +4,8 @@
 // OpenSubdiv Far away from the poles, topology across levels, and the
 // eigencoefficient scaling of Lemma 5.
 //
-#include "far_polar/error.h"
 #include "far_polar/polarRefiner.h"
+#include "far_polar/error.h"
 #include "far_polar/polarScheme.h"
 
 #include "farReference.h"
@@ -22,7 +22,9 @@ using namespace far_polar::test;
 
 namespace {
 
-double cosT(double t) { return std::cos(2.0 * M_PI * t); }
+double cosT(double t) {
+    return std::cos(2.0 * M_PI * t);
+}
 
 ControlMesh WavyCap(int n, unsigned seed, int rings = 4) {
     std::mt19937 rng(seed);
@@ -30,7 +32,8 @@ ControlMesh WavyCap(int n, unsigned seed, int rings = 4) {
     ControlMesh m = PolarCap(n, rings, [](double r, double t) {
         return 0.2 * r * r + 0.1 * r * std::cos(2 * t) + 0.05 * std::sin(3 * t) * r;
     });
-    for (double& x : m.positions) x += u(rng);
+    for (double& x : m.positions)
+        x += u(rng);
     return m;
 }
 
@@ -52,7 +55,8 @@ Expected ApplyRulesDensely(std::vector<double> const& P, PolarConfig const& cfg,
     auto q2 = [&](int h) { return at(P, cfg.link2[((h % n) + n) % n]); };
     for (int c = 0; c < 3; ++c) {
         e.pole[c] = 0.75 * q00[c];
-        for (int h = 0; h < n; ++h) e.pole[c] += q1(h)[c] / (4.0 * n);
+        for (int h = 0; h < n; ++h)
+            e.pole[c] += q1(h)[c] / (4.0 * n);
     }
     e.link1.resize(2 * n);
     e.link2.resize(2 * n);
@@ -80,7 +84,8 @@ Expected ApplyRulesDensely(std::vector<double> const& P, PolarConfig const& cfg,
 
 void ExpectNear3(std::array<double, 3> const& a, std::array<double, 3> const& b, double tol,
                  std::string const& what) {
-    for (int c = 0; c < 3; ++c) EXPECT_NEAR(a[c], b[c], tol) << what << " coordinate " << c;
+    for (int c = 0; c < 3; ++c)
+        EXPECT_NEAR(a[c], b[c], tol) << what << " coordinate " << c;
 }
 
 // Build a ControlMesh from a refined level, to run detection/validation on it.
@@ -115,7 +120,8 @@ TEST(PolarDetection, FindsTheBishopsPolesAndRejectsItsCreasedFans) {
     EXPECT_EQ(poles, (std::vector<int>{548, 813, 838}));
     int fans = 0;
     for (PoleCandidate const& c : r.GetCandidates()) {
-        if (c.accepted) continue;
+        if (c.accepted)
+            continue;
         EXPECT_FALSE(c.reason.empty());
         if (c.vertex == 844 || c.vertex == 846) {
             ++fans;
@@ -205,13 +211,16 @@ TEST(C2psStep, VerticesOutsideThe2LinksEqualFarOnTheBishop) {
     std::vector<uint8_t> polar(r.GetLevel(1).numVertices, 0);
     for (PolarConfig const& c : r.GetLevel(1).poles) {
         polar[c.pole] = 1;
-        for (int v : c.link1) polar[v] = 1;
-        for (int v : c.link2) polar[v] = 1;
+        for (int v : c.link1)
+            polar[v] = 1;
+        for (int v : c.link2)
+            polar[v] = 1;
     }
     int compared = 0;
     double worst = 0.0;
     for (int v = 0; v < r.GetLevel(1).numVertices; ++v) {
-        if (polar[v]) continue;
+        if (polar[v])
+            continue;
         for (int c = 0; c < 3; ++c)
             worst = std::max(worst, std::fabs(ours[3 * v + c] - far.positions[1][3 * v + c]));
         ++compared;
@@ -221,9 +230,9 @@ TEST(C2psStep, VerticesOutsideThe2LinksEqualFarOnTheBishop) {
 }
 
 TEST(C2psStep, MeshesWithoutPolesRefineAsFarAtEveryLevel) {
-    for (char const* name : {"catmark_car.obj", "catmark_pawn.obj", "catmark_torus_creases0.obj",
-                             "catmark_cube_creases1.obj", "catmark_xord_interior.obj",
-                             "catmark_smoothtris0.obj"}) {
+    for (char const* name :
+         {"catmark_car.obj", "catmark_pawn.obj", "catmark_torus_creases0.obj",
+          "catmark_cube_creases1.obj", "catmark_xord_interior.obj", "catmark_smoothtris0.obj"}) {
         ControlMesh m = LoadShape(name);
         PolarRefiner r(m);
         ASSERT_EQ(r.GetNumPoles(), 0) << name;
@@ -260,17 +269,21 @@ TEST(C2psStep, BishopNonPolarVerticesMatchFarAtLevel3) {
     PolarRefiner r(m);
     r.RefineUniform(3);
     std::vector<uint8_t> touched(r.GetLevel(0).GetExtendedSize(), 0);
-    for (int i = r.GetLevel(0).numVertices; i < (int)touched.size(); ++i) touched[i] = 1;
+    for (int i = r.GetLevel(0).numVertices; i < (int)touched.size(); ++i)
+        touched[i] = 1;
     for (int l = 0; l < 3; ++l) {
         SparseRows const& op = r.GetLevelOperator(l);
         PolarLevel const& next = r.GetLevel(l + 1);
         std::vector<uint8_t> t(next.GetExtendedSize(), 0);
         for (int row = 0; row < op.GetNumRows(); ++row)
-            for (int k = op.offsets[row]; k < op.offsets[row + 1]; ++k) t[row] |= touched[op.indices[k]];
+            for (int k = op.offsets[row]; k < op.offsets[row + 1]; ++k)
+                t[row] |= touched[op.indices[k]];
         for (PolarConfig const& c : next.poles) {
             t[c.pole] = 1;
-            for (int v : c.link1) t[v] = 1;
-            for (int v : c.link2) t[v] = 1;
+            for (int v : c.link1)
+                t[v] = 1;
+            for (int v : c.link2)
+                t[v] = 1;
         }
         touched.swap(t);
     }
@@ -308,13 +321,15 @@ TEST(C2psTopology, ValenceDoublesAndTheConfigurationStaysPolar) {
         EXPECT_EQ(L.GetNumFaces(), n + n * (2 * rings - 1)) << "level " << l;
         EXPECT_EQ(L.numVertices, 1 + n * 2 * rings) << "level " << l;
         int tris = 0;
-        for (uint8_t t : L.poleTriangle) tris += t;
+        for (uint8_t t : L.poleTriangle)
+            tris += t;
         EXPECT_EQ(tris, n);
         // orientation: fan triangle j is wound (pole, link1[j], link1[j+1])
         for (int j = 0; j < n; ++j) {
             int f = c.fanFaces[j];
             int base = 0;
-            for (int k = 0; k < f; ++k) base += L.faceSizes[k];
+            for (int k = 0; k < f; ++k)
+                base += L.faceSizes[k];
             ASSERT_EQ(L.faceSizes[f], 3);
             std::vector<int> fv(L.faceVertices.begin() + base, L.faceVertices.begin() + base + 3);
             std::rotate(fv.begin(), std::find(fv.begin(), fv.end(), c.pole), fv.end());
@@ -348,7 +363,8 @@ TEST(C2psStep, EigencoefficientsScaleAsInLemma5) {
         std::vector<double> P = RefinePositions(r, m.positions, l);
         PolarConfig const& c = r.GetLevel(l).poles[0];
         std::vector<double> link;
-        for (int v : c.link1) link.insert(link.end(), {P[3 * v], P[3 * v + 1], P[3 * v + 2]});
+        for (int v : c.link1)
+            link.insert(link.end(), {P[3 * v], P[3 * v + 1], P[3 * v + 2]});
         return PoleJet::FromLink(at(P, c.pole), link);
     };
     PoleJet j0 = jetAt(0);
@@ -387,10 +403,11 @@ TEST(C2psStep, SdcOptionsPassThroughToFar) {
         O::VtxBoundaryInterpolation boundary;
         O::CreasingMethod creasing;
     };
-    for (Case c : {Case{"catmark_pole8.obj", O::VTX_BOUNDARY_NONE, O::CREASE_UNIFORM},
-                   Case{"catmark_pole8.obj", O::VTX_BOUNDARY_EDGE_AND_CORNER, O::CREASE_UNIFORM},
-                   Case{"catmark_cube_creases1.obj", O::VTX_BOUNDARY_EDGE_ONLY, O::CREASE_CHAIKIN},
-                   Case{"catmark_torus_creases0.obj", O::VTX_BOUNDARY_EDGE_ONLY, O::CREASE_CHAIKIN}}) {
+    for (Case c :
+         {Case{"catmark_pole8.obj", O::VTX_BOUNDARY_NONE, O::CREASE_UNIFORM},
+          Case{"catmark_pole8.obj", O::VTX_BOUNDARY_EDGE_AND_CORNER, O::CREASE_UNIFORM},
+          Case{"catmark_cube_creases1.obj", O::VTX_BOUNDARY_EDGE_ONLY, O::CREASE_CHAIKIN},
+          Case{"catmark_torus_creases0.obj", O::VTX_BOUNDARY_EDGE_ONLY, O::CREASE_CHAIKIN}}) {
         ControlMesh m = LoadShape(c.shape);
         m.sdcOptions.SetVtxBoundaryInterpolation(c.boundary);
         m.sdcOptions.SetCreasingMethod(c.creasing);

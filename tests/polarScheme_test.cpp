@@ -15,7 +15,9 @@
 using namespace far_polar;
 
 namespace {
-double c(double t) { return std::cos(2.0 * M_PI * t); }
+double c(double t) {
+    return std::cos(2.0 * M_PI * t);
+}
 
 // Evaluates a Fourier row on a scalar 1-link directly (moments by their definition).
 double applyRow(FourierRow const& r, double q00, std::vector<double> const& link) {
@@ -23,7 +25,8 @@ double applyRow(FourierRow const& r, double q00, std::vector<double> const& link
     double v = r.pole * q00;
     for (int k = 0; k < kNumMoments; ++k) {
         double m = 0.0;
-        for (int h = 0; h < n; ++h) m += PolarScheme::MomentWeight(Moment(k), n, h) * link[h];
+        for (int h = 0; h < n; ++h)
+            m += PolarScheme::MomentWeight(Moment(k), n, h) * link[h];
         v += r.moment[k] * m;
     }
     return v;
@@ -33,7 +36,8 @@ std::vector<double> randomLink(int n, unsigned seed) {
     std::mt19937 rng(seed);
     std::uniform_real_distribution<double> u(-1.0, 1.0);
     std::vector<double> l(n);
-    for (double& x : l) x = u(rng);
+    for (double& x : l)
+        x = u(rng);
     return l;
 }
 }  // namespace
@@ -41,7 +45,8 @@ std::vector<double> randomLink(int n, unsigned seed) {
 TEST(PolarScheme, WorkedExampleValence6) {
     // Section 3: q^1_10 = 1/2 q00 + 1/6 sum_h (1/2 + c_{h/6} + 1/2 c_{2h/6}) q_1h and
     // q^1_11 with h - 1/2 in place of h.
-    std::vector<double> w0 = PolarScheme::LinkRuleDense(6, 0), w1 = PolarScheme::LinkRuleDense(6, 1);
+    std::vector<double> w0 = PolarScheme::LinkRuleDense(6, 0),
+                        w1 = PolarScheme::LinkRuleDense(6, 1);
     for (int h = 0; h < 6; ++h) {
         EXPECT_NEAR(w0[h], (0.5 + c(h / 6.0) + 0.5 * c(2.0 * h / 6.0)) / 6.0, 1e-15);
         EXPECT_NEAR(w1[h], (0.5 + c((h - 0.5) / 6.0) + 0.5 * c(2.0 * (h - 0.5) / 6.0)) / 6.0,
@@ -60,11 +65,13 @@ TEST(PolarScheme, RuleWeightsSumToOne) {
         for (int j = 0; j < 2 * n; j += std::max(1, n / 7)) {
             std::vector<double> b = PolarScheme::LinkRuleDense(n, j);
             double sum = 0.5;
-            for (double x : b) sum += x;
+            for (double x : b)
+                sum += x;
             EXPECT_NEAR(sum, 1.0, 1e-12) << "rule (2), n=" << n << " j=" << j;
             std::vector<double> d = PolarScheme::TwoLinkFourierTermDense(n, j);
             double sd = 11.0 / 12.0 + 1.0 / 12.0;  // q~ rows are affine
-            for (double x : d) sd += x;
+            for (double x : d)
+                sd += x;
             EXPECT_NEAR(sd, 1.0, 1e-12) << "rule (3), n=" << n << " j=" << j;
         }
     }
@@ -90,7 +97,8 @@ TEST(PolarScheme, FourierRowsEqualTheDenseSumsOfEq4) {
             EXPECT_NEAR(applyRow(PolarScheme::TwoLinkFourierTerm(n, j), q00, link), dense3, 1e-13);
         }
         double dense1 = 0.75 * q00;
-        for (double x : link) dense1 += x / (4.0 * n);
+        for (double x : link)
+            dense1 += x / (4.0 * n);
         EXPECT_NEAR(applyRow(PolarScheme::PoleRule(), q00, link), dense1, 1e-14);
     }
 }
@@ -105,7 +113,8 @@ TEST(PolarScheme, RefinedMomentsFollowFromRule2) {
         for (int j = 0; j < 2 * n; ++j) {
             refined[j] = 0.5 * q00;
             std::vector<double> b = PolarScheme::LinkRuleDense(n, j);
-            for (int h = 0; h < n; ++h) refined[j] += b[h] * link[h];
+            for (int h = 0; h < n; ++h)
+                refined[j] += b[h] * link[h];
         }
         for (int k = 0; k < kNumMoments; ++k) {
             double direct = 0.0;
@@ -156,12 +165,14 @@ TEST(PoleLimit, PrintedEq27DisagreesWithTable1ForP3P4P5) {
     std::vector<double> link;
     table1Net(3, n, &pole, link);
     double a0 = 0.0;
-    for (double x : link) a0 += x / n;
+    for (double x : link)
+        a0 += x / n;
     EXPECT_NEAR(2.0 / 3.0 * (-pole + a0), 2.0 / 3.0, 1e-14);
     EXPECT_NEAR(applyRow(PoleJet::EigenRow(3), pole, link), 1.0, 1e-14);
     table1Net(4, n, &pole, link);
     double a2 = 0.0;
-    for (int j = 0; j < n; ++j) a2 += c(2.0 * j / n) * link[j] / n;
+    for (int j = 0; j < n; ++j)
+        a2 += c(2.0 * j / n) * link[j] / n;
     EXPECT_NEAR(a2, 1.0 / 3.0, 1e-14);
     EXPECT_NEAR(applyRow(PoleJet::EigenRow(4), pole, link), 1.0, 1e-14);
     // eq. (34) with the corrected p0, p3 reproduces rule (1) on random data
@@ -209,15 +220,15 @@ std::vector<double> RtsMatrix(int n) {
     };
     for (int j = 0; j < n; ++j) {
         for (int h = 0; h < n; ++h) {
-            at(0, j, 0, h) += 0.75 / n;                    // (9)
+            at(0, j, 0, h) += 0.75 / n;  // (9)
             at(0, j, 1, h) += 0.25 / n;
-            at(1, j, 0, h) += 0.5 / n;                     // (10)
+            at(1, j, 0, h) += 0.5 / n;  // (10)
             at(1, j, 1, h) += PolarScheme::B(n, h - j);
-            at(2, j, 1, h) += PolarScheme::D(n, h - j);    // (11)
+            at(2, j, 1, h) += PolarScheme::D(n, h - j);  // (11)
         }
         at(2, j, 1, j) += 11.0 / 12.0;
         at(2, j, 2, j) += 1.0 / 12.0;
-        at(3, j, 1, j) += 0.5;                             // (12)
+        at(3, j, 1, j) += 0.5;  // (12)
         at(3, j, 2, j) += 0.5;
         at(4, j, 1, j) += 0.125;
         at(4, j, 2, j) += 0.75;
@@ -237,8 +248,10 @@ void Table1Vectors(int k, int n, std::vector<double>& v, std::vector<double>& w)
     for (int j = 0; j < n; ++j) {
         double t = double(j) / n;
         double op = test::Table1Op(k, t);
-        for (int i = 0; i < 6; ++i) v[i * n + j] = vhat[k][i] * op;
-        for (int i = 0; i < 2; ++i) w[i * n + j] = what[k][i] * op / n;
+        for (int i = 0; i < 6; ++i)
+            v[i * n + j] = vhat[k][i] * op;
+        for (int i = 0; i < 2; ++i)
+            w[i * n + j] = what[k][i] * op / n;
     }
 }
 }  // namespace
@@ -253,19 +266,23 @@ TEST(RtsSpectrum, LeadingEigenvaluesAreThoseOfTable1) {
             Table1Vectors(k, n, V[k], W[k]);
             for (int r = 0; r < N; ++r) {  // A v = lambda v
                 double av = 0.0;
-                for (int col = 0; col < N; ++col) av += A[(size_t)r * N + col] * V[k][col];
-                EXPECT_NEAR(av, lambda[k] * V[k][r], 1e-12) << "n=" << n << " v" << k << " row " << r;
+                for (int col = 0; col < N; ++col)
+                    av += A[(size_t)r * N + col] * V[k][col];
+                EXPECT_NEAR(av, lambda[k] * V[k][r], 1e-12)
+                    << "n=" << n << " v" << k << " row " << r;
             }
             for (int col = 0; col < N; ++col) {  // w^T A = lambda w^T
                 double wa = 0.0;
-                for (int r = 0; r < N; ++r) wa += W[k][r] * A[(size_t)r * N + col];
+                for (int r = 0; r < N; ++r)
+                    wa += W[k][r] * A[(size_t)r * N + col];
                 EXPECT_NEAR(wa, lambda[k] * W[k][col], 1e-12) << "n=" << n << " w" << k;
             }
         }
         for (int k = 0; k < 6; ++k)
             for (int l = 0; l < 6; ++l) {
                 double d = 0.0;
-                for (int r = 0; r < N; ++r) d += W[k][r] * V[l][r];
+                for (int r = 0; r < N; ++r)
+                    d += W[k][r] * V[l][r];
                 EXPECT_NEAR(d, k == l ? 1.0 : 0.0, 1e-12) << "w" << k << ".v" << l;
             }
         // The rest of the spectrum lies below mu = 1/4: power iteration on A
@@ -273,22 +290,28 @@ TEST(RtsSpectrum, LeadingEigenvaluesAreThoseOfTable1) {
         std::mt19937 rng(1);
         std::uniform_real_distribution<double> u(-1, 1);
         std::vector<double> x(N), y(N);
-        for (double& e : x) e = u(rng);
+        for (double& e : x)
+            e = u(rng);
         double rate = 0.0;
         for (int it = 0; it < 400; ++it) {
             for (int r = 0; r < N; ++r) {
                 y[r] = 0.0;
-                for (int col = 0; col < N; ++col) y[r] += A[(size_t)r * N + col] * x[col];
+                for (int col = 0; col < N; ++col)
+                    y[r] += A[(size_t)r * N + col] * x[col];
             }
             for (int k = 0; k < 6; ++k) {
                 double p = 0.0;
-                for (int r = 0; r < N; ++r) p += W[k][r] * y[r];
-                for (int r = 0; r < N; ++r) y[r] -= p * V[k][r];
+                for (int r = 0; r < N; ++r)
+                    p += W[k][r] * y[r];
+                for (int r = 0; r < N; ++r)
+                    y[r] -= p * V[k][r];
             }
             double nx = 0.0, ny = 0.0;
-            for (int r = 0; r < N; ++r) nx += x[r] * x[r], ny += y[r] * y[r];
+            for (int r = 0; r < N; ++r)
+                nx += x[r] * x[r], ny += y[r] * y[r];
             rate = std::sqrt(ny / nx);
-            for (int r = 0; r < N; ++r) x[r] = y[r] / std::sqrt(ny);
+            for (int r = 0; r < N; ++r)
+                x[r] = y[r] / std::sqrt(ny);
         }
         std::cout << "RTS n=" << n << ": largest remaining |eigenvalue| ~ " << rate << "\n";
         EXPECT_LT(rate, 0.25 - 1e-3) << "n=" << n;

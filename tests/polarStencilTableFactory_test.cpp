@@ -4,8 +4,8 @@
 // composed and flattened tables agree with each other and with the double
 // operators; weights are affine; cost per refined vertex is flat in valence.
 //
-#include "far_polar/polarLimit.h"
 #include "far_polar/polarStencilTableFactory.h"
+#include "far_polar/polarLimit.h"
 
 #include "farReference.h"
 #include "testUtils.h"
@@ -28,13 +28,14 @@ namespace {
 
 using Table = PolarStencilTableFactory::Table;
 static_assert(std::is_same<Table, Far::StencilTable>::value, "float tables are Far::StencilTable");
-static_assert(std::is_same<PolarStencilTableFactoryReal<double>::Table,
-                           Far::StencilTableReal<double>>::value,
-              "double tables are Far::StencilTableReal<double>");
+static_assert(
+    std::is_same<PolarStencilTableFactoryReal<double>::Table, Far::StencilTableReal<double>>::value,
+    "double tables are Far::StencilTableReal<double>");
 
 double Extent(std::vector<double> const& p) {
     double lo = INFINITY, hi = -INFINITY;
-    for (double x : p) lo = std::min(lo, x), hi = std::max(hi, x);
+    for (double x : p)
+        lo = std::min(lo, x), hi = std::max(hi, x);
     return hi - lo;
 }
 
@@ -85,16 +86,19 @@ std::vector<double> UpdateDouble(Far::StencilTableReal<double> const& t,
                                  std::vector<double> const& src) {
     std::vector<Point3> s(src.size() / 3), d(t.GetNumStencils());
     for (size_t i = 0; i < s.size(); ++i)
-        for (int c = 0; c < 3; ++c) s[i].p[c] = src[3 * i + c];
+        for (int c = 0; c < 3; ++c)
+            s[i].p[c] = src[3 * i + c];
     t.UpdateValues(s, d);
     std::vector<double> out(3 * d.size());
     for (size_t i = 0; i < d.size(); ++i)
-        for (int c = 0; c < 3; ++c) out[3 * i + c] = d[i].p[c];
+        for (int c = 0; c < 3; ++c)
+            out[3 * i + c] = d[i].p[c];
     return out;
 }
 
 ControlMesh WavyCapForTables() {
-    return PolarCap(12, 4, [](double r, double t) { return 0.1 * r * r + 0.05 * r * std::sin(2 * t); });
+    return PolarCap(12, 4,
+                    [](double r, double t) { return 0.1 * r * r + 0.05 * r * std::sin(2 * t); });
 }
 
 }  // namespace
@@ -124,7 +128,8 @@ TEST(PolarStencilTables, DoubleTablesAgreeToRoundoff) {
     std::vector<double> cur = m.positions;
     std::vector<double> moments = UpdateDouble(*F::CreateFourierTable(r), m.positions);
     cur.insert(cur.end(), moments.begin(), moments.end());
-    for (auto const& t : F::CreateLevelTables(r)) cur = UpdateDouble(*t, cur);
+    for (auto const& t : F::CreateLevelTables(r))
+        cur = UpdateDouble(*t, cur);
     cur.resize(ref.size());
     EXPECT_LE(MaxAbsDiff(cur, ref), 1e-12);
     std::vector<double> s0 = m.positions;
@@ -146,7 +151,8 @@ TEST(PolarStencilTables, FloatAndDoubleAgreeToFloatPrecision) {
     auto f = PolarStencilTableFactory::CreateComposedTable(r, 4, flat);
     ASSERT_EQ(d->GetWeights().size(), f->GetWeights().size());
     for (size_t i = 0; i < d->GetWeights().size(); ++i)
-        EXPECT_NEAR(f->GetWeights()[i], d->GetWeights()[i], 1e-7 * std::max(1.0, std::fabs(d->GetWeights()[i])));
+        EXPECT_NEAR(f->GetWeights()[i], d->GetWeights()[i],
+                    1e-7 * std::max(1.0, std::fabs(d->GetWeights()[i])));
     EXPECT_EQ(f->GetControlIndices(), d->GetControlIndices());
     std::vector<double> viaFloat = EvalComposedOsd(r, m.positions, true);
     EXPECT_LE(MaxAbsDiff(viaFloat, RefinePositions(r, m.positions, 4)), 1e-5 * Extent(m.positions));
@@ -166,12 +172,14 @@ TEST(PolarStencilTables, EveryStencilIsAnAffineCombination) {
             double sum = 0.0;
             for (int k = op.offsets[row]; k < op.offsets[row + 1]; ++k) {
                 int col = op.indices[k];
-                double affine = col < L.numVertices ? 1.0 : ((col - L.numVertices) % 5 == kMean ? 1.0 : 0.0);
+                double affine =
+                    col < L.numVertices ? 1.0 : ((col - L.numVertices) % 5 == kMean ? 1.0 : 0.0);
                 sum += affine * op.weights[k];
             }
             bool momentRow = row >= r.GetLevel(l + 1).numVertices;
             bool meanRow = momentRow && (row - r.GetLevel(l + 1).numVertices) % 5 == kMean;
-            EXPECT_NEAR(sum, momentRow && !meanRow ? 0.0 : 1.0, 1e-12) << "level " << l << " row " << row;
+            EXPECT_NEAR(sum, momentRow && !meanRow ? 0.0 : 1.0, 1e-12)
+                << "level " << l << " row " << row;
         }
     }
     PolarStencilTableFactoryReal<double>::Options flat;
@@ -180,7 +188,8 @@ TEST(PolarStencilTables, EveryStencilIsAnAffineCombination) {
     for (int s = 0; s < t->GetNumStencils(); ++s) {
         auto st = t->GetStencil(s);
         double sum = 0.0;
-        for (int k = 0; k < st.GetSize(); ++k) sum += st.GetWeights()[k];
+        for (int k = 0; k < st.GetSize(); ++k)
+            sum += st.GetWeights()[k];
         EXPECT_NEAR(sum, 1.0, 1e-12) << "stencil " << s;
     }
 }
@@ -198,8 +207,10 @@ TEST(PolarStencilTables, PerLevelCostIsFlatInValence) {
             SparseRows const& op = r.GetLevelOperator(l);
             weights += op.GetNumWeights();
             PolarConfig const& c = r.GetLevel(l + 1).poles[0];
-            for (int v : c.link1) *maxPolarRow = std::max(*maxPolarRow, op.GetRowSize(v));
-            for (int v : c.link2) *maxPolarRow = std::max(*maxPolarRow, op.GetRowSize(v));
+            for (int v : c.link1)
+                *maxPolarRow = std::max(*maxPolarRow, op.GetRowSize(v));
+            for (int v : c.link2)
+                *maxPolarRow = std::max(*maxPolarRow, op.GetRowSize(v));
         }
         return double(weights) / r.GetLevel(level).numVertices;
     };
@@ -219,7 +230,8 @@ TEST(PoleLimitStencils, MatchTheClosedFormJets) {
     EXPECT_EQ(table->GetNumControlVertices(), m.numVertices);
     std::vector<Point3> src(m.numVertices);
     for (int v = 0; v < m.numVertices; ++v)
-        for (int c = 0; c < 3; ++c) src[v].p[c] = m.positions[3 * v + c];
+        for (int c = 0; c < 3; ++c)
+            src[v].p[c] = m.positions[3 * v + c];
     int np = r.GetNumPoles();
     std::vector<Point3> pos(np), du(np), dv(np), duu(np), duv(np), dvv(np);
     table->UpdateValues(src, pos);
@@ -244,22 +256,27 @@ TEST(PoleLimitStencils, VertexLimitRowsBecomeAFarLimitTable) {
     PolarRefiner r(m);
     r.RefineUniform(1);
     LimitRows rows = CreateLimitRows(r, 1);
-    auto table = PolarStencilTableFactoryReal<double>::FromLimitRows(rows.position, rows.du, rows.dv,
-                                                                     rows.duu, rows.duv, rows.dvv);
+    auto table = PolarStencilTableFactoryReal<double>::FromLimitRows(
+        rows.position, rows.du, rows.dv, rows.duu, rows.duv, rows.dvv);
     ASSERT_GT(table->GetNumStencils(), table->GetNumControlVertices() / 2);
     ASSERT_EQ(table->GetNumStencils(), r.GetLevel(1).numVertices);
     std::vector<double> ext = RefineExtended(r, m.positions, 1);
-    std::vector<Point3> src(ext.size() / 3), pos(table->GetNumStencils()), du(pos.size()), dv(pos.size());
+    std::vector<Point3> src(ext.size() / 3), pos(table->GetNumStencils()), du(pos.size()),
+        dv(pos.size());
     for (size_t i = 0; i < src.size(); ++i)
-        for (int c = 0; c < 3; ++c) src[i].p[c] = ext[3 * i + c];
+        for (int c = 0; c < 3; ++c)
+            src[i].p[c] = ext[3 * i + c];
     table->UpdateValues(src, pos);
     table->UpdateDerivs(src, du, dv);
     VertexLimits lim = EvaluateLimits(rows, ext);
     for (size_t v = 0; v < pos.size(); ++v) {
-        for (int c = 0; c < 3; ++c) ASSERT_NEAR(pos[v].p[c], lim.position[3 * v + c], 1e-12) << v;
+        for (int c = 0; c < 3; ++c)
+            ASSERT_NEAR(pos[v].p[c], lim.position[3 * v + c], 1e-12) << v;
         PoleJet::Vec3 a{du[v].p[0], du[v].p[1], du[v].p[2]}, b{dv[v].p[0], dv[v].p[1], dv[v].p[2]};
-        PoleJet::Vec3 n{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+        PoleJet::Vec3 n{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2],
+                        a[0] * b[1] - a[1] * b[0]};
         double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-        for (int c = 0; c < 3; ++c) ASSERT_NEAR(n[c] / len, lim.normal[3 * v + c], 1e-9) << v;
+        for (int c = 0; c < 3; ++c)
+            ASSERT_NEAR(n[c] / len, lim.normal[3 * v + c], 1e-9) << v;
     }
 }

@@ -25,7 +25,9 @@ inline std::string DataPath(std::string const& name) {
     return std::string(FAR_POLAR_SOURCE_DIR) + "/data/" + name;
 }
 
-inline ControlMesh LoadShape(std::string const& name) { return ReadObj(ShapePath(name)); }
+inline ControlMesh LoadShape(std::string const& name) {
+    return ReadObj(ShapePath(name));
+}
 
 /// A polar cap: a pole of valence n at the origin, `rings` rings of quads
 /// around it (radii 1, 2, ...), heights z(r, theta) from \p height. Vertex 0
@@ -78,18 +80,24 @@ inline std::array<std::array<double, 6>, 6> const& Table1RightEigenvectors() {
 inline double Table1Op(int k, double t) {
     double a = 2.0 * M_PI * t;
     switch (k) {
-        case 1: return std::cos(a);
-        case 2: return std::sin(a);
-        case 4: return std::cos(2 * a);
-        case 5: return std::sin(2 * a);
-        default: return 1.0;
+        case 1:
+            return std::cos(a);
+        case 2:
+            return std::sin(a);
+        case 4:
+            return std::cos(2 * a);
+        case 5:
+            return std::sin(2 * a);
+        default:
+            return 1.0;
     }
 }
 
 /// Max |a - b| over two equally long arrays.
 inline double MaxAbsDiff(std::vector<double> const& a, std::vector<double> const& b) {
     double d = 0.0;
-    for (size_t i = 0; i < a.size() && i < b.size(); ++i) d = std::max(d, std::fabs(a[i] - b[i]));
+    for (size_t i = 0; i < a.size() && i < b.size(); ++i)
+        d = std::max(d, std::fabs(a[i] - b[i]));
     return a.size() == b.size() ? d : INFINITY;
 }
 

@@ -8,8 +8,8 @@
 //
 #include "far_polar/polarLimit.h"
 
-#include "far_polar/error.h"
 #include "farLevel.h"
+#include "far_polar/error.h"
 #include "polarRows.h"
 
 #include <array>
@@ -34,7 +34,8 @@ struct Row6 {
     void add(int c, std::array<double, 6> const& x) {
         for (size_t i = 0; i < idx.size(); ++i)
             if (idx[i] == c) {
-                for (int k = 0; k < 6; ++k) w[i][k] += x[k];
+                for (int k = 0; k < 6; ++k)
+                    w[i][k] += x[k];
                 return;
             }
         idx.push_back(c);
@@ -49,16 +50,20 @@ bool regularGrid(Far::TopologyLevel const& L, int c, int grid[3][3]) {
         return false;
     auto faces = L.GetVertexFaces(c);
     auto edges = L.GetVertexEdges(c);
-    if (faces.size() != 4 || edges.size() != 4) return false;
+    if (faces.size() != 4 || edges.size() != 4)
+        return false;
     for (int e : edges)
-        if (L.GetEdgeSharpness(e) > 0.0f) return false;
+        if (L.GetEdgeSharpness(e) > 0.0f)
+            return false;
     // Face k, rotated to start at c, is (c, a_k, d_k, b_k); around c, a_{k+1} = b_k.
     int a[4], d[4], b[4];
     for (int k = 0; k < 4; ++k) {
         auto fv = L.GetFaceVertices(faces[k]);
-        if (fv.size() != 4) return false;
+        if (fv.size() != 4)
+            return false;
         int i = 0;
-        while (fv[i] != c) ++i;
+        while (fv[i] != c)
+            ++i;
         a[k] = fv[(i + 1) % 4];
         d[k] = fv[(i + 2) % 4];
         b[k] = fv[(i + 3) % 4];
@@ -67,10 +72,13 @@ bool regularGrid(Far::TopologyLevel const& L, int c, int grid[3][3]) {
     int order[4] = {0, -1, -1, -1};
     for (int k = 1; k < 4; ++k) {
         for (int f = 0; f < 4; ++f)
-            if (a[f] == b[order[k - 1]]) order[k] = f;
-        if (order[k] < 0) return false;
+            if (a[f] == b[order[k - 1]])
+                order[k] = f;
+        if (order[k] < 0)
+            return false;
     }
-    if (b[order[3]] != a[order[0]]) return false;
+    if (b[order[3]] != a[order[0]])
+        return false;
     int e[4], dd[4];
     for (int k = 0; k < 4; ++k) {
         e[k] = a[order[k]];
@@ -108,7 +116,8 @@ public:
         int row;
         void Clear() { rec->_current = rec->_wanted[row] ? row : -1; }
         void AddWithWeight(Src const& s, double w) {
-            if (rec->_current == row) rec->_rows[row].push_back({s.index, w});
+            if (rec->_current == row)
+                rec->_rows[row].push_back({s.index, w});
         }
     };
     struct RowArray {
@@ -136,8 +145,10 @@ void catmarkLimitRows(PolarRefiner const& refiner, int level, std::vector<uint8_
     PolarLevel const& cur = refiner.GetLevel(level);
     ControlMesh const& mesh = refiner.GetControlMesh();
     bool anyWanted = false;
-    for (uint8_t w : wanted) anyWanted |= w != 0;
-    if (!anyWanted) return;
+    for (uint8_t w : wanted)
+        anyWanted |= w != 0;
+    if (!anyWanted)
+        return;
     if (level > 0) {
         auto far = internal::CreateFarRefiner(cur, mesh.sdcOptions, mesh.name);
         SelectedRows pos(wanted), t1(wanted), t2(wanted);
@@ -146,10 +157,14 @@ void catmarkLimitRows(PolarRefiner const& refiner, int level, std::vector<uint8_
         auto b = t2.Rows();
         Far::PrimvarRefinerReal<double>(*far).Limit(SelectedRows::SrcArray{}, p, a, b);
         for (int v = 0; v < cur.numVertices; ++v) {
-            if (!wanted[v]) continue;
-            for (auto const& e : pos.Get(v)) out[v].add(e.first, {e.second, 0, 0, 0, 0, 0});
-            for (auto const& e : t1.Get(v)) out[v].add(e.first, {0, e.second, 0, 0, 0, 0});
-            for (auto const& e : t2.Get(v)) out[v].add(e.first, {0, 0, e.second, 0, 0, 0});
+            if (!wanted[v])
+                continue;
+            for (auto const& e : pos.Get(v))
+                out[v].add(e.first, {e.second, 0, 0, 0, 0, 0});
+            for (auto const& e : t1.Get(v))
+                out[v].add(e.first, {0, e.second, 0, 0, 0, 0});
+            for (auto const& e : t2.Get(v))
+                out[v].add(e.first, {0, 0, e.second, 0, 0, 0});
         }
         return;
     }
@@ -158,7 +173,8 @@ void catmarkLimitRows(PolarRefiner const& refiner, int level, std::vector<uint8_
     Far::TopologyLevel const& L0 = step.refiner->GetLevel(0);
     std::vector<uint8_t> childWanted(step.refiner->GetLevel(1).GetNumVertices(), 0);
     for (int v = 0; v < cur.numVertices; ++v)
-        if (wanted[v]) childWanted[L0.GetVertexChildVertex(v)] = 1;
+        if (wanted[v])
+            childWanted[L0.GetVertexChildVertex(v)] = 1;
     SelectedRows pos(childWanted), t1(childWanted), t2(childWanted);
     auto p = pos.Rows();
     auto a = t1.Rows();
@@ -166,7 +182,8 @@ void catmarkLimitRows(PolarRefiner const& refiner, int level, std::vector<uint8_
     Far::PrimvarRefinerReal<double>(*step.refiner).Limit(SelectedRows::SrcArray{}, p, a, b);
     SparseRows const& op = step.op;
     for (int v = 0; v < cur.numVertices; ++v) {
-        if (!wanted[v]) continue;
+        if (!wanted[v])
+            continue;
         int c = L0.GetVertexChildVertex(v);
         int which = 0;
         for (SelectedRows const* rec : {&pos, &t1, &t2}) {
@@ -219,7 +236,8 @@ LimitRows CreateLimitRows(PolarRefiner const& refiner, int level) {
             out.kind[v] = LimitKind::Pole;
             int p = poleOf[v];
             std::array<FourierRow, 6> e;
-            for (int k = 0; k < 6; ++k) e[k] = PoleJet::EigenRow(k);
+            for (int k = 0; k < 6; ++k)
+                e[k] = PoleJet::EigenRow(k);
             auto jet = [&](auto get) {
                 return std::array<double, 6>{get(0),
                                              s1 * get(1),
@@ -243,12 +261,13 @@ LimitRows CreateLimitRows(PolarRefiner const& refiner, int level) {
             int base = cur.GetMomentIndex(c, 0);
             for (int i = 0; i < 3; ++i)
                 for (int k = 0; k < 3; ++k) {
-                    std::array<double, 6> w = {kB[i] * kB[k],  kB1[i] * kB[k], kB[i] * kB1[k],
+                    std::array<double, 6> w = {kB[i] * kB[k],  kB1[i] * kB[k],  kB[i] * kB1[k],
                                                kB2[i] * kB[k], kB1[i] * kB1[k], kB[i] * kB2[k]};
                     int jj = (j + k - 1 + N) % N;
                     auto add = [&](int col, double x) {
                         std::array<double, 6> y;
-                        for (int q = 0; q < 6; ++q) y[q] = w[q] * x;
+                        for (int q = 0; q < 6; ++q)
+                            y[q] = w[q] * x;
                         row.add(col, y);
                     };
                     if (i == 0)
@@ -267,9 +286,9 @@ LimitRows CreateLimitRows(PolarRefiner const& refiner, int level) {
             out.kind[v] = LimitKind::Bicubic;
             for (int i = 0; i < 3; ++i)
                 for (int k = 0; k < 3; ++k)
-                    row.add(grid[i][k], {kB[i] * kB[k], s1 * kB1[i] * kB[k], s1 * kB[i] * kB1[k],
-                                         s2 * kB2[i] * kB[k], s2 * kB1[i] * kB1[k],
-                                         s2 * kB[i] * kB2[k]});
+                    row.add(grid[i][k],
+                            {kB[i] * kB[k], s1 * kB1[i] * kB[k], s1 * kB[i] * kB1[k],
+                             s2 * kB2[i] * kB[k], s2 * kB1[i] * kB1[k], s2 * kB[i] * kB2[k]});
         } else {
             out.kind[v] = LimitKind::Catmark;
             catmark[v] = 1;
@@ -278,7 +297,8 @@ LimitRows CreateLimitRows(PolarRefiner const& refiner, int level) {
     far.reset();
     catmarkLimitRows(refiner, level, catmark, rows);
 
-    for (auto* a : {&out.du, &out.dv, &out.duu, &out.duv, &out.dvv}) a->clear();
+    for (auto* a : {&out.du, &out.dv, &out.duu, &out.duv, &out.dvv})
+        a->clear();
     out.position.numColumns = cur.GetExtendedSize();
     for (int v = 0; v < nv; ++v) {
         for (size_t i = 0; i < rows[v].idx.size(); ++i) {
@@ -347,9 +367,11 @@ std::vector<PoleJet> ComputePoleJets(PolarRefiner const& refiner,
     for (size_t c = 0; c < L0.poles.size(); ++c) {
         PoleJet::Vec3 q00;
         std::array<PoleJet::Vec3, kNumMoments> m;
-        for (int i = 0; i < 3; ++i) q00[i] = controlPositions[3 * (size_t)L0.poles[c].pole + i];
+        for (int i = 0; i < 3; ++i)
+            q00[i] = controlPositions[3 * (size_t)L0.poles[c].pole + i];
         for (int k = 0; k < kNumMoments; ++k)
-            for (int i = 0; i < 3; ++i) m[k][i] = moments[3 * (5 * c + k) + i];
+            for (int i = 0; i < 3; ++i)
+                m[k][i] = moments[3 * (5 * c + k) + i];
         jets.push_back(PoleJet::FromMoments(q00, m));
     }
     return jets;

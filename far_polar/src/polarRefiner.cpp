@@ -15,9 +15,9 @@
 //
 #include "far_polar/polarRefiner.h"
 
+#include "farLevel.h"
 #include "far_polar/error.h"
 #include "far_polar/polarScheme.h"
-#include "farLevel.h"
 #include "polarRows.h"
 
 #include <algorithm>
@@ -30,7 +30,8 @@ namespace Far = OpenSubdiv::Far;
 
 PolarRefiner::PolarRefiner(ControlMesh const& mesh, Options options)
     : _mesh(mesh), _options(options) {
-    if (_mesh.name.empty()) _mesh.name = "mesh";
+    if (_mesh.name.empty())
+        _mesh.name = "mesh";
     ValidateControlMesh(_mesh);
     if (_options.minValence < 3)
         throw Error("PolarRefiner: Options::minValence must be at least 3");
@@ -56,26 +57,31 @@ void PolarRefiner::buildBaseLevel() {
 
 namespace {
 
-std::string str(int i) { return std::to_string(i); }
+std::string str(int i) {
+    return std::to_string(i);
+}
 
 // Examines vertex v of the base level; fills cfg and returns "" when it is the
 // pole of a polar configuration, else the reason it is not.
-std::string examineCandidate(Far::TopologyLevel const& L, int v, int minValence,
-                             PolarConfig& cfg) {
+std::string examineCandidate(Far::TopologyLevel const& L, int v, int minValence, PolarConfig& cfg) {
     auto vFaces = L.GetVertexFaces(v);
     int n = vFaces.size();
-    if (L.IsVertexNonManifold(v)) return "pole vertex is non-manifold";
-    if (L.IsVertexBoundary(v)) return "pole is on a boundary";
+    if (L.IsVertexNonManifold(v))
+        return "pole vertex is non-manifold";
+    if (L.IsVertexBoundary(v))
+        return "pole is on a boundary";
     if (n < minValence)
         return "valence " + str(n) + " is below the minimum polar valence " + str(minValence);
-    if (L.GetVertexSharpness(v) > 0.0f) return "corner tag on the pole";
+    if (L.GetVertexSharpness(v) > 0.0f)
+        return "corner tag on the pole";
     // Order the fan by the winding of its triangles (pole, a, b): a -> b.
     std::vector<int> nextOf, faceOf, starts;
     std::vector<std::pair<int, int>> arcs;  // (a, b) per face
     for (int i = 0; i < n; ++i) {
         auto fv = L.GetFaceVertices(vFaces[i]);
         int k = 0;
-        while (fv[k] != v) ++k;
+        while (fv[k] != v)
+            ++k;
         arcs.push_back({fv[(k + 1) % 3], fv[(k + 2) % 3]});
     }
     cfg = PolarConfig();
@@ -87,9 +93,11 @@ std::string examineCandidate(Far::TopologyLevel const& L, int v, int minValence,
         int nxt = arcs[face].second;
         int found = -1;
         for (int i = 0; i < n; ++i)
-            if (arcs[i].first == nxt) found = i;
+            if (arcs[i].first == nxt)
+                found = i;
         if (step + 1 < n) {
-            if (found < 0) return "fan around the pole does not close";
+            if (found < 0)
+                return "fan around the pole does not close";
             cur = nxt;
             face = found;
         } else if (nxt != cfg.link1[0]) {
@@ -103,7 +111,8 @@ std::string examineCandidate(Far::TopologyLevel const& L, int v, int minValence,
             return "1-link visits a vertex twice";
     }
     for (int e : std::vector<int>(L.GetVertexEdges(v).begin(), L.GetVertexEdges(v).end()))
-        if (L.GetEdgeSharpness(e) > 0.0f) return "crease tag on a fan edge";
+        if (L.GetEdgeSharpness(e) > 0.0f)
+            return "crease tag on a fan edge";
     // 1-link: 4-valent, two fan triangles and two quads, smooth.
     cfg.link2.assign(n, -1);
     for (int h = 0; h < n; ++h) {
@@ -113,8 +122,7 @@ std::string examineCandidate(Far::TopologyLevel const& L, int v, int minValence,
         if (L.IsVertexBoundary(q) || L.IsVertexNonManifold(q))
             return "1-link vertex " + str(q) + " is on a boundary";
         if (qEdges.size() != 4)
-            return "1-link vertex " + str(q) + " has valence " + str(qEdges.size()) +
-                   " (4 needed)";
+            return "1-link vertex " + str(q) + " has valence " + str(qEdges.size()) + " (4 needed)";
         int tris = 0, quads = 0;
         for (int f : qFaces) {
             int s = L.GetFaceVertices(f).size();
@@ -122,16 +130,20 @@ std::string examineCandidate(Far::TopologyLevel const& L, int v, int minValence,
             quads += s == 4;
         }
         if (tris != 2 || quads != 2)
-            return "1-link vertex " + str(q) + " is not surrounded by two fan triangles and two quads";
-        if (L.GetVertexSharpness(q) > 0.0f) return "corner tag on 1-link vertex " + str(q);
+            return "1-link vertex " + str(q) +
+                   " is not surrounded by two fan triangles and two quads";
+        if (L.GetVertexSharpness(q) > 0.0f)
+            return "corner tag on 1-link vertex " + str(q);
         for (int e : qEdges) {
             if (L.GetEdgeSharpness(e) > 0.0f)
                 return "crease tag on an edge of 1-link vertex " + str(q);
             auto ev = L.GetEdgeVertices(e);
             int o = ev[0] == q ? ev[1] : ev[0];
-            if (o != v && o != prev && o != next) cfg.link2[h] = o;
+            if (o != v && o != prev && o != next)
+                cfg.link2[h] = o;
         }
-        if (cfg.link2[h] < 0) return "1-link vertex " + str(q) + " has no radial edge";
+        if (cfg.link2[h] < 0)
+            return "1-link vertex " + str(q) + " has no radial edge";
     }
     // 2-link: each rim edge's quad is (q_1h, q_1h+1, q_2h+1, q_2h).
     for (int h = 0; h < n; ++h) {
@@ -141,11 +153,13 @@ std::string examineCandidate(Far::TopologyLevel const& L, int v, int minValence,
         bool ok = false;
         for (int f : L.GetEdgeFaces(e)) {
             auto fv = L.GetFaceVertices(f);
-            if (fv.size() != 4) continue;
+            if (fv.size() != 4)
+                continue;
             std::unordered_set<int> s(fv.begin(), fv.end());
             ok |= s.count(a) && s.count(b) && s.count(c) && s.count(d);
         }
-        if (!ok) return "2-link does not close into a loop of quads";
+        if (!ok)
+            return "2-link does not close into a loop of quads";
     }
     {
         std::vector<int> all(cfg.link2);
@@ -155,7 +169,8 @@ std::string examineCandidate(Far::TopologyLevel const& L, int v, int minValence,
         for (int q : cfg.link1)
             if (std::binary_search(all.begin(), all.end(), q))
                 return "2-link meets the 1-link";
-        if (std::binary_search(all.begin(), all.end(), v)) return "2-link meets the pole";
+        if (std::binary_search(all.begin(), all.end(), v))
+            return "2-link meets the pole";
     }
     return std::string();
 }
@@ -172,10 +187,13 @@ void PolarRefiner::detectPoles() {
     std::vector<PolarConfig> accepted;
     for (int v = 0; v < L.GetNumVertices(); ++v) {
         auto vFaces = L.GetVertexFaces(v);
-        if (vFaces.size() == 0) continue;
+        if (vFaces.size() == 0)
+            continue;
         bool allTriangles = true;
-        for (int f : vFaces) allTriangles &= L.GetFaceVertices(f).size() == 3;
-        if (!allTriangles) continue;
+        for (int f : vFaces)
+            allTriangles &= L.GetFaceVertices(f).size() == 3;
+        if (!allTriangles)
+            continue;
         PoleCandidate cand;
         cand.vertex = v;
         cand.valence = vFaces.size();
@@ -186,8 +204,8 @@ void PolarRefiner::detectPoles() {
             l01.push_back(v);
             for (int q : l01)
                 if (inLinks012[q]) {
-                    cand.reason = "its links 0-1 overlap the configuration of pole " +
-                                  str(ownerOf[q]);
+                    cand.reason =
+                        "its links 0-1 overlap the configuration of pole " + str(ownerOf[q]);
                     break;
                 }
             if (cand.reason.empty())
@@ -200,8 +218,10 @@ void PolarRefiner::detectPoles() {
         if (cand.reason.empty()) {
             inLinks01[v] = inLinks012[v] = 1;
             ownerOf[v] = v;
-            for (int q : cfg.link1) inLinks01[q] = inLinks012[q] = 1, ownerOf[q] = v;
-            for (int q : cfg.link2) inLinks012[q] = 1, ownerOf[q] = v;
+            for (int q : cfg.link1)
+                inLinks01[q] = inLinks012[q] = 1, ownerOf[q] = v;
+            for (int q : cfg.link2)
+                inLinks012[q] = 1, ownerOf[q] = v;
             if (_options.scheme == Scheme::C2PS) {
                 cand.poleIndex = (int)accepted.size();
                 accepted.push_back(std::move(cfg));
@@ -212,7 +232,8 @@ void PolarRefiner::detectPoles() {
     }
     _levels[0].poles = std::move(accepted);
     for (PolarConfig const& c : _levels[0].poles)
-        for (int f : c.fanFaces) _levels[0].poleTriangle[f] = 1;
+        for (int f : c.fanFaces)
+            _levels[0].poleTriangle[f] = 1;
 
     // The Fourier operator: control vertices -> five moments per pole.
     _fourier = SparseRows();
@@ -220,7 +241,8 @@ void PolarRefiner::detectPoles() {
     for (PolarConfig const& c : _levels[0].poles) {
         int n = c.GetValence();
         for (int k = 0; k < kNumMoments; ++k) {
-            for (int h = 0; h < n; ++h) _fourier.Add(c.link1[h], PolarScheme::MomentWeight(Moment(k), n, h));
+            for (int h = 0; h < n; ++h)
+                _fourier.Add(c.link1[h], PolarScheme::MomentWeight(Moment(k), n, h));
             _fourier.EndRow();
         }
     }
@@ -231,10 +253,12 @@ RefinementEstimate PolarRefiner::EstimateRefinement(int level) const {
     // Counts of the base level, with its edges from the face list (Euler
     // would need genus): each interior edge is seen twice, a boundary edge once.
     int64_t V = base.numVertices, F = base.GetNumFaces(), C = 0, sumSq = 0;
-    for (int s : base.faceSizes) C += s, sumSq += int64_t(s) * s;
+    for (int s : base.faceSizes)
+        C += s, sumSq += int64_t(s) * s;
     int64_t E = C;  // every edge has a face: E <= C (closed meshes: C/2)
     int64_t T = 0;
-    for (PolarConfig const& c : base.poles) T += c.GetValence();
+    for (PolarConfig const& c : base.poles)
+        T += c.GetValence();
     RefinementEstimate est;
     est.vertices = V;
     est.faces = F;
@@ -252,7 +276,8 @@ RefinementEstimate PolarRefiner::EstimateRefinement(int level) const {
         C = C1;
         sumSq = 16 * F1;
         T *= 2;
-        if (V > (int64_t(1) << 40)) break;
+        if (V > (int64_t(1) << 40))
+            break;
     }
     est.vertices = V;
     est.faces = F;
@@ -262,19 +287,20 @@ RefinementEstimate PolarRefiner::EstimateRefinement(int level) const {
 }
 
 void PolarRefiner::RefineUniform(int level) {
-    if (level < 0) throw Error(_mesh.name, 0, "level " + str(level) + " is negative");
+    if (level < 0)
+        throw Error(_mesh.name, 0, "level " + str(level) + " is negative");
     if (level > kMaxLevel)
         throw Error(_mesh.name, 0,
                     "level " + str(level) + " is above the maximum " + str(kMaxLevel));
     RefinementEstimate est = EstimateRefinement(level);
     if (est.bytes > _options.maxBytes)
         throw Error(_mesh.name, 0,
-                    "level " + str(level) + " would need about " +
-                        std::to_string(est.bytes >> 20) + " MiB (" +
-                        std::to_string(est.vertices) + " vertices, " +
+                    "level " + str(level) + " would need about " + std::to_string(est.bytes >> 20) +
+                        " MiB (" + std::to_string(est.vertices) + " vertices, " +
                         std::to_string(est.weights) + " stencil weights), above the limit of " +
                         std::to_string(_options.maxBytes >> 20) + " MiB");
-    while (GetMaxLevel() < level) refineOneLevel();
+    while (GetMaxLevel() < level)
+        refineOneLevel();
 }
 
 void PolarRefiner::refineOneLevel() {
@@ -338,7 +364,8 @@ StepResult StepLevel(PolarLevel const& cur, Sdc::Options const& sdc, std::string
             for (int f : L0.GetFaceChildFaces(cfg.fanFaces[h])) {
                 auto fv = L1.GetFaceVertices(f);
                 for (int k = 0; k < fv.size(); ++k)
-                    if (fv[k] == nc.pole) splitQuadOf[f] = (int)c;
+                    if (fv[k] == nc.pole)
+                        splitQuadOf[f] = (int)c;
             }
         }
         polarRow[nc.pole] = PolarRow{0, (int)c, 0};
@@ -352,7 +379,8 @@ StepResult StepLevel(PolarLevel const& cur, Sdc::Options const& sdc, std::string
     SparseRows op;
     op.numColumns = cur.GetExtendedSize();
     size_t reserve = 0;
-    for (int r = 0; r < V1; ++r) reserve += rec.Size(r);
+    for (int r = 0; r < V1; ++r)
+        reserve += rec.Size(r);
     op.indices.reserve(reserve + 16 * cur.poles.size());
     op.weights.reserve(reserve + 16 * cur.poles.size());
     op.offsets.reserve(V1 + 5 * cur.poles.size() + 1);
@@ -362,7 +390,8 @@ StepResult StepLevel(PolarLevel const& cur, Sdc::Options const& sdc, std::string
             int s = rec.Size(r);
             int const* idx = rec.Indices(r);
             double const* w = rec.Weights(r);
-            for (int k = 0; k < s; ++k) op.Add(idx[k], w[k]);
+            for (int k = 0; k < s; ++k)
+                op.Add(idx[k], w[k]);
             op.EndRow();
             continue;
         }
@@ -383,22 +412,26 @@ StepResult StepLevel(PolarLevel const& cur, Sdc::Options const& sdc, std::string
     int nf1 = L1.GetNumFaces();
     next.faceSizes.reserve(nf1 + 2 * cur.poles.size());
     next.faceVertices.reserve(4 * (size_t)nf1);
-    for (PolarConfig& nc : next.poles) nc.fanFaces.assign(nc.link1.size(), -1);
+    for (PolarConfig& nc : next.poles)
+        nc.fanFaces.assign(nc.link1.size(), -1);
     // position of each new 1-link vertex in its configuration
     std::vector<int> linkPos(V1, -1);
     for (PolarConfig const& nc : next.poles)
-        for (size_t j = 0; j < nc.link1.size(); ++j) linkPos[nc.link1[j]] = (int)j;
+        for (size_t j = 0; j < nc.link1.size(); ++j)
+            linkPos[nc.link1[j]] = (int)j;
     for (int f = 0; f < nf1; ++f) {
         auto fv = L1.GetFaceVertices(f);
         if (splitQuadOf[f] < 0) {
             next.faceSizes.push_back(fv.size());
-            for (int k = 0; k < fv.size(); ++k) next.faceVertices.push_back(fv[k]);
+            for (int k = 0; k < fv.size(); ++k)
+                next.faceVertices.push_back(fv[k]);
             next.poleTriangle.push_back(0);
             continue;
         }
         PolarConfig& nc = next.poles[splitQuadOf[f]];
         int k = 0;
-        while (fv[k] != nc.pole) ++k;
+        while (fv[k] != nc.pole)
+            ++k;
         int a = fv[(k + 1) % 4], F = fv[(k + 2) % 4], b = fv[(k + 3) % 4];
         int ja = linkPos[a], jF = linkPos[F], jb = linkPos[b];
         int N = (int)nc.link1.size();

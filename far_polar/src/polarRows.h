@@ -18,9 +18,11 @@ namespace internal {
 /// Weights r.pole on the pole and r.moment[k] on the moments at momentBase + k.
 template <class Add>
 void AddFourierRow(Add&& add, FourierRow const& r, int pole, int momentBase, double scale = 1.0) {
-    if (r.pole != 0.0) add(pole, scale * r.pole);
+    if (r.pole != 0.0)
+        add(pole, scale * r.pole);
     for (int k = 0; k < kNumMoments; ++k)
-        if (r.moment[k] != 0.0) add(momentBase + k, scale * r.moment[k]);
+        if (r.moment[k] != 0.0)
+            add(momentBase + k, scale * r.moment[k]);
 }
 
 /// Eq. (5): the periodic cubic B-spline refinement q~_{i,j} of one link.

@@ -12,8 +12,12 @@ namespace far_polar {
 
 namespace {
 constexpr double kTwoPi = 6.283185307179586476925286766559;
-inline double cosT(double t) { return std::cos(kTwoPi * t); }  // c_t of the paper
-inline double sinT(double t) { return std::sin(kTwoPi * t); }  // s_t of the paper
+inline double cosT(double t) {
+    return std::cos(kTwoPi * t);
+}  // c_t of the paper
+inline double sinT(double t) {
+    return std::sin(kTwoPi * t);
+}  // s_t of the paper
 }  // namespace
 
 // Eq. (4): b_g = (1/n)(1/2 + c_{g/n} + 1/2 c_{2g/n}).
@@ -22,17 +26,25 @@ double PolarScheme::B(int n, double g) {
 }
 
 // Eq. (4): d_g = -(1/(6n)) c_{g/n}.
-double PolarScheme::D(int n, double g) { return -cosT(g / n) / (6.0 * n); }
+double PolarScheme::D(int n, double g) {
+    return -cosT(g / n) / (6.0 * n);
+}
 
 double PolarScheme::MomentWeight(Moment k, int n, int h) {
     double t = double(h) / n;
     switch (k) {
-        case kMean: return 1.0 / n;
-        case kCos1: return cosT(t) / n;
-        case kSin1: return sinT(t) / n;
-        case kCos2: return cosT(2.0 * t) / n;
-        case kSin2: return sinT(2.0 * t) / n;
-        default: return 0.0;
+        case kMean:
+            return 1.0 / n;
+        case kCos1:
+            return cosT(t) / n;
+        case kSin1:
+            return sinT(t) / n;
+        case kCos2:
+            return cosT(2.0 * t) / n;
+        case kSin2:
+            return sinT(2.0 * t) / n;
+        default:
+            return 0.0;
     }
 }
 
@@ -82,23 +94,30 @@ FourierRow PolarScheme::RefinedMoment(Moment k) {
             r.moment[kMean] = 0.5;
             break;
         case kCos1:
-        case kSin1: r.moment[k] = 0.5; break;
+        case kSin1:
+            r.moment[k] = 0.5;
+            break;
         case kCos2:
-        case kSin2: r.moment[k] = 0.25; break;
-        default: break;
+        case kSin2:
+            r.moment[k] = 0.25;
+            break;
+        default:
+            break;
     }
     return r;
 }
 
 std::vector<double> PolarScheme::LinkRuleDense(int n, int j) {
     std::vector<double> w(n);
-    for (int h = 0; h < n; ++h) w[h] = B(n, h - 0.5 * j);
+    for (int h = 0; h < n; ++h)
+        w[h] = B(n, h - 0.5 * j);
     return w;
 }
 
 std::vector<double> PolarScheme::TwoLinkFourierTermDense(int n, int j) {
     std::vector<double> w(n);
-    for (int h = 0; h < n; ++h) w[h] = D(n, h - 0.5 * j);
+    for (int h = 0; h < n; ++h)
+        w[h] = D(n, h - 0.5 * j);
     return w;
 }
 
@@ -111,22 +130,33 @@ FourierRow PoleJet::EigenRow(int k) {
             r.pole = 2.0 / 3.0;
             r.moment[kMean] = 1.0 / 3.0;
             break;
-        case 1: r.moment[kCos1] = 2.0; break;  // p1 = (2/n) sum c q
-        case 2: r.moment[kSin1] = 2.0; break;  // p2 = (2/n) sum s q
-        case 3:                                // p3 = -q00 + a0
+        case 1:
+            r.moment[kCos1] = 2.0;
+            break;  // p1 = (2/n) sum c q
+        case 2:
+            r.moment[kSin1] = 2.0;
+            break;  // p2 = (2/n) sum s q
+        case 3:     // p3 = -q00 + a0
             r.pole = -1.0;
             r.moment[kMean] = 1.0;
             break;
-        case 4: r.moment[kCos2] = 3.0; break;  // p4 = (3/n) sum c2 q
-        case 5: r.moment[kSin2] = 3.0; break;  // p5 = (3/n) sum s2 q
-        default: break;
+        case 4:
+            r.moment[kCos2] = 3.0;
+            break;  // p4 = (3/n) sum c2 q
+        case 5:
+            r.moment[kSin2] = 3.0;
+            break;  // p5 = (3/n) sum s2 q
+        default:
+            break;
     }
     return r;
 }
 
 namespace {
 using Vec3 = std::array<double, 3>;
-double dot(Vec3 const& a, Vec3 const& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+double dot(Vec3 const& a, Vec3 const& b) {
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
 Vec3 cross(Vec3 const& a, Vec3 const& b) {
     return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
 }
@@ -138,12 +168,16 @@ bool CurvatureFromDerivatives(Vec3 const& du, Vec3 const& dv, Vec3 const& duu, V
     double len = std::sqrt(dot(n, n));
     *gaussian = 0.0;
     *mean = 0.0;
-    if (normal) *normal = {0.0, 0.0, 0.0};
+    if (normal)
+        *normal = {0.0, 0.0, 0.0};
     double E = dot(du, du), F = dot(du, dv), G = dot(dv, dv);
     double det = E * G - F * F;
-    if (!(len > 0.0) || !(det > 1e-300) || !std::isfinite(len)) return false;
-    for (double& c : n) c /= len;
-    if (normal) *normal = n;
+    if (!(len > 0.0) || !(det > 1e-300) || !std::isfinite(len))
+        return false;
+    for (double& c : n)
+        c /= len;
+    if (normal)
+        *normal = n;
     double L = dot(duu, n), M = dot(duv, n), N = dot(dvv, n);
     *gaussian = (L * N - M * M) / det;
     *mean = (E * N - 2.0 * F * M + G * L) / (2.0 * det);
@@ -156,7 +190,8 @@ PoleJet PoleJet::FromMoments(Vec3 const& q00, std::array<Vec3, kNumMoments> cons
         FourierRow r = EigenRow(k);
         for (int c = 0; c < 3; ++c) {
             double v = r.pole * q00[c];
-            for (int i = 0; i < kNumMoments; ++i) v += r.moment[i] * m[i][c];
+            for (int i = 0; i < kNumMoments; ++i)
+                v += r.moment[i] * m[i][c];
             jet.p[k][c] = v;
         }
     }
@@ -179,7 +214,8 @@ PoleJet PoleJet::FromLink(Vec3 const& q00, std::vector<double> const& link1) {
     for (int k = 0; k < kNumMoments; ++k)
         for (int h = 0; h < n; ++h) {
             double w = PolarScheme::MomentWeight(Moment(k), n, h);
-            for (int c = 0; c < 3; ++c) m[k][c] += w * link1[3 * h + c];
+            for (int c = 0; c < 3; ++c)
+                m[k][c] += w * link1[3 * h + c];
         }
     return FromMoments(q00, m);
 }

@@ -40,7 +40,8 @@ class OwnedLimitStencilTable : public internal::FarLimitStencilTableBase<REAL> {
     }
     static std::vector<int> sizesOf(SparseRows const& r) {
         std::vector<int> s(r.GetNumRows());
-        for (int i = 0; i < r.GetNumRows(); ++i) s[i] = r.GetRowSize(i);
+        for (int i = 0; i < r.GetNumRows(); ++i)
+            s[i] = r.GetRowSize(i);
         return s;
     }
 
@@ -58,7 +59,8 @@ public:
 }  // namespace
 
 PolarBufferLayout::PolarBufferLayout(PolarRefiner const& refiner, int level) {
-    if (level < 0) level = refiner.GetMaxLevel();
+    if (level < 0)
+        level = refiner.GetMaxLevel();
     FAR_POLAR_CHECK(level <= refiner.GetMaxLevel(), "PolarBufferLayout: refine first");
     int offset = 0;
     for (int m = 0; m <= level; ++m) {
@@ -82,7 +84,8 @@ SparseRows ExtendedControlOperator(PolarRefiner const& refiner) {
         E.EndRow();
     }
     for (int r = 0; r < F.GetNumRows(); ++r) {
-        for (int k = F.offsets[r]; k < F.offsets[r + 1]; ++k) E.Add(F.indices[k], F.weights[k]);
+        for (int k = F.offsets[r]; k < F.offsets[r + 1]; ++k)
+            E.Add(F.indices[k], F.weights[k]);
         E.EndRow();
     }
     return E;
@@ -98,7 +101,8 @@ SparseRows ComposeLevels(PolarRefiner const& refiner, int level, double dropTole
         W.Add(i, 1.0);
         W.EndRow();
     }
-    for (int m = 0; m < level; ++m) W = Compose(refiner.GetLevelOperator(m), W, dropTolerance);
+    for (int m = 0; m < level; ++m)
+        W = Compose(refiner.GetLevelOperator(m), W, dropTolerance);
     return W;
 }
 
@@ -117,9 +121,9 @@ PolarStencilTableFactoryReal<REAL>::FromLimitRows(SparseRows const& value,
                                                   std::vector<double> const& duv,
                                                   std::vector<double> const& dvv) {
     size_t n = value.weights.size();
-    FAR_POLAR_CHECK(du.size() == n && dv.size() == n && duu.size() == n && duv.size() == n &&
-                        dvv.size() == n,
-                    "FromLimitRows: derivative weights must match the value weights");
+    FAR_POLAR_CHECK(
+        du.size() == n && dv.size() == n && duu.size() == n && duv.size() == n && dvv.size() == n,
+        "FromLimitRows: derivative weights must match the value weights");
     return std::unique_ptr<LimitTable const>(
         new OwnedLimitStencilTable<REAL>(value, du, dv, duu, duv, dvv));
 }
@@ -141,7 +145,8 @@ template <typename REAL>
 std::vector<std::unique_ptr<typename PolarStencilTableFactoryReal<REAL>::Table const>>
 PolarStencilTableFactoryReal<REAL>::CreateLevelTables(PolarRefiner const& refiner) {
     std::vector<std::unique_ptr<Table const>> tables;
-    for (int m = 0; m < refiner.GetMaxLevel(); ++m) tables.push_back(CreateLevelTable(refiner, m));
+    for (int m = 0; m < refiner.GetMaxLevel(); ++m)
+        tables.push_back(CreateLevelTable(refiner, m));
     return tables;
 }
 
@@ -149,7 +154,8 @@ template <typename REAL>
 std::unique_ptr<typename PolarStencilTableFactoryReal<REAL>::Table const>
 PolarStencilTableFactoryReal<REAL>::CreateComposedTable(PolarRefiner const& refiner, int level,
                                                         Options options) {
-    if (level < 0) level = refiner.GetMaxLevel();
+    if (level < 0)
+        level = refiner.GetMaxLevel();
     SparseRows W = ComposeLevels(refiner, level, options.dropTolerance);
     // Keep the level-L vertex rows only.
     int nv = refiner.GetLevel(level).numVertices;
@@ -171,26 +177,35 @@ PolarStencilTableFactoryReal<REAL>::CreatePoleLimitTable(PolarRefiner const& ref
     SparseRows pattern;
     pattern.numColumns = L0.GetExtendedSize();
     std::array<FourierRow, 6> p;
-    for (int k = 0; k < 6; ++k) p[k] = PoleJet::EigenRow(k);
+    for (int k = 0; k < 6; ++k)
+        p[k] = PoleJet::EigenRow(k);
     for (int c = 0; c < np; ++c) {
         // entries: pole, then the five moments
         auto coef = [&](int which, int entry) {
             // which: 0 value p0, 1 du p1, 2 dv p2, 3 duu 2(p3+p4), 4 duv 2p5, 5 dvv 2(p3-p4)
             auto get = [&](int k) { return entry < 0 ? p[k].pole : p[k].moment[entry]; };
             switch (which) {
-                case 0: return get(0);
-                case 1: return get(1);
-                case 2: return get(2);
-                case 3: return 2.0 * (get(3) + get(4));
-                case 4: return 2.0 * get(5);
-                default: return 2.0 * (get(3) - get(4));
+                case 0:
+                    return get(0);
+                case 1:
+                    return get(1);
+                case 2:
+                    return get(2);
+                case 3:
+                    return 2.0 * (get(3) + get(4));
+                case 4:
+                    return 2.0 * get(5);
+                default:
+                    return 2.0 * (get(3) - get(4));
             }
         };
         pattern.Add(L0.poles[c].pole, 0.0);
-        for (int w = 0; w < 6; ++w) d[w].push_back(coef(w, -1));
+        for (int w = 0; w < 6; ++w)
+            d[w].push_back(coef(w, -1));
         for (int k = 0; k < kNumMoments; ++k) {
             pattern.Add(L0.GetMomentIndex(c, k), 0.0);
-            for (int w = 0; w < 6; ++w) d[w].push_back(coef(w, k));
+            for (int w = 0; w < 6; ++w)
+                d[w].push_back(coef(w, k));
         }
         pattern.EndRow();
     }

@@ -31,7 +31,8 @@ public:
 private:
     static std::string format(std::string const& path, int line, std::string const& problem) {
         std::string s = path;
-        if (line > 0) s += ":" + std::to_string(line);
+        if (line > 0)
+            s += ":" + std::to_string(line);
         return s + ": " + problem;
     }
     std::string _path;
@@ -41,11 +42,11 @@ private:
 }  // namespace far_polar
 
 /// \brief Throws far_polar::Error naming the source location when \p cond fails.
-#define FAR_POLAR_CHECK(cond, msg)                                                       \
-    do {                                                                                 \
-        if (!(cond))                                                                     \
-            throw ::far_polar::Error(std::string(msg) + " (" + __FILE__ + ":" +          \
-                                     std::to_string(__LINE__) + ")");                    \
+#define FAR_POLAR_CHECK(cond, msg)                                              \
+    do {                                                                        \
+        if (!(cond))                                                            \
+            throw ::far_polar::Error(std::string(msg) + " (" + __FILE__ + ":" + \
+                                     std::to_string(__LINE__) + ")");           \
     } while (0)
 
 #endif  // FAR_POLAR_ERROR_H

@@ -16,15 +16,15 @@ namespace far_polar {
 
 /// \brief How the limit of a level-L vertex was obtained.
 enum class LimitKind : uint8_t {
-    Pole = 0,      ///< closed form of eq. (32) (PoleJet); curvature exact
-    Bicubic = 1,   ///< the bi-3 rule at a knot-line crossing: directly on the 3x3
-                   ///< grid of an interior, smooth, 4-valent vertex with four
-                   ///< quads; for a 1-link vertex one step later, on the refined
-                   ///< rings (section 7). Position, derivatives, curvature exact
-    Catmark = 2,   ///< Far's Catmull-Clark limit masks (extraordinary, boundary
-                   ///< or sharp vertices; on the control mesh one step later):
-                   ///< position and tangents, no second derivatives (curvature
-                   ///< unavailable)
+    Pole = 0,     ///< closed form of eq. (32) (PoleJet); curvature exact
+    Bicubic = 1,  ///< the bi-3 rule at a knot-line crossing: directly on the 3x3
+                  ///< grid of an interior, smooth, 4-valent vertex with four
+                  ///< quads; for a 1-link vertex one step later, on the refined
+                  ///< rings (section 7). Position, derivatives, curvature exact
+    Catmark = 2,  ///< Far's Catmull-Clark limit masks (extraordinary, boundary
+                  ///< or sharp vertices; on the control mesh one step later):
+                  ///< position and tangents, no second derivatives (curvature
+                  ///< unavailable)
 };
 
 /// \brief Limit stencils of every level-L vertex over the level's extended

@@ -28,23 +28,23 @@ struct PolarConfig {
 
 /// \brief A vertex examined by polar detection, with the verdict.
 struct PoleCandidate {
-    int vertex = -1;      ///< control vertex index
-    int valence = 0;      ///< number of incident faces
+    int vertex = -1;  ///< control vertex index
+    int valence = 0;  ///< number of incident faces
     bool accepted = false;
-    int poleIndex = -1;   ///< index into PolarLevel::poles when accepted
-    std::string reason;   ///< why it was rejected (empty when accepted)
+    int poleIndex = -1;  ///< index into PolarLevel::poles when accepted
+    std::string reason;  ///< why it was rejected (empty when accepted)
 };
 
 /// \brief The topology of one refinement level.
 struct PolarLevel {
     int numVertices = 0;
-    std::vector<int> faceSizes;                ///< vertices per face
-    std::vector<int> faceVertices;             ///< face vertex indices, concatenated
-    std::vector<uint8_t> poleTriangle;         ///< 1 for a face of a polar fan
-    std::vector<PolarConfig> poles;            ///< configurations, valence n * 2^m
-    std::vector<int> creaseVertexPairs;        ///< sharp edges carried to the next level
+    std::vector<int> faceSizes;          ///< vertices per face
+    std::vector<int> faceVertices;       ///< face vertex indices, concatenated
+    std::vector<uint8_t> poleTriangle;   ///< 1 for a face of a polar fan
+    std::vector<PolarConfig> poles;      ///< configurations, valence n * 2^m
+    std::vector<int> creaseVertexPairs;  ///< sharp edges carried to the next level
     std::vector<float> creaseSharpness;
-    std::vector<int> cornerVertices;           ///< sharp vertices carried to the next level
+    std::vector<int> cornerVertices;  ///< sharp vertices carried to the next level
     std::vector<float> cornerSharpness;
 
     int GetNumFaces() const { return (int)faceSizes.size(); }
@@ -74,8 +74,8 @@ enum class SubdivisionScheme {
 /// \brief Options of PolarRefiner.
 struct PolarRefinerOptions {
     SubdivisionScheme scheme = SubdivisionScheme::C2PS;  ///< rules at the poles
-    bool uniformFirstStep = true;  ///< section 6: uniform bi-3 rule for the 2-link in step 1
-    int minValence = 3;            ///< smallest polar valence accepted
+    bool uniformFirstStep = true;         ///< section 6: uniform bi-3 rule for the 2-link in step 1
+    int minValence = 3;                   ///< smallest polar valence accepted
     int64_t maxBytes = int64_t(2) << 30;  ///< RefineUniform() refuses larger refinements
 };
 

@@ -21,8 +21,8 @@ enum Moment : int { kMean = 0, kCos1 = 1, kSin1 = 2, kCos2 = 3, kSin2 = 4, kNumM
 /// the five moments of the old 1-link (eq. 1-3 rewritten through eq. 4's
 /// trigonometric sums; see polarScheme.cpp for the derivation).
 struct FourierRow {
-    double pole = 0.0;                        ///< weight of q_00^m
-    std::array<double, kNumMoments> moment{}; ///< weights of a0, a1, b1, a2, b2
+    double pole = 0.0;                         ///< weight of q_00^m
+    std::array<double, kNumMoments> moment{};  ///< weights of a0, a1, b1, a2, b2
 };
 
 /// \brief Mesh-free rules of C^2PS (Myles & Peters 2009, section 3).
@@ -77,13 +77,13 @@ public:
 /// p4 = 3 a2, p5 = 3 b2 (eq. 27 as printed has p3 scaled by 2/3 and p4, p5 by 1/3).
 struct PoleJet {
     using Vec3 = std::array<double, 3>;
-    std::array<Vec3, 6> p{};  ///< p0 .. p5
-    Vec3 limit{};             ///< p0, the pole's limit point
-    Vec3 du{}, dv{};          ///< x_u = p1, x_v = p2
-    Vec3 duu{}, duv{}, dvv{}; ///< 2(p3+p4), 2 p5, 2(p3-p4)
-    Vec3 normal{};            ///< unit (p1 x p2); orientation follows the fan winding
-    double gaussian = 0.0;    ///< Gaussian curvature at the pole
-    double mean = 0.0;        ///< mean curvature, sign w.r.t. normal (sphere with outward normal: < 0)
+    std::array<Vec3, 6> p{};   ///< p0 .. p5
+    Vec3 limit{};              ///< p0, the pole's limit point
+    Vec3 du{}, dv{};           ///< x_u = p1, x_v = p2
+    Vec3 duu{}, duv{}, dvv{};  ///< 2(p3+p4), 2 p5, 2(p3-p4)
+    Vec3 normal{};             ///< unit (p1 x p2); orientation follows the fan winding
+    double gaussian = 0.0;     ///< Gaussian curvature at the pole
+    double mean = 0.0;  ///< mean curvature, sign w.r.t. normal (sphere with outward normal: < 0)
 
     /// \brief The jet from the pole position and its 1-link (3n doubles, winding order).
     static PoleJet FromLink(Vec3 const& q00, std::vector<double> const& link1);

@@ -15,10 +15,10 @@ namespace far_polar {
 /// Row r has weights[offsets[r] .. offsets[r+1]) on columns indices[...].
 /// Columns are distinct within a row.
 struct SparseRows {
-    int numColumns = 0;                ///< size of the source space
-    std::vector<int> offsets{0};       ///< GetNumRows() + 1 entries
-    std::vector<int> indices;          ///< column of each weight
-    std::vector<double> weights;       ///< the weights
+    int numColumns = 0;           ///< size of the source space
+    std::vector<int> offsets{0};  ///< GetNumRows() + 1 entries
+    std::vector<int> indices;     ///< column of each weight
+    std::vector<double> weights;  ///< the weights
 
     int GetNumRows() const { return (int)offsets.size() - 1; }
     int GetRowSize(int r) const { return offsets[r + 1] - offsets[r]; }
