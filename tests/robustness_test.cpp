@@ -15,6 +15,8 @@
 #include "far_polar/polarRefiner.h"
 #include "testUtils.h"
 
+#include "../fuzz/fuzzTarget.h"
+
 #include <gtest/gtest.h>
 
 #include <fcntl.h>
@@ -24,6 +26,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -308,10 +311,9 @@ std::vector<RefiningFile> const& Refining() {
          {0},
          {{17, "its links 0-1 overlap the configuration of pole 0"}},
          {}},
-        // Both poles would write rule (3) into the same 2-link vertices: the
-        // second must be rejected like the other overlaps (core bug, see
-        // tests/data/bad/README.md).
-        {"two_poles_share_2link.obj", {0}, {{25, "its 2-link overlaps the 2-link of pole 0"}}, {}},
+        // The middle ring is the 2-link of both poles: rule (3) only reads a
+        // 2-link, so both are accepted (see SharedTwoLinkIsSymmetric).
+        {"two_poles_share_2link.obj", {0, 25}, {}, {}},
         {"crease_fan_edge.obj", {}, {{0, "crease tag on a fan edge"}}, {}},
         {"crease_rim_edge.obj", {}, {{0, "crease tag on an edge of 1-link vertex 1"}}, {}},
         {"crease_radial_edge.obj", {}, {{0, "crease tag on an edge of 1-link vertex 1"}}, {}},
@@ -449,6 +451,35 @@ TEST(CorpusTest, DegenerateFanHasFiniteZeroNormal) {
         ASSERT_TRUE(r.exited && r.code == 0) << Describe(r);
         EXPECT_NE(r.out.find("\"normal\":[0,0,0]"), std::string::npos) << file << ": " << r.out;
     }
+}
+
+// Both poles of a z-symmetric sphere share their 2-link (the equator): the
+// refined mesh must stay z-symmetric (neither pole's rules may overwrite the
+// other's).
+TEST(CorpusTest, SharedTwoLinkIsSymmetric) {
+    ControlMesh mesh = ReadObj(BadPath("two_poles_share_2link.obj"));
+    PolarRefiner refiner(mesh);
+    ASSERT_EQ(refiner.GetNumPoles(), 2);
+    refiner.RefineUniform(3);
+    std::vector<double> p = RefinePositions(refiner, mesh.positions, 3);
+    auto sorted = [](std::vector<double> v, double zSign) {
+        std::vector<std::array<double, 3>> pts(v.size() / 3);
+        for (size_t i = 0; i < pts.size(); ++i)
+            pts[i] = {v[3 * i], v[3 * i + 1], zSign * v[3 * i + 2]};
+        auto key = [](std::array<double, 3> const& a) {
+            return std::array<long long, 3>{std::llround(a[0] * 1e7), std::llround(a[1] * 1e7),
+                                            std::llround(a[2] * 1e7)};
+        };
+        std::sort(pts.begin(), pts.end(),
+                  [&](auto const& a, auto const& b) { return key(a) < key(b); });
+        return pts;
+    };
+    auto a = sorted(p, 1.0), b = sorted(p, -1.0);
+    double d = 0.0;
+    for (size_t i = 0; i < a.size(); ++i)
+        for (int c = 0; c < 3; ++c)
+            d = std::max(d, std::fabs(a[i][c] - b[i][c]));
+    EXPECT_LE(d, 1e-9) << "the level-3 mesh is not symmetric under z -> -z";
 }
 
 // Relative (negative) indices name the same vertices as absolute ones.
@@ -733,6 +764,33 @@ TEST(LimitTest, EstimateBoundsTheRefinement) {
         EXPECT_LE(used, double(est.bytes)) << c.shape << " level " << c.level;
         EXPECT_GE(used * 4.0, double(est.bytes)) << c.shape << ": the estimate is far too high";
     }
+}
+
+// --- the fuzz corpus -----------------------------------------------------------
+
+// Every committed fuzz input (fuzz/corpus: findings and minimized inputs) and
+// every fuzz seed goes through the fuzz target's pipeline and checks
+// (fuzz/fuzzTarget.h); a finding aborts this test.
+TEST(FuzzCorpus, ReplaysWithoutFindings) {
+    int replayed = 0;
+    for (char const* dir :
+         {"fuzz/corpus", "tests/data/bad", "data", "tests/data/opensubdiv-shapes"}) {
+        fs::path d = fs::path(FAR_POLAR_SOURCE_DIR) / dir;
+        if (!fs::is_directory(d))
+            continue;
+        std::vector<fs::path> files;
+        for (auto const& e : fs::directory_iterator(d))
+            if (e.is_regular_file())
+                files.push_back(e.path());
+        std::sort(files.begin(), files.end());
+        for (fs::path const& f : files) {
+            SCOPED_TRACE(f.string());
+            std::string bytes = ReadFile(f.string());
+            far_polar_fuzz::RunOne(reinterpret_cast<uint8_t const*>(bytes.data()), bytes.size());
+            ++replayed;
+        }
+    }
+    EXPECT_GT(replayed, 60);
 }
 
 }  // namespace

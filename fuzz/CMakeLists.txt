@@ -1,0 +1,24 @@
+# libFuzzer target polar_fuzz: OBJ parse -> detect -> refine two levels ->
+# tables (fuzzTarget.h). Off by default; scripts/fuzz.sh configures it:
+#   cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang \
+#         -DFAR_POLAR_BUILD_FUZZ=ON -DFAR_POLAR_SANITIZE=address,undefined
+if(NOT FAR_POLAR_BUILD_FUZZ)
+    return()
+endif()
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "FAR_POLAR_BUILD_FUZZ needs clang (-DCMAKE_CXX_COMPILER=clang++)")
+endif()
+
+# Coverage instrumentation of the code under test; the sanitizers come from
+# FAR_POLAR_SANITIZE (root CMakeLists) or, when it is empty, from here.
+target_compile_options(far_polar PRIVATE -fsanitize=fuzzer-no-link)
+if(NOT FAR_POLAR_SANITIZE)
+    target_compile_options(far_polar PUBLIC -fsanitize=address,undefined
+                           -fno-sanitize-recover=all -fno-omit-frame-pointer)
+    target_link_options(far_polar INTERFACE -fsanitize=address,undefined)
+endif()
+
+add_executable(polar_fuzz polar_fuzz.cpp)
+target_compile_options(polar_fuzz PRIVATE -fsanitize=fuzzer)
+target_link_options(polar_fuzz PRIVATE -fsanitize=fuzzer)
+target_link_libraries(polar_fuzz PRIVATE far_polar far_polar_warnings)
