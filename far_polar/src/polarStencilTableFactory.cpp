@@ -3,6 +3,7 @@
 //
 #include "far_polar/polarStencilTableFactory.h"
 
+#include "farTables.h"
 #include "far_polar/error.h"
 #include "far_polar/polarScheme.h"
 
@@ -11,50 +12,6 @@ namespace far_polar {
 namespace {
 
 namespace Far = OpenSubdiv::Far;
-
-// Far's explicit-array constructors are protected; these thin subclasses fill
-// the protected members directly (moving, not copying) and add nothing else,
-// so the objects are plain Far tables to every consumer.
-template <typename REAL>
-class OwnedStencilTable : public internal::FarStencilTableBase<REAL> {
-public:
-    OwnedStencilTable(SparseRows const& rows) {
-        this->_numControlVertices = rows.numColumns;
-        int n = rows.GetNumRows();
-        this->_sizes.resize(n);
-        this->_offsets.resize(n);
-        for (int r = 0; r < n; ++r) {
-            this->_sizes[r] = rows.offsets[r + 1] - rows.offsets[r];
-            this->_offsets[r] = rows.offsets[r];
-        }
-        this->_indices = rows.indices;
-        this->_weights.assign(rows.weights.begin(), rows.weights.end());
-    }
-};
-
-template <typename REAL>
-class OwnedLimitStencilTable : public internal::FarLimitStencilTableBase<REAL> {
-    using Base = internal::FarLimitStencilTableBase<REAL>;
-    static std::vector<REAL> cast(std::vector<double> const& v) {
-        return std::vector<REAL>(v.begin(), v.end());
-    }
-    static std::vector<int> sizesOf(SparseRows const& r) {
-        std::vector<int> s(r.GetNumRows());
-        for (int i = 0; i < r.GetNumRows(); ++i)
-            s[i] = r.GetRowSize(i);
-        return s;
-    }
-
-public:
-    OwnedLimitStencilTable(SparseRows const& v, std::vector<double> const& du,
-                           std::vector<double> const& dv, std::vector<double> const& duu,
-                           std::vector<double> const& duv, std::vector<double> const& dvv)
-        : Base(v.numColumns, std::vector<int>(v.offsets.begin(), v.offsets.end() - 1), sizesOf(v),
-               v.indices, cast(v.weights), cast(du), cast(dv), cast(duu), cast(duv), cast(dvv),
-               // Far's "include coarse verts" copy wraps around after
-               // numControlVerts rows; plain copying is what these rows need.
-               /*includeCoarseVerts=*/false, /*firstOffset=*/0) {}
-};
 
 }  // namespace
 
@@ -109,7 +66,11 @@ SparseRows ComposeLevels(PolarRefiner const& refiner, int level, double dropTole
 template <typename REAL>
 std::unique_ptr<typename PolarStencilTableFactoryReal<REAL>::Table const>
 PolarStencilTableFactoryReal<REAL>::FromRows(SparseRows const& rows) {
-    return std::unique_ptr<Table const>(new OwnedStencilTable<REAL>(rows));
+    std::vector<int> sizes, offsets;
+    internal::FarRowLayout(rows, &sizes, &offsets);
+    return std::unique_ptr<Table const>(new internal::OwnedStencilTable<REAL>(
+        rows.numColumns, std::move(sizes), std::move(offsets), std::vector<int>(rows.indices),
+        internal::ToReal<REAL>(rows.weights)));
 }
 
 template <typename REAL>
@@ -121,11 +82,19 @@ PolarStencilTableFactoryReal<REAL>::FromLimitRows(SparseRows const& value,
                                                   std::vector<double> const& duv,
                                                   std::vector<double> const& dvv) {
     size_t n = value.weights.size();
-    FAR_POLAR_CHECK(
-        du.size() == n && dv.size() == n && duu.size() == n && duv.size() == n && dvv.size() == n,
-        "FromLimitRows: derivative weights must match the value weights");
-    return std::unique_ptr<LimitTable const>(
-        new OwnedLimitStencilTable<REAL>(value, du, dv, duu, duv, dvv));
+    auto fits = [n](std::vector<double> const& d) { return d.size() == n; };
+    auto fitsOrEmpty = [n](std::vector<double> const& d) { return d.empty() || d.size() == n; };
+    FAR_POLAR_CHECK(fits(du) && fits(dv) && fitsOrEmpty(duu) && fitsOrEmpty(duv) &&
+                        fitsOrEmpty(dvv) && duu.empty() == dvv.empty() &&
+                        duu.empty() == duv.empty(),
+                    "FromLimitRows: derivative weights must match the value weights");
+    std::vector<int> sizes, offsets;
+    internal::FarRowLayout(value, &sizes, &offsets);
+    using internal::ToReal;
+    return std::unique_ptr<LimitTable const>(new internal::OwnedLimitStencilTable<REAL>(
+        value.numColumns, sizes, offsets, value.indices, ToReal<REAL>(value.weights),
+        ToReal<REAL>(du), ToReal<REAL>(dv), ToReal<REAL>(duu), ToReal<REAL>(duv),
+        ToReal<REAL>(dvv)));
 }
 
 template <typename REAL>

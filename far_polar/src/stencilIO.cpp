@@ -7,6 +7,7 @@
 //
 #include "far_polar/stencilIO.h"
 
+#include "farTables.h"
 #include "far_polar/error.h"
 #include "far_polar/polarLimit.h"
 #include "far_polar/sparseRows.h"
@@ -185,50 +186,6 @@ private:
 };
 
 // ---------------------------------------------------------------------------
-// Far's explicit-array constructors are protected; these subclasses fill the
-// members (moving) and add nothing, so consumers see plain Far tables.
-template <typename REAL>
-class ReadStencilTable : public internal::FarStencilTableBase<REAL> {
-public:
-    ReadStencilTable(int numControl, std::vector<int>&& sizes, std::vector<int>&& offsets,
-                     std::vector<int>&& indices, std::vector<REAL>&& weights) {
-        this->_numControlVertices = numControl;
-        this->_sizes = std::move(sizes);
-        this->_offsets = std::move(offsets);
-        this->_indices = std::move(indices);
-        this->_weights = std::move(weights);
-    }
-};
-
-template <typename REAL>
-class ReadLimitTable : public internal::FarLimitStencilTableBase<REAL> {
-    using Base = internal::FarLimitStencilTableBase<REAL>;
-
-public:
-    ReadLimitTable(int numControl, std::vector<int> const& sizes, std::vector<int> const& offsets,
-                   std::vector<int> const& indices, std::vector<REAL> const& weights,
-                   std::vector<REAL> const& du, std::vector<REAL> const& dv)
-        : Base(numControl, offsets, sizes, indices, weights, du, dv, std::vector<REAL>(),
-               std::vector<REAL>(), std::vector<REAL>(),
-               // Not "true, 0": with includeCoarseVerts Far's copy loop jumps
-               // back to firstOffset after numControlVerts stencils, which
-               // overruns the arrays when there are more stencils than sources.
-               /*includeCoarseVerts=*/false, /*firstOffset=*/0) {}
-};
-
-template <typename REAL>
-std::vector<REAL> toReal(std::vector<double> const& v) {
-    return std::vector<REAL>(v.begin(), v.end());
-}
-
-std::vector<int> rowSizes(SparseRows const& r) {
-    std::vector<int> s(r.GetNumRows());
-    for (int i = 0; i < r.GetNumRows(); ++i)
-        s[i] = r.GetRowSize(i);
-    return s;
-}
-
-// ---------------------------------------------------------------------------
 // The parser, shared by ReadStencils() and the check WriteStencils() makes on
 // its own bytes. With build = false nothing but the header fields is kept.
 // The fixed header: layout checks only (sizes against the file, magic,
@@ -378,9 +335,9 @@ StencilFileReal<REAL> parse(unsigned char const* data, size_t size, std::string 
             written[i - V0] = 1;
         if (build) {
             StencilStageReal<REAL> stage;
-            stage.table.reset(new ReadStencilTable<REAL>(a.numSources, std::move(a.sizes),
-                                                         std::move(a.offsets), std::move(a.indices),
-                                                         std::move(w)));
+            stage.table.reset(new internal::OwnedStencilTable<REAL>(
+                a.numSources, std::move(a.sizes), std::move(a.offsets), std::move(a.indices),
+                std::move(w)));
             stage.srcOffset = a.srcOffset;
             stage.dstOffset = a.dstOffset;
             file.stages.push_back(std::move(stage));
@@ -401,8 +358,8 @@ StencilFileReal<REAL> parse(unsigned char const* data, size_t size, std::string 
         std::vector<REAL> du = in.reals<REAL>(nw, "limit du weight");
         std::vector<REAL> dv = in.reals<REAL>(nw, "limit dv weight");
         if (build) {
-            file.limit.reset(
-                new ReadLimitTable<REAL>(a.numSources, a.sizes, a.offsets, a.indices, w, du, dv));
+            file.limit.reset(new internal::OwnedLimitStencilTable<REAL>(
+                a.numSources, a.sizes, a.offsets, a.indices, w, du, dv, {}, {}, {}));
             file.limitSrcOffset = a.srcOffset;
         }
     }
@@ -576,11 +533,8 @@ StencilFileReal<REAL> CreateStencilFile(PolarRefiner const& refiner, int level,
             du = Compose(du, toLimitSource, -1.0);
             dv = Compose(dv, toLimitSource, -1.0);
         }
-        std::vector<int> sizes = rowSizes(pos);
-        std::vector<int> offsets(pos.offsets.begin(), pos.offsets.end() - 1);
-        file.limit.reset(new ReadLimitTable<REAL>(
-            pos.numColumns, sizes, offsets, pos.indices, toReal<REAL>(pos.weights),
-            toReal<REAL>(du.weights), toReal<REAL>(dv.weights)));
+        file.limit = PolarStencilTableFactoryReal<REAL>::FromLimitRows(pos, du.weights, dv.weights,
+                                                                       {}, {}, {});
     }
     return file;
 }
