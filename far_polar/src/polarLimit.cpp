@@ -105,12 +105,8 @@ namespace {
 // writes every vertex of the level; rows never refer to other rows).
 class SelectedRows {
 public:
-    struct Src {
-        int index;
-    };
-    struct SrcArray {
-        Src operator[](int i) const { return Src{i}; }
-    };
+    using Src = internal::RowRecorder::Src;  // source vertex i, as for Interpolate
+    using SrcArray = internal::RowRecorder::SrcArray;
     struct Row {
         SelectedRows* rec;
         int row;
