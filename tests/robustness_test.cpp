@@ -557,6 +557,27 @@ TEST(GeneratedTest, Valence100000) {
     EXPECT_THROW(PolarRefiner refiner(m), Error);
 }
 
+// C2PS doubles the polar valence each level: a valence-32769 pole is within
+// OpenSubdiv's limit at level 0 but would reach 65538 at level 1, which Far
+// refuses when level 2 is built. RefineUniform must refuse up front, in one
+// line, like the memory limit (today it refines level 1, then Far prints its
+// own error line and the message is "OpenSubdiv Far rejected the mesh
+// topology").
+TEST(GeneratedTest, PoleValenceDoublingPastFarLimit) {
+    ControlMesh m = test::FlatCap(32769, 2);
+    PolarRefiner::Options o;
+    o.maxBytes = int64_t(1) << 40;
+    PolarRefiner refiner(m, o);
+    ASSERT_EQ(refiner.GetNumPoles(), 1);
+    try {
+        refiner.RefineUniform(2);
+        ADD_FAILURE() << "level 2 was refined past OpenSubdiv's valence limit";
+    } catch (Error const& e) {
+        EXPECT_NE(std::string(e.what()).find("65535"), std::string::npos) << e.what();
+        EXPECT_EQ(refiner.GetMaxLevel(), 0) << "refused only after refining: " << e.what();
+    }
+}
+
 // A face of 70000 vertices: above Far's face-size limit; the repeated-vertex
 // check is linear (a quadratic one took ~10 s on 150000).
 TEST(GeneratedTest, HugeFace) {
