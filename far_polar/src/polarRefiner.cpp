@@ -20,6 +20,8 @@
 #include "far_polar/polarScheme.h"
 #include "polarRows.h"
 
+#include <opensubdiv/far/types.h>
+
 #include <algorithm>
 #include <cmath>
 #include <unordered_set>
@@ -292,6 +294,17 @@ void PolarRefiner::RefineUniform(int level) {
     if (level > kMaxLevel)
         throw Error(_mesh.name, 0,
                     "level " + str(level) + " is above the maximum " + str(kMaxLevel));
+    // C^2PS doubles the polar valence each level; every level must stay
+    // within what Far can represent (its valence limit).
+    for (PolarConfig const& c : _levels[0].poles) {
+        int64_t valence = int64_t(c.GetValence()) << level;
+        if (valence > Far::VALENCE_LIMIT)
+            throw Error(_mesh.name, 0,
+                        "level " + str(level) + " would raise the valence of pole " +
+                            str(c.pole) + " from " + str(c.GetValence()) + " to " +
+                            std::to_string(valence) + ", above OpenSubdiv's valence limit of " +
+                            str(Far::VALENCE_LIMIT));
+    }
     RefinementEstimate est = EstimateRefinement(level);
     if (est.bytes > _options.maxBytes)
         throw Error(_mesh.name, 0,

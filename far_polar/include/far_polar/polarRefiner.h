@@ -113,7 +113,8 @@ public:
     RefinementEstimate EstimateRefinement(int level) const;
 
     /// \brief Refines uniformly to \p level (levels already built are kept).
-    /// \note Throws far_polar::Error when level < 0, level > kMaxLevel or the
+    /// \note Throws far_polar::Error when level < 0, level > kMaxLevel, a pole's
+    ///       valence n * 2^level would exceed Far's VALENCE_LIMIT, or the
     ///       estimate exceeds Options::maxBytes; nothing is allocated then.
     void RefineUniform(int level);
 
