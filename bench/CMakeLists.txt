@@ -1,0 +1,30 @@
+# polar_bench: Google Benchmark of far_polar against Far's Catmull-Clark and
+# OpenMesh's CatmullClarkT (see BENCHMARKS.md). Not part of the test suite,
+# except for one smoke run that checks every case kind builds and runs once.
+if(NOT FAR_POLAR_BUILD_BENCH)
+    return()
+endif()
+find_package(benchmark REQUIRED)
+
+add_executable(polar_bench polar_bench.cpp benchMeshes.cpp benchMeshes.h)
+target_link_libraries(polar_bench PRIVATE far_polar OpenMeshCore OpenMeshTools
+                      benchmark::benchmark far_polar_warnings)
+# OpenMesh's headers are not ours: keep their warnings out of our build.
+foreach(_om OpenMeshCore OpenMeshTools)
+    get_target_property(_om_inc ${_om} INTERFACE_INCLUDE_DIRECTORIES)
+    if(_om_inc)
+        target_include_directories(polar_bench SYSTEM PRIVATE ${_om_inc})
+    endif()
+endforeach()
+# GCC 12's false -Wmaybe-uninitialized inside OpenMesh's property containers
+# (OpenMesh/Core/Utils/Property.hh), as for far_polar/src/objIO.cpp.
+set_source_files_properties(polar_bench.cpp PROPERTIES COMPILE_OPTIONS "-Wno-maybe-uninitialized")
+target_compile_definitions(polar_bench PRIVATE
+    FAR_POLAR_SHAPES_DIR="${PROJECT_SOURCE_DIR}/../shared/data/opensubdiv-shapes")
+
+if(FAR_POLAR_BUILD_TESTS)
+    # One iteration of every case kind on a tiny matrix (level 1, small globes).
+    add_test(NAME polar_bench_smoke
+             COMMAND polar_bench --smoke --benchmark_min_time=0)
+    set_tests_properties(polar_bench_smoke PROPERTIES TIMEOUT 300 LABELS bench)
+endif()

@@ -1,0 +1,29 @@
+//
+// far_polar -- polar_bench: the meshes the benchmarks run on.
+//
+#ifndef FAR_POLAR_BENCH_BENCH_MESHES_H
+#define FAR_POLAR_BENCH_BENCH_MESHES_H
+
+#include "far_polar/controlMesh.h"
+
+#include <string>
+#include <vector>
+
+namespace far_polar {
+namespace bench {
+
+/// \brief A UV sphere: two triangle-fan poles of valence \p valence, quad
+/// rings between them, about \p targetFaces faces (at least two quad rings,
+/// so that both poles are polar configurations).
+ControlMesh MakeGlobe(int valence, int targetFaces);
+
+/// \brief One benchmark mesh: its name in case names and its control mesh.
+struct BenchMesh {
+    std::string name;  ///< e.g. "bishop", "globe128", or a caller's file stem
+    ControlMesh mesh;
+};
+
+}  // namespace bench
+}  // namespace far_polar
+
+#endif

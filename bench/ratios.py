@@ -1,0 +1,196 @@
+#!/usr/bin/env python3
+"""Ratios of polar_bench cases to Far's, as the Markdown tables of BENCHMARKS.md.
+
+    polar_bench --benchmark_out=run.json --benchmark_out_format=json
+    python3 bench/ratios.py run.json > tables.md
+
+Reads Google Benchmark's JSON (plain runs, or the median of repetitions when
+--benchmark_repetitions is used). Case names (see bench/polar_bench.cpp):
+    Build/<scheme>/<mesh>/<L>, BuildComposed/c2ps/<mesh>/<L>,
+    Evaluate/<scheme>/<table>/<mesh>/<L>
+Every ratio is ns_per_vertex of the case / ns_per_vertex of Far's case on the
+same mesh and level (below 1: far_polar is faster).
+"""
+import json
+import math
+import sys
+
+TARGET_EVAL = 1.25
+TARGET_BUILD = 2.0
+TARGET_VALENCE = 1.5
+
+
+def load(path):
+    with open(path) as f:
+        data = json.load(f)
+    runs, errors = {}, {}
+    has_median = any(b.get("aggregate_name") == "median" for b in data["benchmarks"])
+    for b in data["benchmarks"]:
+        name = b.get("run_name", b["name"])
+        if b.get("error_occurred"):
+            errors[name] = b.get("error_message", "error")
+            continue
+        if has_median:
+            if b.get("aggregate_name") != "median":
+                continue
+        elif b.get("run_type") == "aggregate":
+            continue
+        runs[name] = b
+    return data.get("context", {}), runs, errors
+
+
+def key(name):
+    p = name.split("/")
+    return tuple(p[:-2]), p[-2], int(p[-1])  # (kind...), mesh, level
+
+
+def fmt(x, digits=0):
+    if x is None:
+        return "–"
+    if digits == 0:
+        return f"{x:,.0f}"
+    return f"{x:.{digits}f}"
+
+
+def ratio(a, b):
+    if a is None or b is None or b == 0:
+        return None
+    return a / b
+
+
+def rcell(r, target):
+    if r is None:
+        return "–"
+    mark = "" if r <= target else " ✗"
+    return f"**{r:.2f}×**{mark}" if r <= 1.0 else f"{r:.2f}×{mark}"
+
+
+def geomean(xs):
+    xs = [x for x in xs if x]
+    return math.exp(sum(math.log(x) for x in xs) / len(xs)) if xs else None
+
+
+def main():
+    if len(sys.argv) != 2:
+        print(__doc__, file=sys.stderr)
+        return 2
+    ctx, runs, errors = load(sys.argv[1])
+    meshes, levels = [], {}
+    for name in list(runs) + list(errors):
+        kind, mesh, level = key(name)
+        if mesh not in meshes:
+            meshes.append(mesh)
+        levels.setdefault(mesh, set()).add(level)
+
+    def get(kind, mesh, level, counter="ns_per_vertex"):
+        b = runs.get("/".join(kind + (mesh, str(level))))
+        return None if b is None else b.get(counter)
+
+    def err(kind, mesh, level):
+        return errors.get("/".join(kind + (mesh, str(level))))
+
+    out = []
+    w = out.append
+    far_b, c2_b, c2c_b, om_b = ("Build", "catmark"), ("Build", "c2ps"), ("BuildComposed", "c2ps"), ("Build", "openmesh")
+    far_e = ("Evaluate", "catmark", "far")
+    evals = [("Evaluate", "c2ps", "per-level"), ("Evaluate", "c2ps", "composed"),
+             ("Evaluate", "catmark", "per-level"), ("Evaluate", "catmark", "composed")]
+
+    # ---------------------------------------------------------------- build
+    w("### Build: topology refinement + stencil tables (ns per level-L vertex, CPU time)\n")
+    w("| mesh | L | vertices | Far | c2ps per-level | ratio | c2ps + composed | ratio | OpenMesh CC | ratio "
+      "| weights/vertex Far / c2ps / +composed | table MiB Far / c2ps / +composed | peak RSS MiB |")
+    w("|---|---|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|")
+    build_r, buildc_r = [], []
+    for mesh in meshes:
+        for L in sorted(levels[mesh]):
+            f, c, cc, om = (get(k, mesh, L) for k in (far_b, c2_b, c2c_b, om_b))
+            rc, rcc, rom = ratio(c, f), ratio(cc, f), ratio(om, f)
+            if rc:
+                build_r.append((rc, mesh, L))
+            if rcc:
+                buildc_r.append((rcc, mesh, L))
+            fw, cw, ccw = (get(k, mesh, L, "weights_per_vertex") for k in (far_b, c2_b, c2c_b))
+            fb, cb, ccb = (get(k, mesh, L, "table_bytes") for k in (far_b, c2_b, c2c_b))
+            mb = lambda x: None if x is None else x / 2**20
+            peak = max([x for x in (get(k, mesh, L, "case_peak_rss_mb") for k in (far_b, c2_b, c2c_b)) if x] or [0])
+            verts = get(c2_b, mesh, L, "vertices")
+            fcell = fmt(f) if f is not None else ("skipped¹" if err(far_b, mesh, L) else "–")
+            w(f"| {mesh} | {L} | {fmt(verts)} | {fcell} | {fmt(c)} | {rcell(rc, TARGET_BUILD)} | {fmt(cc)} "
+              f"| {rcell(rcc, TARGET_BUILD)} | {fmt(om)} | {rcell(rom, 99)} "
+              f"| {fmt(fw, 1)} / {fmt(cw, 1)} / {fmt(ccw, 1)} | {fmt(mb(fb), 1)} / {fmt(mb(cb), 1)} / {fmt(mb(ccb), 1)} "
+              f"| {fmt(peak)} |")
+    w("")
+
+    # ---------------------------------------------------------------- evaluate
+    w("### Evaluate: `Osd::CpuEvaluator::EvalStencils`, control points moving (ns per level-L vertex, CPU time)\n")
+    w("| mesh | L | vertices | Far table | c2ps per-level | ratio | c2ps composed | ratio "
+      "| catmark per-level | ratio | catmark composed | ratio | weights/vertex Far / c2ps per-level / c2ps composed |")
+    w("|---|---|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|")
+    eval_r = {k: [] for k in evals}
+    for mesh in meshes:
+        for L in sorted(levels[mesh]):
+            f = get(far_e, mesh, L)
+            cells = []
+            for k in evals:
+                v = get(k, mesh, L)
+                r = ratio(v, f)
+                if r:
+                    eval_r[k].append((r, mesh, L))
+                vcell = fmt(v, 1) if v is not None else ("skipped¹" if err(k, mesh, L) else "–")
+                cells.append(f"{vcell} | {rcell(r, TARGET_EVAL)}")
+            fcell = fmt(f, 1) if f is not None else ("skipped¹" if err(far_e, mesh, L) else "–")
+            ws = " / ".join(fmt(get(k, mesh, L, "weights_per_vertex"), 1) for k in (far_e,) + tuple(evals[:2]))
+            verts = get(evals[0], mesh, L, "vertices")
+            w(f"| {mesh} | {L} | {fmt(verts)} | {fcell} | " + " | ".join(cells) + f" | {ws} |")
+    w("")
+    w("¹ skipped: Catmull-Clark tables composed over the control points hold O(n²·4^L) weights around a "
+      "vertex of valence n (estimated above `--far-max-weights`, default 2·10⁸ weights ≈ 1.6 GB).\n")
+
+    # ---------------------------------------------------------------- valence
+    globes = sorted([m for m in meshes if m.startswith("globe")], key=lambda m: int(m[5:]))
+    val_r = []
+    if globes:
+        lo, hi = globes[0], globes[-1]
+        w(f"### Valence: ns per vertex on {hi} / {lo} (same control face count)\n")
+        kinds = [("Build c2ps", c2_b), ("Build c2ps + composed", c2c_b), ("Evaluate c2ps per-level", evals[0]),
+                 ("Evaluate c2ps composed", evals[1]), ("Build Far", far_b), ("Evaluate Far", far_e)]
+        common = sorted(levels.get(lo, set()) & levels.get(hi, set()))
+        w("| case | " + " | ".join(f"L{L}" for L in common) + " |")
+        w("|---|" + "--:|" * len(common))
+        for label, k in kinds:
+            cells = []
+            for L in common:
+                a, b = get(k, hi, L), get(k, lo, L)
+                r = ratio(a, b)
+                if r and "c2ps" in label:
+                    val_r.append((r, label, L))
+                cells.append("skipped¹" if a is None and err(k, hi, L) else rcell(r, TARGET_VALENCE if "c2ps" in label else 99))
+            w(f"| {label} | " + " | ".join(cells) + " |")
+        w("")
+
+    # ---------------------------------------------------------------- headline
+    def summary(rs, target):
+        if not rs:
+            return "no data"
+        worst = max(rs)
+        g = geomean([r for r, *_ in rs])
+        n_ok = sum(1 for r, *_ in rs if r <= target)
+        return (f"geometric mean {g:.2f}×, worst {worst[0]:.2f}× ({worst[1]} L{worst[2]}), "
+                f"{n_ok}/{len(rs)} within {target}×")
+
+    w("### Headline ratios\n")
+    w(f"- Evaluate c2ps per-level / Far: {summary(eval_r[evals[0]], TARGET_EVAL)}")
+    w(f"- Evaluate c2ps composed / Far: {summary(eval_r[evals[1]], TARGET_EVAL)}")
+    w(f"- Build c2ps (per-level tables) / Far: {summary(build_r, TARGET_BUILD)}")
+    w(f"- Build c2ps + composed table / Far: {summary(buildc_r, TARGET_BUILD)}")
+    if val_r:
+        worst = max(val_r)
+        w(f"- valence {globes[-1][5:]} / valence {globes[0][5:]}, per vertex, c2ps cases: "
+          f"{summary([(r, l, L) for r, l, L in val_r], TARGET_VALENCE)}")
+    print("\n".join(out))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
