@@ -385,10 +385,18 @@ TEST(PolarRefiner, RefusesAbsurdLevelsBeforeAllocating) {
     EXPECT_THROW(r.RefineUniform(-1), Error);
     EXPECT_THROW(r.RefineUniform(13), Error);
     try {
-        r.RefineUniform(12);
-        FAIL() << "level 12 of the bishop should exceed 2 GiB";
+        r.RefineUniform(11);
+        FAIL() << "level 11 of the bishop should exceed 2 GiB";
     } catch (Error const& e) {
         EXPECT_NE(std::string(e.what()).find("above the limit"), std::string::npos) << e.what();
+    }
+    try {
+        r.RefineUniform(12);  // 24 * 2^12 > 65535
+        FAIL() << "level 12 of the bishop passes Far's valence limit";
+    } catch (Error const& e) {
+        EXPECT_NE(std::string(e.what()).find("above OpenSubdiv's valence limit of 65535"),
+                  std::string::npos)
+            << e.what();
     }
     EXPECT_EQ(r.GetMaxLevel(), 0);
 }
