@@ -22,7 +22,9 @@ if(_om_inc)
 endif()
 # GCC 12 reports a false -Wmaybe-uninitialized inside OpenMesh's property
 # containers (OpenMesh/Core/Utils/Property.hh) when inlined into objIO.cpp.
-set_source_files_properties(src/objIO.cpp PROPERTIES COMPILE_OPTIONS "-Wno-maybe-uninitialized")
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    set_source_files_properties(src/objIO.cpp PROPERTIES COMPILE_OPTIONS "-Wno-maybe-uninitialized")
+endif()
 set_target_properties(far_polar PROPERTIES
     VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
     PUBLIC_HEADER "${FAR_POLAR_PUBLIC_HEADERS}")

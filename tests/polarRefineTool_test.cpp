@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
+#include <unistd.h>
 #include <cstdio>
 #include <fstream>
 #include <regex>
@@ -25,7 +26,10 @@ struct ToolRun {
 };
 
 ToolRun RunTool(std::string const& args) {
-    std::string errPath = testing::TempDir() + "/polar_refine.err";
+    // one file per process and call: ctest runs these tests in parallel
+    static int calls = 0;
+    std::string errPath = testing::TempDir() + "/polar_refine." + std::to_string(getpid()) + "." +
+                          std::to_string(calls++) + ".err";
     std::string cmd =
         std::string(FAR_POLAR_BINARY_DIR) + "/bin/polar_refine " + args + " 2>" + errPath;
     ToolRun r;
@@ -40,6 +44,7 @@ ToolRun RunTool(std::string const& args) {
     std::stringstream ss;
     ss << e.rdbuf();
     r.err = ss.str();
+    std::remove(errPath.c_str());
     return r;
 }
 

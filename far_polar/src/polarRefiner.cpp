@@ -24,6 +24,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <unordered_map>
 #include <unordered_set>
 
 namespace far_polar {
@@ -86,6 +87,9 @@ std::string examineCandidate(Far::TopologyLevel const& L, int v, int minValence,
             ++k;
         arcs.push_back({fv[(k + 1) % 3], fv[(k + 2) % 3]});
     }
+    std::unordered_map<int, int> arcFrom;  // a -> the triangle (pole, a, b)
+    arcFrom.reserve(2 * n);
+    for (int i = 0; i < n; ++i) arcFrom.emplace(arcs[i].first, i);
     cfg = PolarConfig();
     cfg.pole = v;
     int cur = arcs[0].first, face = 0;
@@ -93,10 +97,8 @@ std::string examineCandidate(Far::TopologyLevel const& L, int v, int minValence,
         cfg.link1.push_back(cur);
         cfg.fanFaces.push_back(vFaces[face]);
         int nxt = arcs[face].second;
-        int found = -1;
-        for (int i = 0; i < n; ++i)
-            if (arcs[i].first == nxt)
-                found = i;
+        auto it = arcFrom.find(nxt);
+        int found = it == arcFrom.end() ? -1 : it->second;
         if (step + 1 < n) {
             if (found < 0)
                 return "fan around the pole does not close";
