@@ -38,7 +38,9 @@ san="-fsanitize=address,undefined"
 export CXXFLAGS="$san -fno-sanitize-recover=all -fno-omit-frame-pointer"
 export CFLAGS="$CXXFLAGS"
 export LDFLAGS="$san"
-cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFAR_POLAR_SANITIZE= \
+# -O1 -g1: line tables for the reports, at a fraction of -O2 -g's build time.
+cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
+    -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1" -DFAR_POLAR_SANITIZE= \
     -DCMAKE_CXX_FLAGS="$CXXFLAGS" -DCMAKE_C_FLAGS="$CFLAGS" \
     -DCMAKE_EXE_LINKER_FLAGS="$LDFLAGS" -DCMAKE_SHARED_LINKER_FLAGS="$LDFLAGS" \
     -DFAR_POLAR_BUILD_TESTS=ON -DFAR_POLAR_BUILD_VIEWER=OFF -DFAR_POLAR_BUILD_BENCH=OFF \
