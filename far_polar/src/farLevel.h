@@ -39,9 +39,12 @@ struct StepResult {
     std::unique_ptr<Far::TopologyRefiner> refiner;
 };
 
-/// Refines \p cur once (see polarRefiner.cpp for the rules).
+/// Refines \p cur once (see polarRefiner.cpp for the rules). With
+/// \p fullTopology the refined level keeps Far's full topology (needed to read
+/// its sharpness, carried into StepResult::next, and for limit masks there);
+/// without it no sharpness is carried.
 StepResult StepLevel(PolarLevel const& cur, Sdc::Options const& sdc, std::string const& name,
-                     bool uniform2Link);
+                     bool uniform2Link, bool fullTopology);
 
 /// Records the weights of PrimvarRefiner::Interpolate / Limit: rows arrive one
 /// at a time (Clear, then its AddWithWeight calls), may refer to rows recorded

@@ -165,7 +165,8 @@ void catmarkLimitRows(PolarRefiner const& refiner, int level, std::vector<uint8_
         return;
     }
     bool uniform2Link = refiner.GetOptions().uniformFirstStep;
-    internal::StepResult step = internal::StepLevel(cur, mesh.sdcOptions, mesh.name, uniform2Link);
+    internal::StepResult step =
+        internal::StepLevel(cur, mesh.sdcOptions, mesh.name, uniform2Link, /*fullTopology=*/true);
     Far::TopologyLevel const& L0 = step.refiner->GetLevel(0);
     std::vector<uint8_t> childWanted(step.refiner->GetLevel(1).GetNumVertices(), 0);
     for (int v = 0; v < cur.numVertices; ++v)

@@ -321,8 +321,11 @@ void PolarRefiner::RefineUniform(int level) {
 void PolarRefiner::refineOneLevel() {
     int m = GetMaxLevel();
     bool uniform2Link = _options.uniformFirstStep && m == 0;
-    internal::StepResult step =
-        internal::StepLevel(_levels[m], _mesh.sdcOptions, _mesh.name, uniform2Link);
+    // Sharpness only needs carrying when the control mesh has tags: boundary
+    // edges and corners Far marks sharp itself, again at every rebuilt level.
+    bool carrySharpness = !_mesh.creaseSharpness.empty() || !_mesh.cornerSharpness.empty();
+    internal::StepResult step = internal::StepLevel(_levels[m], _mesh.sdcOptions, _mesh.name,
+                                                    uniform2Link, carrySharpness);
     _operators.push_back(std::move(step.op));
     _levels.push_back(std::move(step.next));
 }
@@ -330,10 +333,10 @@ void PolarRefiner::refineOneLevel() {
 namespace internal {
 
 StepResult StepLevel(PolarLevel const& cur, Sdc::Options const& sdc, std::string const& name,
-                     bool uniform2Link) {
+                     bool uniform2Link, bool fullTopology) {
     auto refiner = internal::CreateFarRefiner(cur, sdc, name);
     Far::TopologyRefiner::UniformOptions uo(1);
-    uo.fullTopologyInLastLevel = true;
+    uo.fullTopologyInLastLevel = fullTopology;
     refiner->RefineUniform(uo);
     Far::TopologyLevel const& L0 = refiner->GetLevel(0);
     Far::TopologyLevel const& L1 = refiner->GetLevel(1);
@@ -462,7 +465,7 @@ StepResult StepLevel(PolarLevel const& cur, Sdc::Options const& sdc, std::string
         next.poleTriangle.push_back(1);
     }
     // Sharpness read from the refined level (Far decrements it per level).
-    for (int e = 0; e < L1.GetNumEdges(); ++e) {
+    for (int e = 0; fullTopology && e < L1.GetNumEdges(); ++e) {
         float s = L1.GetEdgeSharpness(e);
         if (s > 0.0f) {
             auto ev = L1.GetEdgeVertices(e);
@@ -471,7 +474,7 @@ StepResult StepLevel(PolarLevel const& cur, Sdc::Options const& sdc, std::string
             next.creaseSharpness.push_back(s);
         }
     }
-    for (int v = 0; v < V1; ++v) {
+    for (int v = 0; fullTopology && v < V1; ++v) {
         float s = L1.GetVertexSharpness(v);
         if (s > 0.0f) {
             next.cornerVertices.push_back(v);
