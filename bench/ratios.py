@@ -2,7 +2,10 @@
 """Ratios of polar_bench cases to Far's, as the Markdown tables of BENCHMARKS.md.
 
     polar_bench --benchmark_out=run.json --benchmark_out_format=json
-    python3 bench/ratios.py run.json > tables.md
+    python3 bench/ratios.py run.json [more.json ...] > tables.md
+
+A case in a later file replaces the same case of an earlier one (e.g. a
+repeated run of the build cases over a single run of everything).
 
 Reads Google Benchmark's JSON (plain runs, or the median of repetitions when
 --benchmark_repetitions is used). Case names (see bench/polar_bench.cpp):
@@ -71,10 +74,18 @@ def geomean(xs):
 
 
 def main():
-    if len(sys.argv) != 2:
+    if len(sys.argv) < 2:
         print(__doc__, file=sys.stderr)
         return 2
     ctx, runs, errors = load(sys.argv[1])
+    for extra in sys.argv[2:]:
+        _, more, more_errors = load(extra)
+        for name in more:
+            errors.pop(name, None)
+        for name in more_errors:
+            runs.pop(name, None)
+        runs.update(more)
+        errors.update(more_errors)
     meshes, levels = [], {}
     for name in list(runs) + list(errors):
         kind, mesh, level = key(name)

@@ -254,18 +254,17 @@ void PolarRefiner::detectPoles() {
 
 RefinementEstimate PolarRefiner::EstimateRefinement(int level) const {
     PolarLevel const& base = _levels[0];
-    // Counts of the base level, with its edges from the face list (Euler
-    // would need genus): each interior edge is seen twice, a boundary edge once.
+    // Counts of the base level: V vertices, F faces, C face corners, T fan
+    // triangles. Edges are bounded by the corners (every edge has a face;
+    // closed meshes have C/2), so the estimate errs high.
     int64_t V = base.numVertices, F = base.GetNumFaces(), C = 0, sumSq = 0;
     for (int s : base.faceSizes)
         C += s, sumSq += int64_t(s) * s;
-    int64_t E = C;  // every edge has a face: E <= C (closed meshes: C/2)
+    int64_t E = C;
     int64_t T = 0;
     for (PolarConfig const& c : base.poles)
         T += c.GetValence();
     RefinementEstimate est;
-    est.vertices = V;
-    est.faces = F;
     int64_t weights = 0, bytes = 0;
     for (int m = 0; m < level; ++m) {
         int64_t V1 = V + E + F, F1 = C + T, E1 = 2 * E + C + T, C1 = 4 * C + 2 * T;
