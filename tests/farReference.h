@@ -30,6 +30,22 @@ struct Point3 {
     }
 };
 
+/// Applies a Far stencil table in double through its own UpdateValues
+/// (3 doubles per element in, 3 per stencil out).
+template <class Table>
+std::vector<double> ApplyTable(Table const& t, std::vector<double> const& src) {
+    std::vector<Point3> s(src.size() / 3), d(t.GetNumStencils());
+    for (size_t i = 0; i < s.size(); ++i)
+        for (int c = 0; c < 3; ++c)
+            s[i].p[c] = src[3 * i + c];
+    t.UpdateValues(s, d);
+    std::vector<double> out(3 * d.size());
+    for (size_t i = 0; i < d.size(); ++i)
+        for (int c = 0; c < 3; ++c)
+            out[3 * i + c] = d[i].p[c];
+    return out;
+}
+
 struct FarResult {
     std::vector<std::vector<double>> positions;  ///< per level, 3 per vertex
     std::vector<int> numFaces;                   ///< per level

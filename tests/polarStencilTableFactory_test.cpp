@@ -82,20 +82,6 @@ std::vector<double> EvalComposedOsd(PolarRefiner const& r, std::vector<double> c
     return std::vector<double>(p, p + 3 * nv);
 }
 
-std::vector<double> UpdateDouble(Far::StencilTableReal<double> const& t,
-                                 std::vector<double> const& src) {
-    std::vector<Point3> s(src.size() / 3), d(t.GetNumStencils());
-    for (size_t i = 0; i < s.size(); ++i)
-        for (int c = 0; c < 3; ++c)
-            s[i].p[c] = src[3 * i + c];
-    t.UpdateValues(s, d);
-    std::vector<double> out(3 * d.size());
-    for (size_t i = 0; i < d.size(); ++i)
-        for (int c = 0; c < 3; ++c)
-            out[3 * i + c] = d[i].p[c];
-    return out;
-}
-
 ControlMesh WavyCapForTables() {
     return PolarCap(12, 4,
                     [](double r, double t) { return 0.1 * r * r + 0.05 * r * std::sin(2 * t); });
@@ -126,19 +112,18 @@ TEST(PolarStencilTables, DoubleTablesAgreeToRoundoff) {
     using F = PolarStencilTableFactoryReal<double>;
     // per level, through Far's own UpdateValues
     std::vector<double> cur = m.positions;
-    std::vector<double> moments = UpdateDouble(*F::CreateFourierTable(r), m.positions);
+    std::vector<double> moments = ApplyTable(*F::CreateFourierTable(r), m.positions);
     cur.insert(cur.end(), moments.begin(), moments.end());
     for (auto const& t : F::CreateLevelTables(r))
-        cur = UpdateDouble(*t, cur);
+        cur = ApplyTable(*t, cur);
     cur.resize(ref.size());
     EXPECT_LE(MaxAbsDiff(cur, ref), 1e-12);
     std::vector<double> s0 = m.positions;
     s0.insert(s0.end(), moments.begin(), moments.end());
-    EXPECT_LE(MaxAbsDiff(UpdateDouble(*F::CreateComposedTable(r), s0), ref), 1e-12);
+    EXPECT_LE(MaxAbsDiff(ApplyTable(*F::CreateComposedTable(r), s0), ref), 1e-12);
     F::Options flat;
     flat.flattenMoments = true;
-    EXPECT_LE(MaxAbsDiff(UpdateDouble(*F::CreateComposedTable(r, 3, flat), m.positions), ref),
-              1e-12);
+    EXPECT_LE(MaxAbsDiff(ApplyTable(*F::CreateComposedTable(r, 3, flat), m.positions), ref), 1e-12);
 }
 
 TEST(PolarStencilTables, FloatAndDoubleAgreeToFloatPrecision) {

@@ -12,6 +12,7 @@
 //    composed table and the flattened table agree; refining 1, 2, 3 levels one
 //    call at a time gives the same operators as one call.
 //
+#include "farReference.h"
 #include "far_polar/objIO.h"
 #include "far_polar/polarLimit.h"
 #include "far_polar/polarRefiner.h"
@@ -237,29 +238,6 @@ TEST(Properties, DeterministicAcrossRuns) {
     fs::remove_all(dir);
 }
 
-struct P3 {
-    double p[3] = {0, 0, 0};
-    void Clear(void* = nullptr) { p[0] = p[1] = p[2] = 0.0; }
-    void AddWithWeight(P3 const& s, double w) {
-        for (int c = 0; c < 3; ++c)
-            p[c] += w * s.p[c];
-    }
-};
-
-template <class Table>
-std::vector<double> Update(Table const& t, std::vector<double> const& src) {
-    std::vector<P3> s(src.size() / 3), d(t.GetNumStencils());
-    for (size_t i = 0; i < s.size(); ++i)
-        for (int c = 0; c < 3; ++c)
-            s[i].p[c] = src[3 * i + c];
-    t.UpdateValues(s.data(), d.data());
-    std::vector<double> out(3 * d.size());
-    for (size_t i = 0; i < d.size(); ++i)
-        for (int c = 0; c < 3; ++c)
-            out[3 * i + c] = d[i].p[c];
-    return out;
-}
-
 TEST(Properties, PerLevelEqualsComposed) {
     using F = PolarStencilTableFactoryReal<double>;
     for (int n : kValences) {
@@ -271,20 +249,21 @@ TEST(Properties, PerLevelEqualsComposed) {
         std::vector<double> ref = RefinePositions(r, m.positions, L);
         double tol = 1e-12 * Extent(ref) * 16;
         // chained per-level tables
-        std::vector<double> moments = Update(*F::CreateFourierTable(r), m.positions);
+        std::vector<double> moments = test::ApplyTable(*F::CreateFourierTable(r), m.positions);
         ASSERT_EQ(moments.size(), 3u * 5);
         std::vector<double> s0 = m.positions;
         s0.insert(s0.end(), moments.begin(), moments.end());
         std::vector<double> cur = s0;
         for (auto const& t : F::CreateLevelTables(r))
-            cur = Update(*t, cur);
+            cur = test::ApplyTable(*t, cur);
         cur.resize(ref.size());
         EXPECT_LE(test::MaxAbsDiff(cur, ref), tol);
         // composed over S_0, and flattened over the control points
-        EXPECT_LE(test::MaxAbsDiff(Update(*F::CreateComposedTable(r), s0), ref), tol);
+        EXPECT_LE(test::MaxAbsDiff(test::ApplyTable(*F::CreateComposedTable(r), s0), ref), tol);
         F::Options flat;
         flat.flattenMoments = true;
-        EXPECT_LE(test::MaxAbsDiff(Update(*F::CreateComposedTable(r, L, flat), m.positions), ref),
+        EXPECT_LE(test::MaxAbsDiff(
+                      test::ApplyTable(*F::CreateComposedTable(r, L, flat), m.positions), ref),
                   tol);
         // the composed operator of each intermediate level too
         for (int lv = 1; lv < L; ++lv) {
