@@ -23,7 +23,6 @@
 #include <opensubdiv/far/types.h>
 
 #include <algorithm>
-#include <cmath>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -353,9 +352,8 @@ StepResult StepLevel(PolarLevel const& cur, Sdc::Options const& sdc, std::string
     }
 
     // Polar rows and the carried configurations.
-    std::vector<uint8_t> polar(V1, 0);
     struct PolarRow {
-        int kind;  // 0 pole, 1 1-link, 2 2-link
+        int kind;  // -1 Far's row; else a PolarRowKind: 0 pole, 1 1-link, 2 2-link
         int config, j;
     };
     std::vector<PolarRow> polarRow(V1, PolarRow{-1, -1, -1});
