@@ -135,9 +135,10 @@ private:
 // flagged in \p wanted, as rows over the level's extended space. Taken at the
 // level itself when its faces around those vertices are quads (every level
 // after the first); on the control mesh, whose faces may be any polygon, at
-// the child vertices one Far step later, composed with that step.
-void catmarkLimitRows(PolarRefiner const& refiner, int level, std::vector<uint8_t> const& wanted,
-                      std::vector<Row6>& out) {
+// the child vertices one Far step later, composed with that step. \p far is
+// the (unrefined) Far refiner of the level.
+void catmarkLimitRows(PolarRefiner const& refiner, int level, Far::TopologyRefiner const& far,
+                      std::vector<uint8_t> const& wanted, std::vector<Row6>& out) {
     PolarLevel const& cur = refiner.GetLevel(level);
     ControlMesh const& mesh = refiner.GetControlMesh();
     bool anyWanted = false;
@@ -146,12 +147,11 @@ void catmarkLimitRows(PolarRefiner const& refiner, int level, std::vector<uint8_
     if (!anyWanted)
         return;
     if (level > 0) {
-        auto far = internal::CreateFarRefiner(cur, mesh.sdcOptions, mesh.name);
         SelectedRows pos(wanted), t1(wanted), t2(wanted);
         auto p = pos.Rows();
         auto a = t1.Rows();
         auto b = t2.Rows();
-        Far::PrimvarRefinerReal<double>(*far).Limit(SelectedRows::SrcArray{}, p, a, b);
+        Far::PrimvarRefinerReal<double>(far).Limit(SelectedRows::SrcArray{}, p, a, b);
         for (int v = 0; v < cur.numVertices; ++v) {
             if (!wanted[v])
                 continue;
@@ -291,8 +291,8 @@ LimitRows CreateLimitRows(PolarRefiner const& refiner, int level) {
             catmark[v] = 1;
         }
     }
+    catmarkLimitRows(refiner, level, *far, catmark, rows);
     far.reset();
-    catmarkLimitRows(refiner, level, catmark, rows);
 
     for (auto* a : {&out.du, &out.dv, &out.duu, &out.duv, &out.dvv})
         a->clear();
