@@ -232,20 +232,19 @@ LimitRows CreateLimitRows(PolarRefiner const& refiner, int level) {
             // p_k / 2 (k = 1, 2) and p_k / 4 (k = 3, 4, 5) (Lemma 5).
             out.kind[v] = LimitKind::Pole;
             int p = poleOf[v];
-            std::array<FourierRow, 6> e;
-            for (int k = 0; k < 6; ++k)
-                e[k] = PoleJet::EigenRow(k);
-            auto jet = [&](auto get) {
-                return std::array<double, 6>{get(0),
-                                             s1 * get(1),
-                                             s1 * get(2),
-                                             s2 * 2.0 * (get(3) + get(4)),
-                                             s2 * 2.0 * get(5),
-                                             s2 * 2.0 * (get(3) - get(4))};
+            const double scale[6] = {1, s1, s1, s2, s2, s2};
+            std::array<FourierRow, 6> jet;
+            for (int d = 0; d < 6; ++d)
+                jet[d] = PoleJet::DerivativeRow(d);
+            auto weights = [&](int m) {  // m < 0: the pole, else moment m
+                std::array<double, 6> w;
+                for (int d = 0; d < 6; ++d)
+                    w[d] = scale[d] * (m < 0 ? jet[d].pole : jet[d].moment[m]);
+                return w;
             };
-            row.add(cur.poles[p].pole, jet([&](int k) { return e[k].pole; }));
+            row.add(cur.poles[p].pole, weights(-1));
             for (int m = 0; m < kNumMoments; ++m)
-                row.add(cur.GetMomentIndex(p, m), jet([&](int k) { return e[k].moment[m]; }));
+                row.add(cur.GetMomentIndex(p, m), weights(m));
         } else if (linkConfig[v] >= 0) {
             // Section 7: subdivide once, then the bi-3 rule at the knot-line
             // crossing of the refined 2-link point j = 2h. Its 3x3 grid is

@@ -184,6 +184,28 @@ bool CurvatureFromDerivatives(Vec3 const& du, Vec3 const& dv, Vec3 const& duu, V
     return true;
 }
 
+namespace {
+// Eq. (32) differentiated at the origin: derivative d as a combination of p_k
+// (position, du, dv, duu, duv, dvv).
+constexpr double kJet[6][6] = {
+    {1, 0, 0, 0, 0, 0}, {0, 1, 0, 0, 0, 0}, {0, 0, 1, 0, 0, 0},
+    {0, 0, 0, 2, 2, 0}, {0, 0, 0, 0, 0, 2}, {0, 0, 0, 2, -2, 0},
+};
+}  // namespace
+
+FourierRow PoleJet::DerivativeRow(int d) {
+    FourierRow r;
+    for (int k = 0; k < 6; ++k) {
+        if (kJet[d][k] == 0.0)
+            continue;
+        FourierRow e = EigenRow(k);
+        r.pole += kJet[d][k] * e.pole;
+        for (int i = 0; i < kNumMoments; ++i)
+            r.moment[i] += kJet[d][k] * e.moment[i];
+    }
+    return r;
+}
+
 PoleJet PoleJet::FromMoments(Vec3 const& q00, std::array<Vec3, kNumMoments> const& m) {
     PoleJet jet;
     for (int k = 0; k < 6; ++k) {
@@ -195,14 +217,14 @@ PoleJet PoleJet::FromMoments(Vec3 const& q00, std::array<Vec3, kNumMoments> cons
             jet.p[k][c] = v;
         }
     }
-    for (int c = 0; c < 3; ++c) {
-        jet.limit[c] = jet.p[0][c];
-        jet.du[c] = jet.p[1][c];
-        jet.dv[c] = jet.p[2][c];
-        jet.duu[c] = 2.0 * (jet.p[3][c] + jet.p[4][c]);
-        jet.duv[c] = 2.0 * jet.p[5][c];
-        jet.dvv[c] = 2.0 * (jet.p[3][c] - jet.p[4][c]);
-    }
+    std::array<Vec3*, 6> out = {&jet.limit, &jet.du, &jet.dv, &jet.duu, &jet.duv, &jet.dvv};
+    for (int d = 0; d < 6; ++d)
+        for (int c = 0; c < 3; ++c) {
+            double v = 0.0;
+            for (int k = 0; k < 6; ++k)
+                v += kJet[d][k] * jet.p[k][c];
+            (*out[d])[c] = v;
+        }
     CurvatureFromDerivatives(jet.du, jet.dv, jet.duu, jet.duv, jet.dvv, &jet.gaussian, &jet.mean,
                              &jet.normal);
     return jet;

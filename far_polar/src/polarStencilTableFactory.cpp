@@ -145,36 +145,18 @@ PolarStencilTableFactoryReal<REAL>::CreatePoleLimitTable(PolarRefiner const& ref
     std::array<std::vector<double>, 6> d;  // value, du, dv, duu, duv, dvv per entry
     SparseRows pattern;
     pattern.numColumns = L0.GetExtendedSize();
-    std::array<FourierRow, 6> p;
-    for (int k = 0; k < 6; ++k)
-        p[k] = PoleJet::EigenRow(k);
+    std::array<FourierRow, 6> jet;  // value, du, dv, duu, duv, dvv of eq. (32)
+    for (int w = 0; w < 6; ++w)
+        jet[w] = PoleJet::DerivativeRow(w);
     for (int c = 0; c < np; ++c) {
         // entries: pole, then the five moments
-        auto coef = [&](int which, int entry) {
-            // which: 0 value p0, 1 du p1, 2 dv p2, 3 duu 2(p3+p4), 4 duv 2p5, 5 dvv 2(p3-p4)
-            auto get = [&](int k) { return entry < 0 ? p[k].pole : p[k].moment[entry]; };
-            switch (which) {
-                case 0:
-                    return get(0);
-                case 1:
-                    return get(1);
-                case 2:
-                    return get(2);
-                case 3:
-                    return 2.0 * (get(3) + get(4));
-                case 4:
-                    return 2.0 * get(5);
-                default:
-                    return 2.0 * (get(3) - get(4));
-            }
-        };
         pattern.Add(L0.poles[c].pole, 0.0);
         for (int w = 0; w < 6; ++w)
-            d[w].push_back(coef(w, -1));
+            d[w].push_back(jet[w].pole);
         for (int k = 0; k < kNumMoments; ++k) {
             pattern.Add(L0.GetMomentIndex(c, k), 0.0);
             for (int w = 0; w < 6; ++w)
-                d[w].push_back(coef(w, k));
+                d[w].push_back(jet[w].moment[k]);
         }
         pattern.EndRow();
     }

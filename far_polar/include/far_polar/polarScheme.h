@@ -93,6 +93,11 @@ struct PoleJet {
 
     /// \brief The jet's weights: p_k = pole weight * q00 + sum moment weights.
     static FourierRow EigenRow(int k);
+
+    /// \brief Weights of derivative \p d of eq. (32) at the pole on q00 and the
+    /// moments: d = 0 position p0, 1 du = p1, 2 dv = p2, 3 duu = 2(p3+p4),
+    /// 4 duv = 2 p5, 5 dvv = 2(p3-p4).
+    static FourierRow DerivativeRow(int d);
 };
 
 /// \brief Gaussian and mean curvature from first and second derivatives
