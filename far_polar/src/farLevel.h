@@ -30,21 +30,16 @@ std::unique_ptr<Far::TopologyRefiner> CreateFarRefiner(PolarLevel const& level,
                                                        Sdc::Options const& sdc,
                                                        std::string const& name);
 
-/// One refinement step of a level: the next level's topology and
-/// configurations, the operator S_m -> S_m+1, and Far's refiner (refined once)
-/// that produced the Catmull-Clark rows.
-struct StepResult {
-    PolarLevel next;
-    SparseRows op;
-    std::unique_ptr<Far::TopologyRefiner> refiner;
+/// Private access to a PolarRefiner's Far refiner of the control mesh.
+struct RefinerAccess {
+    /// The control mesh's Far refiner: level 0 only before the first step,
+    /// then refined once (Far's level 1 is the Catmull-Clark step of level 0).
+    static Far::TopologyRefiner const& BaseRefiner(PolarRefiner const& r) { return *r._farBase; }
+    /// Whether Far's level 1 of BaseRefiner() has full topology (limit masks).
+    static bool BaseHasFullTopology(PolarRefiner const& r) {
+        return r._farBase->GetMaxLevel() >= 1 && r._farBaseFullTopology;
+    }
 };
-
-/// Refines \p cur once (see polarRefiner.cpp for the rules). With
-/// \p fullTopology the refined level keeps Far's full topology (needed to read
-/// its sharpness, carried into StepResult::next, and for limit masks there);
-/// without it no sharpness is carried.
-StepResult StepLevel(PolarLevel const& cur, Sdc::Options const& sdc, std::string const& name,
-                     bool uniform2Link, bool fullTopology);
 
 /// Records the weights of PrimvarRefiner::Interpolate / Limit: rows arrive one
 /// at a time (Clear, then its AddWithWeight calls), may refer to rows recorded

@@ -9,6 +9,7 @@
 #include "far_polar/polarLimit.h"
 
 #include "farLevel.h"
+#include "polarStep.h"
 #include "far_polar/error.h"
 #include "polarRows.h"
 
@@ -164,11 +165,24 @@ void catmarkLimitRows(PolarRefiner const& refiner, int level, Far::TopologyRefin
         }
         return;
     }
-    bool uniform2Link = refiner.GetOptions().uniformFirstStep;
-    internal::StepResult step =
-        internal::StepLevel(cur, mesh.sdcOptions, mesh.name, uniform2Link, /*fullTopology=*/true);
-    Far::TopologyLevel const& L0 = step.refiner->GetLevel(0);
-    std::vector<uint8_t> childWanted(step.refiner->GetLevel(1).GetNumVertices(), 0);
+    // The first step with Far's full topology: the refiner's own when it kept
+    // it, else taken again here.
+    internal::StepResult step;
+    Far::TopologyRefiner const* stepped = nullptr;
+    SparseRows const* op = nullptr;
+    if (internal::RefinerAccess::BaseHasFullTopology(refiner)) {
+        stepped = &internal::RefinerAccess::BaseRefiner(refiner);
+        op = &refiner.GetLevelOperator(0);
+    } else {
+        internal::StepOptions so;
+        so.uniform2Link = refiner.GetOptions().uniformFirstStep;
+        so.fullTopology = true;
+        step = internal::StepLevel(cur, mesh.sdcOptions, mesh.name, so);
+        stepped = step.refiner.get();
+        op = &step.op;
+    }
+    Far::TopologyLevel const& L0 = stepped->GetLevel(0);
+    std::vector<uint8_t> childWanted(stepped->GetLevel(1).GetNumVertices(), 0);
     for (int v = 0; v < cur.numVertices; ++v)
         if (wanted[v])
             childWanted[L0.GetVertexChildVertex(v)] = 1;
@@ -176,8 +190,7 @@ void catmarkLimitRows(PolarRefiner const& refiner, int level, Far::TopologyRefin
     auto p = pos.Rows();
     auto a = t1.Rows();
     auto b = t2.Rows();
-    Far::PrimvarRefinerReal<double>(*step.refiner).Limit(SelectedRows::SrcArray{}, p, a, b);
-    SparseRows const& op = step.op;
+    Far::PrimvarRefinerReal<double>(*stepped).Limit(SelectedRows::SrcArray{}, p, a, b);
     for (int v = 0; v < cur.numVertices; ++v) {
         if (!wanted[v])
             continue;
@@ -185,10 +198,10 @@ void catmarkLimitRows(PolarRefiner const& refiner, int level, Far::TopologyRefin
         int which = 0;
         for (SelectedRows const* rec : {&pos, &t1, &t2}) {
             for (auto const& e : rec->Get(c))
-                for (int k = op.offsets[e.first]; k < op.offsets[e.first + 1]; ++k) {
+                for (int k = op->offsets[e.first]; k < op->offsets[e.first + 1]; ++k) {
                     std::array<double, 6> w{};
-                    w[which] = e.second * op.weights[k];
-                    out[v].add(op.indices[k], w);
+                    w[which] = e.second * op->weights[k];
+                    out[v].add(op->indices[k], w);
                 }
             ++which;
         }
@@ -219,8 +232,13 @@ LimitRows CreateLimitRows(PolarRefiner const& refiner, int level) {
     out.kind.resize(nv);
     std::vector<Row6> rows(nv);
     std::vector<uint8_t> catmark(nv, 0);
-    auto far = internal::CreateFarRefiner(cur, mesh.sdcOptions, mesh.name);
-    Far::TopologyLevel const& L = far->GetLevel(0);
+    // Far's topology of the level: at level 0 the refiner's own.
+    std::unique_ptr<Far::TopologyRefiner> built;
+    if (level > 0)
+        built = internal::CreateFarRefiner(cur, mesh.sdcOptions, mesh.name);
+    Far::TopologyRefiner const& far =
+        level > 0 ? *built : internal::RefinerAccess::BaseRefiner(refiner);
+    Far::TopologyLevel const& L = far.GetLevel(0);
     // Derivatives are taken in the parameter of level L+1: a level-L bi-3
     // evaluation scales by 1/2 per derivative order.
     const double s1 = 0.5, s2 = 0.25;
@@ -290,8 +308,8 @@ LimitRows CreateLimitRows(PolarRefiner const& refiner, int level) {
             catmark[v] = 1;
         }
     }
-    catmarkLimitRows(refiner, level, *far, catmark, rows);
-    far.reset();
+    catmarkLimitRows(refiner, level, far, catmark, rows);
+    built.reset();
 
     for (auto* a : {&out.du, &out.dv, &out.duu, &out.duv, &out.dvv})
         a->clear();

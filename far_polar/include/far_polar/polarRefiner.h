@@ -7,12 +7,27 @@
 #include "far_polar/controlMesh.h"
 #include "far_polar/sparseRows.h"
 
+#include <opensubdiv/version.h>
+
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
+namespace OpenSubdiv {
+namespace OPENSUBDIV_VERSION {
+namespace Far {
+class TopologyRefiner;
+}
+}  // namespace OPENSUBDIV_VERSION
+}  // namespace OpenSubdiv
+
 namespace far_polar {
+
+namespace internal {
+struct RefinerAccess;
+}
 
 /// \brief One polar configuration at one level: the pole, its fan and two links.
 ///
@@ -139,6 +154,7 @@ public:
     SparseRows const& GetLevelOperator(int m) const { return _operators.at(m); }
 
 private:
+    friend struct internal::RefinerAccess;
     void buildBaseLevel();
     void detectPoles();
     void refineOneLevel();
@@ -149,6 +165,10 @@ private:
     std::vector<SparseRows> _operators;
     SparseRows _fourier;
     std::vector<PoleCandidate> _candidates;
+    // Far's refiner of the control mesh: built once, for detection, then
+    // refined by the first step (with full topology if _farBaseFullTopology).
+    std::unique_ptr<OpenSubdiv::Far::TopologyRefiner> _farBase;
+    bool _farBaseFullTopology = false;
 };
 
 /// \brief Level-L positions (3 doubles per vertex) from control positions,

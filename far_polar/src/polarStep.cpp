@@ -1,0 +1,212 @@
+//
+// far_polar -- Bi-3 C^2 polar subdivision on OpenSubdiv Far.
+//
+// One refinement step (see polarStep.h), in five parts: record Far's rows,
+// carry the configurations, assemble the operator (Far's rows, the polar rows,
+// the moments), split the fan-corner quads, carry the tags.
+//
+#include "polarStep.h"
+
+#include "far_polar/error.h"
+#include "far_polar/polarScheme.h"
+#include "polarRows.h"
+
+namespace far_polar {
+namespace internal {
+
+namespace {
+
+/// Far's Catmull-Clark weights for every child vertex of \p refiner's level 1.
+RowRecorder recordFarRows(Far::TopologyRefiner const& refiner, int numParentVertices) {
+    RowRecorder rec(refiner.GetLevel(1).GetNumVertices(), numParentVertices);
+    Far::PrimvarRefinerReal<double> primvar(refiner);
+    RowRecorder::SrcArray src;
+    auto dst = rec.Rows();
+    primvar.Interpolate(1, src, dst);
+    rec.Finish();
+    return rec;
+}
+
+/// Which C^2PS rule, if any, replaces Far's row of a child vertex.
+struct PolarRow {
+    int kind;  // -1 Far's row; else a PolarRowKind: 0 pole, 1 1-link, 2 2-link
+    int config, j;
+};
+
+/// What carrying the configurations tells the later parts.
+struct CarriedConfigs {
+    std::vector<PolarRow> polarRow;  ///< per child vertex
+    std::vector<int> splitQuadOf;    ///< per child face: its configuration if a fan-corner quad
+};
+
+/// The configurations of the next level (valence 2n, fan faces filled in by
+/// splitFanQuads()), and the polar rows and fan-corner quads they imply.
+CarriedConfigs carryConfigurations(PolarLevel const& cur, Far::TopologyLevel const& L0,
+                                   Far::TopologyLevel const& L1, PolarLevel& next) {
+    CarriedConfigs out;
+    out.polarRow.assign(L1.GetNumVertices(), PolarRow{-1, -1, -1});
+    out.splitQuadOf.assign(L1.GetNumFaces(), -1);
+    next.poles.resize(cur.poles.size());
+    for (size_t c = 0; c < cur.poles.size(); ++c) {
+        PolarConfig const& cfg = cur.poles[c];
+        PolarConfig& nc = next.poles[c];
+        int n = cfg.GetValence();
+        nc.pole = L0.GetVertexChildVertex(cfg.pole);
+        nc.link1.resize(2 * n);
+        nc.link2.resize(2 * n);
+        for (int h = 0; h < n; ++h) {
+            int q = cfg.link1[h], qn = cfg.link1[(h + 1) % n];
+            int radial = L0.FindEdge(cfg.pole, q), rim = L0.FindEdge(q, qn);
+            FAR_POLAR_CHECK(radial >= 0 && rim >= 0, "polar configuration lost an edge");
+            nc.link1[2 * h] = L0.GetEdgeChildVertex(radial);
+            nc.link1[2 * h + 1] = L0.GetFaceChildVertex(cfg.fanFaces[h]);
+            nc.link2[2 * h] = L0.GetVertexChildVertex(q);
+            nc.link2[2 * h + 1] = L0.GetEdgeChildVertex(rim);
+            for (int f : L0.GetFaceChildFaces(cfg.fanFaces[h])) {
+                auto fv = L1.GetFaceVertices(f);
+                for (int k = 0; k < fv.size(); ++k)
+                    if (fv[k] == nc.pole)
+                        out.splitQuadOf[f] = (int)c;
+            }
+        }
+        out.polarRow[nc.pole] = PolarRow{0, (int)c, 0};
+        for (int j = 0; j < 2 * n; ++j) {
+            out.polarRow[nc.link1[j]] = PolarRow{1, (int)c, j};
+            out.polarRow[nc.link2[j]] = PolarRow{2, (int)c, j};
+        }
+    }
+    return out;
+}
+
+/// The operator [V_m | M_m] -> [V_m+1 | M_m+1]: Far's rows, the polar rows
+/// where \p polarRow says so, then the five refined moments of every pole.
+SparseRows assembleOperator(PolarLevel const& cur, RowRecorder const& rec,
+                            std::vector<PolarRow> const& polarRow, bool uniform2Link) {
+    int V1 = (int)polarRow.size();
+    SparseRows op;
+    op.numColumns = cur.GetExtendedSize();
+    size_t reserve = 0;
+    for (int r = 0; r < V1; ++r)
+        reserve += rec.Size(r);
+    op.indices.reserve(reserve + 16 * cur.poles.size());
+    op.weights.reserve(reserve + 16 * cur.poles.size());
+    op.offsets.reserve(V1 + 5 * cur.poles.size() + 1);
+    auto add = [&op](int col, double w) { op.Add(col, w); };
+    for (int r = 0; r < V1; ++r) {
+        PolarRow const& pr = polarRow[r];
+        if (pr.kind < 0) {
+            int s = rec.Size(r);
+            int const* idx = rec.Indices(r);
+            double const* w = rec.Weights(r);
+            for (int k = 0; k < s; ++k)
+                op.Add(idx[k], w[k]);
+        } else {
+            AddPolarRow(add, cur.poles[pr.config], cur.GetMomentIndex(pr.config, 0),
+                        PolarRowKind(pr.kind), pr.j, uniform2Link);
+        }
+        op.EndRow();
+    }
+    for (size_t c = 0; c < cur.poles.size(); ++c)
+        for (int k = 0; k < kNumMoments; ++k) {
+            AddFourierRow(add, PolarScheme::RefinedMoment(Moment(k)), cur.poles[c].pole,
+                          cur.GetMomentIndex((int)c, 0));
+            op.EndRow();
+        }
+    return op;
+}
+
+/// Far's faces of level 1 as the next level's faces, with every fan-corner
+/// quad (pole, E_h, F_h, E_h+1) split into (pole, E_h, F_h) and (pole, F_h, E_h+1).
+void splitFanQuads(Far::TopologyLevel const& L1, std::vector<int> const& splitQuadOf,
+                   PolarLevel& next) {
+    int nf1 = L1.GetNumFaces();
+    next.faceSizes.reserve(nf1 + 2 * next.poles.size());
+    next.faceVertices.reserve(4 * (size_t)nf1);
+    for (PolarConfig& nc : next.poles)
+        nc.fanFaces.assign(nc.link1.size(), -1);
+    // position of each new 1-link vertex in its configuration
+    std::vector<int> linkPos(next.numVertices, -1);
+    for (PolarConfig const& nc : next.poles)
+        for (size_t j = 0; j < nc.link1.size(); ++j)
+            linkPos[nc.link1[j]] = (int)j;
+    for (int f = 0; f < nf1; ++f) {
+        auto fv = L1.GetFaceVertices(f);
+        if (splitQuadOf[f] < 0) {
+            next.faceSizes.push_back(fv.size());
+            for (int k = 0; k < fv.size(); ++k)
+                next.faceVertices.push_back(fv[k]);
+            next.poleTriangle.push_back(0);
+            continue;
+        }
+        PolarConfig& nc = next.poles[splitQuadOf[f]];
+        int k = 0;
+        while (fv[k] != nc.pole)
+            ++k;
+        int a = fv[(k + 1) % 4], F = fv[(k + 2) % 4], b = fv[(k + 3) % 4];
+        int ja = linkPos[a], jF = linkPos[F], jb = linkPos[b];
+        int N = (int)nc.link1.size();
+        FAR_POLAR_CHECK(ja >= 0 && jF == (ja + 1) % N && jb == (ja + 2) % N,
+                        "fan corner quad is not (pole, E_h, F_h, E_h+1)");
+        nc.fanFaces[ja] = next.GetNumFaces();
+        next.faceSizes.push_back(3);
+        next.faceVertices.insert(next.faceVertices.end(), {nc.pole, a, F});
+        next.poleTriangle.push_back(1);
+        nc.fanFaces[jF] = next.GetNumFaces();
+        next.faceSizes.push_back(3);
+        next.faceVertices.insert(next.faceVertices.end(), {nc.pole, F, b});
+        next.poleTriangle.push_back(1);
+    }
+}
+
+/// Edge and vertex sharpness read from the refined level (Far decrements it
+/// per level); needs Far's full topology there.
+void carryTags(Far::TopologyLevel const& L1, PolarLevel& next) {
+    for (int e = 0; e < L1.GetNumEdges(); ++e) {
+        float s = L1.GetEdgeSharpness(e);
+        if (s > 0.0f) {
+            auto ev = L1.GetEdgeVertices(e);
+            next.creaseVertexPairs.push_back(ev[0]);
+            next.creaseVertexPairs.push_back(ev[1]);
+            next.creaseSharpness.push_back(s);
+        }
+    }
+    for (int v = 0; v < L1.GetNumVertices(); ++v) {
+        float s = L1.GetVertexSharpness(v);
+        if (s > 0.0f) {
+            next.cornerVertices.push_back(v);
+            next.cornerSharpness.push_back(s);
+        }
+    }
+}
+
+}  // namespace
+
+StepResult StepLevel(PolarLevel const& cur, std::unique_ptr<Far::TopologyRefiner> refiner,
+                     StepOptions const& options) {
+    FAR_POLAR_CHECK(refiner && refiner->GetMaxLevel() == 0, "StepLevel: an unrefined refiner");
+    Far::TopologyRefiner::UniformOptions uo(1);
+    uo.fullTopologyInLastLevel = options.fullTopology;
+    refiner->RefineUniform(uo);
+    Far::TopologyLevel const& L0 = refiner->GetLevel(0);
+    Far::TopologyLevel const& L1 = refiner->GetLevel(1);
+    FAR_POLAR_CHECK(L0.GetNumVertices() == cur.numVertices, "Far changed the vertex count");
+
+    StepResult result;
+    result.next.numVertices = L1.GetNumVertices();
+    RowRecorder rec = recordFarRows(*refiner, cur.numVertices);
+    CarriedConfigs carried = carryConfigurations(cur, L0, L1, result.next);
+    result.op = assembleOperator(cur, rec, carried.polarRow, options.uniform2Link);
+    splitFanQuads(L1, carried.splitQuadOf, result.next);
+    if (options.fullTopology)
+        carryTags(L1, result.next);
+    result.refiner = std::move(refiner);
+    return result;
+}
+
+StepResult StepLevel(PolarLevel const& cur, Sdc::Options const& sdc, std::string const& name,
+                     StepOptions const& options) {
+    return StepLevel(cur, CreateFarRefiner(cur, sdc, name), options);
+}
+
+}  // namespace internal
+}  // namespace far_polar
