@@ -39,47 +39,45 @@ double Extent(std::vector<double> const& p) {
     return hi - lo;
 }
 
-// Evaluates the per-level chain in one Osd vertex buffer (PolarBufferLayout).
-std::vector<double> EvalPerLevelOsd(PolarRefiner const& r, std::vector<double> const& control) {
-    PolarBufferLayout layout(r);
-    std::unique_ptr<Osd::CpuVertexBuffer> buf(Osd::CpuVertexBuffer::Create(3, layout.totalSize));
+// Evaluates a chain's stages in one Osd vertex buffer at their offsets;
+// returns the level-L vertices.
+std::vector<double> EvalChainOsd(PolarStencilChain const& chain,
+                                 std::vector<double> const& control) {
+    std::unique_ptr<Osd::CpuVertexBuffer> buf(Osd::CpuVertexBuffer::Create(3, chain.bufferSize));
     std::vector<float> ctrl(control.begin(), control.end());
-    buf->UpdateData(ctrl.data(), 0, r.GetLevel(0).numVertices);
-    auto fourier = PolarStencilTableFactory::CreateFourierTable(r);
-    auto levels = PolarStencilTableFactory::CreateLevelTables(r);
-    if (fourier->GetNumStencils() > 0)
-        Osd::CpuEvaluator::EvalStencils(buf.get(), Osd::BufferDescriptor(0, 3, 3), buf.get(),
-                                        Osd::BufferDescriptor(3 * layout.numVertices[0], 3, 3),
-                                        fourier.get());
-    for (size_t m = 0; m < levels.size(); ++m)
-        Osd::CpuEvaluator::EvalStencils(
-            buf.get(), Osd::BufferDescriptor(3 * layout.levelOffset[m], 3, 3), buf.get(),
-            Osd::BufferDescriptor(3 * layout.levelOffset[m + 1], 3, 3), levels[m].get());
-    float const* p = buf->BindCpuBuffer() + 3 * layout.levelOffset.back();
-    return std::vector<double>(p, p + 3 * layout.numVertices.back());
+    buf->UpdateData(ctrl.data(), 0, chain.numControlVertices);
+    for (auto const& s : chain.stages)
+        Osd::CpuEvaluator::EvalStencils(buf.get(), Osd::BufferDescriptor(3 * s.srcOffset, 3, 3),
+                                        buf.get(), Osd::BufferDescriptor(3 * s.dstOffset, 3, 3),
+                                        s.table.get());
+    float const* p = buf->BindCpuBuffer() + 3 * chain.outputOffset;
+    return std::vector<double>(p, p + 3 * chain.numOutputVertices);
 }
 
-// Evaluates Fourier + composed tables through Osd.
+PolarStencilTableFactory::Options ChainOptions(StencilLayout layout) {
+    PolarStencilTableFactory::Options o;
+    o.layout = layout;
+    return o;
+}
+
+// Evaluates the per-level chain in one Osd vertex buffer (PolarBufferLayout).
+std::vector<double> EvalPerLevelOsd(PolarRefiner const& r, std::vector<double> const& control) {
+    PolarStencilChain chain =
+        PolarStencilTableFactory::Create(r, ChainOptions(StencilLayout::PerLevel));
+    PolarBufferLayout layout(r);
+    EXPECT_EQ(chain.bufferSize, layout.totalSize);
+    EXPECT_EQ(chain.outputOffset, layout.levelOffset.back());
+    return EvalChainOsd(chain, control);
+}
+
+// Evaluates Fourier + composed tables (or the flattened table) through Osd.
 std::vector<double> EvalComposedOsd(PolarRefiner const& r, std::vector<double> const& control,
                                     bool flatten) {
     int v0 = r.GetLevel(0).numVertices, s0 = r.GetLevel(0).GetExtendedSize();
-    PolarStencilTableFactory::Options o;
-    o.flattenMoments = flatten;
-    auto composed = PolarStencilTableFactory::CreateComposedTable(r, -1, o);
-    EXPECT_EQ(composed->GetNumControlVertices(), flatten ? v0 : s0);
-    std::unique_ptr<Osd::CpuVertexBuffer> src(Osd::CpuVertexBuffer::Create(3, s0));
-    std::vector<float> ctrl(control.begin(), control.end());
-    src->UpdateData(ctrl.data(), 0, v0);
-    auto fourier = PolarStencilTableFactory::CreateFourierTable(r);
-    if (!flatten && fourier->GetNumStencils() > 0)
-        Osd::CpuEvaluator::EvalStencils(src.get(), Osd::BufferDescriptor(0, 3, 3), src.get(),
-                                        Osd::BufferDescriptor(3 * v0, 3, 3), fourier.get());
-    int nv = composed->GetNumStencils();
-    std::unique_ptr<Osd::CpuVertexBuffer> dst(Osd::CpuVertexBuffer::Create(3, nv));
-    Osd::CpuEvaluator::EvalStencils(src.get(), Osd::BufferDescriptor(0, 3, 3), dst.get(),
-                                    Osd::BufferDescriptor(0, 3, 3), composed.get());
-    float const* p = dst->BindCpuBuffer();
-    return std::vector<double>(p, p + 3 * nv);
+    PolarStencilChain chain = PolarStencilTableFactory::Create(
+        r, ChainOptions(flatten ? StencilLayout::Flattened : StencilLayout::Composed));
+    EXPECT_EQ(chain.stages.back().table->GetNumControlVertices(), flatten ? v0 : s0);
+    return EvalChainOsd(chain, control);
 }
 
 ControlMesh WavyCapForTables() {
@@ -111,29 +109,37 @@ TEST(PolarStencilTables, DoubleTablesAgreeToRoundoff) {
     std::vector<double> ref = RefinePositions(r, m.positions, 3);
     using F = PolarStencilTableFactoryReal<double>;
     // per level, through Far's own UpdateValues
+    F::Options perLevel;
+    perLevel.layout = StencilLayout::PerLevel;
+    F::Chain chain = F::Create(r, perLevel);
+    ASSERT_EQ(chain.stages.size(), 4u);  // Fourier, then three levels
     std::vector<double> cur = m.positions;
-    std::vector<double> moments = ApplyTable(*F::CreateFourierTable(r), m.positions);
+    std::vector<double> moments = ApplyTable(*chain.stages[0].table, m.positions);
     cur.insert(cur.end(), moments.begin(), moments.end());
-    for (auto const& t : F::CreateLevelTables(r))
-        cur = ApplyTable(*t, cur);
+    for (size_t k = 1; k < chain.stages.size(); ++k)
+        cur = ApplyTable(*chain.stages[k].table, cur);
     cur.resize(ref.size());
     EXPECT_LE(MaxAbsDiff(cur, ref), 1e-12);
     std::vector<double> s0 = m.positions;
     s0.insert(s0.end(), moments.begin(), moments.end());
     EXPECT_LE(MaxAbsDiff(ApplyTable(*F::CreateComposedTable(r), s0), ref), 1e-12);
-    F::Options flat;
-    flat.flattenMoments = true;
-    EXPECT_LE(MaxAbsDiff(ApplyTable(*F::CreateComposedTable(r, 3, flat), m.positions), ref), 1e-12);
+    EXPECT_LE(MaxAbsDiff(ApplyTable(*F::CreateComposedTable(r, 3, true), m.positions), ref), 1e-12);
+    // the whole chains, evaluated by the chain itself
+    for (StencilLayout layout :
+         {StencilLayout::Composed, StencilLayout::Flattened, StencilLayout::PerLevel}) {
+        F::Options o;
+        o.layout = layout;
+        EXPECT_LE(MaxAbsDiff(F::Create(r, o).EvaluateOutput(m.positions), ref), 1e-12)
+            << "layout " << int(layout);
+    }
 }
 
 TEST(PolarStencilTables, FloatAndDoubleAgreeToFloatPrecision) {
     ControlMesh m = WavyCapForTables();
     PolarRefiner r(m);
     r.RefineUniform(4);
-    PolarStencilTableFactoryReal<double>::Options flat;
-    flat.flattenMoments = true;
-    auto d = PolarStencilTableFactoryReal<double>::CreateComposedTable(r, 4, flat);
-    auto f = PolarStencilTableFactory::CreateComposedTable(r, 4, flat);
+    auto d = PolarStencilTableFactoryReal<double>::CreateComposedTable(r, 4, true);
+    auto f = PolarStencilTableFactory::CreateComposedTable(r, 4, true);
     ASSERT_EQ(d->GetWeights().size(), f->GetWeights().size());
     for (size_t i = 0; i < d->GetWeights().size(); ++i)
         EXPECT_NEAR(f->GetWeights()[i], d->GetWeights()[i],
@@ -167,9 +173,7 @@ TEST(PolarStencilTables, EveryStencilIsAnAffineCombination) {
                 << "level " << l << " row " << row;
         }
     }
-    PolarStencilTableFactoryReal<double>::Options flat;
-    flat.flattenMoments = true;
-    auto t = PolarStencilTableFactoryReal<double>::CreateComposedTable(r, 3, flat);
+    auto t = PolarStencilTableFactoryReal<double>::CreateComposedTable(r, 3, true);
     for (int s = 0; s < t->GetNumStencils(); ++s) {
         auto st = t->GetStencil(s);
         double sum = 0.0;
@@ -241,8 +245,15 @@ TEST(PoleLimitStencils, VertexLimitRowsBecomeAFarLimitTable) {
     PolarRefiner r(m);
     r.RefineUniform(1);
     LimitRows rows = CreateLimitRows(r, 1);
-    auto table = PolarStencilTableFactoryReal<double>::FromLimitRows(
-        rows.position, rows.du, rows.dv, rows.duu, rows.duv, rows.dvv);
+    using F = PolarStencilTableFactoryReal<double>;
+    F::Options o;
+    o.layout = StencilLayout::PerLevel;  // the limit table reads S_1 itself
+    o.limitStencils = true;
+    o.limitSecondDerivatives = true;
+    F::Chain chain = F::Create(r, o);
+    ASSERT_TRUE(chain.limit);
+    auto const* table = chain.limit.get();
+    EXPECT_EQ(chain.limitSrcOffset, chain.outputOffset);
     ASSERT_GT(table->GetNumStencils(), table->GetNumControlVertices() / 2);
     ASSERT_EQ(table->GetNumStencils(), r.GetLevel(1).numVertices);
     std::vector<double> ext = RefineExtended(r, m.positions, 1);

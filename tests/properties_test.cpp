@@ -260,10 +260,8 @@ TEST(Properties, PerLevelEqualsComposed) {
         EXPECT_LE(test::MaxAbsDiff(cur, ref), tol);
         // composed over S_0, and flattened over the control points
         EXPECT_LE(test::MaxAbsDiff(test::ApplyTable(*F::CreateComposedTable(r), s0), ref), tol);
-        F::Options flat;
-        flat.flattenMoments = true;
         EXPECT_LE(test::MaxAbsDiff(
-                      test::ApplyTable(*F::CreateComposedTable(r, L, flat), m.positions), ref),
+                      test::ApplyTable(*F::CreateComposedTable(r, L, true), m.positions), ref),
                   tol);
         // the composed operator of each intermediate level too
         for (int lv = 1; lv < L; ++lv) {

@@ -115,10 +115,12 @@ private:
         FAR_POLAR_CHECK(r == _open && other != r && _start[other] >= 0,
                         "PrimvarRefiner referred to a row not yet recorded");
         int b = _start[other], n = _size[other];
-        for (int k = 0; k < n; ++k) put(_idx[b + k], _w[b + k] * w);
+        for (int k = 0; k < n; ++k)
+            put(_idx[b + k], _w[b + k] * w);
     }
     void close() {
-        if (_open < 0) return;
+        if (_open < 0)
+            return;
         _size[_open] = (int)_idx.size() - _start[_open];
         _open = -1;
     }

@@ -62,6 +62,17 @@ inline void FarRowLayout(SparseRows const& rows, std::vector<int>* sizes,
         (*sizes)[r] = rows.GetRowSize(r);
 }
 
+/// Raw rows as a Far table with rows.numColumns source elements.
+template <typename REAL>
+std::unique_ptr<FarStencilTableReal<REAL> const> TableFromRows(SparseRows const& rows);
+
+/// Raw rows (value + derivatives, same sparsity) as a Far limit table; the
+/// second derivatives may be empty (then the table has none).
+template <typename REAL>
+std::unique_ptr<FarLimitStencilTableReal<REAL> const> LimitTableFromRows(
+    SparseRows const& value, std::vector<double> const& du, std::vector<double> const& dv,
+    std::vector<double> const& duu, std::vector<double> const& duv, std::vector<double> const& dvv);
+
 }  // namespace internal
 }  // namespace far_polar
 

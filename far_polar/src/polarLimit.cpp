@@ -9,9 +9,9 @@
 #include "far_polar/polarLimit.h"
 
 #include "farLevel.h"
-#include "polarStep.h"
 #include "far_polar/error.h"
 #include "polarRows.h"
+#include "polarStep.h"
 
 #include <array>
 #include <cmath>

@@ -7,11 +7,11 @@
 #include "far_polar/polarRefiner.h"
 
 #include "farLevel.h"
-#include "polarDetection.h"
-#include "polarStep.h"
 #include "far_polar/error.h"
 #include "far_polar/polarScheme.h"
+#include "polarDetection.h"
 #include "polarRows.h"
+#include "polarStep.h"
 
 #include <opensubdiv/far/types.h>
 
@@ -126,10 +126,9 @@ void PolarRefiner::RefineUniform(int level) {
         int64_t valence = int64_t(c.GetValence()) << level;
         if (valence > Far::VALENCE_LIMIT)
             throw Error(_mesh.name, 0,
-                        "level " + str(level) + " would raise the valence of pole " +
-                            str(c.pole) + " from " + str(c.GetValence()) + " to " +
-                            std::to_string(valence) + ", above OpenSubdiv's valence limit of " +
-                            str(Far::VALENCE_LIMIT));
+                        "level " + str(level) + " would raise the valence of pole " + str(c.pole) +
+                            " from " + str(c.GetValence()) + " to " + std::to_string(valence) +
+                            ", above OpenSubdiv's valence limit of " + str(Far::VALENCE_LIMIT));
     }
     RefinementEstimate est = EstimateRefinement(level);
     if (est.bytes > _options.maxBytes)

@@ -5,7 +5,11 @@
 
 #include "farTables.h"
 #include "far_polar/error.h"
+#include "far_polar/polarLimit.h"
 #include "far_polar/polarScheme.h"
+
+#include <algorithm>
+#include <string>
 
 namespace far_polar {
 
@@ -63,51 +67,61 @@ SparseRows ComposeLevels(PolarRefiner const& refiner, int level, double dropTole
     return W;
 }
 
+namespace internal {
+
 template <typename REAL>
-std::unique_ptr<typename PolarStencilTableFactoryReal<REAL>::Table const>
-PolarStencilTableFactoryReal<REAL>::FromRows(SparseRows const& rows) {
+std::unique_ptr<FarStencilTableReal<REAL> const> TableFromRows(SparseRows const& rows) {
     std::vector<int> sizes, offsets;
-    internal::FarRowLayout(rows, &sizes, &offsets);
-    return std::unique_ptr<Table const>(new internal::OwnedStencilTable<REAL>(
+    FarRowLayout(rows, &sizes, &offsets);
+    return std::unique_ptr<FarStencilTableReal<REAL> const>(new OwnedStencilTable<REAL>(
         rows.numColumns, std::move(sizes), std::move(offsets), std::vector<int>(rows.indices),
         internal::ToReal<REAL>(rows.weights)));
 }
 
 template <typename REAL>
-std::unique_ptr<typename PolarStencilTableFactoryReal<REAL>::LimitTable const>
-PolarStencilTableFactoryReal<REAL>::FromLimitRows(SparseRows const& value,
-                                                  std::vector<double> const& du,
-                                                  std::vector<double> const& dv,
-                                                  std::vector<double> const& duu,
-                                                  std::vector<double> const& duv,
-                                                  std::vector<double> const& dvv) {
+std::unique_ptr<FarLimitStencilTableReal<REAL> const> LimitTableFromRows(
+    SparseRows const& value, std::vector<double> const& du, std::vector<double> const& dv,
+    std::vector<double> const& duu, std::vector<double> const& duv,
+    std::vector<double> const& dvv) {
     size_t n = value.weights.size();
     auto fits = [n](std::vector<double> const& d) { return d.size() == n; };
     auto fitsOrEmpty = [n](std::vector<double> const& d) { return d.empty() || d.size() == n; };
     FAR_POLAR_CHECK(fits(du) && fits(dv) && fitsOrEmpty(duu) && fitsOrEmpty(duv) &&
                         fitsOrEmpty(dvv) && duu.empty() == dvv.empty() &&
                         duu.empty() == duv.empty(),
-                    "FromLimitRows: derivative weights must match the value weights");
+                    "LimitTableFromRows: derivative weights must match the value weights");
     std::vector<int> sizes, offsets;
-    internal::FarRowLayout(value, &sizes, &offsets);
-    using internal::ToReal;
-    return std::unique_ptr<LimitTable const>(new internal::OwnedLimitStencilTable<REAL>(
+    FarRowLayout(value, &sizes, &offsets);
+    return std::unique_ptr<FarLimitStencilTableReal<REAL> const>(new OwnedLimitStencilTable<REAL>(
         value.numColumns, sizes, offsets, value.indices, ToReal<REAL>(value.weights),
         ToReal<REAL>(du), ToReal<REAL>(dv), ToReal<REAL>(duu), ToReal<REAL>(duv),
         ToReal<REAL>(dvv)));
 }
 
+template std::unique_ptr<FarStencilTableReal<float> const> TableFromRows<float>(SparseRows const&);
+template std::unique_ptr<FarStencilTableReal<double> const> TableFromRows<double>(
+    SparseRows const&);
+#define FAR_POLAR_LIMIT_FROM_ROWS(REAL)                                                      \
+    template std::unique_ptr<FarLimitStencilTableReal<REAL> const> LimitTableFromRows<REAL>( \
+        SparseRows const&, std::vector<double> const&, std::vector<double> const&,           \
+        std::vector<double> const&, std::vector<double> const&, std::vector<double> const&);
+FAR_POLAR_LIMIT_FROM_ROWS(float)
+FAR_POLAR_LIMIT_FROM_ROWS(double)
+#undef FAR_POLAR_LIMIT_FROM_ROWS
+
+}  // namespace internal
+
 template <typename REAL>
 std::unique_ptr<typename PolarStencilTableFactoryReal<REAL>::Table const>
 PolarStencilTableFactoryReal<REAL>::CreateFourierTable(PolarRefiner const& refiner) {
-    return FromRows(refiner.GetFourierOperator());
+    return internal::TableFromRows<REAL>(refiner.GetFourierOperator());
 }
 
 template <typename REAL>
 std::unique_ptr<typename PolarStencilTableFactoryReal<REAL>::Table const>
 PolarStencilTableFactoryReal<REAL>::CreateLevelTable(PolarRefiner const& refiner, int m) {
     FAR_POLAR_CHECK(m >= 0 && m < refiner.GetMaxLevel(), "CreateLevelTable: refine first");
-    return FromRows(refiner.GetLevelOperator(m));
+    return internal::TableFromRows<REAL>(refiner.GetLevelOperator(m));
 }
 
 template <typename REAL>
@@ -119,21 +133,178 @@ PolarStencilTableFactoryReal<REAL>::CreateLevelTables(PolarRefiner const& refine
     return tables;
 }
 
-template <typename REAL>
-std::unique_ptr<typename PolarStencilTableFactoryReal<REAL>::Table const>
-PolarStencilTableFactoryReal<REAL>::CreateComposedTable(PolarRefiner const& refiner, int level,
-                                                        Options options) {
-    if (level < 0)
-        level = refiner.GetMaxLevel();
-    SparseRows W = ComposeLevels(refiner, level, options.dropTolerance);
+namespace {
+
+/// S_0 -> level-L vertices (the first numVertices rows of ComposeLevels), or
+/// control -> level L when \p flatten.
+SparseRows composedRows(PolarRefiner const& refiner, int level, bool flatten, double drop) {
+    SparseRows W = ComposeLevels(refiner, level, drop);
     // Keep the level-L vertex rows only.
     int nv = refiner.GetLevel(level).numVertices;
     W.offsets.resize(nv + 1);
     W.indices.resize(W.offsets.back());
     W.weights.resize(W.offsets.back());
-    if (options.flattenMoments)
-        W = Compose(W, ExtendedControlOperator(refiner), options.dropTolerance);
-    return FromRows(W);
+    if (flatten)
+        W = Compose(W, ExtendedControlOperator(refiner), drop);
+    return W;
+}
+
+template <typename REAL>
+void appendStage(PolarStencilChainReal<REAL>& chain,
+                 std::unique_ptr<FarStencilTableReal<REAL> const> table, int src, int dst) {
+    if (table->GetNumStencils() == 0)
+        return;
+    PolarStencilStageReal<REAL> s;
+    s.table = std::move(table);
+    s.srcOffset = src;
+    s.dstOffset = dst;
+    chain.stages.push_back(std::move(s));
+}
+
+/// The stages and offsets of \p layout; returns the operator from the limit
+/// table's source range to S_L (empty: the source is S_L itself).
+template <typename REAL>
+SparseRows buildStages(PolarRefiner const& refiner, StencilLayout layout, int level, double drop,
+                       bool limit, PolarStencilChainReal<REAL>& chain) {
+    PolarLevel const& L0 = refiner.GetLevel(0);
+    int V0 = L0.numVertices, M0 = L0.GetNumMoments(), VL = refiner.GetLevel(level).numVertices;
+    auto fourier = [&] { return internal::TableFromRows<REAL>(refiner.GetFourierOperator()); };
+    SparseRows toLimitSource;
+    switch (layout) {
+        case StencilLayout::Composed:
+            appendStage(chain, fourier(), 0, V0);
+            appendStage(chain,
+                        internal::TableFromRows<REAL>(composedRows(refiner, level, false, drop)), 0,
+                        V0 + M0);
+            chain.outputOffset = V0 + M0;
+            chain.bufferSize = V0 + M0 + VL;
+            chain.limitSrcOffset = 0;
+            if (limit)
+                toLimitSource = ComposeLevels(refiner, level, drop);
+            break;
+        case StencilLayout::Flattened:
+            appendStage(chain,
+                        internal::TableFromRows<REAL>(composedRows(refiner, level, true, drop)), 0,
+                        V0);
+            chain.outputOffset = V0;
+            chain.bufferSize = V0 + VL;
+            chain.limitSrcOffset = 0;
+            if (limit)
+                toLimitSource = Compose(ComposeLevels(refiner, level, drop),
+                                        ExtendedControlOperator(refiner), drop);
+            break;
+        case StencilLayout::PerLevel: {
+            PolarBufferLayout offsets(refiner, level);
+            appendStage(chain, fourier(), 0, V0);
+            for (int m = 0; m < level; ++m)
+                appendStage(chain, internal::TableFromRows<REAL>(refiner.GetLevelOperator(m)),
+                            offsets.levelOffset[m], offsets.levelOffset[m + 1]);
+            chain.outputOffset = offsets.levelOffset[level];
+            chain.bufferSize = offsets.totalSize;
+            chain.limitSrcOffset = offsets.levelOffset[level];
+            break;
+        }
+        default:
+            throw Error("PolarStencilTableFactory: unknown layout " +
+                        std::to_string((unsigned)layout));
+    }
+    return toLimitSource;
+}
+
+/// Limit stencils of the level-L vertices over the range \p toLimitSource maps to S_L.
+template <typename REAL>
+std::unique_ptr<FarLimitStencilTableReal<REAL> const> limitTable(PolarRefiner const& refiner,
+                                                                 int level,
+                                                                 SparseRows const& toLimitSource,
+                                                                 bool secondDerivatives,
+                                                                 std::vector<LimitKind>* kind) {
+    LimitRows rows = CreateLimitRows(refiner, level);
+    *kind = rows.kind;
+    int nd = secondDerivatives ? 5 : 2;
+    std::vector<double> const* d[5] = {&rows.du, &rows.dv, &rows.duu, &rows.duv, &rows.dvv};
+    SparseRows pos = rows.position;
+    std::vector<std::vector<double>> w(5);
+    for (int k = 0; k < nd; ++k) {
+        SparseRows dk = rows.position;
+        dk.weights = *d[k];
+        // Keep explicit zeros (tolerance -1) so that all share one sparsity.
+        if (toLimitSource.GetNumRows() > 0)
+            dk = Compose(dk, toLimitSource, -1.0);
+        w[k] = std::move(dk.weights);
+    }
+    if (toLimitSource.GetNumRows() > 0)
+        pos = Compose(pos, toLimitSource, -1.0);
+    return internal::LimitTableFromRows<REAL>(pos, w[0], w[1], w[2], w[3], w[4]);
+}
+
+}  // namespace
+
+template <typename REAL>
+std::unique_ptr<typename PolarStencilTableFactoryReal<REAL>::Table const>
+PolarStencilTableFactoryReal<REAL>::CreateComposedTable(PolarRefiner const& refiner, int level,
+                                                        bool flatten, double dropTolerance) {
+    if (level < 0)
+        level = refiner.GetMaxLevel();
+    FAR_POLAR_CHECK(level <= refiner.GetMaxLevel(), "CreateComposedTable: refine first");
+    return internal::TableFromRows<REAL>(composedRows(refiner, level, flatten, dropTolerance));
+}
+
+template <typename REAL>
+typename PolarStencilTableFactoryReal<REAL>::Chain PolarStencilTableFactoryReal<REAL>::Create(
+    PolarRefiner const& refiner, Options const& options) {
+    int level = options.level < 0 ? refiner.GetMaxLevel() : options.level;
+    if (level > refiner.GetMaxLevel())
+        throw Error("PolarStencilTableFactory: level " + std::to_string(level) +
+                    " is not refined (the refiner's max level is " +
+                    std::to_string(refiner.GetMaxLevel()) + ")");
+    Chain chain;
+    chain.layout = options.layout;
+    chain.level = level;
+    chain.numControlVertices = refiner.GetLevel(0).numVertices;
+    chain.numOutputVertices = refiner.GetLevel(level).numVertices;
+    SparseRows toLimitSource = buildStages(refiner, options.layout, level, options.dropTolerance,
+                                           options.limitStencils, chain);
+    if (options.limitStencils)
+        chain.limit = limitTable<REAL>(refiner, level, toLimitSource,
+                                       options.limitSecondDerivatives, &chain.limitKind);
+    return chain;
+}
+
+template <typename REAL>
+std::vector<REAL> PolarStencilChainReal<REAL>::Evaluate(std::vector<REAL> const& control,
+                                                        int stride) const {
+    FAR_POLAR_CHECK(stride > 0 && control.size() == (size_t)stride * numControlVertices,
+                    "PolarStencilChain::Evaluate: stride values per control point");
+    std::vector<REAL> buffer((size_t)stride * bufferSize, REAL(0));
+    std::copy(control.begin(), control.end(), buffer.begin());
+    for (Stage const& s : stages) {
+        Table const& t = *s.table;
+        auto const& sizes = t.GetSizes();
+        auto const& offsets = t.GetOffsets();
+        auto const& idx = t.GetControlIndices();
+        auto const& w = t.GetWeights();
+        REAL const* src = buffer.data() + (size_t)stride * s.srcOffset;
+        REAL* dst = buffer.data() + (size_t)stride * s.dstOffset;
+        for (int r = 0; r < t.GetNumStencils(); ++r) {
+            REAL* out = dst + (size_t)stride * r;
+            for (int c = 0; c < stride; ++c)
+                out[c] = 0;
+            for (int k = offsets[r]; k < offsets[r] + sizes[r]; ++k) {
+                REAL const* in = src + (size_t)stride * idx[k];
+                for (int c = 0; c < stride; ++c)
+                    out[c] += w[k] * in[c];
+            }
+        }
+    }
+    return buffer;
+}
+
+template <typename REAL>
+std::vector<REAL> PolarStencilChainReal<REAL>::EvaluateOutput(std::vector<REAL> const& control,
+                                                              int stride) const {
+    std::vector<REAL> all = Evaluate(control, stride);
+    auto first = all.begin() + (size_t)stride * outputOffset;
+    return std::vector<REAL>(first, first + (size_t)stride * numOutputVertices);
 }
 
 template <typename REAL>
@@ -168,10 +339,12 @@ PolarStencilTableFactoryReal<REAL>::CreatePoleLimitTable(PolarRefiner const& ref
         rows.weights = d[w];
         flat[w] = Compose(rows, E, -1.0);  // keep zeros: one sparsity for all six
     }
-    return FromLimitRows(flat[0], flat[1].weights, flat[2].weights, flat[3].weights,
-                         flat[4].weights, flat[5].weights);
+    return internal::LimitTableFromRows<REAL>(flat[0], flat[1].weights, flat[2].weights,
+                                              flat[3].weights, flat[4].weights, flat[5].weights);
 }
 
+template struct PolarStencilChainReal<float>;
+template struct PolarStencilChainReal<double>;
 template class PolarStencilTableFactoryReal<float>;
 template class PolarStencilTableFactoryReal<double>;
 

@@ -450,92 +450,26 @@ std::vector<unsigned char> serialize(StencilFileReal<REAL> const& file) {
     return std::move(bytes);
 }
 
-template <typename REAL>
-void appendStage(StencilFileReal<REAL>& file,
-                 std::unique_ptr<internal::FarStencilTableBase<REAL> const> table, int src,
-                 int dst) {
-    if (table->GetNumStencils() == 0)
-        return;
-    StencilStageReal<REAL> s;
-    s.table = std::move(table);
-    s.srcOffset = src;
-    s.dstOffset = dst;
-    file.stages.push_back(std::move(s));
-}
-
 }  // namespace
 
 template <typename REAL>
 StencilFileReal<REAL> CreateStencilFile(PolarRefiner const& refiner, int level,
                                         StencilExportOptions const& options) {
-    using Factory = PolarStencilTableFactoryReal<REAL>;
     if (level < 0)
         level = refiner.GetMaxLevel();
     FAR_POLAR_CHECK(level <= refiner.GetMaxLevel(), "CreateStencilFile: refine first");
-    PolarLevel const& L0 = refiner.GetLevel(0);
-    PolarLevel const& LL = refiner.GetLevel(level);
-    int V0 = L0.numVertices, M0 = L0.GetNumMoments();
-
+    typename PolarStencilTableFactoryReal<REAL>::Options chainOptions;
+    chainOptions.layout = options.layout;
+    chainOptions.level = level;
+    chainOptions.limitStencils = options.limit;
+    chainOptions.dropTolerance = options.dropTolerance;
     StencilFileReal<REAL> file;
-    file.layout = options.layout;
-    file.level = level;
-    file.numControlVertices = V0;
-    file.numOutputVertices = LL.numVertices;
+    static_cast<PolarStencilChainReal<REAL>&>(file) =
+        PolarStencilTableFactoryReal<REAL>::Create(refiner, chainOptions);
+    PolarLevel const& LL = refiner.GetLevel(level);
     file.faceSizes = LL.faceSizes;
     file.faceVertices = LL.faceVertices;
     file.poleTriangle = LL.poleTriangle;
-
-    PolarStencilTableOptions composeOptions;
-    composeOptions.dropTolerance = options.dropTolerance;
-    // Limit rows over S_L, mapped onto the buffer range the layout keeps.
-    SparseRows toLimitSource;  // S_L <- limit source (empty: S_L itself)
-    switch (options.layout) {
-        case StencilFileLayout::Composed:
-            appendStage(file, Factory::CreateFourierTable(refiner), 0, V0);
-            appendStage(file, Factory::CreateComposedTable(refiner, level, composeOptions), 0,
-                        V0 + M0);
-            file.outputOffset = V0 + M0;
-            file.bufferSize = V0 + M0 + LL.numVertices;
-            file.limitSrcOffset = 0;
-            if (options.limit)
-                toLimitSource = ComposeLevels(refiner, level, options.dropTolerance);
-            break;
-        case StencilFileLayout::Flattened:
-            composeOptions.flattenMoments = true;
-            appendStage(file, Factory::CreateComposedTable(refiner, level, composeOptions), 0, V0);
-            file.outputOffset = V0;
-            file.bufferSize = V0 + LL.numVertices;
-            file.limitSrcOffset = 0;
-            if (options.limit)
-                toLimitSource = Compose(ComposeLevels(refiner, level, options.dropTolerance),
-                                        ExtendedControlOperator(refiner), options.dropTolerance);
-            break;
-        case StencilFileLayout::PerLevel: {
-            PolarBufferLayout chain(refiner, level);
-            appendStage(file, Factory::CreateFourierTable(refiner), 0, V0);
-            for (int m = 0; m < level; ++m)
-                appendStage(file, Factory::CreateLevelTable(refiner, m), chain.levelOffset[m],
-                            chain.levelOffset[m + 1]);
-            file.outputOffset = chain.levelOffset[level];
-            file.bufferSize = chain.totalSize;
-            file.limitSrcOffset = chain.levelOffset[level];
-            break;
-        }
-    }
-    if (options.limit) {
-        LimitRows rows = CreateLimitRows(refiner, level);
-        SparseRows pos = rows.position, du = rows.position, dv = rows.position;
-        du.weights = rows.du;
-        dv.weights = rows.dv;
-        if (toLimitSource.GetNumRows() > 0) {
-            // Keep explicit zeros (tolerance -1) so that the three share one sparsity.
-            pos = Compose(pos, toLimitSource, -1.0);
-            du = Compose(du, toLimitSource, -1.0);
-            dv = Compose(dv, toLimitSource, -1.0);
-        }
-        file.limit = PolarStencilTableFactoryReal<REAL>::FromLimitRows(pos, du.weights, dv.weights,
-                                                                       {}, {}, {});
-    }
     return file;
 }
 
@@ -606,34 +540,12 @@ StencilFileReal<REAL> ReadStencils(std::string const& path) {
     return parse<REAL>(bytes.data(), bytes.size(), path, /*build=*/true);
 }
 
-namespace {
-template <typename REAL>
-struct Point3 {
-    REAL v[3];
-    void Clear() { v[0] = v[1] = v[2] = 0; }
-    void AddWithWeight(Point3 const& s, REAL w) {
-        v[0] += w * s.v[0];
-        v[1] += w * s.v[1];
-        v[2] += w * s.v[2];
-    }
-};
-}  // namespace
-
 template <typename REAL>
 std::vector<REAL> EvaluateStencilFile(StencilFileReal<REAL> const& file,
                                       std::vector<REAL> const& control) {
     FAR_POLAR_CHECK(control.size() == 3 * (size_t)file.numControlVertices,
                     "EvaluateStencilFile: 3 values per control point");
-    std::vector<Point3<REAL>> buffer(file.bufferSize, Point3<REAL>{{0, 0, 0}});
-    std::memcpy(buffer.data(), control.data(), control.size() * sizeof(REAL));
-    for (StencilStageReal<REAL> const& s : file.stages) {
-        Point3<REAL> const* src = buffer.data() + s.srcOffset;
-        Point3<REAL>* dst = buffer.data() + s.dstOffset;
-        s.table->UpdateValues(src, dst);
-    }
-    std::vector<REAL> out(3 * (size_t)file.bufferSize);
-    std::memcpy(out.data(), buffer.data(), out.size() * sizeof(REAL));
-    return out;
+    return file.Evaluate(control, 3);
 }
 
 #define FAR_POLAR_INSTANTIATE(REAL)                                                      \

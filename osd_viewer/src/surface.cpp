@@ -38,30 +38,19 @@ Surface::Surface(ControlMesh const& mesh, PolarRefiner::Scheme scheme, int level
     _numFaces = last.GetNumFaces();
 
     // The chain [S_0 | ... | S_L]: control points (S_0's vertices) first, then the
-    // Fourier pass fills S_0's moments, then each level table fills S_{m+1}.
-    PolarBufferLayout layout(*_refiner, level);
-    _chainSize = layout.totalSize;
-    _levelOffset = layout.levelOffset[level];
-    _extendedSize = layout.numVertices[level] + layout.numMoments[level];
-    _tables.push_back(PolarStencilTableFactory::CreateFourierTable(*_refiner));
-    _steps.push_back({_tables.back().get(), layout.levelOffset[0],
-                      layout.levelOffset[0] + layout.numVertices[0]});
-    auto levelTables = PolarStencilTableFactory::CreateLevelTables(*_refiner);
-    for (int m = 0; m < level; ++m) {
-        _tables.push_back(std::move(levelTables[m]));
-        _steps.push_back({_tables.back().get(), layout.levelOffset[m], layout.levelOffset[m + 1]});
-    }
-    // Steps without rows (no poles: an empty Fourier table) are dropped.
-    _steps.erase(std::remove_if(_steps.begin(), _steps.end(),
-                                [](EvalStep const& s) { return s.table->GetNumStencils() == 0; }),
-                 _steps.end());
-
-    LimitRows rows = CreateLimitRows(*_refiner, level);
-    _limitTable = PolarStencilTableFactory::FromLimitRows(rows.position, rows.du, rows.dv, rows.duu,
-                                                          rows.duv, rows.dvv);
-    _limitKind.resize(rows.kind.size());
-    for (size_t i = 0; i < rows.kind.size(); ++i)
-        _limitKind[i] = uint8_t(rows.kind[i]);
+    // Fourier pass fills S_0's moments, then each level table fills S_{m+1};
+    // the limit stencils (with second derivatives) read S_L.
+    PolarStencilTableFactory::Options chain;
+    chain.layout = StencilLayout::PerLevel;
+    chain.level = level;
+    chain.limitStencils = true;
+    chain.limitSecondDerivatives = true;
+    _stencils = PolarStencilTableFactory::Create(*_refiner, chain);
+    _chainSize = _stencils.bufferSize;
+    _levelOffset = _stencils.outputOffset;
+    _extendedSize = _stencils.limit->GetNumControlVertices();
+    for (auto const& s : _stencils.stages)
+        _steps.push_back({s.table.get(), s.srcOffset, s.dstOffset});
 
     _chain.reset(Osd::CpuVertexBuffer::Create(3, _chainSize));
     for (auto& b : _limit)
@@ -108,7 +97,7 @@ void Surface::Evaluate(float const* control) {
     Osd::BufferDescriptor src(3 * _levelOffset, 3, 3), dst(0, 3, 3);
     Osd::CpuEvaluator::EvalStencils(_chain.get(), src, _limit[0].get(), dst, _limit[1].get(), dst,
                                     _limit[2].get(), dst, _limit[3].get(), dst, _limit[4].get(),
-                                    dst, _limit[5].get(), dst, _limitTable.get());
+                                    dst, _limit[5].get(), dst, _stencils.limit.get());
 
     int const n = _numVertices;
     float const* level = _chain->BindCpuBuffer() + 3 * _levelOffset;
@@ -135,7 +124,7 @@ void Surface::Evaluate(float const* control) {
         }
         for (int c = 0; c < 3; ++c)
             _values.normals[3 * i + c] = float(nrm[c]);
-        if (ok && _limitKind[i] != uint8_t(LimitKind::Catmark) && std::isfinite(K) &&
+        if (ok && _stencils.limitKind[i] != LimitKind::Catmark && std::isfinite(K) &&
             std::isfinite(H)) {
             _values.gaussian[i] = float(K);
             _values.mean[i] = float(-H);  // far_polar: sphere < 0; shown convex-positive

@@ -15,6 +15,7 @@
 
 #include <far_polar/controlMesh.h>
 #include <far_polar/polarRefiner.h>
+#include <far_polar/polarStencilTableFactory.h>
 
 #include <opensubdiv/far/stencilTable.h>
 #include <opensubdiv/osd/cpuVertexBuffer.h>
@@ -81,13 +82,11 @@ private:
     int _level = 0;
     int _numControl = 0, _numVertices = 0, _numFaces = 0;
     std::unique_ptr<PolarRefiner> _refiner;
-    std::vector<std::unique_ptr<OpenSubdiv::Far::StencilTable const>> _tables;
-    std::unique_ptr<OpenSubdiv::Far::LimitStencilTable const> _limitTable;
+    PolarStencilChain _stencils;  // per-level chain with limit stencils over S_L
     std::vector<EvalStep> _steps;
     int _chainSize = 0, _levelOffset = 0, _extendedSize = 0;
     std::unique_ptr<OpenSubdiv::Osd::CpuVertexBuffer> _chain;
     std::unique_ptr<OpenSubdiv::Osd::CpuVertexBuffer> _limit[6];  // P, du, dv, duu, duv, dvv
-    std::vector<uint8_t> _limitKind;
     std::vector<uint32_t> _triangles, _edges;
     SurfaceValues _values;
     double _refineMs = 0, _limitMs = 0, _buildMs = 0;

@@ -4,26 +4,37 @@
 #ifndef FAR_POLAR_POLAR_STENCIL_TABLE_FACTORY_H
 #define FAR_POLAR_POLAR_STENCIL_TABLE_FACTORY_H
 
+#include "far_polar/polarLimit.h"
 #include "far_polar/polarRefiner.h"
 #include "far_polar/sparseRows.h"
 
 #include <opensubdiv/far/stencilTable.h>
 
+#include <cstdint>
 #include <memory>
 #include <type_traits>
 #include <vector>
 
 namespace far_polar {
 
-namespace internal {
+/// \brief Far's stencil table type for \p REAL: Far::StencilTable for float,
+/// Far::StencilTableReal<REAL> otherwise.
 template <typename REAL>
-using FarStencilTableBase =
+using FarStencilTableReal =
     std::conditional_t<std::is_same<REAL, float>::value, OpenSubdiv::Far::StencilTable,
                        OpenSubdiv::Far::StencilTableReal<REAL>>;
+
+/// \brief Far's limit stencil table type for \p REAL (Far::LimitStencilTable for float).
 template <typename REAL>
-using FarLimitStencilTableBase =
+using FarLimitStencilTableReal =
     std::conditional_t<std::is_same<REAL, float>::value, OpenSubdiv::Far::LimitStencilTable,
                        OpenSubdiv::Far::LimitStencilTableReal<REAL>>;
+
+namespace internal {
+template <typename REAL>
+using FarStencilTableBase = FarStencilTableReal<REAL>;  // former name, kept for src/
+template <typename REAL>
+using FarLimitStencilTableBase = FarLimitStencilTableReal<REAL>;
 }  // namespace internal
 
 /// \brief Where each level's extended space sits in one chained buffer
@@ -39,65 +50,119 @@ struct PolarBufferLayout {
     explicit PolarBufferLayout(PolarRefiner const& refiner, int level = -1);
 };
 
-/// \brief Options of PolarStencilTableFactoryReal::CreateComposedTable().
-struct PolarStencilTableOptions {
-    bool flattenMoments = false;  ///< composed table over control vertices alone (O(n) polar rows)
-    double dropTolerance = 0.0;   ///< weights with |w| <= this are dropped when composing
+/// \brief Which chain of tables takes the control points to level L.
+///
+/// The values are those of the stencil file format (docs/stencil-format.md).
+enum class StencilLayout : uint32_t {
+    Composed =
+        0,  ///< Fourier table (control -> level-0 moments), then [control | moments] -> level L
+    Flattened = 1,  ///< one table, control -> level L (polar rows dense, O(n) weights)
+    PerLevel = 2,   ///< Fourier table, then S_m -> S_{m+1} for m = 0 .. L-1 (PolarBufferLayout)
 };
+
+/// \brief One table of a chain: it reads the buffer at [srcOffset, srcOffset +
+/// table->GetNumControlVertices()) and writes [dstOffset, dstOffset +
+/// table->GetNumStencils()). Stencil indices are relative to srcOffset.
+template <typename REAL>
+struct PolarStencilStageReal {
+    std::unique_ptr<FarStencilTableReal<REAL> const> table;  ///< never null
+    int srcOffset = 0;                                       ///< first buffer element read
+    int dstOffset = 0;                                       ///< first buffer element written
+};
+
+/// \brief The tables that take control points to level L, in evaluation
+/// order, with their places in one buffer of bufferSize elements.
+///
+/// Evaluation: put the control points in buffer elements [0, numControlVertices),
+/// run the stages in order (each with Osd::CpuEvaluator::EvalStencils, any Osd
+/// evaluator, or Far's UpdateValues at its offsets); the level-L vertices are
+/// then elements [outputOffset, outputOffset + numOutputVertices). The limit
+/// table, when present, reads [limitSrcOffset, limitSrcOffset +
+/// limit->GetNumControlVertices()) of the evaluated buffer and gives one
+/// position and its derivatives per level-L vertex.
+template <typename REAL>
+struct PolarStencilChainReal {
+    using Table = FarStencilTableReal<REAL>;
+    using LimitTable = FarLimitStencilTableReal<REAL>;
+    using Stage = PolarStencilStageReal<REAL>;
+
+    StencilLayout layout = StencilLayout::Composed;  ///< which chain
+    int level = 0;                                   ///< the refinement level L of the output
+    int numControlVertices = 0;  ///< control points, buffer elements [0, numControlVertices)
+    int bufferSize = 0;          ///< elements of the chained buffer
+    int outputOffset = 0;        ///< first buffer element of the level-L vertices
+    int numOutputVertices = 0;   ///< level-L vertices
+    std::vector<Stage> stages;   ///< in evaluation order (tables without stencils left out)
+    std::unique_ptr<LimitTable const> limit;  ///< null unless limit stencils were asked for
+    int limitSrcOffset = 0;                   ///< first buffer element the limit table reads
+    std::vector<LimitKind> limitKind;         ///< with limit: how each row was obtained
+
+    /// \brief Evaluates the stages on \p control (\p stride values per point)
+    /// in REAL, summing each stencil in order as Far's UpdateValues does;
+    /// returns the whole buffer, bufferSize * stride values.
+    std::vector<REAL> Evaluate(std::vector<REAL> const& control, int stride = 3) const;
+
+    /// \brief The level-L vertices of Evaluate(): numOutputVertices * stride values.
+    std::vector<REAL> EvaluateOutput(std::vector<REAL> const& control, int stride = 3) const;
+};
+
+using PolarStencilChain = PolarStencilChainReal<float>;
 
 /// \brief Builds real Far stencil tables from a refined PolarRefiner.
 ///
-/// Three kinds of tables, all Far::StencilTableReal<REAL> (Far::StencilTable
-/// for float) that Osd::CpuEvaluator::EvalStencils and Far's UpdateValues take
-/// unchanged:
-///  - the Fourier table: control vertices -> the five 1-link moments of every
-///    pole (the only O(n) rows; 5 rows per pole);
-///  - per-level tables: S_m -> S_{m+1} (level m+1 vertices, then its moments),
-///    each polar row a handful of weights on the pole and the moments, so a
-///    level costs O(its size) at any valence;
-///  - the composed table: S_0 = [control vertices | moments] -> level-L
-///    vertices; or, with Options::flattenMoments, control vertices -> level-L
-///    vertices directly (then polar rows are dense, O(n) weights).
+/// Every table is a Far::StencilTableReal<REAL> (Far::StencilTable for float)
+/// that Osd::CpuEvaluator::EvalStencils, the other Osd evaluators and Far's
+/// UpdateValues take unchanged. Create() returns a whole chain
+/// (PolarStencilChainReal) in one of three layouts:
+///  - Composed: the Fourier table (control vertices -> the five 1-link
+///    moments of every pole; the only O(n) rows, 5 per pole), then one table
+///    S_0 = [control vertices | moments] -> level-L vertices;
+///  - PerLevel: the Fourier table, then S_m -> S_{m+1} (level m+1 vertices,
+///    then its moments) for every level, each polar row a handful of weights on
+///    the pole and the moments, so a level costs O(its size) at any valence;
+///  - Flattened: one table, control vertices -> level-L vertices (polar rows
+///    dense, O(n) weights).
+/// Optionally the chain carries limit stencils of the level-L vertices
+/// (CreateLimitRows()) composed onto the range the layout keeps.
 template <typename REAL>
 class PolarStencilTableFactoryReal {
 public:
-    using Table = internal::FarStencilTableBase<REAL>;
-    using LimitTable = internal::FarLimitStencilTableBase<REAL>;
+    using Table = FarStencilTableReal<REAL>;
+    using LimitTable = FarLimitStencilTableReal<REAL>;
+    using Chain = PolarStencilChainReal<REAL>;
 
-    using Options = PolarStencilTableOptions;
+    /// \brief Options of Create().
+    struct Options {
+        using Layout = StencilLayout;
+        Layout layout = Layout::Composed;     ///< which chain of tables
+        int level = -1;                       ///< output level L; -1: the refiner's max level
+        bool limitStencils = false;           ///< add limit stencils of the level-L vertices
+        bool limitSecondDerivatives = false;  ///< with limitStencils: duu, duv, dvv as well
+        double dropTolerance = 0.0;           ///< composed tables drop weights with |w| <= this
+    };
 
-    /// \brief Control vertices -> level-0 moments; rows = 5 * GetNumPoles()
-    /// (an empty table when there are no poles).
-    static std::unique_ptr<Table const> CreateFourierTable(PolarRefiner const& refiner);
-
-    /// \brief S_m -> S_{m+1}; GetNumControlVertices() = |S_m|.
-    /// \note Refine first: 0 <= m < refiner.GetMaxLevel().
-    static std::unique_ptr<Table const> CreateLevelTable(PolarRefiner const& refiner, int m);
-
-    /// \brief All per-level tables, m = 0 .. GetMaxLevel()-1.
-    static std::vector<std::unique_ptr<Table const>> CreateLevelTables(PolarRefiner const& refiner);
-
-    /// \brief S_0 -> level-L vertices (L = \p level, default the refiner's
-    /// max level), or control -> level-L with Options::flattenMoments.
-    static std::unique_ptr<Table const> CreateComposedTable(PolarRefiner const& refiner,
-                                                            int level = -1,
-                                                            Options options = Options());
+    /// \brief The chain of tables from the control points to level L.
+    /// \note Throws far_polar::Error when the level is not refined yet.
+    static Chain Create(PolarRefiner const& refiner, Options const& options = Options());
 
     /// \brief One limit stencil per pole (position, du, dv, duu, duv, dvv of
     /// eq. 32, see PoleJet) over the control vertices alone.
     static std::unique_ptr<LimitTable const> CreatePoleLimitTable(PolarRefiner const& refiner);
 
-    /// \brief Converts raw rows into a Far table with \p numControl source elements.
-    static std::unique_ptr<Table const> FromRows(SparseRows const& rows);
+    // The former entry points, used by code not yet moved to Create(); each is
+    // one stage of a chain.
 
-    /// \brief Converts raw rows (value + five derivatives, same sparsity) into
-    /// a Far limit table.
-    static std::unique_ptr<LimitTable const> FromLimitRows(SparseRows const& value,
-                                                           std::vector<double> const& du,
-                                                           std::vector<double> const& dv,
-                                                           std::vector<double> const& duu,
-                                                           std::vector<double> const& duv,
-                                                           std::vector<double> const& dvv);
+    /// \brief Control vertices -> level-0 moments (the first stage of Composed
+    /// and PerLevel chains); an empty table when there are no poles.
+    static std::unique_ptr<Table const> CreateFourierTable(PolarRefiner const& refiner);
+    /// \brief S_m -> S_{m+1} (stage m+1 of a PerLevel chain).
+    static std::unique_ptr<Table const> CreateLevelTable(PolarRefiner const& refiner, int m);
+    /// \brief All per-level tables, m = 0 .. GetMaxLevel()-1.
+    static std::vector<std::unique_ptr<Table const>> CreateLevelTables(PolarRefiner const& refiner);
+    /// \brief S_0 -> level-L vertices, or control -> level L when \p flatten.
+    static std::unique_ptr<Table const> CreateComposedTable(PolarRefiner const& refiner,
+                                                            int level = -1, bool flatten = false,
+                                                            double dropTolerance = 0.0);
 };
 
 using PolarStencilTableFactory = PolarStencilTableFactoryReal<float>;

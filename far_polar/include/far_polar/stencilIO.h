@@ -15,11 +15,7 @@
 namespace far_polar {
 
 /// \brief Which chain of tables a stencil file holds (docs/stencil-format.md).
-enum class StencilFileLayout : uint32_t {
-    Composed = 0,   ///< Fourier table (control -> level-0 moments), then S_0 -> level L
-    Flattened = 1,  ///< one table, control -> level L (dense polar rows)
-    PerLevel = 2,   ///< Fourier table, then S_m -> S_{m+1} for m = 0 .. L-1
-};
+using StencilFileLayout = StencilLayout;
 
 /// \brief Weight precision of a stencil file.
 enum class StencilPrecision : uint32_t {
@@ -34,44 +30,22 @@ struct StencilExportOptions {
     double dropTolerance = 0.0;  ///< composed tables drop weights with |w| <= this
 };
 
-/// \brief One table of a chain: it reads the buffer at [srcOffset, srcOffset +
-/// table->GetNumControlVertices()) and writes [dstOffset, dstOffset +
-/// table->GetNumStencils()). Stencil indices are relative to srcOffset.
+/// \brief One table of a stencil file's chain (see PolarStencilStageReal).
 template <typename REAL>
-struct StencilStageReal {
-    std::unique_ptr<internal::FarStencilTableBase<REAL> const> table;  ///< never null
-    int srcOffset = 0;  ///< first buffer element the table reads
-    int dstOffset = 0;  ///< first buffer element the table writes
-};
+using StencilStageReal = PolarStencilStageReal<REAL>;
 
-/// \brief The content of a stencil file: real Far tables and where they sit in
-/// one chained buffer of GetBufferSize() elements (3D points, say).
+/// \brief The content of a stencil file: a chain of real Far tables
+/// (PolarStencilChainReal: stages, buffer offsets, optional limit table) and
+/// the level-L topology.
 ///
-/// Evaluation: put the control points in buffer elements [0, numControlVertices),
-/// run the stages in order (each with Osd::CpuEvaluator::EvalStencils or Far's
-/// UpdateValues at its offsets); the level-L vertices are then elements
-/// [outputOffset, outputOffset + numOutputVertices). Limit stencils, when
-/// present, read [limitSrcOffset, limitSrcOffset + limit->GetNumControlVertices())
-/// of the evaluated buffer and give one position, du and dv per level-L vertex
-/// (second derivatives are not stored).
+/// Evaluate it as a chain. Limit stencils in a file give one position, du and
+/// dv per level-L vertex (second derivatives are not stored).
 template <typename REAL>
-struct StencilFileReal {
-    using Table = internal::FarStencilTableBase<REAL>;
-    using LimitTable = internal::FarLimitStencilTableBase<REAL>;
-
-    StencilFileLayout layout = StencilFileLayout::Composed;  ///< informational
-    int level = 0;               ///< the refinement level L of the output
-    int numControlVertices = 0;  ///< control points, buffer elements [0, numControlVertices)
-    int bufferSize = 0;          ///< elements of the chained buffer
-    int outputOffset = 0;        ///< first buffer element of the level-L vertices
-    int numOutputVertices = 0;   ///< level-L vertices
-    std::vector<StencilStageReal<REAL>> stages;  ///< in evaluation order
-    std::unique_ptr<LimitTable const> limit;     ///< null when the file has no limit stencils
-    int limitSrcOffset = 0;                      ///< first buffer element the limit table reads
-    std::vector<int> faceSizes;                  ///< level-L faces: vertices per face
-    std::vector<int> faceVertices;               ///< level-L vertex indices (0-based, relative
-                                                 ///< to outputOffset), concatenated
-    std::vector<uint8_t> poleTriangle;           ///< 1 for a face of a polar fan
+struct StencilFileReal : PolarStencilChainReal<REAL> {
+    std::vector<int> faceSizes;         ///< level-L faces: vertices per face
+    std::vector<int> faceVertices;      ///< level-L vertex indices (0-based, relative
+                                        ///< to outputOffset), concatenated
+    std::vector<uint8_t> poleTriangle;  ///< 1 for a face of a polar fan
 };
 
 using StencilFile = StencilFileReal<float>;
@@ -92,8 +66,9 @@ struct StencilFileInfo {
     uint64_t fileSize = 0;  ///< bytes
 };
 
-/// \brief Builds the tables of \p refiner's level \p level in the chain
-/// \p options.layout (see StencilFileLayout), plus limit stencils if asked.
+/// \brief The chain PolarStencilTableFactoryReal::Create() builds for
+/// \p options (layout, limit stencils of position, du and dv, drop tolerance),
+/// with \p refiner's level-L topology: what a stencil file holds.
 ///
 /// @param[in] refiner  refined to at least \p level
 /// @param[in] level    the output level L (default: refiner.GetMaxLevel())
@@ -136,8 +111,8 @@ template <typename REAL>
 StencilFileReal<REAL> ReadStencils(std::string const& path);
 
 /// \brief Evaluates the chain of \p file on \p control (3 values per control
-/// point) with Far's UpdateValues, in REAL; returns the whole buffer (3 values
-/// per element, bufferSize elements).
+/// point) in REAL (PolarStencilChainReal::Evaluate()); returns the whole buffer
+/// (3 values per element, bufferSize elements).
 template <typename REAL>
 std::vector<REAL> EvaluateStencilFile(StencilFileReal<REAL> const& file,
                                       std::vector<REAL> const& control);
