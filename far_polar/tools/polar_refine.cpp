@@ -100,9 +100,8 @@ std::string vec(std::array<double, 3> const& v) {
     return "[" + num(v[0]) + "," + num(v[1]) + "," + num(v[2]) + "]";
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+/// Everything the command line asks for.
+struct ToolOptions {
     std::string in, out, stencils;
     long level = -1;
     bool levelGiven = false;
@@ -110,167 +109,202 @@ int main(int argc, char** argv) {
     bool limitPositions = false, perLevel = false, flatten = false, limitStencils = false;
     bool doublePrecision = false, precisionGiven = false;
     long maxMiB = 2048;
-    PolarRefiner::Options options;
-    for (int i = 1; i < argc; ++i) {
-        std::string a = argv[i];
-        auto value = [&](char const* flag) -> char const* {
-            if (i + 1 >= argc)
-                fail(std::string(flag) + " needs a value");
-            return argv[++i];
-        };
-        if (a == "--help" || a == "-h") {
-            usage(stdout);
-            return 0;
-        } else if (a == "--level") {
-            level = parseLong(value("--level"), "level");
-            levelGiven = true;
-        } else if (a == "--scheme") {
-            std::string s = value("--scheme");
-            if (s == "c2ps")
-                options.scheme = PolarRefiner::Scheme::C2PS;
-            else if (s == "catmark")
-                options.scheme = PolarRefiner::Scheme::Catmark;
-            else
-                fail("unknown scheme '" + s + "' (c2ps or catmark)");
-        } else if (a == "--no-uniform-first-step") {
-            options.uniformFirstStep = false;
-        } else if (a == "--out") {
-            out = value("--out");
-        } else if (a == "--limit-positions") {
-            limitPositions = true;
-        } else if (a == "--stencils") {
-            stencils = value("--stencils");
-        } else if (a == "--per-level") {
-            perLevel = true;
-        } else if (a == "--flatten") {
-            flatten = true;
-        } else if (a == "--limit") {
-            limitStencils = true;
-        } else if (a == "--precision") {
-            std::string p = value("--precision");
-            if (p == "float")
-                doublePrecision = false;
-            else if (p == "double")
-                doublePrecision = true;
-            else
-                fail("unknown precision '" + p + "' (float or double)");
-            precisionGiven = true;
-        } else if (a == "--report") {
-            report = true;
-        } else if (a == "--max-memory") {
-            maxMiB = parseLong(value("--max-memory"), "memory limit");
-            if (maxMiB <= 0)
-                fail("--max-memory must be positive");
-        } else if (!a.empty() && a[0] == '-') {
-            fail("unknown option '" + a + "' (see --help)");
-        } else if (in.empty()) {
-            in = a;
-        } else {
-            fail("more than one input file ('" + in + "', '" + a + "')");
+    PolarRefiner::Options refiner;
+};
+
+/// Reads argv[i] (and its value, advancing i); returns false for --help.
+bool parseArgument(int argc, char** argv, int& i, ToolOptions& o) {
+    std::string a = argv[i];
+    auto value = [&](char const* flag) -> char const* {
+        if (i + 1 >= argc)
+            fail(std::string(flag) + " needs a value");
+        return argv[++i];
+    };
+    if (a == "--help" || a == "-h") {
+        return false;
+    } else if (a == "--level") {
+        o.level = parseLong(value("--level"), "level");
+        o.levelGiven = true;
+    } else if (a == "--scheme") {
+        std::string s = value("--scheme");
+        if (s == "c2ps")
+            o.refiner.scheme = PolarRefiner::Scheme::C2PS;
+        else if (s == "catmark")
+            o.refiner.scheme = PolarRefiner::Scheme::Catmark;
+        else
+            fail("unknown scheme '" + s + "' (c2ps or catmark)");
+    } else if (a == "--no-uniform-first-step") {
+        o.refiner.uniformFirstStep = false;
+    } else if (a == "--out") {
+        o.out = value("--out");
+    } else if (a == "--limit-positions") {
+        o.limitPositions = true;
+    } else if (a == "--stencils") {
+        o.stencils = value("--stencils");
+    } else if (a == "--per-level") {
+        o.perLevel = true;
+    } else if (a == "--flatten") {
+        o.flatten = true;
+    } else if (a == "--limit") {
+        o.limitStencils = true;
+    } else if (a == "--precision") {
+        std::string p = value("--precision");
+        if (p == "float")
+            o.doublePrecision = false;
+        else if (p == "double")
+            o.doublePrecision = true;
+        else
+            fail("unknown precision '" + p + "' (float or double)");
+        o.precisionGiven = true;
+    } else if (a == "--report") {
+        o.report = true;
+    } else if (a == "--max-memory") {
+        o.maxMiB = parseLong(value("--max-memory"), "memory limit");
+        if (o.maxMiB <= 0)
+            fail("--max-memory must be positive");
+    } else if (!a.empty() && a[0] == '-') {
+        fail("unknown option '" + a + "' (see --help)");
+    } else if (o.in.empty()) {
+        o.in = a;
+    } else {
+        fail("more than one input file ('" + o.in + "', '" + a + "')");
+    }
+    return true;
+}
+
+/// The combinations the flags allow; fails (exit 2) on any other.
+void checkOptions(ToolOptions& o) {
+    if (!o.levelGiven)
+        fail("--level L is required");
+    if (o.level < 0)
+        fail("level must be >= 0");
+    if (o.level > PolarRefiner::kMaxLevel)
+        fail("level " + std::to_string(o.level) + " is above the maximum " +
+             std::to_string(PolarRefiner::kMaxLevel));
+    // MiB -> bytes without overflow (a huge limit means no limit).
+    o.refiner.maxBytes = o.maxMiB > (INT64_MAX >> 20) ? INT64_MAX : int64_t(o.maxMiB) << 20;
+    if (o.limitPositions && o.out.empty())
+        fail("--limit-positions needs --out OUT.obj");
+    if (o.stencils.empty() && (o.perLevel || o.flatten || o.limitStencils || o.precisionGiven))
+        fail("--per-level, --flatten, --limit and --precision need --stencils OUT.fps");
+    if (o.perLevel && o.flatten)
+        fail("--per-level and --flatten exclude each other");
+    if (!o.stencils.empty() && o.stencils == o.out)
+        fail("--stencils and --out name the same file");
+}
+
+/// The level-L positions (or limit positions and normals) that --out writes.
+void computeMesh(ToolOptions const& o, PolarRefiner const& refiner, ControlMesh const& mesh,
+                 std::vector<double>& pos, std::vector<double>& normals) {
+    int level = (int)o.level;
+    if (o.limitPositions) {
+        VertexLimits lim = EvaluateLimits(CreateLimitRows(refiner, level),
+                                          RefineExtended(refiner, mesh.positions, level));
+        pos = std::move(lim.position);
+        normals = std::move(lim.normal);
+    } else {
+        pos = RefinePositions(refiner, mesh.positions, level);
+    }
+}
+
+void writeStencilFile(ToolOptions const& o, PolarRefiner const& refiner) {
+    StencilExportOptions so;
+    so.layout = o.perLevel  ? StencilFileLayout::PerLevel
+                : o.flatten ? StencilFileLayout::Flattened
+                            : StencilFileLayout::Composed;
+    so.limit = o.limitStencils;
+    if (o.doublePrecision)
+        WriteStencils(o.stencils, CreateStencilFile<double>(refiner, (int)o.level, so));
+    else
+        WriteStencils(o.stencils, CreateStencilFile<float>(refiner, (int)o.level, so));
+}
+
+/// The --report object: poles with their closed-form limits, rejected candidates, counts.
+std::string reportJson(ToolOptions const& o, PolarRefiner const& refiner, ControlMesh const& mesh) {
+    std::vector<PoleJet> jets = ComputePoleJets(refiner, mesh.positions);
+    std::string s = "{\"poles\":[";
+    PolarLevel const& L0 = refiner.GetLevel(0);
+    for (size_t p = 0; p < jets.size(); ++p) {
+        PoleJet const& j = jets[p];
+        if (p)
+            s += ",";
+        s += "{\"vertex\":" + std::to_string(L0.poles[p].pole) +
+             ",\"valence\":" + std::to_string(L0.poles[p].GetValence()) +
+             ",\"limit\":" + vec(j.limit) + ",\"normal\":" + vec(j.normal) +
+             ",\"gaussian\":" + num(j.gaussian) + ",\"mean\":" + num(j.mean) + "}";
+    }
+    s += "],\"rejected\":[";
+    bool first = true;
+    for (PoleCandidate const& c : refiner.GetCandidates()) {
+        if (c.accepted)
+            continue;
+        if (!first)
+            s += ",";
+        first = false;
+        s +=
+            "{\"vertex\":" + std::to_string(c.vertex) + ",\"reason\":" + jsonString(c.reason) + "}";
+    }
+    PolarLevel const& L = refiner.GetLevel((int)o.level);
+    s += "],\"level\":" + std::to_string(o.level) +
+         ",\"vertices\":" + std::to_string(L.numVertices) +
+         ",\"faces\":" + std::to_string(L.GetNumFaces()) + "}\n";
+    return s;
+}
+
+/// Reads, refines, computes everything, then writes: an error leaves no output file.
+void run(ToolOptions const& o) {
+    std::vector<std::string> warnings;
+    ControlMesh mesh = ReadObj(o.in, &warnings);
+    for (std::string const& w : warnings)
+        std::fprintf(stderr, "polar_refine: warning: %s\n", w.c_str());
+    PolarRefiner refiner(mesh, o.refiner);
+    refiner.RefineUniform((int)o.level);
+    PolarLevel const& L = refiner.GetLevel((int)o.level);
+    // Everything is computed before anything is written, and a failed
+    // second write removes the first, so an error leaves no output file.
+    std::vector<double> pos, normals;
+    if (!o.out.empty())
+        computeMesh(o, refiner, mesh, pos, normals);
+    if (!o.stencils.empty())
+        writeStencilFile(o, refiner);
+    if (!o.out.empty()) {
+        try {
+            WriteObj(o.out, pos, L.faceSizes, L.faceVertices, o.limitPositions ? &normals : nullptr,
+                     "# polar_refine " + o.in + " level " + std::to_string(o.level) + " scheme " +
+                         (o.refiner.scheme == PolarRefiner::Scheme::C2PS ? "c2ps" : "catmark") +
+                         (o.limitPositions ? " limit positions" : "") + "\n");
+        } catch (...) {
+            if (!o.stencils.empty())
+                std::remove(o.stencils.c_str());
+            throw;
         }
     }
-    if (in.empty()) {
+    if (o.report)
+        std::fputs(reportJson(o, refiner, mesh).c_str(), stdout);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    ToolOptions o;
+    for (int i = 1; i < argc; ++i)
+        if (!parseArgument(argc, argv, i, o)) {
+            usage(stdout);
+            return 0;
+        }
+    if (o.in.empty()) {
         usage(stderr);
         return 2;
     }
-    if (!levelGiven)
-        fail("--level L is required");
-    if (level < 0)
-        fail("level must be >= 0");
-    if (level > PolarRefiner::kMaxLevel)
-        fail("level " + std::to_string(level) + " is above the maximum " +
-             std::to_string(PolarRefiner::kMaxLevel));
-    // MiB -> bytes without overflow (a huge limit means no limit).
-    options.maxBytes = maxMiB > (INT64_MAX >> 20) ? INT64_MAX : int64_t(maxMiB) << 20;
-    if (limitPositions && out.empty())
-        fail("--limit-positions needs --out OUT.obj");
-    if (stencils.empty() && (perLevel || flatten || limitStencils || precisionGiven))
-        fail("--per-level, --flatten, --limit and --precision need --stencils OUT.fps");
-    if (perLevel && flatten)
-        fail("--per-level and --flatten exclude each other");
-    if (!stencils.empty() && stencils == out)
-        fail("--stencils and --out name the same file");
-
+    checkOptions(o);
     try {
-        std::vector<std::string> warnings;
-        ControlMesh mesh = ReadObj(in, &warnings);
-        for (std::string const& w : warnings)
-            std::fprintf(stderr, "polar_refine: warning: %s\n", w.c_str());
-        PolarRefiner refiner(mesh, options);
-        refiner.RefineUniform((int)level);
-        PolarLevel const& L = refiner.GetLevel((int)level);
-        // Everything is computed before anything is written, and a failed
-        // second write removes the first, so an error leaves no output file.
-        std::vector<double> pos, normals;
-        if (!out.empty()) {
-            if (limitPositions) {
-                VertexLimits lim =
-                    EvaluateLimits(CreateLimitRows(refiner, (int)level),
-                                   RefineExtended(refiner, mesh.positions, (int)level));
-                pos = std::move(lim.position);
-                normals = std::move(lim.normal);
-            } else {
-                pos = RefinePositions(refiner, mesh.positions, (int)level);
-            }
-        }
-        if (!stencils.empty()) {
-            StencilExportOptions so;
-            so.layout = perLevel  ? StencilFileLayout::PerLevel
-                        : flatten ? StencilFileLayout::Flattened
-                                  : StencilFileLayout::Composed;
-            so.limit = limitStencils;
-            if (doublePrecision)
-                WriteStencils(stencils, CreateStencilFile<double>(refiner, (int)level, so));
-            else
-                WriteStencils(stencils, CreateStencilFile<float>(refiner, (int)level, so));
-        }
-        if (!out.empty()) {
-            try {
-                WriteObj(out, pos, L.faceSizes, L.faceVertices, limitPositions ? &normals : nullptr,
-                         "# polar_refine " + in + " level " + std::to_string(level) + " scheme " +
-                             (options.scheme == PolarRefiner::Scheme::C2PS ? "c2ps" : "catmark") +
-                             (limitPositions ? " limit positions" : "") + "\n");
-            } catch (...) {
-                if (!stencils.empty())
-                    std::remove(stencils.c_str());
-                throw;
-            }
-        }
-        if (report) {
-            std::vector<PoleJet> jets = ComputePoleJets(refiner, mesh.positions);
-            std::string s = "{\"poles\":[";
-            PolarLevel const& L0 = refiner.GetLevel(0);
-            for (size_t p = 0; p < jets.size(); ++p) {
-                PoleJet const& j = jets[p];
-                if (p)
-                    s += ",";
-                s += "{\"vertex\":" + std::to_string(L0.poles[p].pole) +
-                     ",\"valence\":" + std::to_string(L0.poles[p].GetValence()) +
-                     ",\"limit\":" + vec(j.limit) + ",\"normal\":" + vec(j.normal) +
-                     ",\"gaussian\":" + num(j.gaussian) + ",\"mean\":" + num(j.mean) + "}";
-            }
-            s += "],\"rejected\":[";
-            bool first = true;
-            for (PoleCandidate const& c : refiner.GetCandidates()) {
-                if (c.accepted)
-                    continue;
-                if (!first)
-                    s += ",";
-                first = false;
-                s += "{\"vertex\":" + std::to_string(c.vertex) +
-                     ",\"reason\":" + jsonString(c.reason) + "}";
-            }
-            s += "],\"level\":" + std::to_string(level) +
-                 ",\"vertices\":" + std::to_string(L.numVertices) +
-                 ",\"faces\":" + std::to_string(L.GetNumFaces()) + "}\n";
-            std::fputs(s.c_str(), stdout);
-        }
+        run(o);
     } catch (Error const& e) {
         fail(e.what());
     } catch (std::bad_alloc const&) {
-        fail(in + ": out of memory (try a lower --level)");
+        fail(o.in + ": out of memory (try a lower --level)");
     } catch (std::exception const& e) {
-        fail(in + ": " + e.what());
+        fail(o.in + ": " + e.what());
     }
     return 0;
 }
