@@ -210,6 +210,92 @@ void catmarkLimitRows(PolarRefiner const& refiner, int level, Far::TopologyRefin
 
 }  // namespace
 
+namespace {
+
+// Derivatives are taken in the parameter of level L+1: a level-L bi-3
+// evaluation scales by 1/2 per derivative order.
+constexpr double kS1 = 0.5, kS2 = 0.25;
+
+// Eq. (32) from the level-L eigencoefficients of configuration p; p_k of
+// level L+1 are p_k / 2 (k = 1, 2) and p_k / 4 (k = 3, 4, 5) (Lemma 5).
+void poleRow(PolarLevel const& cur, int p, Row6& row) {
+    const double scale[6] = {1, kS1, kS1, kS2, kS2, kS2};
+    std::array<FourierRow, 6> jet;
+    for (int d = 0; d < 6; ++d)
+        jet[d] = PoleJet::DerivativeRow(d);
+    auto weights = [&](int m) {  // m < 0: the pole, else moment m
+        std::array<double, 6> w;
+        for (int d = 0; d < 6; ++d)
+            w[d] = scale[d] * (m < 0 ? jet[d].pole : jet[d].moment[m]);
+        return w;
+    };
+    row.add(cur.poles[p].pole, weights(-1));
+    for (int m = 0; m < kNumMoments; ++m)
+        row.add(cur.GetMomentIndex(p, m), weights(m));
+}
+
+// Section 7: subdivide once, then the bi-3 rule at the knot-line crossing of
+// the refined 2-link point j = 2h of configuration c. Its 3x3 grid is
+// (radially) the refined 1-, 2- and 3-link at j-1, j, j+1; u runs outwards, v
+// along the links in the fan's winding.
+void oneLinkRow(PolarLevel const& cur, int c, int h, bool uniform2Link, Row6& row) {
+    PolarConfig const& cfg = cur.poles[c];
+    int N = 2 * cfg.GetValence(), j = 2 * h;
+    int base = cur.GetMomentIndex(c, 0);
+    for (int i = 0; i < 3; ++i)
+        for (int k = 0; k < 3; ++k) {
+            std::array<double, 6> w = {kB[i] * kB[k],  kB1[i] * kB[k],  kB[i] * kB1[k],
+                                       kB2[i] * kB[k], kB1[i] * kB1[k], kB[i] * kB2[k]};
+            int jj = (j + k - 1 + N) % N;
+            auto add = [&](int col, double x) {
+                std::array<double, 6> y;
+                for (int q = 0; q < 6; ++q)
+                    y[q] = w[q] * x;
+                row.add(col, y);
+            };
+            if (i == 0)
+                internal::AddPolarRow(add, cfg, base, internal::PolarRowKind::Link1, jj,
+                                      uniform2Link);
+            else if (i == 1)
+                internal::AddPolarRow(add, cfg, base, internal::PolarRowKind::Link2, jj,
+                                      uniform2Link);
+            else
+                internal::AddThreeLinkRow(add, cfg, jj);
+        }
+}
+
+// Interior, smooth, 4-valent with four quads: one step refines its 3x3 grid by
+// the uniform rules into a grid of regular patches, and the knot evaluation is
+// the same on both grids.
+void regularRow(int const grid[3][3], Row6& row) {
+    for (int i = 0; i < 3; ++i)
+        for (int k = 0; k < 3; ++k)
+            row.add(grid[i][k],
+                    {kB[i] * kB[k], kS1 * kB1[i] * kB[k], kS1 * kB[i] * kB1[k],
+                     kS2 * kB2[i] * kB[k], kS2 * kB1[i] * kB1[k], kS2 * kB[i] * kB2[k]});
+}
+
+// The six weight arrays over one sparsity, as LimitRows holds them.
+void emitRows(std::vector<Row6> const& rows, int numColumns, LimitRows& out) {
+    for (auto* a : {&out.du, &out.dv, &out.duu, &out.duv, &out.dvv})
+        a->clear();
+    out.position.numColumns = numColumns;
+    for (Row6 const& row : rows) {
+        for (size_t i = 0; i < row.idx.size(); ++i) {
+            auto const& w = row.w[i];
+            out.position.Add(row.idx[i], w[0]);
+            out.du.push_back(w[1]);
+            out.dv.push_back(w[2]);
+            out.duu.push_back(w[3]);
+            out.duv.push_back(w[4]);
+            out.dvv.push_back(w[5]);
+        }
+        out.position.EndRow();
+    }
+}
+
+}  // namespace
+
 LimitRows CreateLimitRows(PolarRefiner const& refiner, int level) {
     FAR_POLAR_CHECK(level >= 0 && level <= refiner.GetMaxLevel(), "CreateLimitRows: refine first");
     PolarLevel const& cur = refiner.GetLevel(level);
@@ -228,10 +314,6 @@ LimitRows CreateLimitRows(PolarRefiner const& refiner, int level) {
         }
     }
 
-    LimitRows out;
-    out.kind.resize(nv);
-    std::vector<Row6> rows(nv);
-    std::vector<uint8_t> catmark(nv, 0);
     // Far's topology of the level: at level 0 the refiner's own.
     std::unique_ptr<Far::TopologyRefiner> built;
     if (level > 0)
@@ -239,70 +321,22 @@ LimitRows CreateLimitRows(PolarRefiner const& refiner, int level) {
     Far::TopologyRefiner const& far =
         level > 0 ? *built : internal::RefinerAccess::BaseRefiner(refiner);
     Far::TopologyLevel const& L = far.GetLevel(0);
-    // Derivatives are taken in the parameter of level L+1: a level-L bi-3
-    // evaluation scales by 1/2 per derivative order.
-    const double s1 = 0.5, s2 = 0.25;
+
+    LimitRows out;
+    out.kind.resize(nv);
+    std::vector<Row6> rows(nv);
+    std::vector<uint8_t> catmark(nv, 0);
     for (int v = 0; v < nv; ++v) {
-        Row6& row = rows[v];
         int grid[3][3];
         if (poleOf[v] >= 0) {
-            // Eq. (32) from the level-L eigencoefficients; p_k of level L+1 are
-            // p_k / 2 (k = 1, 2) and p_k / 4 (k = 3, 4, 5) (Lemma 5).
             out.kind[v] = LimitKind::Pole;
-            int p = poleOf[v];
-            const double scale[6] = {1, s1, s1, s2, s2, s2};
-            std::array<FourierRow, 6> jet;
-            for (int d = 0; d < 6; ++d)
-                jet[d] = PoleJet::DerivativeRow(d);
-            auto weights = [&](int m) {  // m < 0: the pole, else moment m
-                std::array<double, 6> w;
-                for (int d = 0; d < 6; ++d)
-                    w[d] = scale[d] * (m < 0 ? jet[d].pole : jet[d].moment[m]);
-                return w;
-            };
-            row.add(cur.poles[p].pole, weights(-1));
-            for (int m = 0; m < kNumMoments; ++m)
-                row.add(cur.GetMomentIndex(p, m), weights(m));
+            poleRow(cur, poleOf[v], rows[v]);
         } else if (linkConfig[v] >= 0) {
-            // Section 7: subdivide once, then the bi-3 rule at the knot-line
-            // crossing of the refined 2-link point j = 2h. Its 3x3 grid is
-            // (radially) the refined 1-, 2- and 3-link at j-1, j, j+1; u runs
-            // outwards, v along the links in the fan's winding.
             out.kind[v] = LimitKind::Bicubic;
-            int c = linkConfig[v];
-            PolarConfig const& cfg = cur.poles[c];
-            int N = 2 * cfg.GetValence(), j = 2 * linkIndex[v];
-            int base = cur.GetMomentIndex(c, 0);
-            for (int i = 0; i < 3; ++i)
-                for (int k = 0; k < 3; ++k) {
-                    std::array<double, 6> w = {kB[i] * kB[k],  kB1[i] * kB[k],  kB[i] * kB1[k],
-                                               kB2[i] * kB[k], kB1[i] * kB1[k], kB[i] * kB2[k]};
-                    int jj = (j + k - 1 + N) % N;
-                    auto add = [&](int col, double x) {
-                        std::array<double, 6> y;
-                        for (int q = 0; q < 6; ++q)
-                            y[q] = w[q] * x;
-                        row.add(col, y);
-                    };
-                    if (i == 0)
-                        internal::AddPolarRow(add, cfg, base, internal::PolarRowKind::Link1, jj,
-                                              uniform2Link);
-                    else if (i == 1)
-                        internal::AddPolarRow(add, cfg, base, internal::PolarRowKind::Link2, jj,
-                                              uniform2Link);
-                    else
-                        internal::AddThreeLinkRow(add, cfg, jj);
-                }
+            oneLinkRow(cur, linkConfig[v], linkIndex[v], uniform2Link, rows[v]);
         } else if (regularGrid(L, v, grid)) {
-            // Interior, smooth, 4-valent with four quads: one step refines its
-            // 3x3 grid by the uniform rules into a grid of regular patches, and
-            // the knot evaluation is the same on both grids.
             out.kind[v] = LimitKind::Bicubic;
-            for (int i = 0; i < 3; ++i)
-                for (int k = 0; k < 3; ++k)
-                    row.add(grid[i][k],
-                            {kB[i] * kB[k], s1 * kB1[i] * kB[k], s1 * kB[i] * kB1[k],
-                             s2 * kB2[i] * kB[k], s2 * kB1[i] * kB1[k], s2 * kB[i] * kB2[k]});
+            regularRow(grid, rows[v]);
         } else {
             out.kind[v] = LimitKind::Catmark;
             catmark[v] = 1;
@@ -310,22 +344,7 @@ LimitRows CreateLimitRows(PolarRefiner const& refiner, int level) {
     }
     catmarkLimitRows(refiner, level, far, catmark, rows);
     built.reset();
-
-    for (auto* a : {&out.du, &out.dv, &out.duu, &out.duv, &out.dvv})
-        a->clear();
-    out.position.numColumns = cur.GetExtendedSize();
-    for (int v = 0; v < nv; ++v) {
-        for (size_t i = 0; i < rows[v].idx.size(); ++i) {
-            auto const& w = rows[v].w[i];
-            out.position.Add(rows[v].idx[i], w[0]);
-            out.du.push_back(w[1]);
-            out.dv.push_back(w[2]);
-            out.duu.push_back(w[3]);
-            out.duv.push_back(w[4]);
-            out.dvv.push_back(w[5]);
-        }
-        out.position.EndRow();
-    }
+    emitRows(rows, cur.GetExtendedSize(), out);
     return out;
 }
 
