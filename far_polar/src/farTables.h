@@ -17,7 +17,7 @@ namespace far_polar {
 namespace internal {
 
 template <typename REAL>
-class OwnedStencilTable : public FarStencilTableBase<REAL> {
+class OwnedStencilTable : public FarStencilTableReal<REAL> {
 public:
     OwnedStencilTable(int numControl, std::vector<int>&& sizes, std::vector<int>&& offsets,
                       std::vector<int>&& indices, std::vector<REAL>&& weights) {
@@ -30,8 +30,8 @@ public:
 };
 
 template <typename REAL>
-class OwnedLimitStencilTable : public FarLimitStencilTableBase<REAL> {
-    using Base = FarLimitStencilTableBase<REAL>;
+class OwnedLimitStencilTable : public FarLimitStencilTableReal<REAL> {
+    using Base = FarLimitStencilTableReal<REAL>;
 
 public:
     // Empty second-derivative arrays mean "not available".

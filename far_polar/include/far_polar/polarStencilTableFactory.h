@@ -30,13 +30,6 @@ using FarLimitStencilTableReal =
     std::conditional_t<std::is_same<REAL, float>::value, OpenSubdiv::Far::LimitStencilTable,
                        OpenSubdiv::Far::LimitStencilTableReal<REAL>>;
 
-namespace internal {
-template <typename REAL>
-using FarStencilTableBase = FarStencilTableReal<REAL>;  // former name, kept for src/
-template <typename REAL>
-using FarLimitStencilTableBase = FarLimitStencilTableReal<REAL>;
-}  // namespace internal
-
 /// \brief Where each level's extended space sits in one chained buffer
 /// [S_0 | S_1 | ... | S_L], S_m = [level-m vertices | level-m moments]: the
 /// layout in which the Fourier table and the per-level tables evaluate one
