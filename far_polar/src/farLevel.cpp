@@ -24,7 +24,8 @@ std::unique_ptr<Far::TopologyRefiner> CreateFarRefiner(PolarLevel const& level,
     Factory::Options options(Sdc::SCHEME_CATMARK, sdc);
     options.validateFullTopology = false;
     std::unique_ptr<Far::TopologyRefiner> refiner(Factory::Create(desc, options));
-    if (!refiner) throw Error(name, 0, "OpenSubdiv Far rejected the mesh topology");
+    if (!refiner)
+        throw Error(name, 0, "OpenSubdiv Far rejected the mesh topology");
     return refiner;
 }
 

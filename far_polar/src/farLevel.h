@@ -35,10 +35,6 @@ struct RefinerAccess {
     /// The control mesh's Far refiner: level 0 only before the first step,
     /// then refined once (Far's level 1 is the Catmull-Clark step of level 0).
     static Far::TopologyRefiner const& BaseRefiner(PolarRefiner const& r) { return *r._farBase; }
-    /// Whether Far's level 1 of BaseRefiner() has full topology (limit masks).
-    static bool BaseHasFullTopology(PolarRefiner const& r) {
-        return r._farBase->GetMaxLevel() >= 1 && r._farBaseFullTopology;
-    }
 };
 
 /// Records the weights of PrimvarRefiner::Interpolate / Limit: rows arrive one

@@ -165,22 +165,14 @@ void catmarkLimitRows(PolarRefiner const& refiner, int level, Far::TopologyRefin
         }
         return;
     }
-    // The first step with Far's full topology: the refiner's own when it kept
-    // it, else taken again here.
-    internal::StepResult step;
-    Far::TopologyRefiner const* stepped = nullptr;
-    SparseRows const* op = nullptr;
-    if (internal::RefinerAccess::BaseHasFullTopology(refiner)) {
-        stepped = &internal::RefinerAccess::BaseRefiner(refiner);
-        op = &refiner.GetLevelOperator(0);
-    } else {
-        internal::StepOptions so;
-        so.uniform2Link = refiner.GetOptions().uniformFirstStep;
-        so.fullTopology = true;
-        step = internal::StepLevel(cur, mesh.sdcOptions, mesh.name, so);
-        stepped = step.refiner.get();
-        op = &step.op;
-    }
+    // The first step again, with Far's full topology in the refined level
+    // (PrimvarRefiner::Limit needs it; the refiner's own step skips it).
+    internal::StepOptions so;
+    so.uniform2Link = refiner.GetOptions().uniformFirstStep;
+    so.fullTopology = true;
+    internal::StepResult step = internal::StepLevel(cur, mesh.sdcOptions, mesh.name, so);
+    Far::TopologyRefiner const* stepped = step.refiner.get();
+    SparseRows const* op = &step.op;
     Far::TopologyLevel const& L0 = stepped->GetLevel(0);
     std::vector<uint8_t> childWanted(stepped->GetLevel(1).GetNumVertices(), 0);
     for (int v = 0; v < cur.numVertices; ++v)

@@ -147,16 +147,14 @@ void PolarRefiner::refineOneLevel() {
     step.uniform2Link = _options.uniformFirstStep && m == 0;
     // Sharpness only needs carrying when the control mesh has tags: boundary
     // edges and corners Far marks sharp itself, again at every rebuilt level.
-    step.fullTopology = !_mesh.creaseSharpness.empty() || !_mesh.cornerSharpness.empty();
+    step.carryTags = !_mesh.creaseSharpness.empty() || !_mesh.cornerSharpness.empty();
     // The first step refines the control mesh's own Far refiner (the one
     // detection ran on) and keeps it; later levels are rebuilt from faces.
     internal::StepResult result =
         m == 0 ? internal::StepLevel(_levels[0], std::move(_farBase), step)
                : internal::StepLevel(_levels[m], _mesh.sdcOptions, _mesh.name, step);
-    if (m == 0) {
+    if (m == 0)
         _farBase = std::move(result.refiner);
-        _farBaseFullTopology = step.fullTopology;
-    }
     _operators.push_back(std::move(result.op));
     _levels.push_back(std::move(result.next));
 }

@@ -11,6 +11,8 @@
 #include "far_polar/polarScheme.h"
 #include "polarRows.h"
 
+#include <opensubdiv/sdc/crease.h>
+
 namespace far_polar {
 namespace internal {
 
@@ -158,23 +160,49 @@ void splitFanQuads(Far::TopologyLevel const& L1, std::vector<int> const& splitQu
     }
 }
 
-/// Edge and vertex sharpness read from the refined level (Far decrements it
-/// per level); needs Far's full topology there.
-void carryTags(Far::TopologyLevel const& L1, PolarLevel& next) {
-    for (int e = 0; e < L1.GetNumEdges(); ++e) {
-        float s = L1.GetEdgeSharpness(e);
-        if (s > 0.0f) {
-            auto ev = L1.GetEdgeVertices(e);
-            next.creaseVertexPairs.push_back(ev[0]);
-            next.creaseVertexPairs.push_back(ev[1]);
-            next.creaseSharpness.push_back(s);
+/// Edge and vertex sharpness of the refined level, derived from the parent
+/// level as Far derives it (Vtr's Refinement: infinite sharpness is kept,
+/// semi-sharp values decrease by the Sdc creasing rule -- uniform, or Chaikin's
+/// at each end vertex over its incident edges). Reading it from Far's refined
+/// level instead would need Far's full topology there, which costs 20 times
+/// the refinement itself.
+void carryTags(Far::TopologyLevel const& L0, Sdc::Options const& sdc, PolarLevel& next) {
+    Sdc::Crease creasing(sdc);
+    std::vector<float> incident;
+    for (int e = 0; e < L0.GetNumEdges(); ++e) {
+        float s = L0.GetEdgeSharpness(e);
+        if (s <= 0.0f)
+            continue;
+        auto ev = L0.GetEdgeVertices(e);
+        int mid = L0.GetEdgeChildVertex(e);
+        for (int k = 0; k < 2; ++k) {
+            float cs = s;
+            if (!Sdc::Crease::IsInfinite(s)) {
+                if (creasing.IsUniform()) {
+                    cs = creasing.SubdivideUniformSharpness(s);
+                } else {
+                    auto ve = L0.GetVertexEdges(ev[k]);
+                    incident.resize(ve.size());
+                    for (int i = 0; i < ve.size(); ++i)
+                        incident[i] = L0.GetEdgeSharpness(ve[i]);
+                    cs = creasing.SubdivideEdgeSharpnessAtVertex(s, ve.size(), incident.data());
+                }
+            }
+            if (cs > 0.0f) {
+                next.creaseVertexPairs.push_back(L0.GetVertexChildVertex(ev[k]));
+                next.creaseVertexPairs.push_back(mid);
+                next.creaseSharpness.push_back(cs);
+            }
         }
     }
-    for (int v = 0; v < L1.GetNumVertices(); ++v) {
-        float s = L1.GetVertexSharpness(v);
-        if (s > 0.0f) {
-            next.cornerVertices.push_back(v);
-            next.cornerSharpness.push_back(s);
+    for (int v = 0; v < L0.GetNumVertices(); ++v) {
+        float s = L0.GetVertexSharpness(v);
+        if (s <= 0.0f)
+            continue;
+        float cs = creasing.SubdivideVertexSharpness(s);
+        if (cs > 0.0f) {
+            next.cornerVertices.push_back(L0.GetVertexChildVertex(v));
+            next.cornerSharpness.push_back(cs);
         }
     }
 }
@@ -197,8 +225,8 @@ StepResult StepLevel(PolarLevel const& cur, std::unique_ptr<Far::TopologyRefiner
     CarriedConfigs carried = carryConfigurations(cur, L0, L1, result.next);
     result.op = assembleOperator(cur, rec, carried.polarRow, options.uniform2Link);
     splitFanQuads(L1, carried.splitQuadOf, result.next);
-    if (options.fullTopology)
-        carryTags(L1, result.next);
+    if (options.carryTags)
+        carryTags(L0, refiner->GetSchemeOptions(), result.next);
     result.refiner = std::move(refiner);
     return result;
 }

@@ -31,7 +31,8 @@ namespace internal {
 /// How one step is taken.
 struct StepOptions {
     bool uniform2Link = false;  ///< section 6: the 2-link by the uniform bi-3 rule
-    bool fullTopology = false;  ///< keep Far's full topology in the refined level (tags, limits)
+    bool carryTags = false;     ///< carry edge and vertex sharpness to the next level
+    bool fullTopology = false;  ///< keep Far's full topology in the refined level (limit masks)
 };
 
 /// One refinement step of a level: the next level's topology and
@@ -45,9 +46,10 @@ struct StepResult {
 
 /// Refines \p cur once. \p refiner is Far's refiner over \p cur, not yet
 /// refined (CreateFarRefiner()); it is refined here and returned in the result.
-/// With StepOptions::fullTopology the refined level keeps Far's full topology:
-/// its sharpness is carried into StepResult::next and limit masks can be taken
-/// there; without it no sharpness is carried.
+/// With StepOptions::carryTags the sharpness of the refined level is carried
+/// into StepResult::next (derived from the parent, see polarStep.cpp); with
+/// StepOptions::fullTopology Far's refined level keeps its full topology, so
+/// that limit masks can be taken there.
 StepResult StepLevel(PolarLevel const& cur, std::unique_ptr<Far::TopologyRefiner> refiner,
                      StepOptions const& options);
 

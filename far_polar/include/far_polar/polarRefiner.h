@@ -166,9 +166,8 @@ private:
     SparseRows _fourier;
     std::vector<PoleCandidate> _candidates;
     // Far's refiner of the control mesh: built once, for detection, then
-    // refined by the first step (with full topology if _farBaseFullTopology).
+    // refined by the first step.
     std::unique_ptr<OpenSubdiv::Far::TopologyRefiner> _farBase;
-    bool _farBaseFullTopology = false;
 };
 
 /// \brief Level-L positions (3 doubles per vertex) from control positions,
