@@ -61,15 +61,13 @@ public:
         Row operator[](int i) { return Row{rec, i}; }
     };
 
-    RowRecorder(int numRows, int numColumns)
+    /// \p capacity: an upper bound on the merged weights of all rows (reserved
+    /// up front: growth would copy the arrays and touch twice the pages, while
+    /// reserved pages that are never written cost nothing).
+    RowRecorder(int numRows, int numColumns, size_t capacity)
         : _start(numRows, -1), _size(numRows, 0), _mark(numColumns, -1), _pos(numColumns, 0) {
-        // Catmull-Clark rows average about 6.3 merged weights (face 4, edge 6,
-        // vertex 9 at valence 4) and rows are merged as they are recorded, so
-        // this is the whole footprint and the arrays rarely grow (growth
-        // copies them and touches twice the pages).
-        size_t expect = (size_t)numRows * 8 + 256;
-        _idx.reserve(expect);
-        _w.reserve(expect);
+        _idx.reserve(capacity);
+        _w.reserve(capacity);
     }
 
     RowArray Rows() { return RowArray{this}; }

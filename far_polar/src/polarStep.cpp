@@ -18,9 +18,24 @@ namespace internal {
 
 namespace {
 
+/// An upper bound on the merged weights of Far's level-1 rows: a face point
+/// reads its face's vertices, an edge point at most its two vertices and the
+/// vertices of its faces, a vertex point at most itself and the vertices of
+/// its faces; summed over the level, C + 2E + V + 2 * sum |f|^2 (C corners).
+size_t farRowsBound(Far::TopologyLevel const& L0) {
+    size_t corners = 0, squares = 0;
+    for (int f = 0; f < L0.GetNumFaces(); ++f) {
+        size_t n = L0.GetFaceVertices(f).size();
+        corners += n;
+        squares += n * n;
+    }
+    return corners + 2 * (size_t)L0.GetNumEdges() + (size_t)L0.GetNumVertices() + 2 * squares;
+}
+
 /// Far's Catmull-Clark weights for every child vertex of \p refiner's level 1.
 RowRecorder recordFarRows(Far::TopologyRefiner const& refiner, int numParentVertices) {
-    RowRecorder rec(refiner.GetLevel(1).GetNumVertices(), numParentVertices);
+    RowRecorder rec(refiner.GetLevel(1).GetNumVertices(), numParentVertices,
+                    farRowsBound(refiner.GetLevel(0)));
     Far::PrimvarRefinerReal<double> primvar(refiner);
     RowRecorder::SrcArray src;
     auto dst = rec.Rows();
@@ -87,11 +102,14 @@ SparseRows assembleOperator(PolarLevel const& cur, RowRecorder const& rec,
     int V1 = (int)polarRow.size();
     SparseRows op;
     op.numColumns = cur.GetExtendedSize();
+    // Far's rows where they are kept; a polar row has at most 16 weights
+    // (rule 3: three spline weights on each link, the pole, five moments).
     size_t reserve = 0;
     for (int r = 0; r < V1; ++r)
-        reserve += rec.Size(r);
-    op.indices.reserve(reserve + 16 * cur.poles.size());
-    op.weights.reserve(reserve + 16 * cur.poles.size());
+        reserve += polarRow[r].kind < 0 ? rec.Size(r) : 16;
+    reserve += 6 * kNumMoments * cur.poles.size();
+    op.indices.reserve(reserve);
+    op.weights.reserve(reserve);
     op.offsets.reserve(V1 + 5 * cur.poles.size() + 1);
     auto add = [&op](int col, double w) { op.Add(col, w); };
     for (int r = 0; r < V1; ++r) {
@@ -122,8 +140,12 @@ SparseRows assembleOperator(PolarLevel const& cur, RowRecorder const& rec,
 void splitFanQuads(Far::TopologyLevel const& L1, std::vector<int> const& splitQuadOf,
                    PolarLevel& next) {
     int nf1 = L1.GetNumFaces();
-    next.faceSizes.reserve(nf1 + 2 * next.poles.size());
-    next.faceVertices.reserve(4 * (size_t)nf1);
+    size_t split = 0;  // each fan-corner quad becomes two triangles
+    for (int c : splitQuadOf)
+        split += c >= 0;
+    next.faceSizes.reserve(nf1 + split);
+    next.poleTriangle.reserve(nf1 + split);
+    next.faceVertices.reserve(4 * (size_t)nf1 + 2 * split);
     for (PolarConfig& nc : next.poles)
         nc.fanFaces.assign(nc.link1.size(), -1);
     // position of each new 1-link vertex in its configuration
