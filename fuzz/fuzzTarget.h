@@ -18,6 +18,7 @@
 #include "far_polar/polarLimit.h"
 #include "far_polar/polarRefiner.h"
 #include "far_polar/polarStencilTableFactory.h"
+#include "far_polar/primvarRefiner.h"
 
 #include <algorithm>
 #include <cmath>

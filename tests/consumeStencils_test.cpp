@@ -5,6 +5,7 @@
 #include "far_polar/objIO.h"
 #include "far_polar/polarLimit.h"
 #include "far_polar/polarRefiner.h"
+#include "far_polar/primvarRefiner.h"
 #include "testUtils.h"
 
 #include <gtest/gtest.h>

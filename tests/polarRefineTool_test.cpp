@@ -4,6 +4,7 @@
 //
 #include "far_polar/polarLimit.h"
 #include "far_polar/polarRefiner.h"
+#include "far_polar/primvarRefiner.h"
 
 #include "testUtils.h"
 

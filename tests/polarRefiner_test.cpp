@@ -4,9 +4,11 @@
 // OpenSubdiv Far away from the poles, topology across levels, and the
 // eigencoefficient scaling of Lemma 5.
 //
+#include "far_polar/polarLimit.h"
 #include "far_polar/polarRefiner.h"
 #include "far_polar/error.h"
 #include "far_polar/polarScheme.h"
+#include "far_polar/primvarRefiner.h"
 
 #include "farReference.h"
 #include "testUtils.h"

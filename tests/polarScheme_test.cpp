@@ -3,6 +3,7 @@
 // paper's formulas: eq. (1)-(5), the n = 6 worked example of section 3,
 // Table 1 and eq. (27)/(32).
 //
+#include "far_polar/polarLimit.h"
 #include "far_polar/polarScheme.h"
 
 #include "testUtils.h"

@@ -6,6 +6,7 @@
 //
 #include "far_polar/polarStencilTableFactory.h"
 #include "far_polar/polarLimit.h"
+#include "far_polar/primvarRefiner.h"
 
 #include "farReference.h"
 #include "testUtils.h"

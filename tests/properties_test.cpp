@@ -17,6 +17,7 @@
 #include "far_polar/polarLimit.h"
 #include "far_polar/polarRefiner.h"
 #include "far_polar/polarStencilTableFactory.h"
+#include "far_polar/primvarRefiner.h"
 #include "testUtils.h"
 
 #include <gtest/gtest.h>

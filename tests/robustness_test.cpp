@@ -13,6 +13,7 @@
 #include "far_polar/error.h"
 #include "far_polar/objIO.h"
 #include "far_polar/polarRefiner.h"
+#include "far_polar/primvarRefiner.h"
 #include "testUtils.h"
 
 #include "../fuzz/fuzzTarget.h"

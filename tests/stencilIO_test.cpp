@@ -1,6 +1,7 @@
 //
 // far_polar tests -- stencilIO.h: stencil files (docs/stencil-format.md).
 //
+#include "far_polar/primvarRefiner.h"
 #include "far_polar/stencilIO.h"
 
 #include "far_polar/error.h"

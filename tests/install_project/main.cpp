@@ -6,6 +6,7 @@
 #include <far_polar/error.h>
 #include <far_polar/objIO.h>
 #include <far_polar/polarRefiner.h>
+#include <far_polar/primvarRefiner.h>
 #include <far_polar/stencilIO.h>
 
 #include <cmath>

@@ -171,15 +171,6 @@ private:
     bool _farBaseFullTopology = false;
 };
 
-/// \brief Level-L positions (3 doubles per vertex) from control positions,
-/// through the per-level operators in double precision.
-std::vector<double> RefinePositions(PolarRefiner const& refiner, std::vector<double> const& control,
-                                    int level);
-
-/// \brief The extended level-L values (vertices then moments), as RefinePositions().
-std::vector<double> RefineExtended(PolarRefiner const& refiner, std::vector<double> const& control,
-                                   int level);
-
 }  // namespace far_polar
 
 #endif  // FAR_POLAR_POLAR_REFINER_H
