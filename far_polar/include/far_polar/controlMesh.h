@@ -18,7 +18,7 @@ namespace far_polar {
 /// Crease and corner tags follow Far's descriptor arrays.
 struct ControlMesh {
     int numVertices = 0;                 ///< number of control vertices
-    std::vector<int> faceSizes;          ///< vertices per face, #F entries
+    std::vector<int> faceSizes;          ///< vertices per face, one entry per face
     std::vector<int> faceVertices;       ///< sum(faceSizes) vertex indices
     std::vector<int> creaseVertexPairs;  ///< 2 per sharp edge
     std::vector<float> creaseSharpness;  ///< 1 per sharp edge
@@ -42,6 +42,7 @@ struct ControlMesh {
         return o;
     }
 
+    /// \brief Number of faces (entries of faceSizes).
     int GetNumFaces() const { return (int)faceSizes.size(); }
 };
 

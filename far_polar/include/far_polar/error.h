@@ -16,6 +16,7 @@ namespace far_polar {
 /// "PATH:LINE: problem".
 class Error : public std::runtime_error {
 public:
+    /// \brief An error with a message of its own (not tied to a file).
     explicit Error(std::string const& message) : std::runtime_error(message) {}
 
     /// \brief An error located in a file (line 0: the file as a whole).

@@ -21,13 +21,16 @@ namespace far_polar {
 /// with Table 1's left eigenvectors and with eq. (34): p3 = -q00 + a0,
 /// p4 = 3 a2, p5 = 3 b2 (eq. 27 as printed has p3 scaled by 2/3 and p4, p5 by 1/3).
 struct PoleJet {
-    using Vec3 = std::array<double, 3>;
-    std::array<Vec3, 6> p{};   ///< p0 .. p5
-    Vec3 limit{};              ///< p0, the pole's limit point
-    Vec3 du{}, dv{};           ///< x_u = p1, x_v = p2
-    Vec3 duu{}, duv{}, dvv{};  ///< 2(p3+p4), 2 p5, 2(p3-p4)
-    Vec3 normal{};             ///< unit (p1 x p2); orientation follows the fan winding
-    double gaussian = 0.0;     ///< Gaussian curvature at the pole
+    using Vec3 = std::array<double, 3>;  ///< a point or vector (x, y, z)
+    std::array<Vec3, 6> p{};             ///< p0 .. p5
+    Vec3 limit{};                        ///< p0, the pole's limit point
+    Vec3 du{};                           ///< x_u = p1
+    Vec3 dv{};                           ///< x_v = p2
+    Vec3 duu{};                          ///< x_uu = 2(p3+p4)
+    Vec3 duv{};                          ///< x_uv = 2 p5
+    Vec3 dvv{};                          ///< x_vv = 2(p3-p4)
+    Vec3 normal{};                       ///< unit (p1 x p2); orientation follows the fan winding
+    double gaussian = 0.0;               ///< Gaussian curvature at the pole
     double mean = 0.0;  ///< mean curvature, sign w.r.t. normal (sphere with outward normal: < 0)
 
     /// \brief The jet from the pole position and its 1-link (3n doubles, winding order).
@@ -76,8 +79,12 @@ enum class LimitKind : uint8_t {
 /// tangent masks for Catmark rows. du x dv points to the side from which the
 /// faces wind counter-clockwise.
 struct LimitRows {
-    SparseRows position;
-    std::vector<double> du, dv, duu, duv, dvv;
+    SparseRows position;          ///< limit position weights, one row per level-L vertex
+    std::vector<double> du;       ///< weights of du, aligned with position.weights
+    std::vector<double> dv;       ///< weights of dv, aligned with position.weights
+    std::vector<double> duu;      ///< weights of duu, aligned with position.weights
+    std::vector<double> duv;      ///< weights of duv, aligned with position.weights
+    std::vector<double> dvv;      ///< weights of dvv, aligned with position.weights
     std::vector<LimitKind> kind;  ///< one per level-L vertex
 };
 
@@ -88,9 +95,11 @@ LimitRows CreateLimitRows(PolarRefiner const& refiner, int level);
 
 /// \brief Limit values of every level-L vertex from extended level-L values.
 struct VertexLimits {
-    std::vector<double> position, normal;  ///< 3 per vertex; normal is unit (0 where undefined)
-    std::vector<double> gaussian, mean;    ///< per vertex; 0 where kind is Catmark
-    std::vector<LimitKind> kind;
+    std::vector<double> position;  ///< limit point, 3 per vertex
+    std::vector<double> normal;    ///< unit normal, 3 per vertex (0 where undefined)
+    std::vector<double> gaussian;  ///< Gaussian curvature per vertex; 0 where kind is Catmark
+    std::vector<double> mean;      ///< mean curvature per vertex; 0 where kind is Catmark
+    std::vector<LimitKind> kind;   ///< how each vertex's limit was obtained
 };
 
 /// \brief Applies \p rows to \p extended (3 doubles per element of S_L).

@@ -38,30 +38,32 @@ struct PolarConfig {
     std::vector<int> link1;     ///< q_{1h}, h = 0..n-1
     std::vector<int> link2;     ///< q_{2h}
     std::vector<int> fanFaces;  ///< triangle (pole, link1[h], link1[h+1])
+    /// \brief The valence n (size of the 1-link).
     int GetValence() const { return (int)link1.size(); }
 };
 
 /// \brief A vertex examined by polar detection, with the verdict.
 struct PoleCandidate {
-    int vertex = -1;  ///< control vertex index
-    int valence = 0;  ///< number of incident faces
-    bool accepted = false;
-    int poleIndex = -1;  ///< index into PolarLevel::poles when accepted
-    std::string reason;  ///< why it was rejected (empty when accepted)
+    int vertex = -1;        ///< control vertex index
+    int valence = 0;        ///< number of incident faces
+    bool accepted = false;  ///< whether it became a polar configuration
+    int poleIndex = -1;     ///< index into PolarLevel::poles when accepted
+    std::string reason;     ///< why it was rejected (empty when accepted)
 };
 
 /// \brief The topology of one refinement level.
 struct PolarLevel {
-    int numVertices = 0;
+    int numVertices = 0;                 ///< vertices of the level
     std::vector<int> faceSizes;          ///< vertices per face
     std::vector<int> faceVertices;       ///< face vertex indices, concatenated
     std::vector<uint8_t> poleTriangle;   ///< 1 for a face of a polar fan
     std::vector<PolarConfig> poles;      ///< configurations, valence n * 2^m
     std::vector<int> creaseVertexPairs;  ///< sharp edges carried to the next level
-    std::vector<float> creaseSharpness;
-    std::vector<int> cornerVertices;  ///< sharp vertices carried to the next level
-    std::vector<float> cornerSharpness;
+    std::vector<float> creaseSharpness;  ///< sharpness of each edge of creaseVertexPairs
+    std::vector<int> cornerVertices;     ///< sharp vertices carried to the next level
+    std::vector<float> cornerSharpness;  ///< sharpness of each vertex of cornerVertices
 
+    /// \brief Number of faces (entries of faceSizes).
     int GetNumFaces() const { return (int)faceSizes.size(); }
     /// \brief Auxiliary moment rows of this level (five per pole, see Moment).
     int GetNumMoments() const { return 5 * (int)poles.size(); }
@@ -110,8 +112,8 @@ struct PolarRefinerOptions {
 /// five moment rows of each pole (PolarLevel::GetMomentIndex()).
 class PolarRefiner {
 public:
-    using Scheme = SubdivisionScheme;
-    using Options = PolarRefinerOptions;
+    using Scheme = SubdivisionScheme;     ///< which rules refine the poles
+    using Options = PolarRefinerOptions;  ///< see PolarRefinerOptions
 
     /// Largest level RefineUniform() accepts.
     static constexpr int kMaxLevel = 12;
@@ -133,8 +135,11 @@ public:
     ///       estimate exceeds Options::maxBytes; nothing is allocated then.
     void RefineUniform(int level);
 
+    /// \brief The highest level refined so far (0 before RefineUniform()).
     int GetMaxLevel() const { return (int)_levels.size() - 1; }
+    /// \brief The options the refiner was built with.
     Options const& GetOptions() const { return _options; }
+    /// \brief The control mesh (a copy, named "mesh" when it had no name).
     ControlMesh const& GetControlMesh() const { return _mesh; }
 
     /// \brief Level m, 0 <= m <= GetMaxLevel().

@@ -47,6 +47,7 @@ struct PolarBufferLayout {
     std::vector<int> numMoments;   ///< moment rows of level m (follow the vertices)
     int totalSize = 0;             ///< elements in the whole chain
 
+    /// \brief The layout of levels 0 .. \p level (-1: the refiner's max level).
     explicit PolarBufferLayout(PolarRefiner const& refiner, int level = -1);
 };
 
@@ -82,9 +83,9 @@ struct PolarStencilStageReal {
 /// position and its derivatives per level-L vertex.
 template <typename REAL>
 struct PolarStencilChainReal {
-    using Table = FarStencilTableReal<REAL>;
-    using LimitTable = FarLimitStencilTableReal<REAL>;
-    using Stage = PolarStencilStageReal<REAL>;
+    using Table = FarStencilTableReal<REAL>;            ///< Far's stencil table in REAL
+    using LimitTable = FarLimitStencilTableReal<REAL>;  ///< Far's limit stencil table in REAL
+    using Stage = PolarStencilStageReal<REAL>;          ///< one table and its offsets
 
     StencilLayout layout = StencilLayout::Composed;  ///< which chain
     int level = 0;                                   ///< the refinement level L of the output
@@ -127,13 +128,13 @@ using PolarStencilChain = PolarStencilChainReal<float>;
 template <typename REAL>
 class PolarStencilTableFactoryReal {
 public:
-    using Table = FarStencilTableReal<REAL>;
-    using LimitTable = FarLimitStencilTableReal<REAL>;
-    using Chain = PolarStencilChainReal<REAL>;
+    using Table = FarStencilTableReal<REAL>;            ///< Far's stencil table in REAL
+    using LimitTable = FarLimitStencilTableReal<REAL>;  ///< Far's limit stencil table in REAL
+    using Chain = PolarStencilChainReal<REAL>;          ///< what Create() returns
 
     /// \brief Options of Create().
     struct Options {
-        using Layout = StencilLayout;
+        using Layout = StencilLayout;         ///< see StencilLayout
         Layout layout = Layout::Composed;     ///< which chain of tables
         int level = -1;                       ///< output level L; -1: the refiner's max level
         bool limitStencils = false;           ///< add limit stencils of the level-L vertices

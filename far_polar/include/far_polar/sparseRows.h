@@ -20,8 +20,11 @@ struct SparseRows {
     std::vector<int> indices;     ///< column of each weight
     std::vector<double> weights;  ///< the weights
 
+    /// \brief Number of rows (offsets.size() - 1).
     int GetNumRows() const { return (int)offsets.size() - 1; }
+    /// \brief Number of weights in row \p r.
     int GetRowSize(int r) const { return offsets[r + 1] - offsets[r]; }
+    /// \brief Number of weights in all rows.
     size_t GetNumWeights() const { return weights.size(); }
 
     /// \brief Appends one weight to the row being built (see EndRow()).

@@ -52,18 +52,18 @@ using StencilFile = StencilFileReal<float>;
 
 /// \brief What the fixed header of a stencil file says (see ReadStencilFileInfo()).
 struct StencilFileInfo {
-    uint32_t version = 0;
-    StencilPrecision precision = StencilPrecision::Float;
-    StencilFileLayout layout = StencilFileLayout::Composed;
-    int level = 0;
-    int numControlVertices = 0;
-    int bufferSize = 0;
-    int outputOffset = 0;
-    int numOutputVertices = 0;
-    int numTables = 0;
-    bool hasLimit = false;
-    int numFaces = 0;
-    uint64_t fileSize = 0;  ///< bytes
+    uint32_t version = 0;                                    ///< format version
+    StencilPrecision precision = StencilPrecision::Float;    ///< float or double weights
+    StencilFileLayout layout = StencilFileLayout::Composed;  ///< which chain of tables
+    int level = 0;                                           ///< refinement level L of the output
+    int numControlVertices = 0;  ///< control points, buffer elements [0, numControlVertices)
+    int bufferSize = 0;          ///< elements of the chained buffer
+    int outputOffset = 0;        ///< first buffer element of the level-L vertices
+    int numOutputVertices = 0;   ///< level-L vertices
+    int numTables = 0;           ///< stencil tables in the chain
+    bool hasLimit = false;       ///< whether limit stencils follow the tables
+    int numFaces = 0;            ///< level-L faces of the topology section
+    uint64_t fileSize = 0;       ///< bytes
 };
 
 /// \brief The chain PolarStencilTableFactoryReal::Create() builds for
