@@ -1,0 +1,34 @@
+# tutorials/: one small program per idea, in the manner of OpenSubdiv's
+# tutorials (a description block on top). Each is a ctest test that checks its
+# own output against an independent computation and exits non-zero when wrong.
+if(NOT FAR_POLAR_BUILD_TUTORIALS)
+    return()
+endif()
+
+set(FAR_POLAR_TUTORIALS
+    tutorial_1_1_polar_cap
+    tutorial_1_2_osd_evaluate
+    tutorial_1_3_export)
+foreach(_name ${FAR_POLAR_TUTORIALS})
+    add_executable(${_name} ${_name}.cpp)
+    target_link_libraries(${_name} PRIVATE far_polar far_polar_warnings)
+    set_target_properties(${_name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/tutorials")
+endforeach()
+
+if(FAR_POLAR_BUILD_TESTS)
+    add_test(NAME tutorial_1_1_polar_cap COMMAND tutorial_1_1_polar_cap)
+    add_test(NAME tutorial_1_2_osd_evaluate
+             COMMAND tutorial_1_2_osd_evaluate "${PROJECT_SOURCE_DIR}/data/globe.obj")
+    add_test(NAME tutorial_1_3_export
+             COMMAND tutorial_1_3_export "${PROJECT_SOURCE_DIR}/data/catmark_bishop.obj"
+                     "${CMAKE_CURRENT_BINARY_DIR}/tutorial_1_3.fps")
+    # The README's "Using the library" code block is the readme-snippet region
+    # of tutorial_1_1_polar_cap.cpp, which the test above compiles and runs.
+    find_package(Python3 COMPONENTS Interpreter)
+    if(Python3_Interpreter_FOUND)
+        add_test(NAME tutorial_readme_snippet
+                 COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/checkReadmeSnippet.py"
+                         "${PROJECT_SOURCE_DIR}/README.md"
+                         "${CMAKE_CURRENT_SOURCE_DIR}/tutorial_1_1_polar_cap.cpp")
+    endif()
+endif()
