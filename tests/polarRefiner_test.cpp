@@ -4,13 +4,14 @@
 // OpenSubdiv Far away from the poles, topology across levels, and the
 // eigencoefficient scaling of Lemma 5.
 //
-#include "far_polar/polarLimit.h"
 #include "far_polar/polarRefiner.h"
 #include "far_polar/error.h"
+#include "far_polar/polarLimit.h"
 #include "far_polar/polarScheme.h"
 #include "far_polar/primvarRefiner.h"
 
 #include "farReference.h"
+#include "shapeCatalog.h"
 #include "testUtils.h"
 
 #include <gtest/gtest.h>
@@ -113,7 +114,7 @@ TEST(PolarDetection, FindsTheBishopsPolesAndRejectsItsCreasedFans) {
     // 844 (valence 20) and 846 (valence 16) are crossed by sharpness-6 creases
     // and each lies in the other's 1-link, so they are not polar configurations
     // and refine by Catmull-Clark.
-    PolarRefiner r(LoadShape("catmark_bishop.obj"));
+    PolarRefiner r(Shape("catmark_bishop.obj"));
     std::vector<int> poles;
     for (PolarConfig const& c : r.GetLevel(0).poles) {
         poles.push_back(c.pole);
@@ -150,7 +151,7 @@ TEST(PolarDetection, OrdersTheLinksByTheFanWinding) {
 
 TEST(PolarDetection, RejectsNonPolarFansWithReasons) {
     // Every vertex of an all-triangle mesh is a candidate; none is polar.
-    PolarRefiner tris(LoadShape("catmark_smoothtris0.obj"));
+    PolarRefiner tris(Shape("catmark_smoothtris0.obj"));
     EXPECT_EQ(tris.GetNumPoles(), 0);
     ASSERT_FALSE(tris.GetCandidates().empty());
     for (PoleCandidate const& c : tris.GetCandidates()) {
@@ -177,7 +178,8 @@ TEST(PolarDetection, RejectsNonPolarFansWithReasons) {
 }
 
 TEST(C2psStep, MatchesRules1To3OnAPolarCap) {
-    for (int n : {3, 5, 6, 11, 32}) {
+    for (CatalogShape const& cap : ShapeCatalog::Get().CapsByValence()) {
+        int n = cap.valence;
         for (bool uniform : {true, false}) {
             ControlMesh m = WavyCap(n, 17u + n);
             PolarRefiner::Options o;
@@ -203,42 +205,48 @@ TEST(C2psStep, MatchesRules1To3OnAPolarCap) {
     }
 }
 
-TEST(C2psStep, VerticesOutsideThe2LinksEqualFarOnTheBishop) {
-    ControlMesh m = LoadShape("catmark_bishop.obj");
-    PolarRefiner r(m);
-    r.RefineUniform(1);
-    std::vector<double> ours = RefinePositions(r, m.positions, 1);
-    FarResult far = FarRefine(m, 1);
-    ASSERT_EQ(ours.size(), far.positions[1].size());  // same numbering: Far refines level 0
-    std::vector<uint8_t> polar(r.GetLevel(1).numVertices, 0);
-    for (PolarConfig const& c : r.GetLevel(1).poles) {
-        polar[c.pole] = 1;
-        for (int v : c.link1)
-            polar[v] = 1;
-        for (int v : c.link2)
-            polar[v] = 1;
+TEST(C2psStep, VerticesOutsideThe2LinksEqualFarOnMeshesWithPoles) {
+    for (CatalogShape const& shape : ShapeCatalog::Get().MeshesWithPoles()) {
+        SCOPED_TRACE(shape.name);
+        ControlMesh const& m = shape.mesh;
+        PolarRefiner r(m);
+        ASSERT_GT(r.GetNumPoles(), 0);
+        r.RefineUniform(1);
+        std::vector<double> ours = RefinePositions(r, m.positions, 1);
+        FarResult far = FarRefine(m, 1);
+        ASSERT_EQ(ours.size(), far.positions[1].size());  // same numbering: Far refines level 0
+        std::vector<uint8_t> polar(r.GetLevel(1).numVertices, 0);
+        for (PolarConfig const& c : r.GetLevel(1).poles) {
+            polar[c.pole] = 1;
+            for (int v : c.link1)
+                polar[v] = 1;
+            for (int v : c.link2)
+                polar[v] = 1;
+        }
+        int compared = 0;
+        double worst = 0.0;
+        for (int v = 0; v < r.GetLevel(1).numVertices; ++v) {
+            if (polar[v])
+                continue;
+            for (int c = 0; c < 3; ++c)
+                worst = std::max(worst, std::fabs(ours[3 * v + c] - far.positions[1][3 * v + c]));
+            ++compared;
+        }
+        if (shape.name == "catmark_bishop.obj") {
+            EXPECT_GT(compared, 3000);
+        }
+        EXPECT_GT(compared, 0);
+        EXPECT_LE(worst, 1e-12);
     }
-    int compared = 0;
-    double worst = 0.0;
-    for (int v = 0; v < r.GetLevel(1).numVertices; ++v) {
-        if (polar[v])
-            continue;
-        for (int c = 0; c < 3; ++c)
-            worst = std::max(worst, std::fabs(ours[3 * v + c] - far.positions[1][3 * v + c]));
-        ++compared;
-    }
-    EXPECT_GT(compared, 3000);
-    EXPECT_LE(worst, 1e-12);
 }
 
 TEST(C2psStep, MeshesWithoutPolesRefineAsFarAtEveryLevel) {
-    for (char const* name :
-         {"catmark_car.obj", "catmark_pawn.obj", "catmark_torus_creases0.obj",
-          "catmark_cube_creases1.obj", "catmark_xord_interior.obj", "catmark_smoothtris0.obj"}) {
-        ControlMesh m = LoadShape(name);
+    for (CatalogShape const& shape : ShapeCatalog::Get().MeshesWithoutPoles()) {
+        std::string const& name = shape.name;
+        ControlMesh const& m = shape.mesh;
         PolarRefiner r(m);
         ASSERT_EQ(r.GetNumPoles(), 0) << name;
-        int levels = std::string(name) == "catmark_car.obj" ? 2 : 3;
+        int levels = name == "catmark_car.obj" ? 2 : 3;
         r.RefineUniform(levels);
         FarResult far = FarRefine(m, levels);
         for (int l = 1; l <= levels; ++l) {
@@ -251,23 +259,26 @@ TEST(C2psStep, MeshesWithoutPolesRefineAsFarAtEveryLevel) {
     }
 }
 
-TEST(C2psStep, CatmarkSchemeIsFarOnTheBishop) {
-    ControlMesh m = LoadShape("catmark_bishop.obj");
-    PolarRefiner::Options o;
-    o.scheme = PolarRefiner::Scheme::Catmark;
-    PolarRefiner r(m, o);
-    EXPECT_EQ(r.GetNumPoles(), 0);
-    r.RefineUniform(2);
-    FarResult far = FarRefine(m, 2);
-    std::vector<double> ours = RefinePositions(r, m.positions, 2);
-    EXPECT_LE(PointSetDistance(ours, far.positions[2]), 1e-12);
-    EXPECT_LE(PointSetDistance(far.positions[2], ours), 1e-12);
+TEST(C2psStep, CatmarkSchemeIsFarOnMeshesWithPoles) {
+    for (CatalogShape const& shape : ShapeCatalog::Get().MeshesWithPoles()) {
+        SCOPED_TRACE(shape.name);
+        ControlMesh const& m = shape.mesh;
+        PolarRefiner::Options o;
+        o.scheme = PolarRefiner::Scheme::Catmark;
+        PolarRefiner r(m, o);
+        EXPECT_EQ(r.GetNumPoles(), 0);
+        r.RefineUniform(2);
+        FarResult far = FarRefine(m, 2);
+        std::vector<double> ours = RefinePositions(r, m.positions, 2);
+        EXPECT_LE(PointSetDistance(ours, far.positions[2]), 1e-12);
+        EXPECT_LE(PointSetDistance(far.positions[2], ours), 1e-12);
+    }
 }
 
 TEST(C2psStep, BishopNonPolarVerticesMatchFarAtLevel3) {
     // A level-3 vertex none of whose stencil history passes through a polar
     // row (pole, 1-link, 2-link, moments) must be a Far Catmull-Clark point.
-    ControlMesh m = LoadShape("catmark_bishop.obj");
+    ControlMesh m = Shape("catmark_bishop.obj");
     PolarRefiner r(m);
     r.RefineUniform(3);
     std::vector<uint8_t> touched(r.GetLevel(0).GetExtendedSize(), 0);
@@ -308,7 +319,7 @@ TEST(C2psStep, BishopNonPolarVerticesMatchFarAtLevel3) {
 }
 
 TEST(C2psTopology, ValenceDoublesAndTheConfigurationStaysPolar) {
-    ControlMesh m = LoadShape("catmark_pole8.obj");
+    ControlMesh m = Shape("catmark_pole8.obj");
     PolarRefiner r(m);
     ASSERT_EQ(r.GetNumPoles(), 1);
     r.RefineUniform(6);
@@ -383,7 +394,7 @@ TEST(C2psStep, EigencoefficientsScaleAsInLemma5) {
 }
 
 TEST(PolarRefiner, RefusesAbsurdLevelsBeforeAllocating) {
-    PolarRefiner r(LoadShape("catmark_bishop.obj"));
+    PolarRefiner r(Shape("catmark_bishop.obj"));
     EXPECT_THROW(r.RefineUniform(-1), Error);
     EXPECT_THROW(r.RefineUniform(13), Error);
     try {
@@ -418,7 +429,7 @@ TEST(C2psStep, SdcOptionsPassThroughToFar) {
           Case{"catmark_pole8.obj", O::VTX_BOUNDARY_EDGE_AND_CORNER, O::CREASE_UNIFORM},
           Case{"catmark_cube_creases1.obj", O::VTX_BOUNDARY_EDGE_ONLY, O::CREASE_CHAIKIN},
           Case{"catmark_torus_creases0.obj", O::VTX_BOUNDARY_EDGE_ONLY, O::CREASE_CHAIKIN}}) {
-        ControlMesh m = LoadShape(c.shape);
+        ControlMesh m = Shape(c.shape);
         m.sdcOptions.SetVtxBoundaryInterpolation(c.boundary);
         m.sdcOptions.SetCreasingMethod(c.creasing);
         PolarRefiner::Options o;
@@ -430,5 +441,29 @@ TEST(C2psStep, SdcOptionsPassThroughToFar) {
         ASSERT_EQ(ours.size(), far.positions[3].size());
         EXPECT_LE(PointSetDistance(ours, far.positions[3]), 1e-12) << c.shape;
         EXPECT_LE(PointSetDistance(far.positions[3], ours), 1e-12) << c.shape;
+    }
+}
+
+TEST(C2psStep, BoundaryInterpolationPassesThroughOnMeshesWithBoundaries) {
+    // Every boundary rule reaches Far unchanged on every mesh with a boundary
+    // (Catmark scheme: the stage is Far's refinement, level by level).
+    using O = OpenSubdiv::Sdc::Options;
+    for (CatalogShape const& shape : ShapeCatalog::Get().MeshesWithBoundaries()) {
+        EXPECT_FALSE(shape.closed) << shape.name;
+        for (O::VtxBoundaryInterpolation boundary :
+             {O::VTX_BOUNDARY_NONE, O::VTX_BOUNDARY_EDGE_ONLY, O::VTX_BOUNDARY_EDGE_AND_CORNER}) {
+            SCOPED_TRACE(shape.name + " boundary interpolation " + std::to_string(int(boundary)));
+            ControlMesh m = shape.mesh;
+            m.sdcOptions.SetVtxBoundaryInterpolation(boundary);
+            PolarRefiner::Options o;
+            o.scheme = PolarRefiner::Scheme::Catmark;
+            PolarRefiner r(m, o);
+            r.RefineUniform(2);
+            FarResult far = FarRefine(m, 2);
+            std::vector<double> ours = RefinePositions(r, m.positions, 2);
+            ASSERT_EQ(ours.size(), far.positions[2].size());
+            EXPECT_LE(PointSetDistance(ours, far.positions[2]), 1e-12);
+            EXPECT_LE(PointSetDistance(far.positions[2], ours), 1e-12);
+        }
     }
 }
