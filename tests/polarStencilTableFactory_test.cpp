@@ -9,6 +9,7 @@
 #include "far_polar/primvarRefiner.h"
 
 #include "farReference.h"
+#include "shapeCatalog.h"
 #include "testUtils.h"
 
 #include <opensubdiv/osd/bufferDescriptor.h>
@@ -89,49 +90,56 @@ ControlMesh WavyCapForTables() {
 }  // namespace
 
 TEST(PolarStencilTables, PerLevelAndComposedAgreeThroughOsd) {
-    ControlMesh m = LoadShape("catmark_bishop.obj");
-    PolarRefiner r(m);
-    r.RefineUniform(3);
-    std::vector<double> ref = RefinePositions(r, m.positions, 3);
-    double tol = 2e-6 * Extent(m.positions);  // float evaluation
-    std::vector<double> perLevel = EvalPerLevelOsd(r, m.positions);
-    std::vector<double> composed = EvalComposedOsd(r, m.positions, false);
-    std::vector<double> flat = EvalComposedOsd(r, m.positions, true);
-    EXPECT_LE(MaxAbsDiff(perLevel, ref), tol);
-    EXPECT_LE(MaxAbsDiff(composed, ref), tol);
-    EXPECT_LE(MaxAbsDiff(flat, ref), tol);
-    EXPECT_LE(MaxAbsDiff(perLevel, composed), tol);
+    for (CatalogShape const& shape : ShapeCatalog::Get().MeshesWithPoles()) {
+        SCOPED_TRACE(shape.name);
+        ControlMesh const& m = shape.mesh;
+        PolarRefiner r(m);
+        r.RefineUniform(3);
+        std::vector<double> ref = RefinePositions(r, m.positions, 3);
+        double tol = 2e-6 * Extent(m.positions);  // float evaluation
+        std::vector<double> perLevel = EvalPerLevelOsd(r, m.positions);
+        std::vector<double> composed = EvalComposedOsd(r, m.positions, false);
+        std::vector<double> flat = EvalComposedOsd(r, m.positions, true);
+        EXPECT_LE(MaxAbsDiff(perLevel, ref), tol);
+        EXPECT_LE(MaxAbsDiff(composed, ref), tol);
+        EXPECT_LE(MaxAbsDiff(flat, ref), tol);
+        EXPECT_LE(MaxAbsDiff(perLevel, composed), tol);
+    }
 }
 
 TEST(PolarStencilTables, DoubleTablesAgreeToRoundoff) {
-    ControlMesh m = LoadShape("catmark_bishop.obj");
-    PolarRefiner r(m);
-    r.RefineUniform(3);
-    std::vector<double> ref = RefinePositions(r, m.positions, 3);
-    using F = PolarStencilTableFactoryReal<double>;
-    // per level, through Far's own UpdateValues
-    F::Options perLevel;
-    perLevel.layout = StencilLayout::PerLevel;
-    F::Chain chain = F::Create(r, perLevel);
-    ASSERT_EQ(chain.stages.size(), 4u);  // Fourier, then three levels
-    std::vector<double> cur = m.positions;
-    std::vector<double> moments = ApplyTable(*chain.stages[0].table, m.positions);
-    cur.insert(cur.end(), moments.begin(), moments.end());
-    for (size_t k = 1; k < chain.stages.size(); ++k)
-        cur = ApplyTable(*chain.stages[k].table, cur);
-    cur.resize(ref.size());
-    EXPECT_LE(MaxAbsDiff(cur, ref), 1e-12);
-    std::vector<double> s0 = m.positions;
-    s0.insert(s0.end(), moments.begin(), moments.end());
-    EXPECT_LE(MaxAbsDiff(ApplyTable(*F::CreateComposedTable(r), s0), ref), 1e-12);
-    EXPECT_LE(MaxAbsDiff(ApplyTable(*F::CreateComposedTable(r, 3, true), m.positions), ref), 1e-12);
-    // the whole chains, evaluated by the chain itself
-    for (StencilLayout layout :
-         {StencilLayout::Composed, StencilLayout::Flattened, StencilLayout::PerLevel}) {
-        F::Options o;
-        o.layout = layout;
-        EXPECT_LE(MaxAbsDiff(F::Create(r, o).EvaluateOutput(m.positions), ref), 1e-12)
-            << "layout " << int(layout);
+    for (CatalogShape const& shape : ShapeCatalog::Get().MeshesWithPoles()) {
+        SCOPED_TRACE(shape.name);
+        ControlMesh const& m = shape.mesh;
+        PolarRefiner r(m);
+        r.RefineUniform(3);
+        std::vector<double> ref = RefinePositions(r, m.positions, 3);
+        using F = PolarStencilTableFactoryReal<double>;
+        // per level, through Far's own UpdateValues
+        F::Options perLevel;
+        perLevel.layout = StencilLayout::PerLevel;
+        F::Chain chain = F::Create(r, perLevel);
+        ASSERT_EQ(chain.stages.size(), 4u);  // Fourier, then three levels
+        std::vector<double> cur = m.positions;
+        std::vector<double> moments = ApplyTable(*chain.stages[0].table, m.positions);
+        cur.insert(cur.end(), moments.begin(), moments.end());
+        for (size_t k = 1; k < chain.stages.size(); ++k)
+            cur = ApplyTable(*chain.stages[k].table, cur);
+        cur.resize(ref.size());
+        EXPECT_LE(MaxAbsDiff(cur, ref), 1e-12);
+        std::vector<double> s0 = m.positions;
+        s0.insert(s0.end(), moments.begin(), moments.end());
+        EXPECT_LE(MaxAbsDiff(ApplyTable(*F::CreateComposedTable(r), s0), ref), 1e-12);
+        EXPECT_LE(MaxAbsDiff(ApplyTable(*F::CreateComposedTable(r, 3, true), m.positions), ref),
+                  1e-12);
+        // the whole chains, evaluated by the chain itself
+        for (StencilLayout layout :
+             {StencilLayout::Composed, StencilLayout::Flattened, StencilLayout::PerLevel}) {
+            F::Options o;
+            o.layout = layout;
+            EXPECT_LE(MaxAbsDiff(F::Create(r, o).EvaluateOutput(m.positions), ref), 1e-12)
+                << "layout " << int(layout);
+        }
     }
 }
 
@@ -154,33 +162,37 @@ TEST(PolarStencilTables, EveryStencilIsAnAffineCombination) {
     // Vertex rows of every table sum to 1 once each moment column counts with
     // its own affine weight (mean 1, the trigonometric moments 0); the
     // flattened composed table's rows sum to 1 outright.
-    ControlMesh m = LoadShape("catmark_bishop.obj");
-    PolarRefiner r(m);
-    r.RefineUniform(3);
-    for (int l = 0; l < 3; ++l) {
-        SparseRows const& op = r.GetLevelOperator(l);
-        PolarLevel const& L = r.GetLevel(l);
-        for (int row = 0; row < op.GetNumRows(); ++row) {
-            double sum = 0.0;
-            for (int k = op.offsets[row]; k < op.offsets[row + 1]; ++k) {
-                int col = op.indices[k];
-                double affine =
-                    col < L.numVertices ? 1.0 : ((col - L.numVertices) % 5 == kMean ? 1.0 : 0.0);
-                sum += affine * op.weights[k];
+    for (CatalogShape const& shape : ShapeCatalog::Get().MeshesWithPoles()) {
+        SCOPED_TRACE(shape.name);
+        ControlMesh const& m = shape.mesh;
+        PolarRefiner r(m);
+        r.RefineUniform(3);
+        for (int l = 0; l < 3; ++l) {
+            SparseRows const& op = r.GetLevelOperator(l);
+            PolarLevel const& L = r.GetLevel(l);
+            for (int row = 0; row < op.GetNumRows(); ++row) {
+                double sum = 0.0;
+                for (int k = op.offsets[row]; k < op.offsets[row + 1]; ++k) {
+                    int col = op.indices[k];
+                    double affine = col < L.numVertices
+                                        ? 1.0
+                                        : ((col - L.numVertices) % 5 == kMean ? 1.0 : 0.0);
+                    sum += affine * op.weights[k];
+                }
+                bool momentRow = row >= r.GetLevel(l + 1).numVertices;
+                bool meanRow = momentRow && (row - r.GetLevel(l + 1).numVertices) % 5 == kMean;
+                EXPECT_NEAR(sum, momentRow && !meanRow ? 0.0 : 1.0, 1e-12)
+                    << "level " << l << " row " << row;
             }
-            bool momentRow = row >= r.GetLevel(l + 1).numVertices;
-            bool meanRow = momentRow && (row - r.GetLevel(l + 1).numVertices) % 5 == kMean;
-            EXPECT_NEAR(sum, momentRow && !meanRow ? 0.0 : 1.0, 1e-12)
-                << "level " << l << " row " << row;
         }
-    }
-    auto t = PolarStencilTableFactoryReal<double>::CreateComposedTable(r, 3, true);
-    for (int s = 0; s < t->GetNumStencils(); ++s) {
-        auto st = t->GetStencil(s);
-        double sum = 0.0;
-        for (int k = 0; k < st.GetSize(); ++k)
-            sum += st.GetWeights()[k];
-        EXPECT_NEAR(sum, 1.0, 1e-12) << "stencil " << s;
+        auto t = PolarStencilTableFactoryReal<double>::CreateComposedTable(r, 3, true);
+        for (int s = 0; s < t->GetNumStencils(); ++s) {
+            auto st = t->GetStencil(s);
+            double sum = 0.0;
+            for (int k = 0; k < st.GetSize(); ++k)
+                sum += st.GetWeights()[k];
+            EXPECT_NEAR(sum, 1.0, 1e-12) << "stencil " << s;
+        }
     }
 }
 
@@ -213,67 +225,74 @@ TEST(PolarStencilTables, PerLevelCostIsFlatInValence) {
 }
 
 TEST(PoleLimitStencils, MatchTheClosedFormJets) {
-    ControlMesh m = LoadShape("catmark_bishop.obj");
-    PolarRefiner r(m);
-    auto table = PolarStencilTableFactoryReal<double>::CreatePoleLimitTable(r);
-    ASSERT_EQ(table->GetNumStencils(), r.GetNumPoles());
-    EXPECT_EQ(table->GetNumControlVertices(), m.numVertices);
-    std::vector<Point3> src(m.numVertices);
-    for (int v = 0; v < m.numVertices; ++v)
-        for (int c = 0; c < 3; ++c)
-            src[v].p[c] = m.positions[3 * v + c];
-    int np = r.GetNumPoles();
-    std::vector<Point3> pos(np), du(np), dv(np), duu(np), duv(np), dvv(np);
-    table->UpdateValues(src, pos);
-    table->UpdateDerivs(src, du, dv);
-    table->Update2ndDerivs(src, duu, duv, dvv);
-    std::vector<PoleJet> jets = ComputePoleJets(r, m.positions);
-    for (int p = 0; p < np; ++p)
-        for (int c = 0; c < 3; ++c) {
-            EXPECT_NEAR(pos[p].p[c], jets[p].limit[c], 1e-12);
-            EXPECT_NEAR(du[p].p[c], jets[p].du[c], 1e-12);
-            EXPECT_NEAR(dv[p].p[c], jets[p].dv[c], 1e-12);
-            EXPECT_NEAR(duu[p].p[c], jets[p].duu[c], 1e-12);
-            EXPECT_NEAR(duv[p].p[c], jets[p].duv[c], 1e-12);
-            EXPECT_NEAR(dvv[p].p[c], jets[p].dvv[c], 1e-12);
-        }
+    for (CatalogShape const& shape : ShapeCatalog::Get().MeshesWithPoles()) {
+        SCOPED_TRACE(shape.name);
+        ControlMesh const& m = shape.mesh;
+        PolarRefiner r(m);
+        auto table = PolarStencilTableFactoryReal<double>::CreatePoleLimitTable(r);
+        ASSERT_EQ(table->GetNumStencils(), r.GetNumPoles());
+        EXPECT_EQ(table->GetNumControlVertices(), m.numVertices);
+        std::vector<Point3> src(m.numVertices);
+        for (int v = 0; v < m.numVertices; ++v)
+            for (int c = 0; c < 3; ++c)
+                src[v].p[c] = m.positions[3 * v + c];
+        int np = r.GetNumPoles();
+        std::vector<Point3> pos(np), du(np), dv(np), duu(np), duv(np), dvv(np);
+        table->UpdateValues(src, pos);
+        table->UpdateDerivs(src, du, dv);
+        table->Update2ndDerivs(src, duu, duv, dvv);
+        std::vector<PoleJet> jets = ComputePoleJets(r, m.positions);
+        for (int p = 0; p < np; ++p)
+            for (int c = 0; c < 3; ++c) {
+                EXPECT_NEAR(pos[p].p[c], jets[p].limit[c], 1e-12);
+                EXPECT_NEAR(du[p].p[c], jets[p].du[c], 1e-12);
+                EXPECT_NEAR(dv[p].p[c], jets[p].dv[c], 1e-12);
+                EXPECT_NEAR(duu[p].p[c], jets[p].duu[c], 1e-12);
+                EXPECT_NEAR(duv[p].p[c], jets[p].duv[c], 1e-12);
+                EXPECT_NEAR(dvv[p].p[c], jets[p].dvv[c], 1e-12);
+            }
+    }
 }
 
 TEST(PoleLimitStencils, VertexLimitRowsBecomeAFarLimitTable) {
     // More rows than source columns (every level-1 vertex over S_1): the Far
     // limit table must hold exactly the rows given.
-    ControlMesh m = LoadShape("catmark_bishop.obj");
-    PolarRefiner r(m);
-    r.RefineUniform(1);
-    LimitRows rows = CreateLimitRows(r, 1);
-    using F = PolarStencilTableFactoryReal<double>;
-    F::Options o;
-    o.layout = StencilLayout::PerLevel;  // the limit table reads S_1 itself
-    o.limitStencils = true;
-    o.limitSecondDerivatives = true;
-    F::Chain chain = F::Create(r, o);
-    ASSERT_TRUE(chain.limit);
-    auto const* table = chain.limit.get();
-    EXPECT_EQ(chain.limitSrcOffset, chain.outputOffset);
-    ASSERT_GT(table->GetNumStencils(), table->GetNumControlVertices() / 2);
-    ASSERT_EQ(table->GetNumStencils(), r.GetLevel(1).numVertices);
-    std::vector<double> ext = RefineExtended(r, m.positions, 1);
-    std::vector<Point3> src(ext.size() / 3), pos(table->GetNumStencils()), du(pos.size()),
-        dv(pos.size());
-    for (size_t i = 0; i < src.size(); ++i)
-        for (int c = 0; c < 3; ++c)
-            src[i].p[c] = ext[3 * i + c];
-    table->UpdateValues(src, pos);
-    table->UpdateDerivs(src, du, dv);
-    VertexLimits lim = EvaluateLimits(rows, ext);
-    for (size_t v = 0; v < pos.size(); ++v) {
-        for (int c = 0; c < 3; ++c)
-            ASSERT_NEAR(pos[v].p[c], lim.position[3 * v + c], 1e-12) << v;
-        PoleJet::Vec3 a{du[v].p[0], du[v].p[1], du[v].p[2]}, b{dv[v].p[0], dv[v].p[1], dv[v].p[2]};
-        PoleJet::Vec3 n{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2],
-                        a[0] * b[1] - a[1] * b[0]};
-        double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-        for (int c = 0; c < 3; ++c)
-            ASSERT_NEAR(n[c] / len, lim.normal[3 * v + c], 1e-9) << v;
+    for (CatalogShape const& shape : ShapeCatalog::Get().MeshesWithPoles()) {
+        SCOPED_TRACE(shape.name);
+        ControlMesh const& m = shape.mesh;
+        PolarRefiner r(m);
+        r.RefineUniform(1);
+        LimitRows rows = CreateLimitRows(r, 1);
+        using F = PolarStencilTableFactoryReal<double>;
+        F::Options o;
+        o.layout = StencilLayout::PerLevel;  // the limit table reads S_1 itself
+        o.limitStencils = true;
+        o.limitSecondDerivatives = true;
+        F::Chain chain = F::Create(r, o);
+        ASSERT_TRUE(chain.limit);
+        auto const* table = chain.limit.get();
+        EXPECT_EQ(chain.limitSrcOffset, chain.outputOffset);
+        ASSERT_GT(table->GetNumStencils(), table->GetNumControlVertices() / 2);
+        ASSERT_EQ(table->GetNumStencils(), r.GetLevel(1).numVertices);
+        std::vector<double> ext = RefineExtended(r, m.positions, 1);
+        std::vector<Point3> src(ext.size() / 3), pos(table->GetNumStencils()), du(pos.size()),
+            dv(pos.size());
+        for (size_t i = 0; i < src.size(); ++i)
+            for (int c = 0; c < 3; ++c)
+                src[i].p[c] = ext[3 * i + c];
+        table->UpdateValues(src, pos);
+        table->UpdateDerivs(src, du, dv);
+        VertexLimits lim = EvaluateLimits(rows, ext);
+        for (size_t v = 0; v < pos.size(); ++v) {
+            for (int c = 0; c < 3; ++c)
+                ASSERT_NEAR(pos[v].p[c], lim.position[3 * v + c], 1e-12) << v;
+            PoleJet::Vec3 a{du[v].p[0], du[v].p[1], du[v].p[2]},
+                b{dv[v].p[0], dv[v].p[1], dv[v].p[2]};
+            PoleJet::Vec3 n{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2],
+                            a[0] * b[1] - a[1] * b[0]};
+            double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+            for (int c = 0; c < 3; ++c)
+                ASSERT_NEAR(n[c] / len, lim.normal[3 * v + c], 1e-9) << v;
+        }
     }
 }
