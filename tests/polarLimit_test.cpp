@@ -8,6 +8,7 @@
 #include "far_polar/primvarRefiner.h"
 
 #include "farReference.h"
+#include "shapeCatalog.h"
 #include "testUtils.h"
 
 #include <gtest/gtest.h>
@@ -132,52 +133,60 @@ TEST(VertexLimits, RegularLimitsEqualFarsLimitMasks) {
     // (all vertices) and normals (regular vertices) with Far's PrimvarRefiner::Limit on Far's own
     // refinement.
     namespace Far = OpenSubdiv::Far;
-    ControlMesh m = LoadShape("catmark_torus_creases0.obj");
-    PolarRefiner r(m);
-    r.RefineUniform(2);
-    VertexLimits lim = LimitsAt(r, m, 2);
-    int bicubic = 0;
-    for (LimitKind k : lim.kind)
-        bicubic += k == LimitKind::Bicubic;
-    EXPECT_GT(bicubic, 100);
-    // Far: refine to level 2 and take limits there.
-    FarResult far = FarRefine(m, 2);
-    std::unique_ptr<Far::TopologyRefiner> fr = FarRefiner(m, 2);
-    std::vector<Point3> src(far.positions[2].size() / 3), pos(src.size()), t1(src.size()),
-        t2(src.size());
-    for (size_t v = 0; v < src.size(); ++v)
-        for (int a = 0; a < 3; ++a)
-            src[v].p[a] = far.positions[2][3 * v + a];
-    Far::PrimvarRefinerReal<double>(*fr).Limit(src, pos, t1, t2);
-    std::vector<double> farLimit(3 * pos.size()), farNormal(3 * pos.size());
-    for (size_t v = 0; v < pos.size(); ++v) {
-        Vec3 a{t1[v].p[0], t1[v].p[1], t1[v].p[2]}, b{t2[v].p[0], t2[v].p[1], t2[v].p[2]};
-        Vec3 nn{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-        double len = std::sqrt(nn[0] * nn[0] + nn[1] * nn[1] + nn[2] * nn[2]);
-        for (int k = 0; k < 3; ++k) {
-            farLimit[3 * v + k] = pos[v].p[k];
-            farNormal[3 * v + k] = nn[k] / len;
+    for (CatalogShape const& shape : ShapeCatalog::Get().MeshesWithoutPoles()) {
+        SCOPED_TRACE(shape.name);
+        ControlMesh const& m = shape.mesh;
+        PolarRefiner r(m);
+        r.RefineUniform(2);
+        VertexLimits lim = LimitsAt(r, m, 2);
+        int bicubic = 0;
+        for (LimitKind k : lim.kind)
+            bicubic += k == LimitKind::Bicubic;
+        if (shape.name == "catmark_torus_creases0.obj") {
+            EXPECT_GT(bicubic, 100);
         }
-    }
-    // Match vertices by their level-2 positions (numberings differ).
-    std::vector<double> ours = RefinePositions(r, m.positions, 2);
-    PointIndex index(far.positions[2], 1e-7);
-    double worstPos = 0.0, worstNormal = 0.0;
-    for (int v = 0; v < r.GetLevel(2).numVertices; ++v) {
-        int w = -1;
-        ASSERT_LE(index.Nearest(&ours[3 * v], &w), 1e-12);
-        double dn = 0.0;
-        for (int k = 0; k < 3; ++k) {
-            worstPos = std::max(worstPos, std::fabs(lim.position[3 * v + k] - farLimit[3 * w + k]));
-            dn = std::max(dn, std::fabs(lim.normal[3 * v + k] - farNormal[3 * w + k]));
+        EXPECT_GT(bicubic, 0);
+        // Far: refine to level 2 and take limits there.
+        FarResult far = FarRefine(m, 2);
+        std::unique_ptr<Far::TopologyRefiner> fr = FarRefiner(m, 2);
+        std::vector<Point3> src(far.positions[2].size() / 3), pos(src.size()), t1(src.size()),
+            t2(src.size());
+        for (size_t v = 0; v < src.size(); ++v)
+            for (int a = 0; a < 3; ++a)
+                src[v].p[a] = far.positions[2][3 * v + a];
+        Far::PrimvarRefinerReal<double>(*fr).Limit(src, pos, t1, t2);
+        std::vector<double> farLimit(3 * pos.size()), farNormal(3 * pos.size());
+        for (size_t v = 0; v < pos.size(); ++v) {
+            Vec3 a{t1[v].p[0], t1[v].p[1], t1[v].p[2]}, b{t2[v].p[0], t2[v].p[1], t2[v].p[2]};
+            Vec3 nn{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2],
+                    a[0] * b[1] - a[1] * b[0]};
+            double len = std::sqrt(nn[0] * nn[0] + nn[1] * nn[1] + nn[2] * nn[2]);
+            for (int k = 0; k < 3; ++k) {
+                farLimit[3 * v + k] = pos[v].p[k];
+                farNormal[3 * v + k] = nn[k] / len;
+            }
         }
-        // Normals at crease vertices depend on the level the masks are taken at
-        // (semi-sharp creases soften per level); compare the regular ones.
-        if (lim.kind[v] == LimitKind::Bicubic)
-            worstNormal = std::max(worstNormal, dn);
+        // Match vertices by their level-2 positions (numberings differ).
+        std::vector<double> ours = RefinePositions(r, m.positions, 2);
+        PointIndex index(far.positions[2], 1e-7);
+        double worstPos = 0.0, worstNormal = 0.0;
+        for (int v = 0; v < r.GetLevel(2).numVertices; ++v) {
+            int w = -1;
+            ASSERT_LE(index.Nearest(&ours[3 * v], &w), 1e-12);
+            double dn = 0.0;
+            for (int k = 0; k < 3; ++k) {
+                worstPos =
+                    std::max(worstPos, std::fabs(lim.position[3 * v + k] - farLimit[3 * w + k]));
+                dn = std::max(dn, std::fabs(lim.normal[3 * v + k] - farNormal[3 * w + k]));
+            }
+            // Normals at crease vertices depend on the level the masks are taken at
+            // (semi-sharp creases soften per level); compare the regular ones.
+            if (lim.kind[v] == LimitKind::Bicubic)
+                worstNormal = std::max(worstNormal, dn);
+        }
+        EXPECT_LE(worstPos, 1e-12);
+        EXPECT_LE(worstNormal, 1e-9);
     }
-    EXPECT_LE(worstPos, 1e-12);
-    EXPECT_LE(worstNormal, 1e-9);
 }
 
 TEST(VertexLimits, OneLinkLimitsAreOneStepThenTheBicubicRule) {
