@@ -18,6 +18,7 @@
 #include "far_polar/polarRefiner.h"
 #include "far_polar/polarStencilTableFactory.h"
 #include "far_polar/primvarRefiner.h"
+#include "shapeCatalog.h"
 #include "testUtils.h"
 
 #include <gtest/gtest.h>
@@ -40,7 +41,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-int const kValences[] = {3, 4, 5, 6, 7, 8, 11, 16, 33, 64, 127, 200};
+// The caps are the shape catalog's (test::ShapeCatalog::CapsByValence():
+// valences 3 .. 200, kRings rings of quads, heights 0.1 r^2).
 int const kRings = 4;
 
 /// Uniform in [lo, hi) from mt19937_64 (fully specified, unlike the
@@ -53,7 +55,7 @@ struct Random {
 
 /// A cap of valence n with every coordinate of every vertex jittered.
 ControlMesh RandomCap(int n, uint64_t seed) {
-    ControlMesh m = test::PolarCap(n, kRings, [](double r, double) { return 0.1 * r * r; });
+    ControlMesh m = test::ShapeCatalog::Get().Find("cap" + std::to_string(n)).mesh;
     Random rnd(seed);
     for (double& x : m.positions)
         x += rnd(-0.3, 0.3);
@@ -101,7 +103,8 @@ Affine RandomAffine(uint64_t seed) {
 }
 
 TEST(Properties, AffineInvariance) {
-    for (int n : kValences) {
+    for (test::CatalogShape const& cap : test::ShapeCatalog::Get().CapsByValence()) {
+        int n = cap.valence;
         SCOPED_TRACE("valence " + std::to_string(n));
         ControlMesh m = RandomCap(n, 1000 + n);
         Affine T = RandomAffine(77 + n);
@@ -138,7 +141,8 @@ std::vector<std::array<double, 3>> SortedPoints(std::vector<double> const& p) {
 }
 
 TEST(Properties, RotatingLinkIndicesRotatesTheResult) {
-    for (int n : kValences) {
+    for (test::CatalogShape const& cap : test::ShapeCatalog::Get().CapsByValence()) {
+        int n = cap.valence;
         for (int k : {1, n / 2, n - 1}) {
             if (k <= 0)
                 continue;
@@ -189,7 +193,8 @@ TEST(Properties, RotatingLinkIndicesRotatesTheResult) {
 }
 
 TEST(Properties, DeterministicInProcess) {
-    for (int n : kValences) {
+    for (test::CatalogShape const& cap : test::ShapeCatalog::Get().CapsByValence()) {
+        int n = cap.valence;
         SCOPED_TRACE("valence " + std::to_string(n));
         ControlMesh m = RandomCap(n, 3000 + n);
         int L = LevelsFor(n);
@@ -241,7 +246,8 @@ TEST(Properties, DeterministicAcrossRuns) {
 
 TEST(Properties, PerLevelEqualsComposed) {
     using F = PolarStencilTableFactoryReal<double>;
-    for (int n : kValences) {
+    for (test::CatalogShape const& cap : test::ShapeCatalog::Get().CapsByValence()) {
+        int n = cap.valence;
         SCOPED_TRACE("valence " + std::to_string(n));
         ControlMesh m = RandomCap(n, 5000 + n);
         int L = LevelsFor(n);
