@@ -3,9 +3,10 @@
 // paper's formulas: eq. (1)-(5), the n = 6 worked example of section 3,
 // Table 1 and eq. (27)/(32).
 //
-#include "far_polar/polarLimit.h"
 #include "far_polar/polarScheme.h"
+#include "far_polar/polarLimit.h"
 
+#include "shapeCatalog.h"
 #include "testUtils.h"
 
 #include <gtest/gtest.h>
@@ -206,6 +207,30 @@ TEST(PoleLimit, CurvatureOfParaboloidAndSaddle) {
         EXPECT_NEAR(jet.normal[2], 1.0, 1e-15);
         EXPECT_NEAR(jet.gaussian, 4.0 * (a * a - b * b - e * e), 1e-13);
         EXPECT_NEAR(jet.mean, 2.0 * a, 1e-13);
+    }
+}
+
+TEST(PoleLimit, ParaboloidCapsOfEveryValenceHaveTheClosedFormJet) {
+    // The catalog's caps: pole at 0, ring r at height 0.1 r^2, so the 1-link
+    // (radius 1) has a0 = (0, 0, 0.1), a1 = (1/2, 0, 0), b1 = (0, 1/2, 0):
+    // p0 = (0, 0, 0.1/3), p1 = x, p2 = y, p3 = 0.1 z, and the z parts of p4,
+    // p5 vanish (eq. 27 corrected), so K = 4 * 0.1^2, H = 2 * 0.1, normal z.
+    for (test::CatalogShape const& cap : test::ShapeCatalog::Get().CapsByValence()) {
+        SCOPED_TRACE(cap.name);
+        int n = cap.valence;
+        ASSERT_EQ(cap.mesh.numVertices, 1 + 4 * n);
+        PoleJet::Vec3 q00 = {cap.mesh.positions[0], cap.mesh.positions[1], cap.mesh.positions[2]};
+        std::vector<double> link1(cap.mesh.positions.begin() + 3,
+                                  cap.mesh.positions.begin() + 3 + 3 * n);
+        PoleJet jet = PoleJet::FromLink(q00, link1);
+        EXPECT_NEAR(jet.limit[0], 0.0, 1e-12);
+        EXPECT_NEAR(jet.limit[1], 0.0, 1e-12);
+        EXPECT_NEAR(jet.limit[2], 0.1 / 3.0, 1e-12);
+        EXPECT_NEAR(jet.normal[0], 0.0, 1e-12);
+        EXPECT_NEAR(jet.normal[1], 0.0, 1e-12);
+        EXPECT_NEAR(jet.normal[2], 1.0, 1e-12);
+        EXPECT_NEAR(jet.gaussian, 4.0 * 0.1 * 0.1, 1e-12);
+        EXPECT_NEAR(jet.mean, 2.0 * 0.1, 1e-12);
     }
 }
 
