@@ -1,0 +1,606 @@
+//
+// far_polar -- Python module (pybind11): numpy in and out over the C++ API.
+//
+//   import far_polar as fp
+//   mesh = fp.read_obj("data/globe.obj")
+//   r = fp.Refiner(mesh, scheme="c2ps")
+//   r.refine(3)
+//   r.positions(3), r.faces(3), r.stencils(3), r.limit(3), r.poles(), r.rejected()
+//
+// The binding is thin: every number comes from the library (RefinePositions,
+// the stencil factory, CreateLimitRows + EvaluateLimits, ComputePoleJets).
+// far_polar::Error becomes ValueError with the library's one-line message,
+// the text polar_refine prints after "polar_refine: ".
+//
+#include "far_polar/controlMesh.h"
+#include "far_polar/error.h"
+#include "far_polar/objIO.h"
+#include "far_polar/polarLimit.h"
+#include "far_polar/polarRefiner.h"
+#include "far_polar/polarStencilTableFactory.h"
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace py = pybind11;
+using namespace far_polar;
+using Sdc = OpenSubdiv::Sdc::Options;
+
+namespace {
+
+// ---------------------------------------------------------------------------
+// Option names (strings in Python, enums in Sdc).
+
+template <typename E>
+struct Named {
+    char const* name;
+    E value;
+};
+
+Named<Sdc::VtxBoundaryInterpolation> const kBoundary[] = {
+    {"none", Sdc::VTX_BOUNDARY_NONE},
+    {"edge-only", Sdc::VTX_BOUNDARY_EDGE_ONLY},
+    {"edge-and-corner", Sdc::VTX_BOUNDARY_EDGE_AND_CORNER},
+};
+Named<Sdc::FVarLinearInterpolation> const kFVar[] = {
+    {"none", Sdc::FVAR_LINEAR_NONE},
+    {"corners-only", Sdc::FVAR_LINEAR_CORNERS_ONLY},
+    {"corners-plus1", Sdc::FVAR_LINEAR_CORNERS_PLUS1},
+    {"corners-plus2", Sdc::FVAR_LINEAR_CORNERS_PLUS2},
+    {"boundaries", Sdc::FVAR_LINEAR_BOUNDARIES},
+    {"all", Sdc::FVAR_LINEAR_ALL},
+};
+Named<Sdc::CreasingMethod> const kCreasing[] = {
+    {"uniform", Sdc::CREASE_UNIFORM},
+    {"chaikin", Sdc::CREASE_CHAIKIN},
+};
+Named<Sdc::TriangleSubdivision> const kTriangle[] = {
+    {"catmark", Sdc::TRI_SUB_CATMARK},
+    {"smooth", Sdc::TRI_SUB_SMOOTH},
+};
+Named<SubdivisionScheme> const kScheme[] = {
+    {"c2ps", SubdivisionScheme::C2PS},
+    {"catmark", SubdivisionScheme::Catmark},
+};
+
+template <typename E, size_t N>
+E FromName(Named<E> const (&table)[N], std::string const& s, char const* what) {
+    std::string choices;
+    for (auto const& t : table) {
+        if (s == t.name)
+            return t.value;
+        choices += (choices.empty() ? "" : ", ") + std::string(t.name);
+    }
+    throw Error("unknown " + std::string(what) + " '" + s + "' (" + choices + ")");
+}
+
+template <typename E, size_t N>
+std::string ToName(Named<E> const (&table)[N], E value) {
+    for (auto const& t : table)
+        if (t.value == value)
+            return t.name;
+    return "?";
+}
+
+// ---------------------------------------------------------------------------
+// numpy conversion.
+
+using DoubleArray = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+// An integer array-like (list, tuple or numpy integer array) as int, checked
+// to fit; floats and bools are refused rather than truncated.
+std::vector<int> ToIntVector(py::handle obj, char const* what, bool matrix2 = false) {
+    py::array arr = py::array::ensure(obj);
+    if (!arr)
+        throw Error(std::string(what) + ": expected an array of integers");
+    if (arr.size() > 0 && arr.dtype().kind() != 'i' && arr.dtype().kind() != 'u')
+        throw Error(std::string(what) + ": expected integers, got dtype " +
+                    std::string(py::str(arr.dtype())));
+    if (matrix2 ? !(arr.ndim() == 2 && arr.shape(1) == 2) && arr.size() > 0 : arr.ndim() > 1)
+        throw Error(std::string(what) + (matrix2 ? ": expected shape (K, 2)" : ": expected 1-D"));
+    auto a = py::array_t<int64_t, py::array::c_style | py::array::forcecast>::ensure(arr);
+    std::vector<int> out((size_t)a.size());
+    int64_t const* p = a.data();
+    for (size_t i = 0; i < out.size(); ++i) {
+        if (p[i] < std::numeric_limits<int>::min() || p[i] > std::numeric_limits<int>::max())
+            throw Error(std::string(what) + ": value " + std::to_string(p[i]) +
+                        " out of range at entry " + std::to_string(i));
+        out[i] = (int)p[i];
+    }
+    return out;
+}
+
+std::vector<float> ToFloatVector(py::handle obj, size_t n, char const* what) {
+    DoubleArray a = DoubleArray::ensure(obj);
+    if (!a)
+        throw Error(std::string(what) + ": expected numbers");
+    if (a.ndim() == 0 || (a.ndim() == 1 && a.size() == 1 && n != 1))
+        return std::vector<float>(n, (float)a.data()[0]);
+    if (a.ndim() != 1 || (size_t)a.size() != n)
+        throw Error(std::string(what) + ": expected " + std::to_string(n) +
+                    " values (one per element) or one");
+    std::vector<float> out(n);
+    for (size_t i = 0; i < n; ++i)
+        out[i] = (float)a.data()[i];
+    return out;
+}
+
+std::vector<double> ToPoints(py::handle obj, char const* what) {
+    DoubleArray a = DoubleArray::ensure(obj);
+    if (!a || a.ndim() != 2 || a.shape(1) != 3)
+        throw Error(std::string(what) + ": expected an array of shape (N, 3)");
+    return std::vector<double>(a.data(), a.data() + a.size());
+}
+
+py::array_t<double> Points(std::vector<double> const& xyz) {
+    py::array_t<double> out({(py::ssize_t)(xyz.size() / 3), (py::ssize_t)3});
+    std::copy(xyz.begin(), xyz.end(), out.mutable_data());
+    return out;
+}
+
+template <typename T>
+py::array_t<T> Array1(std::vector<T> const& v) {
+    py::array_t<T> out((py::ssize_t)v.size());
+    std::copy(v.begin(), v.end(), out.mutable_data());
+    return out;
+}
+
+py::object NumberOrNone(double x) {
+    return std::isfinite(x) ? py::object(py::float_(x)) : py::object(py::none());
+}
+
+py::list Vec3List(std::array<double, 3> const& v) {
+    py::list l;
+    for (double x : v)
+        l.append(NumberOrNone(x));
+    return l;
+}
+
+// ---------------------------------------------------------------------------
+// Mesh: a ControlMesh plus the warnings of the OBJ reader.
+
+struct PyMesh {
+    ControlMesh mesh;
+    std::vector<std::string> warnings;
+};
+
+PyMesh MakeMesh(py::handle points, py::handle faceSizes, py::handle faceVertices,
+                py::handle creases, py::handle corners, std::string const& boundary,
+                std::string const& fvarLinear, std::string const& creasing,
+                std::string const& triangles, std::string const& name) {
+    PyMesh m;
+    ControlMesh& c = m.mesh;
+    c.positions = ToPoints(points, "points");
+    c.numVertices = (int)(c.positions.size() / 3);
+    c.faceSizes = ToIntVector(faceSizes, "face_sizes");
+    c.faceVertices = ToIntVector(faceVertices, "face_vertices");
+    if (!creases.is_none()) {
+        py::tuple t = py::cast<py::tuple>(creases);
+        if (t.size() != 2)
+            throw Error("creases: expected (edge_pairs (K, 2), sharpness)");
+        c.creaseVertexPairs = ToIntVector(t[0], "creases edge_pairs", true);
+        c.creaseSharpness =
+            ToFloatVector(t[1], c.creaseVertexPairs.size() / 2, "creases sharpness");
+    }
+    if (!corners.is_none()) {
+        py::tuple t = py::cast<py::tuple>(corners);
+        if (t.size() != 2)
+            throw Error("corners: expected (vertices (K,), sharpness)");
+        c.cornerVertices = ToIntVector(t[0], "corners vertices");
+        c.cornerSharpness = ToFloatVector(t[1], c.cornerVertices.size(), "corners sharpness");
+    }
+    c.sdcOptions.SetVtxBoundaryInterpolation(FromName(kBoundary, boundary, "boundary"));
+    c.sdcOptions.SetFVarLinearInterpolation(FromName(kFVar, fvarLinear, "fvar_linear"));
+    c.sdcOptions.SetCreasingMethod(FromName(kCreasing, creasing, "creasing"));
+    c.sdcOptions.SetTriangleSubdivision(FromName(kTriangle, triangles, "triangle_subdivision"));
+    c.name = name;
+    ValidateControlMesh(c);
+    return m;
+}
+
+// ---------------------------------------------------------------------------
+// Refiner.
+
+struct PyRefiner {
+    std::shared_ptr<PolarRefiner> refiner;
+
+    PolarRefiner const& r() const { return *refiner; }
+
+    void CheckLevel(int level) const {
+        if (level < 0 || level > r().GetMaxLevel())
+            throw Error("level " + std::to_string(level) + " is not refined (refined to level " +
+                        std::to_string(r().GetMaxLevel()) + "; call refine(" +
+                        std::to_string(level) + ") first)");
+    }
+    int Level(py::object level) const {
+        int l = level.is_none() ? r().GetMaxLevel() : py::cast<int>(level);
+        CheckLevel(l);
+        return l;
+    }
+    std::vector<double> Control(py::object points) const {
+        if (points.is_none())
+            return r().GetControlMesh().positions;
+        std::vector<double> p = ToPoints(points, "points");
+        if (p.size() != r().GetControlMesh().positions.size())
+            throw Error("points: expected " + std::to_string(r().GetLevel(0).numVertices) +
+                        " control points, got " + std::to_string(p.size() / 3));
+        return p;
+    }
+};
+
+// A double-precision Far stencil table as a scipy.sparse.csr_matrix
+// (numStencils x numControlVertices).
+py::object ToCsr(OpenSubdiv::Far::StencilTableReal<double> const& t) {
+    int rows = t.GetNumStencils(), cols = t.GetNumControlVertices();
+    auto const& sizes = t.GetSizes();
+    auto const& offs = t.GetOffsets();
+    auto const& idx = t.GetControlIndices();
+    auto const& w = t.GetWeights();
+    size_t nnz = 0;
+    for (int s = 0; s < rows; ++s)
+        nnz += (size_t)sizes[s];
+    py::array_t<int32_t> indptr((py::ssize_t)rows + 1), indices((py::ssize_t)nnz);
+    py::array_t<double> data((py::ssize_t)nnz);
+    int32_t* ip = indptr.mutable_data();
+    int32_t* ii = indices.mutable_data();
+    double* dd = data.mutable_data();
+    size_t k = 0;
+    ip[0] = 0;
+    for (int s = 0; s < rows; ++s) {
+        for (int j = 0; j < sizes[s]; ++j, ++k) {
+            ii[k] = idx[(size_t)offs[s] + j];
+            dd[k] = w[(size_t)offs[s] + j];
+        }
+        ip[s + 1] = (int32_t)k;
+    }
+    py::object csr = py::module_::import("scipy.sparse").attr("csr_matrix");
+    return csr(py::make_tuple(data, indices, indptr),
+               py::arg("shape") = py::make_tuple(rows, cols));
+}
+
+// The stencil chain of one layout as Far tables in double precision, in
+// evaluation order; P_L = (M_k ... M_1 P0)[:V_L]. All stencil-table calls of
+// the binding are here (one place to switch to the factory's chain API).
+//   "flattened": [S]            S: control -> level L (flattenMoments)
+//   "composed":  [E, C]         E = [I; Fourier]: control -> S_0, C: S_0 -> level L
+//   "per_level": [E, T_0..T_{L-1}]  T_m: S_m -> S_{m+1} (vertices, then moments)
+std::vector<std::unique_ptr<OpenSubdiv::Far::StencilTableReal<double> const>> StencilChain(
+    PolarRefiner const& refiner, int level, std::string const& layout, double dropTolerance) {
+    using Factory = PolarStencilTableFactoryReal<double>;
+    std::vector<std::unique_ptr<Factory::Table const>> chain;
+    if (layout == "flattened") {
+        Factory::Options o;
+        o.flattenMoments = true;
+        o.dropTolerance = dropTolerance;
+        chain.push_back(Factory::CreateComposedTable(refiner, level, o));
+        return chain;
+    }
+    if (layout != "composed" && layout != "per_level")
+        throw Error("unknown stencil layout '" + layout + "' (flattened, composed, per_level)");
+    chain.push_back(Factory::FromRows(ExtendedControlOperator(refiner)));
+    if (layout == "composed") {
+        Factory::Options o;
+        o.dropTolerance = dropTolerance;
+        chain.push_back(Factory::CreateComposedTable(refiner, level, o));
+    } else {
+        for (int m = 0; m < level; ++m)
+            chain.push_back(Factory::CreateLevelTable(refiner, m));
+    }
+    return chain;
+}
+
+py::dict PoleDict(PolarConfig const& cfg, PoleJet const& j) {
+    py::dict d;
+    d["vertex"] = cfg.pole;
+    d["valence"] = cfg.GetValence();
+    d["limit"] = Vec3List(j.limit);
+    d["normal"] = Vec3List(j.normal);
+    d["gaussian"] = NumberOrNone(j.gaussian);
+    d["mean"] = NumberOrNone(j.mean);
+    return d;
+}
+
+py::list Poles(PyRefiner const& self, py::object points) {
+    std::vector<PoleJet> jets = ComputePoleJets(self.r(), self.Control(points));
+    PolarLevel const& L0 = self.r().GetLevel(0);
+    py::list out;
+    for (size_t p = 0; p < jets.size(); ++p)
+        out.append(PoleDict(L0.poles[p], jets[p]));
+    return out;
+}
+
+py::list Rejected(PyRefiner const& self) {
+    py::list out;
+    for (PoleCandidate const& c : self.r().GetCandidates()) {
+        if (c.accepted)
+            continue;
+        py::dict d;
+        d["vertex"] = c.vertex;
+        d["reason"] = c.reason;
+        out.append(d);
+    }
+    return out;
+}
+
+}  // namespace
+
+PYBIND11_MODULE(far_polar, m) {
+    m.doc() =
+        "far_polar: Bi-3 C2 polar subdivision (Myles & Peters 2009) on OpenSubdiv Far.\n\n"
+        "read_obj / Mesh give a control mesh, Refiner refines it (C2PS at poles,\n"
+        "Catmull-Clark elsewhere, or plain Catmull-Clark); results are numpy arrays\n"
+        "(float64 positions, int32 faces) and scipy.sparse.csr_matrix stencils.\n"
+        "Errors raise ValueError with polar_refine's one-line message.";
+
+    py::register_exception_translator([](std::exception_ptr p) {
+        try {
+            if (p)
+                std::rethrow_exception(p);
+        } catch (Error const& e) {
+            PyErr_SetString(PyExc_ValueError, e.what());
+        }
+    });
+
+    m.attr("LIMIT_POLE") = (int)LimitKind::Pole;
+    m.attr("LIMIT_BICUBIC") = (int)LimitKind::Bicubic;
+    m.attr("LIMIT_CATMARK") = (int)LimitKind::Catmark;
+    m.attr("MAX_LEVEL") = PolarRefiner::kMaxLevel;
+
+    py::class_<PyMesh>(m, "Mesh",
+                       "A control mesh: points (N, 3), faces as Far::TopologyDescriptor arrays,\n"
+                       "crease/corner tags and Sdc options. Validated on construction.")
+        .def(py::init(&MakeMesh), py::arg("points"), py::arg("face_sizes"),
+             py::arg("face_vertices"), py::kw_only(), py::arg("creases") = py::none(),
+             py::arg("corners") = py::none(), py::arg("boundary") = "edge-only",
+             py::arg("fvar_linear") = "all", py::arg("creasing") = "uniform",
+             py::arg("triangle_subdivision") = "catmark", py::arg("name") = "<mesh>",
+             "Mesh(points, face_sizes, face_vertices, *, creases=(edge_pairs, sharpness),\n"
+             "     corners=(vertices, sharpness), boundary='edge-only'|'edge-and-corner'|'none',\n"
+             "     fvar_linear='all'|..., creasing='uniform'|'chaikin',\n"
+             "     triangle_subdivision='catmark'|'smooth', name='<mesh>')\n"
+             "Faces wind counter-clockwise seen from outside; indices 0-based.\n"
+             "Sharpness may be one number for all. fvar_linear is stored in the Sdc\n"
+             "options but has no effect: far_polar has no face-varying channels yet.")
+        .def_property_readonly("points", [](PyMesh const& s) { return Points(s.mesh.positions); })
+        .def_property_readonly("face_sizes",
+                               [](PyMesh const& s) { return Array1<int32_t>(s.mesh.faceSizes); })
+        .def_property_readonly("face_vertices",
+                               [](PyMesh const& s) { return Array1<int32_t>(s.mesh.faceVertices); })
+        .def_property_readonly(
+            "creases",
+            [](PyMesh const& s) {
+                py::array_t<int32_t> pairs(
+                    {(py::ssize_t)s.mesh.creaseSharpness.size(), (py::ssize_t)2});
+                std::copy(s.mesh.creaseVertexPairs.begin(), s.mesh.creaseVertexPairs.end(),
+                          pairs.mutable_data());
+                return py::make_tuple(pairs, Array1<float>(s.mesh.creaseSharpness));
+            })
+        .def_property_readonly("corners",
+                               [](PyMesh const& s) {
+                                   return py::make_tuple(Array1<int32_t>(s.mesh.cornerVertices),
+                                                         Array1<float>(s.mesh.cornerSharpness));
+                               })
+        .def_property_readonly("boundary",
+                               [](PyMesh const& s) {
+                                   return ToName(kBoundary,
+                                                 s.mesh.sdcOptions.GetVtxBoundaryInterpolation());
+                               })
+        .def_property_readonly("fvar_linear",
+                               [](PyMesh const& s) {
+                                   return ToName(kFVar,
+                                                 s.mesh.sdcOptions.GetFVarLinearInterpolation());
+                               })
+        .def_property_readonly("creasing",
+                               [](PyMesh const& s) {
+                                   return ToName(kCreasing, s.mesh.sdcOptions.GetCreasingMethod());
+                               })
+        .def_property_readonly("triangle_subdivision",
+                               [](PyMesh const& s) {
+                                   return ToName(kTriangle,
+                                                 s.mesh.sdcOptions.GetTriangleSubdivision());
+                               })
+        .def_property_readonly("name", [](PyMesh const& s) { return s.mesh.name; })
+        .def_property_readonly(
+            "warnings", [](PyMesh const& s) { return s.warnings; },
+            "Lines the OBJ reader ignored (empty for meshes built in Python).")
+        .def_property_readonly("num_vertices", [](PyMesh const& s) { return s.mesh.numVertices; })
+        .def_property_readonly("num_faces", [](PyMesh const& s) { return s.mesh.GetNumFaces(); })
+        .def("__repr__", [](PyMesh const& s) {
+            return "<far_polar.Mesh '" + s.mesh.name + "': " + std::to_string(s.mesh.numVertices) +
+                   " vertices, " + std::to_string(s.mesh.GetNumFaces()) + " faces>";
+        });
+
+    m.def(
+        "read_obj",
+        [](std::string const& path) {
+            PyMesh pm;
+            pm.mesh = ReadObj(path, &pm.warnings);
+            return pm;
+        },
+        py::arg("path"),
+        "Reads an OBJ file (v, f, OpenSubdiv's t crease/corner/interpolateboundary tags)\n"
+        "into a Mesh; ValueError 'PATH:LINE: problem' on bad input.");
+    m.def(
+        "read_obj_string",
+        [](std::string const& text, std::string const& name) {
+            PyMesh pm;
+            pm.mesh = ReadObjFromString(text, name, &pm.warnings);
+            return pm;
+        },
+        py::arg("text"), py::arg("name") = "<string>", "As read_obj, from OBJ text in memory.");
+
+    py::class_<PyRefiner>(m, "Refiner",
+                          "Detects the polar configurations of a Mesh and refines it uniformly.")
+        .def(py::init([](PyMesh const& mesh, std::string const& scheme, bool uniformFirstStep,
+                         int minValence, int64_t maxBytes) {
+                 PolarRefiner::Options o;
+                 o.scheme = FromName(kScheme, scheme, "scheme");
+                 o.uniformFirstStep = uniformFirstStep;
+                 o.minValence = minValence;
+                 o.maxBytes = maxBytes;
+                 return PyRefiner{std::make_shared<PolarRefiner>(mesh.mesh, o)};
+             }),
+             py::arg("mesh"), py::kw_only(), py::arg("scheme") = "c2ps",
+             py::arg("uniform_first_step") = true, py::arg("min_valence") = 3,
+             py::arg("max_bytes") = PolarRefiner::Options().maxBytes,
+             "Refiner(mesh, *, scheme='c2ps'|'catmark', uniform_first_step=True,\n"
+             "        min_valence=3, max_bytes=2 GiB)")
+        .def(
+            "refine", [](PyRefiner& s, int level) { s.refiner->RefineUniform(level); },
+            py::arg("level"), py::call_guard<py::gil_scoped_release>(),
+            "Refines uniformly to level (0..MAX_LEVEL); levels already built are kept.")
+        .def_property_readonly("max_level", [](PyRefiner const& s) { return s.r().GetMaxLevel(); })
+        .def_property_readonly("num_poles", [](PyRefiner const& s) { return s.r().GetNumPoles(); })
+        .def_property_readonly(
+            "scheme", [](PyRefiner const& s) { return ToName(kScheme, s.r().GetOptions().scheme); })
+        .def_property_readonly(
+            "uniform_first_step",
+            [](PyRefiner const& s) { return s.r().GetOptions().uniformFirstStep; })
+        .def(
+            "estimate",
+            [](PyRefiner const& s, int level) {
+                RefinementEstimate e = s.r().EstimateRefinement(level);
+                py::dict d;
+                d["vertices"] = e.vertices;
+                d["faces"] = e.faces;
+                d["weights"] = e.weights;
+                d["bytes"] = e.bytes;
+                return d;
+            },
+            py::arg("level"), "Size of a refinement to level, before any of it is built.")
+        .def(
+            "num_vertices",
+            [](PyRefiner const& s, py::object level) {
+                return s.r().GetLevel(s.Level(level)).numVertices;
+            },
+            py::arg("level") = py::none())
+        .def(
+            "num_faces",
+            [](PyRefiner const& s, py::object level) {
+                return s.r().GetLevel(s.Level(level)).GetNumFaces();
+            },
+            py::arg("level") = py::none())
+        .def(
+            "positions",
+            [](PyRefiner const& s, py::object level, py::object points) {
+                int l = s.Level(level);
+                std::vector<double> control = s.Control(points);
+                std::vector<double> pos;
+                {
+                    py::gil_scoped_release release;
+                    pos = RefinePositions(s.r(), control, l);
+                }
+                return Points(pos);
+            },
+            py::arg("level") = py::none(), py::arg("points") = py::none(),
+            "Level-L positions (V_L, 3) float64 from the mesh's points (or other\n"
+            "control points of the same mesh), through the per-level operators.")
+        .def(
+            "faces",
+            [](PyRefiner const& s, py::object level) {
+                PolarLevel const& L = s.r().GetLevel(s.Level(level));
+                return py::make_tuple(Array1<int32_t>(L.faceSizes),
+                                      Array1<int32_t>(L.faceVertices));
+            },
+            py::arg("level") = py::none(),
+            "(face_sizes, face_vertices) int32 arrays of level L, pole triangles included.")
+        .def(
+            "pole_faces",
+            [](PyRefiner const& s, py::object level) {
+                PolarLevel const& L = s.r().GetLevel(s.Level(level));
+                py::array_t<bool> out((py::ssize_t)L.poleTriangle.size());
+                for (size_t i = 0; i < L.poleTriangle.size(); ++i)
+                    out.mutable_data()[i] = L.poleTriangle[i] != 0;
+                return out;
+            },
+            py::arg("level") = py::none(), "True for the faces of level L that are polar fans.")
+        .def(
+            "stencils",
+            [](PyRefiner const& s, py::object level, std::string const& layout,
+               double dropTolerance) -> py::object {
+                int l = s.Level(level);
+                auto chain = StencilChain(s.r(), l, layout, dropTolerance);
+                if (layout == "flattened")
+                    return ToCsr(*chain[0]);
+                py::list out;
+                for (auto const& t : chain)
+                    out.append(ToCsr(*t));
+                return std::move(out);
+            },
+            py::arg("level") = py::none(), py::arg("layout") = "flattened",
+            py::arg("drop_tolerance") = 0.0,
+            "Stencils of level L as scipy.sparse.csr_matrix in double precision.\n"
+            "layout='flattened': one matrix S (V_L x V_0), P_L = S @ P0.\n"
+            "layout='composed':  [E, C], E = [I; F] (|S_0| x V_0: the control points,\n"
+            "  then five 1-link moments per pole), C (V_L x |S_0|); P_L = C @ (E @ P0).\n"
+            "layout='per_level': [E, T_0, ..., T_{L-1}], T_m (|S_{m+1}| x |S_m|) maps\n"
+            "  level m's vertices and moments to level m+1's;\n"
+            "  P_L = (T_{L-1} @ ... @ T_0 @ E @ P0)[:V_L].\n"
+            "drop_tolerance: composed tables drop weights with |w| <= it.")
+        .def(
+            "limit",
+            [](PyRefiner const& s, py::object level, py::object points) {
+                int l = s.Level(level);
+                std::vector<double> control = s.Control(points);
+                VertexLimits lim;
+                {
+                    py::gil_scoped_release release;
+                    lim = EvaluateLimits(CreateLimitRows(s.r(), l),
+                                         RefineExtended(s.r(), control, l));
+                }
+                size_t n = lim.kind.size();
+                py::array_t<double> K((py::ssize_t)n), H((py::ssize_t)n);
+                py::array_t<uint8_t> kind((py::ssize_t)n);
+                double const nan = std::numeric_limits<double>::quiet_NaN();
+                for (size_t i = 0; i < n; ++i) {
+                    bool has = lim.kind[i] != LimitKind::Catmark;
+                    K.mutable_data()[i] = has ? lim.gaussian[i] : nan;
+                    H.mutable_data()[i] = has ? lim.mean[i] : nan;
+                    kind.mutable_data()[i] = (uint8_t)lim.kind[i];
+                }
+                py::dict d;
+                d["positions"] = Points(lim.position);
+                d["normals"] = Points(lim.normal);
+                d["gaussian"] = K;
+                d["mean"] = H;
+                d["kind"] = kind;
+                return d;
+            },
+            py::arg("level") = py::none(), py::arg("points") = py::none(),
+            "Limit of every level-L vertex: dict of 'positions' (V_L, 3), 'normals'\n"
+            "(V_L, 3, unit), 'gaussian' and 'mean' (V_L,; NaN where kind is\n"
+            "LIMIT_CATMARK: Far's limit masks give no curvature), 'kind' (V_L,) uint8.")
+        .def("poles", &Poles, py::arg("points") = py::none(),
+             "The accepted poles as polar_refine --report lists them: dicts with vertex,\n"
+             "valence, limit [x, y, z], normal [x, y, z], gaussian, mean (eq. 32).")
+        .def("rejected", &Rejected,
+             "Rejected pole candidates as polar_refine --report lists them: dicts with\n"
+             "vertex and reason.")
+        .def(
+            "report",
+            [](PyRefiner const& s, py::object level) {
+                int l = s.Level(level);
+                py::dict d;
+                d["poles"] = Poles(s, py::none());
+                d["rejected"] = Rejected(s);
+                d["level"] = l;
+                d["vertices"] = s.r().GetLevel(l).numVertices;
+                d["faces"] = s.r().GetLevel(l).GetNumFaces();
+                return d;
+            },
+            py::arg("level") = py::none(),
+            "The whole polar_refine --report object for level L as a dict.")
+        .def("__repr__", [](PyRefiner const& s) {
+            return "<far_polar.Refiner " + ToName(kScheme, s.r().GetOptions().scheme) + ": " +
+                   std::to_string(s.r().GetNumPoles()) + " poles, refined to level " +
+                   std::to_string(s.r().GetMaxLevel()) + ">";
+        });
+}
