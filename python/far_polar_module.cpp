@@ -581,6 +581,23 @@ PYBIND11_MODULE(far_polar, m) {
         .def("poles", &Poles, py::arg("points") = py::none(),
              "The accepted poles as polar_refine --report lists them: dicts with vertex,\n"
              "valence, limit [x, y, z], normal [x, y, z], gaussian, mean (eq. 32).")
+        .def(
+            "candidates",
+            [](PyRefiner const& s) {
+                py::list out;
+                for (PoleCandidate const& c : s.r().GetCandidates()) {
+                    py::dict d;
+                    d["vertex"] = c.vertex;
+                    d["valence"] = c.valence;
+                    d["accepted"] = c.accepted;
+                    d["reason"] = c.reason;
+                    out.append(d);
+                }
+                return out;
+            },
+            "Every vertex polar detection examined: dicts with vertex, valence, accepted\n"
+            "and reason (empty when accepted). With scheme='catmark' detection still runs\n"
+            "but poles() is empty: every vertex is refined by Catmull-Clark.")
         .def("rejected", &Rejected,
              "Rejected pole candidates as polar_refine --report lists them: dicts with\n"
              "vertex and reason.")

@@ -1,0 +1,336 @@
+"""far_polar for Blender: C2 polar subdivision (Myles & Peters 2009) of mesh objects.
+
+Object > far_polar Subdivide (object.far_polar_subdivide), or the "far_polar" tab
+of the 3D view sidebar (N). Refines the active mesh object with the far_polar
+Python module: C2PS at the poles (UV-sphere poles, triangle-fan caps), OpenSubdiv
+Catmull-Clark elsewhere, or plain Catmull-Clark (CATMARK) for comparison with
+Blender's own Subdivision Surface modifier.
+
+The module (build/python/far_polar.cpython-311-*.so, built by the repository's
+CMake) is found through the add-on preference "far_polar module path", else a
+copy in this add-on's lib/ folder (scripts/install-blender-addon.sh puts one
+there), else an installed far_polar on Blender's sys.path.
+"""
+
+bl_info = {
+    "name": "far_polar: C2 polar subdivision",
+    "author": "far_polar",
+    "version": (0, 1, 0),
+    "blender": (3, 4, 0),
+    "location": "View3D > Sidebar > far_polar; Object > far_polar Subdivide",
+    "description": "Bi-3 C2 polar subdivision (Myles & Peters 2009) on OpenSubdiv Far",
+    "category": "Mesh",
+}
+
+import importlib
+import os
+import sys
+
+import bpy
+import numpy as np
+from bpy.props import BoolProperty, EnumProperty, IntProperty, PointerProperty, StringProperty
+
+ADDON_DIR = os.path.dirname(os.path.abspath(__file__))
+LIB_DIR = os.path.join(ADDON_DIR, "lib")
+
+# Blender's Subdivision Surface modifier -> far_polar Sdc options (Blender's
+# subdiv.cc: ALL -> VTX_BOUNDARY_EDGE_ONLY, PRESERVE_CORNERS -> EDGE_AND_CORNER;
+# edge crease c -> sharpness 10 c^2, BKE_subdiv_crease_to_sharpness_f).
+BOUNDARY = {"ALL": "edge-only", "PRESERVE_CORNERS": "edge-and-corner"}
+MAX_REPORTED_REJECTIONS = 12
+
+
+def crease_to_sharpness(c):
+    return 10.0 * c * c
+
+
+# ---------------------------------------------------------------------------
+# Finding the module.
+
+def _prefs(context=None):
+    context = context or bpy.context
+    addon = context.preferences.addons.get(__name__)
+    return addon.preferences if addon else None
+
+
+def load_far_polar(context=None):
+    """Imports far_polar: the preference path, then lib/, then sys.path.
+    Raises ImportError with a message naming what was tried."""
+    if "far_polar" in sys.modules:
+        return sys.modules["far_polar"]
+    tried = []
+    prefs = _prefs(context)
+    path = bpy.path.abspath(prefs.module_path) if prefs and prefs.module_path else ""
+    for d in [path, LIB_DIR]:
+        if d and os.path.isdir(d):
+            tried.append(d)
+            if d not in sys.path:
+                sys.path.insert(0, d)
+    try:
+        return importlib.import_module("far_polar")
+    except ImportError as e:
+        raise ImportError(
+            "far_polar module not found (looked in %s and on sys.path: %s); set the add-on "
+            "preference to the repository's build/python" % (", ".join(tried) or "no folder", e)
+        ) from e
+
+
+def module_status(context=None):
+    try:
+        fp = load_far_polar(context)
+        return True, fp.__file__
+    except ImportError as e:
+        return False, str(e)
+
+
+# ---------------------------------------------------------------------------
+# bpy mesh <-> arrays (foreach_get / foreach_set, no OBJ round trip).
+
+def mesh_to_far_polar(fp, me, boundary="edge-only", use_creases=True, name="<mesh>"):
+    nv, npoly, nl = len(me.vertices), len(me.polygons), len(me.loops)
+    co = np.empty(3 * nv, np.float32)
+    me.vertices.foreach_get("co", co)
+    sizes = np.empty(npoly, np.int32)
+    starts = np.empty(npoly, np.int32)
+    me.polygons.foreach_get("loop_total", sizes)
+    me.polygons.foreach_get("loop_start", starts)
+    loop_v = np.empty(nl, np.int32)
+    me.loops.foreach_get("vertex_index", loop_v)
+    if npoly and np.array_equal(starts, np.concatenate(([0], np.cumsum(sizes)[:-1]))):
+        fv = loop_v[: int(sizes.sum())]
+    else:
+        fv = np.concatenate([loop_v[s:s + n] for s, n in zip(starts, sizes)]) if npoly else loop_v[:0]
+    kw = {}
+    if use_creases:
+        ne = len(me.edges)
+        crease = np.zeros(ne, np.float32)
+        if ne and hasattr(me.edges[0], "crease"):
+            me.edges.foreach_get("crease", crease)
+        sel = np.flatnonzero(crease > 0)
+        if len(sel):
+            ev = np.empty(2 * ne, np.int32)
+            me.edges.foreach_get("vertices", ev)
+            kw["creases"] = (ev.reshape(-1, 2)[sel], crease_to_sharpness(crease[sel].astype(float)))
+        layers = getattr(me, "vertex_creases", None)
+        if layers is not None and len(layers) and nv:
+            vc = np.empty(nv, np.float32)
+            layers[0].data.foreach_get("value", vc)
+            selv = np.flatnonzero(vc > 0)
+            if len(selv):
+                kw["corners"] = (selv, crease_to_sharpness(vc[selv].astype(float)))
+    return fp.Mesh(co.astype(np.float64).reshape(-1, 3), sizes, fv, boundary=boundary,
+                   name=name, **kw)
+
+
+def arrays_to_mesh(name, points, face_sizes, face_vertices, normals=None):
+    me = bpy.data.meshes.new(name)
+    me.vertices.add(len(points))
+    me.vertices.foreach_set("co", np.ascontiguousarray(points, np.float32).ravel())
+    me.loops.add(len(face_vertices))
+    me.loops.foreach_set("vertex_index", np.ascontiguousarray(face_vertices, np.int32))
+    me.polygons.add(len(face_sizes))
+    starts = np.concatenate(([0], np.cumsum(face_sizes)[:-1])).astype(np.int32)
+    me.polygons.foreach_set("loop_start", starts)
+    me.polygons.foreach_set("loop_total", np.ascontiguousarray(face_sizes, np.int32))
+    me.polygons.foreach_set("use_smooth", np.ones(len(face_sizes), bool))
+    me.update(calc_edges=True)
+    if normals is not None:
+        # The exact limit normals as custom split normals (Blender 3.4 needs auto smooth on).
+        me.use_auto_smooth = True
+        me.auto_smooth_angle = np.pi
+        me.normals_split_custom_set_from_vertices(np.ascontiguousarray(normals, np.float32).reshape(-1, 3).tolist())
+    return me
+
+
+# ---------------------------------------------------------------------------
+# The operator.
+
+SCHEMES = [
+    ("C2PS", "C\u00b2PS", "C2 polar subdivision at poles, Catmull-Clark elsewhere"),
+    ("CATMARK", "Catmull-Clark", "Plain OpenSubdiv Catmull-Clark everywhere (as Blender's modifier)"),
+]
+BOUNDARY_ITEMS = [
+    ("ALL", "All", "Smooth boundaries and corners (OpenSubdiv edge-only; Blender's default)"),
+    ("PRESERVE_CORNERS", "Keep Corners", "Sharp boundary corners (OpenSubdiv edge-and-corner)"),
+]
+
+
+def refine_object(fp, obj, levels, scheme, limit_surface, boundary_smooth="ALL", use_creases=True):
+    """Refines obj's base mesh (modifiers ignored) in its local coordinates.
+    Returns (refiner, points, face_sizes, face_vertices, normals or None)."""
+    mesh = mesh_to_far_polar(fp, obj.data, BOUNDARY[boundary_smooth], use_creases, obj.name)
+    r = fp.Refiner(mesh, scheme=scheme.lower())
+    r.refine(levels)
+    fs, fv = r.faces(levels)
+    if limit_surface:
+        lim = r.limit(levels)
+        return r, lim["positions"], fs, fv, lim["normals"]
+    return r, r.positions(levels), fs, fv, None
+
+
+def report_lines(r, levels, scheme):
+    acc = [c for c in r.candidates() if c["accepted"]]
+    rej = r.rejected()
+    head = "far_polar %s level %d: %d vertices, %d faces; %d pole%s found%s, %d rejected" % (
+        scheme, levels, r.num_vertices(levels), r.num_faces(levels), len(acc),
+        "" if len(acc) == 1 else "s",
+        (" (" + ", ".join("vertex %d valence %d" % (c["vertex"], c["valence"]) for c in acc) + ")")
+        if acc else "", len(rej))
+    if scheme == "CATMARK" and acc:
+        head += "; CATMARK refines them by Catmull-Clark"
+    lines = [head]
+    for c in rej[:MAX_REPORTED_REJECTIONS]:
+        lines.append("far_polar: vertex %d rejected: %s" % (c["vertex"], c["reason"]))
+    if len(rej) > MAX_REPORTED_REJECTIONS:
+        lines.append("far_polar: ... and %d more rejected" % (len(rej) - MAX_REPORTED_REJECTIONS))
+    return lines
+
+
+class OBJECT_OT_far_polar_subdivide(bpy.types.Operator):
+    """Refine the active mesh with C2 polar subdivision (far_polar)"""
+
+    bl_idname = "object.far_polar_subdivide"
+    bl_label = "far_polar Subdivide"
+    bl_options = {"REGISTER", "UNDO"}
+
+    levels: IntProperty(name="Levels", default=2, min=1, max=6, description="Refinement levels")
+    scheme: EnumProperty(name="Scheme", items=SCHEMES, default="C2PS")
+    limit_surface: BoolProperty(
+        name="Limit Surface", default=False,
+        description="Move the refined vertices to the limit surface and use its normals")
+    keep_original: BoolProperty(
+        name="Keep Original", default=True,
+        description="Put the result in a new object (replaced on the next run) and hide the "
+                    "original; off: replace the object's own mesh")
+    boundary_smooth: EnumProperty(name="Boundary Smooth", items=BOUNDARY_ITEMS, default="ALL")
+    use_creases: BoolProperty(name="Use Creases", default=True,
+                              description="Edge and vertex creases as OpenSubdiv sharpness")
+
+    @classmethod
+    def poll(cls, context):
+        obj = context.active_object
+        return obj is not None and obj.type == "MESH" and context.mode == "OBJECT"
+
+    def execute(self, context):
+        try:
+            fp = load_far_polar(context)
+        except ImportError as e:
+            self.report({"ERROR"}, str(e))
+            return {"CANCELLED"}
+        src = context.active_object
+        try:
+            r, P, fs, fv, N = refine_object(fp, src, self.levels, self.scheme, self.limit_surface,
+                                            self.boundary_smooth, self.use_creases)
+        except (ValueError, MemoryError) as e:
+            self.report({"ERROR"}, "far_polar: %s" % e)
+            return {"CANCELLED"}
+        me = arrays_to_mesh(src.data.name + ".far_polar", P, fs, fv, N)
+        for mat in src.data.materials:
+            me.materials.append(mat)
+        if self.keep_original:
+            dst = next((o for o in bpy.data.objects if o.get("far_polar_source") == src.name
+                        and o is not src), None)
+            if dst is None:
+                dst = bpy.data.objects.new(src.name + ".far_polar", me)
+                for coll in src.users_collection:
+                    coll.objects.link(dst)
+                dst["far_polar_source"] = src.name
+            else:
+                old = dst.data
+                dst.data = me
+                if old.users == 0:
+                    bpy.data.meshes.remove(old)
+            dst.matrix_world = src.matrix_world.copy()
+            src.hide_set(True)
+        else:
+            dst = src
+            old = src.data
+            src.data = me
+            if old.users == 0:
+                bpy.data.meshes.remove(old)
+        dst["far_polar_levels"] = self.levels
+        dst["far_polar_scheme"] = self.scheme
+        dst["far_polar_limit_surface"] = self.limit_surface
+        for o in context.view_layer.objects:
+            o.select_set(False)
+        dst.hide_set(False)
+        dst.select_set(True)
+        context.view_layer.objects.active = dst
+        for line in report_lines(r, self.levels, self.scheme):
+            self.report({"INFO"}, line)
+        return {"FINISHED"}
+
+
+# ---------------------------------------------------------------------------
+# Sidebar panel, its settings, preferences.
+
+class FarPolarSettings(bpy.types.PropertyGroup):
+    levels: IntProperty(name="Levels", default=2, min=1, max=6)
+    scheme: EnumProperty(name="Scheme", items=SCHEMES, default="C2PS")
+    limit_surface: BoolProperty(name="Limit Surface", default=False)
+    keep_original: BoolProperty(name="Keep Original", default=True)
+    boundary_smooth: EnumProperty(name="Boundary Smooth", items=BOUNDARY_ITEMS, default="ALL")
+    use_creases: BoolProperty(name="Use Creases", default=True)
+
+
+class VIEW3D_PT_far_polar(bpy.types.Panel):
+    bl_label = "far_polar"
+    bl_idname = "VIEW3D_PT_far_polar"
+    bl_space_type = "VIEW_3D"
+    bl_region_type = "UI"
+    bl_category = "far_polar"
+
+    def draw(self, context):
+        layout = self.layout
+        s = context.scene.far_polar_settings
+        col = layout.column()
+        for prop in ("levels", "scheme", "limit_surface", "keep_original", "boundary_smooth",
+                     "use_creases"):
+            col.prop(s, prop)
+        op = col.operator(OBJECT_OT_far_polar_subdivide.bl_idname, icon="MOD_SUBSURF")
+        for prop in ("levels", "scheme", "limit_surface", "keep_original", "boundary_smooth",
+                     "use_creases"):
+            setattr(op, prop, getattr(s, prop))
+        ok, where = module_status(context)
+        box = layout.box()
+        box.label(text=("module: " + os.path.basename(where)) if ok else "far_polar module not found",
+                  icon="CHECKMARK" if ok else "ERROR")
+        obj = context.active_object
+        if obj is not None and "far_polar_levels" in obj:
+            box.label(text="%s, level %d%s" % (obj.get("far_polar_scheme"), obj["far_polar_levels"],
+                                               ", limit" if obj.get("far_polar_limit_surface") else ""))
+
+
+class FarPolarPreferences(bpy.types.AddonPreferences):
+    bl_idname = __name__
+
+    module_path: StringProperty(
+        name="far_polar module path", subtype="DIR_PATH", default="",
+        description="Folder holding far_polar.cpython-311-*.so (the repository's build/python)")
+
+    def draw(self, context):
+        self.layout.prop(self, "module_path")
+        ok, where = module_status(context)
+        self.layout.label(text=where, icon="CHECKMARK" if ok else "ERROR")
+
+
+def menu_func(self, context):
+    self.layout.operator(OBJECT_OT_far_polar_subdivide.bl_idname)
+
+
+CLASSES = (FarPolarPreferences, FarPolarSettings, OBJECT_OT_far_polar_subdivide,
+           VIEW3D_PT_far_polar)
+
+
+def register():
+    for c in CLASSES:
+        bpy.utils.register_class(c)
+    bpy.types.Scene.far_polar_settings = PointerProperty(type=FarPolarSettings)
+    bpy.types.VIEW3D_MT_object.append(menu_func)
+
+
+def unregister():
+    bpy.types.VIEW3D_MT_object.remove(menu_func)
+    del bpy.types.Scene.far_polar_settings
+    for c in reversed(CLASSES):
+        bpy.utils.unregister_class(c)
