@@ -7,7 +7,7 @@
 #
 #   scripts/render-blender.sh [OUT.png]    (default docs/images/blender_uvsphere.png)
 #
-# Environment: LEVELS (default 3), SAMPLES (default 24), SIZE (default 1280x640),
+# Environment: LEVELS (default 3), SAMPLES (default 48), SIZE (default 1280x640),
 # BUILD (default build: the module is BUILD/python), BLENDER (default blender).
 # Not part of the test command. Build the module first (target far_polar_python).
 set -euo pipefail
@@ -106,6 +106,7 @@ scene.cycles.use_denoising = False
 scene.render.resolution_x, scene.render.resolution_y = width, height
 scene.render.resolution_percentage = 100
 scene.render.image_settings.file_format = "PNG"
+scene.render.image_settings.compression = 100
 scene.render.film_transparent = False
 
 cam_data.lens = 50
@@ -116,7 +117,7 @@ bpy.ops.render.render(write_still=True)
 PY
 start=$(date +%s)
 "${BLENDER:-blender}" --background --factory-startup --python-exit-code 1 --python "$script" -- \
-    root "$PWD" module "$build/python" out "$out" levels "${LEVELS:-3}" samples "${SAMPLES:-24}" \
+    root "$PWD" module "$build/python" out "$out" levels "${LEVELS:-3}" samples "${SAMPLES:-48}" \
     size "${SIZE:-1280x640}" 2>&1 | grep -E "^Info|Saved|Error|Traceback|assert" || true
 [ -f "$out" ] || { echo "render-blender: no $out written"; exit 1; }
 echo "render-blender: wrote $out in $(( $(date +%s) - start )) s"
