@@ -330,3 +330,15 @@ def test_level_refusals_equal_polar_refine(tmp_path):
 def test_reader_warnings_are_kept():
     m = fp.read_obj(str(BAD / "unknown_tags.obj"))
     assert len(m.warnings) >= 1
+
+
+@pytest.mark.parametrize("name", ["globe.obj", "catmark_bishop.obj", "cap_valence20.obj"])
+def test_pole_faces_are_the_fans_of_valence_n_times_2_to_the_level(name):
+    r = refiner(data(name), 3)
+    mask = r.pole_faces(3)
+    fs, _ = r.faces(3)
+    assert mask.dtype == bool and mask.shape == fs.shape
+    assert np.all(fs[mask] == 3)
+    assert mask.sum() == sum(p["valence"] for p in r.poles()) * 2 ** 3
+    e = r.estimate(3)  # computed from the base level alone
+    assert e["faces"] == r.num_faces(3) and e["vertices"] >= r.num_vertices(3)
