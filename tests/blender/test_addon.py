@@ -329,6 +329,17 @@ check(res.data.has_custom_normals, "limit surface: custom normals from the limit
 # ---------------------------------------------------------------------------
 # 3. keep_original off replaces the object's mesh; errors are reported.
 
+src = make("uvsphere")
+src.location = (1.0, -2.0, 0.5)
+src.rotation_euler = (0.3, 0.0, 1.1)
+bpy.context.view_layer.update()
+res = subdivide(src, levels=1, scheme="C2PS", limit_surface=False, keep_original=True)
+# float32 matrices, recomposed from location/rotation/scale: 1e-6.
+check(res is not src and all(abs(a - b) < 1e-6 for ra, rb in zip(res.matrix_world, src.matrix_world)
+                             for a, b in zip(ra, rb)),
+      "the result object takes the source's transform (mesh refined in local coordinates)")
+check(res.users_collection[:] == src.users_collection[:], "result in the source's collections")
+
 src = make("cone")
 res = subdivide(src, levels=1, scheme="C2PS", limit_surface=False, keep_original=False)
 check(res is src and len(src.data.vertices) > 33, "keep_original off: the object's mesh is replaced")
@@ -342,6 +353,7 @@ bad = bpy.context.selected_objects[0]
 p = subprocess.run([POLAR_REFINE, path_bad, "--level", "1"], capture_output=True, text=True)
 check(p.returncode == 2, "polar_refine refuses the non-manifold mesh")
 tool_msg = p.stderr.strip().split(": ", 2)[-1]
+print("test_addon: the next 'Error: far_polar: ...' line is expected (refused input)")
 try:
     subdivide(bad, levels=1)
     check(False, "operator refuses a non-manifold mesh")
