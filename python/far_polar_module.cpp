@@ -10,7 +10,8 @@
 // The binding is thin: every number comes from the library (RefinePositions,
 // the stencil factory, CreateLimitRows + EvaluateLimits, ComputePoleJets).
 // far_polar::Error becomes ValueError with the library's one-line message,
-// the text polar_refine prints after "polar_refine: ".
+// the text polar_refine prints after "polar_refine: ". Every call holds the
+// GIL (refine() mutates the refiner that the other calls read).
 //
 #include "far_polar/controlMesh.h"
 #include "far_polar/error.h"
@@ -455,7 +456,7 @@ PYBIND11_MODULE(far_polar, m) {
              "        min_valence=3, max_bytes=2 GiB)")
         .def(
             "refine", [](PyRefiner& s, int level) { s.refiner->RefineUniform(level); },
-            py::arg("level"), py::call_guard<py::gil_scoped_release>(),
+            py::arg("level"),
             "Refines uniformly to level (0..MAX_LEVEL); levels already built are kept.")
         .def_property_readonly("max_level", [](PyRefiner const& s) { return s.r().GetMaxLevel(); })
         .def_property_readonly("num_poles", [](PyRefiner const& s) { return s.r().GetNumPoles(); })
@@ -493,12 +494,7 @@ PYBIND11_MODULE(far_polar, m) {
             [](PyRefiner const& s, py::object level, py::object points) {
                 int l = s.Level(level);
                 std::vector<double> control = s.Control(points);
-                std::vector<double> pos;
-                {
-                    py::gil_scoped_release release;
-                    pos = RefinePositions(s.r(), control, l);
-                }
-                return Points(pos);
+                return Points(RefinePositions(s.r(), control, l));
             },
             py::arg("level") = py::none(), py::arg("points") = py::none(),
             "Level-L positions (V_L, 3) float64 from the mesh's points (or other\n"
@@ -550,12 +546,8 @@ PYBIND11_MODULE(far_polar, m) {
             [](PyRefiner const& s, py::object level, py::object points) {
                 int l = s.Level(level);
                 std::vector<double> control = s.Control(points);
-                VertexLimits lim;
-                {
-                    py::gil_scoped_release release;
-                    lim = EvaluateLimits(CreateLimitRows(s.r(), l),
-                                         RefineExtended(s.r(), control, l));
-                }
+                VertexLimits lim =
+                    EvaluateLimits(CreateLimitRows(s.r(), l), RefineExtended(s.r(), control, l));
                 size_t n = lim.kind.size();
                 py::array_t<double> K((py::ssize_t)n), H((py::ssize_t)n);
                 py::array_t<uint8_t> kind((py::ssize_t)n);
