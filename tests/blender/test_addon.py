@@ -94,8 +94,19 @@ def make(kind):
         # Semi-sharp creases that have decayed by the level compared (sharpness
         # 10 c^2 = 0.9): Blender's patch evaluation and Far's limit masks then
         # agree; see NOTES-python.md for creases still sharp at the limit.
-        bpy.context.active_object.data.edges[0].crease = 0.3
-        bpy.context.active_object.data.edges[5].crease = 0.3
+        me = bpy.context.active_object.data
+        me.edges[0].crease = 0.3
+        me.edges[5].crease = 0.3
+        # A vertex crease (corner sharpness 10 c^2 = 0.9) on vertex 6, through bmesh.
+        import bmesh
+        bpy.ops.object.mode_set(mode="EDIT")
+        bm = bmesh.from_edit_mesh(me)
+        layer = bm.verts.layers.crease.verify()
+        bm.verts.ensure_lookup_table()
+        bm.verts[6][layer] = 0.3
+        bmesh.update_edit_mesh(me)
+        bpy.ops.object.mode_set(mode="OBJECT")
+        check(len(me.vertex_creases) == 1, "creased cube has a vertex crease layer")
     obj = bpy.context.active_object
     obj.name = kind
     return obj
@@ -305,6 +316,9 @@ for kind, levels, boundaries in (("uvsphere", (1, 2, 3), ("ALL",)),
             MEASURED[tag] = d
             print("%-50s V %6d  max |P - modifier| %.3g" % (tag, len(P), d))
             if kind == "creased_cube":
+                fm = mod.mesh_to_far_polar(fp, src.data)
+                check(fm.corners[0].tolist() == [6] and abs(fm.corners[1][0] - 0.9) < 1e-6
+                      and len(fm.creases[0]) == 2, tag + ": creases read as sharpness 10 c^2")
                 plain = subdivide(src, levels=level, scheme="CATMARK", limit_surface=True,
                                   keep_original=True, use_creases=False)
                 d0 = match_points(verts_of(plain.data), Pm)
