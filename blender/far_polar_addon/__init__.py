@@ -99,7 +99,8 @@ def mesh_to_far_polar(fp, me, boundary="edge-only", use_creases=True, name="<mes
     if npoly and np.array_equal(starts, np.concatenate(([0], np.cumsum(sizes)[:-1]))):
         fv = loop_v[: int(sizes.sum())]
     else:
-        fv = np.concatenate([loop_v[s:s + n] for s, n in zip(starts, sizes)]) if npoly else loop_v[:0]
+        fv = (np.concatenate([loop_v[s:s + n] for s, n in zip(starts, sizes)]) if npoly
+              else loop_v[:0])
     kw = {}
     if use_creases:
         ne = len(me.edges)
@@ -138,7 +139,8 @@ def arrays_to_mesh(name, points, face_sizes, face_vertices, normals=None):
         # The exact limit normals as custom split normals (Blender 3.4 needs auto smooth on).
         me.use_auto_smooth = True
         me.auto_smooth_angle = np.pi
-        me.normals_split_custom_set_from_vertices(np.ascontiguousarray(normals, np.float32).reshape(-1, 3).tolist())
+        me.normals_split_custom_set_from_vertices(
+            np.asarray(normals, np.float32).reshape(-1, 3).tolist())
     return me
 
 
