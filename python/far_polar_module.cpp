@@ -267,35 +267,50 @@ py::object ToCsr(OpenSubdiv::Far::StencilTableReal<double> const& t) {
                py::arg("shape") = py::make_tuple(rows, cols));
 }
 
-// The stencil chain of one layout as Far tables in double precision, in
-// evaluation order; P_L = (M_k ... M_1 P0)[:V_L]. All stencil-table calls of
-// the binding are here (one place to switch to the factory's chain API).
-//   "flattened": [S]            S: control -> level L (flattenMoments)
-//   "composed":  [E, C]         E = [I; Fourier]: control -> S_0, C: S_0 -> level L
+// The stencils of one layout as scipy.sparse.csr_matrix, in evaluation order:
+// P_L = (M_k ... M_1 P0)[:V_L]. All stencil-table calls of the binding are
+// here: the factory's chain (PolarStencilTableFactoryReal<double>::Create),
+// each stage's Far table converted as it is, except that the Fourier stage
+// (control -> moments, written right after the control points) becomes
+// E = [I; Fourier] so that the matrices multiply without buffer offsets.
+//   "flattened": [S]                S: control -> level L
+//   "composed":  [E, C]             C: S_0 = [control | moments] -> level L
 //   "per_level": [E, T_0..T_{L-1}]  T_m: S_m -> S_{m+1} (vertices, then moments)
-std::vector<std::unique_ptr<OpenSubdiv::Far::StencilTableReal<double> const>> StencilChain(
-    PolarRefiner const& refiner, int level, std::string const& layout, double dropTolerance) {
+py::list StencilMatrices(PolarRefiner const& refiner, int level, std::string const& layout,
+                         double dropTolerance) {
     using Factory = PolarStencilTableFactoryReal<double>;
-    std::vector<std::unique_ptr<Factory::Table const>> chain;
-    if (layout == "flattened") {
-        Factory::Options o;
-        o.flattenMoments = true;
-        o.dropTolerance = dropTolerance;
-        chain.push_back(Factory::CreateComposedTable(refiner, level, o));
-        return chain;
-    }
-    if (layout != "composed" && layout != "per_level")
+    Factory::Options o;
+    o.level = level;
+    o.dropTolerance = dropTolerance;
+    if (layout == "flattened")
+        o.layout = StencilLayout::Flattened;
+    else if (layout == "composed")
+        o.layout = StencilLayout::Composed;
+    else if (layout == "per_level")
+        o.layout = StencilLayout::PerLevel;
+    else
         throw Error("unknown stencil layout '" + layout + "' (flattened, composed, per_level)");
-    chain.push_back(Factory::FromRows(ExtendedControlOperator(refiner)));
-    if (layout == "composed") {
-        Factory::Options o;
-        o.dropTolerance = dropTolerance;
-        chain.push_back(Factory::CreateComposedTable(refiner, level, o));
-    } else {
-        for (int m = 0; m < level; ++m)
-            chain.push_back(Factory::CreateLevelTable(refiner, m));
+    Factory::Chain chain = Factory::Create(refiner, o);
+    py::list out;
+    size_t k = 0;
+    if (o.layout != StencilLayout::Flattened) {
+        py::module_ sp = py::module_::import("scipy.sparse");
+        int n0 = chain.numControlVertices;
+        py::object E = sp.attr("identity")(n0, py::arg("dtype") = py::dtype::of<double>(),
+                                           py::arg("format") = "csr");
+        // The chain leaves out the (empty) Fourier stage of a mesh without poles.
+        if (refiner.GetNumPoles() > 0) {
+            Factory::Chain::Stage const& f = chain.stages.at(0);
+            if (f.srcOffset != 0 || f.dstOffset != n0)
+                throw Error("stencils: unexpected first stage of the chain");
+            E = sp.attr("vstack")(py::make_tuple(E, ToCsr(*f.table)), py::arg("format") = "csr");
+            k = 1;
+        }
+        out.append(E);
     }
-    return chain;
+    for (; k < chain.stages.size(); ++k)
+        out.append(ToCsr(*chain.stages[k].table));
+    return out;
 }
 
 py::dict PoleDict(PolarConfig const& cfg, PoleJet const& j) {
@@ -522,14 +537,10 @@ PYBIND11_MODULE(far_polar, m) {
             "stencils",
             [](PyRefiner const& s, py::object level, std::string const& layout,
                double dropTolerance) -> py::object {
-                int l = s.Level(level);
-                auto chain = StencilChain(s.r(), l, layout, dropTolerance);
+                py::list mats = StencilMatrices(s.r(), s.Level(level), layout, dropTolerance);
                 if (layout == "flattened")
-                    return ToCsr(*chain[0]);
-                py::list out;
-                for (auto const& t : chain)
-                    out.append(ToCsr(*t));
-                return std::move(out);
+                    return mats[0];
+                return std::move(mats);
             },
             py::arg("level") = py::none(), py::arg("layout") = "flattened",
             py::arg("drop_tolerance") = 0.0,
