@@ -18,8 +18,8 @@
 #include "far_polar/objIO.h"
 #include "far_polar/polarLimit.h"
 #include "far_polar/polarRefiner.h"
-#include "far_polar/primvarRefiner.h"
 #include "far_polar/polarStencilTableFactory.h"
+#include "far_polar/primvarRefiner.h"
 
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
@@ -349,28 +349,10 @@ py::list Rejected(PyRefiner const& self) {
 
 }  // namespace
 
-PYBIND11_MODULE(far_polar, m) {
-    m.doc() =
-        "far_polar: Bi-3 C2 polar subdivision (Myles & Peters 2009) on OpenSubdiv Far.\n\n"
-        "read_obj / Mesh give a control mesh, Refiner refines it (C2PS at poles,\n"
-        "Catmull-Clark elsewhere, or plain Catmull-Clark); results are numpy arrays\n"
-        "(float64 positions, int32 faces) and scipy.sparse.csr_matrix stencils.\n"
-        "Errors raise ValueError with polar_refine's one-line message.";
+namespace {
 
-    py::register_exception_translator([](std::exception_ptr p) {
-        try {
-            if (p)
-                std::rethrow_exception(p);
-        } catch (Error const& e) {
-            PyErr_SetString(PyExc_ValueError, e.what());
-        }
-    });
-
-    m.attr("LIMIT_POLE") = (int)LimitKind::Pole;
-    m.attr("LIMIT_BICUBIC") = (int)LimitKind::Bicubic;
-    m.attr("LIMIT_CATMARK") = (int)LimitKind::Catmark;
-    m.attr("MAX_LEVEL") = PolarRefiner::kMaxLevel;
-
+/// Mesh: the control mesh class.
+void bindMesh(py::module_& m) {
     py::class_<PyMesh>(m, "Mesh",
                        "A control mesh: points (N, 3), faces as Far::TopologyDescriptor arrays,\n"
                        "crease/corner tags and Sdc options. Validated on construction.")
@@ -434,7 +416,10 @@ PYBIND11_MODULE(far_polar, m) {
             return "<far_polar.Mesh '" + s.mesh.name + "': " + std::to_string(s.mesh.numVertices) +
                    " vertices, " + std::to_string(s.mesh.GetNumFaces()) + " faces>";
         });
+}
 
+/// read_obj, read_obj_string.
+void bindReaders(py::module_& m) {
     m.def(
         "read_obj",
         [](std::string const& path) {
@@ -453,7 +438,10 @@ PYBIND11_MODULE(far_polar, m) {
             return pm;
         },
         py::arg("text"), py::arg("name") = "<string>", "As read_obj, from OBJ text in memory.");
+}
 
+/// Refiner: detection, refinement and every result.
+void bindRefiner(py::module_& m) {
     py::class_<PyRefiner>(m, "Refiner",
                           "Detects the polar configurations of a Mesh and refines it uniformly.")
         .def(py::init([](PyMesh const& mesh, std::string const& scheme, bool uniformFirstStep,
@@ -624,4 +612,33 @@ PYBIND11_MODULE(far_polar, m) {
                    std::to_string(s.r().GetNumPoles()) + " poles, refined to level " +
                    std::to_string(s.r().GetMaxLevel()) + ">";
         });
+}
+
+}  // namespace
+
+PYBIND11_MODULE(far_polar, m) {
+    m.doc() =
+        "far_polar: Bi-3 C2 polar subdivision (Myles & Peters 2009) on OpenSubdiv Far.\n\n"
+        "read_obj / Mesh give a control mesh, Refiner refines it (C2PS at poles,\n"
+        "Catmull-Clark elsewhere, or plain Catmull-Clark); results are numpy arrays\n"
+        "(float64 positions, int32 faces) and scipy.sparse.csr_matrix stencils.\n"
+        "Errors raise ValueError with polar_refine's one-line message.";
+
+    py::register_exception_translator([](std::exception_ptr p) {
+        try {
+            if (p)
+                std::rethrow_exception(p);
+        } catch (Error const& e) {
+            PyErr_SetString(PyExc_ValueError, e.what());
+        }
+    });
+
+    m.attr("LIMIT_POLE") = (int)LimitKind::Pole;
+    m.attr("LIMIT_BICUBIC") = (int)LimitKind::Bicubic;
+    m.attr("LIMIT_CATMARK") = (int)LimitKind::Catmark;
+    m.attr("MAX_LEVEL") = PolarRefiner::kMaxLevel;
+
+    bindMesh(m);
+    bindReaders(m);
+    bindRefiner(m);
 }
