@@ -5,6 +5,7 @@
 #include "far_polar/objIO.h"
 #include "far_polar/polarLimit.h"
 #include "far_polar/polarRefiner.h"
+#include "stencilFileBytes.h"
 #include "testUtils.h"
 
 #include <gtest/gtest.h>
@@ -156,6 +157,61 @@ TEST(ConsumeStencils, BadInputExitsTwoWithoutOutput) {
     EXPECT_FALSE(Exists(out));
     std::remove(fps.c_str());
     std::remove(cut.c_str());
+}
+
+// Files whose CRC is right but whose meaning is not (the same edits
+// stencilIO_test feeds far_polar's reader): the consumer exits 2, writes nothing.
+TEST(ConsumeStencils, SealedFilesWithWrongMeaningExitTwoWithoutOutput) {
+    std::string in = ShapePath("catmark_bishop.obj"), fps = Tmp("good.fps"), bad = Tmp("bad.fps"),
+                out = Tmp("out.obj");
+    ASSERT_EQ(0, Shell(Refine(in, 1, "--stencils '" + fps + "' --limit")));
+    std::vector<unsigned char> good = test::Slurp(fps);
+    ASSERT_EQ(test::Get32(good, test::kNumTablesAt), 2u);  // composed: Fourier + composed
+    ASSERT_EQ(0, Shell(kBin + "consume_stencils '" + fps + "' '" + in + "' '" + out + "'"));
+    ASSERT_TRUE(Exists(out));
+    std::remove(out.c_str());
+    std::vector<test::BadStencilFile> files = test::SemanticCorruptions(good);
+    ASSERT_EQ(files.size(), 13u);
+    // The precision field is sealed too (version 2).
+    std::vector<unsigned char> b = good;
+    test::Put32(b, test::kPrecisionAt, 8);
+    files.push_back({"precision changed, not resealed", "CRC", b});
+    for (test::BadStencilFile const& f : files) {
+        SCOPED_TRACE(f.name);
+        test::Spit(bad, f.bytes);
+        EXPECT_EQ(2, Shell(kBin + "consume_stencils '" + bad + "' '" + in + "' '" + out + "'"));
+        EXPECT_FALSE(Exists(out));
+        std::remove(out.c_str());
+    }
+    std::remove(fps.c_str());
+    std::remove(bad.c_str());
+}
+
+// Version-1 files (CRC of bytes [28, end)) are read as the document says.
+TEST(ConsumeStencils, Version1FilesAreRead) {
+    std::string in = ShapePath("catmark_bishop.obj"), fps = Tmp("v.fps"), out2 = Tmp("v2.obj"),
+                out1 = Tmp("v1.obj");
+    ASSERT_EQ(0, Shell(Refine(in, 1, "--stencils '" + fps + "'")));
+    ASSERT_EQ(0, Shell(kBin + "consume_stencils '" + fps + "' '" + in + "' '" + out2 + "'"));
+    std::vector<unsigned char> b = test::Slurp(fps);
+    ASSERT_EQ(test::Get32(b, test::kVersionAt), 2u);
+    test::Put32(b, test::kVersionAt, 1);
+    test::ResealVersion1(b);
+    test::Spit(fps, b);
+    ASSERT_EQ(0, Shell(kBin + "consume_stencils '" + fps + "' '" + in + "' '" + out1 + "'"));
+    Obj a = ReadPlainObj(out2), c = ReadPlainObj(out1);
+    ASSERT_FALSE(a.v.empty());
+    EXPECT_EQ(a.v, c.v);
+    EXPECT_EQ(a.f, c.f);
+    // A version-2 file sealed the version-1 way is corrupt.
+    test::Put32(b, test::kVersionAt, 2);
+    test::ResealVersion1(b);
+    test::Spit(fps, b);
+    EXPECT_EQ(2,
+              Shell(kBin + "consume_stencils '" + fps + "' '" + in + "' '" + Tmp("x.obj") + "'"));
+    EXPECT_FALSE(Exists(Tmp("x.obj")));
+    for (std::string const& p : {fps, out1, out2})
+        std::remove(p.c_str());
 }
 
 TEST(PolarRefineStencils, ErrorsExitTwoAndLeaveNoFile) {

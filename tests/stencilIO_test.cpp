@@ -7,6 +7,7 @@
 #include "far_polar/polarLimit.h"
 #include "far_polar/polarRefiner.h"
 #include "far_polar/polarStencilTableFactory.h"
+#include "stencilFileBytes.h"
 #include "testUtils.h"
 
 #include <gtest/gtest.h>
@@ -23,47 +24,17 @@ namespace far_polar {
 namespace {
 
 using test::FlatCap;
+using test::Get32;
 using test::LoadShape;
 using test::MaxAbsDiff;
 using test::PolarCap;
+using test::Put32;
+using test::Reseal;
+using test::Slurp;
+using test::Spit;
 
 std::string TempPath(std::string const& name) {
     return ::testing::TempDir() + "/stencilIO_" + std::to_string(getpid()) + "_" + name;
-}
-
-std::vector<unsigned char> Slurp(std::string const& path) {
-    std::ifstream f(path, std::ios::binary);
-    return std::vector<unsigned char>(std::istreambuf_iterator<char>(f),
-                                      std::istreambuf_iterator<char>());
-}
-
-void Spit(std::string const& path, std::vector<unsigned char> const& bytes) {
-    std::ofstream f(path, std::ios::binary | std::ios::trunc);
-    f.write(reinterpret_cast<char const*>(bytes.data()), (std::streamsize)bytes.size());
-}
-
-// Independent bitwise CRC-32 (IEEE), to re-seal files the tests tamper with.
-uint32_t Crc(unsigned char const* p, size_t n) {
-    uint32_t c = 0xFFFFFFFFu;
-    for (size_t i = 0; i < n; ++i) {
-        c ^= p[i];
-        for (int k = 0; k < 8; ++k)
-            c = (c >> 1) ^ (0xEDB88320u & (0u - (c & 1)));
-    }
-    return ~c;
-}
-void Put32(std::vector<unsigned char>& b, size_t at, uint32_t v) {
-    for (int i = 0; i < 4; ++i)
-        b[at + i] = (unsigned char)(v >> (8 * i));
-}
-uint32_t Get32(std::vector<unsigned char> const& b, size_t at) {
-    uint32_t v = 0;
-    for (int i = 0; i < 4; ++i)
-        v |= uint32_t(b[at + i]) << (8 * i);
-    return v;
-}
-void Reseal(std::vector<unsigned char>& b) {
-    Put32(b, 24, Crc(b.data() + 28, b.size() - 28));
 }
 
 ControlMesh WavyCap(int n) {
@@ -313,7 +284,7 @@ TEST_F(StencilIOBadFile, HeaderFieldsAreChecked) {
     b[0] = 'X';
     ExpectRefused(b, "magic");
     b = good;
-    Put32(b, 8, 2);
+    Put32(b, 8, 3);  // the version after this reader's (2)
     ExpectRefused(b, "version");
     b = good;
     Put32(b, 12, 2);
@@ -381,6 +352,66 @@ TEST_F(StencilIOBadFile, BadTopologyIsRefused) {
     b[flags] = 2;
     Reseal(b);
     ExpectRefused(b, "pole-triangle");
+}
+
+// Files whose CRC is right but whose meaning is not (docs/stencil-format.md,
+// checks 3-8): each is refused with its own message.
+TEST_F(StencilIOBadFile, SealedFilesWithWrongMeaningAreRefusedOneErrorEach) {
+    ASSERT_EQ(Get32(good, test::kLayoutAt), 0u);     // composed:
+    ASSERT_EQ(Get32(good, test::kNumTablesAt), 2u);  // Fourier + composed table
+    ASSERT_EQ(Get32(good, test::kHasLimitAt), 1u);
+    std::vector<test::BadStencilFile> bad = test::SemanticCorruptions(good);
+    ASSERT_EQ(bad.size(), 13u);
+    for (test::BadStencilFile const& f : bad) {
+        SCOPED_TRACE(f.name);
+        ExpectRefused(f.bytes, f.expected);
+    }
+}
+
+// Version 2's CRC covers the precision field (version 1's started after it).
+TEST_F(StencilIOBadFile, CrcCoversThePrecisionField) {
+    std::vector<unsigned char> b = good;
+    Put32(b, test::kPrecisionAt, 8);  // not resealed
+    ExpectRefused(b, "CRC");
+    b = good;
+    test::ResealVersion1(b);  // sealed as version 1, but says version 2
+    EXPECT_NE(Get32(b, 24), Get32(good, 24));
+    ExpectRefused(b, "CRC");
+}
+
+// The writer seals every byte but the CRC field, as the document says.
+TEST_F(StencilIOBadFile, WriterSealsVersion2) {
+    EXPECT_EQ(Get32(good, test::kVersionAt), 2u);
+    EXPECT_EQ(ReadStencilFileInfo(path).version, 2u);
+    std::vector<unsigned char> b = good;
+    Put32(b, 24, 0);
+    Reseal(b);
+    EXPECT_EQ(b, good);
+}
+
+// Version 1 files (far_polar 0.1: the same layout, CRC over [28, end)) are
+// read, explicitly, into the same tables.
+TEST_F(StencilIOBadFile, Version1FilesAreRead) {
+    StencilFile current = ReadStencils<float>(path);
+    std::vector<unsigned char> b = good;
+    Put32(b, test::kVersionAt, 1);
+    test::ResealVersion1(b);
+    Spit(path, b);
+    EXPECT_EQ(ReadStencilFileInfo(path).version, 1u);
+    StencilFile old = ReadStencils<float>(path);
+    ASSERT_EQ(old.stages.size(), current.stages.size());
+    for (size_t s = 0; s < old.stages.size(); ++s)
+        ExpectSameTable(*old.stages[s].table, *current.stages[s].table);
+    ASSERT_TRUE(old.limit);
+    ExpectSameTable(*old.limit, *current.limit);
+    EXPECT_EQ(old.faceVertices, current.faceVertices);
+    // ...and checked as strictly: a version-1 file with a wrong meaning is refused.
+    for (test::BadStencilFile const& f : test::SemanticCorruptions(b)) {
+        SCOPED_TRACE(f.name);
+        std::vector<unsigned char> v1 = f.bytes;
+        test::ResealVersion1(v1);
+        ExpectRefused(v1, f.expected);
+    }
 }
 
 TEST(StencilIO, WritesAreAtomic) {

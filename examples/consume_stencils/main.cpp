@@ -8,13 +8,15 @@
 // runs the chain of tables in one buffer and writes the level-L mesh. Float
 // files are evaluated with Osd::CpuEvaluator::EvalStencils on an
 // Osd::CpuVertexBuffer; double files with Far::StencilTableReal<double>::
-// UpdateValues (Osd's CPU evaluator is float only). Errors: one line, exit 2.
+// UpdateValues (Osd's CPU evaluator is float only). Makes every check of the
+// document's "Checks a reader must make". Errors: one line, exit 2.
 //
 #include <opensubdiv/far/stencilTable.h>
 #include <opensubdiv/osd/bufferDescriptor.h>
 #include <opensubdiv/osd/cpuEvaluator.h>
 #include <opensubdiv/osd/cpuVertexBuffer.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -81,8 +83,9 @@ struct Reader {
     }
 };
 
-static uint32_t crc32(unsigned char const* p, size_t n) {  // IEEE, as zlib's crc32()
-    uint32_t c = 0xFFFFFFFFu;
+// IEEE CRC-32, as zlib's crc32(crc, p, n) (crc continues an earlier value).
+static uint32_t crc32(unsigned char const* p, size_t n, uint32_t crc = 0) {
+    uint32_t c = ~crc;
     for (size_t i = 0; i < n; ++i) {
         c ^= p[i];
         for (int k = 0; k < 8; ++k)
@@ -127,35 +130,64 @@ int main(int argc, char** argv) {
     if (std::memcmp(in.d.data(), "FPSTENCL", 8) != 0)
         fail("bad magic");
     in.pos = 8;
-    if (in.le(4) != 1)
-        fail("unsupported version");
+    uint64_t version = in.le(4);
+    if (version != 1 && version != 2)
+        fail("unsupported version " + std::to_string(version));
     int prec = (int)in.le(4);
     if (prec != 4 && prec != 8)
         fail("bad precision");
     if (in.le(8) != in.d.size())
         fail("file size mismatch (truncated?)");
-    if (in.le(4) != crc32(in.d.data() + 28, in.d.size() - 28))
+    // Version 2: the CRC of bytes [0, 24) and [28, end); version 1: [28, end).
+    uint32_t crc = version == 2 ? crc32(in.d.data(), 24) : 0;
+    if (in.le(4) != crc32(in.d.data() + 28, in.d.size() - 28, crc))
         fail("CRC mismatch");
-    in.le(4);  // layout, informational
-    in.le(4);  // level
+    if (in.le(4) > 2)  // layout: informational, but 0, 1 or 2
+        fail("bad layout");
+    if (in.count() > 12)  // level: far_polar refines to level 12 at most
+        fail("bad level");
     int numControl = in.count(), bufferSize = in.count(), outOffset = in.count();
     int numOut = in.count(), numTables = in.count(), hasLimit = in.count();
     int numFaces = in.count(), numFaceVerts = in.count();
-    in.le(4);  // reserved
+    if (hasLimit > 1)
+        fail("bad hasLimit");
+    if (in.le(4) != 0)
+        fail("reserved field is not 0");
     if (numControl < 1 || bufferSize < numControl ||
         (uint64_t)bufferSize - numControl > in.d.size() / 8 ||  // each stencil takes >= 8 bytes
         (int64_t)outOffset + numOut > bufferSize)
         fail("bad buffer layout");
 
+    // Which buffer elements hold values: the control points, then what each
+    // table writes. A table reads only values and writes only new elements.
+    std::vector<char> defined(bufferSize, 0);
+    std::fill(defined.begin(), defined.begin() + numControl, 1);
+    auto count = [&](int first, int n) {  // defined elements of [first, first + n)
+        return (int64_t)std::count(defined.begin() + first, defined.begin() + first + n, 1);
+    };
     std::vector<Table> tables(numTables + hasLimit);
     for (int t = 0; t < numTables + hasLimit; ++t) {
         Table& T = tables[t];
+        std::string what = t < numTables ? "table " + std::to_string(t) : "the limit table";
         T.numStencils = in.count(), T.numSources = in.count();
         T.srcOffset = in.count(), T.dstOffset = in.count();
         int numWeights = in.count();
         if ((int64_t)T.srcOffset + T.numSources > bufferSize ||
             (t < numTables && (int64_t)T.dstOffset + T.numStencils > bufferSize))
-            fail("table " + std::to_string(t) + " outside the buffer");
+            fail(what + " outside the buffer");
+        if (count(T.srcOffset, T.numSources) != T.numSources)
+            fail(what + " reads elements no earlier table writes");
+        if (t == numTables && (T.numStencils != numOut || T.dstOffset != 0))
+            fail("the limit table needs one stencil per level-L vertex and dstOffset 0");
+        if (t < numTables && T.numStencils > 0) {
+            if (T.dstOffset < T.srcOffset + T.numSources &&
+                T.srcOffset < T.dstOffset + T.numStencils)
+                fail(what + ": source and destination overlap");
+            if (count(T.dstOffset, T.numStencils) != 0)
+                fail(what + " overwrites control points or an earlier table's output");
+            std::fill(defined.begin() + T.dstOffset, defined.begin() + T.dstOffset + T.numStencils,
+                      1);
+        }
         T.sizes = in.ints(T.numStencils);
         T.offsets = in.ints(T.numStencils);
         int64_t sum = 0;
@@ -174,6 +206,8 @@ int main(int argc, char** argv) {
         for (int k = 0; t == numTables && k < 2; ++k)
             in.reals(numWeights, prec);  // limit du, dv
     }
+    if (count(outOffset, numOut) != numOut)
+        fail("the tables leave level-L vertices unwritten");
     std::vector<int> faceSizes = in.ints(numFaces);
     int64_t sum = 0;
     for (int s : faceSizes) {
@@ -187,7 +221,10 @@ int main(int argc, char** argv) {
     for (int v : faceVerts)
         if (v < 0 || v >= numOut)
             fail("face vertex out of range");
-    in.need(numFaces);  // pole-triangle flags, not used here
+    in.need(numFaces);  // pole-triangle flags: 0, or 1 on a triangle (not used here)
+    for (int f = 0; f < numFaces; ++f)
+        if (in.d[in.pos + f] > 1 || (in.d[in.pos + f] == 1 && faceSizes[f] != 3))
+            fail("bad pole-triangle flag");
     if (in.pos + numFaces != in.d.size())
         fail("unexpected bytes at the end");
 

@@ -13,6 +13,7 @@
 #include "far_polar/sparseRows.h"
 
 #include <unistd.h>
+#include <algorithm>
 #include <array>
 #include <cerrno>
 #include <cmath>
@@ -29,9 +30,13 @@ namespace {
 namespace Far = OpenSubdiv::Far;
 
 constexpr char kMagic[8] = {'F', 'P', 'S', 'T', 'E', 'N', 'C', 'L'};
-constexpr uint32_t kVersion = 1;
+// Version 2: the CRC covers every byte but its own field. Version 1 (far_polar
+// 0.1) is the same layout with a CRC of bytes [28, fileSize) only; it is still
+// read (the fields it leaves out are each checked by value, see fileCrc()).
+constexpr uint32_t kVersion = 2;
+constexpr uint32_t kOldestVersion = 1;
 constexpr size_t kHeaderSize = 72;
-constexpr size_t kCrcStart = 28;  // the CRC covers bytes [28, fileSize)
+constexpr size_t kCrcField = 24;  // the u32 crc32 field: bytes [24, 28)
 constexpr size_t kTableHeaderSize = 20;
 
 static_assert(std::numeric_limits<float>::is_iec559 && std::numeric_limits<double>::is_iec559,
@@ -39,7 +44,8 @@ static_assert(std::numeric_limits<float>::is_iec559 && std::numeric_limits<doubl
 
 // ---------------------------------------------------------------------------
 // CRC-32 (IEEE 802.3, reflected polynomial 0xEDB88320, as zlib's crc32()).
-uint32_t crc32(unsigned char const* data, size_t n) {
+// \p crc continues an earlier value, as zlib's crc32(crc, data, n) does.
+uint32_t crc32(unsigned char const* data, size_t n, uint32_t crc = 0) {
     static std::array<uint32_t, 256> const table = [] {
         std::array<uint32_t, 256> t{};
         for (uint32_t i = 0; i < 256; ++i) {
@@ -50,10 +56,22 @@ uint32_t crc32(unsigned char const* data, size_t n) {
         }
         return t;
     }();
-    uint32_t c = 0xFFFFFFFFu;
+    uint32_t c = crc ^ 0xFFFFFFFFu;
     for (size_t i = 0; i < n; ++i)
         c = table[(c ^ data[i]) & 0xFF] ^ (c >> 8);
     return c ^ 0xFFFFFFFFu;
+}
+
+// The CRC a file of \p version must carry. Version 2: bytes [0, 24) then
+// [28, size), i.e. magic, version, precision and fileSize too. Version 1:
+// [28, size) only; its magic, version and precision are checked by value and
+// fileSize against the file's length, and a precision that disagrees with the
+// weights cannot add up to the file's length, so a version-1 file is still read.
+uint32_t fileCrc(unsigned char const* data, size_t size, uint32_t version) {
+    uint32_t tail = kCrcField + 4;
+    if (version == 1)
+        return crc32(data + tail, size - tail);
+    return crc32(data + tail, size - tail, crc32(data, kCrcField));
 }
 
 // ---------------------------------------------------------------------------
@@ -186,10 +204,14 @@ private:
 };
 
 // ---------------------------------------------------------------------------
-// The parser, shared by ReadStencils() and the check WriteStencils() makes on
-// its own bytes. With build = false nothing but the header fields is kept.
-// The fixed header: layout checks only (sizes against the file, magic,
-// version, precision, field ranges); the CRC is checked by parse().
+// The reader, shared by ReadStencils() and the check WriteStencils() makes on
+// its own bytes, in the order of docs/stencil-format.md's checks: the fixed
+// header, the CRC, the tables against a record of which buffer elements hold
+// values, the limit table, the topology. With build = false nothing but the
+// header fields is kept.
+
+// The fixed header: magic, version, precision, sizes against the file, field
+// ranges. The CRC is checked by checkCrc().
 StencilFileInfo parseHeader(Reader& in, unsigned char const* data, size_t size, uint32_t* crc,
                             int* numFaceVertices) {
     in.need(kHeaderSize, "the header");
@@ -198,9 +220,9 @@ StencilFileInfo parseHeader(Reader& in, unsigned char const* data, size_t size, 
     in.bytes(8, "magic");
     StencilFileInfo info;
     uint32_t version = in.u32("version");
-    if (version != kVersion)
+    if (version < kOldestVersion || version > kVersion)
         in.fail("unsupported version " + std::to_string(version) + " (this reader reads " +
-                std::to_string(kVersion) + ")");
+                std::to_string(kOldestVersion) + " to " + std::to_string(kVersion) + ")");
     info.version = version;
     uint32_t precision = in.u32("precision");
     if (precision != 4 && precision != 8)
@@ -213,9 +235,13 @@ StencilFileInfo parseHeader(Reader& in, unsigned char const* data, size_t size, 
     *crc = in.u32("crc");
     uint32_t layout = in.u32("layout");
     if (layout > 2)
-        in.fail("invalid layout " + std::to_string(layout));
+        in.fail("invalid layout " + std::to_string(layout) +
+                " (0 composed, 1 flattened, 2 per-level)");
     info.layout = StencilFileLayout(layout);
     info.level = in.count("level");
+    if (info.level > PolarRefiner::kMaxLevel)
+        in.fail("level " + std::to_string(info.level) + " is above the highest level " +
+                std::to_string(PolarRefiner::kMaxLevel));
     info.numControlVertices = in.count("numControlVertices");
     info.bufferSize = in.count("bufferSize");
     info.outputOffset = in.count("outputOffset");
@@ -223,12 +249,13 @@ StencilFileInfo parseHeader(Reader& in, unsigned char const* data, size_t size, 
     info.numTables = in.count("numTables");
     uint32_t hasLimit = in.u32("hasLimit");
     if (hasLimit > 1)
-        in.fail("invalid hasLimit " + std::to_string(hasLimit));
+        in.fail("invalid hasLimit " + std::to_string(hasLimit) + " (0 or 1)");
     info.hasLimit = hasLimit == 1;
     info.numFaces = in.count("numFaces");
     *numFaceVertices = in.count("numFaceVertices");
-    if (in.u32("reserved") != 0)
-        in.fail("reserved header field is not 0");
+    uint32_t reserved = in.u32("reserved");
+    if (reserved != 0)
+        in.fail("reserved header field is " + std::to_string(reserved) + ", not 0");
     if (info.numControlVertices < 1)
         in.fail("no control vertices");
     if (info.bufferSize < info.numControlVertices)
@@ -239,100 +266,145 @@ StencilFileInfo parseHeader(Reader& in, unsigned char const* data, size_t size, 
     if (uint64_t(info.bufferSize - info.numControlVertices) > size / 8)
         in.fail("bufferSize " + std::to_string(info.bufferSize) +
                 " cannot be filled by the stencils of a " + std::to_string(size) + "-byte file");
+    if (int64_t(info.outputOffset) + info.numOutputVertices > info.bufferSize)
+        in.fail("the level-L vertices [" + std::to_string(info.outputOffset) + ", " +
+                std::to_string(int64_t(info.outputOffset) + info.numOutputVertices) +
+                ") exceed the buffer size " + std::to_string(info.bufferSize));
     return info;
 }
 
-template <typename REAL>
-StencilFileReal<REAL> parse(unsigned char const* data, size_t size, std::string const& name,
-                            bool build) {
-    Reader in(data, size, name);
-    uint32_t crc = 0;
-    int numFaceVertices = 0;
-    StencilFileInfo info = parseHeader(in, data, size, &crc, &numFaceVertices);
-    if (crc32(data + kCrcStart, size - kCrcStart) != crc)
+void checkCrc(Reader& in, unsigned char const* data, size_t size, StencilFileInfo const& info,
+              uint32_t crc) {
+    if (fileCrc(data, size, info.version) != crc)
         in.fail("CRC mismatch (file corrupted)");
-    if ((size_t)info.precision != sizeof(REAL))
-        in.fail(std::string("holds ") + (sizeof(REAL) == 4 ? "double" : "float") +
-                " weights; read it as " + (sizeof(REAL) == 4 ? "double" : "float"));
+}
 
-    auto range = [&](int64_t first, int64_t n, char const* what) {
-        if (first + n > info.bufferSize)
-            in.fail(std::string(what) + " [" + std::to_string(first) + ", " +
-                    std::to_string(first + n) + ") exceeds the buffer size " +
-                    std::to_string(info.bufferSize));
-    };
-    range(info.outputOffset, info.numOutputVertices, "the level-L vertices");
-
-    // Which buffer elements hold values so far: control points first.
-    int const V0 = info.numControlVertices;
-    std::vector<uint8_t> written(info.bufferSize - V0, 0);  // elements V0 .. bufferSize-1
-    auto isDefined = [&](int i) { return i < V0 || written[i - V0]; };
-    auto allDefined = [&](int first, int n) {
+// Which buffer elements hold values: the control points, then each element a
+// table wrote (and which table), in evaluation order.
+class BufferRecord {
+public:
+    explicit BufferRecord(StencilFileInfo const& info)
+        : _numControl(info.numControlVertices),
+          _writer(info.bufferSize - info.numControlVertices, -1) {}
+    int GetNumControlVertices() const { return _numControl; }
+    // The first element of [first, first + n) that holds no value, or -1.
+    int FirstUndefined(int first, int n) const {
+        for (int i = std::max(first, _numControl); i < first + n; ++i)
+            if (_writer[i - _numControl] < 0)
+                return i;
+        return -1;
+    }
+    // The first element of [first, first + n) a table wrote already, or -1
+    // (control points are checked separately).
+    int FirstWritten(int first, int n) const {
+        for (int i = std::max(first, _numControl); i < first + n; ++i)
+            if (_writer[i - _numControl] >= 0)
+                return i;
+        return -1;
+    }
+    int WriterOf(int i) const { return _writer[i - _numControl]; }
+    void MarkWritten(int first, int n, int table) {
         for (int i = first; i < first + n; ++i)
-            if (!isDefined(i))
-                return false;
-        return true;
-    };
+            _writer[i - _numControl] = table;
+    }
 
-    StencilFileReal<REAL> file;
-    file.layout = info.layout;
-    file.level = info.level;
-    file.numControlVertices = info.numControlVertices;
-    file.bufferSize = info.bufferSize;
-    file.outputOffset = info.outputOffset;
-    file.numOutputVertices = info.numOutputVertices;
+private:
+    int _numControl;
+    std::vector<int> _writer;  // elements numControl .. bufferSize-1: table, -1 none
+};
 
-    struct Arrays {
-        int numStencils, numSources, srcOffset, dstOffset;
-        std::vector<int> sizes, offsets, indices;
-    };
-    auto readArrays = [&](std::string const& what) {
-        Arrays a;
-        in.need(kTableHeaderSize, what.c_str());
-        a.numStencils = in.count("numStencils");
-        a.numSources = in.count("numSources");
-        a.srcOffset = in.count("srcOffset");
-        a.dstOffset = in.count("dstOffset");
-        int numWeights = in.count("numWeights");
-        range(a.srcOffset, a.numSources, (what + " source span").c_str());
-        if (!allDefined(a.srcOffset, a.numSources))
-            in.fail(what + " reads buffer elements that no earlier table writes");
-        a.sizes = in.ints(a.numStencils, "sizes");
-        a.offsets = in.ints(a.numStencils, "offsets");
-        int64_t sum = 0;
-        for (int s = 0; s < a.numStencils; ++s) {
-            if (a.sizes[s] < 0)
-                in.fail(what + ": negative size of stencil " + std::to_string(s));
-            if (a.offsets[s] != sum)
-                in.fail(what + ": offset of stencil " + std::to_string(s) + " is " +
-                        std::to_string(a.offsets[s]) + ", the sizes before it add up to " +
-                        std::to_string(sum));
-            sum += a.sizes[s];
-        }
-        if (sum != numWeights)
-            in.fail(what + ": sizes add up to " + std::to_string(sum) + ", numWeights is " +
-                    std::to_string(numWeights));
-        a.indices = in.ints(numWeights, "indices");
-        for (int k = 0; k < numWeights; ++k)
-            if (a.indices[k] < 0 || a.indices[k] >= a.numSources)
-                in.fail(what + ": index " + std::to_string(a.indices[k]) + " outside the " +
-                        std::to_string(a.numSources) + " source elements");
-        return a;
-    };
+std::string span(int64_t first, int64_t n) {
+    return "[" + std::to_string(first) + ", " + std::to_string(first + n) + ")";
+}
 
+// One table's 20-byte record and its sizes, offsets and indices (the weights
+// follow; their precision is the caller's).
+struct TableRecord {
+    int numStencils = 0, numSources = 0, srcOffset = 0, dstOffset = 0, numWeights = 0;
+    std::vector<int> sizes, offsets, indices;
+};
+
+TableRecord readTableRecord(Reader& in, StencilFileInfo const& info, std::string const& what) {
+    TableRecord a;
+    in.need(kTableHeaderSize, what.c_str());
+    a.numStencils = in.count("numStencils");
+    a.numSources = in.count("numSources");
+    a.srcOffset = in.count("srcOffset");
+    a.dstOffset = in.count("dstOffset");
+    a.numWeights = in.count("numWeights");
+    if (int64_t(a.srcOffset) + a.numSources > info.bufferSize)
+        in.fail(what + " source span " + span(a.srcOffset, a.numSources) +
+                " exceeds the buffer size " + std::to_string(info.bufferSize));
+    return a;
+}
+
+// The arrays of \p a: offsets follow from the sizes, the sizes add up to
+// numWeights, every index lies in the source span.
+void readTableArrays(Reader& in, TableRecord& a, std::string const& what) {
+    a.sizes = in.ints(a.numStencils, "sizes");
+    a.offsets = in.ints(a.numStencils, "offsets");
+    int64_t sum = 0;
+    for (int s = 0; s < a.numStencils; ++s) {
+        if (a.sizes[s] < 0)
+            in.fail(what + ": negative size of stencil " + std::to_string(s));
+        if (a.offsets[s] != sum)
+            in.fail(what + ": offset of stencil " + std::to_string(s) + " is " +
+                    std::to_string(a.offsets[s]) + ", the sizes before it add up to " +
+                    std::to_string(sum));
+        sum += a.sizes[s];
+    }
+    if (sum != a.numWeights)
+        in.fail(what + ": sizes add up to " + std::to_string(sum) + ", numWeights is " +
+                std::to_string(a.numWeights));
+    a.indices = in.ints(a.numWeights, "indices");
+    for (int k = 0; k < a.numWeights; ++k)
+        if (a.indices[k] < 0 || a.indices[k] >= a.numSources)
+            in.fail(what + ": index " + std::to_string(a.indices[k]) + " outside the " +
+                    std::to_string(a.numSources) + " source elements");
+}
+
+// A table reads only values: control points and elements earlier tables wrote.
+void checkSourceDefined(Reader& in, TableRecord const& a, BufferRecord const& buffer,
+                        std::string const& what) {
+    int i = buffer.FirstUndefined(a.srcOffset, a.numSources);
+    if (i >= 0)
+        in.fail(what + " reads buffer element " + std::to_string(i) + " of its source span " +
+                span(a.srcOffset, a.numSources) + ", which no earlier table writes");
+}
+
+// Where a chain table may write: inside the buffer, not onto the control
+// points, not onto its own source, not onto what an earlier table wrote.
+void checkDestination(Reader& in, StencilFileInfo const& info, TableRecord const& a,
+                      BufferRecord const& buffer, std::string const& what) {
+    std::string dst = span(a.dstOffset, a.numStencils);
+    if (int64_t(a.dstOffset) + a.numStencils > info.bufferSize)
+        in.fail(what + " destination " + dst + " exceeds the buffer size " +
+                std::to_string(info.bufferSize));
+    int V0 = buffer.GetNumControlVertices();
+    if (a.numStencils > 0 && a.dstOffset < V0)
+        in.fail(what + " destination " + dst + " overwrites the control points [0, " +
+                std::to_string(V0) + ")");
+    if (a.numStencils > 0 && a.numSources > 0 && a.dstOffset < a.srcOffset + a.numSources &&
+        a.srcOffset < a.dstOffset + a.numStencils)
+        in.fail(what + ": source " + span(a.srcOffset, a.numSources) + " and destination " + dst +
+                " overlap");
+    int i = buffer.FirstWritten(a.dstOffset, a.numStencils);
+    if (i >= 0)
+        in.fail(what + " writes buffer element " + std::to_string(i) +
+                ", already written by table " + std::to_string(buffer.WriterOf(i)));
+}
+
+template <typename REAL>
+void readStages(Reader& in, StencilFileInfo const& info, BufferRecord& buffer, bool build,
+                StencilFileReal<REAL>& file) {
     for (int t = 0; t < info.numTables; ++t) {
         std::string what = "table " + std::to_string(t);
-        Arrays a = readArrays(what);
-        range(a.dstOffset, a.numStencils, (what + " destination").c_str());
-        for (int i = a.dstOffset; i < a.dstOffset + a.numStencils; ++i)
-            if (isDefined(i))
-                in.fail(what + " writes buffer element " + std::to_string(i) +
-                        ", already a control point or written");
-        std::vector<REAL> w = in.reals<REAL>((int)a.indices.size(), "weight");
-        if (a.dstOffset < a.srcOffset + a.numSources && a.srcOffset < a.dstOffset + a.numStencils)
-            in.fail(what + ": source and destination overlap");
-        for (int i = a.dstOffset; i < a.dstOffset + a.numStencils; ++i)
-            written[i - V0] = 1;
+        TableRecord a = readTableRecord(in, info, what);
+        checkSourceDefined(in, a, buffer, what);
+        checkDestination(in, info, a, buffer, what);
+        readTableArrays(in, a, what);
+        std::vector<REAL> w = in.reals<REAL>(a.numWeights, "weight");
+        buffer.MarkWritten(a.dstOffset, a.numStencils, t);
         if (build) {
             StencilStageReal<REAL> stage;
             stage.table.reset(new internal::OwnedStencilTable<REAL>(
@@ -343,27 +415,37 @@ StencilFileReal<REAL> parse(unsigned char const* data, size_t size, std::string 
             file.stages.push_back(std::move(stage));
         }
     }
-    if (!allDefined(info.outputOffset, info.numOutputVertices))
-        in.fail("the tables leave some level-L vertices unwritten");
+    int i = buffer.FirstUndefined(info.outputOffset, info.numOutputVertices);
+    if (i >= 0)
+        in.fail("the tables leave level-L vertex " + std::to_string(i - info.outputOffset) +
+                " (buffer element " + std::to_string(i) + ") unwritten");
+}
 
-    if (info.hasLimit) {
-        Arrays a = readArrays("the limit table");
-        if (a.numStencils != info.numOutputVertices)
-            in.fail("the limit table has " + std::to_string(a.numStencils) + " stencils for " +
-                    std::to_string(info.numOutputVertices) + " level-L vertices");
-        if (a.dstOffset != 0)
-            in.fail("the limit table's dstOffset must be 0");
-        int nw = (int)a.indices.size();
-        std::vector<REAL> w = in.reals<REAL>(nw, "limit weight");
-        std::vector<REAL> du = in.reals<REAL>(nw, "limit du weight");
-        std::vector<REAL> dv = in.reals<REAL>(nw, "limit dv weight");
-        if (build) {
-            file.limit.reset(new internal::OwnedLimitStencilTable<REAL>(
-                a.numSources, a.sizes, a.offsets, a.indices, w, du, dv, {}, {}, {}));
-            file.limitSrcOffset = a.srcOffset;
-        }
+template <typename REAL>
+void readLimit(Reader& in, StencilFileInfo const& info, BufferRecord const& buffer, bool build,
+               StencilFileReal<REAL>& file) {
+    std::string what = "the limit table";
+    TableRecord a = readTableRecord(in, info, what);
+    checkSourceDefined(in, a, buffer, what);
+    if (a.numStencils != info.numOutputVertices)
+        in.fail("the limit table has " + std::to_string(a.numStencils) + " stencils for " +
+                std::to_string(info.numOutputVertices) + " level-L vertices");
+    if (a.dstOffset != 0)
+        in.fail("the limit table's dstOffset is " + std::to_string(a.dstOffset) + ", must be 0");
+    readTableArrays(in, a, what);
+    std::vector<REAL> w = in.reals<REAL>(a.numWeights, "limit weight");
+    std::vector<REAL> du = in.reals<REAL>(a.numWeights, "limit du weight");
+    std::vector<REAL> dv = in.reals<REAL>(a.numWeights, "limit dv weight");
+    if (build) {
+        file.limit.reset(new internal::OwnedLimitStencilTable<REAL>(
+            a.numSources, a.sizes, a.offsets, a.indices, w, du, dv, {}, {}, {}));
+        file.limitSrcOffset = a.srcOffset;
     }
+}
 
+template <typename REAL>
+void readTopology(Reader& in, StencilFileInfo const& info, int numFaceVertices, bool build,
+                  StencilFileReal<REAL>& file) {
     std::vector<int> faceSizes = in.ints(info.numFaces, "face sizes");
     int64_t sum = 0;
     for (int f = 0; f < info.numFaces; ++f) {
@@ -381,9 +463,14 @@ StencilFileReal<REAL> parse(unsigned char const* data, size_t size, std::string 
             in.fail("face vertex " + std::to_string(v) + " outside the " +
                     std::to_string(info.numOutputVertices) + " level-L vertices");
     std::vector<uint8_t> pole = in.bytes(info.numFaces, "pole-triangle flags");
-    for (int f = 0; f < info.numFaces; ++f)
-        if (pole[f] > 1 || (pole[f] == 1 && faceSizes[f] != 3))
-            in.fail("invalid pole-triangle flag of face " + std::to_string(f));
+    for (int f = 0; f < info.numFaces; ++f) {
+        if (pole[f] > 1)
+            in.fail("invalid pole-triangle flag " + std::to_string(pole[f]) + " of face " +
+                    std::to_string(f) + " (0 or 1)");
+        if (pole[f] == 1 && faceSizes[f] != 3)
+            in.fail("face " + std::to_string(f) + " has " + std::to_string(faceSizes[f]) +
+                    " vertices but a pole-triangle flag of 1 (only triangles are)");
+    }
     if (in.remaining() != 0)
         in.fail(std::to_string(in.remaining()) + " unexpected bytes after the topology");
     if (build) {
@@ -391,6 +478,33 @@ StencilFileReal<REAL> parse(unsigned char const* data, size_t size, std::string 
         file.faceVertices = std::move(faceVertices);
         file.poleTriangle = std::move(pole);
     }
+}
+
+template <typename REAL>
+StencilFileReal<REAL> parse(unsigned char const* data, size_t size, std::string const& name,
+                            bool build) {
+    Reader in(data, size, name);
+    uint32_t crc = 0;
+    int numFaceVertices = 0;
+    StencilFileInfo info = parseHeader(in, data, size, &crc, &numFaceVertices);
+    checkCrc(in, data, size, info, crc);
+    if ((size_t)info.precision != sizeof(REAL))
+        in.fail(std::string("holds ") + (sizeof(REAL) == 4 ? "double" : "float") +
+                " weights; read it as " + (sizeof(REAL) == 4 ? "double" : "float"));
+
+    StencilFileReal<REAL> file;
+    file.layout = info.layout;
+    file.level = info.level;
+    file.numControlVertices = info.numControlVertices;
+    file.bufferSize = info.bufferSize;
+    file.outputOffset = info.outputOffset;
+    file.numOutputVertices = info.numOutputVertices;
+
+    BufferRecord buffer(info);
+    readStages(in, info, buffer, build, file);
+    if (info.hasLimit)
+        readLimit(in, info, buffer, build, file);
+    readTopology(in, info, numFaceVertices, build, file);
     return file;
 }
 
@@ -446,7 +560,7 @@ std::vector<unsigned char> serialize(StencilFileReal<REAL> const& file) {
     out.bytes(file.poleTriangle.data(), file.poleTriangle.size());
     std::vector<unsigned char>& bytes = out.data();
     out.patch64(16, bytes.size());
-    out.patch32(24, crc32(bytes.data() + kCrcStart, bytes.size() - kCrcStart));
+    out.patch32(kCrcField, fileCrc(bytes.data(), bytes.size(), kVersion));
     return std::move(bytes);
 }
 

@@ -78,7 +78,7 @@ using StencilFile = StencilFileReal<float>;
 
 /// \brief What the fixed header of a stencil file says (see ReadStencilFileInfo()).
 struct StencilFileInfo {
-    uint32_t version = 0;
+    uint32_t version = 0;  ///< 2 as written now; 1 for files of far_polar 0.1 (still read)
     StencilPrecision precision = StencilPrecision::Float;
     StencilFileLayout layout = StencilFileLayout::Composed;
     int level = 0;
@@ -118,20 +118,36 @@ void WriteStencils(std::string const& path, StencilFileReal<REAL> const& file);
 
 /// \brief Reads and checks only the fixed header of \p path.
 /// \note Throws far_polar::Error "PATH: problem" for a short file, a wrong
-///       magic, an unknown version or precision.
+///       magic, an unknown version (this reader reads 1 and 2) or precision,
+///       a file size field that disagrees with the file, an invalid layout,
+///       hasLimit or level, a reserved field that is not 0, a count above
+///       2^31-1, a buffer layout that does not add up. The CRC and the tables
+///       are not checked (ReadStencils() checks them).
 StencilFileInfo ReadStencilFileInfo(std::string const& path);
 
 /// \brief Reads a stencil file into real Far tables (Far::StencilTable for
 /// REAL = float, Far::StencilTableReal<double> for double). A round trip
 /// through WriteStencils() is bit-exact.
 ///
+/// Version-2 files (the writer's) carry a CRC of every byte but the CRC
+/// field; version-1 files (far_polar 0.1, CRC of bytes [28, end)) are read
+/// too, and checked as strictly.
+///
 /// \note Throws far_polar::Error "PATH: problem" when the file's precision is
-///       not REAL's, and for any malformed file: wrong magic, version or
-///       precision, a size field that disagrees with the file's length, a CRC
-///       mismatch, counts or offsets that do not add up, indices outside a
-///       table's source span, a stage reading elements no earlier stage
-///       wrote, non-finite weights, bad topology. Nothing is read past the
-///       end of the file.
+///       not REAL's, and for any malformed file, with one message per problem
+///       (docs/stencil-format.md, "Checks a reader must make"): wrong magic,
+///       version or precision, a size field that disagrees with the file's
+///       length, a CRC mismatch, an invalid layout, hasLimit or level (above
+///       PolarRefiner::kMaxLevel), a reserved field set, counts or offsets
+///       that do not add up, indices outside a table's source span; a table
+///       that reads buffer elements no earlier table wrote (e.g. moments
+///       without the Fourier table), that writes onto the control points, onto
+///       its own source span or onto what an earlier table wrote; level-L
+///       vertices left unwritten; a limit table of the wrong size or with
+///       dstOffset not 0; non-finite weights; bad topology (face sizes below 3,
+///       vertices out of range, a pole-triangle flag other than 0 and 1, or 1
+///       on a face that is not a triangle). Nothing is read past the end of
+///       the file.
 template <typename REAL>
 StencilFileReal<REAL> ReadStencils(std::string const& path);
 
