@@ -14,6 +14,9 @@
 
 #include <dirent.h>
 #include <unistd.h>
+#include <algorithm>
+#include <array>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -203,6 +206,106 @@ TEST(StencilIO, LimitStencilsMatchLimitRows) {
         EXPECT_LT(MaxAbsDiff(flat(pos), lim.position), 1e-11) << "layout " << (int)layout;
         EXPECT_LT(MaxAbsDiff(flat(pu), refDu), 1e-9) << "layout " << (int)layout;
         EXPECT_LT(MaxAbsDiff(flat(pv), refDv), 1e-9) << "layout " << (int)layout;
+    }
+}
+
+// Limit position, du, dv of every level-L vertex from a file read back: the
+// chain evaluated in REAL, then the limit table.
+template <typename REAL>
+struct FileLimits {
+    std::vector<double> position, du, dv;
+};
+template <typename REAL>
+FileLimits<REAL> EvaluateFileLimits(StencilFileReal<REAL> const& f,
+                                    std::vector<double> const& control) {
+    struct P {
+        REAL v[3];
+        void Clear() { v[0] = v[1] = v[2] = 0; }
+        void AddWithWeight(P const& s, REAL w) {
+            for (int i = 0; i < 3; ++i)
+                v[i] += w * s.v[i];
+        }
+    };
+    std::vector<REAL> buf =
+        EvaluateStencilFile(f, std::vector<REAL>(control.begin(), control.end()));
+    int n = f.limit->GetNumStencils();
+    std::vector<P> pos(n), pu(n), pv(n);
+    P const* src = reinterpret_cast<P const*>(buf.data()) + f.limitSrcOffset;
+    P* dst = pos.data();
+    f.limit->UpdateValues(src, dst);
+    P* dstU = pu.data();
+    P* dstV = pv.data();
+    f.limit->UpdateDerivs(src, dstU, dstV);
+    auto flat = [](std::vector<P> const& v) {
+        std::vector<double> out;
+        for (P const& p : v)
+            out.insert(out.end(), {(double)p.v[0], (double)p.v[1], (double)p.v[2]});
+        return out;
+    };
+    return {flat(pos), flat(pu), flat(pv)};
+}
+
+// normalize(du x dv) of vertex v, or zero when the cross product vanishes.
+std::array<double, 3> UnitNormal(std::vector<double> const& du, std::vector<double> const& dv,
+                                 int v) {
+    double const* a = &du[3 * v];
+    double const* b = &dv[3 * v];
+    std::array<double, 3> n = {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2],
+                               a[0] * b[1] - a[1] * b[0]};
+    double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    for (double& x : n)
+        x = len > 0 ? x / len : 0.0;
+    return n;
+}
+
+// The accuracy docs/stencil-format.md states: limit normals of float and
+// double files at level 3 of the bishop, against the limit normals computed
+// in double in this process (EvaluateLimits of CreateLimitRows).
+TEST(StencilIO, LimitNormalsOfFloatAndDoubleFiles) {
+    ControlMesh mesh = LoadShape("catmark_bishop.obj");
+    int const L = 3;
+    PolarRefiner r(mesh);
+    r.RefineUniform(L);
+    LimitRows rows = CreateLimitRows(r, L);
+    VertexLimits ref = EvaluateLimits(rows, RefineExtended(r, mesh.positions, L));
+    int nv = r.GetLevel(L).numVertices;
+    char const* kindName[3] = {"pole", "bi-3", "Catmull-Clark mask"};
+    for (StencilFileLayout layout : kLayouts) {
+        StencilExportOptions o;
+        o.layout = layout;
+        o.limit = true;
+        std::string path = TempPath("normals.fps");
+        WriteStencils(path, CreateStencilFile<float>(r, L, o));
+        FileLimits<float> f = EvaluateFileLimits(ReadStencils<float>(path), mesh.positions);
+        WriteStencils(path, CreateStencilFile<double>(r, L, o));
+        FileLimits<double> d = EvaluateFileLimits(ReadStencils<double>(path), mesh.positions);
+        std::remove(path.c_str());
+        double worst[2] = {0, 0}, worstByKind[3] = {0, 0, 0};
+        int defined = 0;
+        for (int v = 0; v < nv; ++v) {
+            double const* n0 = &ref.normal[3 * v];
+            if (n0[0] == 0 && n0[1] == 0 && n0[2] == 0)
+                continue;  // undefined (zero cross product)
+            ++defined;
+            std::array<double, 3> nf = UnitNormal(f.du, f.dv, v), nd = UnitNormal(d.du, d.dv, v);
+            double ef = std::hypot(nf[0] - n0[0], nf[1] - n0[1], nf[2] - n0[2]);
+            double ed = std::hypot(nd[0] - n0[0], nd[1] - n0[1], nd[2] - n0[2]);
+            worst[0] = std::max(worst[0], ef);
+            worst[1] = std::max(worst[1], ed);
+            int k = (int)rows.kind[v];
+            worstByKind[k] = std::max(worstByKind[k], ef);
+        }
+        std::printf(
+            "layout %d: |n - n_double| max float %.2e (pole %.2e, %s %.2e, %s %.2e), "
+            "double %.2e; positions float %.2e, double %.2e; %d of %d normals defined\n",
+            (int)layout, worst[0], worstByKind[0], kindName[1], worstByKind[1], kindName[2],
+            worstByKind[2], worst[1], MaxAbsDiff(f.position, ref.position),
+            MaxAbsDiff(d.position, ref.position), defined, nv);
+        EXPECT_GT(defined, nv * 99 / 100);
+        EXPECT_LT(worst[1], 1e-9) << "layout " << (int)layout;
+        EXPECT_LT(worst[0], 1e-2) << "layout " << (int)layout;
+        EXPECT_LT(MaxAbsDiff(d.position, ref.position), 1e-12);
+        EXPECT_LT(MaxAbsDiff(f.position, ref.position), 1e-5);
     }
 }
 
