@@ -19,6 +19,13 @@ endforeach()
 # GCC 12's false -Wmaybe-uninitialized inside OpenMesh's property containers
 # (OpenMesh/Core/Utils/Property.hh), as for far_polar/src/objIO.cpp.
 set_source_files_properties(polar_bench.cpp PROPERTIES COMPILE_OPTIONS "-Wno-maybe-uninitialized")
+# Osd::OmpEvaluator lives in libosdCPU (built with OpenMP); linking OpenMP
+# ourselves only lets the EvaluateOmp cases report omp_get_max_threads().
+find_package(OpenMP COMPONENTS CXX)
+if(OpenMP_CXX_FOUND)
+    target_link_libraries(polar_bench PRIVATE OpenMP::OpenMP_CXX)
+    target_compile_definitions(polar_bench PRIVATE FAR_POLAR_BENCH_OPENMP=1)
+endif()
 target_compile_definitions(polar_bench PRIVATE
     FAR_POLAR_SHAPES_DIR="${PROJECT_SOURCE_DIR}/../shared/data/opensubdiv-shapes")
 

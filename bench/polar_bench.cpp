@@ -17,8 +17,13 @@
 //   Evaluate/catmark/per-level/<mesh>/<L>  far_polar's stage with Scheme::Catmark
 //   Evaluate/catmark/composed/<mesh>/<L>   (Far's rules, far_polar's tables)
 //   Evaluate/catmark/far/<mesh>/<L>        Far's own table
+//   EvaluateOmp<T>/c2ps/per-level/<mesh>/<L>   the same tables with
+//   EvaluateOmp<T>/c2ps/composed/<mesh>/<L>    Osd::OmpEvaluator::EvalStencils
+//   EvaluateOmp<T>/catmark/far/<mesh>/<L>      on T threads (--omp-threads)
 // Every Evaluate case moves the control points each iteration (UpdateData of
-// the control buffer) and runs Osd::CpuEvaluator::EvalStencils in float.
+// the control buffer) and runs Osd::CpuEvaluator::EvalStencils in float (the
+// EvaluateOmp cases Osd::OmpEvaluator, timed by the wall clock: their
+// ns_per_vertex is real time, since CPU time would count one thread only).
 //
 // Counters: ns_per_vertex (time / level-L vertices), vertices, weights_per_vertex
 // (stencil weights of the tables used / level-L vertices), table_bytes,
@@ -43,6 +48,11 @@
 #include <opensubdiv/far/topologyRefinerFactory.h>
 #include <opensubdiv/osd/cpuEvaluator.h>
 #include <opensubdiv/osd/cpuVertexBuffer.h>
+#include <opensubdiv/osd/ompEvaluator.h>
+
+#ifdef FAR_POLAR_BENCH_OPENMP
+#include <omp.h>
+#endif
 
 #include <sys/resource.h>
 #include <time.h>
@@ -82,6 +92,7 @@ struct Config {
     bool builtin = true;                 // --no-builtin: only the --mesh files
     bool smoke = false;                  // --smoke: level 1, every case kind once
     double farMaxWeights = 2.0e8;        // --far-max-weights: skip larger Far tables
+    std::vector<int> ompThreads{1, 2};   // --omp-threads 1,2: EvaluateOmp<T> cases
 };
 Config g_config;
 
@@ -369,7 +380,43 @@ void BuildOpenMesh(benchmark::State& state, Mesh* m, int level) {
 
 // ---------------------------------------------------------------- evaluate cases
 
-void EvaluatePolar(benchmark::State& state, Mesh* m, int level, bool c2ps, bool composed) {
+// Osd::CpuEvaluator, or Osd::OmpEvaluator on a given number of threads: the
+// evaluator of an Evaluate case and, for OpenMP, its wall-clock timing.
+struct CpuEval {
+    using Evaluator = Osd::CpuEvaluator;
+    void begin(benchmark::State&) {}
+    void end(benchmark::State&, double) {}
+};
+struct OmpEval {
+    using Evaluator = Osd::OmpEvaluator;
+    int threads = 1;
+    double startNs = 0;
+    static double wallNs() {
+        timespec ts{};
+        clock_gettime(CLOCK_MONOTONIC, &ts);
+        return 1e9 * (double)ts.tv_sec + (double)ts.tv_nsec;
+    }
+    void begin(benchmark::State& state) {
+        Osd::OmpEvaluator::SetNumThreads(threads);  // omp_set_num_threads
+#ifdef FAR_POLAR_BENCH_OPENMP
+        state.counters["omp_threads"] = omp_get_max_threads();
+#endif
+        state.counters["threads"] = threads;
+        startNs = wallNs();
+    }
+    // Replaces the CPU-time rate by the wall clock of the whole loop (the
+    // worker threads' CPU time is not the benchmark thread's).
+    void end(benchmark::State& state, double vertices) {
+        double ns = wallNs() - startNs;
+        if (state.iterations() > 0 && vertices > 0)
+            state.counters["ns_per_vertex"] = ns / (double)state.iterations() / vertices;
+    }
+};
+
+template <typename EVAL = CpuEval>
+void EvaluatePolar(benchmark::State& state, Mesh* m, int level, bool c2ps, bool composed,
+                   EVAL eval = {}) {
+    using E = typename EVAL::Evaluator;
     if (!c2ps && composed && farWeightEstimate(m->control, level) > g_config.farMaxWeights) {
         // Catmull-Clark composed over the control points: Far's O(n^2) rows.
         state.SkipWithError("composed Catmull-Clark table would exceed --far-max-weights");
@@ -390,14 +437,13 @@ void EvaluatePolar(benchmark::State& state, Mesh* m, int level, bool c2ps, bool 
         std::unique_ptr<Osd::CpuVertexBuffer> src(Osd::CpuVertexBuffer::Create(3, V0 + P5));
         std::unique_ptr<Osd::CpuVertexBuffer> dst(Osd::CpuVertexBuffer::Create(3, VL));
         long i = 0;
+        eval.begin(state);
         for (auto _ : state) {
             moveControl(*m, control, i++);
             src->UpdateData(control.data(), 0, V0);
             if (hasFourier)
-                Osd::CpuEvaluator::EvalStencils(src.get(), desc(0), src.get(), desc(V0),
-                                                t.fourier.get());
-            Osd::CpuEvaluator::EvalStencils(src.get(), desc(0), dst.get(), desc(0),
-                                            t.composed.get());
+                E::EvalStencils(src.get(), desc(0), src.get(), desc(V0), t.fourier.get());
+            E::EvalStencils(src.get(), desc(0), dst.get(), desc(0), t.composed.get());
             benchmark::DoNotOptimize(dst->BindCpuBuffer());
             benchmark::ClobberMemory();
         }
@@ -406,15 +452,15 @@ void EvaluatePolar(benchmark::State& state, Mesh* m, int level, bool c2ps, bool 
     } else {
         std::unique_ptr<Osd::CpuVertexBuffer> buf(Osd::CpuVertexBuffer::Create(3, L.totalSize));
         long i = 0;
+        eval.begin(state);
         for (auto _ : state) {
             moveControl(*m, control, i++);
             buf->UpdateData(control.data(), 0, V0);
             if (hasFourier)
-                Osd::CpuEvaluator::EvalStencils(buf.get(), desc(0), buf.get(), desc(V0),
-                                                t.fourier.get());
+                E::EvalStencils(buf.get(), desc(0), buf.get(), desc(V0), t.fourier.get());
             for (int k = 0; k < level; ++k)
-                Osd::CpuEvaluator::EvalStencils(buf.get(), desc(L.levelOffset[k]), buf.get(),
-                                                desc(L.levelOffset[k + 1]), t.levels[k].get());
+                E::EvalStencils(buf.get(), desc(L.levelOffset[k]), buf.get(),
+                                desc(L.levelOffset[k + 1]), t.levels[k].get());
             benchmark::DoNotOptimize(buf->BindCpuBuffer());
             benchmark::ClobberMemory();
         }
@@ -422,9 +468,12 @@ void EvaluatePolar(benchmark::State& state, Mesh* m, int level, bool c2ps, bool 
         for (auto const& lt : t.levels) bytes += (double)tableBytes(lt.get());
     }
     setCounters(state, VL, weights, bytes);
+    eval.end(state, VL);
 }
 
-void EvaluateFar(benchmark::State& state, Mesh* m, int level) {
+template <typename EVAL = CpuEval>
+void EvaluateFar(benchmark::State& state, Mesh* m, int level, EVAL eval = {}) {
+    using E = typename EVAL::Evaluator;
     if (farWeightEstimate(m->control, level) > g_config.farMaxWeights) {
         state.SkipWithError("Far's table would exceed --far-max-weights (O(n^2) pole stencils)");
         return;
@@ -436,14 +485,16 @@ void EvaluateFar(benchmark::State& state, Mesh* m, int level) {
     std::unique_ptr<Osd::CpuVertexBuffer> dst(Osd::CpuVertexBuffer::Create(3, VL));
     std::vector<float> control;
     long i = 0;
+    eval.begin(state);
     for (auto _ : state) {
         moveControl(*m, control, i++);
         src->UpdateData(control.data(), 0, V0);
-        Osd::CpuEvaluator::EvalStencils(src.get(), desc(0), dst.get(), desc(0), t.table.get());
+        E::EvalStencils(src.get(), desc(0), dst.get(), desc(0), t.table.get());
         benchmark::DoNotOptimize(dst->BindCpuBuffer());
         benchmark::ClobberMemory();
     }
     setCounters(state, VL, (double)tableWeights(t.table.get()), (double)tableBytes(t.table.get()));
+    eval.end(state, VL);
 }
 
 // ---------------------------------------------------------------- registration
@@ -513,6 +564,18 @@ void registerAll() {
             reg("Evaluate/catmark/composed" + tail,
                 [=](benchmark::State& s) { EvaluatePolar(s, m, L, false, true); });
             reg("Evaluate/catmark/far" + tail, [=](benchmark::State& s) { EvaluateFar(s, m, L); });
+            for (int T : g_config.ompThreads) {
+                std::string omp = "EvaluateOmp" + std::to_string(T);
+                OmpEval e;
+                e.threads = T;
+                auto wall = [&](std::string const& name, auto fn) { reg(name, fn)->UseRealTime(); };
+                wall(omp + "/c2ps/per-level" + tail,
+                     [=](benchmark::State& s) { EvaluatePolar(s, m, L, true, false, e); });
+                wall(omp + "/c2ps/composed" + tail,
+                     [=](benchmark::State& s) { EvaluatePolar(s, m, L, true, true, e); });
+                wall(omp + "/catmark/far" + tail,
+                     [=](benchmark::State& s) { EvaluateFar(s, m, L, e); });
+            }
         }
     }
 }
@@ -521,18 +584,21 @@ void usage() {
     std::printf(
         "polar_bench [benchmark flags] [--mesh PATH.obj]... [--max-level N] [--min-level N]\n"
         "            [--globe-faces N] [--shapes DIR] [--no-builtin] [--smoke]\n"
-        "            [--far-max-weights W]\n"
+        "            [--far-max-weights W] [--omp-threads T,T...]\n"
         "  --mesh PATH.obj    add a mesh to every case (repeatable; named by its file stem)\n"
         "  --max-level N      highest level (default 4; globes stop where the polar\n"
         "                     valence would pass Far's limit of 65535)\n"
         "  --min-level N      lowest level (default 1)\n"
         "  --globe-faces N    control faces of each generated globe (default 8192)\n"
         "  --shapes DIR       where catmark_bishop.obj and catmark_car.obj are\n"
-        "                     (default " FAR_POLAR_SHAPES_DIR ")\n"
+        "                     (default " FAR_POLAR_SHAPES_DIR
+        ")\n"
         "  --no-builtin       only the --mesh files\n"
         "  --smoke            level 1 only, small globes: one quick run of every case kind\n"
         "  --far-max-weights  skip Far cases whose table is estimated above W weights\n"
-        "                     (default 2e8; Far's pole stencils grow as n^2 4^L)\n");
+        "                     (default 2e8; Far's pole stencils grow as n^2 4^L)\n"
+        "  --omp-threads T,..  thread counts of the EvaluateOmp<T> cases (default 1,2;\n"
+        "                     an empty list leaves them out)\n");
 }
 
 // Removes our flags from argv (benchmark::Initialize sees the rest).
@@ -553,7 +619,24 @@ bool parseArgs(int* argc, char** argv) {
         else if ((v = value("--globe-faces"))) g_config.globeFaces = std::atoi(v);
         else if ((v = value("--shapes"))) g_config.shapesDir = v;
         else if ((v = value("--far-max-weights"))) g_config.farMaxWeights = std::atof(v);
-        else if (a == "--no-builtin") g_config.builtin = false;
+        else if ((v = value("--omp-threads"))) {
+            g_config.ompThreads.clear();
+            for (char const* p = v; *p;) {
+                char* end = nullptr;
+                long t = std::strtol(p, &end, 10);
+                if (end == p || t < 1 || t > 1024) {
+                    std::fprintf(stderr, "polar_bench: bad --omp-threads %s\n", v);
+                    std::exit(2);
+                }
+                g_config.ompThreads.push_back((int)t);
+                p = *end == ',' ? end + 1 : end;
+                if (*end && *end != ',') {
+                    std::fprintf(stderr, "polar_bench: bad --omp-threads %s\n", v);
+                    std::exit(2);
+                }
+            }
+        } else if (a == "--no-builtin")
+            g_config.builtin = false;
         else if (a == "--smoke") g_config.smoke = true;
         else if (a == "--help" || a == "-h") {
             usage();

@@ -10,7 +10,9 @@ repeated run of the build cases over a single run of everything).
 Reads Google Benchmark's JSON (plain runs, or the median of repetitions when
 --benchmark_repetitions is used). Case names (see bench/polar_bench.cpp):
     Build/<scheme>/<mesh>/<L>, BuildComposed/c2ps/<mesh>/<L>,
-    Evaluate/<scheme>/<table>/<mesh>/<L>
+    Evaluate/<scheme>/<table>/<mesh>/<L>,
+    EvaluateOmp<T>/<scheme>/<table>/<mesh>/<L>  (Osd::OmpEvaluator on T threads,
+        wall clock; Google Benchmark appends /real_time, which is dropped here)
 Every ratio is ns_per_vertex of the case / ns_per_vertex of Far's case on the
 same mesh and level (below 1: far_polar is faster).
 """
@@ -30,6 +32,8 @@ def load(path):
     has_median = any(b.get("aggregate_name") == "median" for b in data["benchmarks"])
     for b in data["benchmarks"]:
         name = b.get("run_name", b["name"])
+        if name.endswith("/real_time"):
+            name = name[: -len("/real_time")]
         if b.get("error_occurred"):
             errors[name] = b.get("error_message", "error")
             continue
@@ -86,9 +90,11 @@ def main():
             runs.pop(name, None)
         runs.update(more)
         errors.update(more_errors)
-    meshes, levels = [], {}
+    meshes, levels, omp_threads = [], {}, set()
     for name in list(runs) + list(errors):
         kind, mesh, level = key(name)
+        if kind[0].startswith("EvaluateOmp"):
+            omp_threads.add(int(kind[0][len("EvaluateOmp"):]))
         if mesh not in meshes:
             meshes.append(mesh)
         levels.setdefault(mesh, set()).add(level)
@@ -158,6 +164,39 @@ def main():
     w("¹ skipped: Catmull-Clark tables composed over the control points hold O(n²·4^L) weights around a "
       "vertex of valence n (estimated above `--far-max-weights`, default 2·10⁸ weights ≈ 1.6 GB).\n")
 
+    # ---------------------------------------------------------------- OpenMP
+    omp_r = {}
+    if omp_threads:
+        ts = sorted(omp_threads)
+        base = ts[0]
+        w("### Evaluate: `Osd::OmpEvaluator::EvalStencils`, control points moving (ns per level-L vertex, "
+          "wall clock)\n")
+        w(f"Ratios to Far's table on the same thread count; scaling: time on T threads / time on {base}.\n")
+        w(f"| mesh | L | vertices | threads | Far table | c2ps per-level | ratio | c2ps composed | ratio "
+          f"| scaling Far / c2ps per-level / c2ps composed |")
+        w("|---|---|--:|--:|--:|--:|--:|--:|--:|--:|")
+        for mesh in meshes:
+            for L in sorted(levels[mesh]):
+                for T in ts:
+                    kf, kp, kc = ((f"EvaluateOmp{T}",) + k for k in (("catmark", "far"), ("c2ps", "per-level"),
+                                                                      ("c2ps", "composed")))
+                    f, pl, co = (get(k, mesh, L) for k in (kf, kp, kc))
+                    if f is None and pl is None and co is None and not err(kf, mesh, L):
+                        continue
+                    rp, rc = ratio(pl, f), ratio(co, f)
+                    for r, which in ((rp, "per-level"), (rc, "composed")):
+                        if r:
+                            omp_r.setdefault((T, which), []).append((r, mesh, L))
+                    scal = []
+                    for k in (kf, kp, kc):
+                        b1 = get((f"EvaluateOmp{base}",) + k[1:], mesh, L)
+                        scal.append(fmt(ratio(get(k, mesh, L), b1), 2) if T != base else "1")
+                    fcell = fmt(f, 1) if f is not None else ("skipped¹" if err(kf, mesh, L) else "–")
+                    verts = get(kp, mesh, L, "vertices")
+                    w(f"| {mesh} | {L} | {fmt(verts)} | {T} | {fcell} | {fmt(pl, 1)} | {rcell(rp, TARGET_EVAL)} "
+                      f"| {fmt(co, 1)} | {rcell(rc, TARGET_EVAL)} | {' / '.join(scal)} |")
+        w("")
+
     # ---------------------------------------------------------------- valence
     globes = sorted([m for m in meshes if m.startswith("globe")], key=lambda m: int(m[5:]))
     val_r = []
@@ -195,6 +234,9 @@ def main():
     w(f"- Evaluate c2ps composed / Far: {summary(eval_r[evals[1]], TARGET_EVAL)}")
     w(f"- Build c2ps (per-level tables) / Far: {summary(build_r, TARGET_BUILD)}")
     w(f"- Build c2ps + composed table / Far: {summary(buildc_r, TARGET_BUILD)}")
+    for (T, which), rs in sorted(omp_r.items()):
+        w(f"- Evaluate c2ps {which} / Far, `Osd::OmpEvaluator` on {T} thread{'s' if T > 1 else ''}: "
+          f"{summary(rs, TARGET_EVAL)}")
     if val_r:
         worst = max(val_r)
         w(f"- valence {globes[-1][5:]} / valence {globes[0][5:]}, per vertex, c2ps cases: "
