@@ -122,6 +122,8 @@ def main():
     for mesh in meshes:
         for L in sorted(levels[mesh]):
             f, c, cc, om = (get(k, mesh, L) for k in (far_b, c2_b, c2c_b, om_b))
+            if all(x is None and not err(k, mesh, L) for x, k in zip((f, c, cc, om), (far_b, c2_b, c2c_b, om_b))):
+                continue  # no build case of this mesh and level in the run
             rc, rcc, rom = ratio(c, f), ratio(cc, f), ratio(om, f)
             if rc:
                 build_r.append((rc, mesh, L))
@@ -148,6 +150,8 @@ def main():
     for mesh in meshes:
         for L in sorted(levels[mesh]):
             f = get(far_e, mesh, L)
+            if all(get(k, mesh, L) is None and not err(k, mesh, L) for k in (far_e,) + tuple(evals)):
+                continue  # no CpuEvaluator case of this mesh and level in the run
             cells = []
             for k in evals:
                 v = get(k, mesh, L)
