@@ -8,12 +8,16 @@
 #include "far_polar/polarLimit.h"
 #include "far_polar/polarRefiner.h"
 #include "far_polar/polarStencilTableFactory.h"
+#include "stencilFileBytes.h"
 #include "testUtils.h"
 
 #include <gtest/gtest.h>
 
 #include <dirent.h>
 #include <unistd.h>
+#include <algorithm>
+#include <array>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -24,47 +28,17 @@ namespace far_polar {
 namespace {
 
 using test::FlatCap;
+using test::Get32;
 using test::LoadShape;
 using test::MaxAbsDiff;
 using test::PolarCap;
+using test::Put32;
+using test::Reseal;
+using test::Slurp;
+using test::Spit;
 
 std::string TempPath(std::string const& name) {
     return ::testing::TempDir() + "/stencilIO_" + std::to_string(getpid()) + "_" + name;
-}
-
-std::vector<unsigned char> Slurp(std::string const& path) {
-    std::ifstream f(path, std::ios::binary);
-    return std::vector<unsigned char>(std::istreambuf_iterator<char>(f),
-                                      std::istreambuf_iterator<char>());
-}
-
-void Spit(std::string const& path, std::vector<unsigned char> const& bytes) {
-    std::ofstream f(path, std::ios::binary | std::ios::trunc);
-    f.write(reinterpret_cast<char const*>(bytes.data()), (std::streamsize)bytes.size());
-}
-
-// Independent bitwise CRC-32 (IEEE), to re-seal files the tests tamper with.
-uint32_t Crc(unsigned char const* p, size_t n) {
-    uint32_t c = 0xFFFFFFFFu;
-    for (size_t i = 0; i < n; ++i) {
-        c ^= p[i];
-        for (int k = 0; k < 8; ++k)
-            c = (c >> 1) ^ (0xEDB88320u & (0u - (c & 1)));
-    }
-    return ~c;
-}
-void Put32(std::vector<unsigned char>& b, size_t at, uint32_t v) {
-    for (int i = 0; i < 4; ++i)
-        b[at + i] = (unsigned char)(v >> (8 * i));
-}
-uint32_t Get32(std::vector<unsigned char> const& b, size_t at) {
-    uint32_t v = 0;
-    for (int i = 0; i < 4; ++i)
-        v |= uint32_t(b[at + i]) << (8 * i);
-    return v;
-}
-void Reseal(std::vector<unsigned char>& b) {
-    Put32(b, 24, Crc(b.data() + 28, b.size() - 28));
 }
 
 ControlMesh WavyCap(int n) {
@@ -236,6 +210,106 @@ TEST(StencilIO, LimitStencilsMatchLimitRows) {
     }
 }
 
+// Limit position, du, dv of every level-L vertex from a file read back: the
+// chain evaluated in REAL, then the limit table.
+template <typename REAL>
+struct FileLimits {
+    std::vector<double> position, du, dv;
+};
+template <typename REAL>
+FileLimits<REAL> EvaluateFileLimits(StencilFileReal<REAL> const& f,
+                                    std::vector<double> const& control) {
+    struct P {
+        REAL v[3];
+        void Clear() { v[0] = v[1] = v[2] = 0; }
+        void AddWithWeight(P const& s, REAL w) {
+            for (int i = 0; i < 3; ++i)
+                v[i] += w * s.v[i];
+        }
+    };
+    std::vector<REAL> buf =
+        EvaluateStencilFile(f, std::vector<REAL>(control.begin(), control.end()));
+    int n = f.limit->GetNumStencils();
+    std::vector<P> pos(n), pu(n), pv(n);
+    P const* src = reinterpret_cast<P const*>(buf.data()) + f.limitSrcOffset;
+    P* dst = pos.data();
+    f.limit->UpdateValues(src, dst);
+    P* dstU = pu.data();
+    P* dstV = pv.data();
+    f.limit->UpdateDerivs(src, dstU, dstV);
+    auto flat = [](std::vector<P> const& v) {
+        std::vector<double> out;
+        for (P const& p : v)
+            out.insert(out.end(), {(double)p.v[0], (double)p.v[1], (double)p.v[2]});
+        return out;
+    };
+    return {flat(pos), flat(pu), flat(pv)};
+}
+
+// normalize(du x dv) of vertex v, or zero when the cross product vanishes.
+std::array<double, 3> UnitNormal(std::vector<double> const& du, std::vector<double> const& dv,
+                                 int v) {
+    double const* a = &du[3 * v];
+    double const* b = &dv[3 * v];
+    std::array<double, 3> n = {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2],
+                               a[0] * b[1] - a[1] * b[0]};
+    double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    for (double& x : n)
+        x = len > 0 ? x / len : 0.0;
+    return n;
+}
+
+// The accuracy docs/stencil-format.md states: limit normals of float and
+// double files at level 3 of the bishop, against the limit normals computed
+// in double in this process (EvaluateLimits of CreateLimitRows).
+TEST(StencilIO, LimitNormalsOfFloatAndDoubleFiles) {
+    ControlMesh mesh = LoadShape("catmark_bishop.obj");
+    int const L = 3;
+    PolarRefiner r(mesh);
+    r.RefineUniform(L);
+    LimitRows rows = CreateLimitRows(r, L);
+    VertexLimits ref = EvaluateLimits(rows, RefineExtended(r, mesh.positions, L));
+    int nv = r.GetLevel(L).numVertices;
+    char const* kindName[3] = {"pole", "bi-3", "Catmull-Clark mask"};
+    for (StencilFileLayout layout : kLayouts) {
+        StencilExportOptions o;
+        o.layout = layout;
+        o.limit = true;
+        std::string path = TempPath("normals.fps");
+        WriteStencils(path, CreateStencilFile<float>(r, L, o));
+        FileLimits<float> f = EvaluateFileLimits(ReadStencils<float>(path), mesh.positions);
+        WriteStencils(path, CreateStencilFile<double>(r, L, o));
+        FileLimits<double> d = EvaluateFileLimits(ReadStencils<double>(path), mesh.positions);
+        std::remove(path.c_str());
+        double worst[2] = {0, 0}, worstByKind[3] = {0, 0, 0};
+        int defined = 0;
+        for (int v = 0; v < nv; ++v) {
+            double const* n0 = &ref.normal[3 * v];
+            if (n0[0] == 0 && n0[1] == 0 && n0[2] == 0)
+                continue;  // undefined (zero cross product)
+            ++defined;
+            std::array<double, 3> nf = UnitNormal(f.du, f.dv, v), nd = UnitNormal(d.du, d.dv, v);
+            double ef = std::hypot(nf[0] - n0[0], nf[1] - n0[1], nf[2] - n0[2]);
+            double ed = std::hypot(nd[0] - n0[0], nd[1] - n0[1], nd[2] - n0[2]);
+            worst[0] = std::max(worst[0], ef);
+            worst[1] = std::max(worst[1], ed);
+            int k = (int)rows.kind[v];
+            worstByKind[k] = std::max(worstByKind[k], ef);
+        }
+        std::printf(
+            "layout %d: |n - n_double| max float %.2e (pole %.2e, %s %.2e, %s %.2e), "
+            "double %.2e; positions float %.2e, double %.2e; %d of %d normals defined\n",
+            (int)layout, worst[0], worstByKind[0], kindName[1], worstByKind[1], kindName[2],
+            worstByKind[2], worst[1], MaxAbsDiff(f.position, ref.position),
+            MaxAbsDiff(d.position, ref.position), defined, nv);
+        EXPECT_GT(defined, nv * 99 / 100);
+        EXPECT_LT(worst[1], 1e-9) << "layout " << (int)layout;
+        EXPECT_LT(worst[0], 1e-2) << "layout " << (int)layout;
+        EXPECT_LT(MaxAbsDiff(d.position, ref.position), 1e-12);
+        EXPECT_LT(MaxAbsDiff(f.position, ref.position), 1e-5);
+    }
+}
+
 TEST(StencilIO, PrecisionMismatchIsRefused) {
     PolarRefiner r(FlatCap(4, 3));
     r.RefineUniform(1);
@@ -314,7 +388,7 @@ TEST_F(StencilIOBadFile, HeaderFieldsAreChecked) {
     b[0] = 'X';
     ExpectRefused(b, "magic");
     b = good;
-    Put32(b, 8, 2);
+    Put32(b, 8, 3);  // the version after this reader's (2)
     ExpectRefused(b, "version");
     b = good;
     Put32(b, 12, 2);
@@ -382,6 +456,66 @@ TEST_F(StencilIOBadFile, BadTopologyIsRefused) {
     b[flags] = 2;
     Reseal(b);
     ExpectRefused(b, "pole-triangle");
+}
+
+// Files whose CRC is right but whose meaning is not (docs/stencil-format.md,
+// checks 3-8): each is refused with its own message.
+TEST_F(StencilIOBadFile, SealedFilesWithWrongMeaningAreRefusedOneErrorEach) {
+    ASSERT_EQ(Get32(good, test::kLayoutAt), 0u);     // composed:
+    ASSERT_EQ(Get32(good, test::kNumTablesAt), 2u);  // Fourier + composed table
+    ASSERT_EQ(Get32(good, test::kHasLimitAt), 1u);
+    std::vector<test::BadStencilFile> bad = test::SemanticCorruptions(good);
+    ASSERT_EQ(bad.size(), 13u);
+    for (test::BadStencilFile const& f : bad) {
+        SCOPED_TRACE(f.name);
+        ExpectRefused(f.bytes, f.expected);
+    }
+}
+
+// Version 2's CRC covers the precision field (version 1's started after it).
+TEST_F(StencilIOBadFile, CrcCoversThePrecisionField) {
+    std::vector<unsigned char> b = good;
+    Put32(b, test::kPrecisionAt, 8);  // not resealed
+    ExpectRefused(b, "CRC");
+    b = good;
+    test::ResealVersion1(b);  // sealed as version 1, but says version 2
+    EXPECT_NE(Get32(b, 24), Get32(good, 24));
+    ExpectRefused(b, "CRC");
+}
+
+// The writer seals every byte but the CRC field, as the document says.
+TEST_F(StencilIOBadFile, WriterSealsVersion2) {
+    EXPECT_EQ(Get32(good, test::kVersionAt), 2u);
+    EXPECT_EQ(ReadStencilFileInfo(path).version, 2u);
+    std::vector<unsigned char> b = good;
+    Put32(b, 24, 0);
+    Reseal(b);
+    EXPECT_EQ(b, good);
+}
+
+// Version 1 files (far_polar 0.1: the same layout, CRC over [28, end)) are
+// read, explicitly, into the same tables.
+TEST_F(StencilIOBadFile, Version1FilesAreRead) {
+    StencilFile current = ReadStencils<float>(path);
+    std::vector<unsigned char> b = good;
+    Put32(b, test::kVersionAt, 1);
+    test::ResealVersion1(b);
+    Spit(path, b);
+    EXPECT_EQ(ReadStencilFileInfo(path).version, 1u);
+    StencilFile old = ReadStencils<float>(path);
+    ASSERT_EQ(old.stages.size(), current.stages.size());
+    for (size_t s = 0; s < old.stages.size(); ++s)
+        ExpectSameTable(*old.stages[s].table, *current.stages[s].table);
+    ASSERT_TRUE(old.limit);
+    ExpectSameTable(*old.limit, *current.limit);
+    EXPECT_EQ(old.faceVertices, current.faceVertices);
+    // ...and checked as strictly: a version-1 file with a wrong meaning is refused.
+    for (test::BadStencilFile const& f : test::SemanticCorruptions(b)) {
+        SCOPED_TRACE(f.name);
+        std::vector<unsigned char> v1 = f.bytes;
+        test::ResealVersion1(v1);
+        ExpectRefused(v1, f.expected);
+    }
 }
 
 TEST(StencilIO, WritesAreAtomic) {
