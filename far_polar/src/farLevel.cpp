@@ -3,8 +3,36 @@
 //
 #include "farLevel.h"
 
+#include <opensubdiv/far/error.h>
+
+#include <string>
+
 namespace far_polar {
 namespace internal {
+
+namespace {
+
+// Far reports why it rejects a topology through its error callback (printed
+// on stderr by default); while a refiner is built the message is kept here
+// and becomes the far_polar::Error.
+thread_local std::string* g_farMessage = nullptr;
+
+void keepFarMessage(Far::ErrorType, char const* message) {
+    if (g_farMessage && g_farMessage->empty() && message)
+        *g_farMessage = message;
+}
+
+// Far's own message, shortened to its reason: "Failure in
+// TopologyRefinerFactory<>::Create() -- REASON".
+std::string farReason(std::string const& message) {
+    size_t dash = message.find(" -- ");
+    std::string reason = dash == std::string::npos ? message : message.substr(dash + 4);
+    while (!reason.empty() && (reason.back() == '\n' || reason.back() == '.'))
+        reason.pop_back();
+    return reason.substr(0, 300);
+}
+
+}  // namespace
 
 std::unique_ptr<Far::TopologyRefiner> CreateFarRefiner(PolarLevel const& level,
                                                        Sdc::Options const& sdc,
@@ -20,13 +48,46 @@ std::unique_ptr<Far::TopologyRefiner> CreateFarRefiner(PolarLevel const& level,
     desc.numCorners = (int)level.cornerSharpness.size();
     desc.cornerVertexIndices = level.cornerVertices.data();
     desc.cornerWeights = level.cornerSharpness.data();
+    std::vector<int> holes;
+    for (size_t f = 0; f < level.faceHole.size(); ++f)
+        if (level.faceHole[f])
+            holes.push_back((int)f);
+    desc.numHoles = (int)holes.size();
+    desc.holeIndices = holes.data();
     using Factory = Far::TopologyRefinerFactory<Far::TopologyDescriptor>;
     Factory::Options options(Sdc::SCHEME_CATMARK, sdc);
     options.validateFullTopology = false;
+    std::string message;
+    g_farMessage = &message;
+    Far::SetErrorCallback(keepFarMessage);
     std::unique_ptr<Far::TopologyRefiner> refiner(Factory::Create(desc, options));
-    if (!refiner) throw Error(name, 0, "OpenSubdiv Far rejected the mesh topology");
+    Far::SetErrorCallback(nullptr);
+    g_farMessage = nullptr;
+    if (!refiner)
+        throw Error(name, 0,
+                    "OpenSubdiv Far rejected the mesh topology" +
+                        (message.empty() ? std::string() : ": " + farReason(message)));
     return refiner;
 }
 
 }  // namespace internal
+
+void GetVisibleFaces(PolarLevel const& level, std::vector<int>& faceSizes,
+                     std::vector<int>& faceVertices) {
+    faceSizes.clear();
+    faceVertices.clear();
+    faceSizes.reserve(level.faceSizes.size());
+    faceVertices.reserve(level.faceVertices.size());
+    size_t base = 0;
+    for (size_t f = 0; f < level.faceSizes.size(); ++f) {
+        int n = level.faceSizes[f];
+        if (f >= level.faceHole.size() || !level.faceHole[f]) {
+            faceSizes.push_back(n);
+            faceVertices.insert(faceVertices.end(), level.faceVertices.begin() + base,
+                                level.faceVertices.begin() + base + n);
+        }
+        base += (size_t)n;
+    }
+}
+
 }  // namespace far_polar

@@ -1,17 +1,15 @@
 //
 // far_polar -- Bi-3 C^2 polar subdivision on OpenSubdiv Far.
 //
-// OBJ input: each line is parsed here (so that every error names its line),
-// and the faces are assembled into an OpenMesh PolyMesh, whose add_face() is
-// the manifold check of record; the ControlMesh is read back from it.
+// OBJ input: each line is parsed and checked here (so that every error names
+// its line). Non-manifold topology is valid input (whatever OpenSubdiv Far
+// accepts): it is neither checked here nor assembled through OpenMesh, whose
+// add_face() refuses it.
 //
 #include "far_polar/objIO.h"
 
 #include "far_polar/error.h"
 #include "meshChecks.h"
-
-#include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
-#include <OpenMesh/Core/System/omstream.hh>
 
 #include <sys/stat.h>
 #include <unistd.h>
@@ -21,10 +19,12 @@
 #include <climits>
 #include <cmath>
 #include <cstdio>
+#include <cstdint>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <string>
+#include <unordered_set>
 #include <vector>
 
 namespace far_polar {
@@ -32,8 +32,6 @@ namespace far_polar {
 namespace {
 
 constexpr size_t kMaxLineLength = size_t(1) << 20;  // 1 MiB
-
-using PolyMesh = OpenMesh::PolyMesh_ArrayKernelT<>;
 
 void split(std::string const& line, std::vector<std::string>& out) {
     out.clear();
@@ -110,6 +108,7 @@ struct Tag {
     std::string name;
     std::vector<long long> ints;
     std::vector<double> floats;
+    std::vector<std::string> strings;
 };
 
 Tag parseTag(std::vector<std::string> const& tok, std::string const& path, int lineNo) {
@@ -158,18 +157,190 @@ Tag parseTag(std::vector<std::string> const& tok, std::string const& path, int l
                             "' (finite, within float range)");
         t.floats.push_back(v);
     }
+    for (size_t i = 0; i < ns; ++i)
+        t.strings.push_back(tok[3 + ni + nf + i]);
     return t;
 }
 
 struct ParsedObj {
     std::vector<double> positions;
     std::vector<int> faceSizes, faceVertices, faceLine;
+    std::vector<int> facesAt;  // faces per vertex, for OpenSubdiv's valence limit
     std::vector<int> creasePairs, creaseLine;
     std::vector<float> creaseSharp;
     std::vector<int> corners, cornerLine;
     std::vector<float> cornerSharp;
-    int boundary = -1;
+    std::vector<int> holes, holeLine;
+    OpenSubdiv::Sdc::Options sdc = ControlMesh::DefaultSdcOptions();
 };
+
+struct LineContext {
+    std::string const& path;
+    int lineNo;
+    std::vector<std::string>* warnings;
+    void warn(std::string const& what) const {
+        if (warnings)
+            warnings->push_back(path + ":" + std::to_string(lineNo) + ": " + what);
+    }
+};
+
+void parseVertex(std::vector<std::string> const& tok, LineContext const& at, ParsedObj& obj) {
+    if (tok.size() < 4 || tok.size() > 5)
+        throw Error(at.path, at.lineNo, "'v' needs 3 coordinates (and an optional w)");
+    if (obj.positions.size() / 3 >= size_t(INT_MAX))
+        throw Error(at.path, at.lineNo, "more than 2^31-1 vertices");
+    for (size_t c = 1; c < tok.size(); ++c) {
+        double x;
+        if (!parseDouble(tok[c], &x))
+            throw Error(at.path, at.lineNo, "bad coordinate '" + tok[c].substr(0, 32) + "'");
+        if (!std::isfinite(x))
+            throw Error(at.path, at.lineNo, "non-finite coordinate '" + tok[c].substr(0, 32) + "'");
+        if (c == 4)
+            break;  // w: checked, not used
+        if (std::fabs(x) > ControlMesh::kMaxCoordinate)
+            throw Error(at.path, at.lineNo,
+                        "coordinate '" + tok[c].substr(0, 32) +
+                            "' is too large (|x| > 1e30 is not supported)");
+        obj.positions.push_back(x);
+    }
+    obj.facesAt.push_back(0);
+}
+
+// Sizes, index ranges and OpenSubdiv's valence limit are checked here, line
+// by line; everything else about the topology is Far's to judge.
+void parseFace(std::vector<std::string> const& tok, LineContext const& at, ParsedObj& obj) {
+    std::string problem = internal::FaceSizeProblem((int)std::min<size_t>(tok.size() - 1, INT_MAX));
+    if (!problem.empty())
+        throw Error(at.path, at.lineNo, problem);
+    long long nv = (long long)(obj.positions.size() / 3);
+    for (size_t i = 1; i < tok.size(); ++i) {
+        std::string const& s = tok[i];
+        size_t slash = s.find('/');
+        char const* b = s.data();
+        char const* e = b + (slash == std::string::npos ? s.size() : slash);
+        long long idx;
+        if (!parseInt(b, e, &idx))
+            throw Error(at.path, at.lineNo, "bad face index '" + s.substr(0, 32) + "'");
+        if (idx == 0)
+            throw Error(at.path, at.lineNo, "face index 0 (OBJ indices start at 1)");
+        if (idx < 0)
+            idx = nv + idx + 1;  // relative to the vertices read so far
+        if (idx < 1 || idx > nv)
+            throw Error(at.path, at.lineNo,
+                        "face index " + s.substr(0, 32) + " out of range (" + std::to_string(nv) +
+                            " vertices defined so far)");
+        problem = internal::CountVertexFace(obj.facesAt, (int)(idx - 1));
+        if (!problem.empty())
+            throw Error(at.path, at.lineNo, problem);
+        obj.faceVertices.push_back((int)(idx - 1));
+    }
+    obj.faceSizes.push_back((int)tok.size() - 1);
+    obj.faceLine.push_back(at.lineNo);
+}
+
+void applyCrease(Tag const& t, LineContext const& at, ParsedObj& obj) {
+    if (t.ints.size() < 2 || t.ints.size() % 2 || t.floats.empty() ||
+        (t.floats.size() != 1 && t.floats.size() != t.ints.size() / 2))
+        throw Error(at.path, at.lineNo,
+                    "'t crease' needs vertex pairs and one sharpness (or one per pair)");
+    for (size_t i = 0; i < t.ints.size(); i += 2) {
+        obj.creasePairs.push_back((int)t.ints[i]);
+        obj.creasePairs.push_back((int)t.ints[i + 1]);
+        obj.creaseSharp.push_back((float)t.floats[t.floats.size() == 1 ? 0 : i / 2]);
+        obj.creaseLine.push_back(at.lineNo);
+    }
+}
+
+void applyCorner(Tag const& t, LineContext const& at, ParsedObj& obj) {
+    if (t.ints.empty() || t.floats.empty() ||
+        (t.floats.size() != 1 && t.floats.size() != t.ints.size()))
+        throw Error(at.path, at.lineNo, "'t corner' needs vertices and one sharpness (or one each)");
+    for (size_t i = 0; i < t.ints.size(); ++i) {
+        obj.corners.push_back((int)t.ints[i]);
+        obj.cornerSharp.push_back((float)t.floats[t.floats.size() == 1 ? 0 : i]);
+        obj.cornerLine.push_back(at.lineNo);
+    }
+}
+
+/// The one integer of an option tag, within [0, max].
+int optionInt(Tag const& t, LineContext const& at, int max) {
+    if (t.ints.size() != 1 || t.ints[0] < 0 || t.ints[0] > max)
+        throw Error(at.path, at.lineNo,
+                    "'t " + t.name + "' takes one integer from 0 to " + std::to_string(max));
+    return (int)t.ints[0];
+}
+
+/// The one string of an option tag, one of \p a or \p b: 0 for a, 1 for b.
+int optionString(Tag const& t, LineContext const& at, char const* a, char const* b) {
+    if (t.strings.size() != 1 || (t.strings[0] != a && t.strings[0] != b))
+        throw Error(at.path, at.lineNo,
+                    "'t " + t.name + "' takes one string: " + a + " or " + b);
+    return t.strings[0] == a ? 0 : 1;
+}
+
+// The tags of OpenSubdiv's regression shapes, as its shape utilities
+// (regression/common/far_utils.h) turn them into Far's tags and Sdc::Options.
+void applyTag(Tag const& t, LineContext const& at, ParsedObj& obj) {
+    using Opt = OpenSubdiv::Sdc::Options;
+    if (t.name == "crease") {
+        applyCrease(t, at, obj);
+    } else if (t.name == "corner") {
+        applyCorner(t, at, obj);
+    } else if (t.name == "hole") {
+        if (t.ints.empty())
+            throw Error(at.path, at.lineNo, "'t hole' needs face indices");
+        for (long long f : t.ints) {
+            obj.holes.push_back((int)f);
+            obj.holeLine.push_back(at.lineNo);
+        }
+    } else if (t.name == "interpolateboundary") {
+        static Opt::VtxBoundaryInterpolation const rule[] = {
+            Opt::VTX_BOUNDARY_NONE, Opt::VTX_BOUNDARY_EDGE_AND_CORNER, Opt::VTX_BOUNDARY_EDGE_ONLY};
+        obj.sdc.SetVtxBoundaryInterpolation(rule[optionInt(t, at, 2)]);
+    } else if (t.name == "facevaryinginterpolateboundary") {
+        static Opt::FVarLinearInterpolation const rule[] = {
+            Opt::FVAR_LINEAR_NONE,         Opt::FVAR_LINEAR_CORNERS_ONLY,
+            Opt::FVAR_LINEAR_CORNERS_PLUS1, Opt::FVAR_LINEAR_CORNERS_PLUS2,
+            Opt::FVAR_LINEAR_BOUNDARIES,   Opt::FVAR_LINEAR_ALL};
+        obj.sdc.SetFVarLinearInterpolation(rule[optionInt(t, at, 5)]);
+    } else if (t.name == "facevaryingpropagatecorners") {
+        // Sdc::Options has no such field (OpenSubdiv's shape utilities assert
+        // on it); it only concerns face-varying data, which far_polar does
+        // not refine: checked, then without effect.
+        optionInt(t, at, 1);
+    } else if (t.name == "creasemethod") {
+        obj.sdc.SetCreasingMethod(optionString(t, at, "normal", "chaikin") ? Opt::CREASE_CHAIKIN
+                                                                          : Opt::CREASE_UNIFORM);
+    } else if (t.name == "smoothtriangles") {
+        obj.sdc.SetTriangleSubdivision(optionString(t, at, "catmark", "smooth")
+                                           ? Opt::TRI_SUB_SMOOTH
+                                           : Opt::TRI_SUB_CATMARK);
+    } else if (t.name == "vertexedit" || t.name == "edgeedit" || t.name == "faceedit") {
+        at.warn("tag 't " + t.name +
+                "' is a hierarchical edit, which OpenSubdiv Far does not implement; ignored");
+    } else {
+        at.warn("tag 't " + t.name.substr(0, 32) + "' is not supported and was ignored");
+    }
+}
+
+// One OBJ statement.
+void parseLine(std::vector<std::string> const& tok, LineContext const& at, ParsedObj& obj) {
+    std::string const& kw = tok[0];
+    if (kw == "v") {
+        parseVertex(tok, at, obj);
+    } else if (kw == "f") {
+        parseFace(tok, at, obj);
+    } else if (kw == "t") {
+        applyTag(parseTag(tok, at.path, at.lineNo), at, obj);
+    } else if (kw == "vt" || kw == "vn" || kw == "vp" || kw == "g" || kw == "o" || kw == "s" ||
+               kw == "usemtl" || kw == "mtllib") {
+        // not geometry far_polar refines
+    } else if (kw == "l" || kw == "p") {
+        at.warn("'" + kw + "' (line or point element) is not refined and was ignored");
+    } else {
+        throw Error(at.path, at.lineNo, "unknown OBJ statement '" + kw.substr(0, 32) + "'");
+    }
+}
 
 template <class Reader>
 void parse(Reader& in, std::string const& path, ParsedObj& obj,
@@ -186,198 +357,96 @@ void parse(Reader& in, std::string const& path, ParsedObj& obj,
             if (ch < 0x20 && ch != '\t' && ch != '\r')
                 throw Error(path, lineNo, "binary data (control character) in an OBJ file");
         split(line, tok);
-        if (tok.empty())
-            continue;
-        std::string const& kw = tok[0];
-        if (kw == "v") {
-            if (tok.size() < 4 || tok.size() > 5)
-                throw Error(path, lineNo, "'v' needs 3 coordinates (and an optional w)");
-            if (obj.positions.size() / 3 >= size_t(INT_MAX))
-                throw Error(path, lineNo, "more than 2^31-1 vertices");
-            for (size_t c = 1; c < tok.size(); ++c) {
-                double x;
-                if (!parseDouble(tok[c], &x))
-                    throw Error(path, lineNo, "bad coordinate '" + tok[c].substr(0, 32) + "'");
-                if (!std::isfinite(x))
-                    throw Error(path, lineNo,
-                                "non-finite coordinate '" + tok[c].substr(0, 32) + "'");
-                if (c == 4)
-                    break;  // w: checked, not used
-                if (std::fabs(x) > ControlMesh::kMaxCoordinate)
-                    throw Error(path, lineNo,
-                                "coordinate '" + tok[c].substr(0, 32) +
-                                    "' is too large (|x| > 1e30 is not supported)");
-                obj.positions.push_back(x);
-            }
-        } else if (kw == "f") {
-            if (tok.size() < 4)
-                throw Error(
-                    path, lineNo,
-                    "face has " + std::to_string(tok.size() - 1) + " vertices (at least 3 needed)");
-            long long nv = (long long)(obj.positions.size() / 3);
-            for (size_t i = 1; i < tok.size(); ++i) {
-                std::string const& s = tok[i];
-                size_t slash = s.find('/');
-                char const* b = s.data();
-                char const* e = b + (slash == std::string::npos ? s.size() : slash);
-                long long idx;
-                if (!parseInt(b, e, &idx))
-                    throw Error(path, lineNo, "bad face index '" + s.substr(0, 32) + "'");
-                if (idx == 0)
-                    throw Error(path, lineNo, "face index 0 (OBJ indices start at 1)");
-                if (idx < 0)
-                    idx = nv + idx + 1;  // relative to the vertices read so far
-                if (idx < 1 || idx > nv)
-                    throw Error(path, lineNo,
-                                "face index " + s.substr(0, 32) + " out of range (" +
-                                    std::to_string(nv) + " vertices defined so far)");
-                obj.faceVertices.push_back((int)(idx - 1));
-            }
-            obj.faceSizes.push_back((int)tok.size() - 1);
-            obj.faceLine.push_back(lineNo);
-        } else if (kw == "t") {
-            Tag t = parseTag(tok, path, lineNo);
-            if (t.name == "crease") {
-                if (t.ints.size() < 2 || t.ints.size() % 2 || t.floats.empty() ||
-                    (t.floats.size() != 1 && t.floats.size() != t.ints.size() / 2))
-                    throw Error(
-                        path, lineNo,
-                        "'t crease' needs vertex pairs and one sharpness (or one per pair)");
-                for (size_t i = 0; i < t.ints.size(); i += 2) {
-                    obj.creasePairs.push_back((int)t.ints[i]);
-                    obj.creasePairs.push_back((int)t.ints[i + 1]);
-                    obj.creaseSharp.push_back((float)t.floats[t.floats.size() == 1 ? 0 : i / 2]);
-                    obj.creaseLine.push_back(lineNo);
-                }
-            } else if (t.name == "corner") {
-                if (t.ints.empty() || t.floats.empty() ||
-                    (t.floats.size() != 1 && t.floats.size() != t.ints.size()))
-                    throw Error(path, lineNo,
-                                "'t corner' needs vertices and one sharpness (or one each)");
-                for (size_t i = 0; i < t.ints.size(); ++i) {
-                    obj.corners.push_back((int)t.ints[i]);
-                    obj.cornerSharp.push_back((float)t.floats[t.floats.size() == 1 ? 0 : i]);
-                    obj.cornerLine.push_back(lineNo);
-                }
-            } else if (t.name == "interpolateboundary") {
-                if (t.ints.size() != 1 || t.ints[0] < 0 || t.ints[0] > 2)
-                    throw Error(path, lineNo,
-                                "'t interpolateboundary' takes one integer: 0, 1 or 2");
-                obj.boundary = (int)t.ints[0];
-            } else if (warnings) {
-                warnings->push_back(path + ":" + std::to_string(lineNo) + ": tag 't " +
-                                    t.name.substr(0, 32) + "' is not supported and was ignored");
-            }
-        } else if (kw == "vt" || kw == "vn" || kw == "vp" || kw == "g" || kw == "o" || kw == "s" ||
-                   kw == "usemtl" || kw == "mtllib") {
-            // not geometry far_polar refines
-        } else if (kw == "l" || kw == "p") {
-            if (warnings)
-                warnings->push_back(path + ":" + std::to_string(lineNo) + ": '" + kw +
-                                    "' (line or point element) is not refined and was ignored");
-        } else {
-            throw Error(path, lineNo, "unknown OBJ statement '" + kw.substr(0, 32) + "'");
-        }
+        if (!tok.empty())
+            parseLine(tok, LineContext{path, lineNo, warnings}, obj);
     }
 }
 
-// The parsed lines -> a checked ControlMesh (through OpenMesh).
-ControlMesh assemble(ParsedObj& obj, std::string const& path, std::vector<std::string>* warnings) {
+inline uint64_t edgeKey(int a, int b) {
+    if (a > b)
+        std::swap(a, b);
+    return (uint64_t(uint32_t(a)) << 32) | uint32_t(b);
+}
+
+// Crease pairs must be edges of the mesh (OpenSubdiv's shape utilities refuse
+// the shape otherwise); only edges between two crease vertices are looked up.
+void checkCreaseEdges(ParsedObj const& obj, std::string const& path) {
     int nv = (int)(obj.positions.size() / 3);
-    if (nv == 0)
-        throw Error(path, 0, "no vertices ('v' lines) in the file");
-    if (obj.faceSizes.empty())
-        throw Error(path, 0, "no faces ('f' lines) in the file");
-    int where = -1;
-    std::string problem =
-        internal::FindTopologyProblem(nv, obj.faceSizes, obj.faceVertices, &where);
-    if (!problem.empty())
-        throw Error(path, where >= 0 ? obj.faceLine[where] : 0, problem);
-    if (warnings) {
-        std::vector<uint8_t> used(nv, 0);
-        for (int v : obj.faceVertices)
-            used[v] = 1;
-        long unused = (long)std::count(used.begin(), used.end(), 0);
-        if (unused)
-            warnings->push_back(path + ": " + std::to_string(unused) +
-                                " vertices are in no face (kept as isolated vertices)");
-    }
-
-    // Assemble through OpenMesh: its add_face refuses complex edges/vertices.
-    PolyMesh om;
-    omerr().disable();
-    std::vector<PolyMesh::VertexHandle> vh(nv);
-    for (int v = 0; v < nv; ++v)
-        vh[v] = om.add_vertex(PolyMesh::Point((float)obj.positions[3 * v],
-                                              (float)obj.positions[3 * v + 1],
-                                              (float)obj.positions[3 * v + 2]));
-    std::vector<PolyMesh::VertexHandle> fv;
-    size_t base = 0;
-    for (size_t f = 0; f < obj.faceSizes.size(); ++f) {
-        fv.clear();
-        for (int i = 0; i < obj.faceSizes[f]; ++i)
-            fv.push_back(vh[obj.faceVertices[base + i]]);
-        base += (size_t)obj.faceSizes[f];
-        if (!om.add_face(fv).is_valid()) {
-            omerr().enable();
-            throw Error(path, obj.faceLine[f], "non-manifold face (OpenMesh rejects it)");
-        }
-    }
-    omerr().enable();
-
-    ControlMesh mesh;
-    mesh.name = path;
-    mesh.numVertices = (int)om.n_vertices();
-    mesh.positions = std::move(obj.positions);  // full double precision, same order
-    mesh.faceSizes.reserve(om.n_faces());
-    for (auto f : om.faces()) {
-        int count = 0;
-        for (auto v : om.fv_range(f)) {
-            mesh.faceVertices.push_back(v.idx());
-            ++count;
-        }
-        mesh.faceSizes.push_back(count);
-    }
-    // OpenMesh's face-vertex circulator may start at another corner; that is
-    // the same face for Far, but keep the file's first corner for stable output.
-    base = 0;
-    for (size_t f = 0; f < mesh.faceSizes.size(); ++f) {
-        int n = mesh.faceSizes[f];
-        int first = obj.faceVertices[base];
-        auto b = mesh.faceVertices.begin() + base;
-        auto it = std::find(b, b + n, first);
-        std::rotate(b, it, b + n);
-        base += (size_t)n;
-    }
     for (size_t i = 0; i < obj.creaseSharp.size(); ++i) {
         int a = obj.creasePairs[2 * i], b = obj.creasePairs[2 * i + 1];
         if (a < 0 || a >= nv || b < 0 || b >= nv)
             throw Error(path, obj.creaseLine[i], "crease vertex index out of range");
-        auto he = om.find_halfedge(vh[a], vh[b]);
-        if (!he.is_valid())
+    }
+    if (obj.creaseSharp.empty())
+        return;
+    std::vector<uint8_t> onCrease(nv, 0);
+    std::unordered_set<uint64_t> wanted, found;
+    for (size_t i = 0; i < obj.creasePairs.size(); i += 2) {
+        onCrease[obj.creasePairs[i]] = onCrease[obj.creasePairs[i + 1]] = 1;
+        wanted.insert(edgeKey(obj.creasePairs[i], obj.creasePairs[i + 1]));
+    }
+    size_t base = 0;
+    for (int n : obj.faceSizes) {
+        for (int k = 0; k < n; ++k) {
+            int a = obj.faceVertices[base + k], b = obj.faceVertices[base + (k + 1) % n];
+            if (onCrease[a] && onCrease[b] && wanted.count(edgeKey(a, b)))
+                found.insert(edgeKey(a, b));
+        }
+        base += (size_t)n;
+    }
+    for (size_t i = 0; i < obj.creaseSharp.size(); ++i) {
+        int a = obj.creasePairs[2 * i], b = obj.creasePairs[2 * i + 1];
+        if (!found.count(edgeKey(a, b)))
             throw Error(path, obj.creaseLine[i],
                         "crease on " + std::to_string(a) + "-" + std::to_string(b) +
                             ", which is not an edge of the mesh");
-        if (obj.creaseSharp[i] < 0.0f)
-            throw Error(path, obj.creaseLine[i], "negative crease sharpness");
     }
-    for (size_t i = 0; i < obj.cornerSharp.size(); ++i) {
+}
+
+void checkTagIndices(ParsedObj const& obj, std::string const& path) {
+    checkCreaseEdges(obj, path);
+    int nv = (int)(obj.positions.size() / 3);
+    for (size_t i = 0; i < obj.cornerSharp.size(); ++i)
         if (obj.corners[i] < 0 || obj.corners[i] >= nv)
             throw Error(path, obj.cornerLine[i], "corner vertex index out of range");
-        if (obj.cornerSharp[i] < 0.0f)
-            throw Error(path, obj.cornerLine[i], "negative corner sharpness");
-    }
+    for (size_t i = 0; i < obj.holes.size(); ++i)
+        if (obj.holes[i] < 0 || obj.holes[i] >= (int)obj.faceSizes.size())
+            throw Error(path, obj.holeLine[i],
+                        "hole face " + std::to_string(obj.holes[i]) + " out of range (" +
+                            std::to_string(obj.faceSizes.size()) + " faces)");
+}
+
+void warnUnusedVertices(ParsedObj const& obj, std::string const& path,
+                        std::vector<std::string>* warnings) {
+    if (!warnings)
+        return;
+    long unused = (long)std::count(obj.facesAt.begin(), obj.facesAt.end(), 0);
+    if (unused)
+        warnings->push_back(path + ": " + std::to_string(unused) +
+                            " vertices are in no face (kept as isolated vertices)");
+}
+
+// The parsed lines -> a ControlMesh. Every line was checked as it was read;
+// what is left are the counts and the tags' indices.
+ControlMesh assemble(ParsedObj& obj, std::string const& path, std::vector<std::string>* warnings) {
+    if (obj.positions.empty())
+        throw Error(path, 0, "no vertices ('v' lines) in the file");
+    if (obj.faceSizes.empty())
+        throw Error(path, 0, "no faces ('f' lines) in the file");
+    checkTagIndices(obj, path);
+    warnUnusedVertices(obj, path, warnings);
+    ControlMesh mesh;
+    mesh.name = path;
+    mesh.numVertices = (int)(obj.positions.size() / 3);
+    mesh.positions = std::move(obj.positions);
+    mesh.faceSizes = std::move(obj.faceSizes);
+    mesh.faceVertices = std::move(obj.faceVertices);
     mesh.creaseVertexPairs = std::move(obj.creasePairs);
     mesh.creaseSharpness = std::move(obj.creaseSharp);
     mesh.cornerVertices = std::move(obj.corners);
     mesh.cornerSharpness = std::move(obj.cornerSharp);
-    using SdcOpt = OpenSubdiv::Sdc::Options;
-    if (obj.boundary == 0)
-        mesh.sdcOptions.SetVtxBoundaryInterpolation(SdcOpt::VTX_BOUNDARY_NONE);
-    if (obj.boundary == 1)
-        mesh.sdcOptions.SetVtxBoundaryInterpolation(SdcOpt::VTX_BOUNDARY_EDGE_AND_CORNER);
-    if (obj.boundary == 2)
-        mesh.sdcOptions.SetVtxBoundaryInterpolation(SdcOpt::VTX_BOUNDARY_EDGE_ONLY);
+    mesh.holeFaces = std::move(obj.holes);
+    mesh.sdcOptions = obj.sdc;
     return mesh;
 }
 

@@ -36,6 +36,9 @@ std::string examinePole(Far::TopologyLevel const& L, int v, int minValence) {
         return "valence " + str(n) + " is below the minimum polar valence " + str(minValence);
     if (L.GetVertexSharpness(v) > 0.0f)
         return "corner tag on the pole";
+    for (int f : L.GetVertexFaces(v))
+        if (L.IsFaceHole(f))
+            return "a hole face is in the fan";
     return std::string();
 }
 
@@ -92,7 +95,9 @@ std::string examineLink1(Far::TopologyLevel const& L, PolarConfig& cfg) {
         int q = cfg.link1[h], prev = cfg.link1[(h + n - 1) % n], next = cfg.link1[(h + 1) % n];
         auto qFaces = L.GetVertexFaces(q);
         auto qEdges = L.GetVertexEdges(q);
-        if (L.IsVertexBoundary(q) || L.IsVertexNonManifold(q))
+        if (L.IsVertexNonManifold(q))
+            return "1-link vertex " + str(q) + " is non-manifold";
+        if (L.IsVertexBoundary(q))
             return "1-link vertex " + str(q) + " is on a boundary";
         if (qEdges.size() != 4)
             return "1-link vertex " + str(q) + " has valence " + str(qEdges.size()) + " (4 needed)";
@@ -105,6 +110,9 @@ std::string examineLink1(Far::TopologyLevel const& L, PolarConfig& cfg) {
         if (tris != 2 || quads != 2)
             return "1-link vertex " + str(q) +
                    " is not surrounded by two fan triangles and two quads";
+        for (int f : qFaces)
+            if (L.IsFaceHole(f))
+                return "a hole face touches 1-link vertex " + str(q);
         if (L.GetVertexSharpness(q) > 0.0f)
             return "corner tag on 1-link vertex " + str(q);
         for (int e : qEdges) {
@@ -139,6 +147,8 @@ std::string examineLink2(Far::TopologyLevel const& L, PolarConfig const& cfg) {
         }
         if (!ok)
             return "2-link does not close into a loop of quads";
+        if (L.IsVertexNonManifold(d))
+            return "2-link vertex " + str(d) + " is non-manifold";
     }
     std::vector<int> all(cfg.link2);
     std::sort(all.begin(), all.end());
@@ -202,6 +212,23 @@ bool allTriangles(Far::TopologyLevel const& L, int v) {
 
 }  // namespace
 
+std::string DescribeNonManifold(Far::TopologyLevel const& L) {
+    int edges = 0, vertices = 0;
+    for (int e = 0; e < L.GetNumEdges(); ++e)
+        edges += L.IsEdgeNonManifold(e);
+    for (int v = 0; v < L.GetNumVertices(); ++v)
+        vertices += L.IsVertexNonManifold(v);
+    std::string what;
+    if (edges)
+        what = str(edges) + " non-manifold edge" + (edges == 1 ? "" : "s");
+    if (vertices)
+        what += (what.empty() ? "" : " and ") + str(vertices) + " non-manifold vert" +
+                (vertices == 1 ? "ex" : "ices");
+    if (what.empty())
+        return what;
+    return what + " (refined as OpenSubdiv Far refines them, never polar)";
+}
+
 DetectionResult DetectPoles(Far::TopologyLevel const& L, int minValence, bool keepConfigurations) {
     DetectionResult out;
     Occupancy taken(L.GetNumVertices());
@@ -230,4 +257,9 @@ DetectionResult DetectPoles(Far::TopologyLevel const& L, int minValence, bool ke
 }
 
 }  // namespace internal
+
+std::string DescribeNonManifold(PolarRefiner const& refiner) {
+    return internal::DescribeNonManifold(internal::RefinerAccess::BaseRefiner(refiner).GetLevel(0));
+}
+
 }  // namespace far_polar

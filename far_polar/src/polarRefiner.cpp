@@ -40,6 +40,9 @@ void PolarRefiner::buildBaseLevel() {
     level.faceSizes = _mesh.faceSizes;
     level.faceVertices = _mesh.faceVertices;
     level.poleTriangle.assign(level.faceSizes.size(), 0);
+    level.faceHole.assign(level.faceSizes.size(), 0);
+    for (int f : _mesh.holeFaces)
+        level.faceHole[f] = 1;
     level.creaseVertexPairs = _mesh.creaseVertexPairs;
     level.creaseSharpness = _mesh.creaseSharpness;
     level.cornerVertices = _mesh.cornerVertices;
@@ -56,6 +59,9 @@ std::string str(int i) {
 
 void PolarRefiner::detectPoles() {
     _farBase = internal::CreateFarRefiner(_levels[0], _mesh.sdcOptions, _mesh.name);
+    // Far adds holes of its own (the faces at the boundary with VTX_BOUNDARY_NONE).
+    for (int f = 0; f < _levels[0].GetNumFaces(); ++f)
+        _levels[0].faceHole[f] |= (uint8_t)_farBase->GetLevel(0).IsFaceHole(f);
     internal::DetectionResult found = internal::DetectPoles(
         _farBase->GetLevel(0), _options.minValence, _options.scheme == Scheme::C2PS);
     _candidates = std::move(found.candidates);

@@ -136,6 +136,7 @@ void splitFanQuads(Far::TopologyLevel const& L1, std::vector<int> const& splitQu
             for (int k = 0; k < fv.size(); ++k)
                 next.faceVertices.push_back(fv[k]);
             next.poleTriangle.push_back(0);
+            next.faceHole.push_back((uint8_t)L1.IsFaceHole(f));
             continue;
         }
         PolarConfig& nc = next.poles[splitQuadOf[f]];
@@ -151,10 +152,12 @@ void splitFanQuads(Far::TopologyLevel const& L1, std::vector<int> const& splitQu
         next.faceSizes.push_back(3);
         next.faceVertices.insert(next.faceVertices.end(), {nc.pole, a, F});
         next.poleTriangle.push_back(1);
+        next.faceHole.push_back((uint8_t)L1.IsFaceHole(f));
         nc.fanFaces[jF] = next.GetNumFaces();
         next.faceSizes.push_back(3);
         next.faceVertices.insert(next.faceVertices.end(), {nc.pole, F, b});
         next.poleTriangle.push_back(1);
+        next.faceHole.push_back((uint8_t)L1.IsFaceHole(f));
     }
 }
 

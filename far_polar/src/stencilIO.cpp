@@ -481,9 +481,11 @@ StencilFileReal<REAL> CreateStencilFile(PolarRefiner const& refiner, int level,
     file.level = level;
     file.numControlVertices = V0;
     file.numOutputVertices = LL.numVertices;
-    file.faceSizes = LL.faceSizes;
-    file.faceVertices = LL.faceVertices;
-    file.poleTriangle = LL.poleTriangle;
+    // The visible faces (hole faces left out, GetVisibleFaces()) with their pole flags.
+    GetVisibleFaces(LL, file.faceSizes, file.faceVertices);
+    for (int f = 0; f < LL.GetNumFaces(); ++f)
+        if (f >= (int)LL.faceHole.size() || !LL.faceHole[f])
+            file.poleTriangle.push_back(LL.poleTriangle[f]);
 
     PolarStencilTableOptions composeOptions;
     composeOptions.dropTolerance = options.dropTolerance;

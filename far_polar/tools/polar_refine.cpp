@@ -197,8 +197,13 @@ int main(int argc, char** argv) {
         for (std::string const& w : warnings)
             std::fprintf(stderr, "polar_refine: warning: %s\n", w.c_str());
         PolarRefiner refiner(mesh, options);
+        std::string nonManifold = DescribeNonManifold(refiner);
+        if (!nonManifold.empty())
+            std::fprintf(stderr, "polar_refine: warning: %s: %s\n", in.c_str(), nonManifold.c_str());
         refiner.RefineUniform((int)level);
         PolarLevel const& L = refiner.GetLevel((int)level);
+        std::vector<int> visibleSizes, visibleVertices;  // hole faces left out
+        GetVisibleFaces(L, visibleSizes, visibleVertices);
         // Everything is computed before anything is written, and a failed
         // second write removes the first, so an error leaves no output file.
         std::vector<double> pos, normals;
@@ -226,7 +231,7 @@ int main(int argc, char** argv) {
         }
         if (!out.empty()) {
             try {
-                WriteObj(out, pos, L.faceSizes, L.faceVertices, limitPositions ? &normals : nullptr,
+                WriteObj(out, pos, visibleSizes, visibleVertices, limitPositions ? &normals : nullptr,
                          "# polar_refine " + in + " level " + std::to_string(level) + " scheme " +
                              (options.scheme == PolarRefiner::Scheme::C2PS ? "c2ps" : "catmark") +
                              (limitPositions ? " limit positions" : "") + "\n");
@@ -262,7 +267,7 @@ int main(int argc, char** argv) {
             }
             s += "],\"level\":" + std::to_string(level) +
                  ",\"vertices\":" + std::to_string(L.numVertices) +
-                 ",\"faces\":" + std::to_string(L.GetNumFaces()) + "}\n";
+                 ",\"faces\":" + std::to_string(visibleSizes.size()) + "}\n";
             std::fputs(s.c_str(), stdout);
         }
     } catch (Error const& e) {

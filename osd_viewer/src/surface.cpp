@@ -73,12 +73,13 @@ Surface::Surface(ControlMesh const& mesh, PolarRefiner::Scheme scheme, int level
 Surface::~Surface() = default;
 
 void Surface::buildTopology() {
-    PolarLevel const& lv = _refiner->GetLevel(_level);
+    std::vector<int> faceSizes, faceVertices;  // hole faces left out
+    GetVisibleFaces(_refiner->GetLevel(_level), faceSizes, faceVertices);
     std::vector<std::pair<uint32_t, uint32_t>> edges;
     int at = 0;
-    for (int f = 0; f < lv.GetNumFaces(); ++f) {
-        int n = lv.faceSizes[f];
-        int const* v = &lv.faceVertices[at];
+    for (size_t f = 0; f < faceSizes.size(); ++f) {
+        int n = faceSizes[f];
+        int const* v = &faceVertices[at];
         for (int k = 1; k + 1 < n; ++k)
             _triangles.insert(_triangles.end(),
                               {uint32_t(v[0]), uint32_t(v[k]), uint32_t(v[k + 1])});

@@ -15,7 +15,9 @@ namespace far_polar {
 ///
 /// Faces are listed as in Far: faceSizes[f] vertices each, concatenated in
 /// faceVertices, counter-clockwise seen from outside. Vertex indices are 0-based.
-/// Crease and corner tags follow Far's descriptor arrays.
+/// Crease and corner tags follow Far's descriptor arrays. Whatever Far's
+/// TopologyRefinerFactory accepts is a valid mesh: non-manifold edges and
+/// vertices, faces that repeat a vertex, several parts touching at a vertex.
 struct ControlMesh {
     int numVertices = 0;                 ///< number of control vertices
     std::vector<int> faceSizes;          ///< vertices per face, #F entries
@@ -24,6 +26,10 @@ struct ControlMesh {
     std::vector<float> creaseSharpness;  ///< 1 per sharp edge
     std::vector<int> cornerVertices;     ///< 1 per sharp vertex
     std::vector<float> cornerSharpness;  ///< 1 per sharp vertex
+    /// Control faces tagged as holes (Far::TopologyDescriptor::holeIndices):
+    /// they and their children are left out of every face list shown or
+    /// exported, while their vertices refine as Far refines them.
+    std::vector<int> holeFaces;
     std::vector<double> positions;       ///< 3 * numVertices coordinates (x, y, z)
     std::string name;                    ///< used in messages (the file path when read)
 
@@ -45,12 +51,13 @@ struct ControlMesh {
     int GetNumFaces() const { return (int)faceSizes.size(); }
 };
 
-/// \brief Checks a mesh given through the API: sizes agree, indices in range,
-/// faces have >= 3 distinct vertices, coordinates finite and at most
-/// ControlMesh::kMaxCoordinate in magnitude, sharpness finite and >= 0, face
-/// sizes and vertex valences within OpenSubdiv's limit (65535), and the mesh is
-/// manifold (each edge in at most two faces, consistently oriented, no bowtie
-/// vertices).
+/// \brief Checks what OpenSubdiv Far does not check itself: sizes agree,
+/// vertex indices in range, faces of at least 3 vertices, coordinates finite
+/// and at most ControlMesh::kMaxCoordinate in magnitude, sharpness finite and
+/// >= 0, tag and hole indices in range, face sizes and vertex valences
+/// (faces per vertex) within OpenSubdiv's limit (65535). Linear in the mesh
+/// size, no hashing. Topology Far rejects is reported when Far's refiner is
+/// built (PolarRefiner's constructor).
 ///
 /// \note Throws far_polar::Error naming the first problem found.
 void ValidateControlMesh(ControlMesh const& mesh);

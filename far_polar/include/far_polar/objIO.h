@@ -11,25 +11,32 @@
 
 namespace far_polar {
 
-/// \brief Reads an OBJ file into a ControlMesh, building it through OpenMesh.
+/// \brief Reads an OBJ file into a ControlMesh.
 ///
 /// Accepts `v x y z [w]`, `f` with any polygon size in the `i`, `i/t`, `i//n`,
 /// `i/t/n` forms (negative indices count back from the last vertex), comments,
-/// and the OpenSubdiv regression-shape tags `t crease 2/1/0 A B S`,
-/// `t corner 1/1/0 A S` and `t interpolateboundary 1/0/0 K` (K: 0 none,
-/// 1 edge-and-corner, 2 edge-only). `vt`, `vn`, `g`, `o`, `s`, `usemtl`,
-/// `mtllib` lines are accepted and ignored; unknown `t` tags are ignored and
-/// listed in \p warnings.
+/// and the tags of OpenSubdiv's regression shapes, read as its shape utilities
+/// read them: `t crease 2/1/0 A B S`, `t corner 1/1/0 A S`, `t hole N/0/0 F...`
+/// (ControlMesh::holeFaces), `t interpolateboundary 1/0/0 K` (0 none,
+/// 1 edge-and-corner, 2 edge-only; default edge-only),
+/// `t facevaryinginterpolateboundary 1/0/0 K` (Sdc FVarLinearInterpolation
+/// 0..5), `t facevaryingpropagatecorners 1/0/0 K` (checked; no Sdc option),
+/// `t creasemethod 0/0/1 normal|chaikin`, `t smoothtriangles 0/0/1
+/// catmark|smooth`. Hierarchical edits (`t vertexedit`, `t edgeedit`,
+/// `t faceedit`), which Far does not implement, and unknown tags are ignored
+/// and listed in \p warnings; so are `vt`, `vn`, `g`, `o`, `s`, `usemtl`,
+/// `mtllib` lines (silently). Non-manifold edges and vertices and faces that
+/// repeat a vertex are valid (OpenSubdiv Far refines them).
 ///
 /// @param[in]  path      the file to read
 /// @param[out] warnings  if not null, receives one line per ignored construct
 ///
 /// \note Throws far_polar::Error "PATH:LINE: problem" for an unreadable file,
-///       a malformed line, an index out of range, a face with fewer than 3
-///       (distinct) vertices, non-manifold or inconsistently oriented edges,
-///       bowtie vertices, NaN or Inf coordinates, coordinates above
-///       ControlMesh::kMaxCoordinate in magnitude, vertex valences or face
-///       sizes above OpenSubdiv's limit (65535), binary data (NUL or control
+///       a malformed line or tag, an index out of range, a face with fewer than
+///       3 vertices, NaN or Inf coordinates, coordinates above
+///       ControlMesh::kMaxCoordinate in magnitude, a crease on a pair of
+///       vertices that is no edge, vertices in more faces or faces of more
+///       vertices than OpenSubdiv's limit (65535), binary data (NUL or control
 ///       bytes) and lines longer than 1 MiB. `l` and `p` elements and vertices
 ///       in no face are kept out of / in the mesh as they are and listed in
 ///       \p warnings.

@@ -56,6 +56,11 @@ struct PolarLevel {
     std::vector<int> faceSizes;          ///< vertices per face
     std::vector<int> faceVertices;       ///< face vertex indices, concatenated
     std::vector<uint8_t> poleTriangle;   ///< 1 for a face of a polar fan
+    /// 1 for a hole face (Far's TopologyLevel::IsFaceHole: a control hole, a
+    /// child of one, or a face at the boundary with VTX_BOUNDARY_NONE). Hole
+    /// faces stay in the face lists (their vertices refine as Far refines
+    /// them) but are left out of what is shown or exported (GetVisibleFaces()).
+    std::vector<uint8_t> faceHole;
     std::vector<PolarConfig> poles;      ///< configurations, valence n * 2^m
     std::vector<int> creaseVertexPairs;  ///< sharp edges carried to the next level
     std::vector<float> creaseSharpness;
@@ -170,6 +175,17 @@ private:
     std::unique_ptr<OpenSubdiv::Far::TopologyRefiner> _farBase;
     bool _farBaseFullTopology = false;
 };
+
+/// \brief The faces of \p level that are not holes, in the level's order:
+/// what WriteObj, the viewer and the stencil files show and export.
+void GetVisibleFaces(PolarLevel const& level, std::vector<int>& faceSizes,
+                     std::vector<int>& faceVertices);
+
+/// \brief One line naming the control mesh's non-manifold features (edges in
+/// more than two faces, vertices whose faces form more than one fan, as Far
+/// finds them), or an empty string for a manifold mesh. They are valid input:
+/// refined as OpenSubdiv Far refines them, never part of a polar configuration.
+std::string DescribeNonManifold(PolarRefiner const& refiner);
 
 /// \brief Level-L positions (3 doubles per vertex) from control positions,
 /// through the per-level operators in double precision.
