@@ -18,8 +18,8 @@
 #include <cfloat>
 #include <climits>
 #include <cmath>
-#include <cstdio>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
@@ -254,7 +254,8 @@ void applyCrease(Tag const& t, LineContext const& at, ParsedObj& obj) {
 void applyCorner(Tag const& t, LineContext const& at, ParsedObj& obj) {
     if (t.ints.empty() || t.floats.empty() ||
         (t.floats.size() != 1 && t.floats.size() != t.ints.size()))
-        throw Error(at.path, at.lineNo, "'t corner' needs vertices and one sharpness (or one each)");
+        throw Error(at.path, at.lineNo,
+                    "'t corner' needs vertices and one sharpness (or one each)");
     for (size_t i = 0; i < t.ints.size(); ++i) {
         obj.corners.push_back((int)t.ints[i]);
         obj.cornerSharp.push_back((float)t.floats[t.floats.size() == 1 ? 0 : i]);
@@ -273,8 +274,7 @@ int optionInt(Tag const& t, LineContext const& at, int max) {
 /// The one string of an option tag, one of \p a or \p b: 0 for a, 1 for b.
 int optionString(Tag const& t, LineContext const& at, char const* a, char const* b) {
     if (t.strings.size() != 1 || (t.strings[0] != a && t.strings[0] != b))
-        throw Error(at.path, at.lineNo,
-                    "'t " + t.name + "' takes one string: " + a + " or " + b);
+        throw Error(at.path, at.lineNo, "'t " + t.name + "' takes one string: " + a + " or " + b);
     return t.strings[0] == a ? 0 : 1;
 }
 
@@ -299,9 +299,9 @@ void applyTag(Tag const& t, LineContext const& at, ParsedObj& obj) {
         obj.sdc.SetVtxBoundaryInterpolation(rule[optionInt(t, at, 2)]);
     } else if (t.name == "facevaryinginterpolateboundary") {
         static Opt::FVarLinearInterpolation const rule[] = {
-            Opt::FVAR_LINEAR_NONE,         Opt::FVAR_LINEAR_CORNERS_ONLY,
+            Opt::FVAR_LINEAR_NONE,          Opt::FVAR_LINEAR_CORNERS_ONLY,
             Opt::FVAR_LINEAR_CORNERS_PLUS1, Opt::FVAR_LINEAR_CORNERS_PLUS2,
-            Opt::FVAR_LINEAR_BOUNDARIES,   Opt::FVAR_LINEAR_ALL};
+            Opt::FVAR_LINEAR_BOUNDARIES,    Opt::FVAR_LINEAR_ALL};
         obj.sdc.SetFVarLinearInterpolation(rule[optionInt(t, at, 5)]);
     } else if (t.name == "facevaryingpropagatecorners") {
         // Sdc::Options has no such field (OpenSubdiv's shape utilities assert
@@ -310,11 +310,10 @@ void applyTag(Tag const& t, LineContext const& at, ParsedObj& obj) {
         optionInt(t, at, 1);
     } else if (t.name == "creasemethod") {
         obj.sdc.SetCreasingMethod(optionString(t, at, "normal", "chaikin") ? Opt::CREASE_CHAIKIN
-                                                                          : Opt::CREASE_UNIFORM);
+                                                                           : Opt::CREASE_UNIFORM);
     } else if (t.name == "smoothtriangles") {
-        obj.sdc.SetTriangleSubdivision(optionString(t, at, "catmark", "smooth")
-                                           ? Opt::TRI_SUB_SMOOTH
-                                           : Opt::TRI_SUB_CATMARK);
+        obj.sdc.SetTriangleSubdivision(
+            optionString(t, at, "catmark", "smooth") ? Opt::TRI_SUB_SMOOTH : Opt::TRI_SUB_CATMARK);
     } else if (t.name == "vertexedit" || t.name == "edgeedit" || t.name == "faceedit") {
         at.warn("tag 't " + t.name +
                 "' is a hierarchical edit, which OpenSubdiv Far does not implement; ignored");

@@ -59,7 +59,8 @@ std::string orderFan(Far::TopologyLevel const& L, int v, PolarConfig& cfg) {
     }
     std::unordered_map<int, int> arcFrom;  // a -> the triangle (pole, a, b)
     arcFrom.reserve(2 * n);
-    for (int i = 0; i < n; ++i) arcFrom.emplace(arcs[i].first, i);
+    for (int i = 0; i < n; ++i)
+        arcFrom.emplace(arcs[i].first, i);
     cfg = PolarConfig();
     cfg.pole = v;
     int cur = arcs[0].first, face = 0;

@@ -24,9 +24,9 @@ struct DetectionResult {
 /// is interior, its fan closes, its 1-link vertices are 4-valent with two fan
 /// triangles and two quads, its 2-link closes into a loop of quads, no crease
 /// or corner tag touches links 0-1, links 0-2 are manifold (Far's
-/// IsVertexNonManifold) and no hole face touches links 0-1, and its links do not overlap an accepted
-/// configuration. With \p keepConfigurations false (Scheme::Catmark) the
-/// verdicts are reported but no configuration is kept.
+/// IsVertexNonManifold) and no hole face touches links 0-1, and its links do not overlap an
+/// accepted configuration. With \p keepConfigurations false (Scheme::Catmark) the verdicts are
+/// reported but no configuration is kept.
 DetectionResult DetectPoles(Far::TopologyLevel const& L, int minValence, bool keepConfigurations);
 
 /// The non-manifold edges and vertices of \p L in one line (empty when none).

@@ -157,6 +157,21 @@ void PolarRefiner::refineOneLevel() {
     step.fullTopology = !_mesh.creaseSharpness.empty() || !_mesh.cornerSharpness.empty();
     // The first step refines the control mesh's own Far refiner (the one
     // detection ran on) and keeps it; later levels are rebuilt from faces.
+    // Without configurations every level is Far's own: read from Far's
+    // multi-level refiner (a rebuild from the face list can differ from it on
+    // non-manifold input, see StepFarLevel).
+    if (m > 0 && _levels[0].poles.empty()) {
+        if (!_farMulti || _farMulti->GetMaxLevel() <= m) {
+            _farMulti = internal::CreateFarRefiner(_levels[0], _mesh.sdcOptions, _mesh.name);
+            Far::TopologyRefiner::UniformOptions uo(m + 1);
+            uo.fullTopologyInLastLevel = step.fullTopology;
+            _farMulti->RefineUniform(uo);
+        }
+        internal::StepResult result = internal::StepFarLevel(_levels[m], *_farMulti, m, step);
+        _operators.push_back(std::move(result.op));
+        _levels.push_back(std::move(result.next));
+        return;
+    }
     internal::StepResult result =
         m == 0 ? internal::StepLevel(_levels[0], std::move(_farBase), step)
                : internal::StepLevel(_levels[m], _mesh.sdcOptions, _mesh.name, step);

@@ -16,13 +16,15 @@ namespace internal {
 
 namespace {
 
-/// Far's Catmull-Clark weights for every child vertex of \p refiner's level 1.
-RowRecorder recordFarRows(Far::TopologyRefiner const& refiner, int numParentVertices) {
-    RowRecorder rec(refiner.GetLevel(1).GetNumVertices(), numParentVertices);
+/// Far's Catmull-Clark weights for every child vertex of \p refiner's level
+/// \p level (from its level level-1).
+RowRecorder recordFarRows(Far::TopologyRefiner const& refiner, int numParentVertices,
+                          int level = 1) {
+    RowRecorder rec(refiner.GetLevel(level).GetNumVertices(), numParentVertices);
     Far::PrimvarRefinerReal<double> primvar(refiner);
     RowRecorder::SrcArray src;
     auto dst = rec.Rows();
-    primvar.Interpolate(1, src, dst);
+    primvar.Interpolate(level, src, dst);
     rec.Finish();
     return rec;
 }
@@ -203,6 +205,25 @@ StepResult StepLevel(PolarLevel const& cur, std::unique_ptr<Far::TopologyRefiner
     if (options.fullTopology)
         carryTags(L1, result.next);
     result.refiner = std::move(refiner);
+    return result;
+}
+
+StepResult StepFarLevel(PolarLevel const& cur, Far::TopologyRefiner const& refiner, int m,
+                        StepOptions const& options) {
+    FAR_POLAR_CHECK(cur.poles.empty() && refiner.GetMaxLevel() > m,
+                    "StepFarLevel: a level without configurations, refined past it");
+    Far::TopologyLevel const& L0 = refiner.GetLevel(m);
+    Far::TopologyLevel const& L1 = refiner.GetLevel(m + 1);
+    FAR_POLAR_CHECK(L0.GetNumVertices() == cur.numVertices && L0.GetNumFaces() == cur.GetNumFaces(),
+                    "StepFarLevel: Far's level differs from far_polar's");
+    StepResult result;
+    result.next.numVertices = L1.GetNumVertices();
+    RowRecorder rec = recordFarRows(refiner, cur.numVertices, m + 1);
+    CarriedConfigs carried = carryConfigurations(cur, L0, L1, result.next);
+    result.op = assembleOperator(cur, rec, carried.polarRow, options.uniform2Link);
+    splitFanQuads(L1, carried.splitQuadOf, result.next);
+    if (options.fullTopology)
+        carryTags(L1, result.next);
     return result;
 }
 

@@ -51,6 +51,14 @@ struct StepResult {
 StepResult StepLevel(PolarLevel const& cur, std::unique_ptr<Far::TopologyRefiner> refiner,
                      StepOptions const& options);
 
+/// One step of a level without configurations, read from Far's own
+/// multi-level refiner (\p refiner refined past level \p m, whose level m is
+/// \p cur): Far's level m+1 as it is, where a refiner rebuilt from \p cur's
+/// face list could differ (Far keeps two child edges between the same two
+/// vertices, e.g. under a face that repeats a vertex; a rebuild merges them).
+StepResult StepFarLevel(PolarLevel const& cur, Far::TopologyRefiner const& refiner, int m,
+                        StepOptions const& options);
+
 /// StepLevel() on a refiner built for \p cur.
 StepResult StepLevel(PolarLevel const& cur, Sdc::Options const& sdc, std::string const& name,
                      StepOptions const& options);

@@ -199,7 +199,8 @@ int main(int argc, char** argv) {
         PolarRefiner refiner(mesh, options);
         std::string nonManifold = DescribeNonManifold(refiner);
         if (!nonManifold.empty())
-            std::fprintf(stderr, "polar_refine: warning: %s: %s\n", in.c_str(), nonManifold.c_str());
+            std::fprintf(stderr, "polar_refine: warning: %s: %s\n", in.c_str(),
+                         nonManifold.c_str());
         refiner.RefineUniform((int)level);
         PolarLevel const& L = refiner.GetLevel((int)level);
         std::vector<int> visibleSizes, visibleVertices;  // hole faces left out
@@ -231,7 +232,8 @@ int main(int argc, char** argv) {
         }
         if (!out.empty()) {
             try {
-                WriteObj(out, pos, visibleSizes, visibleVertices, limitPositions ? &normals : nullptr,
+                WriteObj(out, pos, visibleSizes, visibleVertices,
+                         limitPositions ? &normals : nullptr,
                          "# polar_refine " + in + " level " + std::to_string(level) + " scheme " +
                              (options.scheme == PolarRefiner::Scheme::C2PS ? "c2ps" : "catmark") +
                              (limitPositions ? " limit positions" : "") + "\n");

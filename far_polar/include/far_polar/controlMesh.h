@@ -30,8 +30,8 @@ struct ControlMesh {
     /// they and their children are left out of every face list shown or
     /// exported, while their vertices refine as Far refines them.
     std::vector<int> holeFaces;
-    std::vector<double> positions;       ///< 3 * numVertices coordinates (x, y, z)
-    std::string name;                    ///< used in messages (the file path when read)
+    std::vector<double> positions;  ///< 3 * numVertices coordinates (x, y, z)
+    std::string name;               ///< used in messages (the file path when read)
 
     /// Largest coordinate magnitude accepted: far_polar forms products of up
     /// to four coordinates (curvature at the poles), which stay finite below it.

@@ -53,9 +53,9 @@ struct PoleCandidate {
 /// \brief The topology of one refinement level.
 struct PolarLevel {
     int numVertices = 0;
-    std::vector<int> faceSizes;          ///< vertices per face
-    std::vector<int> faceVertices;       ///< face vertex indices, concatenated
-    std::vector<uint8_t> poleTriangle;   ///< 1 for a face of a polar fan
+    std::vector<int> faceSizes;         ///< vertices per face
+    std::vector<int> faceVertices;      ///< face vertex indices, concatenated
+    std::vector<uint8_t> poleTriangle;  ///< 1 for a face of a polar fan
     /// 1 for a hole face (Far's TopologyLevel::IsFaceHole: a control hole, a
     /// child of one, or a face at the boundary with VTX_BOUNDARY_NONE). Hole
     /// faces stay in the face lists (their vertices refine as Far refines
@@ -174,6 +174,9 @@ private:
     // refined by the first step (with full topology if _farBaseFullTopology).
     std::unique_ptr<OpenSubdiv::Far::TopologyRefiner> _farBase;
     bool _farBaseFullTopology = false;
+    // Far's multi-level refiner of the control mesh, for meshes without
+    // configurations (levels 2 and up are read from it, not rebuilt).
+    std::unique_ptr<OpenSubdiv::Far::TopologyRefiner> _farMulti;
 };
 
 /// \brief The faces of \p level that are not holes, in the level's order:
