@@ -22,3 +22,19 @@ add_executable(polar_fuzz polar_fuzz.cpp)
 target_compile_options(polar_fuzz PRIVATE -fsanitize=fuzzer)
 target_link_options(polar_fuzz PRIVATE -fsanitize=fuzzer)
 target_link_libraries(polar_fuzz PRIVATE far_polar far_polar_warnings)
+
+# stencil_fuzz: the stencil-file reader (stencilFuzzTarget.h).
+add_executable(stencil_fuzz stencil_fuzz.cpp)
+target_compile_options(stencil_fuzz PRIVATE -fsanitize=fuzzer)
+target_link_options(stencil_fuzz PRIVATE -fsanitize=fuzzer)
+target_link_libraries(stencil_fuzz PRIVATE far_polar far_polar_warnings)
+
+# cli_fuzz: polar_refine's command line in process (cliFuzzTarget.h): the
+# tool's source compiled in with main() renamed and exit() made an exception.
+add_executable(cli_fuzz cli_fuzz.cpp ${PROJECT_SOURCE_DIR}/far_polar/tools/polar_refine.cpp)
+set_source_files_properties(${PROJECT_SOURCE_DIR}/far_polar/tools/polar_refine.cpp
+    TARGET_DIRECTORY cli_fuzz PROPERTIES
+    COMPILE_OPTIONS "-include;${CMAKE_CURRENT_SOURCE_DIR}/cliExit.h;-Dmain=polar_refine_main")
+target_compile_options(cli_fuzz PRIVATE -fsanitize=fuzzer)
+target_link_options(cli_fuzz PRIVATE -fsanitize=fuzzer)
+target_link_libraries(cli_fuzz PRIVATE far_polar far_polar_warnings)

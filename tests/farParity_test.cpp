@@ -450,6 +450,21 @@ TEST(FarParityHoles, HoleTagsAreCarried) {
     EXPECT_EQ(holes, 16 * (int)mesh.holeFaces.size());
 }
 
+// The inputs once refused as bad (tests/data/nonmanifold/): Far's refinement.
+TEST(FarParityNonManifold, OnceRefusedInputsEqualFar) {
+    fs::path dir = fs::path(FAR_POLAR_SOURCE_DIR) / "tests/data/nonmanifold";
+    int files = 0;
+    for (auto const& e : fs::directory_iterator(dir)) {
+        if (e.path().extension() != ".obj")
+            continue;
+        SCOPED_TRACE(e.path().filename().string());
+        ControlMesh mesh = ReadObj(e.path().string());
+        CompareWithFar(mesh, PolarRefiner::Options(), kMaxLevel, true);
+        ++files;
+    }
+    EXPECT_EQ(files, 5);
+}
+
 // --- built meshes: non-manifold parts next to a pole ----------------------------
 
 /// A globe: poles at +-z of valence n, `rings` latitude rings of quads between

@@ -43,7 +43,7 @@ TEST(ObjReader, AcceptsTheCommonFaceFormsAndTags) {
                                  "t crease 2/1/0 1 2 3.5\n"
                                  "t corner 1/1/0 0 10\n"
                                  "t interpolateboundary 1/0/0 1\n"
-                                 "t smoothtriangles 1/0/0 1\n");
+                                 "t frobnicate 0/0/0\n");
     std::vector<std::string> warnings;
     ControlMesh m = ReadObj(path, &warnings);
     EXPECT_EQ(m.numVertices, 5);
@@ -56,7 +56,47 @@ TEST(ObjReader, AcceptsTheCommonFaceFormsAndTags) {
     EXPECT_EQ(m.sdcOptions.GetVtxBoundaryInterpolation(),
               OpenSubdiv::Sdc::Options::VTX_BOUNDARY_EDGE_AND_CORNER);
     ASSERT_EQ(warnings.size(), 1u);
-    EXPECT_NE(warnings[0].find("smoothtriangles"), std::string::npos);
+    EXPECT_NE(warnings[0].find(":16: tag 't frobnicate' is not supported and was ignored"),
+              std::string::npos)
+        << warnings[0];
+}
+
+// The tags of OpenSubdiv's regression shapes, as its shape utilities
+// (regression/common/far_utils.h) turn them into Sdc::Options and Far tags.
+TEST(ObjReader, ReadsOpenSubdivsOptionTagsAndHoles) {
+    using Opt = OpenSubdiv::Sdc::Options;
+    std::string quad = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 2 0 0\nv 2 1 0\n"
+                       "f 1 2 3 4\nf 2 5 6 3\n";
+    ControlMesh m = ReadObjFromString(quad +
+                                      "t creasemethod 0/0/1 chaikin\n"
+                                      "t smoothtriangles 0/0/1 smooth\n"
+                                      "t facevaryinginterpolateboundary 1/0/0 3\n"
+                                      "t facevaryingpropagatecorners 1/0/0 1\n"
+                                      "t hole 1/0/0 1\n"
+                                      "t interpolateboundary 1/0/0 0\n");
+    EXPECT_EQ(m.sdcOptions.GetCreasingMethod(), Opt::CREASE_CHAIKIN);
+    EXPECT_EQ(m.sdcOptions.GetTriangleSubdivision(), Opt::TRI_SUB_SMOOTH);
+    EXPECT_EQ(m.sdcOptions.GetFVarLinearInterpolation(), Opt::FVAR_LINEAR_CORNERS_PLUS2);
+    EXPECT_EQ(m.sdcOptions.GetVtxBoundaryInterpolation(), Opt::VTX_BOUNDARY_NONE);
+    EXPECT_EQ(m.holeFaces, (std::vector<int>{1}));
+    ControlMesh d = ReadObjFromString(quad + "t creasemethod 0/0/1 normal\n"
+                                             "t smoothtriangles 0/0/1 catmark\n");
+    EXPECT_EQ(d.sdcOptions.GetCreasingMethod(), Opt::CREASE_UNIFORM);
+    EXPECT_EQ(d.sdcOptions.GetTriangleSubdivision(), Opt::TRI_SUB_CATMARK);
+    EXPECT_EQ(d.sdcOptions.GetFVarLinearInterpolation(), Opt().GetFVarLinearInterpolation());
+    EXPECT_TRUE(d.holeFaces.empty());
+}
+
+TEST(ObjReader, WarnsAboutHierarchicalEdits) {
+    std::vector<std::string> warnings;
+    ControlMesh m = ReadObj(test::ShapePath("catmark_square_hedit2.obj"), &warnings);
+    ASSERT_EQ(warnings.size(), 2u);
+    EXPECT_NE(warnings[0].find(":46: tag 't vertexedit' is a hierarchical edit, which OpenSubdiv "
+                               "Far does not implement; ignored"),
+              std::string::npos)
+        << warnings[0];
+    EXPECT_NE(warnings[1].find(":47: tag 't edgeedit' is a hierarchical edit"), std::string::npos)
+        << warnings[1];
 }
 
 TEST(ObjReader, DefaultsToEdgeOnlyBoundaries) {
@@ -77,7 +117,13 @@ TEST(ObjReader, ErrorsNameFileLineAndProblem) {
         {"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n", ":4: face index 0"},
         {"v 0 0 nan\n", ":1: non-finite coordinate"},
         {"v 0 0 0\nv 1 x 0\n", ":2: bad coordinate 'x'"},
-        {"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 2\n", ":4: face repeats vertex"},
+        {"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nt hole 1/0/0 1\n", ":5: hole face 1 out of range"},
+        {"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nt creasemethod 0/0/1 sharp\n",
+         ":5: 't creasemethod' takes one string: normal or chaikin"},
+        {"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nt smoothtriangles 1/0/0 1\n",
+         ":5: 't smoothtriangles' takes one string: catmark or smooth"},
+        {"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nt facevaryinginterpolateboundary 1/0/0 6\n",
+         ":5: 't facevaryinginterpolateboundary' takes one integer from 0 to 5"},
         {"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nbogus 1\n", ":5: unknown OBJ statement 'bogus'"},
         {"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nt crease 2/1/0 0 1\n", ":5: 't crease' announces"},
         {"", ": no vertices"},
@@ -93,12 +139,16 @@ TEST(ObjReader, ErrorsNameFileLineAndProblem) {
               std::string::npos);
 }
 
-TEST(ObjReader, RejectsNonManifoldInputLikeOpenSubdivsFanShape) {
-    // catmark_fan.obj has an edge shared by three faces.
-    std::string err = ErrorOf(test::ShapePath("catmark_fan.obj"));
-    EXPECT_NE(err.find("catmark_fan.obj:64: non-manifold edge 7-8 (shared by more than two faces)"),
-              std::string::npos)
-        << err;
+// Whatever Far accepts is valid input: an edge in three faces (catmark_fan),
+// a face that repeats a vertex, two parts touching at a vertex.
+TEST(ObjReader, AcceptsNonManifoldInputAsFarDoes) {
+    ControlMesh fan = ReadObj(test::ShapePath("catmark_fan.obj"));
+    EXPECT_EQ(fan.GetNumFaces(), 13);
+    ControlMesh rep = ReadObjFromString("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 2 3\n");
+    EXPECT_EQ(rep.faceVertices, (std::vector<int>{0, 1, 1, 2}));
+    ControlMesh bowtie = ReadObjFromString(
+        "v 0 0 0\nv 1 0 0\nv 1 1 0\nv -1 0 0\nv -1 -1 0\nf 1 2 3\nf 1 4 5\n");
+    EXPECT_EQ(bowtie.GetNumFaces(), 2);
 }
 
 TEST(ObjWriter, WritesFullPrecisionAtomically) {

@@ -125,8 +125,9 @@ TEST(PolarRefineTool, BadInputFailsWithExit2AndNoOutput) {
         std::string args, expect;
     };
     std::vector<Case> cases = {
-        {test::ShapePath("catmark_fan.obj") + " --level 1 --out " + out,
-         "catmark_fan.obj:64: non-manifold edge"},
+        {std::string(FAR_POLAR_SOURCE_DIR) + "/tests/data/bad/index_past_end.obj --level 1 --out " +
+             out,
+         "index_past_end.obj:5: face index 5 out of range"},
         {good + " --level 13 --out " + out, "level 13 is above the maximum 12"},
         {good + " --level -1 --out " + out, "level must be >= 0"},
         {good + " --level two --out " + out, "invalid level 'two'"},
@@ -142,4 +143,51 @@ TEST(PolarRefineTool, BadInputFailsWithExit2AndNoOutput) {
         EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
         EXPECT_FALSE(Exists(out)) << c.args;
     }
+}
+
+// Non-manifold input (an edge in three faces) refines, with one warning line.
+TEST(PolarRefineTool, NonManifoldInputRefinesWithOneWarningLine) {
+    std::string in = test::ShapePath("catmark_fan.obj");
+    std::string out = testing::TempDir() + "/fan_l2.obj";
+    ToolRun r = RunTool(in + " --level 2 --out " + out);
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.err, "polar_refine: warning: " + in +
+                         ": 4 non-manifold edges and 5 non-manifold vertices (refined as "
+                         "OpenSubdiv Far refines them, never polar)\n");
+    ControlMesh m = ReadObj(in);
+    PolarRefiner ref(m);
+    ref.RefineUniform(2);
+    EXPECT_EQ(ReadObj(out).positions, RefinePositions(ref, m.positions, 2));
+    std::remove(out.c_str());
+}
+
+// Hole faces (t hole, and Far's own holes with interpolateboundary 0) are left
+// out of --out and of the report's face count.
+TEST(PolarRefineTool, OutLeavesHoleFacesOut) {
+    for (char const* shape : {"catmark_hole_test2.obj", "catmark_edgenone.obj"}) {
+        std::string in = test::ShapePath(shape);
+        std::string out = testing::TempDir() + "/holes_l2.obj";
+        ToolRun r = RunTool(in + " --level 2 --report --out " + out);
+        ASSERT_EQ(r.status, 0) << r.err;
+        ControlMesh m = ReadObj(in);
+        PolarRefiner ref(m);
+        ref.RefineUniform(2);
+        PolarLevel const& L = ref.GetLevel(2);
+        int holes = 0;
+        for (uint8_t h : L.faceHole)
+            holes += h;
+        EXPECT_GT(holes, 0) << shape;
+        ControlMesh written = ReadObj(out);
+        EXPECT_EQ(written.GetNumFaces(), L.GetNumFaces() - holes) << shape;
+        std::vector<int> sizes, verts;
+        GetVisibleFaces(L, sizes, verts);
+        EXPECT_EQ(written.faceSizes, sizes);
+        EXPECT_EQ(written.faceVertices, verts);
+        EXPECT_NE(r.out.find("\"faces\":" + std::to_string(sizes.size()) + "}"), std::string::npos)
+            << r.out;
+        std::remove(out.c_str());
+    }
+    // catmark_edgenone: Far shows 208 faces at level 2
+    ToolRun r = RunTool(test::ShapePath("catmark_edgenone.obj") + " --level 2 --report");
+    EXPECT_NE(r.out.find("\"faces\":208}"), std::string::npos) << r.out;
 }

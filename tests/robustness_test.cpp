@@ -249,7 +249,6 @@ FailingFile const kFailing[] = {
     {"face_0_vertices.obj", 5, "face has 0 vertices (at least 3 needed)"},
     {"face_1_vertex.obj", 5, "face has 1 vertices (at least 3 needed)"},
     {"face_2_vertices.obj", 5, "face has 2 vertices (at least 3 needed)"},
-    {"face_repeated_vertex.obj", 5, "face repeats vertex 1 (degenerate face)"},
     {"index_zero.obj", 5, "face index 0 (OBJ indices start at 1)"},
     {"index_negative.obj", 5, "face index -5 out of range (4 vertices defined so far)"},
     {"index_past_end.obj", 5, "face index 5 out of range (4 vertices defined so far)"},
@@ -257,12 +256,6 @@ FailingFile const kFailing[] = {
     {"index_bad_token.obj", 5, "bad face index '3x'"},
     {"vertex_bad_w.obj", 1, "bad coordinate 'w'"},
     {"vertex_too_few.obj", 1, "'v' needs 3 coordinates (and an optional w)"},
-    {"nonmanifold_edge.obj", 8, "non-manifold edge 0-1 (shared by more than two faces)"},
-    {"bowtie.obj", 7, "non-manifold vertex 0 (its faces form more than one fan: bowtie)"},
-    {"duplicated_face.obj", 6,
-     "edge 0-1 is used twice in the same direction (duplicated face or inconsistent "
-     "orientation)"},
-    {"duplicated_face_rotated.obj", 6, "is used twice in the same direction (duplicated face"},
     {"nan_coordinate.obj", 2, "non-finite coordinate 'nan'"},
     {"inf_coordinate.obj", 3, "non-finite coordinate '-inf'"},
     {"overflow_coordinate.obj", 2, "non-finite coordinate '1e999'"},
@@ -321,10 +314,10 @@ std::vector<RefiningFile> const& Refining() {
         {"unknown_tags.obj",
          {0},
          {},
-         {"unknown_tags.obj:51: tag 't facevaryingpropagatecorners' is not supported and was "
-          "ignored",
-          "unknown_tags.obj:52: tag 't holes' is not supported and was ignored",
-          "unknown_tags.obj:53: tag 't smoothtriangles' is not supported and was ignored"}},
+         {"unknown_tags.obj:51: tag 't holes' is not supported and was ignored",
+          "unknown_tags.obj:52: tag 't vertexedit' is a hierarchical edit, which OpenSubdiv Far "
+          "does not implement; ignored",
+          "unknown_tags.obj:53: tag 't faceedit' is a hierarchical edit"}},
     };
     return files;
 }
@@ -443,6 +436,46 @@ TEST(CorpusTest, EveryFileHasATest) {
     EXPECT_EQ(files, (int)covered.size()) << "a test names a file that is not in the corpus";
 }
 
+// --- non-manifold input: valid, as Far refines it -----------------------------
+
+std::vector<std::string> NonManifoldFiles() {
+    std::vector<std::string> names;
+    for (auto const& e :
+         fs::directory_iterator(fs::path(FAR_POLAR_SOURCE_DIR) / "tests/data/nonmanifold"))
+        if (e.path().extension() == ".obj")
+            names.push_back(e.path().filename().string());
+    std::sort(names.begin(), names.end());
+    return names;
+}
+
+// Each file once refused as bad input refines: exit 0, a finite mesh, and one
+// warning line naming the non-manifold features.
+TEST(NonManifoldCorpus, RefinesWithAWarningLine) {
+    std::vector<std::string> files = NonManifoldFiles();
+    EXPECT_EQ(files.size(), 5u);
+    std::string readme =
+        ReadFile(std::string(FAR_POLAR_SOURCE_DIR) + "/tests/data/nonmanifold/README.md");
+    for (std::string const& name : files) {
+        SCOPED_TRACE(name);
+        std::string path = std::string(FAR_POLAR_SOURCE_DIR) + "/tests/data/nonmanifold/" + name;
+        EXPECT_NE(readme.find("`" + name + "`"), std::string::npos) << "not in the README";
+        TempDir dir;
+        std::string out = dir.File("out.obj");
+        RunResult r = RunTool({path, "--level", "2", "--out", out, "--report"});
+        ASSERT_TRUE(r.exited && r.code == 0) << Describe(r);
+        EXPECT_GT(CheckFiniteObj(out), 0);
+        // one line of its own names the features (a reader warning may come first)
+        int lines = 0;
+        std::istringstream err(r.err);
+        for (std::string line; std::getline(err, line);)
+            lines += line.rfind("polar_refine: warning: " + path + ": ", 0) == 0 &&
+                     line.find(" non-manifold ") != std::string::npos &&
+                     line.find("(refined as OpenSubdiv Far refines them, never polar)") !=
+                         std::string::npos;
+        EXPECT_EQ(lines, 1) << r.err;
+    }
+}
+
 // Degenerate fans: the geometry is singular at the pole; the refined mesh and
 // the pole's limit stay finite, the undefined normal is reported as zero.
 TEST(CorpusTest, DegenerateFanHasFiniteZeroNormal) {
@@ -540,21 +573,29 @@ TEST(GeneratedTest, HundredMegabyteLine) {
 }
 
 // A pole of valence 100000 (generated): above OpenSubdiv's valence limit,
-// refused by the reader with one line (Far's own error print never runs).
+// refused by the reader with one line, at the face that puts the pole in its
+// 65536th face (Far's own error print never runs).
 TEST(GeneratedTest, Valence100000) {
     TempDir dir;
     std::string path = dir.File("valence100000.obj");
     WriteFile(path, CapObj(100000, 2));
-    int firstFaceLine = 1 + 2 * 100000 + 1;
-    ExpectReadError(path, firstFaceLine,
-                    "vertex 0 has valence 100000, above OpenSubdiv's limit of 65535");
+    ControlMesh cap = test::FlatCap(100000, 2);
+    int firstFaceLine = cap.numVertices + 1, line = 0, facesAtPole = 0;
+    size_t base = 0;
+    for (int f = 0; f < cap.GetNumFaces() && !line; ++f) {
+        for (int k = 0; k < cap.faceSizes[f]; ++k)
+            if (cap.faceVertices[base + k] == 0 && ++facesAtPole == 65536)
+                line = firstFaceLine + f;
+        base += (size_t)cap.faceSizes[f];
+    }
+    ASSERT_GT(line, 0);
+    char const* problem = "vertex 0 is in more than 65535 faces, above OpenSubdiv's valence limit";
+    ExpectReadError(path, line, problem);
     TempDir out;
     RunResult r = RunTool({path, "--level", "1", "--out", out.File("o.obj"), "--report"});
-    ExpectCleanFailure(r, path, firstFaceLine,
-                       "vertex 0 has valence 100000, above OpenSubdiv's limit of 65535", out);
+    ExpectCleanFailure(r, path, line, problem, out);
     // Through the API too.
-    ControlMesh m = test::FlatCap(100000, 2);
-    EXPECT_THROW(PolarRefiner refiner(m), Error);
+    EXPECT_THROW(PolarRefiner refiner(cap), Error);
 }
 
 // C2PS doubles the polar valence each level: a valence-32769 pole is within
@@ -617,7 +658,9 @@ TEST(GeneratedTest, LargestFaceIsCheckedInLinearTime) {
         m.faceVertices.push_back(i);
     auto t0 = std::chrono::steady_clock::now();
     EXPECT_NO_THROW(ValidateControlMesh(m));
-    m.faceVertices[n - 1] = 0;  // repeats the first vertex
+    m.faceVertices[n - 1] = 0;  // repeats the first vertex: valid, Far refines it
+    EXPECT_NO_THROW(ValidateControlMesh(m));
+    m.faceVertices[n - 1] = n;  // out of range
     EXPECT_THROW(ValidateControlMesh(m), Error);
     EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
               2.0 * kSlow);

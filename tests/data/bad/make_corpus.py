@@ -18,6 +18,12 @@ def write(name, text, mode="w"):
         f.write(text)
 
 
+def write_valid(name, text):
+    """Inputs once refused here that OpenSubdiv Far refines: tests/data/nonmanifold/."""
+    with open(os.path.join(HERE, "..", "nonmanifold", name), "w") as f:
+        f.write(text)
+
+
 def fmt(p):
     return "v %.6g %.6g %.6g\n" % p
 
@@ -68,7 +74,7 @@ write("unknown_statement.obj", QUAD + "frobnicate 1 2 3\nf 1 2 3 4\n")
 write("face_0_vertices.obj", QUAD + "f\n")
 write("face_1_vertex.obj", QUAD + "f 1\n")
 write("face_2_vertices.obj", QUAD + "f 1 2\n")
-write("face_repeated_vertex.obj", QUAD + "f 1 2 2 3\n")
+write_valid("face_repeated_vertex.obj", QUAD + "f 1 2 2 3\n")
 write("index_zero.obj", QUAD + "f 0 1 2\n")
 write("index_negative.obj", QUAD + "f -1 -2 -5\n")
 write("index_past_end.obj", QUAD + "f 1 2 5\n")
@@ -78,14 +84,14 @@ write("negative_relative.obj", QUAD + "f -4 -3 -2 -1\n")
 write("vertex_bad_w.obj", "v 0 0 0 w\nv 1 0 0\nv 1 1 0\nf 1 2 3\n")
 write("vertex_too_few.obj", "v 0 0\nv 1 0 0\nv 1 1 0\nf 1 2 3\n")
 # Edge 1-2 shared by three triangles.
-write("nonmanifold_edge.obj",
+write_valid("nonmanifold_edge.obj",
       "v 0 0 0\nv 1 0 0\nv 0.5 1 0\nv 0.5 -1 0\nv 0.5 0 1\n"
       "f 1 2 3\nf 2 1 4\nf 1 2 5\n")
 # Two triangles meeting at vertex 1 only.
-write("bowtie.obj",
+write_valid("bowtie.obj",
       "v 0 0 0\nv 1 0 0\nv 1 1 0\nv -1 0 0\nv -1 -1 0\nf 1 2 3\nf 1 4 5\n")
-write("duplicated_face.obj", QUAD + "f 1 2 3 4\nf 1 2 3 4\n")
-write("duplicated_face_rotated.obj", QUAD + "f 1 2 3 4\nf 3 4 1 2\n")
+write_valid("duplicated_face.obj", QUAD + "f 1 2 3 4\nf 1 2 3 4\n")
+write_valid("duplicated_face_rotated.obj", QUAD + "f 1 2 3 4\nf 3 4 1 2\n")
 write("nan_coordinate.obj", "v 0 0 0\nv nan 0 0\nv 1 1 0\nf 1 2 3\n")
 write("inf_coordinate.obj", "v 0 0 0\nv 1 0 0\nv 1 -inf 0\nf 1 2 3\n")
 write("overflow_coordinate.obj", "v 0 0 0\nv 1 0 1e999\nv 1 1 0\nf 1 2 3\n")
@@ -129,8 +135,8 @@ write("crease_radial_edge.obj",
 write("corner_on_pole.obj",
       cap(8, 3, "# corner tag on the pole\n") + "t corner 1/1/0 0 2.0\n")
 write("unknown_tags.obj",
-      cap(8, 3, "# unknown t tags\n") + "t facevaryingpropagatecorners 1/0/0 1\n"
-      "t holes 1/0/0 3\nt smoothtriangles 0/0/1 catmark\n")
+      cap(8, 3, "# unknown t tags and hierarchical edits\n") + "t holes 1/0/0 3\n"
+      "t vertexedit 1/0/1 0 add\nt faceedit 1/0/1 3 hole\n")
 write("tag_bad_counts.obj",
       cap(8, 3, "# tag whose counts overflow\n") + "t crease -1/3/0 0 1\n")
 write("tag_count_mismatch.obj", cap(8, 3, "# counts announce 3 values, 2 given\n") +
