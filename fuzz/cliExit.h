@@ -7,14 +7,9 @@
 #ifndef FAR_POLAR_FUZZ_CLI_EXIT_H
 #define FAR_POLAR_FUZZ_CLI_EXIT_H
 
-#include <cstdlib>  // before the macro below: its declarations keep their names
+#include "cliExitType.h"
 
-namespace far_polar_cli_fuzz {
-/// What polar_refine's std::exit(code) throws in the fuzz target.
-struct Exit {
-    int code;
-};
-}  // namespace far_polar_cli_fuzz
+#include <cstdlib>  // before the macro below: its declarations keep their names
 
 namespace std {
 [[noreturn]] inline void far_polar_cli_exit(int code) {

@@ -17,6 +17,8 @@
 #ifndef FAR_POLAR_CLI_FUZZ_TARGET_H
 #define FAR_POLAR_CLI_FUZZ_TARGET_H
 
+#include "cliExitType.h"
+
 #include <dirent.h>
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -27,14 +29,13 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <exception>
 #include <string>
 #include <vector>
 
 int polar_refine_main(int argc, char** argv);
 
 namespace far_polar_cli_fuzz {
-
-struct Exit;
 
 constexpr size_t kMaxInputBytes = 1 << 14;
 constexpr size_t kMaxArgs = 24;

@@ -21,10 +21,10 @@
 #include <unistd.h>
 
 #include <cmath>
-#include <exception>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <exception>
 #include <string>
 #include <vector>
 

@@ -65,8 +65,9 @@ TEST(ObjReader, AcceptsTheCommonFaceFormsAndTags) {
 // (regression/common/far_utils.h) turn them into Sdc::Options and Far tags.
 TEST(ObjReader, ReadsOpenSubdivsOptionTagsAndHoles) {
     using Opt = OpenSubdiv::Sdc::Options;
-    std::string quad = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 2 0 0\nv 2 1 0\n"
-                       "f 1 2 3 4\nf 2 5 6 3\n";
+    std::string quad =
+        "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 2 0 0\nv 2 1 0\n"
+        "f 1 2 3 4\nf 2 5 6 3\n";
     ControlMesh m = ReadObjFromString(quad +
                                       "t creasemethod 0/0/1 chaikin\n"
                                       "t smoothtriangles 0/0/1 smooth\n"
@@ -79,8 +80,9 @@ TEST(ObjReader, ReadsOpenSubdivsOptionTagsAndHoles) {
     EXPECT_EQ(m.sdcOptions.GetFVarLinearInterpolation(), Opt::FVAR_LINEAR_CORNERS_PLUS2);
     EXPECT_EQ(m.sdcOptions.GetVtxBoundaryInterpolation(), Opt::VTX_BOUNDARY_NONE);
     EXPECT_EQ(m.holeFaces, (std::vector<int>{1}));
-    ControlMesh d = ReadObjFromString(quad + "t creasemethod 0/0/1 normal\n"
-                                             "t smoothtriangles 0/0/1 catmark\n");
+    ControlMesh d = ReadObjFromString(quad +
+                                      "t creasemethod 0/0/1 normal\n"
+                                      "t smoothtriangles 0/0/1 catmark\n");
     EXPECT_EQ(d.sdcOptions.GetCreasingMethod(), Opt::CREASE_UNIFORM);
     EXPECT_EQ(d.sdcOptions.GetTriangleSubdivision(), Opt::TRI_SUB_CATMARK);
     EXPECT_EQ(d.sdcOptions.GetFVarLinearInterpolation(), Opt().GetFVarLinearInterpolation());
@@ -146,8 +148,8 @@ TEST(ObjReader, AcceptsNonManifoldInputAsFarDoes) {
     EXPECT_EQ(fan.GetNumFaces(), 13);
     ControlMesh rep = ReadObjFromString("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 2 3\n");
     EXPECT_EQ(rep.faceVertices, (std::vector<int>{0, 1, 1, 2}));
-    ControlMesh bowtie = ReadObjFromString(
-        "v 0 0 0\nv 1 0 0\nv 1 1 0\nv -1 0 0\nv -1 -1 0\nf 1 2 3\nf 1 4 5\n");
+    ControlMesh bowtie =
+        ReadObjFromString("v 0 0 0\nv 1 0 0\nv 1 1 0\nv -1 0 0\nv -1 -1 0\nf 1 2 3\nf 1 4 5\n");
     EXPECT_EQ(bowtie.GetNumFaces(), 2);
 }
 

@@ -132,6 +132,7 @@ TEST(PolarRefineTool, BadInputFailsWithExit2AndNoOutput) {
         {good + " --level -1 --out " + out, "level must be >= 0"},
         {good + " --level two --out " + out, "invalid level 'two'"},
         {good + " --out " + out, "--level L is required"},
+        {"--level 1 --out " + out, "no input file (usage: polar_refine IN.obj --level L"},
         {good + " --level 1 --scheme loop --out " + out, "unknown scheme 'loop'"},
         {"/nonexistent.obj --level 1 --out " + out, "/nonexistent.obj: cannot open"},
         {test::ShapePath("catmark_car.obj") + " --level 11 --out " + out, "MiB"},

@@ -15,7 +15,9 @@
 #include "far_polar/polarRefiner.h"
 #include "testUtils.h"
 
+#include "../fuzz/cliFuzzTarget.h"
 #include "../fuzz/fuzzTarget.h"
+#include "../fuzz/stencilFuzzTarget.h"
 
 #include <gtest/gtest.h>
 
@@ -855,6 +857,60 @@ TEST(FuzzCorpus, ReplaysWithoutFindings) {
         }
     }
     EXPECT_GT(replayed, 60);
+}
+
+// The stencil-file reader's fuzz corpus (fuzz/corpus-stencil: seeds and
+// findings) through the stencil target's checks (fuzz/stencilFuzzTarget.h).
+TEST(FuzzCorpus, StencilReaderReplaysWithoutFindings) {
+    int replayed = 0;
+    fs::path d = fs::path(FAR_POLAR_SOURCE_DIR) / "fuzz/corpus-stencil";
+    std::vector<fs::path> files;
+    for (auto const& e : fs::directory_iterator(d))
+        if (e.is_regular_file())
+            files.push_back(e.path());
+    std::sort(files.begin(), files.end());
+    for (fs::path const& f : files) {
+        SCOPED_TRACE(f.string());
+        std::string bytes = ReadFile(f.string());
+        far_polar_stencil_fuzz::RunOne(reinterpret_cast<uint8_t const*>(bytes.data()),
+                                       bytes.size());
+        ++replayed;
+    }
+    EXPECT_GE(replayed, 8);
+}
+
+// The command-line fuzz corpus (fuzz/corpus-cli) through the real tool: each
+// input's arguments (paths replaced as cli_fuzz replaces them) exit 0, or 2
+// with one line on stderr and no file left behind.
+TEST(FuzzCorpus, CommandLineReplaysWithoutFindings) {
+    int replayed = 0;
+    fs::path d = fs::path(FAR_POLAR_SOURCE_DIR) / "fuzz/corpus-cli";
+    std::vector<fs::path> files;
+    for (auto const& e : fs::directory_iterator(d))
+        if (e.is_regular_file())
+            files.push_back(e.path());
+    std::sort(files.begin(), files.end());
+    for (fs::path const& f : files) {
+        SCOPED_TRACE(f.string());
+        std::string bytes = ReadFile(f.string());
+        size_t nul = bytes.find('\0');
+        std::string text = nul == std::string::npos ? bytes : bytes.substr(0, nul);
+        std::string obj = nul == std::string::npos ? std::string(far_polar_cli_fuzz::kDefaultObj)
+                                                   : bytes.substr(nul + 1);
+        std::string objPath = far_polar_cli_fuzz::WorkDir() + "/in.obj";
+        WriteFile(objPath, obj);
+        RunResult r = RunTool(far_polar_cli_fuzz::Arguments(text, objPath));
+        EXPECT_TRUE(r.exited && (r.code == 0 || r.code == 2)) << Describe(r);
+        if (r.code == 2) {
+            EXPECT_EQ(CountLines(r.err), 1) << r.err;
+            EXPECT_TRUE(far_polar_cli_fuzz::OutEntries().empty());
+        }
+        far_polar_cli_fuzz::ClearOut();
+        ++replayed;
+    }
+    EXPECT_GE(replayed, 7);
+    std::error_code ec;
+    fs::remove_all(far_polar_cli_fuzz::WorkDir(), ec);
 }
 
 }  // namespace

@@ -169,10 +169,8 @@ int main(int argc, char** argv) {
             fail("more than one input file ('" + in + "', '" + a + "')");
         }
     }
-    if (in.empty()) {
-        usage(stderr);
-        return 2;
-    }
+    if (in.empty())  // one line, as every failure (usage: --help)
+        fail("no input file (usage: polar_refine IN.obj --level L [options]; --help lists them)");
     if (!levelGiven)
         fail("--level L is required");
     if (level < 0)
