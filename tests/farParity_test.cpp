@@ -561,6 +561,79 @@ TEST(FarParityNonManifold, TwoGlobesTouchingAtAVertex) {
     CompareWithFar(m, cat, kMaxLevel, true);
 }
 
+/// The verdict on control vertex \p v (empty when it was not examined).
+std::string Verdict(PolarRefiner const& r, int v) {
+    for (PoleCandidate const& c : r.GetCandidates())
+        if (c.vertex == v)
+            return c.accepted ? "accepted" : c.reason;
+    return std::string();
+}
+
+bool EndsWith(std::string const& s, std::string const& tail) {
+    return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+// Detection accepts a configuration only where links 0-2 are manifold and no
+// hole touches links 0-1; otherwise it says why, and Far refines the pole.
+TEST(FarParityNonManifold, DetectionRejectsPolesTouchedByNonManifoldFeaturesOrHoles) {
+    int const n = 8, rings = 7;
+    auto ring = [n](int i, int j) { return 2 + (i - 1) * n + (j % n); };
+    {
+        // a fin on a rim edge of the south pole's 1-link (ring 1)
+        ControlMesh m = Globe(n, rings);
+        int a = ring(1, 0), b = ring(1, 1), base = m.numVertices;
+        m.positions.insert(m.positions.end(), {0.5, -0.5, -2.0, 0.8, 0.3, -2.0});
+        m.numVertices += 2;
+        m.faceSizes.push_back(4);
+        m.faceVertices.insert(m.faceVertices.end(), {a, b, base + 1, base});
+        PolarRefiner r(m);
+        std::string v = Verdict(r, 0);
+        EXPECT_EQ(v.rfind("1-link vertex ", 0), 0u) << v;
+        EXPECT_TRUE(EndsWith(v, " is non-manifold")) << v;
+        EXPECT_EQ(Verdict(r, 1), "accepted");
+        PolarRefiner::Options cat;
+        cat.scheme = PolarRefiner::Scheme::Catmark;
+        CompareWithFar(m, PolarRefiner::Options(), kMaxLevel, false);
+        CompareWithFar(m, cat, kMaxLevel, true);
+    }
+    {
+        // the same fin on a 2-link edge (ring 2)
+        ControlMesh m = Globe(n, rings);
+        int a = ring(2, 0), b = ring(2, 1), base = m.numVertices;
+        m.positions.insert(m.positions.end(), {0.5, -0.5, -2.0, 0.8, 0.3, -2.0});
+        m.numVertices += 2;
+        m.faceSizes.push_back(4);
+        m.faceVertices.insert(m.faceVertices.end(), {a, b, base + 1, base});
+        PolarRefiner r(m);
+        std::string v = Verdict(r, 0);
+        EXPECT_EQ(v.rfind("2-link vertex ", 0), 0u) << v;
+        EXPECT_TRUE(EndsWith(v, " is non-manifold")) << v;
+        EXPECT_EQ(Verdict(r, 1), "accepted");
+    }
+    {
+        // a hole: a fan triangle of the south pole, a quad at the north 1-link
+        ControlMesh m = Globe(n, rings);
+        m.holeFaces = {0};  // (0, ring(1,1), ring(1,0))
+        int northQuad = -1;
+        size_t at = 0;
+        for (int f = 0; f < m.GetNumFaces() && northQuad < 0; ++f) {
+            if (m.faceSizes[f] == 4 && m.faceVertices[at + 2] == ring(rings, 1))
+                northQuad = f;  // (ring(R-1,0), ring(R-1,1), ring(R,1), ring(R,0))
+            at += (size_t)m.faceSizes[f];
+        }
+        ASSERT_GE(northQuad, 0);
+        m.holeFaces.push_back(northQuad);
+        PolarRefiner r(m);
+        EXPECT_EQ(Verdict(r, 0), "a hole face is in the fan");
+        std::string v = Verdict(r, 1);
+        EXPECT_EQ(v.rfind("a hole face touches 1-link vertex ", 0), 0u) << v;
+        PolarRefiner::Options cat;
+        cat.scheme = PolarRefiner::Scheme::Catmark;
+        CompareWithFar(m, PolarRefiner::Options(), kMaxLevel, true);
+        CompareWithFar(m, cat, kMaxLevel, true);
+    }
+}
+
 // Chaikin's rule (child sharpness from the neighbouring edges' sharpness,
 // carried by the rebuild) with a pole: equal to Far away from the poles, and
 // different from the uniform rule (the option is not ignored).
