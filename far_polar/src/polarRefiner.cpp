@@ -144,6 +144,7 @@ void PolarRefiner::RefineUniform(int level) {
                         " MiB (" + std::to_string(est.vertices) + " vertices, " +
                         std::to_string(est.weights) + " stencil weights), above the limit of " +
                         std::to_string(_options.maxBytes >> 20) + " MiB");
+    _refineTarget = level;
     while (GetMaxLevel() < level)
         refineOneLevel();
 }
@@ -163,7 +164,7 @@ void PolarRefiner::refineOneLevel() {
     if (m > 0 && _levels[0].poles.empty()) {
         if (!_farMulti || _farMulti->GetMaxLevel() <= m) {
             _farMulti = internal::CreateFarRefiner(_levels[0], _mesh.sdcOptions, _mesh.name);
-            Far::TopologyRefiner::UniformOptions uo(m + 1);
+            Far::TopologyRefiner::UniformOptions uo(std::max(m + 1, _refineTarget));
             uo.fullTopologyInLastLevel = step.fullTopology;
             _farMulti->RefineUniform(uo);
         }

@@ -177,6 +177,7 @@ private:
     // Far's multi-level refiner of the control mesh, for meshes without
     // configurations (levels 2 and up are read from it, not rebuilt).
     std::unique_ptr<OpenSubdiv::Far::TopologyRefiner> _farMulti;
+    int _refineTarget = 0;  // the level RefineUniform() refines to (_farMulti's depth)
 };
 
 /// \brief The faces of \p level that are not holes, in the level's order:
