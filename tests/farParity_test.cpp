@@ -15,6 +15,7 @@
 //
 #include "far_polar/objIO.h"
 #include "far_polar/polarRefiner.h"
+#include "far_polar/stencilIO.h"
 #include "testUtils.h"
 
 #include <opensubdiv/far/primvarRefiner.h>
@@ -463,6 +464,24 @@ TEST(FarParityNonManifold, OnceRefusedInputsEqualFar) {
         ++files;
     }
     EXPECT_EQ(files, 5);
+}
+
+// Stencil files export the visible faces only (with their pole flags).
+TEST(FarParityHoles, StencilFilesLeaveHoleFacesOut) {
+    ControlMesh mesh = test::LoadShape("catmark_hole_test3.obj");
+    PolarRefiner r(mesh);
+    r.RefineUniform(2);
+    StencilFileReal<double> file = CreateStencilFile<double>(r, 2);
+    std::vector<int> sizes, verts;
+    GetVisibleFaces(r.GetLevel(2), sizes, verts);
+    EXPECT_LT(sizes.size(), r.GetLevel(2).faceSizes.size());
+    EXPECT_EQ(file.faceSizes, sizes);
+    EXPECT_EQ(file.faceVertices, verts);
+    EXPECT_EQ(file.poleTriangle.size(), sizes.size());
+    std::string path = testing::TempDir() + "/holes.fps";
+    WriteStencils(path, file);  // checks the file as the reader does
+    EXPECT_EQ(ReadStencils<double>(path).faceSizes, sizes);
+    std::remove(path.c_str());
 }
 
 // --- built meshes: non-manifold parts next to a pole ----------------------------

@@ -600,6 +600,29 @@ TEST(GeneratedTest, Valence100000) {
     EXPECT_THROW(PolarRefiner refiner(cap), Error);
 }
 
+// Topology OpenSubdiv Far itself rejects: 40000 triangles meeting only at
+// vertex 0 (each a part of its own, a bowtie vertex) give it 80000 edges,
+// above Far's valence limit, while its 40000 faces pass far_polar's own
+// check. Far's reason becomes the one line (Far prints nothing itself).
+TEST(GeneratedTest, TopologyFarRejectsIsOneLineNamingFarsReason) {
+    TempDir dir;
+    std::string path = dir.File("edge_valence.obj");
+    std::string s = "v 0 0 0\n";
+    int const n = 40000;
+    for (int i = 0; i < n; ++i)
+        s += "v " + std::to_string(i + 1) + " 1 0\nv " + std::to_string(i + 1) + " 1 1\n";
+    for (int i = 0; i < n; ++i)
+        s += "f 1 " + std::to_string(2 + 2 * i) + " " + std::to_string(3 + 2 * i) + "\n";
+    WriteFile(path, s);
+    EXPECT_NO_THROW(ReadObj(path));
+    TempDir out;
+    RunResult r = RunTool({path, "--level", "1", "--out", out.File("o.obj"), "--report"});
+    ExpectCleanFailure(r, path, 0,
+                       "OpenSubdiv Far rejected the mesh topology: vertex with valence 80000 > "
+                       "65535 max",
+                       out);
+}
+
 // C2PS doubles the polar valence each level: a valence-32769 pole is within
 // OpenSubdiv's limit at level 0 but would reach 65538 at level 1, which Far
 // refuses when level 2 is built. RefineUniform must refuse up front, in one
