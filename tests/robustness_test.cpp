@@ -863,7 +863,8 @@ TEST(LimitTest, EstimateBoundsTheRefinement) {
 TEST(FuzzCorpus, ReplaysWithoutFindings) {
     int replayed = 0;
     for (char const* dir :
-         {"fuzz/corpus", "tests/data/bad", "data", "tests/data/opensubdiv-shapes"}) {
+         {"fuzz/corpus", "tests/data/bad", "tests/data/nonmanifold", "data",
+          "tests/data/opensubdiv-shapes"}) {
         fs::path d = fs::path(FAR_POLAR_SOURCE_DIR) / dir;
         if (!fs::is_directory(d))
             continue;
