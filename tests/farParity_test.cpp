@@ -653,6 +653,29 @@ TEST(FarParityNonManifold, DetectionRejectsPolesTouchedByNonManifoldFeaturesOrHo
     }
 }
 
+// Hole faces away from the poles: the poles stay C2PS, the hole tags are
+// carried through the per-level rebuild as Far carries them.
+TEST(FarParityHoles, HolesAwayFromThePolesAreCarriedThroughTheRebuild) {
+    int const n = 8, rings = 7;
+    ControlMesh m = Globe(n, rings);
+    size_t at = 0;
+    for (int f = 0; f < m.GetNumFaces(); ++f) {
+        if (m.faceSizes[f] == 4 && m.faceVertices[at] == 2 + 3 * n + 2)
+            m.holeFaces.push_back(f);  // one quad of the ring-4 band
+        at += (size_t)m.faceSizes[f];
+    }
+    ASSERT_EQ(m.holeFaces.size(), 1u);
+    PolarRefiner r(m);
+    EXPECT_EQ(r.GetNumPoles(), 2);
+    ParityResult res = CompareWithFar(m, PolarRefiner::Options(), kMaxLevel, false);
+    EXPECT_GT(res.comparedVertices, 100);
+    r.RefineUniform(3);
+    int holes = 0;
+    for (uint8_t h : r.GetLevel(3).faceHole)
+        holes += h;
+    EXPECT_EQ(holes, 64);
+}
+
 // Chaikin's rule (child sharpness from the neighbouring edges' sharpness,
 // carried by the rebuild) with a pole: equal to Far away from the poles, and
 // different from the uniform rule (the option is not ignored).
