@@ -600,6 +600,25 @@ TEST(GeneratedTest, Valence100000) {
     EXPECT_THROW(PolarRefiner refiner(cap), Error);
 }
 
+// A crease tag on two vertices without an edge, through the API: refused as
+// the reader refuses it (Far would drop it with a warning on stdout, inside
+// polar_refine's JSON report).
+TEST(GeneratedTest, ApiCreaseThatIsNoEdgeIsRefused) {
+    ControlMesh m = test::FlatCap(8, 2);
+    m.creaseVertexPairs = {1, 2, 0, 12};  // 1-2 is a rim edge; 0-12 is no edge
+    m.creaseSharpness = {1.0f, 2.0f};
+    try {
+        PolarRefiner r(m);
+        ADD_FAILURE() << "accepted a crease on a pair that is no edge";
+    } catch (Error const& e) {
+        EXPECT_NE(std::string(e.what()).find("crease on 0-12, which is not an edge of the mesh"),
+                  std::string::npos)
+            << e.what();
+    }
+    m.creaseVertexPairs = {1, 2, 2, 1};
+    EXPECT_NO_THROW(PolarRefiner r(m));
+}
+
 // Topology OpenSubdiv Far itself rejects: 40000 triangles meeting only at
 // vertex 0 (each a part of its own, a bowtie vertex) give it 80000 edges,
 // above Far's valence limit, while its 40000 faces pass far_polar's own
@@ -862,9 +881,8 @@ TEST(LimitTest, EstimateBoundsTheRefinement) {
 // (fuzz/fuzzTarget.h); a finding aborts this test.
 TEST(FuzzCorpus, ReplaysWithoutFindings) {
     int replayed = 0;
-    for (char const* dir :
-         {"fuzz/corpus", "tests/data/bad", "tests/data/nonmanifold", "data",
-          "tests/data/opensubdiv-shapes"}) {
+    for (char const* dir : {"fuzz/corpus", "tests/data/bad", "tests/data/nonmanifold", "data",
+                            "tests/data/opensubdiv-shapes"}) {
         fs::path d = fs::path(FAR_POLAR_SOURCE_DIR) / dir;
         if (!fs::is_directory(d))
             continue;

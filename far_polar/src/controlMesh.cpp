@@ -9,7 +9,9 @@
 #include <opensubdiv/far/types.h>
 
 #include <cmath>
+#include <cstdint>
 #include <string>
+#include <unordered_set>
 
 namespace far_polar {
 namespace internal {
@@ -74,7 +76,38 @@ std::string checkIndicesAndValences(int numVertices, std::vector<int> const& fac
     return std::string();
 }
 
+inline uint64_t edgeKey(int a, int b) {
+    if (a > b)
+        std::swap(a, b);
+    return (uint64_t(uint32_t(a)) << 32) | uint32_t(b);
+}
+
 }  // namespace
+
+int FindCreaseNotAnEdge(int numVertices, std::vector<int> const& faceSizes,
+                        std::vector<int> const& faceVertices, std::vector<int> const& creasePairs) {
+    if (creasePairs.empty())
+        return -1;
+    std::vector<uint8_t> onCrease(numVertices, 0);
+    std::unordered_set<uint64_t> wanted, found;
+    for (size_t i = 0; i + 1 < creasePairs.size(); i += 2) {
+        onCrease[creasePairs[i]] = onCrease[creasePairs[i + 1]] = 1;
+        wanted.insert(edgeKey(creasePairs[i], creasePairs[i + 1]));
+    }
+    size_t base = 0;
+    for (int n : faceSizes) {
+        for (int k = 0; k < n; ++k) {
+            int a = faceVertices[base + k], b = faceVertices[base + (k + 1) % n];
+            if (onCrease[a] && onCrease[b] && wanted.count(edgeKey(a, b)))
+                found.insert(edgeKey(a, b));
+        }
+        base += (size_t)n;
+    }
+    for (size_t i = 0; i + 1 < creasePairs.size(); i += 2)
+        if (!found.count(edgeKey(creasePairs[i], creasePairs[i + 1])))
+            return (int)(i / 2);
+    return -1;
+}
 
 std::string FindTopologyProblem(int numVertices, std::vector<int> const& faceSizes,
                                 std::vector<int> const& faceVertices, int* where) {
@@ -125,6 +158,14 @@ void ValidateControlMesh(ControlMesh const& mesh) {
     for (float s : mesh.creaseSharpness)
         if (!std::isfinite(s) || s < 0.0f)
             throw Error(name, 0, "crease sharpness must be >= 0");
+    // Far would only warn (on stdout) and drop the tag.
+    int missing = internal::FindCreaseNotAnEdge(mesh.numVertices, mesh.faceSizes, mesh.faceVertices,
+                                                mesh.creaseVertexPairs);
+    if (missing >= 0)
+        throw Error(name, 0,
+                    "crease on " + std::to_string(mesh.creaseVertexPairs[2 * missing]) + "-" +
+                        std::to_string(mesh.creaseVertexPairs[2 * missing + 1]) +
+                        ", which is not an edge of the mesh");
     for (float s : mesh.cornerSharpness)
         if (!std::isfinite(s) || s < 0.0f)
             throw Error(name, 0, "corner sharpness must be >= 0");

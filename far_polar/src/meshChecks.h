@@ -29,6 +29,12 @@ std::string FaceSizeProblem(int size);
 /// OpenSubdiv's valence limit (empty string when fine).
 std::string CountVertexFace(std::vector<int>& facesAt, int v);
 
+/// \brief The first crease pair (index into the pairs, 2 vertices each) that is
+/// no edge of the faces, or -1. The pairs' indices must be in range. Only
+/// edges between two crease vertices are looked up (a hash set of the pairs).
+int FindCreaseNotAnEdge(int numVertices, std::vector<int> const& faceSizes,
+                        std::vector<int> const& faceVertices, std::vector<int> const& creasePairs);
+
 }  // namespace internal
 }  // namespace far_polar
 

@@ -18,13 +18,11 @@
 #include <cfloat>
 #include <climits>
 #include <cmath>
-#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <string>
-#include <unordered_set>
 #include <vector>
 
 namespace far_polar {
@@ -361,14 +359,8 @@ void parse(Reader& in, std::string const& path, ParsedObj& obj,
     }
 }
 
-inline uint64_t edgeKey(int a, int b) {
-    if (a > b)
-        std::swap(a, b);
-    return (uint64_t(uint32_t(a)) << 32) | uint32_t(b);
-}
-
 // Crease pairs must be edges of the mesh (OpenSubdiv's shape utilities refuse
-// the shape otherwise); only edges between two crease vertices are looked up.
+// the shape otherwise).
 void checkCreaseEdges(ParsedObj const& obj, std::string const& path) {
     int nv = (int)(obj.positions.size() / 3);
     for (size_t i = 0; i < obj.creaseSharp.size(); ++i) {
@@ -376,30 +368,12 @@ void checkCreaseEdges(ParsedObj const& obj, std::string const& path) {
         if (a < 0 || a >= nv || b < 0 || b >= nv)
             throw Error(path, obj.creaseLine[i], "crease vertex index out of range");
     }
-    if (obj.creaseSharp.empty())
-        return;
-    std::vector<uint8_t> onCrease(nv, 0);
-    std::unordered_set<uint64_t> wanted, found;
-    for (size_t i = 0; i < obj.creasePairs.size(); i += 2) {
-        onCrease[obj.creasePairs[i]] = onCrease[obj.creasePairs[i + 1]] = 1;
-        wanted.insert(edgeKey(obj.creasePairs[i], obj.creasePairs[i + 1]));
-    }
-    size_t base = 0;
-    for (int n : obj.faceSizes) {
-        for (int k = 0; k < n; ++k) {
-            int a = obj.faceVertices[base + k], b = obj.faceVertices[base + (k + 1) % n];
-            if (onCrease[a] && onCrease[b] && wanted.count(edgeKey(a, b)))
-                found.insert(edgeKey(a, b));
-        }
-        base += (size_t)n;
-    }
-    for (size_t i = 0; i < obj.creaseSharp.size(); ++i) {
-        int a = obj.creasePairs[2 * i], b = obj.creasePairs[2 * i + 1];
-        if (!found.count(edgeKey(a, b)))
-            throw Error(path, obj.creaseLine[i],
-                        "crease on " + std::to_string(a) + "-" + std::to_string(b) +
-                            ", which is not an edge of the mesh");
-    }
+    int i = internal::FindCreaseNotAnEdge(nv, obj.faceSizes, obj.faceVertices, obj.creasePairs);
+    if (i >= 0)
+        throw Error(path, obj.creaseLine[i],
+                    "crease on " + std::to_string(obj.creasePairs[2 * i]) + "-" +
+                        std::to_string(obj.creasePairs[2 * i + 1]) +
+                        ", which is not an edge of the mesh");
 }
 
 void checkTagIndices(ParsedObj const& obj, std::string const& path) {

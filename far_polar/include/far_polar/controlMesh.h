@@ -54,7 +54,9 @@ struct ControlMesh {
 /// \brief Checks what OpenSubdiv Far does not check itself: sizes agree,
 /// vertex indices in range, faces of at least 3 vertices, coordinates finite
 /// and at most ControlMesh::kMaxCoordinate in magnitude, sharpness finite and
-/// >= 0, tag and hole indices in range, face sizes and vertex valences
+/// >= 0, tag and hole indices in range, crease pairs that are edges of the
+/// faces (Far would drop them with a warning on stdout; a hash lookup of the
+/// pairs only), face sizes and vertex valences
 /// (faces per vertex) within OpenSubdiv's limit (65535). Linear in the mesh
 /// size, no hashing. Topology Far rejects is reported when Far's refiner is
 /// built (PolarRefiner's constructor).
