@@ -40,6 +40,9 @@ void PolarRefiner::buildBaseLevel() {
     level.faceSizes = _mesh.faceSizes;
     level.faceVertices = _mesh.faceVertices;
     level.poleTriangle.assign(level.faceSizes.size(), 0);
+    level.faceHole.assign(level.faceSizes.size(), 0);
+    for (int f : _mesh.holeFaces)
+        level.faceHole[f] = 1;
     level.creaseVertexPairs = _mesh.creaseVertexPairs;
     level.creaseSharpness = _mesh.creaseSharpness;
     level.cornerVertices = _mesh.cornerVertices;
@@ -56,6 +59,9 @@ std::string str(int i) {
 
 void PolarRefiner::detectPoles() {
     _farBase = internal::CreateFarRefiner(_levels[0], _mesh.sdcOptions, _mesh.name);
+    // Far adds holes of its own (the faces at the boundary with VTX_BOUNDARY_NONE).
+    for (int f = 0; f < _levels[0].GetNumFaces(); ++f)
+        _levels[0].faceHole[f] |= (uint8_t)_farBase->GetLevel(0).IsFaceHole(f);
     internal::DetectionResult found = internal::DetectPoles(
         _farBase->GetLevel(0), _options.minValence, _options.scheme == Scheme::C2PS);
     _candidates = std::move(found.candidates);
@@ -137,6 +143,7 @@ void PolarRefiner::RefineUniform(int level) {
                         " MiB (" + std::to_string(est.vertices) + " vertices, " +
                         std::to_string(est.weights) + " stencil weights), above the limit of " +
                         std::to_string(_options.maxBytes >> 20) + " MiB");
+    _refineTarget = level;
     while (GetMaxLevel() < level)
         refineOneLevel();
 }
@@ -150,6 +157,21 @@ void PolarRefiner::refineOneLevel() {
     step.carryTags = !_mesh.creaseSharpness.empty() || !_mesh.cornerSharpness.empty();
     // The first step refines the control mesh's own Far refiner (the one
     // detection ran on) and keeps it; later levels are rebuilt from faces.
+    // Without configurations every level is Far's own: read from Far's
+    // multi-level refiner (a rebuild from the face list can differ from it on
+    // non-manifold input, see StepFarLevel).
+    if (m > 0 && _levels[0].poles.empty()) {
+        if (!_farMulti || _farMulti->GetMaxLevel() <= m) {
+            _farMulti = internal::CreateFarRefiner(_levels[0], _mesh.sdcOptions, _mesh.name);
+            Far::TopologyRefiner::UniformOptions uo(std::max(m + 1, _refineTarget));
+            uo.fullTopologyInLastLevel = step.fullTopology;
+            _farMulti->RefineUniform(uo);
+        }
+        internal::StepResult result = internal::StepFarLevel(_levels[m], *_farMulti, m, step);
+        _operators.push_back(std::move(result.op));
+        _levels.push_back(std::move(result.next));
+        return;
+    }
     internal::StepResult result =
         m == 0 ? internal::StepLevel(_levels[0], std::move(_farBase), step)
                : internal::StepLevel(_levels[m], _mesh.sdcOptions, _mesh.name, step);

@@ -18,28 +18,31 @@ namespace internal {
 
 namespace {
 
-/// An upper bound on the merged weights of Far's level-1 rows: a face point
-/// reads its face's vertices, an edge point at most its two vertices and the
-/// vertices of its faces, a vertex point at most itself and the vertices of
-/// its faces; summed over the level, C + 2E + V + 2 * sum |f|^2 (C corners).
-size_t farRowsBound(Far::TopologyLevel const& L0) {
+/// An upper bound on the merged weights of Far's rows of a level from its
+/// parent \p P: a face point reads its face's vertices, an edge point at most
+/// its two vertices and the vertices of its faces, a vertex point at most
+/// itself and the vertices of its faces; summed, C + 2E + V + 2 * sum |f|^2
+/// (C corners).
+size_t farRowsBound(Far::TopologyLevel const& P) {
     size_t corners = 0, squares = 0;
-    for (int f = 0; f < L0.GetNumFaces(); ++f) {
-        size_t n = L0.GetFaceVertices(f).size();
+    for (int f = 0; f < P.GetNumFaces(); ++f) {
+        size_t n = P.GetFaceVertices(f).size();
         corners += n;
         squares += n * n;
     }
-    return corners + 2 * (size_t)L0.GetNumEdges() + (size_t)L0.GetNumVertices() + 2 * squares;
+    return corners + 2 * (size_t)P.GetNumEdges() + (size_t)P.GetNumVertices() + 2 * squares;
 }
 
-/// Far's Catmull-Clark weights for every child vertex of \p refiner's level 1.
-RowRecorder recordFarRows(Far::TopologyRefiner const& refiner, int numParentVertices) {
-    RowRecorder rec(refiner.GetLevel(1).GetNumVertices(), numParentVertices,
-                    farRowsBound(refiner.GetLevel(0)));
+/// Far's Catmull-Clark weights for every child vertex of \p refiner's level
+/// \p level (from its level level-1).
+RowRecorder recordFarRows(Far::TopologyRefiner const& refiner, int numParentVertices,
+                          int level = 1) {
+    RowRecorder rec(refiner.GetLevel(level).GetNumVertices(), numParentVertices,
+                    farRowsBound(refiner.GetLevel(level - 1)));
     Far::PrimvarRefinerReal<double> primvar(refiner);
     RowRecorder::SrcArray src;
     auto dst = rec.Rows();
-    primvar.Interpolate(1, src, dst);
+    primvar.Interpolate(level, src, dst);
     rec.Finish();
     return rec;
 }
@@ -160,6 +163,7 @@ void splitFanQuads(Far::TopologyLevel const& L1, std::vector<int> const& splitQu
             for (int k = 0; k < fv.size(); ++k)
                 next.faceVertices.push_back(fv[k]);
             next.poleTriangle.push_back(0);
+            next.faceHole.push_back((uint8_t)L1.IsFaceHole(f));
             continue;
         }
         PolarConfig& nc = next.poles[splitQuadOf[f]];
@@ -175,10 +179,12 @@ void splitFanQuads(Far::TopologyLevel const& L1, std::vector<int> const& splitQu
         next.faceSizes.push_back(3);
         next.faceVertices.insert(next.faceVertices.end(), {nc.pole, a, F});
         next.poleTriangle.push_back(1);
+        next.faceHole.push_back((uint8_t)L1.IsFaceHole(f));
         nc.fanFaces[jF] = next.GetNumFaces();
         next.faceSizes.push_back(3);
         next.faceVertices.insert(next.faceVertices.end(), {nc.pole, F, b});
         next.poleTriangle.push_back(1);
+        next.faceHole.push_back((uint8_t)L1.IsFaceHole(f));
     }
 }
 
@@ -250,6 +256,25 @@ StepResult StepLevel(PolarLevel const& cur, std::unique_ptr<Far::TopologyRefiner
     if (options.carryTags)
         carryTags(L0, refiner->GetSchemeOptions(), result.next);
     result.refiner = std::move(refiner);
+    return result;
+}
+
+StepResult StepFarLevel(PolarLevel const& cur, Far::TopologyRefiner const& refiner, int m,
+                        StepOptions const& options) {
+    FAR_POLAR_CHECK(cur.poles.empty() && refiner.GetMaxLevel() > m,
+                    "StepFarLevel: a level without configurations, refined past it");
+    Far::TopologyLevel const& L0 = refiner.GetLevel(m);
+    Far::TopologyLevel const& L1 = refiner.GetLevel(m + 1);
+    FAR_POLAR_CHECK(L0.GetNumVertices() == cur.numVertices && L0.GetNumFaces() == cur.GetNumFaces(),
+                    "StepFarLevel: Far's level differs from far_polar's");
+    StepResult result;
+    result.next.numVertices = L1.GetNumVertices();
+    RowRecorder rec = recordFarRows(refiner, cur.numVertices, m + 1);
+    CarriedConfigs carried = carryConfigurations(cur, L0, L1, result.next);
+    result.op = assembleOperator(cur, rec, carried.polarRow, options.uniform2Link);
+    splitFanQuads(L1, carried.splitQuadOf, result.next);
+    if (options.carryTags)
+        carryTags(L0, refiner.GetSchemeOptions(), result.next);
     return result;
 }
 

@@ -246,9 +246,11 @@ std::string reportJson(ToolOptions const& o, PolarRefiner const& refiner, Contro
             "{\"vertex\":" + std::to_string(c.vertex) + ",\"reason\":" + jsonString(c.reason) + "}";
     }
     PolarLevel const& L = refiner.GetLevel((int)o.level);
+    std::vector<int> visibleSizes, visibleVertices;  // hole faces left out
+    GetVisibleFaces(L, visibleSizes, visibleVertices);
     s += "],\"level\":" + std::to_string(o.level) +
          ",\"vertices\":" + std::to_string(L.numVertices) +
-         ",\"faces\":" + std::to_string(L.GetNumFaces()) + "}\n";
+         ",\"faces\":" + std::to_string(visibleSizes.size()) + "}\n";
     return s;
 }
 
@@ -259,8 +261,13 @@ void run(ToolOptions const& o) {
     for (std::string const& w : warnings)
         std::fprintf(stderr, "polar_refine: warning: %s\n", w.c_str());
     PolarRefiner refiner(mesh, o.refiner);
+    std::string nonManifold = DescribeNonManifold(refiner);
+    if (!nonManifold.empty())
+        std::fprintf(stderr, "polar_refine: warning: %s: %s\n", o.in.c_str(), nonManifold.c_str());
     refiner.RefineUniform((int)o.level);
     PolarLevel const& L = refiner.GetLevel((int)o.level);
+    std::vector<int> visibleSizes, visibleVertices;  // hole faces left out
+    GetVisibleFaces(L, visibleSizes, visibleVertices);
     // Everything is computed before anything is written, and a failed
     // second write removes the first, so an error leaves no output file.
     std::vector<double> pos, normals;
@@ -270,7 +277,8 @@ void run(ToolOptions const& o) {
         writeStencilFile(o, refiner);
     if (!o.out.empty()) {
         try {
-            WriteObj(o.out, pos, L.faceSizes, L.faceVertices, o.limitPositions ? &normals : nullptr,
+            WriteObj(o.out, pos, visibleSizes, visibleVertices,
+                     o.limitPositions ? &normals : nullptr,
                      "# polar_refine " + o.in + " level " + std::to_string(o.level) + " scheme " +
                          (o.refiner.scheme == PolarRefiner::Scheme::C2PS ? "c2ps" : "catmark") +
                          (o.limitPositions ? " limit positions" : "") + "\n");
@@ -293,10 +301,8 @@ int main(int argc, char** argv) {
             usage(stdout);
             return 0;
         }
-    if (o.in.empty()) {
-        usage(stderr);
-        return 2;
-    }
+    if (o.in.empty())  // one line, as every failure (usage: --help)
+        fail("no input file (usage: polar_refine IN.obj --level L [options]; --help lists them)");
     checkOptions(o);
     try {
         run(o);

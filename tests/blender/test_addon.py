@@ -358,21 +358,41 @@ src = make("cone")
 res = subdivide(src, levels=1, scheme="C2PS", limit_surface=False, keep_original=False)
 check(res is src and len(src.data.vertices) > 33, "keep_original off: the object's mesh is replaced")
 
-path_bad = os.path.join(TMP, "bad.obj")
+# A non-manifold mesh (three triangles on one edge) is valid input, as for Far:
+# the operator refines it as polar_refine does.
+path_fin = os.path.join(TMP, "fin.obj")
 clear_scene()
-with open(path_bad, "w") as f:
+with open(path_fin, "w") as f:
     f.write("v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nv 1 1 1\nf 1 2 3\nf 1 2 4\nf 1 2 5\n")
-bpy.ops.wm.obj_import(filepath=path_bad, forward_axis="Y", up_axis="Z")
-bad = bpy.context.selected_objects[0]
-p = subprocess.run([POLAR_REFINE, path_bad, "--level", "1"], capture_output=True, text=True)
-check(p.returncode == 2, "polar_refine refuses the non-manifold mesh")
-tool_msg = p.stderr.strip().split(": ", 2)[-1]
+bpy.ops.wm.obj_import(filepath=path_fin, forward_axis="Y", up_axis="Z")
+fin = bpy.context.selected_objects[0]
+(fin_pts, fin_sizes, _), fin_report = polar_refine(path_fin, 1, "C2PS")
+res = subdivide(fin, levels=1, scheme="C2PS", limit_surface=False, keep_original=True)
+check(len(res.data.vertices) == len(fin_pts) and len(res.data.polygons) == len(fin_sizes),
+      "operator refines a non-manifold mesh as polar_refine does (%d vertices, %d faces)" %
+      (len(fin_pts), len(fin_sizes)))
+
+# Refused input: a non-finite coordinate. The operator's error carries the
+# module's one-line message for the same arrays.
+clear_scene()
+me = bpy.data.meshes.new("nan")
+me.from_pydata([(0, 0, 0), (1, 0, 0), (0, 1, 0)], [], [(0, 1, 2)])
+me.vertices[0].co = (float("nan"), 0.0, 0.0)
+bad = bpy.data.objects.new("nan", me)
+bpy.context.collection.objects.link(bad)
+import far_polar as fp  # the module the add-on uses
+try:
+    fp.Mesh(np.array([[np.nan, 0, 0], [1, 0, 0], [0, 1, 0]]), np.array([3], dtype=np.int32),
+            np.array([0, 1, 2], dtype=np.int32))
+    check(False, "the module refuses a non-finite coordinate")
+except ValueError as e:
+    module_msg = str(e).split(": ", 1)[-1]
 print("test_addon: the next 'Error: far_polar: ...' line is expected (refused input)")
 try:
     subdivide(bad, levels=1)
-    check(False, "operator refuses a non-manifold mesh")
+    check(False, "operator refuses a non-finite coordinate")
 except RuntimeError as e:
-    check(tool_msg in str(e), "operator error carries polar_refine's message (%s | %s)" % (
-        tool_msg, str(e).strip()))
+    check(module_msg in str(e), "operator error carries the module's message (%s | %s)" % (
+        module_msg, str(e).strip()))
 
 print("test_addon: %d checks passed in %.1f s" % (len(CHECKS), time.time() - T0))

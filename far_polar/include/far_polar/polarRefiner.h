@@ -53,10 +53,15 @@ struct PoleCandidate {
 
 /// \brief The topology of one refinement level.
 struct PolarLevel {
-    int numVertices = 0;                 ///< vertices of the level
-    std::vector<int> faceSizes;          ///< vertices per face
-    std::vector<int> faceVertices;       ///< face vertex indices, concatenated
-    std::vector<uint8_t> poleTriangle;   ///< 1 for a face of a polar fan
+    int numVertices = 0;                ///< vertices of the level
+    std::vector<int> faceSizes;         ///< vertices per face
+    std::vector<int> faceVertices;      ///< face vertex indices, concatenated
+    std::vector<uint8_t> poleTriangle;  ///< 1 for a face of a polar fan
+    /// 1 for a hole face (Far's TopologyLevel::IsFaceHole: a control hole, a
+    /// child of one, or a face at the boundary with VTX_BOUNDARY_NONE). Hole
+    /// faces stay in the face lists (their vertices refine as Far refines
+    /// them) but are left out of what is shown or exported (GetVisibleFaces()).
+    std::vector<uint8_t> faceHole;
     std::vector<PolarConfig> poles;      ///< configurations, valence n * 2^m
     std::vector<int> creaseVertexPairs;  ///< sharp edges carried to the next level
     std::vector<float> creaseSharpness;  ///< sharpness of each edge of creaseVertexPairs
@@ -173,7 +178,22 @@ private:
     // Far's refiner of the control mesh: built once, for detection, then
     // refined by the first step.
     std::unique_ptr<OpenSubdiv::Far::TopologyRefiner> _farBase;
+    // Far's multi-level refiner of the control mesh, for meshes without
+    // configurations (levels 2 and up are read from it, not rebuilt).
+    std::unique_ptr<OpenSubdiv::Far::TopologyRefiner> _farMulti;
+    int _refineTarget = 0;  // the level RefineUniform() refines to (_farMulti's depth)
 };
+
+/// \brief The faces of \p level that are not holes, in the level's order:
+/// what WriteObj, the viewer and the stencil files show and export.
+void GetVisibleFaces(PolarLevel const& level, std::vector<int>& faceSizes,
+                     std::vector<int>& faceVertices);
+
+/// \brief One line naming the control mesh's non-manifold features (edges in
+/// more than two faces, vertices whose faces form more than one fan, as Far
+/// finds them), or an empty string for a manifold mesh. They are valid input:
+/// refined as OpenSubdiv Far refines them, never part of a polar configuration.
+std::string DescribeNonManifold(PolarRefiner const& refiner);
 
 }  // namespace far_polar
 
