@@ -175,9 +175,10 @@ struct PyMesh {
 };
 
 PyMesh MakeMesh(py::handle points, py::handle faceSizes, py::handle faceVertices,
-                py::handle creases, py::handle corners, std::string const& boundary,
-                std::string const& fvarLinear, std::string const& creasing,
-                std::string const& triangles, std::string const& name) {
+                py::handle creases, py::handle corners, py::handle holes,
+                std::string const& boundary, std::string const& fvarLinear,
+                std::string const& creasing, std::string const& triangles,
+                std::string const& name) {
     PyMesh m;
     ControlMesh& c = m.mesh;
     c.positions = ToPoints(points, "points");
@@ -199,6 +200,8 @@ PyMesh MakeMesh(py::handle points, py::handle faceSizes, py::handle faceVertices
         c.cornerVertices = ToIntVector(t[0], "corners vertices");
         c.cornerSharpness = ToFloatVector(t[1], c.cornerVertices.size(), "corners sharpness");
     }
+    if (!holes.is_none())
+        c.holeFaces = ToIntVector(holes, "holes");
     c.sdcOptions.SetVtxBoundaryInterpolation(FromName(kBoundary, boundary, "boundary"));
     c.sdcOptions.SetFVarLinearInterpolation(FromName(kFVar, fvarLinear, "fvar_linear"));
     c.sdcOptions.SetCreasingMethod(FromName(kCreasing, creasing, "creasing"));
@@ -358,17 +361,21 @@ void bindMesh(py::module_& m) {
                        "crease/corner tags and Sdc options. Validated on construction.")
         .def(py::init(&MakeMesh), py::arg("points"), py::arg("face_sizes"),
              py::arg("face_vertices"), py::kw_only(), py::arg("creases") = py::none(),
-             py::arg("corners") = py::none(), py::arg("boundary") = "edge-only",
-             py::arg("fvar_linear") = "all", py::arg("creasing") = "uniform",
-             py::arg("triangle_subdivision") = "catmark", py::arg("name") = "<mesh>",
+             py::arg("corners") = py::none(), py::arg("holes") = py::none(),
+             py::arg("boundary") = "edge-only", py::arg("fvar_linear") = "all",
+             py::arg("creasing") = "uniform", py::arg("triangle_subdivision") = "catmark",
+             py::arg("name") = "<mesh>",
              "Mesh(points, face_sizes, face_vertices, *, creases=(edge_pairs, sharpness),\n"
-             "     corners=(vertices, sharpness), boundary='edge-only'|'edge-and-corner'|'none',\n"
+             "     corners=(vertices, sharpness), holes=faces,\n"
+             "     boundary='edge-only'|'edge-and-corner'|'none',\n"
              "     fvar_linear='all'|..., creasing='uniform'|'chaikin',\n"
              "     triangle_subdivision='catmark'|'smooth', name='<mesh>')\n"
              "Faces wind counter-clockwise seen from outside; indices 0-based.\n"
              "Sharpness may be one number for all. fvar_linear is stored in the Sdc\n"
              "options but has no effect: far_polar has no face-varying channels yet.")
         .def_property_readonly("points", [](PyMesh const& s) { return Points(s.mesh.positions); })
+        .def_property_readonly("holes",
+                               [](PyMesh const& s) { return Array1<int32_t>(s.mesh.holeFaces); })
         .def_property_readonly("face_sizes",
                                [](PyMesh const& s) { return Array1<int32_t>(s.mesh.faceSizes); })
         .def_property_readonly("face_vertices",
@@ -490,9 +497,11 @@ void bindRefiner(py::module_& m) {
         .def(
             "num_faces",
             [](PyRefiner const& s, py::object level) {
-                return s.r().GetLevel(s.Level(level)).GetNumFaces();
+                std::vector<int> sizes, verts;  // visible faces, as faces()
+                GetVisibleFaces(s.r().GetLevel(s.Level(level)), sizes, verts);
+                return (int)sizes.size();
             },
-            py::arg("level") = py::none())
+            py::arg("level") = py::none(), "Faces of level L that are not holes.")
         .def(
             "positions",
             [](PyRefiner const& s, py::object level, py::object points) {
@@ -505,23 +514,44 @@ void bindRefiner(py::module_& m) {
             "control points of the same mesh), through the per-level operators.")
         .def(
             "faces",
-            [](PyRefiner const& s, py::object level) {
+            [](PyRefiner const& s, py::object level, bool holes) {
                 PolarLevel const& L = s.r().GetLevel(s.Level(level));
-                return py::make_tuple(Array1<int32_t>(L.faceSizes),
-                                      Array1<int32_t>(L.faceVertices));
+                if (holes)
+                    return py::make_tuple(Array1<int32_t>(L.faceSizes),
+                                          Array1<int32_t>(L.faceVertices));
+                std::vector<int> sizes, verts;
+                GetVisibleFaces(L, sizes, verts);
+                return py::make_tuple(Array1<int32_t>(sizes), Array1<int32_t>(verts));
             },
-            py::arg("level") = py::none(),
-            "(face_sizes, face_vertices) int32 arrays of level L, pole triangles included.")
+            py::arg("level") = py::none(), py::arg("holes") = false,
+            "(face_sizes, face_vertices) int32 arrays of level L, pole triangles included;\n"
+            "hole faces left out (as polar_refine --out) unless holes=True.")
         .def(
             "pole_faces",
-            [](PyRefiner const& s, py::object level) {
+            [](PyRefiner const& s, py::object level, bool holes) {
                 PolarLevel const& L = s.r().GetLevel(s.Level(level));
-                py::array_t<bool> out((py::ssize_t)L.poleTriangle.size());
-                for (size_t i = 0; i < L.poleTriangle.size(); ++i)
-                    out.mutable_data()[i] = L.poleTriangle[i] != 0;
+                std::vector<bool> flags;
+                for (size_t f = 0; f < L.poleTriangle.size(); ++f)
+                    if (holes || f >= L.faceHole.size() || !L.faceHole[f])
+                        flags.push_back(L.poleTriangle[f] != 0);
+                py::array_t<bool> out((py::ssize_t)flags.size());
+                for (size_t i = 0; i < flags.size(); ++i)
+                    out.mutable_data()[i] = flags[i];
                 return out;
             },
-            py::arg("level") = py::none(), "True for the faces of level L that are polar fans.")
+            py::arg("level") = py::none(), py::arg("holes") = false,
+            "True for the faces of level L that are polar fans (in the order of faces()).")
+        .def(
+            "hole_faces",
+            [](PyRefiner const& s, py::object level) {
+                PolarLevel const& L = s.r().GetLevel(s.Level(level));
+                py::array_t<bool> out((py::ssize_t)L.GetNumFaces());
+                for (int f = 0; f < L.GetNumFaces(); ++f)
+                    out.mutable_data()[f] = f < (int)L.faceHole.size() && L.faceHole[f];
+                return out;
+            },
+            py::arg("level") = py::none(),
+            "True for the hole faces of level L (in the order of faces(holes=True)).")
         .def(
             "stencils",
             [](PyRefiner const& s, py::object level, std::string const& layout,
@@ -602,7 +632,9 @@ void bindRefiner(py::module_& m) {
                 d["rejected"] = Rejected(s);
                 d["level"] = l;
                 d["vertices"] = s.r().GetLevel(l).numVertices;
-                d["faces"] = s.r().GetLevel(l).GetNumFaces();
+                std::vector<int> sizes, verts;  // visible faces, as polar_refine --report
+                GetVisibleFaces(s.r().GetLevel(l), sizes, verts);
+                d["faces"] = (int)sizes.size();
                 return d;
             },
             py::arg("level") = py::none(),

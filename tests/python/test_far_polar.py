@@ -84,6 +84,9 @@ CASES = [
     (data("mushroom.obj"), 1, ()),
     (str(SHAPES / "catmark_cube_creases1.obj"), 2, ()),  # no poles
     (str(SHAPES / "catmark_pole8.obj"), 3, ("--scheme", "catmark")),
+    (str(SHAPES / "catmark_hole_test1.obj"), 2, ()),  # t hole: hole faces left out
+    (str(SHAPES / "catmark_edgenone.obj"), 2, ()),    # boundary none: Far's holes
+    (str(SHAPES / "catmark_nonman_edges.obj"), 2, ()),  # non-manifold, valid input
 ]
 IDS = [f"{pathlib.Path(p).stem}-L{l}{'-' + '-'.join(f).strip('-') if f else ''}"
        for p, l, f in CASES]
@@ -256,6 +259,23 @@ def test_crease_and_corner_arrays_equal_the_obj_tags(tmp_path):
     r0 = fp.Refiner(plain)
     r0.refine(2)
     assert not np.array_equal(r0.positions(2), v)
+
+
+def test_hole_array_equals_the_obj_tag():
+    tagged = fp.read_obj(str(SHAPES / "catmark_hole_test1.obj"))
+    assert tagged.holes.size > 0
+    plain = fp.Mesh(tagged.points, tagged.face_sizes, tagged.face_vertices,
+                    holes=tagged.holes)
+    a, b = fp.Refiner(tagged), fp.Refiner(plain)
+    a.refine(2)
+    b.refine(2)
+    assert np.array_equal(a.positions(2), b.positions(2))
+    for x, y in zip(a.faces(2), b.faces(2)):
+        assert np.array_equal(x, y)
+    # The holes are left out of faces(), kept by faces(holes=True).
+    all_sizes, _ = a.faces(2, holes=True)
+    assert a.hole_faces(2).sum() > 0
+    assert len(a.faces(2)[0]) == len(all_sizes) - a.hole_faces(2).sum()
 
 
 def failing_corpus():
