@@ -1,0 +1,86 @@
+//
+// far_polar -- Bi-3 C^2 polar subdivision on OpenSubdiv Far.
+//
+#ifndef FAR_POLAR_POLAR_PATCH_MAP_H
+#define FAR_POLAR_POLAR_PATCH_MAP_H
+
+#include "far_polar/polarPatchTable.h"
+#include "far_polar/polarRefiner.h"
+
+#include <opensubdiv/far/patchMap.h>
+
+#include <memory>
+#include <vector>
+
+namespace far_polar {
+
+/// \brief A point of the control mesh's ptex parametrization.
+struct PtexLocation {
+    int face = -1;  ///< ptex id (Far::PtexIndices of the control mesh)
+    double u = 0.0, v = 0.0;
+};
+
+/// \brief Finds the patch of a PolarPatchTable at a ptex location, as
+/// Far::PatchMap does for a Far::PatchTable.
+///
+/// Polar parametrization of pole p (valence n), in level-0 units: link k of
+/// level m at radius r = k 2^-m, its column j at angle tau = j 2^-m (fan
+/// triangle h spans tau in [h, h+1]). The ptex faces map to it as follows:
+///  - the 1-2 quad h and the two link corners of fan triangle h are affine:
+///    their corners go to the (r, tau) of their vertices and edge midpoints;
+///  - the pole corner of fan triangle h (ptex u from the pole towards q_1h, v
+///    towards q_1,h+1) is r = max(u, v) / 2 and tau = h + v / (2u) where
+///    u >= v, tau = h + 1 - u / (2v) where v > u: each half of the square goes
+///    to one of the two level-1 fan triangles the corner quad is split into.
+///    The map is continuous: on v = 0 and u = 0 it is the radial edges
+///    (r = u/2, r = v/2), on u = 1 and v = 1 the edges shared with the link
+///    corners (r = 1/2), and the diagonal u = v is the split edge.
+class PolarPatchMap {
+public:
+    explicit PolarPatchMap(PolarPatchTable const& table);
+    ~PolarPatchMap();
+
+    /// \brief The patch at (u, v) of ptex face \p ptexFace, u, v in [0, 1],
+    /// with the coordinates Osd's evaluators take.
+    Osd::PatchCoord FindPatch(int ptexFace, double u, double v) const;
+
+    /// \brief The same in double: the handle and the patch coordinates (s, t).
+    /// Returns false when the ptex face is out of range.
+    bool FindPatch(int ptexFace, double u, double v, PolarPatchTable::PatchHandle* handle,
+                   double* s, double* t) const;
+
+private:
+    PolarPatchTable const& _table;
+    std::unique_ptr<OpenSubdiv::Far::PatchMap> _farMap;
+};
+
+/// \brief The ptex location of every vertex of level \p level of \p refiner
+/// (refine first; \p table made from the same refiner): what Storm's primitive parameters and
+/// polar_refine --limit-from patches need.
+std::vector<PtexLocation> ComputeVertexLocations(PolarRefiner const& refiner,
+                                                 PolarPatchTable const& table, int level);
+
+/// \brief The polar (r, tau) of a ptex location in a polar ptex face
+/// (PolarPatchMap's parametrization; false outside the polar faces).
+bool PtexToPolar(PolarPatchTable const& table, int ptexFace, double u, double v, int* pole,
+                 double* r, double* tau);
+
+/// \brief The inverse: the ptex location of polar (r, tau) of \p pole,
+/// 0 <= r <= 2, tau in [0, n].
+PtexLocation PolarToPtex(PolarPatchTable const& table, int pole, double r, double tau);
+
+/// \brief The limit surface sampled on an N x N grid of every ptex face and
+/// welded (shared edges and corners evaluated once), with unit normals.
+struct LimitTessellation {
+    std::vector<double> positions, normals;  ///< 3 per vertex
+    std::vector<int> quads;                  ///< 4 vertex indices per quad, counter-clockwise
+};
+
+/// \brief Tessellates the limit surface of \p table (points from
+/// PolarPatchTable::ComputePoints) with \p N segments per ptex edge, N >= 1.
+LimitTessellation TessellateLimit(PolarRefiner const& refiner, PolarPatchTable const& table,
+                                  std::vector<double> const& points, int N);
+
+}  // namespace far_polar
+
+#endif  // FAR_POLAR_POLAR_PATCH_MAP_H

@@ -1,0 +1,177 @@
+//
+// far_polar -- Bi-3 C^2 polar subdivision on OpenSubdiv Far.
+//
+#ifndef FAR_POLAR_POLAR_PATCH_TABLE_H
+#define FAR_POLAR_POLAR_PATCH_TABLE_H
+
+#include "far_polar/polarRefiner.h"
+#include "far_polar/sparseRows.h"
+
+#include <opensubdiv/far/patchTable.h>
+#include <opensubdiv/far/stencilTable.h>
+#include <opensubdiv/osd/types.h>
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+namespace far_polar {
+
+namespace Osd = OpenSubdiv::Osd;
+
+/// \brief Where a patch of a PolarPatchTable comes from.
+enum class PolarPatchKind : uint8_t {
+    Far = 0,   ///< made by Far::PatchTableFactory (Catmull-Clark surface, Far's end caps)
+    Ring = 1,  ///< a C^2PS ring patch: exact uniform bi-3 patch of level m, radii [2,4] 2^-m
+    Cap = 2,   ///< the polar end cap: radii [0,2] 2^-D (see PolarPatchTableFactory)
+};
+
+/// \brief The limit surface of a PolarRefiner's control mesh as patches, in
+/// the form Osd's evaluators take (Osd::CpuPatchTable's accessors).
+///
+/// Point space (what the index buffer refers to), one buffer of
+/// GetNumPoints() elements:
+///   [0, V0)                 the control vertices,
+///   [V0, V0 + M)            five moments per pole (GetMomentStencils()),
+///   [V0 + M, GetNumPoints()) local points (GetLocalPointStencils(): Far's
+///                           refined and end-cap points, then the polar ring
+///                           and cap points, all over [0, V0 + M)).
+/// Evaluate the moment table first (source offset 0, destination offset V0),
+/// then the local point table (source offset 0, destination offset V0 + M),
+/// as with Far's local points; then EvalPatches reads the whole buffer.
+///
+/// Patch face ids are ptex ids of the control mesh (Far::PtexIndices).
+/// Patches made by Far come first, in Far's arrays (same array, patch and
+/// index layout); the polar patches follow in one REGULAR array. Polar patches
+/// in the pole corners use their own (s, t) (see PolarPatchMap): their
+/// derivatives are with respect to the patch's radial s and angular t.
+class PolarPatchTable {
+public:
+    using PatchHandle = OpenSubdiv::Far::PatchTable::PatchHandle;
+
+    ~PolarPatchTable();
+    PolarPatchTable(PolarPatchTable const&) = delete;
+    PolarPatchTable& operator=(PolarPatchTable const&) = delete;
+
+    /// \name Osd's patch table interface (Osd::CpuEvaluator::EvalPatches)
+    /// @{
+    Osd::PatchArray const* GetPatchArrayBuffer() const { return _arrays.data(); }
+    int const* GetPatchIndexBuffer() const { return _indices.data(); }
+    Osd::PatchParam const* GetPatchParamBuffer() const { return _params.data(); }
+    /// @}
+
+    std::vector<Osd::PatchArray> const& GetPatchArrays() const { return _arrays; }
+    std::vector<int> const& GetPatchIndices() const { return _indices; }
+    std::vector<Osd::PatchParam> const& GetPatchParams() const { return _params; }
+
+    int GetNumPatches() const { return (int)_params.size(); }
+    int GetNumPtexFaces() const { return _numPtexFaces; }
+    /// \brief The polar depth D: ring patches at levels 1..D, the end cap at D.
+    int GetPolarDepth() const { return _depth; }
+    PolarPatchKind GetPatchKind(int patch) const { return _kind[patch]; }
+    /// \brief The C^2PS level of a polar patch (-1 for Far's patches).
+    int GetPatchLevel(int patch) const { return _level[patch]; }
+    /// \brief The handle of patch \p patch (global patch index).
+    PatchHandle GetPatchHandle(int patch) const;
+    /// \brief Control point indices of a patch (16 or 20) and their count.
+    int const* GetPatchVertices(PatchHandle const& h, int* count) const;
+
+    int GetNumControlVertices() const { return _numControl; }
+    int GetNumMoments() const { return _moments.GetNumRows(); }
+    int GetNumLocalPoints() const { return _local.GetNumRows(); }
+    int GetNumPoints() const { return _numControl + GetNumMoments() + GetNumLocalPoints(); }
+    /// \brief How many of the local points Far made (they come first).
+    int GetNumFarLocalPoints() const { return _numFarLocal; }
+
+    /// \brief Control vertices -> moments (GetNumMoments() rows).
+    SparseRows const& GetMomentStencils() const { return _moments; }
+    /// \brief [control | moments] -> local points (GetNumLocalPoints() rows).
+    SparseRows const& GetLocalPointStencils() const { return _local; }
+
+    /// \brief The moment stencils as a Far table (float or double).
+    template <typename REAL>
+    std::unique_ptr<OpenSubdiv::Far::StencilTableReal<REAL> const> CreateMomentStencilTable() const;
+    /// \brief The local point stencils as a Far table over [control | moments].
+    template <typename REAL>
+    std::unique_ptr<OpenSubdiv::Far::StencilTableReal<REAL> const> CreateLocalPointStencilTable()
+        const;
+
+    /// \brief All GetNumPoints() points (3 doubles each) from control positions.
+    std::vector<double> ComputePoints(std::vector<double> const& controlPositions) const;
+
+    /// \brief Basis weights of patch \p h at (s, t) in double, as
+    /// Far::PatchTable::EvaluateBasis: (s, t) is what Osd::PatchCoord holds
+    /// (ptex coordinates, or the pole-corner patch's own), derivatives are with
+    /// respect to them. Arrays hold 20 entries; null derivative pointers skip.
+    /// Returns the number of control points.
+    int EvaluateBasis(PatchHandle const& h, double s, double t, double wP[], double wDs[] = nullptr,
+                      double wDt[] = nullptr, double wDss[] = nullptr, double wDst[] = nullptr,
+                      double wDtt[] = nullptr) const;
+
+    /// \brief Position and derivatives at (s, t) of patch \p h from \p points
+    /// (ComputePoints()); each output is 3 doubles or null.
+    void Evaluate(PatchHandle const& h, double s, double t, std::vector<double> const& points,
+                  double* P, double* Ds = nullptr, double* Dt = nullptr, double* Dss = nullptr,
+                  double* Dst = nullptr, double* Dtt = nullptr) const;
+
+    /// \brief Far's own table for the Catmull-Clark part (null when Far made no patches).
+    OpenSubdiv::Far::PatchTable const* GetFarPatchTable() const { return _far.get(); }
+
+private:
+    friend class PolarPatchTableFactory;
+    friend class PolarPatchMap;
+    PolarPatchTable();
+
+    std::vector<Osd::PatchArray> _arrays;
+    std::vector<int> _indices;
+    std::vector<Osd::PatchParam> _params;
+    std::vector<PolarPatchKind> _kind;
+    std::vector<int> _level;
+    int _numFarArrays = 0;
+    int _numFarPatches = 0;
+    int _numControl = 0;
+    int _numFarLocal = 0;
+    int _numPtexFaces = 0;
+    int _depth = 0;
+    SparseRows _moments, _local;
+    std::unique_ptr<OpenSubdiv::Far::PatchTable> _far;
+
+public:
+    /// \brief (Internal) how a ptex face is covered, for PolarPatchMap.
+    struct PtexRegion {
+        int kind = 0;    ///< 0 Far's patches, 1 polar affine (ring/cap cells), 2 pole corner
+        int pole = -1;   ///< configuration index
+        int sector = 0;  ///< fan triangle h of the pole
+        double O[2] = {0, 0}, A[2] = {0, 0}, B[2] = {0, 0};  ///< (r,tau) = O + u A + v B
+    };
+    /// \brief (Internal) polar patches of one pole: first patch of level m
+    /// (index m, m = 1..D) and the first band stored at that level.
+    struct PolePatches {
+        int valence = 0;
+        std::vector<int> firstPatch;  ///< per level, -1 for level 0
+        std::vector<int> firstBand;   ///< 2 below D, 0 at D
+        std::vector<int> cornerPtex;  ///< ptex id of the pole corner of fan triangle h
+        std::vector<int> quadPtex;    ///< ptex id of the 1-2 quad h
+        std::vector<int> linkPtex;    ///< ptex ids of the link corners: 2h at q_1h, 2h+1 at q_1,h+1
+    };
+    std::vector<PtexRegion> const& GetPtexRegions() const { return _regions; }
+    std::vector<PolePatches> const& GetPolePatches() const { return _poles; }
+
+private:
+    std::vector<PtexRegion> _regions;
+    std::vector<PolePatches> _poles;
+};
+
+/// \brief The polar rings of pole \p pole refined to \p level by C^2PS alone,
+/// in O(n 2^level), from the control positions: 3 doubles per element,
+/// element 0 the pole, element 1 + (k-1) N + j the
+/// point of link k, column j (N = n 2^level, columns in link1 order), k = 1..5
+/// (level 0: k = 1..3). Requires the configuration's 2-link to be regular
+/// (see PolarPatchTableFactory).
+std::vector<double> RefinePolarRings(PolarRefiner const& refiner,
+                                     std::vector<double> const& controlPositions, int pole,
+                                     int level);
+
+}  // namespace far_polar
+
+#endif  // FAR_POLAR_POLAR_PATCH_TABLE_H

@@ -1,0 +1,62 @@
+//
+// far_polar -- Bi-3 C^2 polar subdivision on OpenSubdiv Far.
+//
+#ifndef FAR_POLAR_POLAR_PATCH_TABLE_FACTORY_H
+#define FAR_POLAR_POLAR_PATCH_TABLE_FACTORY_H
+
+#include "far_polar/polarPatchTable.h"
+#include "far_polar/polarRefiner.h"
+
+#include <memory>
+
+namespace far_polar {
+
+/// \brief Options of PolarPatchTableFactory::Create().
+struct PolarPatchTableOptions {
+    /// End caps Far uses at Catmull-Clark extraordinary vertices.
+    enum class EndCap {
+        GregoryBasis,  ///< Far's Gregory basis patches (as Blender and Cycles)
+        BSplineBasis,  ///< Far's B-spline basis patches (as Storm)
+    };
+    EndCap endCap = EndCap::GregoryBasis;
+    /// Far's feature isolation level (Far::TopologyRefiner::RefineAdaptive).
+    int isolationLevel = 4;
+    /// Polar depth D >= 1: ring patches at levels 1..D, the end cap inside
+    /// radius 2 2^-D. The default keeps the end cap's measured error below
+    /// 1e-6 of the mesh size on the meshes of data/ (see NOTES-patches.md).
+    int polarDepth = 7;
+};
+
+/// \brief Builds the patch table of a PolarRefiner's limit surface.
+///
+/// Every ptex face of the control mesh is covered:
+///  - faces outside links 0-2 of every pole: Far::PatchTableFactory on the
+///    control mesh (adaptive to Options::isolationLevel, Far's end caps), which
+///    is exactly the C^2PS limit there (C^2PS changes no point Far uses);
+///  - the quads between link 1 and 2 and the three ptex faces of every fan
+///    triangle: REGULAR patches of the C^2PS rings of levels 1..D, each the
+///    exact bi-3 patch of a level-m face between links 2 and 4 (radii
+///    [2, 4] 2^-m in the polar parametrization), control points computed from
+///    the control points by the C^2PS rules, refined around each pole only
+///    (O(n 2^D) per pole);
+///  - inside radius 2 2^-D: the polar end cap, two bands of REGULAR patches
+///    over the level-D rings extended by two rows chosen so that the cap
+///    passes through the pole's limit point with the pole's tangent plane
+///    (eq. 32): row 0 = (6 p0 - 2 q_1j + 2 T_j) / 4, row -1 = q_1j - 2 T_j,
+///    T_j = (cos(2 pi j/N) p1 + sin(2 pi j/N) p2) / sigma,
+///    sigma = (4 + 2 cos(2 pi / N)) / 6, N = n 2^D. The cap is C^2 with the last
+///    ring (the same tensor B-spline) and reproduces the quadratic jet.
+///
+/// \note Throws far_polar::Error when a pole's 2-link is not regular (every
+///       2-link vertex interior, smooth, 4-valent with four quads, and its
+///       outward neighbours a loop of n distinct vertices).
+class PolarPatchTableFactory {
+public:
+    using Options = PolarPatchTableOptions;
+    static std::unique_ptr<PolarPatchTable const> Create(PolarRefiner const& refiner,
+                                                         Options options = Options());
+};
+
+}  // namespace far_polar
+
+#endif  // FAR_POLAR_POLAR_PATCH_TABLE_FACTORY_H

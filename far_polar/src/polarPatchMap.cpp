@@ -1,0 +1,408 @@
+//
+// far_polar -- Bi-3 C^2 polar subdivision on OpenSubdiv Far.
+//
+// PolarPatchMap (ptex location -> patch), the polar parametrization of the
+// pole regions, ptex locations of refined vertices, and the welded limit
+// tessellation.
+//
+#include "far_polar/polarPatchMap.h"
+
+#include "far_polar/error.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <unordered_map>
+
+namespace far_polar {
+
+namespace Far = OpenSubdiv::Far;
+
+PolarPatchMap::PolarPatchMap(PolarPatchTable const& table) : _table(table) {
+    if (table.GetFarPatchTable())
+        _farMap.reset(new Far::PatchMap(*table.GetFarPatchTable()));
+}
+
+PolarPatchMap::~PolarPatchMap() = default;
+
+bool PtexToPolar(PolarPatchTable const& table, int ptexFace, double u, double v, int* pole,
+                 double* r, double* tau) {
+    auto const& regions = table.GetPtexRegions();
+    if (ptexFace < 0 || ptexFace >= (int)regions.size() || regions[ptexFace].kind == 0)
+        return false;
+    PolarPatchTable::PtexRegion const& R = regions[ptexFace];
+    *pole = R.pole;
+    if (R.kind == 1) {
+        *r = R.O[0] + u * R.A[0] + v * R.B[0];
+        *tau = R.O[1] + u * R.A[1] + v * R.B[1];
+    } else if (u >= v) {
+        *r = 0.5 * u;
+        *tau = R.sector + (u > 0.0 ? 0.5 * v / u : 0.5);
+    } else {
+        *r = 0.5 * v;
+        *tau = R.sector + 1.0 - 0.5 * u / v;
+    }
+    return true;
+}
+
+PtexLocation PolarToPtex(PolarPatchTable const& table, int pole, double r, double tau) {
+    PolarPatchTable::PolePatches const& pp = table.GetPolePatches().at(pole);
+    int n = pp.valence;
+    int h = std::min(std::max((int)std::floor(tau), 0), n - 1);
+    double phi = tau - h;
+    PtexLocation L;
+    auto affine = [&](int ptex) {
+        PolarPatchTable::PtexRegion const& R = table.GetPtexRegions()[ptex];
+        double X[2] = {r - R.O[0], tau - R.O[1]};
+        double aa = R.A[0] * R.A[0] + R.A[1] * R.A[1];
+        L.face = ptex;
+        L.u = (X[0] * R.A[0] + X[1] * R.A[1]) / aa;
+        L.v = (X[0] * R.B[0] + X[1] * R.B[1]) / aa;
+    };
+    if (r >= 1.0) {
+        affine(pp.quadPtex[h]);
+    } else if (r >= 0.5) {
+        affine(pp.linkPtex[2 * h + (phi < 0.5 ? 0 : 1)]);
+    } else {
+        L.face = pp.cornerPtex[h];
+        if (phi <= 0.5) {
+            L.u = 2.0 * r;
+            L.v = 4.0 * r * phi;
+        } else {
+            L.v = 2.0 * r;
+            L.u = 4.0 * r * (1.0 - phi);
+        }
+    }
+    L.u = std::min(std::max(L.u, 0.0), 1.0);
+    L.v = std::min(std::max(L.v, 0.0), 1.0);
+    return L;
+}
+
+bool PolarPatchMap::FindPatch(int ptexFace, double u, double v,
+                              PolarPatchTable::PatchHandle* handle, double* s, double* t) const {
+    auto const& regions = _table.GetPtexRegions();
+    if (ptexFace < 0 || ptexFace >= (int)regions.size())
+        return false;
+    u = std::min(std::max(u, 0.0), 1.0);
+    v = std::min(std::max(v, 0.0), 1.0);
+    PolarPatchTable::PtexRegion const& R = regions[ptexFace];
+    if (R.kind == 0) {
+        if (!_farMap)
+            return false;
+        Far::PatchTable::PatchHandle const* h = _farMap->FindPatch(ptexFace, u, v);
+        if (!h)
+            return false;
+        *handle = *h;
+        *s = u;
+        *t = v;
+        return true;
+    }
+    int pole;
+    double r, tau;
+    PtexToPolar(_table, ptexFace, u, v, &pole, &r, &tau);
+    PolarPatchTable::PolePatches const& pp = _table.GetPolePatches()[pole];
+    int D = _table.GetPolarDepth();
+    // The region's radii and the first level whose cells lie in it.
+    double rlo, rhi;
+    int mlo;
+    if (R.kind == 2) {
+        rlo = 0.0, rhi = 0.5, mlo = std::min(3, D);
+    } else if (std::fabs(R.A[0]) + std::fabs(R.A[1]) > 0.75) {
+        rlo = 1.0, rhi = 2.0, mlo = 1;
+    } else {
+        rlo = 0.5, rhi = 1.0, mlo = std::min(2, D);
+    }
+    double x = std::ldexp(r, D);
+    int m = D;
+    while (x >= 4.0 && m > mlo) {
+        x *= 0.5;
+        --m;
+    }
+    int kmin = std::max(pp.firstBand[m], (int)std::ceil(std::ldexp(rlo, m) - 1e-9));
+    int kmax = std::min(3, (int)std::floor(std::ldexp(rhi, m) + 1e-9) - 1);
+    int k = std::min(std::max((int)std::floor(x), kmin), kmax);
+    int N = pp.valence << m;
+    double y = std::ldexp(tau, m);
+    int jlo = R.sector << m, jhi = ((R.sector + 1) << m) - 1;
+    int j = std::min(std::max((int)std::floor(y), jlo), jhi);
+    int patch = pp.firstPatch[m] + (k - pp.firstBand[m]) * N + j;
+    *handle = _table.GetPatchHandle(patch);
+    if (R.kind == 2) {
+        *s = std::min(std::max(x - k, 0.0), 1.0);
+        *t = std::min(std::max(y - j, 0.0), 1.0);
+    } else {
+        *s = u;
+        *t = v;
+    }
+    return true;
+}
+
+Osd::PatchCoord PolarPatchMap::FindPatch(int ptexFace, double u, double v) const {
+    PolarPatchTable::PatchHandle h;
+    double s, t;
+    if (!FindPatch(ptexFace, u, v, &h, &s, &t))
+        throw Error("PolarPatchMap::FindPatch: no patch at ptex face " + std::to_string(ptexFace));
+    return Osd::PatchCoord(h, (float)s, (float)t);
+}
+
+namespace {
+
+// Where a face of some level lies: in one ptex face (corners in (u, v)), in the
+// polar parametrization of a pole (corners in (r, tau), r = 0 the pole), or a
+// non-quad face of the control mesh (corner c is the origin of ptex + c).
+struct FaceLoc {
+    int kind = 0;  // 0 ptex, 1 polar, 2 non-quad root
+    int ptex = -1, pole = -1;
+    std::vector<std::array<double, 2>> c;
+};
+
+std::array<double, 2> mid(FaceLoc const& F, int a, int b) {
+    auto const &A = F.c[a], &B = F.c[b];
+    if (F.kind == 1) {
+        if (A[0] == 0.0)
+            return {0.5 * B[0], B[1]};
+        if (B[0] == 0.0)
+            return {0.5 * A[0], A[1]};
+    }
+    return {0.5 * (A[0] + B[0]), 0.5 * (A[1] + B[1])};
+}
+
+std::array<double, 2> centre(FaceLoc const& F) {
+    int s = (int)F.c.size();
+    if (F.kind == 1 && s == 3) {  // fan triangle (pole, a, b)
+        int p = 0;
+        while (F.c[p][0] != 0.0)
+            ++p;
+        auto const &A = F.c[(p + 1) % 3], &B = F.c[(p + 2) % 3];
+        return {0.5 * A[0], 0.5 * (A[1] + B[1])};
+    }
+    std::array<double, 2> x = {0, 0};
+    for (auto const& q : F.c)
+        x[0] += q[0] / s, x[1] += q[1] / s;
+    return x;
+}
+
+}  // namespace
+
+std::vector<PtexLocation> ComputeVertexLocations(PolarRefiner const& refiner,
+                                                 PolarPatchTable const& table, int level) {
+    FAR_POLAR_CHECK(level >= 0 && level <= refiner.GetMaxLevel(),
+                    "ComputeVertexLocations: refine to the level first");
+    PolarLevel const& L0 = refiner.GetLevel(0);
+    FAR_POLAR_CHECK(table.GetNumControlVertices() == L0.numVertices,
+                    "ComputeVertexLocations: the table is not of this refiner");
+    // Level 0.
+    std::vector<FaceLoc> faces(L0.GetNumFaces());
+    std::vector<int> polarOf(L0.GetNumFaces(), -1), sectorOf(L0.GetNumFaces(), -1);
+    auto const& regions = table.GetPtexRegions();
+    {
+        int ptex = 0;
+        size_t o = 0;
+        for (int f = 0; f < L0.GetNumFaces(); ++f) {
+            int s = L0.faceSizes[f];
+            FaceLoc& F = faces[f];
+            F.ptex = ptex;
+            if (regions[ptex].kind != 0) {
+                // A polar face: corners in (r, tau) of its pole and sector.
+                F.kind = 1;
+                F.pole = regions[ptex].pole;
+                int h = regions[ptex].sector;
+                PolarConfig const& cfg = L0.poles[F.pole];
+                int n = cfg.GetValence();
+                for (int k = 0; k < s; ++k) {
+                    int v = L0.faceVertices[o + k];
+                    std::array<double, 2> x;
+                    if (v == cfg.pole)
+                        x = {0.0, h + 0.5};
+                    else if (v == cfg.link1[h])
+                        x = {1.0, (double)h};
+                    else if (v == cfg.link1[(h + 1) % n])
+                        x = {1.0, h + 1.0};
+                    else if (v == cfg.link2[h])
+                        x = {2.0, (double)h};
+                    else
+                        x = {2.0, h + 1.0};
+                    F.c.push_back(x);
+                }
+            } else if (s == 4) {
+                F.kind = 0;
+                F.c = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+            } else {
+                F.kind = 2;
+                F.c.assign(s, {0, 0});
+            }
+            ptex += s == 4 ? 1 : s;
+            o += s;
+        }
+    }
+    for (int m = 0; m < level; ++m) {
+        PolarLevel const& cur = refiner.GetLevel(m);
+        PolarLevel const& nxt = refiner.GetLevel(m + 1);
+        int Vm = cur.numVertices;
+        std::vector<FaceLoc> next;
+        next.reserve(nxt.GetNumFaces());
+        size_t o = 0, on = 0;
+        int cf = 0;
+        for (int f = 0; f < cur.GetNumFaces(); ++f) {
+            int s = cur.faceSizes[f];
+            int numChildren = s + (cur.poleTriangle[f] ? 1 : 0);
+            FaceLoc const& P = faces[f];
+            for (int q = 0; q < numChildren; ++q, ++cf) {
+                int cs = nxt.faceSizes[cf];
+                int const* fv = &nxt.faceVertices[on];
+                FaceLoc C;
+                C.kind = P.kind == 2 ? 0 : P.kind;
+                C.pole = P.pole;
+                C.ptex = P.ptex;
+                C.c.resize(cs);
+                // corner of the parent this child sits at
+                int at = -1, corner = -1;
+                for (int k = 0; k < cs; ++k)
+                    if (fv[k] < Vm) {
+                        at = k;
+                        for (int c = 0; c < s; ++c)
+                            if (cur.faceVertices[o + c] == fv[k])
+                                corner = c;
+                    }
+                FAR_POLAR_CHECK(at >= 0 && corner >= 0, "child face without its parent corner");
+                if (P.kind == 2)
+                    C.ptex = P.ptex + corner;
+                for (int k = 0; k < cs; ++k) {
+                    int v = fv[k];
+                    std::array<double, 2>& x = C.c[k];
+                    if (k == at) {
+                        x = P.kind == 2 ? std::array<double, 2>{0, 0} : P.c[corner];
+                    } else if (v == Vm + f) {
+                        x = P.kind == 2 ? std::array<double, 2>{1, 1} : centre(P);
+                    } else if (k == (at + 1) % cs) {  // edge (corner, corner+1)
+                        x = P.kind == 2 ? std::array<double, 2>{1, 0}
+                                        : mid(P, corner, (corner + 1) % s);
+                    } else {  // edge (corner-1, corner)
+                        x = P.kind == 2 ? std::array<double, 2>{0, 1}
+                                        : mid(P, (corner + s - 1) % s, corner);
+                    }
+                }
+                next.push_back(std::move(C));
+                on += cs;
+            }
+            o += s;
+        }
+        FAR_POLAR_CHECK(cf == nxt.GetNumFaces(), "child faces do not follow their parents");
+        faces.swap(next);
+    }
+    PolarLevel const& L = refiner.GetLevel(level);
+    std::vector<PtexLocation> out(L.numVertices);
+    std::vector<uint8_t> done(L.numVertices, 0);
+    size_t o = 0;
+    for (int f = 0; f < L.GetNumFaces(); ++f) {
+        int s = L.faceSizes[f];
+        FaceLoc const& F = faces[f];
+        for (int k = 0; k < s; ++k) {
+            int v = L.faceVertices[o + k];
+            if (done[v])
+                continue;
+            done[v] = 1;
+            if (F.kind == 1) {
+                out[v] = PolarToPtex(table, F.pole, F.c[k][0], F.c[k][1]);
+            } else if (F.kind == 2) {
+                out[v].face = F.ptex + k;
+                out[v].u = out[v].v = 0.0;
+            } else {
+                out[v].face = F.ptex;
+                out[v].u = F.c[k][0];
+                out[v].v = F.c[k][1];
+            }
+        }
+        o += s;
+    }
+    return out;
+}
+
+LimitTessellation TessellateLimit(PolarRefiner const& refiner, PolarPatchTable const& table,
+                                  std::vector<double> const& points, int N) {
+    FAR_POLAR_CHECK(N >= 1 && N <= 1024, "TessellateLimit: N outside 1..1024");
+    (void)refiner;
+    PolarPatchMap map(table);
+    LimitTessellation T;
+    // Weld by position: shared edges are evaluated from both sides and agree
+    // to rounding (continuity), so a grid of cells 1e-9 of the size merges them.
+    double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
+    for (int v = 0; v < table.GetNumControlVertices(); ++v)
+        for (int c = 0; c < 3; ++c) {
+            lo[c] = std::min(lo[c], points[3 * v + c]);
+            hi[c] = std::max(hi[c], points[3 * v + c]);
+        }
+    double diag = std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
+                            (hi[2] - lo[2]) * (hi[2] - lo[2]));
+    double cell = std::max(diag, 1e-300) * 1e-8;
+    struct KeyHash {
+        size_t operator()(std::array<int64_t, 3> const& k) const {
+            return (size_t)(k[0] * 73856093LL ^ k[1] * 19349663LL ^ k[2] * 83492791LL);
+        }
+    };
+    std::unordered_map<std::array<int64_t, 3>, int, KeyHash> grid;
+    auto weld = [&](double const* x, double const* nrm) {
+        int64_t k[3];
+        for (int c = 0; c < 3; ++c)
+            k[c] = (int64_t)std::floor((x[c] - lo[c]) / cell);
+        for (int a = -1; a <= 1; ++a)
+            for (int b = -1; b <= 1; ++b)
+                for (int d = -1; d <= 1; ++d) {
+                    auto it = grid.find({k[0] + a, k[1] + b, k[2] + d});
+                    if (it == grid.end())
+                        continue;
+                    double const* y = &T.positions[3 * (size_t)it->second];
+                    double dd = 0;
+                    for (int c = 0; c < 3; ++c)
+                        dd = std::max(dd, std::fabs(x[c] - y[c]));
+                    if (dd <= cell)
+                        return it->second;
+                }
+        int id = (int)(T.positions.size() / 3);
+        T.positions.insert(T.positions.end(), x, x + 3);
+        T.normals.insert(T.normals.end(), nrm, nrm + 3);
+        grid[{k[0], k[1], k[2]}] = id;
+        return id;
+    };
+    auto sample = [&](int face, double u, double v, double* P, double* nrm) {
+        PolarPatchTable::PatchHandle h;
+        double s, t, Ds[3], Dt[3];
+        for (int attempt = 0; attempt < 3; ++attempt) {
+            FAR_POLAR_CHECK(map.FindPatch(face, u, v, &h, &s, &t), "TessellateLimit: no patch");
+            table.Evaluate(h, s, t, points, attempt == 0 ? P : nullptr, Ds, Dt);
+            double n[3] = {Ds[1] * Dt[2] - Ds[2] * Dt[1], Ds[2] * Dt[0] - Ds[0] * Dt[2],
+                           Ds[0] * Dt[1] - Ds[1] * Dt[0]};
+            double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+            double ref = std::sqrt(Ds[0] * Ds[0] + Ds[1] * Ds[1] + Ds[2] * Ds[2]) *
+                         std::sqrt(Dt[0] * Dt[0] + Dt[1] * Dt[1] + Dt[2] * Dt[2]);
+            if (len > 1e-12 * ref && len > 0.0) {
+                for (int c = 0; c < 3; ++c)
+                    nrm[c] = n[c] / len;
+                return;
+            }
+            // Degenerate parametrization (the pole): the normal of a nearby point.
+            double e = attempt == 0 ? 1e-7 : 1e-5;
+            u = u + (0.5 - u) * e;
+            v = v + (0.5 - v) * e;
+        }
+        nrm[0] = nrm[1] = nrm[2] = 0.0;
+    };
+    std::vector<int> ids((N + 1) * (N + 1));
+    for (int face = 0; face < table.GetNumPtexFaces(); ++face) {
+        for (int i = 0; i <= N; ++i)
+            for (int l = 0; l <= N; ++l) {
+                double P[3], nrm[3];
+                sample(face, (double)l / N, (double)i / N, P, nrm);
+                ids[i * (N + 1) + l] = weld(P, nrm);
+            }
+        for (int i = 0; i < N; ++i)
+            for (int l = 0; l < N; ++l) {
+                int a = ids[i * (N + 1) + l], b = ids[i * (N + 1) + l + 1];
+                int c = ids[(i + 1) * (N + 1) + l + 1], d = ids[(i + 1) * (N + 1) + l];
+                T.quads.insert(T.quads.end(), {a, b, c, d});
+            }
+    }
+    return T;
+}
+
+}  // namespace far_polar

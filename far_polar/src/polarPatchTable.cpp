@@ -1,0 +1,231 @@
+//
+// far_polar -- Bi-3 C^2 polar subdivision on OpenSubdiv Far.
+//
+// PolarPatchTable: points, basis evaluation in double, Far tables of its
+// stencils; RefinePolarRings (the ring refinement alone, on values).
+//
+#include "far_polar/polarPatchTable.h"
+
+#include "farTables.h"
+#include "far_polar/error.h"
+#include "polarRings.h"
+
+#include <cmath>
+
+namespace far_polar {
+
+namespace Far = OpenSubdiv::Far;
+
+PolarPatchTable::PatchHandle PolarPatchTable::GetPatchHandle(int patch) const {
+    FAR_POLAR_CHECK(patch >= 0 && patch < GetNumPatches(), "GetPatchHandle: no such patch");
+    PatchHandle h;
+    for (int a = 0; a < (int)_arrays.size(); ++a) {
+        Osd::PatchArray const& A = _arrays[a];
+        if (patch >= A.primitiveIdBase && patch < A.primitiveIdBase + A.numPatches) {
+            h.arrayIndex = a;
+            h.patchIndex = patch;
+            h.vertIndex = A.indexBase + A.stride * (patch - A.primitiveIdBase);
+            return h;
+        }
+    }
+    FAR_POLAR_CHECK(false, "GetPatchHandle: patch in no array");
+    return h;
+}
+
+int const* PolarPatchTable::GetPatchVertices(PatchHandle const& h, int* count) const {
+    Osd::PatchArray const& A = _arrays.at(h.arrayIndex);
+    *count = A.desc.GetNumControlVertices();
+    return _indices.data() + A.indexBase + A.stride * (h.patchIndex - A.primitiveIdBase);
+}
+
+namespace {
+
+// Uniform cubic B-spline basis and its first two derivatives at t.
+void bspline(double t, double B[4], double D1[4], double D2[4]) {
+    double t2 = t * t, t3 = t2 * t, s = 1.0 - t;
+    B[0] = s * s * s / 6.0;
+    B[1] = (3.0 * t3 - 6.0 * t2 + 4.0) / 6.0;
+    B[2] = (-3.0 * t3 + 3.0 * t2 + 3.0 * t + 1.0) / 6.0;
+    B[3] = t3 / 6.0;
+    D1[0] = -0.5 * s * s;
+    D1[1] = 1.5 * t2 - 2.0 * t;
+    D1[2] = -1.5 * t2 + t + 0.5;
+    D1[3] = 0.5 * t2;
+    D2[0] = s;
+    D2[1] = 3.0 * t - 2.0;
+    D2[2] = -3.0 * t + 1.0;
+    D2[3] = t;
+}
+
+}  // namespace
+
+int PolarPatchTable::EvaluateBasis(PatchHandle const& h, double s, double t, double wP[],
+                                   double wDs[], double wDt[], double wDss[], double wDst[],
+                                   double wDtt[]) const {
+    if (h.patchIndex < _numFarPatches) {
+        _far->EvaluateBasis<double>(h, s, t, wP, wDs, wDt, wDss, wDst, wDtt);
+        return _arrays[h.arrayIndex].desc.GetNumControlVertices();
+    }
+    Far::PatchParam const& param = _params[h.patchIndex];
+    double u = s, v = t;
+    param.Normalize(u, v);
+    double scale = 1.0 / param.GetParamFraction();
+    double Bu[4], Du[4], DDu[4], Bv[4], Dv[4], DDv[4];
+    bspline(u, Bu, Du, DDu);
+    bspline(v, Bv, Dv, DDv);
+    for (int i = 0; i < 4; ++i)
+        for (int l = 0; l < 4; ++l) {
+            int k = 4 * i + l;
+            wP[k] = Bu[l] * Bv[i];
+            if (wDs)
+                wDs[k] = scale * Du[l] * Bv[i];
+            if (wDt)
+                wDt[k] = scale * Bu[l] * Dv[i];
+            if (wDss)
+                wDss[k] = scale * scale * DDu[l] * Bv[i];
+            if (wDst)
+                wDst[k] = scale * scale * Du[l] * Dv[i];
+            if (wDtt)
+                wDtt[k] = scale * scale * Bu[l] * DDv[i];
+        }
+    return 16;
+}
+
+void PolarPatchTable::Evaluate(PatchHandle const& h, double s, double t,
+                               std::vector<double> const& points, double* P, double* Ds, double* Dt,
+                               double* Dss, double* Dst, double* Dtt) const {
+    double w[6][20];
+    int n = EvaluateBasis(h, s, t, w[0], w[1], w[2], w[3], w[4], w[5]);
+    int count = 0;
+    int const* cv = GetPatchVertices(h, &count);
+    FAR_POLAR_CHECK(count == n, "Evaluate: basis size differs from the patch's");
+    FAR_POLAR_CHECK(points.size() == 3 * (size_t)GetNumPoints(),
+                    "Evaluate: expected GetNumPoints() points (ComputePoints)");
+    double* out[6] = {P, Ds, Dt, Dss, Dst, Dtt};
+    for (int d = 0; d < 6; ++d) {
+        if (!out[d])
+            continue;
+        double acc[3] = {0, 0, 0};
+        for (int k = 0; k < n; ++k)
+            for (int c = 0; c < 3; ++c)
+                acc[c] += w[d][k] * points[3 * (size_t)cv[k] + c];
+        for (int c = 0; c < 3; ++c)
+            out[d][c] = acc[c];
+    }
+}
+
+std::vector<double> PolarPatchTable::ComputePoints(std::vector<double> const& control) const {
+    FAR_POLAR_CHECK(control.size() == 3 * (size_t)_numControl,
+                    "ComputePoints: expected 3 coordinates per control vertex");
+    std::vector<double> pts(3 * (size_t)GetNumPoints());
+    std::copy(control.begin(), control.end(), pts.begin());
+    _moments.Apply(control.data(), pts.data() + 3 * (size_t)_numControl);
+    _local.Apply(pts.data(), pts.data() + 3 * ((size_t)_numControl + GetNumMoments()));
+    return pts;
+}
+
+namespace {
+
+template <typename REAL>
+std::unique_ptr<Far::StencilTableReal<REAL> const> toFar(SparseRows const& rows) {
+    std::vector<int> sizes, offsets;
+    internal::FarRowLayout(rows, &sizes, &offsets);
+    std::vector<int> idx(rows.indices);
+    return std::unique_ptr<Far::StencilTableReal<REAL> const>(new internal::OwnedStencilTable<REAL>(
+        rows.numColumns, std::move(sizes), std::move(offsets), std::move(idx),
+        internal::ToReal<REAL>(rows.weights)));
+}
+
+}  // namespace
+
+template <typename REAL>
+std::unique_ptr<Far::StencilTableReal<REAL> const> PolarPatchTable::CreateMomentStencilTable()
+    const {
+    return toFar<REAL>(_moments);
+}
+
+template <typename REAL>
+std::unique_ptr<Far::StencilTableReal<REAL> const> PolarPatchTable::CreateLocalPointStencilTable()
+    const {
+    return toFar<REAL>(_local);
+}
+
+template std::unique_ptr<Far::StencilTableReal<float> const>
+PolarPatchTable::CreateMomentStencilTable<float>() const;
+template std::unique_ptr<Far::StencilTableReal<double> const>
+PolarPatchTable::CreateMomentStencilTable<double>() const;
+template std::unique_ptr<Far::StencilTableReal<float> const>
+PolarPatchTable::CreateLocalPointStencilTable<float>() const;
+template std::unique_ptr<Far::StencilTableReal<double> const>
+PolarPatchTable::CreateLocalPointStencilTable<double>() const;
+
+std::vector<double> RefinePolarRings(PolarRefiner const& refiner,
+                                     std::vector<double> const& control, int pole, int level) {
+    PolarLevel const& L0 = refiner.GetLevel(0);
+    FAR_POLAR_CHECK(pole >= 0 && pole < (int)L0.poles.size(), "RefinePolarRings: no such pole");
+    FAR_POLAR_CHECK(level >= 0 && level <= 20, "RefinePolarRings: level outside 0..20");
+    FAR_POLAR_CHECK(control.size() == 3 * (size_t)L0.numVertices,
+                    "RefinePolarRings: expected 3 coordinates per control vertex");
+    // Level 0 from the patch table's ring extraction: rows 1..3 are the
+    // links and the outward neighbours of the 2-link.
+    PolarConfig const& cfg = L0.poles[pole];
+    int n = cfg.GetValence();
+    std::vector<double> moments(3 * (size_t)refiner.GetFourierOperator().GetNumRows());
+    refiner.GetFourierOperator().Apply(control.data(), moments.data());
+    // link 3: the vertex of the 2-link's quads (q2h, q2h+1, x, y) away from the 1-link.
+    std::vector<int> link3(n, -1);
+    {
+        std::vector<std::vector<int>> adj(L0.numVertices);
+        size_t o = 0;
+        for (int f = 0; f < L0.GetNumFaces(); ++f) {
+            int s = L0.faceSizes[f];
+            for (int k = 0; k < s; ++k) {
+                int a = L0.faceVertices[o + k], b = L0.faceVertices[o + (k + 1) % s];
+                adj[a].push_back(b);
+                adj[b].push_back(a);
+            }
+            o += s;
+        }
+        for (int h = 0; h < n; ++h) {
+            int q = cfg.link2[h];
+            for (int x : adj[q])
+                if (x != cfg.link1[h] && x != cfg.link2[(h + 1) % n] &&
+                    x != cfg.link2[(h + n - 1) % n])
+                    link3[h] = x;
+            if (link3[h] < 0)
+                throw Error("RefinePolarRings: 2-link vertex " + std::to_string(q) +
+                            " has no outward edge");
+        }
+    }
+    std::vector<double> cur(3 * (size_t)internal::RingSize(n, 3));
+    auto put = [&](int i, double const* x) {
+        for (int c = 0; c < 3; ++c)
+            cur[3 * (size_t)i + c] = x[c];
+    };
+    put(0, &control[3 * (size_t)cfg.pole]);
+    for (int k = 0; k < kNumMoments; ++k)
+        put(1 + k, &moments[3 * (5 * (size_t)pole + k)]);
+    for (int h = 0; h < n; ++h) {
+        put(internal::RingIndex(n, 1, h), &control[3 * (size_t)cfg.link1[h]]);
+        put(internal::RingIndex(n, 2, h), &control[3 * (size_t)cfg.link2[h]]);
+        put(internal::RingIndex(n, 3, h), &control[3 * (size_t)link3[h]]);
+    }
+    bool uniformFirst = refiner.GetOptions().uniformFirstStep;
+    int N = n;
+    for (int m = 0; m < level; ++m) {
+        internal::RingValueSink sink;
+        sink.in = &cur;
+        sink.out.reserve(3 * (size_t)internal::RingSize(2 * N, 5));
+        internal::EmitRingStep(N, uniformFirst && m == 0, sink);
+        cur.swap(sink.out);
+        N *= 2;
+    }
+    // Drop the moments: pole, then rows.
+    std::vector<double> out;
+    out.reserve(cur.size() - 15);
+    out.insert(out.end(), cur.begin(), cur.begin() + 3);
+    out.insert(out.end(), cur.begin() + 18, cur.end());
+    return out;
+}
+
+}  // namespace far_polar
