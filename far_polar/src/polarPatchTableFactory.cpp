@@ -320,12 +320,11 @@ std::unique_ptr<PolarPatchTable const> PolarPatchTableFactory::Create(PolarRefin
             for (int k = 0; k < kNumMoments; ++k)
                 rb.addRow(lev, 1 + k, w * fr.moment[k]);
         };
-        double sigma = (4.0 + 2.0 * std::cos(2.0 * M_PI / N)) / 6.0;
         capBase[p] = localBase + local.GetNumRows();
         for (int row = -1; row <= 0; ++row)
             for (int j = 0; j < N; ++j) {
-                double c = std::cos(2.0 * M_PI * j / N) / sigma;
-                double s = std::sin(2.0 * M_PI * j / N) / sigma;
+                double c = std::cos(2.0 * M_PI * j / N);
+                double s = std::sin(2.0 * M_PI * j / N);
                 rb.begin();
                 int q1 = internal::RingIndex(N, 1, j);
                 if (row == -1) {  // q_1j - 2 T_j

@@ -24,7 +24,7 @@ struct PolarPatchTableOptions {
     /// Polar depth D >= 1: ring patches at levels 1..D, the end cap inside
     /// radius 2 2^-D. The default keeps the end cap's measured error below
     /// 1e-6 of the mesh size on the meshes of data/ (see NOTES-patches.md).
-    int polarDepth = 7;
+    int polarDepth = 6;
 };
 
 /// \brief Builds the patch table of a PolarRefiner's limit surface.
@@ -43,9 +43,13 @@ struct PolarPatchTableOptions {
 ///    over the level-D rings extended by two rows chosen so that the cap
 ///    passes through the pole's limit point with the pole's tangent plane
 ///    (eq. 32): row 0 = (6 p0 - 2 q_1j + 2 T_j) / 4, row -1 = q_1j - 2 T_j,
-///    T_j = (cos(2 pi j/N) p1 + sin(2 pi j/N) p2) / sigma,
-///    sigma = (4 + 2 cos(2 pi / N)) / 6, N = n 2^D. The cap is C^2 with the last
-///    ring (the same tensor B-spline) and reproduces the quadratic jet.
+///    T_j = cos(2 pi j/N) p1 + sin(2 pi j/N) p2 (level-D eigencoefficients,
+///    N = n 2^D; T_j is the frequency-1 part of q_1j, so rows -1, 0, 1 are
+///    the B-spline rows of the linear, constant and r^2 parts of the rings).
+///    The cap is C^2 with the last ring (the same tensor B-spline), passes
+///    through p0 in every direction, and its radial derivative at the pole,
+///    the spline of T_j, lies in the span of p1 and p2: the normal there is
+///    eq. (32)'s.
 ///
 /// \note Throws far_polar::Error when a pole's 2-link is not regular (every
 ///       2-link vertex interior, smooth, 4-valent with four quads, and its
