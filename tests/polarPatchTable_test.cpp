@@ -310,5 +310,349 @@ TEST(PolarEndCap, ErrorAgainstDeepRefinementAndThePoleJet) {
     }
 }
 
+// The ptex location of polar (r, tau) in ptex face F of pole p, written from
+// the documented parametrization (affine regions: solve O + u A + v B; pole
+// corners: r = max(u, v) / 2, tau = h + v / 2u or h + 1 - u / 2v).
+PtexLocation inverseIn(PolarPatchTable const& T, int F, double r, double tau) {
+    auto const& R = T.GetPtexRegions()[F];
+    PtexLocation L;
+    L.face = F;
+    if (R.kind == 1) {
+        double X[2] = {r - R.O[0], tau - R.O[1]};
+        double aa = R.A[0] * R.A[0] + R.A[1] * R.A[1];
+        L.u = (X[0] * R.A[0] + X[1] * R.A[1]) / aa;
+        L.v = (X[0] * R.B[0] + X[1] * R.B[1]) / aa;
+    } else {
+        double phi = tau - R.sector;
+        if (phi <= 0.5)
+            L.u = 2 * r, L.v = 4 * r * phi;
+        else
+            L.v = 2 * r, L.u = 4 * r * (1 - phi);
+    }
+    L.u = std::min(std::max(L.u, 0.0), 1.0);
+    L.v = std::min(std::max(L.v, 0.0), 1.0);
+    return L;
+}
+
+// Continuity: both sides of every edge of every polar ptex face (ring/ring,
+// ring/end cap inside the pole corners, ring/Far patch at r = 2, all n
+// sectors around the pole) give the same position and normal.
+TEST(PolarPatchTable, ContinuousAcrossEverySharedEdge) {
+    for (ControlMesh const& mesh : PolarMeshes()) {
+        PolarRefiner refiner(mesh);
+        auto T = PolarPatchTableFactory::Create(refiner);
+        PolarPatchMap map(*T);
+        std::vector<double> pts = T->ComputePoints(mesh.positions);
+        double size = diagonal(mesh);
+        auto const& regions = T->GetPtexRegions();
+        double posErr = 0.0, nrmErr = 0.0;
+        int edges = 0;
+        auto compare = [&](Sample const& a, Sample const& b, bool normal) {
+            posErr = std::max(posErr, dist(a.P.data(), b.P.data()) / size);
+            if (normal)
+                nrmErr = std::max(nrmErr, dist(a.N.data(), b.N.data()));
+        };
+        // 1. Polar ptex faces against their polar neighbours.
+        for (int F = 0; F < (int)regions.size(); ++F) {
+            if (regions[F].kind == 0)
+                continue;
+            int p = regions[F].pole;
+            for (int e = 0; e < 4; ++e) {
+                int other = -1;
+                for (int i = 1; i < 16; ++i) {
+                    double a = i / 16.0;
+                    double u = e == 0 ? a : e == 1 ? 1.0 : e == 2 ? a : 0.0;
+                    double v = e == 0 ? 0.0 : e == 1 ? a : e == 2 ? 1.0 : a;
+                    double ui = e == 3 ? 1e-3 : e == 1 ? 1 - 1e-3 : u;
+                    double vi = e == 0 ? 1e-3 : e == 2 ? 1 - 1e-3 : v;
+                    int pp;
+                    double r, tau, ri, ti;
+                    ASSERT_TRUE(PtexToPolar(*T, F, u, v, &pp, &r, &tau));
+                    PtexToPolar(*T, F, ui, vi, &pp, &ri, &ti);
+                    double ro = 2 * r - ri, to = 2 * tau - ti;
+                    int n = T->GetPolePatches()[p].valence;
+                    if (ro > 2.0 || ro < 0.0)
+                        continue;  // the Far side (below) or across the pole
+                    to = std::fmod(to + n, (double)n);
+                    int G = PolarToPtex(*T, p, ro, to).face;
+                    if (G == F)
+                        continue;
+                    other = G;
+                    double tauG = tau;
+                    if (std::fabs(to - tau) > 1.0)  // across tau = 0 = n
+                        tauG = tau < 1.0 ? tau + n : tau - n;
+                    PtexLocation LG = inverseIn(*T, G, r, tauG);
+                    compare(eval(*T, map, pts, F, u, v), eval(*T, map, pts, G, LG.u, LG.v),
+                            r > 1e-9);
+                }
+                edges += other >= 0;
+            }
+        }
+        // 2. Ring levels meeting inside the pole corners (r = 4 2^-m) and the
+        // end cap meeting the last ring (r = 2 2^-D), through patch handles.
+        int D = T->GetPolarDepth();
+        for (auto const& pp : T->GetPolePatches())
+            for (int m = 3; m <= D; ++m) {
+                int N = pp.valence << m;
+                for (int j = 0; j < N; j += std::max(1, N / 37))
+                    for (double t : {0.0, 0.3, 1.0}) {
+                        Sample a, b;
+                        int inner = pp.firstPatch[m] + (3 - pp.firstBand[m]) * N + j;
+                        int outer = m > 3 ? pp.firstPatch[m - 1] +
+                                                (2 - pp.firstBand[m - 1]) * (N / 2) + j / 2
+                                          : -1;
+                        T->Evaluate(T->GetPatchHandle(inner), 1.0, t, pts, a.P.data(), a.Ds.data(),
+                                    a.Dt.data());
+                        a.N = unit(cross(a.Ds.data(), a.Dt.data()));
+                        if (outer >= 0) {
+                            T->Evaluate(T->GetPatchHandle(outer), 0.0, ((j & 1) + t) / 2, pts,
+                                        b.P.data(), b.Ds.data(), b.Dt.data());
+                            b.N = unit(cross(b.Ds.data(), b.Dt.data()));
+                            compare(a, b, true);
+                        }
+                        if (m == D) {  // cap band 1 against ring band 2 of level D
+                            Sample c, d;
+                            T->Evaluate(T->GetPatchHandle(pp.firstPatch[D] + N + j), 1.0, t, pts,
+                                        c.P.data(), c.Ds.data(), c.Dt.data());
+                            T->Evaluate(T->GetPatchHandle(pp.firstPatch[D] + 2 * N + j), 0.0, t,
+                                        pts, d.P.data(), d.Ds.data(), d.Dt.data());
+                            c.N = unit(cross(c.Ds.data(), c.Dt.data()));
+                            d.N = unit(cross(d.Ds.data(), d.Dt.data()));
+                            compare(c, d, true);
+                        }
+                    }
+            }
+        // 3. The 1-2 quads against Far's patches of the 2-3 quads (r = 2).
+        auto far = test::FarRefiner(mesh, 0);
+        Far::PtexIndices ptex(*far);
+        Far::TopologyLevel const& FL = far->GetLevel(0);
+        int farEdges = 0;
+        for (int p = 0; p < refiner.GetNumPoles(); ++p) {
+            PolarConfig const& cfg = refiner.GetLevel(0).poles[p];
+            int n = cfg.GetValence();
+            for (int h = 0; h < n; ++h) {
+                int a = cfg.link2[h], b = cfg.link2[(h + 1) % n];
+                int e = FL.FindEdge(a, b);
+                for (int f : FL.GetEdgeFaces(e)) {
+                    int G = ptex.GetFaceId(f);
+                    if (regions[G].kind != 0)
+                        continue;
+                    auto fv = FL.GetFaceVertices(f);
+                    ASSERT_EQ(fv.size(), 4);
+                    static const double corner[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+                    int ka = 0, kb = 0;
+                    for (int k = 0; k < 4; ++k)
+                        ka = fv[k] == a ? k : ka, kb = fv[k] == b ? k : kb;
+                    for (int i = 0; i <= 8; ++i) {
+                        double phi = i / 8.0;
+                        double ug = corner[ka][0] + phi * (corner[kb][0] - corner[ka][0]);
+                        double vg = corner[ka][1] + phi * (corner[kb][1] - corner[ka][1]);
+                        PtexLocation L =
+                            inverseIn(*T, T->GetPolePatches()[p].quadPtex[h], 2.0, h + phi);
+                        compare(eval(*T, map, pts, L.face, L.u, L.v), eval(*T, map, pts, G, ug, vg),
+                                true);
+                    }
+                    ++farEdges;
+                }
+            }
+        }
+        std::printf(
+            "%s: %d polar ptex edges with a polar neighbour, %d ring/Far edges: max "
+            "position gap / size %.2e, normal gap %.2e\n",
+            mesh.name.c_str(), edges, farEdges, posErr, nrmErr);
+        EXPECT_GT(edges, 0);
+        EXPECT_GT(farEdges, 0);
+        EXPECT_LT(posErr, 1e-9) << mesh.name;
+        EXPECT_LT(nrmErr, 1e-6) << mesh.name;
+    }
+}
+
+TEST(TessellateLimit, TheGlobeIsWatertight) {
+    ControlMesh mesh = ReadObj(test::DataPath("globe.obj"));
+    PolarRefiner refiner(mesh);
+    auto T = PolarPatchTableFactory::Create(refiner);
+    std::vector<double> pts = T->ComputePoints(mesh.positions);
+    LimitTessellation tess = TessellateLimit(refiner, *T, pts, 4);
+    std::map<std::pair<int, int>, int> directed;
+    for (size_t q = 0; q < tess.quads.size(); q += 4)
+        for (int k = 0; k < 4; ++k) {
+            int a = tess.quads[q + k], b = tess.quads[q + (k + 1) % 4];
+            ASSERT_NE(a, b) << "degenerate quad " << q / 4;
+            directed[{a, b}] += 1;
+        }
+    int boundary = 0, nonManifold = 0;
+    for (auto const& e : directed) {
+        if (e.second != 1)
+            ++nonManifold;
+        if (!directed.count({e.first.second, e.first.first}))
+            ++boundary;
+    }
+    int V = (int)tess.positions.size() / 3, F = (int)tess.quads.size() / 4;
+    int E = (int)directed.size() / 2;
+    std::printf(
+        "globe tessellated 4x4 per ptex face: %d vertices, %d quads, %d boundary "
+        "edges, Euler characteristic %d\n",
+        V, F, boundary, V - E + F);
+    EXPECT_EQ(boundary, 0);
+    EXPECT_EQ(nonManifold, 0);
+    EXPECT_EQ(V - E + F, 2);  // a sphere
+}
+
+// Catmull-Clark parity: where the table uses Far's patches they are Far's
+// own (an independent Far::PatchTable of the whole mesh, same options).
+TEST(PolarPatchTable, FarPartEqualsFarsPatchTable) {
+    std::vector<ControlMesh> meshes = {
+        test::LoadShape("catmark_car.obj"), test::LoadShape("catmark_xord_interior.obj"),
+        ReadObj(test::DataPath("globe.obj")), ReadObj(test::DataPath("finger_tips.obj"))};
+    for (auto endCap : {PolarPatchTableFactory::Options::EndCap::GregoryBasis,
+                        PolarPatchTableFactory::Options::EndCap::BSplineBasis})
+        for (ControlMesh const& mesh : meshes) {
+            PolarRefiner refiner(mesh);
+            PolarPatchTableFactory::Options opt;
+            opt.endCap = endCap;
+            auto T = PolarPatchTableFactory::Create(refiner, opt);
+            PolarPatchMap map(*T);
+            std::vector<double> pts = T->ComputePoints(mesh.positions);
+            // Far alone.
+            auto far = test::FarRefiner(mesh, 0);
+            Far::PatchTableFactory::Options po(opt.isolationLevel);
+            po.SetEndCapType(endCap == PolarPatchTableFactory::Options::EndCap::GregoryBasis
+                                 ? Far::PatchTableFactory::Options::ENDCAP_GREGORY_BASIS
+                                 : Far::PatchTableFactory::Options::ENDCAP_BSPLINE_BASIS);
+            po.SetPatchPrecision<double>();
+            far->RefineAdaptive(po.GetRefineAdaptiveOptions());
+            std::unique_ptr<Far::PatchTable> FT(Far::PatchTableFactory::Create(*far, po));
+            Far::StencilTableFactoryReal<double>::Options so;
+            so.generateIntermediateLevels = true;
+            std::unique_ptr<Far::StencilTableReal<double> const> st(
+                Far::StencilTableFactoryReal<double>::Create(*far, so));
+            if (auto const* lp = FT->GetLocalPointStencilTable<double>())
+                st.reset(Far::StencilTableFactoryReal<double>::AppendLocalPointStencilTable(
+                    *far, st.get(), lp));
+            std::vector<double> farPts = mesh.positions;
+            std::vector<double> refined = test::ApplyTable(*st, mesh.positions);
+            farPts.insert(farPts.end(), refined.begin(), refined.end());
+            Far::PatchMap FM(*FT);
+            std::mt19937 rng(11);
+            std::uniform_real_distribution<double> U(0.0, 1.0);
+            double worst = 0.0, worstD = 0.0;
+            int samples = 0;
+            for (int F = 0; F < T->GetNumPtexFaces(); ++F) {
+                if (T->GetPtexRegions()[F].kind != 0)
+                    continue;
+                for (int i = 0; i < 4; ++i, ++samples) {
+                    double u = U(rng), v = U(rng);
+                    Sample S = eval(*T, map, pts, F, u, v);
+                    auto const* h = FM.FindPatch(F, u, v);
+                    ASSERT_NE(h, nullptr);
+                    double wP[20], wU[20], wV[20];
+                    FT->EvaluateBasis<double>(*h, u, v, wP, wU, wV);
+                    auto cvs = FT->GetPatchVertices(*h);
+                    Vec3 P = {0, 0, 0}, Du = {0, 0, 0};
+                    for (int k = 0; k < cvs.size(); ++k)
+                        for (int c = 0; c < 3; ++c) {
+                            P[c] += wP[k] * farPts[3 * cvs[k] + c];
+                            Du[c] += wU[k] * farPts[3 * cvs[k] + c];
+                        }
+                    worst = std::max(worst, dist(P.data(), S.P.data()));
+                    worstD = std::max(worstD, dist(Du.data(), S.Ds.data()));
+                }
+            }
+            std::printf(
+                "%s (%s end caps): %d samples on Far's faces, max |ours - Far| %.2e, "
+                "du %.2e\n",
+                mesh.name.c_str(),
+                endCap == PolarPatchTableFactory::Options::EndCap::GregoryBasis ? "Gregory"
+                                                                                : "B-spline",
+                samples, worst, worstD);
+            EXPECT_GT(samples, 0);
+            EXPECT_LT(worst, 1e-12 * diagonal(mesh)) << mesh.name;
+            EXPECT_LT(worstD, 1e-10 * diagonal(mesh)) << mesh.name;
+        }
+}
+
+// Osd: CpuEvaluator::EvalPatches consumes the table (its three buffers) and
+// the float stencil tables fill the point buffer through EvalStencils; the
+// result equals the double path to float rounding.
+struct CoordBuffer {
+    std::vector<Osd::PatchCoord> coords;
+    Osd::PatchCoord* BindCpuBuffer() { return coords.data(); }
+};
+
+TEST(PolarPatchTable, OsdCpuEvaluatorEqualsTheDoubleEvaluation) {
+    namespace OsdNS = OpenSubdiv::Osd;
+    for (ControlMesh const& mesh : PolarMeshes()) {
+        PolarRefiner refiner(mesh);
+        auto T = PolarPatchTableFactory::Create(refiner);
+        PolarPatchMap map(*T);
+        std::vector<double> pts = T->ComputePoints(mesh.positions);
+        int V0 = T->GetNumControlVertices(), M = T->GetNumMoments();
+        std::unique_ptr<OsdNS::CpuVertexBuffer> buf(
+            OsdNS::CpuVertexBuffer::Create(3, T->GetNumPoints()));
+        std::vector<float> control(mesh.positions.begin(), mesh.positions.end());
+        buf->UpdateData(control.data(), 0, V0);
+        auto moments = T->CreateMomentStencilTable<float>();
+        auto local = T->CreateLocalPointStencilTable<float>();
+        OsdNS::BufferDescriptor src(0, 3, 3), dstM(3 * V0, 3, 3), dstL(3 * (V0 + M), 3, 3);
+        OsdNS::CpuEvaluator::EvalStencils(buf.get(), src, buf.get(), dstM, moments.get());
+        OsdNS::CpuEvaluator::EvalStencils(buf.get(), src, buf.get(), dstL, local.get());
+        // Random points on every ptex face, plus the pole corners' origins.
+        CoordBuffer coords;
+        std::vector<PtexLocation> where;
+        std::mt19937 rng(5);
+        std::uniform_real_distribution<double> U(0.0, 1.0);
+        for (int F = 0; F < T->GetNumPtexFaces(); ++F)
+            for (int i = 0; i < 3; ++i) {
+                PtexLocation L{F, U(rng), U(rng)};
+                where.push_back(L);
+                coords.coords.push_back(map.FindPatch(F, L.u, L.v));
+            }
+        int n = (int)coords.coords.size();
+        std::unique_ptr<OsdNS::CpuVertexBuffer> out[6];
+        for (auto& o : out)
+            o.reset(OsdNS::CpuVertexBuffer::Create(3, n));
+        OsdNS::BufferDescriptor d(0, 3, 3);
+        ASSERT_TRUE(OsdNS::CpuEvaluator::EvalPatches(
+            buf.get(), src, out[0].get(), d, out[1].get(), d, out[2].get(), d, out[3].get(), d,
+            out[4].get(), d, out[5].get(), d, n, &coords, T.get()));
+        // Float rounding: each output is a sum of basis weight x float point;
+        // measure the difference in units of eps_float * sum |w| |P|, the
+        // size of the rounding of that sum and of its points.
+        double size = diagonal(mesh), worstPos = 0.0, worst[6] = {0, 0, 0, 0, 0, 0};
+        double const eps = std::ldexp(1.0, -24);
+        for (int i = 0; i < n; ++i) {
+            Osd::PatchCoord const& c = coords.coords[i];
+            Vec3 R[6];
+            T->Evaluate(c.handle, c.s, c.t, pts, R[0].data(), R[1].data(), R[2].data(), R[3].data(),
+                        R[4].data(), R[5].data());
+            double w[6][20];
+            int nw = T->EvaluateBasis(c.handle, c.s, c.t, w[0], w[1], w[2], w[3], w[4], w[5]);
+            int cnt = 0;
+            int const* cv = T->GetPatchVertices(c.handle, &cnt);
+            for (int k = 0; k < 6; ++k) {
+                double scale = 0.0;
+                for (int q = 0; q < nw; ++q) {
+                    double const* P = &pts[3 * (size_t)cv[q]];
+                    scale += std::fabs(w[k][q]) *
+                             std::max({std::fabs(P[0]), std::fabs(P[1]), std::fabs(P[2])});
+                }
+                float const* o = out[k]->BindCpuBuffer() + 3 * i;
+                double od[3] = {o[0], o[1], o[2]};
+                worst[k] = std::max(worst[k], dist(od, R[k].data()) / (eps * scale));
+                if (k == 0)
+                    worstPos = std::max(worstPos, dist(od, R[k].data()) / size);
+            }
+        }
+        std::printf(
+            "%s: %d points, Osd float vs double: position %.1e of size; in units of "
+            "eps_float sum|w||P|: P %.1f, Ds %.1f, Dt %.1f, Dss %.1f, Dst %.1f, Dtt %.1f\n",
+            mesh.name.c_str(), n, worstPos, worst[0], worst[1], worst[2], worst[3], worst[4],
+            worst[5]);
+        EXPECT_LT(worstPos, 1e-6) << mesh.name;
+        for (int k = 0; k < 6; ++k)
+            EXPECT_LT(worst[k], 64.0) << mesh.name << " output " << k;
+    }
+}
+
 }  // namespace
 }  // namespace far_polar

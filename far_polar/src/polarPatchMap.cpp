@@ -102,15 +102,17 @@ bool PolarPatchMap::FindPatch(int ptexFace, double u, double v,
     PtexToPolar(_table, ptexFace, u, v, &pole, &r, &tau);
     PolarPatchTable::PolePatches const& pp = _table.GetPolePatches()[pole];
     int D = _table.GetPolarDepth();
-    // The region's radii and the first level whose cells lie in it.
-    double rlo, rhi;
+    // The region's radii and angles, and the first level whose cells lie in it.
+    double rlo, rhi, tlo, thi;
     int mlo;
     if (R.kind == 2) {
         rlo = 0.0, rhi = 0.5, mlo = std::min(3, D);
-    } else if (std::fabs(R.A[0]) + std::fabs(R.A[1]) > 0.75) {
-        rlo = 1.0, rhi = 2.0, mlo = 1;
+        tlo = R.sector, thi = R.sector + 1.0;
     } else {
-        rlo = 0.5, rhi = 1.0, mlo = std::min(2, D);
+        double r1 = R.O[0] + R.A[0] + R.B[0], t1 = R.O[1] + R.A[1] + R.B[1];
+        rlo = std::min(R.O[0], r1), rhi = std::max(R.O[0], r1);
+        tlo = std::min(R.O[1], t1), thi = std::max(R.O[1], t1);
+        mlo = rlo >= 1.0 ? 1 : std::min(2, D);
     }
     double x = std::ldexp(r, D);
     int m = D;
@@ -118,12 +120,12 @@ bool PolarPatchMap::FindPatch(int ptexFace, double u, double v,
         x *= 0.5;
         --m;
     }
-    int kmin = std::max(pp.firstBand[m], (int)std::ceil(std::ldexp(rlo, m) - 1e-9));
-    int kmax = std::min(3, (int)std::floor(std::ldexp(rhi, m) + 1e-9) - 1);
+    int kmin = std::max(pp.firstBand[m], (int)std::lround(std::ldexp(rlo, m)));
+    int kmax = std::min(3, (int)std::lround(std::ldexp(rhi, m)) - 1);
     int k = std::min(std::max((int)std::floor(x), kmin), kmax);
     int N = pp.valence << m;
     double y = std::ldexp(tau, m);
-    int jlo = R.sector << m, jhi = ((R.sector + 1) << m) - 1;
+    int jlo = (int)std::lround(std::ldexp(tlo, m)), jhi = (int)std::lround(std::ldexp(thi, m)) - 1;
     int j = std::min(std::max((int)std::floor(y), jlo), jhi);
     int patch = pp.firstPatch[m] + (k - pp.firstBand[m]) * N + j;
     *handle = _table.GetPatchHandle(patch);
@@ -321,7 +323,6 @@ std::vector<PtexLocation> ComputeVertexLocations(PolarRefiner const& refiner,
 LimitTessellation TessellateLimit(PolarRefiner const& refiner, PolarPatchTable const& table,
                                   std::vector<double> const& points, int N) {
     FAR_POLAR_CHECK(N >= 1 && N <= 1024, "TessellateLimit: N outside 1..1024");
-    (void)refiner;
     PolarPatchMap map(table);
     LimitTessellation T;
     // Weld by position: shared edges are evaluated from both sides and agree
@@ -387,18 +388,36 @@ LimitTessellation TessellateLimit(PolarRefiner const& refiner, PolarPatchTable c
         }
         nrm[0] = nrm[1] = nrm[2] = 0.0;
     };
-    std::vector<int> ids((N + 1) * (N + 1));
+    // Rates: a sub-face of a non-quad spans half of its face's edges, so it
+    // gets half the segments of a quad (N rounded up to even): the samples of
+    // every shared edge then coincide from both sides.
+    int Nq = N + (N & 1), Ns = Nq / 2;
+    std::vector<int> rate;
+    {
+        PolarLevel const& L0 = refiner.GetLevel(0);
+        for (int s : L0.faceSizes) {
+            if (s == 4)
+                rate.push_back(Nq);
+            else
+                rate.insert(rate.end(), s, Ns);
+        }
+        FAR_POLAR_CHECK((int)rate.size() == table.GetNumPtexFaces(),
+                        "TessellateLimit: the table is not of this refiner");
+    }
+    std::vector<int> ids;
     for (int face = 0; face < table.GetNumPtexFaces(); ++face) {
-        for (int i = 0; i <= N; ++i)
-            for (int l = 0; l <= N; ++l) {
+        int R = rate[face];
+        ids.assign((R + 1) * (R + 1), -1);
+        for (int i = 0; i <= R; ++i)
+            for (int l = 0; l <= R; ++l) {
                 double P[3], nrm[3];
-                sample(face, (double)l / N, (double)i / N, P, nrm);
-                ids[i * (N + 1) + l] = weld(P, nrm);
+                sample(face, (double)l / R, (double)i / R, P, nrm);
+                ids[i * (R + 1) + l] = weld(P, nrm);
             }
-        for (int i = 0; i < N; ++i)
-            for (int l = 0; l < N; ++l) {
-                int a = ids[i * (N + 1) + l], b = ids[i * (N + 1) + l + 1];
-                int c = ids[(i + 1) * (N + 1) + l + 1], d = ids[(i + 1) * (N + 1) + l];
+        for (int i = 0; i < R; ++i)
+            for (int l = 0; l < R; ++l) {
+                int a = ids[i * (R + 1) + l], b = ids[i * (R + 1) + l + 1];
+                int c = ids[(i + 1) * (R + 1) + l + 1], d = ids[(i + 1) * (R + 1) + l];
                 T.quads.insert(T.quads.end(), {a, b, c, d});
             }
     }

@@ -69,7 +69,10 @@ int PolarPatchTable::EvaluateBasis(PatchHandle const& h, double s, double t, dou
     Far::PatchParam const& param = _params[h.patchIndex];
     double u = s, v = t;
     param.Normalize(u, v);
-    double scale = 1.0 / param.GetParamFraction();
+    // Derivatives scaled as Far's and Osd's basis evaluation scale them:
+    // 2^depth (for sub-faces of non-quads that is twice the sub-face's own
+    // parameter; Far and Osd agree on it).
+    double scale = double(1 << param.GetDepth());
     double Bu[4], Du[4], DDu[4], Bv[4], Dv[4], DDv[4];
     bspline(u, Bu, Du, DDu);
     bspline(v, Bv, Dv, DDv);

@@ -445,7 +445,7 @@ std::unique_ptr<PolarPatchTable const> PolarPatchTableFactory::Create(PolarRefin
                         for (int i = 0; i < 4; ++i)
                             for (int l = 0; l < 4; ++l)
                                 cp[4 * i + l] = point(m, k - 1 + l, j - 1 + i);
-                        T->_params.push_back(makeParam(region, 0, 0, 1, true));
+                        T->_params.push_back(makeParam(region, 0, 0, 0, false));
                     } else {
                         double sR = std::fabs(RG.A[0]) + std::fabs(RG.A[1]);
                         double f = delta / sR;

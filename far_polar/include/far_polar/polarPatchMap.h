@@ -77,7 +77,10 @@ struct LimitTessellation {
 };
 
 /// \brief Tessellates the limit surface of \p table (points from
-/// PolarPatchTable::ComputePoints) with \p N segments per ptex edge, N >= 1.
+/// PolarPatchTable::ComputePoints): N x N segments on every quad's ptex face
+/// and (N/2) x (N/2) on each sub-face of a non-quad (N rounded up to even), so
+/// that the samples of every shared edge coincide; vertices on shared edges
+/// are evaluated from both sides and welded (they agree to rounding).
 LimitTessellation TessellateLimit(PolarRefiner const& refiner, PolarPatchTable const& table,
                                   std::vector<double> const& points, int N);
 

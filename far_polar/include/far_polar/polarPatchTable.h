@@ -43,8 +43,11 @@ enum class PolarPatchKind : uint8_t {
 /// Patch face ids are ptex ids of the control mesh (Far::PtexIndices).
 /// Patches made by Far come first, in Far's arrays (same array, patch and
 /// index layout); the polar patches follow in one REGULAR array. Polar patches
-/// in the pole corners use their own (s, t) (see PolarPatchMap): their
+/// in the pole corners use their own (s, t) (see PolarPatchMap; their
+/// PatchParam has depth 0, so Osd takes (s, t) as they are): their
 /// derivatives are with respect to the patch's radial s and angular t.
+/// Elsewhere derivatives are as Far and Osd scale them, 2^depth per order
+/// (for sub-faces of non-quads twice the sub-face's own ptex parameter).
 class PolarPatchTable {
 public:
     using PatchHandle = OpenSubdiv::Far::PatchTable::PatchHandle;
