@@ -320,6 +320,41 @@ std::vector<PtexLocation> ComputeVertexLocations(PolarRefiner const& refiner,
     return out;
 }
 
+void SamplePositionNormal(PolarPatchTable const& table, PolarPatchMap const& map,
+                          std::vector<double> const& points, int face, double u, double v,
+                          double* P, double* nrm) {
+    PolarPatchTable::PatchHandle h;
+    double s, t, Ds[3], Dt[3], Dss[3], Dst[3], Dtt[3];
+    FAR_POLAR_CHECK(map.FindPatch(face, u, v, &h, &s, &t), "no patch at a ptex location");
+    table.Evaluate(h, s, t, points, P, Ds, Dt, Dss, Dst, Dtt);
+    auto len = [](double const* x) { return std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]); };
+    // Where one tangent vanishes (the pole: t is the angle at r = 0), the
+    // normal is the limit of Ds x Dt / r, i.e. Ds x Dst (or Dst x Dt).
+    double const* a = Ds;
+    double const* b = Dt;
+    if (len(Dt) <= 1e-9 * len(Ds))
+        b = Dst;
+    else if (len(Ds) <= 1e-9 * len(Dt))
+        a = Dst;
+    double n[3] = {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+    double l = len(n);
+    for (int c = 0; c < 3; ++c)
+        nrm[c] = l > 0.0 ? n[c] / l : 0.0;
+}
+
+void EvaluateVertexLimitsFromPatches(PolarRefiner const& refiner, PolarPatchTable const& table,
+                                     int level, std::vector<double> const& controlPositions,
+                                     std::vector<double>* positions, std::vector<double>* normals) {
+    std::vector<PtexLocation> loc = ComputeVertexLocations(refiner, table, level);
+    std::vector<double> points = table.ComputePoints(controlPositions);
+    PolarPatchMap map(table);
+    positions->assign(3 * loc.size(), 0.0);
+    normals->assign(3 * loc.size(), 0.0);
+    for (size_t v = 0; v < loc.size(); ++v)
+        SamplePositionNormal(table, map, points, loc[v].face, loc[v].u, loc[v].v,
+                             &(*positions)[3 * v], &(*normals)[3 * v]);
+}
+
 LimitTessellation TessellateLimit(PolarRefiner const& refiner, PolarPatchTable const& table,
                                   std::vector<double> const& points, int N) {
     FAR_POLAR_CHECK(N >= 1 && N <= 1024, "TessellateLimit: N outside 1..1024");
@@ -366,27 +401,7 @@ LimitTessellation TessellateLimit(PolarRefiner const& refiner, PolarPatchTable c
         return id;
     };
     auto sample = [&](int face, double u, double v, double* P, double* nrm) {
-        PolarPatchTable::PatchHandle h;
-        double s, t, Ds[3], Dt[3];
-        for (int attempt = 0; attempt < 3; ++attempt) {
-            FAR_POLAR_CHECK(map.FindPatch(face, u, v, &h, &s, &t), "TessellateLimit: no patch");
-            table.Evaluate(h, s, t, points, attempt == 0 ? P : nullptr, Ds, Dt);
-            double n[3] = {Ds[1] * Dt[2] - Ds[2] * Dt[1], Ds[2] * Dt[0] - Ds[0] * Dt[2],
-                           Ds[0] * Dt[1] - Ds[1] * Dt[0]};
-            double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-            double ref = std::sqrt(Ds[0] * Ds[0] + Ds[1] * Ds[1] + Ds[2] * Ds[2]) *
-                         std::sqrt(Dt[0] * Dt[0] + Dt[1] * Dt[1] + Dt[2] * Dt[2]);
-            if (len > 1e-12 * ref && len > 0.0) {
-                for (int c = 0; c < 3; ++c)
-                    nrm[c] = n[c] / len;
-                return;
-            }
-            // Degenerate parametrization (the pole): the normal of a nearby point.
-            double e = attempt == 0 ? 1e-7 : 1e-5;
-            u = u + (0.5 - u) * e;
-            v = v + (0.5 - v) * e;
-        }
-        nrm[0] = nrm[1] = nrm[2] = 0.0;
+        SamplePositionNormal(table, map, points, face, u, v, P, nrm);
     };
     // Rates: a sub-face of a non-quad spans half of its face's edges, so it
     // gets half the segments of a quad (N rounded up to even): the samples of

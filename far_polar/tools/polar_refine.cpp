@@ -13,6 +13,8 @@
 #include "far_polar/error.h"
 #include "far_polar/objIO.h"
 #include "far_polar/polarLimit.h"
+#include "far_polar/polarPatchMap.h"
+#include "far_polar/polarPatchTableFactory.h"
 #include "far_polar/polarRefiner.h"
 #include "far_polar/stencilIO.h"
 
@@ -37,7 +39,8 @@ void usage(FILE* to) {
     std::fprintf(
         to,
         "usage: polar_refine IN.obj --level L [--scheme c2ps|catmark]\n"
-        "                    [--no-uniform-first-step] [--out OUT.obj [--limit-positions]]\n"
+        "                    [--no-uniform-first-step] [--out OUT.obj [--limit-positions\n"
+        "                    [--limit-from patches|stencils]] [--tessellate N]]\n"
         "                    [--report] [--max-memory MIB]\n"
         "                    [--stencils OUT.fps [--per-level | --flatten] [--limit]\n"
         "                     [--precision float|double]]\n"
@@ -50,6 +53,12 @@ void usage(FILE* to) {
         "  --report                  print a JSON report of poles and rejected candidates\n"
         "  --max-memory MIB          refuse refinements estimated above MIB (default 2048)\n"
         "  --limit-positions         with --out: move the level-L vertices to the limit\n"
+        "  --limit-from patches|stencils  with --limit-positions: evaluate the limit through\n"
+        "                            the patch table at each vertex's ptex location, or (default)\n"
+        "                            through the limit stencils\n"
+        "  --tessellate N            with --out: write the limit surface sampled on an N x N grid\n"
+        "                            of every ptex face, welded, with vn normals (no --level "
+        "needed)\n"
         "                            surface and write their normals as vn\n"
         "  --stencils OUT.fps        write stencil tables (docs/stencil-format.md): by\n"
         "                            default the composed table, level L from the control\n"
@@ -110,6 +119,8 @@ int main(int argc, char** argv) {
     bool limitPositions = false, perLevel = false, flatten = false, limitStencils = false;
     bool doublePrecision = false, precisionGiven = false;
     long maxMiB = 2048;
+    long tessellate = 0;                 // --tessellate N (patches)
+    std::string limitFrom = "stencils";  // --limit-from patches|stencils
     PolarRefiner::Options options;
     for (int i = 1; i < argc; ++i) {
         std::string a = argv[i];
@@ -155,6 +166,14 @@ int main(int argc, char** argv) {
             else
                 fail("unknown precision '" + p + "' (float or double)");
             precisionGiven = true;
+        } else if (a == "--tessellate") {
+            tessellate = parseLong(value("--tessellate"), "tessellation rate");
+            if (tessellate < 1 || tessellate > 1024)
+                fail("--tessellate must be in 1..1024");
+        } else if (a == "--limit-from") {
+            limitFrom = value("--limit-from");
+            if (limitFrom != "patches" && limitFrom != "stencils")
+                fail("unknown --limit-from '" + limitFrom + "' (patches or stencils)");
         } else if (a == "--report") {
             report = true;
         } else if (a == "--max-memory") {
@@ -173,6 +192,14 @@ int main(int argc, char** argv) {
         usage(stderr);
         return 2;
     }
+    if (tessellate && !levelGiven)
+        level = 0, levelGiven = true;
+    if (tessellate && out.empty())
+        fail("--tessellate needs --out OUT.obj");
+    if (tessellate && limitPositions)
+        fail("--tessellate and --limit-positions exclude each other");
+    if (limitFrom == "patches" && !limitPositions)
+        fail("--limit-from needs --limit-positions");
     if (!levelGiven)
         fail("--level L is required");
     if (level < 0)
@@ -202,8 +229,21 @@ int main(int argc, char** argv) {
         // Everything is computed before anything is written, and a failed
         // second write removes the first, so an error leaves no output file.
         std::vector<double> pos, normals;
+        std::vector<int> faceSizes = L.faceSizes, faceVertices = L.faceVertices;
         if (!out.empty()) {
-            if (limitPositions) {
+            if (tessellate) {
+                auto table = PolarPatchTableFactory::Create(refiner);
+                LimitTessellation t = TessellateLimit(
+                    refiner, *table, table->ComputePoints(mesh.positions), (int)tessellate);
+                pos = std::move(t.positions);
+                normals = std::move(t.normals);
+                faceSizes.assign(t.quads.size() / 4, 4);
+                faceVertices = std::move(t.quads);
+            } else if (limitPositions && limitFrom == "patches") {
+                auto table = PolarPatchTableFactory::Create(refiner);
+                EvaluateVertexLimitsFromPatches(refiner, *table, (int)level, mesh.positions, &pos,
+                                                &normals);
+            } else if (limitPositions) {
                 VertexLimits lim =
                     EvaluateLimits(CreateLimitRows(refiner, (int)level),
                                    RefineExtended(refiner, mesh.positions, (int)level));
@@ -226,10 +266,14 @@ int main(int argc, char** argv) {
         }
         if (!out.empty()) {
             try {
-                WriteObj(out, pos, L.faceSizes, L.faceVertices, limitPositions ? &normals : nullptr,
+                WriteObj(out, pos, faceSizes, faceVertices,
+                         limitPositions || tessellate ? &normals : nullptr,
                          "# polar_refine " + in + " level " + std::to_string(level) + " scheme " +
                              (options.scheme == PolarRefiner::Scheme::C2PS ? "c2ps" : "catmark") +
-                             (limitPositions ? " limit positions" : "") + "\n");
+                             (limitPositions ? " limit positions" : "") +
+                             (tessellate ? " limit tessellation " + std::to_string(tessellate)
+                                         : std::string()) +
+                             "\n");
             } catch (...) {
                 if (!stencils.empty())
                     std::remove(stencils.c_str());

@@ -69,6 +69,19 @@ bool PtexToPolar(PolarPatchTable const& table, int ptexFace, double u, double v,
 /// 0 <= r <= 2, tau in [0, n].
 PtexLocation PolarToPtex(PolarPatchTable const& table, int pole, double r, double tau);
 
+/// \brief Position and unit normal at a ptex location (at the pole, where the
+/// angular tangent vanishes, the limit of Ds x Dt / r there: Ds x Dst).
+void SamplePositionNormal(PolarPatchTable const& table, PolarPatchMap const& map,
+                          std::vector<double> const& points, int ptexFace, double u, double v,
+                          double* position, double* normal);
+
+/// \brief Limit positions and unit normals (3 doubles per vertex) of the
+/// level-L vertices, evaluated through \p table at their ptex locations
+/// (ComputeVertexLocations): polar_refine --limit-from patches.
+void EvaluateVertexLimitsFromPatches(PolarRefiner const& refiner, PolarPatchTable const& table,
+                                     int level, std::vector<double> const& controlPositions,
+                                     std::vector<double>* positions, std::vector<double>* normals);
+
 /// \brief The limit surface sampled on an N x N grid of every ptex face and
 /// welded (shared edges and corners evaluated once), with unit normals.
 struct LimitTessellation {

@@ -1,0 +1,1 @@
+add_dependencies(polarPatchTool_test polar_refine)
