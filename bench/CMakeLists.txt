@@ -6,7 +6,7 @@ if(NOT FAR_POLAR_BUILD_BENCH)
 endif()
 find_package(benchmark REQUIRED)
 
-add_executable(polar_bench polar_bench.cpp benchMeshes.cpp benchMeshes.h)
+add_executable(polar_bench polar_bench.cpp patch_bench.cpp benchMeshes.cpp benchMeshes.h)
 target_link_libraries(polar_bench PRIVATE far_polar OpenMeshCore OpenMeshTools
                       benchmark::benchmark far_polar_warnings)
 # OpenMesh's headers are not ours: keep their warnings out of our build.
