@@ -23,6 +23,9 @@ struct BenchMesh {
     ControlMesh mesh;
 };
 
+/// \brief Registers bench/patch_bench.cpp's BuildPatches/EvalPatches cases.
+void RegisterPatchBenchmarks(bool smoke);
+
 }  // namespace bench
 }  // namespace far_polar
 

@@ -1,6 +1,6 @@
 //
-// far_polar -- polar_bench: the patch table cases (registered at static
-// initialization, on generated globes, beside polar_bench.cpp's cases).
+// far_polar -- polar_bench: the patch table cases on generated globes
+// (registered by polar_bench.cpp's registerAll()).
 //
 //   BuildPatches/c2ps/<mesh>/<D>   PolarRefiner + PolarPatchTableFactory::Create
 //                                  (Far's patches off the poles, rings 1..D, cap)
@@ -163,26 +163,33 @@ void EvalPatchesFar(benchmark::State& state, ControlMesh const* m) {
     runEval(state, src.get(), &coords, pt.get());
 }
 
-struct Registrar {
-    std::vector<std::unique_ptr<ControlMesh>> meshes;
-    Registrar() {
-        for (int n : {16, 64, 256}) {
-            meshes.push_back(std::make_unique<ControlMesh>(bench::MakeGlobe(n, 2048)));
-            ControlMesh const* m = meshes.back().get();
-            std::string name = "globe" + std::to_string(n);
-            auto reg = [](std::string const& s, auto fn) {
-                benchmark::RegisterBenchmark(s.c_str(), fn)->Unit(benchmark::kMillisecond);
-            };
-            for (int D : {4, 6, 8})
-                reg("BuildPatches/c2ps/" + name + "/" + std::to_string(D),
-                    [=](benchmark::State& s) { BuildPatchesC2ps(s, m, D); });
-            reg("BuildPatches/catmark/" + name,
-                [=](benchmark::State& s) { BuildPatchesFar(s, m); });
-            reg("EvalPatches/c2ps/" + name, [=](benchmark::State& s) { EvalPatchesC2ps(s, m); });
-            reg("EvalPatches/catmark/" + name, [=](benchmark::State& s) { EvalPatchesFar(s, m); });
-        }
-    }
-};
-Registrar g_registrar;
+std::vector<std::unique_ptr<ControlMesh>> g_patchMeshes;
 
 }  // namespace
+
+namespace far_polar {
+namespace bench {
+
+/// Registers the patch cases (called from polar_bench.cpp's registerAll();
+/// --smoke: the valence-16 globe at D = 4 only).
+void RegisterPatchBenchmarks(bool smoke) {
+    std::vector<int> valences = smoke ? std::vector<int>{16} : std::vector<int>{16, 64, 256};
+    std::vector<int> depths = smoke ? std::vector<int>{4} : std::vector<int>{4, 6, 8};
+    for (int n : valences) {
+        g_patchMeshes.push_back(std::make_unique<ControlMesh>(MakeGlobe(n, smoke ? 512 : 2048)));
+        ControlMesh const* m = g_patchMeshes.back().get();
+        std::string name = "globe" + std::to_string(n);
+        auto reg = [](std::string const& s, auto fn) {
+            benchmark::RegisterBenchmark(s.c_str(), fn)->Unit(benchmark::kMillisecond);
+        };
+        for (int D : depths)
+            reg("BuildPatches/c2ps/" + name + "/" + std::to_string(D),
+                [=](benchmark::State& s) { BuildPatchesC2ps(s, m, D); });
+        reg("BuildPatches/catmark/" + name, [=](benchmark::State& s) { BuildPatchesFar(s, m); });
+        reg("EvalPatches/c2ps/" + name, [=](benchmark::State& s) { EvalPatchesC2ps(s, m); });
+        reg("EvalPatches/catmark/" + name, [=](benchmark::State& s) { EvalPatchesFar(s, m); });
+    }
+}
+
+}  // namespace bench
+}  // namespace far_polar

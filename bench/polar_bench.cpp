@@ -493,6 +493,7 @@ int maxLevelOf(Mesh const& m) {
 
 void registerAll() {
     using benchmark::RegisterBenchmark;
+    bench::RegisterPatchBenchmarks(g_config.smoke);  // bench/patch_bench.cpp
     for (auto& up : g_meshes) {
         Mesh* m = up.get();
         for (int L = g_config.minLevel; L <= maxLevelOf(*m); ++L) {
