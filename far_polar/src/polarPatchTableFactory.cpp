@@ -275,6 +275,25 @@ std::unique_ptr<PolarPatchTable const> PolarPatchTableFactory::Create(PolarRefin
     // --- The local point rows: Far's, then the rings and caps of every pole.
     SparseRows& local = T->_local;
     local.numColumns = V0 + M;
+    {
+        // Sizes known up front (growing the arrays by doubling copies them and
+        // faults twice the pages): ring rows 5 n 2^m per level, cap rows 2 n 2^D,
+        // about 11 weights each; 4 n 2^D cells of 16 indices.
+        size_t points = farRows.GetNumRows(), weights = farRows.GetNumWeights(), cells = 0;
+        for (PolarConfig const& c : L0.poles) {
+            size_t n = c.GetValence();
+            points += 5 * (n << (D + 1)) + 2 * (n << D);
+            cells += 2 * (n << (D + 1)) + 2 * (n << D);
+        }
+        weights += 12 * (points - farRows.GetNumRows());
+        local.offsets.reserve(points + 1);
+        local.indices.reserve(weights);
+        local.weights.reserve(weights);
+        T->_indices.reserve(T->_indices.size() + 16 * cells);
+        T->_params.reserve(T->_params.size() + cells);
+        T->_kind.reserve(T->_kind.size() + cells);
+        T->_level.reserve(T->_level.size() + cells);
+    }
     appendRows(local, farRows, 0, farRows.GetNumRows());
     int localBase = V0 + M;  // point index of local row 0
 
@@ -306,6 +325,10 @@ std::unique_ptr<PolarPatchTable const> PolarPatchTableFactory::Create(PolarRefin
         for (int m = 0; m < D; ++m) {
             SparseRows op;
             op.numColumns = lev.GetNumRows();
+            size_t opRows = 6 + (size_t)internal::kRingRowsOut * 2 * N;
+            op.offsets.reserve(opRows + 1);
+            op.indices.reserve(10 * opRows);
+            op.weights.reserve(10 * opRows);
             internal::EmitRingStep(N, uniformFirst && m == 0, op);
             lev = Compose(op, lev);
             N *= 2;
