@@ -102,73 +102,82 @@ std::vector<std::vector<int>> adjacency(PolarLevel const& L) {
 }
 
 TEST(PolarRings, RingRefinementEqualsTheFullRefinerLevels1To4) {
-    for (ControlMesh const& mesh : PolarMeshes()) {
-        PolarRefiner refiner(mesh);
-        refiner.RefineUniform(4);
-        for (int L = 1; L <= 4; ++L) {
-            std::vector<double> full = RefinePositions(refiner, mesh.positions, L);
-            PolarLevel const& lev = refiner.GetLevel(L);
-            auto adj = adjacency(lev);
-            for (int p = 0; p < refiner.GetNumPoles(); ++p) {
-                std::vector<double> ring = RefinePolarRings(refiner, mesh.positions, p, L);
-                PolarConfig const& cfg = lev.poles[p];
-                int N = cfg.GetValence();
-                ASSERT_EQ(ring.size(), 3 * (1 + 5 * (size_t)N));
-                EXPECT_LT(dist(&ring[0], &full[3 * cfg.pole]), 1e-13) << mesh.name;
-                // Rows 1, 2 from the configuration, rows 3..5 walked outwards.
-                std::vector<std::vector<int>> rows = {std::vector<int>(N, cfg.pole), cfg.link1,
-                                                      cfg.link2};
-                for (int k = 3; k <= 5; ++k) {
-                    std::vector<int> next(N, -1);
-                    for (int j = 0; j < N; ++j) {
-                        int q = rows[k - 1][j];
-                        for (int x : adj[q])
-                            if (x != rows[k - 2][j] && x != rows[k - 1][(j + 1) % N] &&
-                                x != rows[k - 1][(j + N - 1) % N])
-                                next[j] = x;
+    for (bool uniformFirstStep : {true, false})
+        for (ControlMesh const& mesh : PolarMeshes()) {
+            PolarRefiner::Options ro;
+            ro.uniformFirstStep = uniformFirstStep;
+            PolarRefiner refiner(mesh, ro);
+            refiner.RefineUniform(4);
+            for (int L = 1; L <= 4; ++L) {
+                std::vector<double> full = RefinePositions(refiner, mesh.positions, L);
+                PolarLevel const& lev = refiner.GetLevel(L);
+                auto adj = adjacency(lev);
+                for (int p = 0; p < refiner.GetNumPoles(); ++p) {
+                    std::vector<double> ring = RefinePolarRings(refiner, mesh.positions, p, L);
+                    PolarConfig const& cfg = lev.poles[p];
+                    int N = cfg.GetValence();
+                    ASSERT_EQ(ring.size(), 3 * (1 + 5 * (size_t)N));
+                    EXPECT_LT(dist(&ring[0], &full[3 * cfg.pole]), 1e-13) << mesh.name;
+                    // Rows 1, 2 from the configuration, rows 3..5 walked outwards.
+                    std::vector<std::vector<int>> rows = {std::vector<int>(N, cfg.pole), cfg.link1,
+                                                          cfg.link2};
+                    for (int k = 3; k <= 5; ++k) {
+                        std::vector<int> next(N, -1);
+                        for (int j = 0; j < N; ++j) {
+                            int q = rows[k - 1][j];
+                            for (int x : adj[q])
+                                if (x != rows[k - 2][j] && x != rows[k - 1][(j + 1) % N] &&
+                                    x != rows[k - 1][(j + N - 1) % N])
+                                    next[j] = x;
+                        }
+                        rows.push_back(next);
                     }
-                    rows.push_back(next);
+                    for (int k = 1; k <= 5; ++k)
+                        for (int j = 0; j < N; ++j) {
+                            ASSERT_GE(rows[k][j], 0);
+                            EXPECT_LT(dist(&ring[3 * (1 + (k - 1) * (size_t)N + j)],
+                                           &full[3 * (size_t)rows[k][j]]),
+                                      1e-13)
+                                << mesh.name << " level " << L << " row " << k << " col " << j;
+                        }
                 }
-                for (int k = 1; k <= 5; ++k)
-                    for (int j = 0; j < N; ++j) {
-                        ASSERT_GE(rows[k][j], 0);
-                        EXPECT_LT(dist(&ring[3 * (1 + (k - 1) * (size_t)N + j)],
-                                       &full[3 * (size_t)rows[k][j]]),
-                                  1e-13)
-                            << mesh.name << " level " << L << " row " << k << " col " << j;
-                    }
             }
         }
-    }
 }
 
 // Exactness: at the ptex location of every level-L vertex, the patches give
 // CreateLimitRows' limit (closed form at the pole, bi-3 rule, Far's masks).
 TEST(PolarPatchTable, EqualsTheVertexLimitsOfLevels1To4) {
-    for (ControlMesh const& mesh : PolarMeshes()) {
-        PolarRefiner refiner(mesh);
-        refiner.RefineUniform(4);
-        auto T = PolarPatchTableFactory::Create(refiner);
-        PolarPatchMap map(*T);
-        std::vector<double> pts = T->ComputePoints(mesh.positions);
-        double size = diagonal(mesh);
-        for (int L = 1; L <= 4; ++L) {
-            LimitRows rows = CreateLimitRows(refiner, L);
-            VertexLimits lim = EvaluateLimits(rows, RefineExtended(refiner, mesh.positions, L));
-            std::vector<PtexLocation> loc = ComputeVertexLocations(refiner, *T, L);
-            double worst = 0.0, worstN = 0.0;
-            for (size_t v = 0; v < loc.size(); ++v) {
-                Sample S = eval(*T, map, pts, loc[v].face, loc[v].u, loc[v].v);
-                worst = std::max(worst, dist(S.P.data(), &lim.position[3 * v]) / size);
-                if (lim.kind[v] == LimitKind::Bicubic)
-                    worstN = std::max(worstN, dist(S.N.data(), &lim.normal[3 * v]));
+    for (bool uniformFirstStep : {true, false})
+        for (ControlMesh const& mesh : PolarMeshes()) {
+            PolarRefiner::Options ro;
+            ro.uniformFirstStep = uniformFirstStep;
+            PolarRefiner refiner(mesh, ro);
+            refiner.RefineUniform(4);
+            auto T = PolarPatchTableFactory::Create(refiner);
+            PolarPatchMap map(*T);
+            std::vector<double> pts = T->ComputePoints(mesh.positions);
+            double size = diagonal(mesh);
+            for (int L = 1; L <= 4; ++L) {
+                LimitRows rows = CreateLimitRows(refiner, L);
+                VertexLimits lim = EvaluateLimits(rows, RefineExtended(refiner, mesh.positions, L));
+                std::vector<PtexLocation> loc = ComputeVertexLocations(refiner, *T, L);
+                double worst = 0.0, worstN = 0.0;
+                for (size_t v = 0; v < loc.size(); ++v) {
+                    Sample S = eval(*T, map, pts, loc[v].face, loc[v].u, loc[v].v);
+                    worst = std::max(worst, dist(S.P.data(), &lim.position[3 * v]) / size);
+                    if (lim.kind[v] == LimitKind::Bicubic)
+                        worstN = std::max(worstN, dist(S.N.data(), &lim.normal[3 * v]));
+                }
+                std::printf(
+                    "%s%s level %d: %zu vertices, max |patch - limit| / size %.2e, normal "
+                    "%.2e\n",
+                    mesh.name.c_str(), uniformFirstStep ? "" : " (rule 3 in step 1)", L, loc.size(),
+                    worst, worstN);
+                EXPECT_LT(worst, 1e-12) << mesh.name << " level " << L;
+                EXPECT_LT(worstN, 1e-9) << mesh.name << " level " << L;
             }
-            std::printf("%s level %d: %zu vertices, max |patch - limit| / size %.2e, normal %.2e\n",
-                        mesh.name.c_str(), L, loc.size(), worst, worstN);
-            EXPECT_LT(worst, 1e-12) << mesh.name << " level " << L;
-            EXPECT_LT(worstN, 1e-9) << mesh.name << " level " << L;
         }
-    }
 }
 
 // Uniform bi-3 evaluation of the exact ring patch of level m at polar
