@@ -11,6 +11,7 @@
 #include "far_polar/polarPatchMap.h"
 #include "far_polar/polarPatchTableFactory.h"
 #include "far_polar/polarRefiner.h"
+#include "far_polar/primvarRefiner.h"
 #include "testUtils.h"
 
 #include <opensubdiv/far/patchMap.h>

@@ -30,21 +30,12 @@ std::unique_ptr<Far::TopologyRefiner> CreateFarRefiner(PolarLevel const& level,
                                                        Sdc::Options const& sdc,
                                                        std::string const& name);
 
-/// One refinement step of a level: the next level's topology and
-/// configurations, the operator S_m -> S_m+1, and Far's refiner (refined once)
-/// that produced the Catmull-Clark rows.
-struct StepResult {
-    PolarLevel next;
-    SparseRows op;
-    std::unique_ptr<Far::TopologyRefiner> refiner;
+/// Private access to a PolarRefiner's Far refiner of the control mesh.
+struct RefinerAccess {
+    /// The control mesh's Far refiner: level 0 only before the first step,
+    /// then refined once (Far's level 1 is the Catmull-Clark step of level 0).
+    static Far::TopologyRefiner const& BaseRefiner(PolarRefiner const& r) { return *r._farBase; }
 };
-
-/// Refines \p cur once (see polarRefiner.cpp for the rules). With
-/// \p fullTopology the refined level keeps Far's full topology (needed to read
-/// its sharpness, carried into StepResult::next, and for limit masks there);
-/// without it no sharpness is carried.
-StepResult StepLevel(PolarLevel const& cur, Sdc::Options const& sdc, std::string const& name,
-                     bool uniform2Link, bool fullTopology);
 
 /// Records the weights of PrimvarRefiner::Interpolate / Limit: rows arrive one
 /// at a time (Clear, then its AddWithWeight calls), may refer to rows recorded
@@ -70,15 +61,13 @@ public:
         Row operator[](int i) { return Row{rec, i}; }
     };
 
-    RowRecorder(int numRows, int numColumns)
+    /// \p capacity: an upper bound on the merged weights of all rows (reserved
+    /// up front: growth would copy the arrays and touch twice the pages, while
+    /// reserved pages that are never written cost nothing).
+    RowRecorder(int numRows, int numColumns, size_t capacity)
         : _start(numRows, -1), _size(numRows, 0), _mark(numColumns, -1), _pos(numColumns, 0) {
-        // Catmull-Clark rows average about 6.3 merged weights (face 4, edge 6,
-        // vertex 9 at valence 4) and rows are merged as they are recorded, so
-        // this is the whole footprint and the arrays rarely grow (growth
-        // copies them and touches twice the pages).
-        size_t expect = (size_t)numRows * 8 + 256;
-        _idx.reserve(expect);
-        _w.reserve(expect);
+        _idx.reserve(capacity);
+        _w.reserve(capacity);
     }
 
     RowArray Rows() { return RowArray{this}; }
@@ -120,10 +109,12 @@ private:
         FAR_POLAR_CHECK(r == _open && other != r && _start[other] >= 0,
                         "PrimvarRefiner referred to a row not yet recorded");
         int b = _start[other], n = _size[other];
-        for (int k = 0; k < n; ++k) put(_idx[b + k], _w[b + k] * w);
+        for (int k = 0; k < n; ++k)
+            put(_idx[b + k], _w[b + k] * w);
     }
     void close() {
-        if (_open < 0) return;
+        if (_open < 0)
+            return;
         _size[_open] = (int)_idx.size() - _start[_open];
         _open = -1;
     }

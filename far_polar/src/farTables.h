@@ -17,7 +17,7 @@ namespace far_polar {
 namespace internal {
 
 template <typename REAL>
-class OwnedStencilTable : public FarStencilTableBase<REAL> {
+class OwnedStencilTable : public FarStencilTableReal<REAL> {
 public:
     OwnedStencilTable(int numControl, std::vector<int>&& sizes, std::vector<int>&& offsets,
                       std::vector<int>&& indices, std::vector<REAL>&& weights) {
@@ -30,8 +30,8 @@ public:
 };
 
 template <typename REAL>
-class OwnedLimitStencilTable : public FarLimitStencilTableBase<REAL> {
-    using Base = FarLimitStencilTableBase<REAL>;
+class OwnedLimitStencilTable : public FarLimitStencilTableReal<REAL> {
+    using Base = FarLimitStencilTableReal<REAL>;
 
 public:
     // Empty second-derivative arrays mean "not available".
@@ -61,6 +61,17 @@ inline void FarRowLayout(SparseRows const& rows, std::vector<int>* sizes,
     for (int r = 0; r < n; ++r)
         (*sizes)[r] = rows.GetRowSize(r);
 }
+
+/// Raw rows as a Far table with rows.numColumns source elements.
+template <typename REAL>
+std::unique_ptr<FarStencilTableReal<REAL> const> TableFromRows(SparseRows const& rows);
+
+/// Raw rows (value + derivatives, same sparsity) as a Far limit table; the
+/// second derivatives may be empty (then the table has none).
+template <typename REAL>
+std::unique_ptr<FarLimitStencilTableReal<REAL> const> LimitTableFromRows(
+    SparseRows const& value, std::vector<double> const& du, std::vector<double> const& dv,
+    std::vector<double> const& duu, std::vector<double> const& duv, std::vector<double> const& dvv);
 
 }  // namespace internal
 }  // namespace far_polar

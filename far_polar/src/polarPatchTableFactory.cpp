@@ -9,6 +9,7 @@
 
 #include "farLevel.h"
 #include "far_polar/error.h"
+#include "far_polar/polarLimit.h"
 #include "far_polar/polarScheme.h"
 #include "polarRings.h"
 

@@ -16,8 +16,9 @@ namespace far_polar {
 
 /// \brief A point of the control mesh's ptex parametrization.
 struct PtexLocation {
-    int face = -1;  ///< ptex id (Far::PtexIndices of the control mesh)
-    double u = 0.0, v = 0.0;
+    int face = -1;   ///< ptex id (Far::PtexIndices of the control mesh)
+    double u = 0.0;  ///< ptex u in [0, 1]
+    double v = 0.0;  ///< ptex v in [0, 1]
 };
 
 /// \brief Finds the patch of a PolarPatchTable at a ptex location, as
@@ -37,6 +38,7 @@ struct PtexLocation {
 ///    corners (r = 1/2), and the diagonal u = v is the split edge.
 class PolarPatchMap {
 public:
+    /// \brief A map of \p table (kept by reference; it must outlive the map).
     explicit PolarPatchMap(PolarPatchTable const& table);
     ~PolarPatchMap();
 
@@ -85,8 +87,9 @@ void EvaluateVertexLimitsFromPatches(PolarRefiner const& refiner, PolarPatchTabl
 /// \brief The limit surface sampled on an N x N grid of every ptex face and
 /// welded (shared edges and corners evaluated once), with unit normals.
 struct LimitTessellation {
-    std::vector<double> positions, normals;  ///< 3 per vertex
-    std::vector<int> quads;                  ///< 4 vertex indices per quad, counter-clockwise
+    std::vector<double> positions;  ///< 3 per vertex
+    std::vector<double> normals;    ///< 3 per vertex, unit
+    std::vector<int> quads;         ///< 4 vertex indices per quad, counter-clockwise
 };
 
 /// \brief Tessellates the limit surface of \p table (points from

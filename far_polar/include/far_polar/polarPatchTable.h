@@ -50,27 +50,36 @@ enum class PolarPatchKind : uint8_t {
 /// (for sub-faces of non-quads twice the sub-face's own ptex parameter).
 class PolarPatchTable {
 public:
+    /// \brief Far's patch handle (array, global patch index, first index).
     using PatchHandle = OpenSubdiv::Far::PatchTable::PatchHandle;
 
     ~PolarPatchTable();
     PolarPatchTable(PolarPatchTable const&) = delete;
     PolarPatchTable& operator=(PolarPatchTable const&) = delete;
 
-    /// \name Osd's patch table interface (Osd::CpuEvaluator::EvalPatches)
-    /// @{
-    Osd::PatchArray const* GetPatchArrayBuffer() const { return _arrays.data(); }
-    int const* GetPatchIndexBuffer() const { return _indices.data(); }
-    Osd::PatchParam const* GetPatchParamBuffer() const { return _params.data(); }
-    /// @}
+    // Osd's patch table interface (Osd::CpuEvaluator::EvalPatches):
 
+    /// \brief The patch arrays (Far's, then one REGULAR array of polar patches).
+    Osd::PatchArray const* GetPatchArrayBuffer() const { return _arrays.data(); }
+    /// \brief Control point indices of all patches, into the point space.
+    int const* GetPatchIndexBuffer() const { return _indices.data(); }
+    /// \brief One Osd::PatchParam per patch (ptex face id, sub-square, depth, bits).
+    Osd::PatchParam const* GetPatchParamBuffer() const { return _params.data(); }
+
+    /// \brief The patch arrays as a vector (what Osd::GLPatchTable::GetPatchArrays() gives).
     std::vector<Osd::PatchArray> const& GetPatchArrays() const { return _arrays; }
+    /// \brief The index buffer as a vector.
     std::vector<int> const& GetPatchIndices() const { return _indices; }
+    /// \brief The patch params as a vector.
     std::vector<Osd::PatchParam> const& GetPatchParams() const { return _params; }
 
+    /// \brief Number of patches, all arrays.
     int GetNumPatches() const { return (int)_params.size(); }
+    /// \brief Number of ptex faces of the control mesh (Far::PtexIndices).
     int GetNumPtexFaces() const { return _numPtexFaces; }
     /// \brief The polar depth D: ring patches at levels 1..D, the end cap at D.
     int GetPolarDepth() const { return _depth; }
+    /// \brief Where patch \p patch (global index) comes from.
     PolarPatchKind GetPatchKind(int patch) const { return _kind[patch]; }
     /// \brief The C^2PS level of a polar patch (-1 for Far's patches).
     int GetPatchLevel(int patch) const { return _level[patch]; }
@@ -79,9 +88,13 @@ public:
     /// \brief Control point indices of a patch (16 or 20) and their count.
     int const* GetPatchVertices(PatchHandle const& h, int* count) const;
 
+    /// \brief V0, the control vertices at the start of the point space.
     int GetNumControlVertices() const { return _numControl; }
+    /// \brief Five moments per pole, after the control vertices.
     int GetNumMoments() const { return _moments.GetNumRows(); }
+    /// \brief Local points (Far's, then the polar rings and caps), after the moments.
     int GetNumLocalPoints() const { return _local.GetNumRows(); }
+    /// \brief The size of the point space the index buffer refers to.
     int GetNumPoints() const { return _numControl + GetNumMoments() + GetNumLocalPoints(); }
     /// \brief How many of the local points Far made (they come first).
     int GetNumFarLocalPoints() const { return _numFarLocal; }
@@ -142,22 +155,26 @@ private:
 public:
     /// \brief (Internal) how a ptex face is covered, for PolarPatchMap.
     struct PtexRegion {
-        int kind = 0;    ///< 0 Far's patches, 1 polar affine (ring/cap cells), 2 pole corner
-        int pole = -1;   ///< configuration index
-        int sector = 0;  ///< fan triangle h of the pole
-        double O[2] = {0, 0}, A[2] = {0, 0}, B[2] = {0, 0};  ///< (r,tau) = O + u A + v B
+        int kind = 0;          ///< 0 Far's patches, 1 polar affine (ring/cap cells), 2 pole corner
+        int pole = -1;         ///< configuration index
+        int sector = 0;        ///< fan triangle h of the pole
+        double O[2] = {0, 0};  ///< (r, tau) = O + u A + v B: the origin
+        double A[2] = {0, 0};  ///< the image of the ptex u axis
+        double B[2] = {0, 0};  ///< the image of the ptex v axis
     };
     /// \brief (Internal) polar patches of one pole: first patch of level m
     /// (index m, m = 1..D) and the first band stored at that level.
     struct PolePatches {
-        int valence = 0;
+        int valence = 0;              ///< n, the pole's valence at level 0
         std::vector<int> firstPatch;  ///< per level, -1 for level 0
         std::vector<int> firstBand;   ///< 2 below D, 0 at D
         std::vector<int> cornerPtex;  ///< ptex id of the pole corner of fan triangle h
         std::vector<int> quadPtex;    ///< ptex id of the 1-2 quad h
         std::vector<int> linkPtex;    ///< ptex ids of the link corners: 2h at q_1h, 2h+1 at q_1,h+1
     };
+    /// \brief (Internal) one PtexRegion per ptex face.
     std::vector<PtexRegion> const& GetPtexRegions() const { return _regions; }
+    /// \brief (Internal) the polar patches of every pole.
     std::vector<PolePatches> const& GetPolePatches() const { return _poles; }
 
 private:

@@ -18,7 +18,7 @@ struct PolarPatchTableOptions {
         GregoryBasis,  ///< Far's Gregory basis patches (as Blender and Cycles)
         BSplineBasis,  ///< Far's B-spline basis patches (as Storm)
     };
-    EndCap endCap = EndCap::GregoryBasis;
+    EndCap endCap = EndCap::GregoryBasis;  ///< Far's end caps (default Gregory basis)
     /// Far's feature isolation level (Far::TopologyRefiner::RefineAdaptive).
     int isolationLevel = 4;
     /// Polar depth D >= 1: ring patches at levels 1..D, the end cap inside
@@ -56,7 +56,9 @@ struct PolarPatchTableOptions {
 ///       outward neighbours a loop of n distinct vertices).
 class PolarPatchTableFactory {
 public:
+    /// \brief The options (nested, as Far's factories have them).
     using Options = PolarPatchTableOptions;
+    /// \brief The table of \p refiner's control mesh (the refiner need not be refined).
     static std::unique_ptr<PolarPatchTable const> Create(PolarRefiner const& refiner,
                                                          Options options = Options());
 };
