@@ -13,6 +13,8 @@
 #include "far_polar/error.h"
 #include "far_polar/objIO.h"
 #include "far_polar/polarLimit.h"
+#include "far_polar/polarPatchMap.h"
+#include "far_polar/polarPatchTableFactory.h"
 #include "far_polar/polarRefiner.h"
 #include "far_polar/primvarRefiner.h"
 #include "far_polar/stencilIO.h"
@@ -38,7 +40,8 @@ void usage(FILE* to) {
     std::fprintf(
         to,
         "usage: polar_refine IN.obj --level L [--scheme c2ps|catmark]\n"
-        "                    [--no-uniform-first-step] [--out OUT.obj [--limit-positions]]\n"
+        "                    [--no-uniform-first-step] [--out OUT.obj [--limit-positions\n"
+        "                    [--limit-from patches|stencils]] [--tessellate N]]\n"
         "                    [--report] [--max-memory MIB]\n"
         "                    [--stencils OUT.fps [--per-level | --flatten] [--limit]\n"
         "                     [--precision float|double]]\n"
@@ -52,6 +55,12 @@ void usage(FILE* to) {
         "  --max-memory MIB          refuse refinements estimated above MIB (default 2048)\n"
         "  --limit-positions         with --out: move the level-L vertices to the limit\n"
         "                            surface and write their normals as vn\n"
+        "  --limit-from patches|stencils  with --limit-positions: evaluate the limit through\n"
+        "                            the patch table at each vertex's ptex location, or (default)\n"
+        "                            through the limit stencils\n"
+        "  --tessellate N            with --out: write the limit surface sampled on an N x N grid\n"
+        "                            of every ptex face, welded, with vn normals (no --level\n"
+        "                            needed)\n"
         "  --stencils OUT.fps        write stencil tables (docs/stencil-format.md): by\n"
         "                            default the composed table, level L from the control\n"
         "                            points (after the Fourier table of the pole moments)\n"
@@ -110,6 +119,8 @@ struct ToolOptions {
     bool limitPositions = false, perLevel = false, flatten = false, limitStencils = false;
     bool doublePrecision = false, precisionGiven = false;
     long maxMiB = 2048;
+    long tessellate = 0;                 ///< --tessellate N (patches)
+    std::string limitFrom = "stencils";  ///< --limit-from patches|stencils
     PolarRefiner::Options refiner;
 };
 
@@ -157,6 +168,14 @@ bool parseArgument(int argc, char** argv, int& i, ToolOptions& o) {
         else
             fail("unknown precision '" + p + "' (float or double)");
         o.precisionGiven = true;
+    } else if (a == "--tessellate") {
+        o.tessellate = parseLong(value("--tessellate"), "tessellation rate");
+        if (o.tessellate < 1 || o.tessellate > 1024)
+            fail("--tessellate must be in 1..1024");
+    } else if (a == "--limit-from") {
+        o.limitFrom = value("--limit-from");
+        if (o.limitFrom != "patches" && o.limitFrom != "stencils")
+            fail("unknown --limit-from '" + o.limitFrom + "' (patches or stencils)");
     } else if (a == "--report") {
         o.report = true;
     } else if (a == "--max-memory") {
@@ -175,6 +194,14 @@ bool parseArgument(int argc, char** argv, int& i, ToolOptions& o) {
 
 /// The combinations the flags allow; fails (exit 2) on any other.
 void checkOptions(ToolOptions& o) {
+    if (o.tessellate && !o.levelGiven)
+        o.level = 0, o.levelGiven = true;
+    if (o.tessellate && o.out.empty())
+        fail("--tessellate needs --out OUT.obj");
+    if (o.tessellate && o.limitPositions)
+        fail("--tessellate and --limit-positions exclude each other");
+    if (o.limitFrom == "patches" && !o.limitPositions)
+        fail("--limit-from needs --limit-positions");
     if (!o.levelGiven)
         fail("--level L is required");
     if (o.level < 0)
@@ -194,11 +221,25 @@ void checkOptions(ToolOptions& o) {
         fail("--stencils and --out name the same file");
 }
 
-/// The level-L positions (or limit positions and normals) that --out writes.
+/// The level-L positions (or limit positions and normals) that --out writes;
+/// with --tessellate the welded limit tessellation and its quads.
 void computeMesh(ToolOptions const& o, PolarRefiner const& refiner, ControlMesh const& mesh,
-                 std::vector<double>& pos, std::vector<double>& normals) {
+                 std::vector<double>& pos, std::vector<double>& normals,
+                 std::vector<int>& faceSizes, std::vector<int>& faceVertices) {
     int level = (int)o.level;
-    if (o.limitPositions) {
+    GetVisibleFaces(refiner.GetLevel(level), faceSizes, faceVertices);  // hole faces left out
+    if (o.tessellate) {
+        auto table = PolarPatchTableFactory::Create(refiner);
+        LimitTessellation t = TessellateLimit(refiner, *table, table->ComputePoints(mesh.positions),
+                                              (int)o.tessellate);
+        pos = std::move(t.positions);
+        normals = std::move(t.normals);
+        faceSizes.assign(t.quads.size() / 4, 4);
+        faceVertices = std::move(t.quads);
+    } else if (o.limitPositions && o.limitFrom == "patches") {
+        auto table = PolarPatchTableFactory::Create(refiner);
+        EvaluateVertexLimitsFromPatches(refiner, *table, level, mesh.positions, &pos, &normals);
+    } else if (o.limitPositions) {
         VertexLimits lim = EvaluateLimits(CreateLimitRows(refiner, level),
                                           RefineExtended(refiner, mesh.positions, level));
         pos = std::move(lim.position);
@@ -265,23 +306,24 @@ void run(ToolOptions const& o) {
     if (!nonManifold.empty())
         std::fprintf(stderr, "polar_refine: warning: %s: %s\n", o.in.c_str(), nonManifold.c_str());
     refiner.RefineUniform((int)o.level);
-    PolarLevel const& L = refiner.GetLevel((int)o.level);
-    std::vector<int> visibleSizes, visibleVertices;  // hole faces left out
-    GetVisibleFaces(L, visibleSizes, visibleVertices);
     // Everything is computed before anything is written, and a failed
     // second write removes the first, so an error leaves no output file.
     std::vector<double> pos, normals;
+    std::vector<int> faceSizes, faceVertices;
     if (!o.out.empty())
-        computeMesh(o, refiner, mesh, pos, normals);
+        computeMesh(o, refiner, mesh, pos, normals, faceSizes, faceVertices);
     if (!o.stencils.empty())
         writeStencilFile(o, refiner);
     if (!o.out.empty()) {
         try {
-            WriteObj(o.out, pos, visibleSizes, visibleVertices,
-                     o.limitPositions ? &normals : nullptr,
+            WriteObj(o.out, pos, faceSizes, faceVertices,
+                     o.limitPositions || o.tessellate ? &normals : nullptr,
                      "# polar_refine " + o.in + " level " + std::to_string(o.level) + " scheme " +
                          (o.refiner.scheme == PolarRefiner::Scheme::C2PS ? "c2ps" : "catmark") +
-                         (o.limitPositions ? " limit positions" : "") + "\n");
+                         (o.limitPositions ? " limit positions" : "") +
+                         (o.tessellate ? " limit tessellation " + std::to_string(o.tessellate)
+                                       : std::string()) +
+                         "\n");
         } catch (...) {
             if (!o.stencils.empty())
                 std::remove(o.stencils.c_str());
