@@ -13,6 +13,7 @@
 // The rebuild's parent-child relations come from a Far refiner built here,
 // independently, from the level's faces, carried sharpness and holes.
 //
+#include "farReference.h"
 #include "far_polar/objIO.h"
 #include "far_polar/polarRefiner.h"
 #include "far_polar/primvarRefiner.h"
@@ -41,73 +42,6 @@ namespace {
 
 int const kMaxLevel = 3;
 
-struct Point3 {
-    double p[3];
-    void Clear() { p[0] = p[1] = p[2] = 0.0; }
-    void AddWithWeight(Point3 const& s, double w) {
-        for (int c = 0; c < 3; ++c)
-            p[c] += w * s.p[c];
-    }
-};
-
-std::unique_ptr<Far::TopologyRefiner> CreateRefiner(
-    int numVertices, std::vector<int> const& sizes, std::vector<int> const& verts,
-    std::vector<int> const& creasePairs, std::vector<float> const& creases,
-    std::vector<int> const& cornerVerts, std::vector<float> const& corners,
-    std::vector<int> const& holes, Sdc::Options sdc) {
-    Far::TopologyDescriptor d;
-    d.numVertices = numVertices;
-    d.numFaces = (int)sizes.size();
-    d.numVertsPerFace = sizes.data();
-    d.vertIndicesPerFace = verts.data();
-    d.numCreases = (int)creases.size();
-    d.creaseVertexIndexPairs = creasePairs.data();
-    d.creaseWeights = creases.data();
-    d.numCorners = (int)corners.size();
-    d.cornerVertexIndices = cornerVerts.data();
-    d.cornerWeights = corners.data();
-    d.numHoles = (int)holes.size();
-    d.holeIndices = holes.data();
-    using Factory = Far::TopologyRefinerFactory<Far::TopologyDescriptor>;
-    return std::unique_ptr<Far::TopologyRefiner>(
-        Factory::Create(d, Factory::Options(Sdc::SCHEME_CATMARK, sdc)));
-}
-
-/// Far's own multi-level uniform refinement of the control mesh (holes
-/// included), with the positions of every level in double.
-struct FarReference {
-    std::unique_ptr<Far::TopologyRefiner> refiner;
-    std::vector<std::vector<double>> positions;  // per level, 3 per vertex
-
-    FarReference(ControlMesh const& m, int level) {
-        refiner = CreateRefiner(m.numVertices, m.faceSizes, m.faceVertices, m.creaseVertexPairs,
-                                m.creaseSharpness, m.cornerVertices, m.cornerSharpness, m.holeFaces,
-                                m.sdcOptions);
-        if (!refiner)
-            return;
-        Far::TopologyRefiner::UniformOptions uo(level);
-        uo.fullTopologyInLastLevel = true;
-        refiner->RefineUniform(uo);
-        std::vector<Point3> cur(m.numVertices);
-        for (int v = 0; v < m.numVertices; ++v)
-            for (int c = 0; c < 3; ++c)
-                cur[v].p[c] = m.positions[3 * v + c];
-        Far::PrimvarRefinerReal<double> pr(*refiner);
-        for (int l = 0; l <= level; ++l) {
-            if (l > 0) {
-                std::vector<Point3> next(refiner->GetLevel(l).GetNumVertices());
-                pr.Interpolate(l, cur, next);
-                cur.swap(next);
-            }
-            std::vector<double> flat(3 * cur.size());
-            for (size_t v = 0; v < cur.size(); ++v)
-                for (int c = 0; c < 3; ++c)
-                    flat[3 * v + c] = cur[v].p[c];
-            positions.push_back(std::move(flat));
-        }
-    }
-};
-
 /// A Far refiner of one far_polar level (its faces, carried sharpness and
 /// holes), refined once: the parent-child relations of the rebuild.
 std::unique_ptr<Far::TopologyRefiner> RebuildLevel(PolarLevel const& lv, Sdc::Options sdc) {
@@ -115,8 +49,9 @@ std::unique_ptr<Far::TopologyRefiner> RebuildLevel(PolarLevel const& lv, Sdc::Op
     for (size_t f = 0; f < lv.faceHole.size(); ++f)
         if (lv.faceHole[f])
             holes.push_back((int)f);
-    auto r = CreateRefiner(lv.numVertices, lv.faceSizes, lv.faceVertices, lv.creaseVertexPairs,
-                           lv.creaseSharpness, lv.cornerVertices, lv.cornerSharpness, holes, sdc);
+    auto r = test::FarRefinerFromArrays(lv.numVertices, lv.faceSizes, lv.faceVertices,
+                                        lv.creaseVertexPairs, lv.creaseSharpness, lv.cornerVertices,
+                                        lv.cornerSharpness, holes, sdc);
     if (r)
         r->RefineUniform(Far::TopologyRefiner::UniformOptions(1));
     return r;
@@ -321,7 +256,7 @@ void CheckLevel(PolarRefiner const& ours, ControlMesh const& mesh, int level,
 ParityResult CompareWithFar(ControlMesh const& mesh, PolarRefiner::Options options, int maxLevel,
                             bool expectAll) {
     ParityResult out;
-    FarReference far(mesh, maxLevel);
+    test::FarResult far = test::FarRefine(mesh, maxLevel);
     if (!far.refiner) {
         ADD_FAILURE() << "Far refused the mesh";
         return out;
@@ -431,7 +366,7 @@ TEST(FarParityHoles, BoundaryNoneLeavesBoundaryFacesOut) {
     r.RefineUniform(2);
     std::vector<int> sizes, verts;
     GetVisibleFaces(r.GetLevel(2), sizes, verts);
-    FarReference far(mesh, 2);
+    test::FarResult far = test::FarRefine(mesh, 2);
     int farVisible = 0;
     for (int f = 0; f < far.refiner->GetLevel(2).GetNumFaces(); ++f)
         farVisible += !far.refiner->GetLevel(2).IsFaceHole(f);

@@ -47,30 +47,48 @@ std::vector<double> ApplyTable(Table const& t, std::vector<double> const& src) {
 }
 
 struct FarResult {
-    std::vector<std::vector<double>> positions;  ///< per level, 3 per vertex
-    std::vector<int> numFaces;                   ///< per level
+    std::unique_ptr<OpenSubdiv::Far::TopologyRefiner> refiner;  ///< null if Far rejected it
+    std::vector<std::vector<double>> positions;                 ///< per level, 3 per vertex
+    std::vector<int> numFaces;                                  ///< per level
 };
 
-/// Far's own refiner for \p m, refined uniformly to \p level (full topology
-/// in the last level, so that PrimvarRefiner::Limit may run on it).
-inline std::unique_ptr<OpenSubdiv::Far::TopologyRefiner> FarRefiner(ControlMesh const& m,
-                                                                    int level) {
+/// Far's refiner over raw descriptor arrays (holes included), unrefined;
+/// null when Far rejects the topology.
+inline std::unique_ptr<OpenSubdiv::Far::TopologyRefiner> FarRefinerFromArrays(
+    int numVertices, std::vector<int> const& sizes, std::vector<int> const& verts,
+    std::vector<int> const& creasePairs, std::vector<float> const& creases,
+    std::vector<int> const& cornerVerts, std::vector<float> const& corners,
+    std::vector<int> const& holes, OpenSubdiv::Sdc::Options const& sdc) {
     namespace Far = OpenSubdiv::Far;
     Far::TopologyDescriptor d;
-    d.numVertices = m.numVertices;
-    d.numFaces = m.GetNumFaces();
-    d.numVertsPerFace = m.faceSizes.data();
-    d.vertIndicesPerFace = m.faceVertices.data();
-    d.numCreases = (int)m.creaseSharpness.size();
-    d.creaseVertexIndexPairs = m.creaseVertexPairs.data();
-    d.creaseWeights = m.creaseSharpness.data();
-    d.numCorners = (int)m.cornerSharpness.size();
-    d.cornerVertexIndices = m.cornerVertices.data();
-    d.cornerWeights = m.cornerSharpness.data();
+    d.numVertices = numVertices;
+    d.numFaces = (int)sizes.size();
+    d.numVertsPerFace = sizes.data();
+    d.vertIndicesPerFace = verts.data();
+    d.numCreases = (int)creases.size();
+    d.creaseVertexIndexPairs = creasePairs.data();
+    d.creaseWeights = creases.data();
+    d.numCorners = (int)corners.size();
+    d.cornerVertexIndices = cornerVerts.data();
+    d.cornerWeights = corners.data();
+    d.numHoles = (int)holes.size();
+    d.holeIndices = holes.data();
     using Factory = Far::TopologyRefinerFactory<Far::TopologyDescriptor>;
-    std::unique_ptr<Far::TopologyRefiner> r(
-        Factory::Create(d, Factory::Options(OpenSubdiv::Sdc::SCHEME_CATMARK, m.sdcOptions)));
-    Far::TopologyRefiner::UniformOptions uo(level);
+    return std::unique_ptr<Far::TopologyRefiner>(
+        Factory::Create(d, Factory::Options(OpenSubdiv::Sdc::SCHEME_CATMARK, sdc)));
+}
+
+/// Far's own refiner for \p m, refined uniformly to \p level (full topology
+/// in the last level, so that PrimvarRefiner::Limit may run on it); null when
+/// Far rejects the topology.
+inline std::unique_ptr<OpenSubdiv::Far::TopologyRefiner> FarRefiner(ControlMesh const& m,
+                                                                    int level) {
+    auto r = FarRefinerFromArrays(m.numVertices, m.faceSizes, m.faceVertices, m.creaseVertexPairs,
+                                  m.creaseSharpness, m.cornerVertices, m.cornerSharpness,
+                                  m.holeFaces, m.sdcOptions);
+    if (!r)
+        return r;
+    OpenSubdiv::Far::TopologyRefiner::UniformOptions uo(level);
     uo.fullTopologyInLastLevel = true;
     r->RefineUniform(uo);
     return r;
@@ -79,16 +97,19 @@ inline std::unique_ptr<OpenSubdiv::Far::TopologyRefiner> FarRefiner(ControlMesh 
 /// Far's own multi-level uniform Catmull-Clark refinement to \p level.
 inline FarResult FarRefine(ControlMesh const& m, int level) {
     namespace Far = OpenSubdiv::Far;
-    std::unique_ptr<Far::TopologyRefiner> r = FarRefiner(m, level);
     FarResult out;
+    out.refiner = FarRefiner(m, level);
+    if (!out.refiner)
+        return out;
+    Far::TopologyRefiner const& r = *out.refiner;
     std::vector<Point3> cur(m.numVertices);
     for (int v = 0; v < m.numVertices; ++v)
         for (int c = 0; c < 3; ++c)
             cur[v].p[c] = m.positions[3 * v + c];
-    Far::PrimvarRefinerReal<double> pr(*r);
+    Far::PrimvarRefinerReal<double> pr(r);
     for (int l = 0; l <= level; ++l) {
         if (l > 0) {
-            std::vector<Point3> next(r->GetLevel(l).GetNumVertices());
+            std::vector<Point3> next(r.GetLevel(l).GetNumVertices());
             pr.Interpolate(l, cur, next);
             cur.swap(next);
         }
@@ -97,7 +118,7 @@ inline FarResult FarRefine(ControlMesh const& m, int level) {
             for (int c = 0; c < 3; ++c)
                 flat[3 * v + c] = cur[v].p[c];
         out.positions.push_back(std::move(flat));
-        out.numFaces.push_back(r->GetLevel(l).GetNumFaces());
+        out.numFaces.push_back(r.GetLevel(l).GetNumFaces());
     }
     return out;
 }
