@@ -86,13 +86,13 @@ struct Config {
     std::string shapesDir = FAR_POLAR_SHAPES_DIR;
     std::vector<std::string> meshPaths;  // --mesh PATH.obj (repeatable)
     int minLevel = 1;
-    int maxLevel = 4;                    // --max-level N
-    int globeFaces = 8192;               // --globe-faces N
+    int maxLevel = 4;       // --max-level N
+    int globeFaces = 8192;  // --globe-faces N
     std::vector<int> valences{8, 32, 128, 512, 2048};
-    bool builtin = true;                 // --no-builtin: only the --mesh files
-    bool smoke = false;                  // --smoke: level 1, every case kind once
-    double farMaxWeights = 2.0e8;        // --far-max-weights: skip larger Far tables
-    std::vector<int> ompThreads{1, 2};   // --omp-threads 1,2: EvaluateOmp<T> cases
+    bool builtin = true;                // --no-builtin: only the --mesh files
+    bool smoke = false;                 // --smoke: level 1, every case kind once
+    double farMaxWeights = 2.0e8;       // --far-max-weights: skip larger Far tables
+    std::vector<int> ompThreads{1, 2};  // --omp-threads 1,2: EvaluateOmp<T> cases
 };
 Config g_config;
 
@@ -107,14 +107,16 @@ double peakRssMiB() {
 void resetPeakRss() {
     // "5" resets VmHWM (Linux >= 4.0); harmless where unsupported.
     std::ofstream f("/proc/self/clear_refs");
-    if (f) f << "5";
+    if (f)
+        f << "5";
 }
 
 double hwmMiB() {
     std::ifstream f("/proc/self/status");
     std::string line;
     while (std::getline(f, line))
-        if (line.compare(0, 6, "VmHWM:") == 0) return std::atof(line.c_str() + 6) / 1024.0;
+        if (line.compare(0, 6, "VmHWM:") == 0)
+            return std::atof(line.c_str() + 6) / 1024.0;
     return 0.0;
 }
 
@@ -127,11 +129,14 @@ double cpuSeconds() {
 }
 
 size_t tableBytes(Table const* t) {
-    if (!t) return 0;
+    if (!t)
+        return 0;
     return t->GetSizes().size() * sizeof(int) + t->GetOffsets().size() * sizeof(int) +
            t->GetControlIndices().size() * sizeof(int) + t->GetWeights().size() * sizeof(float);
 }
-size_t tableWeights(Table const* t) { return t ? t->GetWeights().size() : 0; }
+size_t tableWeights(Table const* t) {
+    return t ? t->GetWeights().size() : 0;
+}
 
 void setCounters(benchmark::State& state, double vertices, double weights, double bytes) {
     using C = benchmark::Counter;
@@ -167,7 +172,8 @@ PolyMesh const& polyOf(Mesh& m) {
         int k = 0;
         for (int s : m.control.faceSizes) {
             face.clear();
-            for (int i = 0; i < s; ++i) face.push_back(vh[m.control.faceVertices[k++]]);
+            for (int i = 0; i < s; ++i)
+                face.push_back(vh[m.control.faceVertices[k++]]);
             m.poly->add_face(face);
         }
     }
@@ -205,11 +211,13 @@ std::unique_ptr<Table const> farTable(Far::TopologyRefiner const& refiner, int l
 // skips what would not fit in memory.
 double farWeightEstimate(ControlMesh const& mesh, int level) {
     std::vector<int> valence(mesh.numVertices, 0);
-    for (int v : mesh.faceVertices) ++valence[v];
+    for (int v : mesh.faceVertices)
+        ++valence[v];
     double fine = (double)mesh.GetNumFaces() * std::pow(4.0, level);
     double w = 16.0 * fine;
     for (int n : valence)
-        if (n > 8) w += 2.0 * n * (double)n * std::pow(4.0, level - 1);
+        if (n > 8)
+            w += 2.0 * n * (double)n * std::pow(4.0, level - 1);
     return w;
 }
 
@@ -224,10 +232,31 @@ PolarRefiner::Options polarOptions(bool c2ps) {
 
 struct PolarTables {
     std::unique_ptr<PolarRefiner> refiner;
-    std::unique_ptr<PolarBufferLayout> layout;
-    std::unique_ptr<Table const> fourier, composed;
-    std::vector<std::unique_ptr<Table const>> levels;
+    PolarStencilChain perLevel, composed;  // composed: built when first asked for
+    bool hasComposed = false;
 };
+
+// The chain of one layout from the factory's single entry point.
+PolarStencilChain makeChain(PolarRefiner const& r, int level, StencilLayout layout) {
+    Factory::Options o;
+    o.layout = layout;
+    o.level = level;
+    return Factory::Create(r, o);
+}
+
+double chainWeights(PolarStencilChain const& c) {
+    double w = 0;
+    for (auto const& s : c.stages)
+        w += (double)tableWeights(s.table.get());
+    return w;
+}
+
+double chainBytes(PolarStencilChain const& c) {
+    double b = 0;
+    for (auto const& s : c.stages)
+        b += (double)tableBytes(s.table.get());
+    return b;
+}
 
 struct FarTables {
     std::unique_ptr<Far::TopologyRefiner> refiner;
@@ -248,7 +277,9 @@ struct Cache {
     }
 } g_cache;
 
-std::string keyOf(Mesh const& m, int level) { return m.name + "/" + std::to_string(level); }
+std::string keyOf(Mesh const& m, int level) {
+    return m.name + "/" + std::to_string(level);
+}
 
 PolarTables& polarTables(Mesh& m, int level, bool c2ps, bool composed) {
     g_cache.use(keyOf(m, level));
@@ -258,13 +289,14 @@ PolarTables& polarTables(Mesh& m, int level, bool c2ps, bool composed) {
         auto t = std::make_shared<PolarTables>();
         t->refiner = std::make_unique<PolarRefiner>(m.control, polarOptions(c2ps));
         t->refiner->RefineUniform(level);
-        t->layout = std::make_unique<PolarBufferLayout>(*t->refiner, level);
-        t->fourier = Factory::CreateFourierTable(*t->refiner);
-        t->levels = Factory::CreateLevelTables(*t->refiner);
+        t->perLevel = makeChain(*t->refiner, level, StencilLayout::PerLevel);
         slot = t;
     }
     PolarTables& t = *std::static_pointer_cast<PolarTables>(slot);
-    if (composed && !t.composed) t.composed = Factory::CreateComposedTable(*t.refiner, level);
+    if (composed && !t.hasComposed) {
+        t.composed = makeChain(*t.refiner, level, StencilLayout::Composed);
+        t.hasComposed = true;
+    }
     return t;
 }
 
@@ -287,10 +319,13 @@ void moveControl(Mesh const& m, std::vector<float>& out, long i) {
     float s = 1.0f + 1e-4f * (float)(i & 15);
     size_t n = m.positions.size();
     out.resize(n);
-    for (size_t k = 0; k < n; ++k) out[k] = s * m.positions[k];
+    for (size_t k = 0; k < n; ++k)
+        out[k] = s * m.positions[k];
 }
 
-Osd::BufferDescriptor desc(int vertexOffset) { return Osd::BufferDescriptor(3 * vertexOffset, 3, 3); }
+Osd::BufferDescriptor desc(int vertexOffset) {
+    return Osd::BufferDescriptor(3 * vertexOffset, 3, 3);
+}
 
 // ---------------------------------------------------------------- build cases
 
@@ -306,28 +341,34 @@ void BuildC2ps(benchmark::State& state, Mesh* m, int level, bool composed) {
         PolarRefiner r(m->control, polarOptions(true));
         r.RefineUniform(level);
         double t1 = cpuSeconds();
-        auto fourier = Factory::CreateFourierTable(r);
-        auto levels = Factory::CreateLevelTables(r);
+        PolarStencilChain perLevel = makeChain(r, level, StencilLayout::PerLevel);
         double t2 = cpuSeconds();
-        std::unique_ptr<Table const> comp;
-        if (composed) comp = Factory::CreateComposedTable(r, level);
+        PolarStencilChain comp;
+        if (composed)
+            comp = makeChain(r, level, StencilLayout::Composed);
         double t3 = cpuSeconds();
         refineSec += t1 - t0;
         composeSec += t3 - t2;
-        benchmark::DoNotOptimize(levels.data());
-        benchmark::DoNotOptimize(comp.get());
+        benchmark::DoNotOptimize(perLevel.stages.data());
+        benchmark::DoNotOptimize(comp.stages.data());
         vertices = r.GetLevel(level).numVertices;
         poles = r.GetNumPoles();
-        weights = (double)tableWeights(fourier.get()) + (double)tableWeights(comp.get());
-        bytes = (double)tableBytes(fourier.get()) + (double)tableBytes(comp.get());
-        for (auto const& t : levels) weights += (double)tableWeights(t.get());
-        for (auto const& t : levels) bytes += (double)tableBytes(t.get());
+        // The per-level chain, plus the composed table (its Fourier stage is
+        // the per-level chain's own).
+        weights = chainWeights(perLevel);
+        bytes = chainBytes(perLevel);
+        if (composed) {
+            weights += (double)tableWeights(comp.stages.back().table.get());
+            bytes += (double)tableBytes(comp.stages.back().table.get());
+        }
     }
-    if (m->name.rfind("globe", 0) == 0 && poles != 2) state.SkipWithError("globe: expected two poles");
+    if (m->name.rfind("globe", 0) == 0 && poles != 2)
+        state.SkipWithError("globe: expected two poles");
     setCounters(state, vertices, weights, bytes);
     double it = (double)state.iterations();
     state.counters["refine_ns_per_vertex"] = refineSec * 1e9 / it / vertices;
-    if (composed) state.counters["composed_ns_per_vertex"] = composeSec * 1e9 / it / vertices;
+    if (composed)
+        state.counters["composed_ns_per_vertex"] = composeSec * 1e9 / it / vertices;
     state.counters["poles"] = poles;
 }
 
@@ -428,45 +469,24 @@ void EvaluatePolar(benchmark::State& state, Mesh* m, int level, bool c2ps, bool 
         state.SkipWithError("globe: expected two poles");
         return;
     }
-    PolarBufferLayout const& L = *t.layout;
-    int V0 = L.numVertices[0], P5 = L.numMoments[0], VL = L.numVertices[level];
-    bool hasFourier = t.fourier->GetNumStencils() > 0;
+    // Fourier stage, then the composed table or the per-level tables, each at
+    // its offsets in one buffer (the composed chain's buffer is [S_0 | level L]).
+    PolarStencilChain const& chain = composed ? t.composed : t.perLevel;
+    int V0 = chain.numControlVertices, VL = chain.numOutputVertices;
     std::vector<float> control;
-    double weights = (double)tableWeights(t.fourier.get()), bytes = (double)tableBytes(t.fourier.get());
-    if (composed) {
-        std::unique_ptr<Osd::CpuVertexBuffer> src(Osd::CpuVertexBuffer::Create(3, V0 + P5));
-        std::unique_ptr<Osd::CpuVertexBuffer> dst(Osd::CpuVertexBuffer::Create(3, VL));
-        long i = 0;
-        eval.begin(state);
-        for (auto _ : state) {
-            moveControl(*m, control, i++);
-            src->UpdateData(control.data(), 0, V0);
-            if (hasFourier)
-                E::EvalStencils(src.get(), desc(0), src.get(), desc(V0), t.fourier.get());
-            E::EvalStencils(src.get(), desc(0), dst.get(), desc(0), t.composed.get());
-            benchmark::DoNotOptimize(dst->BindCpuBuffer());
-            benchmark::ClobberMemory();
-        }
-        weights += (double)tableWeights(t.composed.get());
-        bytes += (double)tableBytes(t.composed.get());
-    } else {
-        std::unique_ptr<Osd::CpuVertexBuffer> buf(Osd::CpuVertexBuffer::Create(3, L.totalSize));
-        long i = 0;
-        eval.begin(state);
-        for (auto _ : state) {
-            moveControl(*m, control, i++);
-            buf->UpdateData(control.data(), 0, V0);
-            if (hasFourier)
-                E::EvalStencils(buf.get(), desc(0), buf.get(), desc(V0), t.fourier.get());
-            for (int k = 0; k < level; ++k)
-                E::EvalStencils(buf.get(), desc(L.levelOffset[k]), buf.get(),
-                                desc(L.levelOffset[k + 1]), t.levels[k].get());
-            benchmark::DoNotOptimize(buf->BindCpuBuffer());
-            benchmark::ClobberMemory();
-        }
-        for (auto const& lt : t.levels) weights += (double)tableWeights(lt.get());
-        for (auto const& lt : t.levels) bytes += (double)tableBytes(lt.get());
+    std::unique_ptr<Osd::CpuVertexBuffer> buf(Osd::CpuVertexBuffer::Create(3, chain.bufferSize));
+    long i = 0;
+    eval.begin(state);
+    for (auto _ : state) {
+        moveControl(*m, control, i++);
+        buf->UpdateData(control.data(), 0, V0);
+        for (auto const& st : chain.stages)
+            E::EvalStencils(buf.get(), desc(st.srcOffset), buf.get(), desc(st.dstOffset),
+                            st.table.get());
+        benchmark::DoNotOptimize(buf->BindCpuBuffer());
+        benchmark::ClobberMemory();
     }
+    double weights = chainWeights(chain), bytes = chainBytes(chain);
     setCounters(state, VL, weights, bytes);
     eval.end(state, VL);
 }
@@ -525,20 +545,25 @@ void loadMeshes() {
                 std::fprintf(stderr, "polar_bench: skipping %s: %s\n", s, e.what());
             }
         }
-        for (int n : g_config.valences) addMesh("globe" + std::to_string(n), bench::MakeGlobe(n, g_config.globeFaces));
+        for (int n : g_config.valences)
+            addMesh("globe" + std::to_string(n), bench::MakeGlobe(n, g_config.globeFaces));
     }
-    for (std::string const& p : g_config.meshPaths) addMesh(stem(p), ReadObj(p));
+    for (std::string const& p : g_config.meshPaths)
+        addMesh(stem(p), ReadObj(p));
 }
 
 int maxLevelOf(Mesh const& m) {
-    if (g_config.smoke) return g_config.minLevel;
+    if (g_config.smoke)
+        return g_config.minLevel;
     int L = g_config.maxLevel;
     // Far refines a vertex of valence at most 65535, and C^2PS doubles the
     // polar valence per level: refining level m needs n 2^m <= 65535.
     int maxValence = 0;
     std::vector<int> valence(m.control.numVertices, 0);
-    for (int v : m.control.faceVertices) maxValence = std::max(maxValence, ++valence[v]);
-    while (L > 1 && (int64_t)maxValence << (L - 1) > 65535) --L;
+    for (int v : m.control.faceVertices)
+        maxValence = std::max(maxValence, ++valence[v]);
+    while (L > 1 && (int64_t)maxValence << (L - 1) > 65535)
+        --L;
     return L;
 }
 
@@ -553,7 +578,8 @@ void registerAll() {
                 return RegisterBenchmark(name.c_str(), fn)->Unit(benchmark::kMillisecond);
             };
             reg("Build/c2ps" + tail, [=](benchmark::State& s) { BuildC2ps(s, m, L, false); });
-            reg("BuildComposed/c2ps" + tail, [=](benchmark::State& s) { BuildC2ps(s, m, L, true); });
+            reg("BuildComposed/c2ps" + tail,
+                [=](benchmark::State& s) { BuildC2ps(s, m, L, true); });
             reg("Build/catmark" + tail, [=](benchmark::State& s) { BuildFar(s, m, L); });
             reg("Build/openmesh" + tail, [=](benchmark::State& s) { BuildOpenMesh(s, m, L); });
             reg("Evaluate/c2ps/per-level" + tail,
@@ -609,17 +635,25 @@ bool parseArgs(int* argc, char** argv) {
         std::string a = argv[i];
         auto value = [&](char const* flag) -> char const* {
             std::string f = flag;
-            if (a == f && i + 1 < *argc) return argv[++i];
-            if (a.compare(0, f.size() + 1, f + "=") == 0) return argv[i] + f.size() + 1;
+            if (a == f && i + 1 < *argc)
+                return argv[++i];
+            if (a.compare(0, f.size() + 1, f + "=") == 0)
+                return argv[i] + f.size() + 1;
             return nullptr;
         };
         char const* v = nullptr;
-        if ((v = value("--mesh"))) g_config.meshPaths.push_back(v);
-        else if ((v = value("--max-level"))) g_config.maxLevel = std::atoi(v);
-        else if ((v = value("--min-level"))) g_config.minLevel = std::atoi(v);
-        else if ((v = value("--globe-faces"))) g_config.globeFaces = std::atoi(v);
-        else if ((v = value("--shapes"))) g_config.shapesDir = v;
-        else if ((v = value("--far-max-weights"))) g_config.farMaxWeights = std::atof(v);
+        if ((v = value("--mesh")))
+            g_config.meshPaths.push_back(v);
+        else if ((v = value("--max-level")))
+            g_config.maxLevel = std::atoi(v);
+        else if ((v = value("--min-level")))
+            g_config.minLevel = std::atoi(v);
+        else if ((v = value("--globe-faces")))
+            g_config.globeFaces = std::atoi(v);
+        else if ((v = value("--shapes")))
+            g_config.shapesDir = v;
+        else if ((v = value("--far-max-weights")))
+            g_config.farMaxWeights = std::atof(v);
         else if ((v = value("--omp-threads"))) {
             g_config.ompThreads.clear();
             for (char const* p = v; *p;) {
@@ -638,7 +672,8 @@ bool parseArgs(int* argc, char** argv) {
             }
         } else if (a == "--no-builtin")
             g_config.builtin = false;
-        else if (a == "--smoke") g_config.smoke = true;
+        else if (a == "--smoke")
+            g_config.smoke = true;
         else if (a == "--help" || a == "-h") {
             usage();
             return false;
@@ -647,7 +682,8 @@ bool parseArgs(int* argc, char** argv) {
     }
     *argc = out;
     argv[out] = nullptr;
-    if (g_config.smoke) g_config.globeFaces = std::min(g_config.globeFaces, 1024);
+    if (g_config.smoke)
+        g_config.globeFaces = std::min(g_config.globeFaces, 1024);
     if (g_config.minLevel < 1 || g_config.maxLevel < g_config.minLevel ||
         g_config.maxLevel > PolarRefiner::kMaxLevel) {
         std::fprintf(stderr, "polar_bench: need 1 <= --min-level <= --max-level <= %d\n",
@@ -660,7 +696,8 @@ bool parseArgs(int* argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    if (!parseArgs(&argc, argv)) return 0;
+    if (!parseArgs(&argc, argv))
+        return 0;
     try {
         loadMeshes();
     } catch (Error const& e) {
@@ -668,11 +705,12 @@ int main(int argc, char** argv) {
         return 1;
     }
     benchmark::Initialize(&argc, argv);
-    if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+    if (benchmark::ReportUnrecognizedArguments(argc, argv))
+        return 1;
     registerAll();
     benchmark::AddCustomContext("globe_faces", std::to_string(g_config.globeFaces));
-    benchmark::AddCustomContext("levels", std::to_string(g_config.minLevel) + ".." +
-                                              std::to_string(g_config.maxLevel));
+    benchmark::AddCustomContext(
+        "levels", std::to_string(g_config.minLevel) + ".." + std::to_string(g_config.maxLevel));
     benchmark::RunSpecifiedBenchmarks();
     benchmark::Shutdown();
     return 0;

@@ -104,15 +104,13 @@ inline int RunScheme(far_polar::ControlMesh const& mesh, far_polar::SubdivisionS
         Finding("RefinePositions size");
 
     using F = PolarStencilTableFactoryReal<double>;
-    std::vector<double> s0 = mesh.positions;
-    std::vector<double> moments = Update(*F::CreateFourierTable(refiner), mesh.positions);
-    s0.insert(s0.end(), moments.begin(), moments.end());
-    std::vector<double> cur = s0;
-    for (auto const& t : F::CreateLevelTables(refiner))
-        cur = Update(*t, cur);
-    cur.resize(ref.size());
-    Compare(cur, ref, scale, "per-level tables vs RefinePositions");
-    Compare(Update(*F::CreateComposedTable(refiner), s0), ref, scale, "composed table");
+    F::Options perLevel, composed;
+    perLevel.layout = StencilLayout::PerLevel;
+    composed.layout = StencilLayout::Composed;
+    Compare(F::Create(refiner, perLevel).EvaluateOutput(mesh.positions), ref, scale,
+            "per-level chain vs RefinePositions");
+    Compare(F::Create(refiner, composed).EvaluateOutput(mesh.positions), ref, scale,
+            "composed chain");
 
     for (PoleJet const& j : ComputePoleJets(refiner, mesh.positions))
         CheckFinite(std::vector<double>(j.limit.begin(), j.limit.end()), "pole limit");

@@ -129,9 +129,14 @@ TEST(PolarStencilTables, DoubleTablesAgreeToRoundoff) {
         EXPECT_LE(MaxAbsDiff(cur, ref), 1e-12);
         std::vector<double> s0 = m.positions;
         s0.insert(s0.end(), moments.begin(), moments.end());
-        EXPECT_LE(MaxAbsDiff(ApplyTable(*F::CreateComposedTable(r), s0), ref), 1e-12);
-        EXPECT_LE(MaxAbsDiff(ApplyTable(*F::CreateComposedTable(r, 3, true), m.positions), ref),
+        F::Options composed, flattened;
+        composed.layout = StencilLayout::Composed;
+        flattened.layout = StencilLayout::Flattened;
+        EXPECT_LE(MaxAbsDiff(ApplyTable(*F::Create(r, composed).stages.back().table, s0), ref),
                   1e-12);
+        EXPECT_LE(
+            MaxAbsDiff(ApplyTable(*F::Create(r, flattened).stages.back().table, m.positions), ref),
+            1e-12);
         // the whole chains, evaluated by the chain itself
         for (StencilLayout layout :
              {StencilLayout::Composed, StencilLayout::Flattened, StencilLayout::PerLevel}) {
@@ -147,8 +152,14 @@ TEST(PolarStencilTables, FloatAndDoubleAgreeToFloatPrecision) {
     ControlMesh m = WavyCapForTables();
     PolarRefiner r(m);
     r.RefineUniform(4);
-    auto d = PolarStencilTableFactoryReal<double>::CreateComposedTable(r, 4, true);
-    auto f = PolarStencilTableFactory::CreateComposedTable(r, 4, true);
+    PolarStencilTableFactory::Options flat;
+    flat.layout = StencilLayout::Flattened;
+    PolarStencilTableFactoryReal<double>::Options flatDouble;
+    flatDouble.layout = StencilLayout::Flattened;
+    auto dChain = PolarStencilTableFactoryReal<double>::Create(r, flatDouble);
+    auto fChain = PolarStencilTableFactory::Create(r, flat);
+    auto const* d = dChain.stages.at(0).table.get();
+    auto const* f = fChain.stages.at(0).table.get();
     ASSERT_EQ(d->GetWeights().size(), f->GetWeights().size());
     for (size_t i = 0; i < d->GetWeights().size(); ++i)
         EXPECT_NEAR(f->GetWeights()[i], d->GetWeights()[i],
@@ -185,7 +196,10 @@ TEST(PolarStencilTables, EveryStencilIsAnAffineCombination) {
                     << "level " << l << " row " << row;
             }
         }
-        auto t = PolarStencilTableFactoryReal<double>::CreateComposedTable(r, 3, true);
+        PolarStencilTableFactoryReal<double>::Options flat;
+        flat.layout = StencilLayout::Flattened;
+        auto chain = PolarStencilTableFactoryReal<double>::Create(r, flat);
+        auto const* t = chain.stages.at(0).table.get();
         for (int s = 0; s < t->GetNumStencils(); ++s) {
             auto st = t->GetStencil(s);
             double sum = 0.0;

@@ -255,20 +255,27 @@ TEST(Properties, PerLevelEqualsComposed) {
         r.RefineUniform(L);
         std::vector<double> ref = RefinePositions(r, m.positions, L);
         double tol = 1e-12 * Extent(ref) * 16;
-        // chained per-level tables
-        std::vector<double> moments = test::ApplyTable(*F::CreateFourierTable(r), m.positions);
+        // chained per-level tables (the per-level chain: Fourier table, then levels)
+        F::Options o;
+        o.layout = StencilLayout::PerLevel;
+        F::Chain perLevel = F::Create(r, o);
+        ASSERT_EQ(perLevel.stages.size(), (size_t)L + 1);
+        std::vector<double> moments = test::ApplyTable(*perLevel.stages[0].table, m.positions);
         ASSERT_EQ(moments.size(), 3u * 5);
         std::vector<double> s0 = m.positions;
         s0.insert(s0.end(), moments.begin(), moments.end());
         std::vector<double> cur = s0;
-        for (auto const& t : F::CreateLevelTables(r))
-            cur = test::ApplyTable(*t, cur);
+        for (size_t k = 1; k < perLevel.stages.size(); ++k)
+            cur = test::ApplyTable(*perLevel.stages[k].table, cur);
         cur.resize(ref.size());
         EXPECT_LE(test::MaxAbsDiff(cur, ref), tol);
         // composed over S_0, and flattened over the control points
-        EXPECT_LE(test::MaxAbsDiff(test::ApplyTable(*F::CreateComposedTable(r), s0), ref), tol);
+        o.layout = StencilLayout::Composed;
+        EXPECT_LE(test::MaxAbsDiff(test::ApplyTable(*F::Create(r, o).stages.back().table, s0), ref),
+                  tol);
+        o.layout = StencilLayout::Flattened;
         EXPECT_LE(test::MaxAbsDiff(
-                      test::ApplyTable(*F::CreateComposedTable(r, L, true), m.positions), ref),
+                      test::ApplyTable(*F::Create(r, o).stages.back().table, m.positions), ref),
                   tol);
         // the composed operator of each intermediate level too
         for (int lv = 1; lv < L; ++lv) {

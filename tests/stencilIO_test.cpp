@@ -1,8 +1,8 @@
 //
 // far_polar tests -- stencilIO.h: stencil files (docs/stencil-format.md).
 //
-#include "far_polar/primvarRefiner.h"
 #include "far_polar/stencilIO.h"
+#include "far_polar/primvarRefiner.h"
 
 #include "far_polar/error.h"
 #include "far_polar/polarLimit.h"
@@ -109,17 +109,35 @@ TEST(StencilIO, RoundTripIsBitExactDouble) {
     RoundTrip<double>(LoadShape("catmark_bishop.obj"), 1);
 }
 
-// The tables in the file are the factory's tables, at the documented offsets.
+// The table's rows are exactly \p rows (the refiner's operators, in double).
+void ExpectTableIsRows(OpenSubdiv::Far::StencilTableReal<double> const& t, SparseRows const& rows) {
+    ASSERT_EQ(t.GetNumStencils(), rows.GetNumRows());
+    EXPECT_EQ(t.GetNumControlVertices(), rows.numColumns);
+    for (int r = 0; r < rows.GetNumRows(); ++r) {
+        auto st = t.GetStencil(r);
+        ASSERT_EQ(st.GetSize(), rows.GetRowSize(r)) << "row " << r;
+        for (int k = 0; k < st.GetSize(); ++k) {
+            EXPECT_EQ(st.GetVertexIndices()[k], rows.indices[rows.offsets[r] + k]) << "row " << r;
+            EXPECT_EQ(st.GetWeights()[k], rows.weights[rows.offsets[r] + k]) << "row " << r;
+        }
+    }
+}
+
+// The tables in the file are the refiner's operators, at the documented offsets.
 TEST(StencilIO, TablesAreTheFactoryTables) {
     ControlMesh mesh = WavyCap(5);
     PolarRefiner r(mesh);
     r.RefineUniform(2);
-    using F = PolarStencilTableFactoryReal<double>;
     int V0 = r.GetLevel(0).numVertices, M0 = r.GetLevel(0).GetNumMoments();
     StencilFileReal<double> c = CreateStencilFile<double>(r, 2);
     ASSERT_EQ(c.stages.size(), 2u);
-    ExpectSameTable(*c.stages[0].table, *F::CreateFourierTable(r));
-    ExpectSameTable(*c.stages[1].table, *F::CreateComposedTable(r, 2));
+    ExpectTableIsRows(*c.stages[0].table, r.GetFourierOperator());
+    SparseRows composed = ComposeLevels(r, 2);  // S_0 -> S_2; the table keeps the vertex rows
+    int V2 = r.GetLevel(2).numVertices;
+    composed.offsets.resize(V2 + 1);
+    composed.indices.resize(composed.offsets.back());
+    composed.weights.resize(composed.offsets.back());
+    ExpectTableIsRows(*c.stages[1].table, composed);
     EXPECT_EQ(c.stages[0].dstOffset, V0);
     EXPECT_EQ(c.stages[1].dstOffset, V0 + M0);
     EXPECT_EQ(c.outputOffset, V0 + M0);
@@ -130,7 +148,7 @@ TEST(StencilIO, TablesAreTheFactoryTables) {
     PolarBufferLayout chain(r, 2);
     ASSERT_EQ(p.stages.size(), 3u);
     for (int m = 0; m < 2; ++m) {
-        ExpectSameTable(*p.stages[m + 1].table, *F::CreateLevelTable(r, m));
+        ExpectTableIsRows(*p.stages[m + 1].table, r.GetLevelOperator(m));
         EXPECT_EQ(p.stages[m + 1].srcOffset, chain.levelOffset[m]);
         EXPECT_EQ(p.stages[m + 1].dstOffset, chain.levelOffset[m + 1]);
     }

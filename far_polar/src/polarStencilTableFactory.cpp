@@ -111,28 +111,6 @@ FAR_POLAR_LIMIT_FROM_ROWS(double)
 
 }  // namespace internal
 
-template <typename REAL>
-std::unique_ptr<typename PolarStencilTableFactoryReal<REAL>::Table const>
-PolarStencilTableFactoryReal<REAL>::CreateFourierTable(PolarRefiner const& refiner) {
-    return internal::TableFromRows<REAL>(refiner.GetFourierOperator());
-}
-
-template <typename REAL>
-std::unique_ptr<typename PolarStencilTableFactoryReal<REAL>::Table const>
-PolarStencilTableFactoryReal<REAL>::CreateLevelTable(PolarRefiner const& refiner, int m) {
-    FAR_POLAR_CHECK(m >= 0 && m < refiner.GetMaxLevel(), "CreateLevelTable: refine first");
-    return internal::TableFromRows<REAL>(refiner.GetLevelOperator(m));
-}
-
-template <typename REAL>
-std::vector<std::unique_ptr<typename PolarStencilTableFactoryReal<REAL>::Table const>>
-PolarStencilTableFactoryReal<REAL>::CreateLevelTables(PolarRefiner const& refiner) {
-    std::vector<std::unique_ptr<Table const>> tables;
-    for (int m = 0; m < refiner.GetMaxLevel(); ++m)
-        tables.push_back(CreateLevelTable(refiner, m));
-    return tables;
-}
-
 namespace {
 
 /// S_0 -> level-L vertices (the first numVertices rows of ComposeLevels), or
@@ -238,16 +216,6 @@ std::unique_ptr<FarLimitStencilTableReal<REAL> const> limitTable(PolarRefiner co
 }
 
 }  // namespace
-
-template <typename REAL>
-std::unique_ptr<typename PolarStencilTableFactoryReal<REAL>::Table const>
-PolarStencilTableFactoryReal<REAL>::CreateComposedTable(PolarRefiner const& refiner, int level,
-                                                        bool flatten, double dropTolerance) {
-    if (level < 0)
-        level = refiner.GetMaxLevel();
-    FAR_POLAR_CHECK(level <= refiner.GetMaxLevel(), "CreateComposedTable: refine first");
-    return internal::TableFromRows<REAL>(composedRows(refiner, level, flatten, dropTolerance));
-}
 
 template <typename REAL>
 typename PolarStencilTableFactoryReal<REAL>::Chain PolarStencilTableFactoryReal<REAL>::Create(

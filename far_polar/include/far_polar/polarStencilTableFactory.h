@@ -142,21 +142,6 @@ public:
     /// \brief One limit stencil per pole (position, du, dv, duu, duv, dvv of
     /// eq. 32, see PoleJet) over the control vertices alone.
     static std::unique_ptr<LimitTable const> CreatePoleLimitTable(PolarRefiner const& refiner);
-
-    // The former entry points, used by code not yet moved to Create(); each is
-    // one stage of a chain.
-
-    /// \brief Control vertices -> level-0 moments (the first stage of Composed
-    /// and PerLevel chains); an empty table when there are no poles.
-    static std::unique_ptr<Table const> CreateFourierTable(PolarRefiner const& refiner);
-    /// \brief S_m -> S_{m+1} (stage m+1 of a PerLevel chain).
-    static std::unique_ptr<Table const> CreateLevelTable(PolarRefiner const& refiner, int m);
-    /// \brief All per-level tables, m = 0 .. GetMaxLevel()-1.
-    static std::vector<std::unique_ptr<Table const>> CreateLevelTables(PolarRefiner const& refiner);
-    /// \brief S_0 -> level-L vertices, or control -> level L when \p flatten.
-    static std::unique_ptr<Table const> CreateComposedTable(PolarRefiner const& refiner,
-                                                            int level = -1, bool flatten = false,
-                                                            double dropTolerance = 0.0);
 };
 
 using PolarStencilTableFactory = PolarStencilTableFactoryReal<float>;
