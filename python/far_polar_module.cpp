@@ -447,24 +447,22 @@ void bindReaders(py::module_& m) {
         py::arg("text"), py::arg("name") = "<string>", "As read_obj, from OBJ text in memory.");
 }
 
-/// Refiner: detection, refinement and every result.
-void bindRefiner(py::module_& m) {
-    py::class_<PyRefiner>(m, "Refiner",
-                          "Detects the polar configurations of a Mesh and refines it uniformly.")
-        .def(py::init([](PyMesh const& mesh, std::string const& scheme, bool uniformFirstStep,
-                         int minValence, int64_t maxBytes) {
-                 PolarRefiner::Options o;
-                 o.scheme = FromName(kScheme, scheme, "scheme");
-                 o.uniformFirstStep = uniformFirstStep;
-                 o.minValence = minValence;
-                 o.maxBytes = maxBytes;
-                 return PyRefiner{std::make_shared<PolarRefiner>(mesh.mesh, o)};
-             }),
-             py::arg("mesh"), py::kw_only(), py::arg("scheme") = "c2ps",
-             py::arg("uniform_first_step") = true, py::arg("min_valence") = 3,
-             py::arg("max_bytes") = PolarRefiner::Options().maxBytes,
-             "Refiner(mesh, *, scheme='c2ps'|'catmark', uniform_first_step=True,\n"
-             "        min_valence=3, max_bytes=2 GiB)")
+/// Refiner: construction, refinement and counts.
+void bindRefinerCore(py::class_<PyRefiner>& cls) {
+    cls.def(py::init([](PyMesh const& mesh, std::string const& scheme, bool uniformFirstStep,
+                        int minValence, int64_t maxBytes) {
+                PolarRefiner::Options o;
+                o.scheme = FromName(kScheme, scheme, "scheme");
+                o.uniformFirstStep = uniformFirstStep;
+                o.minValence = minValence;
+                o.maxBytes = maxBytes;
+                return PyRefiner{std::make_shared<PolarRefiner>(mesh.mesh, o)};
+            }),
+            py::arg("mesh"), py::kw_only(), py::arg("scheme") = "c2ps",
+            py::arg("uniform_first_step") = true, py::arg("min_valence") = 3,
+            py::arg("max_bytes") = PolarRefiner::Options().maxBytes,
+            "Refiner(mesh, *, scheme='c2ps'|'catmark', uniform_first_step=True,\n"
+            "        min_valence=3, max_bytes=2 GiB)")
         .def(
             "refine", [](PyRefiner& s, int level) { s.refiner->RefineUniform(level); },
             py::arg("level"),
@@ -501,17 +499,21 @@ void bindRefiner(py::module_& m) {
                 GetVisibleFaces(s.r().GetLevel(s.Level(level)), sizes, verts);
                 return (int)sizes.size();
             },
-            py::arg("level") = py::none(), "Faces of level L that are not holes.")
-        .def(
-            "positions",
-            [](PyRefiner const& s, py::object level, py::object points) {
-                int l = s.Level(level);
-                std::vector<double> control = s.Control(points);
-                return Points(RefinePositions(s.r(), control, l));
-            },
-            py::arg("level") = py::none(), py::arg("points") = py::none(),
-            "Level-L positions (V_L, 3) float64 from the mesh's points (or other\n"
-            "control points of the same mesh), through the per-level operators.")
+            py::arg("level") = py::none(), "Faces of level L that are not holes.");
+}
+
+/// Refiner: positions, faces, stencils, limits and the report.
+void bindRefinerResults(py::class_<PyRefiner>& cls) {
+    cls.def(
+           "positions",
+           [](PyRefiner const& s, py::object level, py::object points) {
+               int l = s.Level(level);
+               std::vector<double> control = s.Control(points);
+               return Points(RefinePositions(s.r(), control, l));
+           },
+           py::arg("level") = py::none(), py::arg("points") = py::none(),
+           "Level-L positions (V_L, 3) float64 from the mesh's points (or other\n"
+           "control points of the same mesh), through the per-level operators.")
         .def(
             "faces",
             [](PyRefiner const& s, py::object level, bool holes) {
@@ -644,6 +646,14 @@ void bindRefiner(py::module_& m) {
                    std::to_string(s.r().GetNumPoles()) + " poles, refined to level " +
                    std::to_string(s.r().GetMaxLevel()) + ">";
         });
+}
+
+/// Refiner: detection, refinement and every result.
+void bindRefiner(py::module_& m) {
+    py::class_<PyRefiner> cls = py::class_<PyRefiner>(
+        m, "Refiner", "Detects the polar configurations of a Mesh and refines it uniformly.");
+    bindRefinerCore(cls);
+    bindRefinerResults(cls);
 }
 
 }  // namespace

@@ -116,16 +116,14 @@ struct Point {  // Far's UpdateValues interface
     }
 };
 
-int main(int argc, char** argv) {
-    if (argc != 4)
-        fail("usage: consume_stencils TABLE.fps CONTROL.obj OUT.obj");
-    Reader in;
-    std::ifstream f(argv[1], std::ios::binary);
-    if (!f)
-        fail(std::string("cannot open ") + argv[1]);
-    in.d.assign(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());
+// The fixed header (72 bytes), checked.
+struct Header {
+    int prec = 4;
+    int numControl = 0, bufferSize = 0, outOffset = 0, numOut = 0, numTables = 0, hasLimit = 0;
+    int numFaces = 0, numFaceVerts = 0;
+};
 
-    // Header (72 bytes).
+Header readHeader(Reader& in) {
     in.need(72);
     if (std::memcmp(in.d.data(), "FPSTENCL", 8) != 0)
         fail("bad magic");
@@ -133,8 +131,9 @@ int main(int argc, char** argv) {
     uint64_t version = in.le(4);
     if (version != 1 && version != 2)
         fail("unsupported version " + std::to_string(version));
-    int prec = (int)in.le(4);
-    if (prec != 4 && prec != 8)
+    Header h;
+    h.prec = (int)in.le(4);
+    if (h.prec != 4 && h.prec != 8)
         fail("bad precision");
     if (in.le(8) != in.d.size())
         fail("file size mismatch (truncated?)");
@@ -146,40 +145,65 @@ int main(int argc, char** argv) {
         fail("bad layout");
     if (in.count() > 12)  // level: far_polar refines to level 12 at most
         fail("bad level");
-    int numControl = in.count(), bufferSize = in.count(), outOffset = in.count();
-    int numOut = in.count(), numTables = in.count(), hasLimit = in.count();
-    int numFaces = in.count(), numFaceVerts = in.count();
-    if (hasLimit > 1)
+    h.numControl = in.count(), h.bufferSize = in.count(), h.outOffset = in.count();
+    h.numOut = in.count(), h.numTables = in.count(), h.hasLimit = in.count();
+    h.numFaces = in.count(), h.numFaceVerts = in.count();
+    if (h.hasLimit > 1)
         fail("bad hasLimit");
     if (in.le(4) != 0)
         fail("reserved field is not 0");
-    if (numControl < 1 || bufferSize < numControl ||
-        (uint64_t)bufferSize - numControl > in.d.size() / 8 ||  // each stencil takes >= 8 bytes
-        (int64_t)outOffset + numOut > bufferSize)
+    if (h.numControl < 1 || h.bufferSize < h.numControl ||
+        (uint64_t)h.bufferSize - h.numControl > in.d.size() / 8 ||  // each stencil takes >= 8 bytes
+        (int64_t)h.outOffset + h.numOut > h.bufferSize)
         fail("bad buffer layout");
+    return h;
+}
 
-    // Which buffer elements hold values: the control points, then what each
-    // table writes. A table reads only values and writes only new elements.
-    std::vector<char> defined(bufferSize, 0);
-    std::fill(defined.begin(), defined.begin() + numControl, 1);
+// One table's arrays, checked against its record.
+void readTableArrays(Reader& in, Table& T, int numWeights, int prec, bool limit) {
+    T.sizes = in.ints(T.numStencils);
+    T.offsets = in.ints(T.numStencils);
+    int64_t sum = 0;
+    for (int s = 0; s < T.numStencils; ++s) {
+        if (T.sizes[s] < 0 || T.offsets[s] != sum)
+            fail("sizes and offsets disagree");
+        sum += T.sizes[s];
+    }
+    if (sum != numWeights)
+        fail("sizes do not add up to numWeights");
+    T.indices = in.ints(numWeights);
+    for (int i : T.indices)
+        if (i < 0 || i >= T.numSources)
+            fail("stencil index out of range");
+    T.weights = in.reals(numWeights, prec);
+    for (int k = 0; limit && k < 2; ++k)
+        in.reals(numWeights, prec);  // limit du, dv
+}
+
+// The tables (and the limit table), checked as a chain: which buffer elements
+// hold values -- the control points, then what each table writes. A table
+// reads only values and writes only new elements.
+std::vector<Table> readTables(Reader& in, Header const& h) {
+    std::vector<char> defined(h.bufferSize, 0);
+    std::fill(defined.begin(), defined.begin() + h.numControl, 1);
     auto count = [&](int first, int n) {  // defined elements of [first, first + n)
         return (int64_t)std::count(defined.begin() + first, defined.begin() + first + n, 1);
     };
-    std::vector<Table> tables(numTables + hasLimit);
-    for (int t = 0; t < numTables + hasLimit; ++t) {
+    std::vector<Table> tables(h.numTables + h.hasLimit);
+    for (int t = 0; t < h.numTables + h.hasLimit; ++t) {
         Table& T = tables[t];
-        std::string what = t < numTables ? "table " + std::to_string(t) : "the limit table";
+        std::string what = t < h.numTables ? "table " + std::to_string(t) : "the limit table";
         T.numStencils = in.count(), T.numSources = in.count();
         T.srcOffset = in.count(), T.dstOffset = in.count();
         int numWeights = in.count();
-        if ((int64_t)T.srcOffset + T.numSources > bufferSize ||
-            (t < numTables && (int64_t)T.dstOffset + T.numStencils > bufferSize))
+        if ((int64_t)T.srcOffset + T.numSources > h.bufferSize ||
+            (t < h.numTables && (int64_t)T.dstOffset + T.numStencils > h.bufferSize))
             fail(what + " outside the buffer");
         if (count(T.srcOffset, T.numSources) != T.numSources)
             fail(what + " reads elements no earlier table writes");
-        if (t == numTables && (T.numStencils != numOut || T.dstOffset != 0))
+        if (t == h.numTables && (T.numStencils != h.numOut || T.dstOffset != 0))
             fail("the limit table needs one stencil per level-L vertex and dstOffset 0");
-        if (t < numTables && T.numStencils > 0) {
+        if (t < h.numTables && T.numStencils > 0) {
             if (T.dstOffset < T.srcOffset + T.numSources &&
                 T.srcOffset < T.dstOffset + T.numStencils)
                 fail(what + ": source and destination overlap");
@@ -188,72 +212,70 @@ int main(int argc, char** argv) {
             std::fill(defined.begin() + T.dstOffset, defined.begin() + T.dstOffset + T.numStencils,
                       1);
         }
-        T.sizes = in.ints(T.numStencils);
-        T.offsets = in.ints(T.numStencils);
-        int64_t sum = 0;
-        for (int s = 0; s < T.numStencils; ++s) {
-            if (T.sizes[s] < 0 || T.offsets[s] != sum)
-                fail("sizes and offsets disagree");
-            sum += T.sizes[s];
-        }
-        if (sum != numWeights)
-            fail("sizes do not add up to numWeights");
-        T.indices = in.ints(numWeights);
-        for (int i : T.indices)
-            if (i < 0 || i >= T.numSources)
-                fail("stencil index out of range");
-        T.weights = in.reals(numWeights, prec);
-        for (int k = 0; t == numTables && k < 2; ++k)
-            in.reals(numWeights, prec);  // limit du, dv
+        readTableArrays(in, T, numWeights, h.prec, t == h.numTables);
     }
-    if (count(outOffset, numOut) != numOut)
+    if (count(h.outOffset, h.numOut) != h.numOut)
         fail("the tables leave level-L vertices unwritten");
-    std::vector<int> faceSizes = in.ints(numFaces);
+    return tables;
+}
+
+// The level-L faces and their pole-triangle flags, checked; nothing may follow.
+void readTopology(Reader& in, Header const& h, std::vector<int>& faceSizes,
+                  std::vector<int>& faceVerts) {
+    faceSizes = in.ints(h.numFaces);
     int64_t sum = 0;
     for (int s : faceSizes) {
         if (s < 3)
             fail("bad face size");
         sum += s;
     }
-    if (sum != numFaceVerts)
+    if (sum != h.numFaceVerts)
         fail("face sizes do not add up");
-    std::vector<int> faceVerts = in.ints(numFaceVerts);
+    faceVerts = in.ints(h.numFaceVerts);
     for (int v : faceVerts)
-        if (v < 0 || v >= numOut)
+        if (v < 0 || v >= h.numOut)
             fail("face vertex out of range");
-    in.need(numFaces);  // pole-triangle flags: 0, or 1 on a triangle (not used here)
-    for (int f = 0; f < numFaces; ++f)
+    in.need(h.numFaces);  // pole-triangle flags: 0, or 1 on a triangle (not used here)
+    for (int f = 0; f < h.numFaces; ++f)
         if (in.d[in.pos + f] > 1 || (in.d[in.pos + f] == 1 && faceSizes[f] != 3))
             fail("bad pole-triangle flag");
-    if (in.pos + numFaces != in.d.size())
+    if (in.pos + h.numFaces != in.d.size())
         fail("unexpected bytes at the end");
+}
 
-    // Control points: the `v` lines of CONTROL.obj.
+// Control points: the `v` lines of an OBJ file.
+std::vector<double> readControl(char const* path, int numControl) {
     std::vector<double> control;
-    std::ifstream obj(argv[2]);
+    std::ifstream obj(path);
     if (!obj)
-        fail(std::string("cannot open ") + argv[2]);
+        fail(std::string("cannot open ") + path);
     for (std::string line; std::getline(obj, line);) {
         std::istringstream ls(line);
         std::string tag;
         double x, y, z;
         if (ls >> tag && tag == "v") {
             if (!(ls >> x >> y >> z))
-                fail(std::string(argv[2]) + ": bad v line");
+                fail(std::string(path) + ": bad v line");
             control.insert(control.end(), {x, y, z});
         }
     }
     if ((int)control.size() != 3 * numControl)
         fail(std::to_string(control.size() / 3) + " control points, the table expects " +
              std::to_string(numControl));
+    return control;
+}
 
-    // The chain, in one buffer of bufferSize 3D points.
-    std::vector<double> out(3 * (size_t)numOut);
-    if (prec == 4) {
-        Osd::CpuVertexBuffer* buffer = Osd::CpuVertexBuffer::Create(3, bufferSize);
+// The chain, in one buffer of bufferSize 3D points: float files through
+// Osd::CpuEvaluator, double files through Far's UpdateValues. Returns the
+// level-L vertices.
+std::vector<double> evaluate(Header const& h, std::vector<Table> const& tables,
+                             std::vector<double> const& control) {
+    std::vector<double> out(3 * (size_t)h.numOut);
+    if (h.prec == 4) {
+        Osd::CpuVertexBuffer* buffer = Osd::CpuVertexBuffer::Create(3, h.bufferSize);
         std::vector<float> c(control.begin(), control.end());
-        buffer->UpdateData(c.data(), 0, numControl);
-        for (int t = 0; t < numTables; ++t) {
+        buffer->UpdateData(c.data(), 0, h.numControl);
+        for (int t = 0; t < h.numTables; ++t) {
             Table const& T = tables[t];
             if (T.numStencils == 0)
                 continue;
@@ -263,35 +285,55 @@ int main(int argc, char** argv) {
                                             dst, T.sizes.data(), T.offsets.data(), T.indices.data(),
                                             w.data(), 0, T.numStencils);
         }
-        float const* b = buffer->BindCpuBuffer() + 3 * (size_t)outOffset;
+        float const* b = buffer->BindCpuBuffer() + 3 * (size_t)h.outOffset;
         out.assign(b, b + out.size());
         delete buffer;
     } else {
-        std::vector<Point> buffer(bufferSize, Point{{0, 0, 0}});
+        std::vector<Point> buffer(h.bufferSize, Point{{0, 0, 0}});
         std::memcpy(buffer.data(), control.data(), control.size() * sizeof(double));
-        for (int t = 0; t < numTables; ++t) {
+        for (int t = 0; t < h.numTables; ++t) {
             Point* dst = buffer.data() + tables[t].dstOffset;
             FarTableD(tables[t]).UpdateValues(buffer.data() + tables[t].srcOffset, dst);
         }
-        std::memcpy(out.data(), buffer.data() + outOffset, out.size() * sizeof(double));
+        std::memcpy(out.data(), buffer.data() + h.outOffset, out.size() * sizeof(double));
     }
+    return out;
+}
 
-    // The level-L mesh, written to a temporary file renamed over OUT.obj.
-    std::string tmp = std::string(argv[3]) + ".tmp";
+// The level-L mesh, written to a temporary file renamed over \p path.
+void writeObj(char const* path, std::vector<double> const& out, std::vector<int> const& faceSizes,
+              std::vector<int> const& faceVerts) {
+    std::string tmp = std::string(path) + ".tmp";
     std::FILE* o = std::fopen(tmp.c_str(), "w");
     if (!o)
-        fail(std::string("cannot write ") + argv[3]);
-    for (int v = 0; v < numOut; ++v)
+        fail(std::string("cannot write ") + path);
+    for (size_t v = 0; v < out.size() / 3; ++v)
         std::fprintf(o, "v %.17g %.17g %.17g\n", out[3 * v], out[3 * v + 1], out[3 * v + 2]);
-    for (int f = 0, k = 0; f < numFaces; ++f) {
+    for (size_t f = 0, k = 0; f < faceSizes.size(); ++f) {
         std::fputc('f', o);
         for (int j = 0; j < faceSizes[f]; ++j)
             std::fprintf(o, " %d", faceVerts[k++] + 1);
         std::fputc('\n', o);
     }
-    if (std::fclose(o) != 0 || std::rename(tmp.c_str(), argv[3]) != 0) {
+    if (std::fclose(o) != 0 || std::rename(tmp.c_str(), path) != 0) {
         std::remove(tmp.c_str());
-        fail(std::string("cannot write ") + argv[3]);
+        fail(std::string("cannot write ") + path);
     }
+}
+
+int main(int argc, char** argv) {
+    if (argc != 4)
+        fail("usage: consume_stencils TABLE.fps CONTROL.obj OUT.obj");
+    Reader in;
+    std::ifstream f(argv[1], std::ios::binary);
+    if (!f)
+        fail(std::string("cannot open ") + argv[1]);
+    in.d.assign(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());
+    Header h = readHeader(in);
+    std::vector<Table> tables = readTables(in, h);
+    std::vector<int> faceSizes, faceVerts;
+    readTopology(in, h, faceSizes, faceVerts);
+    std::vector<double> control = readControl(argv[2], h.numControl);
+    writeObj(argv[3], evaluate(h, tables, control), faceSizes, faceVerts);
     return 0;
 }
