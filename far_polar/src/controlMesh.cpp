@@ -8,10 +8,10 @@
 
 #include <opensubdiv/far/types.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <string>
-#include <unordered_set>
 
 namespace far_polar {
 namespace internal {
@@ -88,24 +88,34 @@ int FindCreaseNotAnEdge(int numVertices, std::vector<int> const& faceSizes,
                         std::vector<int> const& faceVertices, std::vector<int> const& creasePairs) {
     if (creasePairs.empty())
         return -1;
+    // The crease pairs' keys, sorted; a face edge between two crease vertices
+    // marks its key found (binary search: cheaper than hashing every key).
     std::vector<uint8_t> onCrease(numVertices, 0);
-    std::unordered_set<uint64_t> wanted, found;
+    std::vector<uint64_t> wanted;
+    wanted.reserve(creasePairs.size() / 2);
     for (size_t i = 0; i + 1 < creasePairs.size(); i += 2) {
         onCrease[creasePairs[i]] = onCrease[creasePairs[i + 1]] = 1;
-        wanted.insert(edgeKey(creasePairs[i], creasePairs[i + 1]));
+        wanted.push_back(edgeKey(creasePairs[i], creasePairs[i + 1]));
     }
+    std::sort(wanted.begin(), wanted.end());
+    std::vector<uint8_t> found(wanted.size(), 0);
     size_t base = 0;
     for (int n : faceSizes) {
         for (int k = 0; k < n; ++k) {
             int a = faceVertices[base + k], b = faceVertices[base + (k + 1) % n];
-            if (onCrease[a] && onCrease[b] && wanted.count(edgeKey(a, b)))
-                found.insert(edgeKey(a, b));
+            if (!onCrease[a] || !onCrease[b])
+                continue;
+            auto it = std::lower_bound(wanted.begin(), wanted.end(), edgeKey(a, b));
+            if (it != wanted.end() && *it == edgeKey(a, b))
+                found[it - wanted.begin()] = 1;
         }
         base += (size_t)n;
     }
-    for (size_t i = 0; i + 1 < creasePairs.size(); i += 2)
-        if (!found.count(edgeKey(creasePairs[i], creasePairs[i + 1])))
+    for (size_t i = 0; i + 1 < creasePairs.size(); i += 2) {
+        uint64_t key = edgeKey(creasePairs[i], creasePairs[i + 1]);
+        if (!found[std::lower_bound(wanted.begin(), wanted.end(), key) - wanted.begin()])
             return (int)(i / 2);
+    }
     return -1;
 }
 
