@@ -50,6 +50,7 @@ add_library(osd_viewer_lib STATIC
     src/scene.cpp
     src/state.cpp
     src/surface.cpp
+    src/surfaceLimit.cpp
     src/ui.cpp)
 target_include_directories(osd_viewer_lib PUBLIC src "${CMAKE_CURRENT_BINARY_DIR}/generated")
 target_include_directories(osd_viewer_lib SYSTEM PRIVATE "${FAR_POLAR_OSMESA_INCLUDE_DIR}")

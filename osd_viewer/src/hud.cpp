@@ -92,8 +92,10 @@ std::vector<std::string> const& KeyHelp() {
         "n / p        next / previous mesh (data/*.obj or the command line)",
         "s            scheme: split (C2PS | Catmull-Clark) -> c2ps -> catmark",
         "0 .. 6       refinement level; + / - one up / down",
-        "d / D        display: cage, wire, shaded, gauss, mean, lines (next / previous)",
-        "F1 .. F6     display cage / wire / shaded / gauss / mean / lines",
+        "d / D        display: cage, wire, shaded, gauss, mean, lines, limit (next / previous)",
+        "F1 .. F7     display cage / wire / shaded / gauss / mean / lines / limit",
+        "l            limit display: the patch table's surface (CPU tessellation)",
+        "k            limit display colouring: gauss -> mean -> shaded",
         "c            control cage over any display",
         "a            animate the control points (re-evaluated through Osd every frame)",
         "e            evaluator: Osd::CpuEvaluator <-> Osd::GLComputeEvaluator (GL 4.3)",
@@ -125,15 +127,35 @@ void BuildHud(Overlay* o, ViewerState const& state, Scene const& scene, HudTimin
         lines.push_back(scene.GetMeshName() + "  (" + std::to_string(state.meshIndex + 1) + "/" +
                         std::to_string(state.meshPaths.size()) + ")");
         lines.push_back(std::string("scheme ") + ToString(state.scheme) + "  level " +
-                        std::to_string(state.level) + "  display " + ToString(state.display));
+                        std::to_string(state.level) + "  display " + ToString(state.display) +
+                        (state.display == DisplayMode::Limit
+                             ? std::string(" (") + ToString(state.limitColor) + ")"
+                             : std::string()));
+        bool limit = false;
         for (int i = 0; i < scene.GetNumSurfaces(); ++i) {
             Surface const& s = scene.GetSurface(i);
+            if (s.IsLimit()) {
+                limit = true;
+                lines.push_back(std::string(scene.GetSurfaceLabel(i)) + ": " +
+                                std::to_string(s.GetPatchTable()->GetNumPatches()) + " patches, " +
+                                std::to_string(s.GetNumFaces()) + " grid quads, " +
+                                std::to_string(countPoles(s)) + " polar configs");
+                continue;
+            }
             lines.push_back(std::string(scene.GetSurfaceLabel(i)) + ": " +
                             std::to_string(s.GetNumVertices()) + " verts, " +
                             std::to_string(s.GetNumFaces()) + " faces, " +
                             std::to_string(countPoles(s)) + " polar configs");
         }
-        lines.push_back(format("Osd::CpuEvaluator %.2f ms (refine + limit)", t.cpuEvalMs));
+        if (limit && scene.GetNumSurfaces() > 0)
+            lines.push_back(
+                format("CPU tessellation %.0fx%.0f per ptex face (Osd::CpuEvaluator::"
+                       "EvalPatches; no GLSL patch shaders)",
+                       scene.GetSurface(0).GetTessellationRate(),
+                       scene.GetSurface(0).GetTessellationRate()));
+        lines.push_back(format(limit ? "Osd::CpuEvaluator %.2f ms (points + patches)"
+                                     : "Osd::CpuEvaluator %.2f ms (refine + limit)",
+                               t.cpuEvalMs));
         if (t.gpuEvalMs >= 0)
             lines.push_back(format("Osd::GLComputeEvaluator %.2f ms (refine)", t.gpuEvalMs));
         else if (!gpuNote.empty())
@@ -149,8 +171,11 @@ void BuildHud(Overlay* o, ViewerState const& state, Scene const& scene, HudTimin
             y += lh;
         }
     }
-    if (state.display == DisplayMode::Gauss || state.display == DisplayMode::Mean) {
-        bool gauss = state.display == DisplayMode::Gauss;
+    bool const limitMap =
+        state.display == DisplayMode::Limit && state.limitColor != LimitColor::Shaded;
+    if (state.display == DisplayMode::Gauss || state.display == DisplayMode::Mean || limitMap) {
+        bool gauss = state.display == DisplayMode::Gauss ||
+                     (limitMap && state.limitColor == LimitColor::Gauss);
         float s = gauss ? scene.GetGaussScale() : scene.GetMeanScale();
         float x0 = width * 0.2f, x1 = width * 0.8f;
         float y1 = height - pad - lh, y0 = y1 - lh;
@@ -164,7 +189,10 @@ void BuildHud(Overlay* o, ViewerState const& state, Scene const& scene, HudTimin
         }
         std::string title = gauss ? "Gaussian curvature K (limit surface)"
                                   : "mean curvature H (limit surface, convex > 0)";
-        title += ";  grey: no curvature (Catmull-Clark extraordinary)";
+        if (limitMap)
+            title += ";  from the patches' second derivatives";
+        else
+            title += ";  grey: no curvature (Catmull-Clark extraordinary)";
         o->AddText(0.5f * (width - cw * title.size()), y0 - lh, title, kWhite);
     }
     if (state.showHelp) {

@@ -126,6 +126,11 @@ void MeshBuffers::uploadValues(Scene const& scene, ViewerState& state) {
         gl.BufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(n * 12), v.normals.data());
         gl.BindBuffer(GL_ARRAY_BUFFER, b.curvature);
         gl.BufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(n * 12), curv.data());
+        if (useGpu && surf.IsLimit()) {
+            // The limit display evaluates patches on the CPU (no GL stencil chain).
+            _gpuNote = "limit display: Osd::CpuEvaluator::EvalPatches (GL compute not used)";
+            useGpu = false;
+        }
         if (useGpu && !b.gpu) {
             try {
                 b.gpu = std::make_unique<OsdGlCompute>(surf);

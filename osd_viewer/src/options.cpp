@@ -45,7 +45,9 @@ std::string HelpText() {
         "  --width W --height H       framebuffer size (default 1280 x 720)\n"
         "  --level L                  refinement level 0..6 (default 3)\n"
         "  --scheme c2ps|catmark|split  (default split: both, one shared camera)\n"
-        "  --display cage|wire|shaded|gauss|mean|lines  (default shaded)\n"
+        "  --display cage|wire|shaded|gauss|mean|lines|limit  (default shaded; limit: the\n"
+        "                             patch table's limit surface, CPU tessellation)\n"
+        "  --limit-color gauss|mean|shaded  colouring of --display limit (default gauss)\n"
         "  --frames N                 stop after N frames (offscreen: the last one is written)\n"
         "  --animate                  animate the control points (re-evaluated every frame)\n"
         "  --yaw DEG --pitch DEG      camera angles about the mesh centre (default 30, 40)\n"
@@ -100,7 +102,12 @@ AppOptions ParseOptions(int argc, char** argv, std::string const& dataDir) {
             std::string v = value();
             if (!ParseDisplay(v, &s.display))
                 throw UsageError(
-                    "--display expects cage, wire, shaded, gauss, mean or lines, got '" + v + "'");
+                    "--display expects cage, wire, shaded, gauss, mean, lines or limit, got '" + v +
+                    "'");
+        } else if (a == "--limit-color") {
+            std::string v = value();
+            if (!ParseLimitColor(v, &s.limitColor))
+                throw UsageError("--limit-color expects gauss, mean or shaded, got '" + v + "'");
         } else if (a == "--frames") {
             o.frames = parseInt(a, value(), 1, 1000000);
         } else if (a == "--animate") {

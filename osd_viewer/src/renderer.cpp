@@ -141,6 +141,10 @@ void Renderer::Draw(ViewerState const& state, Scene const& scene, MeshBuffers co
             mode = kLines;
         if (d == DisplayMode::Wire)
             mode = kFlat;
+        if (d == DisplayMode::Limit && state.limitColor == LimitColor::Gauss)
+            mode = kGauss, scale = scene.GetGaussScale();
+        if (d == DisplayMode::Limit && state.limitColor == LimitColor::Mean)
+            mode = kMean, scale = scene.GetMeanScale();
         gl.Uniform1i(loc(_surfaceProgram, "mode"), mode);
         gl.Uniform1f(loc(_surfaceProgram, "scale"), scale);
         gl.Uniform1f(loc(_surfaceProgram, "stripes"), 18.0f);

@@ -38,17 +38,22 @@ void Scene::load(std::string const& path) {
         _cageEdges.insert(_cageEdges.end(), {e.first, e.second});
 }
 
+std::unique_ptr<Surface> Scene::makeSurface(ViewerState const& state, PolarRefiner::Scheme scheme) {
+    if (state.display == DisplayMode::Limit)
+        return Surface::CreateLimit(_mesh, scheme, LimitTessellationRate(state.level));
+    return std::make_unique<Surface>(_mesh, scheme, state.level);
+}
+
 void Scene::rebuild(ViewerState const& state) {
+    _limitShown = state.display == DisplayMode::Limit;
     _surfaces.clear();
     _labels.clear();
     if (state.scheme != SchemeMode::Catmark) {
-        _surfaces.push_back(
-            std::make_unique<Surface>(_mesh, PolarRefiner::Scheme::C2PS, state.level));
+        _surfaces.push_back(makeSurface(state, PolarRefiner::Scheme::C2PS));
         _labels.push_back("C2PS");
     }
     if (state.scheme != SchemeMode::C2PS) {
-        _surfaces.push_back(
-            std::make_unique<Surface>(_mesh, PolarRefiner::Scheme::Catmark, state.level));
+        _surfaces.push_back(makeSurface(state, PolarRefiner::Scheme::Catmark));
         _labels.push_back("Catmull-Clark");
     }
     // The colour scale comes from the rest shape, so it stays put while animating,
@@ -60,7 +65,7 @@ void Scene::rebuild(ViewerState const& state) {
     if (_surfaces.size() == 1) {
         auto other = state.scheme == SchemeMode::C2PS ? PolarRefiner::Scheme::Catmark
                                                       : PolarRefiner::Scheme::C2PS;
-        others.push_back(std::make_unique<Surface>(_mesh, other, state.level));
+        others.push_back(makeSurface(state, other));
         all.push_back(others.back().get());
     }
     std::vector<std::vector<float> const*> gauss, mean;
@@ -125,6 +130,8 @@ void Scene::Update(ViewerState& state) {
         load(state.meshPaths.at(state.meshIndex));
         state.levelDirty = true;
     }
+    if ((state.display == DisplayMode::Limit) != _limitShown)
+        state.levelDirty = true;  // into or out of the limit display: other surfaces
     if (state.levelDirty) {
         state.levelDirty = false;
         rebuild(state);

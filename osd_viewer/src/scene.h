@@ -58,6 +58,7 @@ public:
 private:
     void load(std::string const& path);
     void rebuild(ViewerState const& state);
+    std::unique_ptr<Surface> makeSurface(ViewerState const& state, PolarRefiner::Scheme scheme);
     void animate(int frame);
 
     ControlMesh _mesh;
@@ -72,6 +73,7 @@ private:
     int _topologyVersion = 0, _positionsVersion = 0;
     double _evalMs = 0;
     bool _wasAnimated = false;
+    bool _limitShown = false;  // the surfaces are limit (patch table) surfaces
 };
 
 }  // namespace viewer

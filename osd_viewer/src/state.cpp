@@ -3,12 +3,16 @@
 //
 #include "state.h"
 
+#include <algorithm>
+
 namespace far_polar {
 namespace viewer {
 
 namespace {
 constexpr char const* kSchemeNames[] = {"c2ps", "catmark", "split"};
-constexpr char const* kDisplayNames[] = {"cage", "wire", "shaded", "gauss", "mean", "lines"};
+constexpr char const* kDisplayNames[] = {"cage", "wire",  "shaded", "gauss",
+                                         "mean", "lines", "limit"};
+constexpr char const* kLimitColorNames[] = {"gauss", "mean", "shaded"};
 }  // namespace
 
 char const* ToString(SchemeMode s) {
@@ -31,12 +35,31 @@ bool ParseScheme(std::string const& s, SchemeMode* out) {
 }
 
 bool ParseDisplay(std::string const& s, DisplayMode* out) {
-    for (int i = 0; i < 6; ++i)
+    for (int i = 0; i < kNumDisplayModes; ++i)
         if (s == kDisplayNames[i]) {
             *out = DisplayMode(i);
             return true;
         }
     return false;
+}
+
+char const* ToString(LimitColor c) {
+    return kLimitColorNames[int(c)];
+}
+
+bool ParseLimitColor(std::string const& s, LimitColor* out) {
+    for (int i = 0; i < 3; ++i)
+        if (s == kLimitColorNames[i]) {
+            *out = LimitColor(i);
+            return true;
+        }
+    return false;
+}
+
+int LimitTessellationRate(int level) {
+    // 2^level segments, as many as uniform refinement to that level has edges
+    // along a control face's side, but at least 4 (level 0..2 would be too coarse).
+    return std::max(4, 1 << level);
 }
 
 }  // namespace viewer

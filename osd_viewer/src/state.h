@@ -18,7 +18,11 @@ namespace viewer {
 enum class SchemeMode { C2PS, Catmark, Split };
 
 /// What is drawn on the surface.
-enum class DisplayMode { Cage, Wire, Shaded, Gauss, Mean, Lines };
+enum class DisplayMode { Cage, Wire, Shaded, Gauss, Mean, Lines, Limit };
+constexpr int kNumDisplayModes = 7;
+
+/// How the limit display (the patch table's surface) is coloured.
+enum class LimitColor { Gauss, Mean, Shaded };
 
 /// Which Osd evaluator refines the positions that are drawn.
 enum class EvaluatorKind { Cpu, GLCompute };
@@ -44,6 +48,7 @@ struct ViewerState {
     SchemeMode scheme = SchemeMode::Split;
     DisplayMode display = DisplayMode::Shaded;
     EvaluatorKind evaluator = EvaluatorKind::Cpu;
+    LimitColor limitColor = LimitColor::Gauss;  ///< colouring of DisplayMode::Limit
     Camera camera;
     int focusPole = -1;    ///< frame this polar configuration (-1: the whole mesh)
     bool animate = false;  ///< move the control points every frame (glViewer's "animate vertices")
@@ -63,11 +68,17 @@ struct ViewerState {
 char const* ToString(SchemeMode s);
 char const* ToString(DisplayMode d);
 char const* ToString(EvaluatorKind e);
+char const* ToString(LimitColor c);
+
+/// \brief The limit display's tessellation rate (segments per ptex face edge) at \p level.
+int LimitTessellationRate(int level);
 
 /// \brief Parses "c2ps", "catmark", "split" (false when unknown).
 bool ParseScheme(std::string const& s, SchemeMode* out);
-/// \brief Parses "cage", "wire", "shaded", "gauss", "mean", "lines" (false when unknown).
+/// \brief Parses "cage", "wire", "shaded", "gauss", "mean", "lines", "limit" (false when unknown).
 bool ParseDisplay(std::string const& s, DisplayMode* out);
+/// \brief Parses "gauss", "mean", "shaded" (false when unknown).
+bool ParseLimitColor(std::string const& s, LimitColor* out);
 
 }  // namespace viewer
 }  // namespace far_polar

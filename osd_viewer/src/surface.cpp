@@ -86,6 +86,10 @@ void Surface::buildTopology() {
 }
 
 void Surface::Evaluate(float const* control) {
+    if (IsLimit()) {
+        evaluateLimit(control);
+        return;
+    }
     auto t0 = std::chrono::steady_clock::now();
     _chain->UpdateData(control, 0, _numControl);
     for (EvalStep const& s : _steps) {

@@ -10,10 +10,20 @@
 // over S_L) are evaluated by the same evaluator into position, du, dv, duu,
 // duv and dvv buffers; curvature comes from those derivatives.
 //
+// A limit Surface (the --display limit mode) instead builds the scheme's
+// patch table (far_polar::PolarPatchTableFactory; for Catmark, Far's own
+// patches through the same factory) and tessellates every ptex face on an
+// N x N grid on the CPU: Osd::CpuEvaluator::EvalStencils fills the patch
+// table's point space, Osd::CpuEvaluator::EvalPatches evaluates position and
+// first and second derivatives at the grid's patch coordinates, so curvature
+// exists everywhere (Far's Gregory end caps and boundary patches included).
+//
 #ifndef FAR_POLAR_VIEWER_SURFACE_H
 #define FAR_POLAR_VIEWER_SURFACE_H
 
 #include <far_polar/controlMesh.h>
+#include <far_polar/polarPatchMap.h>
+#include <far_polar/polarPatchTable.h>
 #include <far_polar/polarRefiner.h>
 #include <far_polar/polarStencilTableFactory.h>
 
@@ -48,6 +58,13 @@ public:
     /// \brief Refines \p mesh to \p level with \p scheme and builds the tables.
     /// \note Throws far_polar::Error for a mesh the refiner rejects.
     Surface(ControlMesh const& mesh, PolarRefiner::Scheme scheme, int level);
+
+    /// \brief The limit surface of \p mesh with \p scheme from its patch
+    /// table, tessellated on a \p rate x \p rate grid of every ptex face
+    /// (CPU tessellation through Osd::CpuEvaluator::EvalPatches).
+    /// \note Throws far_polar::Error when the patch table cannot be built.
+    static std::unique_ptr<Surface> CreateLimit(ControlMesh const& mesh,
+                                                PolarRefiner::Scheme scheme, int rate);
     ~Surface();
 
     /// \brief Evaluates everything from \p control (3 floats per control vertex).
@@ -60,6 +77,13 @@ public:
     int GetNumVertices() const { return _numVertices; }
     int GetNumFaces() const { return _numFaces; }
     int GetNumPoles() const { return _refiner->GetNumPoles(); }
+
+    /// Whether this is a limit (patch table) surface; then the steps are empty.
+    bool IsLimit() const { return _patches != nullptr; }
+    /// The patch table of a limit surface (null otherwise).
+    PolarPatchTable const* GetPatchTable() const { return _patches.get(); }
+    /// The tessellation rate of a limit surface (segments per ptex face edge).
+    int GetTessellationRate() const { return _rate; }
 
     /// Triangles of the level-L faces (quads split in two, pole triangles as they are).
     std::vector<uint32_t> const& GetTriangles() const { return _triangles; }
@@ -77,7 +101,11 @@ public:
     double GetBuildMs() const { return _buildMs; }  ///< refiner + tables
 
 private:
+    struct LimitTag {};
+    Surface(LimitTag, ControlMesh const& mesh, PolarRefiner::Scheme scheme, int rate);
     void buildTopology();
+    void buildLimitSamples();
+    void evaluateLimit(float const* control);
 
     int _level = 0;
     int _numControl = 0, _numVertices = 0, _numFaces = 0;
@@ -90,6 +118,25 @@ private:
     std::vector<uint32_t> _triangles, _edges;
     SurfaceValues _values;
     double _refineMs = 0, _limitMs = 0, _buildMs = 0;
+
+    // Limit surfaces only.
+    struct CoordBuffer {
+        std::vector<OpenSubdiv::Osd::PatchCoord> coords;
+        OpenSubdiv::Osd::PatchCoord* BindCpuBuffer() { return coords.data(); }
+    };
+    int _rate = 0;
+    std::unique_ptr<PolarPatchTable const> _patches;
+    std::unique_ptr<OpenSubdiv::Far::StencilTableReal<float> const> _momentTable, _localTable;
+    std::unique_ptr<OpenSubdiv::Osd::CpuVertexBuffer> _points;
+    struct NudgedCoord {
+        PolarPatchTable::PatchHandle handle;
+        double s, t;
+    };
+    CoordBuffer _coords;                     // one per sample
+    std::vector<int> _nudged;                // samples at a pole: derivatives from _nudgedCoords
+    std::vector<NudgedCoord> _nudgedCoords;  // beside the pole, evaluated in double
+    std::vector<int> _gridStart;             // first sample of each tessellated ptex face
+    std::vector<int> _gridRate;              // its rate
 };
 
 }  // namespace viewer

@@ -2,7 +2,7 @@
 // far_polar osd_viewer -- keys and mouse turned into state edits.
 //
 // Letters arrive through OnChar (layout-aware, case-sensitive); keys without a
-// character (Esc, F1..F6, arrows) through OnKey. See KeyHelp() in hud.cpp.
+// character (Esc, F1..F7, arrows) through OnKey. See KeyHelp() in hud.cpp.
 //
 #include "ui.h"
 #include "camera.h"
@@ -26,7 +26,7 @@ void Ui::OnKey(int key, int /*mods*/) {
     ViewerState& s = *_state;
     if (key == GLFW_KEY_ESCAPE)
         s.quit = true;
-    if (key >= GLFW_KEY_F1 && key <= GLFW_KEY_F6)
+    if (key >= GLFW_KEY_F1 && key <= GLFW_KEY_F7)
         s.display = DisplayMode(key - GLFW_KEY_F1);
     if (key == GLFW_KEY_RIGHT)
         OnChar('n');
@@ -67,10 +67,16 @@ void Ui::OnChar(unsigned c) {
             setLevel(s.level - 1);
             break;
         case 'd':
-            s.display = DisplayMode((int(s.display) + 1) % 6);
+            s.display = DisplayMode((int(s.display) + 1) % kNumDisplayModes);
             break;
         case 'D':
-            s.display = DisplayMode((int(s.display) + 5) % 6);
+            s.display = DisplayMode((int(s.display) + kNumDisplayModes - 1) % kNumDisplayModes);
+            break;
+        case 'l':
+            s.display = DisplayMode::Limit;
+            break;
+        case 'k':
+            s.limitColor = LimitColor((int(s.limitColor) + 1) % 3);  // gauss -> mean -> shaded
             break;
         case 'c':
             s.showCageOverlay = !s.showCageOverlay;

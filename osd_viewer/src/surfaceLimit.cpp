@@ -1,0 +1,203 @@
+//
+// far_polar osd_viewer -- the limit surface from the patch table, tessellated
+// on the CPU through Osd::CpuEvaluator::EvalPatches (--display limit).
+//
+#include "surface.h"
+
+#include <far_polar/error.h>
+#include <far_polar/polarLimit.h>
+#include <far_polar/polarPatchTableFactory.h>
+
+#include <opensubdiv/osd/bufferDescriptor.h>
+#include <opensubdiv/osd/cpuEvaluator.h>
+
+#include <array>
+#include <chrono>
+#include <cmath>
+
+namespace far_polar {
+namespace viewer {
+
+namespace Osd = OpenSubdiv::Osd;
+
+namespace {
+double msSince(std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+}  // namespace
+
+std::unique_ptr<Surface> Surface::CreateLimit(ControlMesh const& mesh, PolarRefiner::Scheme scheme,
+                                              int rate) {
+    return std::unique_ptr<Surface>(new Surface(LimitTag{}, mesh, scheme, rate));
+}
+
+Surface::Surface(LimitTag, ControlMesh const& mesh, PolarRefiner::Scheme scheme, int rate)
+    : _rate(rate) {
+    auto t0 = std::chrono::steady_clock::now();
+    if (rate < 2)
+        throw Error("limit tessellation rate must be at least 2");
+    PolarRefiner::Options options;
+    options.scheme = scheme;
+    _refiner = std::make_unique<PolarRefiner>(mesh, options);
+    _numControl = mesh.numVertices;
+    _patches = PolarPatchTableFactory::Create(*_refiner);
+    _momentTable = _patches->CreateMomentStencilTable<float>();
+    _localTable = _patches->CreateLocalPointStencilTable<float>();
+    _points.reset(Osd::CpuVertexBuffer::Create(3, _patches->GetNumPoints()));
+    buildLimitSamples();
+    _buildMs = msSince(t0);
+}
+
+// The samples: an (R+1) x (R+1) grid on every ptex face (R = rate on the ptex
+// face of a quad, rate / 2 on each sub-face of a non-quad, as TessellateLimit),
+// not welded (each ptex face draws its own grid; shared edges agree to float
+// rounding). Triangles follow the ptex (u, v) orientation of the face.
+void Surface::buildLimitSamples() {
+    PolarPatchMap map(*_patches);
+    int const Nq = _rate + (_rate & 1), Ns = std::max(1, Nq / 2);
+    std::vector<int> rate;
+    for (int s : _refiner->GetLevel(0).faceSizes) {
+        if (s == 4)
+            rate.push_back(Nq);
+        else
+            rate.insert(rate.end(), s, Ns);
+    }
+    for (int face = 0; face < _patches->GetNumPtexFaces() && face < (int)rate.size(); ++face) {
+        int R = rate[face];
+        PolarPatchTable::PatchHandle h;
+        double s, t;
+        if (!map.FindPatch(face, 0.5, 0.5, &h, &s, &t) || h.patchIndex < 0)
+            continue;  // no patch (a hole face)
+        int first = (int)_coords.coords.size();
+        _gridStart.push_back(first);
+        _gridRate.push_back(R);
+        for (int i = 0; i <= R; ++i)
+            for (int l = 0; l <= R; ++l) {
+                double u = double(l) / R, v = double(i) / R;
+                map.FindPatch(face, u, v, &h, &s, &t);
+                _coords.coords.emplace_back(h, float(s), float(t));
+                // Where a tangent vanishes (the pole, in a pole corner's own
+                // (s, t)), the normal and curvature come from ptex (1e-2, 1e-2)
+                // of the corner, evaluated in double (curvature is continuous
+                // there; in float the tiny angular tangent loses its digits).
+                if (_patches->GetPtexRegions()[face].kind == 2 && u == 0.0 && v == 0.0) {
+                    map.FindPatch(face, 1e-2, 1e-2, &h, &s, &t);
+                    _nudged.push_back(first + i * (R + 1) + l);
+                    _nudgedCoords.push_back({h, s, t});
+                }
+            }
+        for (int i = 0; i < R; ++i)
+            for (int l = 0; l < R; ++l) {
+                uint32_t a = first + i * (R + 1) + l, b = a + 1;
+                uint32_t d = first + (i + 1) * (R + 1) + l, c = d + 1;
+                _triangles.insert(_triangles.end(), {a, b, c, a, c, d});
+                _edges.insert(_edges.end(), {a, b, a, d});
+                if (l + 1 == R)
+                    _edges.insert(_edges.end(), {b, c});
+                if (i + 1 == R)
+                    _edges.insert(_edges.end(), {d, c});
+            }
+    }
+    _numVertices = (int)_coords.coords.size();
+    _numFaces = (int)_triangles.size() / 6;
+    for (auto& b : _limit)
+        b.reset(Osd::CpuVertexBuffer::Create(3, (int)_coords.coords.size()));
+}
+
+void Surface::evaluateLimit(float const* control) {
+    auto t0 = std::chrono::steady_clock::now();
+    int const V0 = _patches->GetNumControlVertices(), M = _patches->GetNumMoments();
+    _points->UpdateData(control, 0, V0);
+    Osd::BufferDescriptor src(0, 3, 3), dstM(3 * V0, 3, 3), dstL(3 * (V0 + M), 3, 3);
+    if (M > 0)
+        Osd::CpuEvaluator::EvalStencils(_points.get(), src, _points.get(), dstM,
+                                        _momentTable.get());
+    if (_patches->GetNumLocalPoints() > 0)
+        Osd::CpuEvaluator::EvalStencils(_points.get(), src, _points.get(), dstL, _localTable.get());
+    _refineMs = msSince(t0);
+
+    t0 = std::chrono::steady_clock::now();
+    int const total = (int)_coords.coords.size();
+    Osd::BufferDescriptor d(0, 3, 3);
+    Osd::CpuEvaluator::EvalPatches(_points.get(), src, _limit[0].get(), d, _limit[1].get(), d,
+                                   _limit[2].get(), d, _limit[3].get(), d, _limit[4].get(), d,
+                                   _limit[5].get(), d, total, &_coords, _patches.get());
+    int const n = _numVertices;
+    float const* P = _limit[0]->BindCpuBuffer();
+    float const* D[5];
+    for (int k = 0; k < 5; ++k)
+        D[k] = _limit[k + 1]->BindCpuBuffer();
+    // The nudged samples' derivatives, in double from the (float) points.
+    std::vector<int> nudgedOf(n, -1);
+    std::vector<std::array<double, 15>> nudgedD(_nudged.size());
+    if (!_nudged.empty()) {
+        float const* pts = _points->BindCpuBuffer();
+        std::vector<double> points(pts, pts + 3 * _patches->GetNumPoints());
+        for (size_t k = 0; k < _nudged.size(); ++k) {
+            NudgedCoord const& c = _nudgedCoords[k];
+            double* o = nudgedD[k].data();
+            double Pd[3];
+            _patches->Evaluate(c.handle, c.s, c.t, points, Pd, o, o + 3, o + 6, o + 9, o + 12);
+            nudgedOf[_nudged[k]] = (int)k;
+        }
+    }
+
+    _values.positions.assign(P, P + 3 * n);
+    _values.normals.assign(3 * n, 0.0f);
+    _values.gaussian.assign(n, 0.0f);
+    _values.mean.assign(n, 0.0f);
+    _values.hasCurvature.assign(n, 0);
+    for (size_t g = 0; g < _gridStart.size(); ++g) {
+        int const first = _gridStart[g], R = _gridRate[g];
+        for (int i = 0; i <= R; ++i)
+            for (int l = 0; l <= R; ++l) {
+                int const v = first + i * (R + 1) + l;
+                std::array<double, 3> du, dv, duu, duv, dvv, nrm{0, 0, 0};
+                for (int c = 0; c < 3; ++c) {
+                    du[c] = D[0][3 * v + c], dv[c] = D[1][3 * v + c], duu[c] = D[2][3 * v + c];
+                    duv[c] = D[3][3 * v + c], dvv[c] = D[4][3 * v + c];
+                }
+                if (nudgedOf[v] >= 0) {
+                    double const* o = nudgedD[nudgedOf[v]].data();
+                    for (int c = 0; c < 3; ++c) {
+                        du[c] = o[c], dv[c] = o[3 + c], duu[c] = o[6 + c];
+                        duv[c] = o[9 + c], dvv[c] = o[12 + c];
+                    }
+                }
+                double K = 0, H = 0;
+                bool ok = CurvatureFromDerivatives(du, dv, duu, duv, dvv, &K, &H, &nrm);
+                // Orient the normal as the grid (ptex u x v): pole-corner patches
+                // run in their own (s, t), which may turn the other way.
+                auto at = [&](int ii, int ll) {
+                    ii = std::min(std::max(ii, 0), R), ll = std::min(std::max(ll, 0), R);
+                    return P + 3 * (first + ii * (R + 1) + ll);
+                };
+                float const *xu0 = at(i, l - 1), *xu1 = at(i, l + 1);
+                float const *xv0 = at(i - 1, l), *xv1 = at(i + 1, l);
+                double a[3], b[3];
+                for (int c = 0; c < 3; ++c)
+                    a[c] = xu1[c] - xu0[c], b[c] = xv1[c] - xv0[c];
+                double gn[3] = {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2],
+                                a[0] * b[1] - a[1] * b[0]};
+                double sign = 1.0;
+                if (ok && nrm[0] * gn[0] + nrm[1] * gn[1] + nrm[2] * gn[2] < 0)
+                    sign = -1.0;
+                if (!ok) {
+                    double len = std::sqrt(gn[0] * gn[0] + gn[1] * gn[1] + gn[2] * gn[2]);
+                    for (int c = 0; c < 3; ++c)
+                        nrm[c] = len > 0 ? gn[c] / len : 0.0;
+                }
+                for (int c = 0; c < 3; ++c)
+                    _values.normals[3 * v + c] = float(sign * nrm[c]);
+                if (ok && std::isfinite(K) && std::isfinite(H)) {
+                    _values.gaussian[v] = float(K);
+                    _values.mean[v] = float(-sign * H);  // shown convex-positive, as Surface
+                    _values.hasCurvature[v] = 1;
+                }
+            }
+    }
+    _limitMs = msSince(t0);
+}
+
+}  // namespace viewer
+}  // namespace far_polar
