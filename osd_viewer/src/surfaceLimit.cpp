@@ -77,11 +77,12 @@ void Surface::buildLimitSamples() {
                 map.FindPatch(face, u, v, &h, &s, &t);
                 _coords.coords.emplace_back(h, float(s), float(t));
                 // Where a tangent vanishes (the pole, in a pole corner's own
-                // (s, t)), the normal and curvature come from ptex (1e-2, 1e-2)
-                // of the corner, evaluated in double (curvature is continuous
-                // there; in float the tiny angular tangent loses its digits).
+                // (s, t)), the normal and curvature come from ptex (1e-4, 1e-4)
+                // of the corner, evaluated in double from double points
+                // (curvature is continuous there; in float the tiny angular
+                // tangent loses its digits).
                 if (_patches->GetPtexRegions()[face].kind == 2 && u == 0.0 && v == 0.0) {
-                    map.FindPatch(face, 1e-2, 1e-2, &h, &s, &t);
+                    map.FindPatch(face, 1e-4, 1e-4, &h, &s, &t);
                     _nudged.push_back(first + i * (R + 1) + l);
                     _nudgedCoords.push_back({h, s, t});
                 }
@@ -127,12 +128,12 @@ void Surface::evaluateLimit(float const* control) {
     float const* D[5];
     for (int k = 0; k < 5; ++k)
         D[k] = _limit[k + 1]->BindCpuBuffer();
-    // The nudged samples' derivatives, in double from the (float) points.
+    // The nudged samples' derivatives, in double (PolarPatchTable::Evaluate).
     std::vector<int> nudgedOf(n, -1);
     std::vector<std::array<double, 15>> nudgedD(_nudged.size());
     if (!_nudged.empty()) {
-        float const* pts = _points->BindCpuBuffer();
-        std::vector<double> points(pts, pts + 3 * _patches->GetNumPoints());
+        std::vector<double> points =
+            _patches->ComputePoints(std::vector<double>(control, control + 3 * _numControl));
         for (size_t k = 0; k < _nudged.size(); ++k) {
             NudgedCoord const& c = _nudgedCoords[k];
             double* o = nudgedD[k].data();

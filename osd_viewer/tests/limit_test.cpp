@@ -1,0 +1,237 @@
+//
+// osd_viewer tests: the limit display (--display limit), the patch table's
+// surface tessellated on the CPU through Osd::CpuEvaluator::EvalPatches.
+//
+#include "pngImage.h"
+#include "surface.h"
+#include "testUtil.h"
+
+#include <far_polar/objIO.h>
+#include <far_polar/polarLimit.h>
+#include <far_polar/polarPatchMap.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <set>
+
+using namespace far_polar;
+using namespace far_polar::viewer;
+using namespace far_polar::viewer::test;
+
+namespace {
+std::string const kGlobe = DataMesh("globe.obj");
+// Pitch 60 looks down at the globe's north pole (near the image centre).
+std::string const kArgs = " --width 320 --height 240 --level 3 --pitch 60 --no-hud ";
+
+double diagonal(ControlMesh const& m) {
+    double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
+    for (int i = 0; i < m.numVertices; ++i)
+        for (int c = 0; c < 3; ++c) {
+            lo[c] = std::min(lo[c], m.positions[3 * i + c]);
+            hi[c] = std::max(hi[c], m.positions[3 * i + c]);
+        }
+    return std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
+                     (hi[2] - lo[2]) * (hi[2] - lo[2]));
+}
+
+std::vector<float> floats(ControlMesh const& m) {
+    return std::vector<float>(m.positions.begin(), m.positions.end());
+}
+}  // namespace
+
+TEST(LimitDisplay, RendersAtTheRequestedSizeNotBlankAndTheSameTwice) {
+    std::string dir = TempDir("limit_render");
+    for (char const* name : {"/a.png", "/b.png"})
+        ASSERT_EQ(RunViewer("--offscreen " + dir + name +
+                            " --width 320 --height 240 --scheme split --display limit --level 2 "
+                            "--no-hud " +
+                            kGlobe),
+                  0);
+    Image a = ReadPng(dir + "/a.png"), b = ReadPng(dir + "/b.png");
+    EXPECT_EQ(a.width, 320);
+    EXPECT_EQ(a.height, 240);
+    std::set<uint32_t> colours;
+    for (size_t i = 0; i < a.rgba.size(); i += 4)
+        colours.insert(a.rgba[i] | a.rgba[i + 1] << 8 | a.rgba[i + 2] << 16);
+    EXPECT_GT(colours.size(), 50u);
+    EXPECT_EQ(a.rgba, b.rgba);
+}
+
+TEST(LimitDisplay, CurvatureMapDiffersBetweenSchemesNearThePole) {
+    std::string dir = TempDir("limit_schemes");
+    ASSERT_EQ(RunViewer("--offscreen " + dir + "/c2ps.png --scheme c2ps --display limit" + kArgs +
+                        kGlobe),
+              0);
+    ASSERT_EQ(RunViewer("--offscreen " + dir + "/cc.png --scheme catmark --display limit" + kArgs +
+                        kGlobe),
+              0);
+    Image a = ReadPng(dir + "/c2ps.png"), b = ReadPng(dir + "/cc.png");
+    ASSERT_EQ(a.rgba.size(), b.rgba.size());
+    int cx = a.width / 2, cy = a.height / 2, r = a.height / 8, near = 0, far = 0;
+    for (int y = 0; y < a.height; ++y)
+        for (int x = 0; x < a.width; ++x) {
+            size_t i = (size_t(y) * a.width + x) * 4;
+            int d = 0;
+            for (int c = 0; c < 3; ++c)
+                d = std::max(d, std::abs(int(a.rgba[i + c]) - b.rgba[i + c]));
+            bool inside = std::abs(x - cx) < r && std::abs(y - cy) < r;
+            (inside ? near : far) += d > 24;
+        }
+    EXPECT_GT(near, r * r / 4) << "Catmull-Clark's curvature star at the pole";
+    // The limit colouring also runs with mean curvature and plain shading.
+    EXPECT_EQ(RunViewer("--offscreen " + dir + "/m.png --display limit --limit-color mean" + kArgs +
+                        kGlobe),
+              0);
+    EXPECT_EQ(RunViewer("--offscreen " + dir + "/s.png --display limit --limit-color shaded" +
+                        kArgs + kGlobe),
+              0);
+    EXPECT_EQ(RunViewer("--offscreen " + dir + "/x.png --display limit --limit-color loop" + kArgs +
+                        kGlobe),
+              2);
+    EXPECT_FALSE(std::filesystem::exists(dir + "/x.png"));
+}
+
+// The refused patch table (an irregular 2-link) is one line and exit 2.
+TEST(LimitDisplay, BishopIsRefusedWithOneLine) {
+    std::string dir = TempDir("limit_bishop");
+    std::string png = dir + "/b.png", err = dir + "/err.txt";
+    EXPECT_EQ(
+        RunViewer("--offscreen " + png + " --display limit " + DataMesh("catmark_bishop.obj"), err),
+        2);
+    EXPECT_FALSE(std::filesystem::exists(png));
+    std::ifstream in(err);
+    std::string line, rest;
+    std::getline(in, line);
+    EXPECT_NE(line.find("2-link"), std::string::npos) << line;
+    EXPECT_FALSE(std::getline(in, rest)) << "one line only";
+}
+
+// The stencil surfaces are grey (no curvature) at Catmull-Clark extraordinary,
+// crease and boundary vertices; the limit surface has curvature at every sample.
+TEST(LimitSurface, HasCurvatureEverywhereWhereTheStencilSurfaceHasNot) {
+    for (char const* name : {"finger_tips.obj", "polar_cap_convex.obj", "saddle3.obj"}) {
+        ControlMesh mesh = ReadObj(DataMesh(name));
+        for (auto scheme : {PolarRefiner::Scheme::C2PS, PolarRefiner::Scheme::Catmark}) {
+            Surface stencil(mesh, scheme, 2);
+            stencil.Evaluate(floats(mesh).data());
+            auto const& h0 = stencil.GetValues().hasCurvature;
+            size_t grey = std::count(h0.begin(), h0.end(), 0);
+            EXPECT_GT(grey, 0u) << name << ": the stencil surface is grey somewhere";
+            auto limit = Surface::CreateLimit(mesh, scheme, 4);
+            limit->Evaluate(floats(mesh).data());
+            SurfaceValues const& v = limit->GetValues();
+            ASSERT_EQ((int)v.hasCurvature.size(), limit->GetNumVertices());
+            EXPECT_EQ(std::count(v.hasCurvature.begin(), v.hasCurvature.end(), 0), 0) << name;
+            for (int i = 0; i < limit->GetNumVertices(); ++i) {
+                ASSERT_TRUE(std::isfinite(v.gaussian[i]) && std::isfinite(v.mean[i])) << name;
+                double l = std::hypot(v.normals[3 * i], v.normals[3 * i + 1], v.normals[3 * i + 2]);
+                ASSERT_NEAR(l, 1.0, 1e-5) << name << " sample " << i;
+            }
+        }
+    }
+}
+
+// Positions are the patch table's (double Evaluate at the same ptex points),
+// the pole sample is the pole's limit point of eq. (32) and its curvature is
+// eq. (32)'s K and H (taken at ptex (1e-4, 1e-4) of a pole corner).
+TEST(LimitSurface, SamplesEqualTheDoublePatchEvaluationAndThePoleJet) {
+    for (char const* name : {"globe.obj", "cap_valence20.obj", "finger_tips.obj"}) {
+        ControlMesh mesh = ReadObj(DataMesh(name));
+        int const rate = 4;
+        auto limit = Surface::CreateLimit(mesh, PolarRefiner::Scheme::C2PS, rate);
+        std::vector<float> control = floats(mesh);
+        limit->Evaluate(control.data());
+        SurfaceValues const& v = limit->GetValues();
+        PolarPatchTable const& T = *limit->GetPatchTable();
+        PolarPatchMap map(T);
+        std::vector<double> pts = T.ComputePoints(mesh.positions);
+        double const size = diagonal(mesh);
+        // Walk the ptex faces in the order the surface lays out its grids.
+        std::vector<int> rates;
+        for (int s : limit->GetRefiner().GetLevel(0).faceSizes)
+            rates.insert(rates.end(), s == 4 ? 1 : s, s == 4 ? rate : rate / 2);
+        int at = 0;
+        double worst = 0;
+        for (int F = 0; F < T.GetNumPtexFaces(); ++F) {
+            int R = rates[F];
+            for (int i = 0; i <= R; ++i)
+                for (int l = 0; l <= R; ++l, ++at) {
+                    double P[3], N[3];
+                    SamplePositionNormal(T, map, pts, F, double(l) / R, double(i) / R, P, N);
+                    for (int c = 0; c < 3; ++c)
+                        worst = std::max(worst, std::abs(P[c] - v.positions[3 * at + c]));
+                }
+        }
+        ASSERT_EQ(at, limit->GetNumVertices()) << name;
+        EXPECT_LT(worst, 1e-5 * size) << name;
+        std::printf("%s: float samples within %.2e of the double patch evaluation (size %.3g)\n",
+                    name, worst, size);
+
+        // The pole samples: eq. (32).
+        std::vector<PoleJet> jets = ComputePoleJets(limit->GetRefiner(), mesh.positions);
+        ASSERT_FALSE(jets.empty()) << name;
+        double worstN = 0, worstK = 0, worstH = 0;
+        for (PoleJet const& J : jets) {
+            int found = 0;
+            for (int k = 0; k < limit->GetNumVertices(); ++k) {
+                double d = 0;
+                for (int c = 0; c < 3; ++c)
+                    d = std::max(d, std::abs(v.positions[3 * k + c] - J.limit[c]));
+                if (d > 1e-5 * size)
+                    continue;
+                ++found;
+                double dn = 0;
+                for (int c = 0; c < 3; ++c)
+                    dn = std::max(dn, std::abs(v.normals[3 * k + c] - J.normal[c]));
+                EXPECT_LT(dn, 2e-3) << name << ": pole normal";
+                double scaleK = std::max(std::abs(J.gaussian), 1.0 / (size * size));
+                double scaleH = std::max(std::abs(J.mean), 1.0 / size);
+                worstN = std::max(worstN, dn);
+                worstK = std::max(worstK, std::abs(v.gaussian[k] - J.gaussian) / scaleK);
+                worstH = std::max(worstH, std::abs(v.mean[k] + J.mean) / scaleH);
+                EXPECT_LT(std::abs(v.gaussian[k] - J.gaussian), 0.05 * scaleK)
+                    << name << ": K " << v.gaussian[k] << " vs " << J.gaussian;
+                EXPECT_LT(std::abs(v.mean[k] + J.mean), 0.05 * scaleH)  // shown convex-positive
+                    << name << ": H " << v.mean[k] << " vs " << -J.mean;
+            }
+            EXPECT_GE(found, 2) << name << ": the pole is a corner of every fan triangle's grid";
+        }
+        std::printf("%s: pole samples against eq. (32): normal %.1e, K %.1e, H %.1e (relative)\n",
+                    name, worstN, worstK, worstH);
+    }
+}
+
+// Away from the poles the C2PS table is Far's patches of the same mesh, so
+// both schemes' samples agree there; near a pole they do not.
+TEST(LimitSurface, C2psEqualsCatmullClarkAwayFromThePolesOnly) {
+    ControlMesh mesh = ReadObj(kGlobe);
+    auto a = Surface::CreateLimit(mesh, PolarRefiner::Scheme::C2PS, 4);
+    auto b = Surface::CreateLimit(mesh, PolarRefiner::Scheme::Catmark, 4);
+    a->Evaluate(floats(mesh).data());
+    b->Evaluate(floats(mesh).data());
+    ASSERT_EQ(a->GetNumVertices(), b->GetNumVertices());
+    auto const &pa = a->GetValues().positions, &pb = b->GetValues().positions;
+    std::vector<PoleJet> jets = ComputePoleJets(a->GetRefiner(), mesh.positions);
+    ASSERT_EQ(jets.size(), 2u);
+    double const size = diagonal(mesh);
+    double farGap = 0, nearGap = 0;
+    for (int k = 0; k < a->GetNumVertices(); ++k) {
+        double toPole = 1e300, gap = 0;
+        for (PoleJet const& J : jets)
+            toPole = std::min(toPole, std::hypot(pa[3 * k] - J.limit[0], pa[3 * k + 1] - J.limit[1],
+                                                 pa[3 * k + 2] - J.limit[2]));
+        for (int c = 0; c < 3; ++c)
+            gap = std::max(gap, double(std::abs(pa[3 * k + c] - pb[3 * k + c])));
+        if (toPole > 0.35 * size)
+            farGap = std::max(farGap, gap);
+        if (toPole < 0.05 * size)
+            nearGap = std::max(nearGap, gap);
+    }
+    std::printf("globe: C2PS - Catmull-Clark limit samples: %.2e away from the poles, %.2e near\n",
+                farGap, nearGap);
+    EXPECT_LT(farGap, 1e-6 * size);
+    EXPECT_GT(nearGap, 1e-4 * size);
+}
