@@ -133,8 +133,8 @@ private:
         double s, t;
     };
     CoordBuffer _coords;                     // one per sample
-    std::vector<int> _nudged;                // samples at a pole: derivatives from _nudgedCoords
-    std::vector<NudgedCoord> _nudgedCoords;  // beside the pole, evaluated in double
+    std::vector<int> _nudged;                // polar samples: derivatives from _nudgedCoords
+    std::vector<NudgedCoord> _nudgedCoords;  // evaluated in double (beside the pole at a pole)
     std::vector<int> _gridStart;             // first sample of each tessellated ptex face
     std::vector<int> _gridRate;              // its rate
 };

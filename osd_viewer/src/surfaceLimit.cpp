@@ -76,13 +76,18 @@ void Surface::buildLimitSamples() {
                 double u = double(l) / R, v = double(i) / R;
                 map.FindPatch(face, u, v, &h, &s, &t);
                 _coords.coords.emplace_back(h, float(s), float(t));
-                // Where a tangent vanishes (the pole, in a pole corner's own
-                // (s, t)), the normal and curvature come from ptex (1e-4, 1e-4)
-                // of the corner, evaluated in double from double points
-                // (curvature is continuous there; in float the tiny angular
-                // tangent loses its digits).
-                if (_patches->GetPtexRegions()[face].kind == 2 && u == 0.0 && v == 0.0) {
-                    map.FindPatch(face, 1e-4, 1e-4, &h, &s, &t);
+                // The polar patches' derivatives are taken in double
+                // (PolarPatchTable::Evaluate on double points): the ring
+                // patches of level m span 2^-m of a control face, so in float
+                // their second derivatives drown in the rounding of the
+                // points (measured on the globe: K 3.6 and 8.7 instead of 1
+                // at r = 1/16). Where a tangent vanishes (the pole, in a pole
+                // corner's own (s, t)) normal and curvature come from ptex
+                // (1e-4, 1e-4) of the corner (curvature is continuous there).
+                int const kind = _patches->GetPtexRegions()[face].kind;
+                if (kind != 0) {
+                    if (kind == 2 && u == 0.0 && v == 0.0)
+                        map.FindPatch(face, 1e-4, 1e-4, &h, &s, &t);
                     _nudged.push_back(first + i * (R + 1) + l);
                     _nudgedCoords.push_back({h, s, t});
                 }
@@ -128,7 +133,7 @@ void Surface::evaluateLimit(float const* control) {
     float const* D[5];
     for (int k = 0; k < 5; ++k)
         D[k] = _limit[k + 1]->BindCpuBuffer();
-    // The nudged samples' derivatives, in double (PolarPatchTable::Evaluate).
+    // The polar samples' derivatives, in double (PolarPatchTable::Evaluate).
     std::vector<int> nudgedOf(n, -1);
     std::vector<std::array<double, 15>> nudgedD(_nudged.size());
     if (!_nudged.empty()) {

@@ -235,3 +235,30 @@ TEST(LimitSurface, C2psEqualsCatmullClarkAwayFromThePolesOnly) {
     EXPECT_LT(farGap, 1e-6 * size);
     EXPECT_GT(nearGap, 1e-4 * size);
 }
+// Float second derivatives of the deep ring patches are rounding noise (the
+// bug this catches showed K = 3.6 and 8.7 one sample from the globe's poles);
+// near each pole the C2PS curvature stays close to the pole's (eq. 32).
+TEST(LimitSurface, CurvatureNearThePolesIsCloseToThePoleJet) {
+    ControlMesh mesh = ReadObj(kGlobe);
+    auto a = Surface::CreateLimit(mesh, PolarRefiner::Scheme::C2PS, 16);
+    a->Evaluate(floats(mesh).data());
+    std::vector<PoleJet> jets = ComputePoleJets(a->GetRefiner(), mesh.positions);
+    ASSERT_EQ(jets.size(), 2u);
+    auto const& v = a->GetValues();
+    double worst = 0;
+    int count = 0;
+    for (PoleJet const& J : jets)
+        for (int k = 0; k < a->GetNumVertices(); ++k) {
+            double d =
+                std::hypot(v.positions[3 * k] - J.limit[0], v.positions[3 * k + 1] - J.limit[1],
+                           v.positions[3 * k + 2] - J.limit[2]);
+            if (d > 0.1)  // within 0.1 of a pole of the (nearly unit) globe
+                continue;
+            ++count;
+            worst = std::max(worst, std::abs(v.gaussian[k] - J.gaussian) / J.gaussian);
+        }
+    std::printf("globe: %d samples within 0.1 of a pole, K within %.2e (relative) of eq. (32)\n",
+                count, worst);
+    EXPECT_GT(count, 100);
+    EXPECT_LT(worst, 0.05);
+}
