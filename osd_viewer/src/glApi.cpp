@@ -18,6 +18,8 @@ void LoadGl(GlGetProc getProc) {
         throw std::runtime_error("OpenGL entry point gl" #name " is missing");
     FAR_POLAR_VIEWER_GL_FUNCTIONS(FAR_POLAR_VIEWER_GL_LOAD)
 #undef FAR_POLAR_VIEWER_GL_LOAD
+    api.PatchParameteri = reinterpret_cast<PFNGLPATCHPARAMETERIPROC>(getProc("glPatchParameteri"));
+    api.TexBuffer = reinterpret_cast<PFNGLTEXBUFFERPROC>(getProc("glTexBuffer"));
     api.GetIntegerv(GL_MAJOR_VERSION, &api.majorVersion);
     api.GetIntegerv(GL_MINOR_VERSION, &api.minorVersion);
     if (!api.HasVersion(3, 3))

@@ -80,8 +80,15 @@ struct GlApi {
 #define FAR_POLAR_VIEWER_GL_MEMBER(name, type) PFNGL##type##PROC name = nullptr;
     FAR_POLAR_VIEWER_GL_FUNCTIONS(FAR_POLAR_VIEWER_GL_MEMBER)
 #undef FAR_POLAR_VIEWER_GL_MEMBER
+    // Optional (GL 4.0 tessellation / 3.1 texture buffers): null where missing.
+    PFNGLPATCHPARAMETERIPROC PatchParameteri = nullptr;
+    PFNGLTEXBUFFERPROC TexBuffer = nullptr;
     int majorVersion = 0;
     int minorVersion = 0;
+    /// Whether tessellation shaders can be used (GL >= 4.0 and the entry points).
+    bool HasTessellation() const {
+        return HasVersion(4, 0) && PatchParameteri && TexBuffer;
+    }
     bool HasVersion(int major, int minor) const {
         return majorVersion > major || (majorVersion == major && minorVersion >= minor);
     }

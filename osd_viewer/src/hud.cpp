@@ -4,6 +4,7 @@
 #include "hud.h"
 #include "colormap.h"
 #include "fontData.h"
+#include "glApi.h"
 #include "scene.h"
 #include "state.h"
 
@@ -94,8 +95,9 @@ std::vector<std::string> const& KeyHelp() {
         "0 .. 6       refinement level; + / - one up / down",
         "d / D        display: cage, wire, shaded, gauss, mean, lines, limit (next / previous)",
         "F1 .. F7     display cage / wire / shaded / gauss / mean / lines / limit",
-        "l            limit display: the patch table's surface (CPU tessellation)",
+        "l            limit display: the patch table's limit surface",
         "k            limit display colouring: gauss -> mean -> shaded",
+        "g            limit display drawing: CPU tessellation <-> GLSL tessellation shaders",
         "c            control cage over any display",
         "a            animate the control points (re-evaluated through Osd every frame)",
         "e            evaluator: Osd::CpuEvaluator <-> Osd::GLComputeEvaluator (GL 4.3)",
@@ -147,12 +149,22 @@ void BuildHud(Overlay* o, ViewerState const& state, Scene const& scene, HudTimin
                             std::to_string(s.GetNumFaces()) + " faces, " +
                             std::to_string(countPoles(s)) + " polar configs");
         }
-        if (limit && scene.GetNumSurfaces() > 0)
-            lines.push_back(
-                format("CPU tessellation %.0fx%.0f per ptex face (Osd::CpuEvaluator::"
-                       "EvalPatches; no GLSL patch shaders)",
-                       scene.GetSurface(0).GetTessellationRate(),
-                       scene.GetSurface(0).GetTessellationRate()));
+        if (limit && scene.GetNumSurfaces() > 0) {
+            double N = scene.GetSurface(0).GetTessellationRate();
+            if (state.limitDraw == LimitDraw::Glsl && gl.HasTessellation())
+                lines.push_back(
+                    format("GLSL tessellation shaders (Osd patch basis, float), "
+                           "%.0fx%.0f per ptex face",
+                           N, N));
+            else
+                lines.push_back(
+                    format(state.limitDraw == LimitDraw::Glsl
+                               ? "CPU tessellation %.0fx%.0f per ptex face (no tessellation "
+                                 "shaders in this context)"
+                               : "CPU tessellation %.0fx%.0f per ptex face (Osd::CpuEvaluator::"
+                                 "EvalPatches; polar patches' derivatives in double)",
+                           N, N));
+        }
         lines.push_back(format(limit ? "Osd::CpuEvaluator %.2f ms (points + patches)"
                                      : "Osd::CpuEvaluator %.2f ms (refine + limit)",
                                t.cpuEvalMs));

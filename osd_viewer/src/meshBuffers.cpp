@@ -8,11 +8,14 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <exception>
 
 namespace far_polar {
 namespace viewer {
+
+namespace Osd = OpenSubdiv::Osd;
 
 namespace {
 
@@ -49,8 +52,15 @@ MeshBuffers::~MeshBuffers() {
 void MeshBuffers::release() {
     for (auto& s : _surfaces) {
         s->gpu.reset();
-        for (unsigned* b : {&s->positions, &s->normals, &s->curvature, &s->triangles, &s->edges})
+        for (unsigned* b : {&s->positions, &s->normals, &s->curvature, &s->triangles, &s->edges,
+                            &s->limitPoints, &s->limitIndices, &s->limitParams, &s->limitLevels})
             deleteBuffer(b);
+        for (unsigned* t :
+             {&s->limitPointsTex, &s->limitIndicesTex, &s->limitParamsTex, &s->limitLevelsTex})
+            if (*t) {
+                gl.DeleteTextures(1, t);
+                *t = 0;
+            }
         gl.DeleteVertexArrays(1, &s->vao);
         gl.DeleteVertexArrays(1, &s->lineVao);
     }
@@ -85,6 +95,50 @@ void MeshBuffers::uploadTopology(Scene const& scene) {
         gl.BindVertexArray(b->lineVao);
         b->edges = makeBuffer(GL_ELEMENT_ARRAY_BUFFER, edges.size() * 4, edges.data());
         attrib(0, b->positions, 3);
+        if (surf.IsLimit() && gl.HasTessellation()) {
+            // The patch table as Osd::GLPatchTable holds it: the index and
+            // patch-param arrays as texture buffers (bytes unchanged), and
+            // the point space, re-uploaded with the values.
+            PolarPatchTable const& T = *surf.GetPatchTable();
+            auto texture = [](unsigned buffer, GLenum format) {
+                unsigned t = 0;
+                gl.GenTextures(1, &t);
+                gl.BindTexture(GL_TEXTURE_BUFFER, t);
+                gl.TexBuffer(GL_TEXTURE_BUFFER, format, buffer);
+                return t;
+            };
+            b->limitIndices = makeBuffer(GL_TEXTURE_BUFFER, T.GetPatchIndices().size() * 4,
+                                         T.GetPatchIndices().data());
+            b->limitParams =
+                makeBuffer(GL_TEXTURE_BUFFER, T.GetPatchParams().size() * sizeof(Osd::PatchParam),
+                           T.GetPatchParams().data());
+            b->limitPoints = makeBuffer(GL_TEXTURE_BUFFER, size_t(T.GetNumPoints()) * 12, nullptr);
+            // Tessellation level per patch: the rate of its ptex face (N on a
+            // quad's, N/2 on a sub-face of a non-quad) over the patch's
+            // extent in it: 2^depth (Far's depth counts the sub-face as one
+            // level); a pole-corner patch of level m (depth 0, its own (s, t))
+            // spans 2^(1-m) of its corner's ptex square.
+            std::vector<float> levels(T.GetNumPatches());
+            int const N = surf.GetTessellationRate();
+            for (int k = 0; k < T.GetNumPatches(); ++k) {
+                Osd::PatchParam const& pp = T.GetPatchParams()[k];
+                int depth = pp.GetDepth();
+                float level = 0;
+                if (T.GetPatchKind(k) != PolarPatchKind::Far && depth == 0)
+                    level = std::ldexp(float(N), -T.GetPatchLevel(k));  // a pole corner's
+                else if (pp.NonQuadRoot())
+                    level = std::ldexp(float(N) / 2.0f, 1 - depth);  // a sub-face's N/2
+                else
+                    level = std::ldexp(float(N), -depth);
+                levels[k] = std::max(1.0f, level);
+            }
+            b->limitLevels = makeBuffer(GL_TEXTURE_BUFFER, levels.size() * 4, levels.data());
+            b->limitLevelsTex = texture(b->limitLevels, GL_R32F);
+            b->limitIndicesTex = texture(b->limitIndices, GL_R32I);
+            b->limitParamsTex = texture(b->limitParams, GL_RGB32I);
+            b->limitPointsTex = texture(b->limitPoints, GL_RGB32F);
+            gl.BindTexture(GL_TEXTURE_BUFFER, 0);
+        }
         _surfaces.push_back(std::move(b));
     }
     auto const& cage = scene.GetCageEdges();
@@ -121,6 +175,13 @@ void MeshBuffers::uploadValues(Scene const& scene, ViewerState& state) {
             curv[3 * k] = v.gaussian[k];
             curv[3 * k + 1] = v.mean[k];
             curv[3 * k + 2] = v.hasCurvature[k] ? 1.0f : 0.0f;
+        }
+        if (b.limitPoints) {
+            gl.BindBuffer(GL_TEXTURE_BUFFER, b.limitPoints);
+            gl.BufferSubData(GL_TEXTURE_BUFFER, 0,
+                             GLsizeiptr(size_t(surf.GetPatchTable()->GetNumPoints()) * 12),
+                             surf.GetLimitPoints());
+            gl.BindBuffer(GL_TEXTURE_BUFFER, 0);
         }
         gl.BindBuffer(GL_ARRAY_BUFFER, b.normals);
         gl.BufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(n * 12), v.normals.data());

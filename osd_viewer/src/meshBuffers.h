@@ -28,6 +28,10 @@ struct SurfaceBuffers {
     unsigned positions = 0, normals = 0, curvature = 0, triangles = 0, edges = 0;
     int numTriangleIndices = 0, numEdgeIndices = 0;
     std::unique_ptr<OsdGlCompute> gpu;  ///< set while the GL compute evaluator is in use
+    // Limit surfaces, GLSL patch drawing: the patch table as texture buffers.
+    unsigned limitPoints = 0, limitIndices = 0, limitParams = 0, limitLevels = 0;  ///< buffers
+    unsigned limitPointsTex = 0, limitIndicesTex = 0, limitParamsTex = 0,
+             limitLevelsTex = 0;  ///< their textures
     SurfaceBuffers();
     ~SurfaceBuffers();
 };

@@ -48,6 +48,8 @@ std::string HelpText() {
         "  --display cage|wire|shaded|gauss|mean|lines|limit  (default shaded; limit: the\n"
         "                             patch table's limit surface, CPU tessellation)\n"
         "  --limit-color gauss|mean|shaded  colouring of --display limit (default gauss)\n"
+        "  --limit-draw cpu|glsl      --display limit drawn from the CPU tessellation (default)\n"
+        "                             or by GLSL tessellation shaders (Osd's patch basis)\n"
         "  --frames N                 stop after N frames (offscreen: the last one is written)\n"
         "  --animate                  animate the control points (re-evaluated every frame)\n"
         "  --yaw DEG --pitch DEG      camera angles about the mesh centre (default 30, 40)\n"
@@ -108,6 +110,10 @@ AppOptions ParseOptions(int argc, char** argv, std::string const& dataDir) {
             std::string v = value();
             if (!ParseLimitColor(v, &s.limitColor))
                 throw UsageError("--limit-color expects gauss, mean or shaded, got '" + v + "'");
+        } else if (a == "--limit-draw") {
+            std::string v = value();
+            if (!ParseLimitDraw(v, &s.limitDraw))
+                throw UsageError("--limit-draw expects cpu or glsl, got '" + v + "'");
         } else if (a == "--frames") {
             o.frames = parseInt(a, value(), 1, 1000000);
         } else if (a == "--animate") {

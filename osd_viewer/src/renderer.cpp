@@ -9,6 +9,11 @@
 #include "scene.h"
 #include "shaderSources.h"  // generated from osd_viewer/shaders/ by CMake
 
+#include <opensubdiv/far/patchDescriptor.h>
+#include <opensubdiv/osd/glslPatchShaderSource.h>
+
+#include <algorithm>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -53,6 +58,34 @@ unsigned link(std::string const& vs, std::string const& fs, char const* name) {
     return p;
 }
 
+// The limit display's GLSL program: vertex, tessellation control and
+// evaluation shaders (Osd's patch basis, OSD_PATCH_BASIS_GLSL), surface.frag.
+unsigned linkLimit() {
+    std::string const header = "#version 400 core\n";
+    std::string const basis = "#define OSD_PATCH_BASIS_GLSL\n" +
+                              OpenSubdiv::Osd::GLSLPatchShaderSource::GetPatchBasisShaderSource();
+    unsigned v = compile(GL_VERTEX_SHADER, header + kShaderLimitVert, "limit.vert");
+    unsigned c = compile(GL_TESS_CONTROL_SHADER, header + kShaderLimitTesc, "limit.tesc");
+    unsigned e =
+        compile(GL_TESS_EVALUATION_SHADER, header + basis + kShaderLimitTese, "limit.tese");
+    unsigned f = compile(GL_FRAGMENT_SHADER, header + kShaderColormapGlsl + kShaderSurfaceFrag,
+                         "surface.frag");
+    unsigned p = gl.CreateProgram();
+    for (unsigned s : {v, c, e, f})
+        gl.AttachShader(p, s);
+    gl.LinkProgram(p);
+    for (unsigned s : {v, c, e, f})
+        gl.DeleteShader(s);
+    int ok = 0;
+    gl.GetProgramiv(p, GL_LINK_STATUS, &ok);
+    if (!ok) {
+        char log[4096];
+        gl.GetProgramInfoLog(p, sizeof log, nullptr, log);
+        throw std::runtime_error(std::string("program limit: ") + log);
+    }
+    return p;
+}
+
 int loc(unsigned program, char const* name) {
     return gl.GetUniformLocation(program, name);
 }
@@ -66,6 +99,9 @@ Renderer::Renderer() {
     _surfaceProgram = link(kShaderSurfaceVert, kShaderSurfaceFrag, "surface");
     _lineProgram = link(kShaderLineVert, kShaderLineFrag, "line");
     _overlayProgram = link(kShaderOverlayVert, kShaderOverlayFrag, "overlay");
+    if (gl.HasTessellation()) {
+        _limitProgram = linkLimit();
+    }
     // Font atlas: the 95 glyphs side by side, one byte per texel.
     int const w = 95 * kFontWidth, h = kFontHeight;
     std::vector<unsigned char> texels(size_t(w) * h);
@@ -82,6 +118,7 @@ Renderer::Renderer() {
     gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
     gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
     gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    gl.GenVertexArrays(1, &_patchVao);
     gl.GenVertexArrays(1, &_overlayVao);
     gl.GenBuffers(1, &_overlayVbo);
     gl.BindVertexArray(_overlayVao);
@@ -101,9 +138,12 @@ Renderer::~Renderer() {
     gl.DeleteProgram(_surfaceProgram);
     gl.DeleteProgram(_lineProgram);
     gl.DeleteProgram(_overlayProgram);
+    if (_limitProgram)
+        gl.DeleteProgram(_limitProgram);
     gl.DeleteTextures(1, &_fontTexture);
     gl.DeleteBuffers(1, &_overlayVbo);
     gl.DeleteVertexArrays(1, &_overlayVao);
+    gl.DeleteVertexArrays(1, &_patchVao);
 }
 
 void Renderer::Draw(ViewerState const& state, Scene const& scene, MeshBuffers const& buffers,
@@ -118,6 +158,14 @@ void Renderer::Draw(ViewerState const& state, Scene const& scene, MeshBuffers co
     Mat4 const view = ViewMatrix(state.camera);
     float const radius = scene.GetBounds().Radius();
     DisplayMode const d = state.display;
+    if (d == DisplayMode::Limit && state.limitDraw == LimitDraw::Glsl && !_limitProgram &&
+        !_warnedNoTessellation) {
+        std::fprintf(stderr,
+                     "osd_viewer: no tessellation shaders in this GL %d.%d context: the limit "
+                     "display uses the CPU tessellation\n",
+                     gl.majorVersion, gl.minorVersion);
+        _warnedNoTessellation = true;
+    }
     auto views = LayoutViewports(buffers.GetNumSurfaces(), width, height);
     for (int i = 0; i < buffers.GetNumSurfaces(); ++i) {
         ViewportRect const& vp = views[i];
@@ -156,8 +204,12 @@ void Renderer::Draw(ViewerState const& state, Scene const& scene, MeshBuffers co
             gl.Uniform3f(loc(_surfaceProgram, "baseColor"), 0.78f, 0.74f, 0.66f);
         gl.Enable(GL_POLYGON_OFFSET_FILL);
         gl.PolygonOffset(1.0f, 1.0f);
-        gl.BindVertexArray(b.vao);
-        gl.DrawElements(GL_TRIANGLES, b.numTriangleIndices, GL_UNSIGNED_INT, nullptr);
+        if (UsesGlslPatches(state, scene, buffers, i)) {
+            drawPatches(state, scene.GetSurface(i), b, view, proj, mode, scale);
+        } else {
+            gl.BindVertexArray(b.vao);
+            gl.DrawElements(GL_TRIANGLES, b.numTriangleIndices, GL_UNSIGNED_INT, nullptr);
+        }
         gl.Disable(GL_POLYGON_OFFSET_FILL);
 
         gl.UseProgram(_lineProgram);
@@ -188,6 +240,58 @@ void Renderer::Draw(ViewerState const& state, Scene const& scene, MeshBuffers co
     BuildHud(&overlay, state, scene, timings, width, height, buffers.GetGpuNote());
     drawOverlay(overlay, width, height);
     CheckGl("Renderer::Draw");
+}
+
+bool Renderer::UsesGlslPatches(ViewerState const& state, Scene const& scene,
+                               MeshBuffers const& buffers, int i) const {
+    return state.display == DisplayMode::Limit && state.limitDraw == LimitDraw::Glsl &&
+           _limitProgram && i < scene.GetNumSurfaces() && scene.GetSurface(i).IsLimit() &&
+           buffers.GetSurface(i).limitPointsTex;
+}
+
+void Renderer::drawPatches(ViewerState const& state, Surface const& surface,
+                           SurfaceBuffers const& b, Mat4 const& view, Mat4 const& proj, int mode,
+                           float scale) {
+    using Descriptor = OpenSubdiv::Far::PatchDescriptor;
+    unsigned const p = _limitProgram;
+    gl.UseProgram(p);
+    gl.UniformMatrix4fv(loc(p, "modelView"), 1, GL_FALSE, view.data());
+    gl.UniformMatrix4fv(loc(p, "projection"), 1, GL_FALSE, proj.data());
+    gl.Uniform1i(loc(p, "mode"), mode);
+    gl.Uniform1f(loc(p, "scale"), scale);
+    gl.Uniform1f(loc(p, "stripes"), 18.0f);
+    gl.Uniform3f(loc(p, "baseColor"), 0.78f, 0.74f, 0.66f);
+    unsigned const textures[4] = {b.limitPointsTex, b.limitIndicesTex, b.limitParamsTex,
+                                  b.limitLevelsTex};
+    char const* const names[4] = {"points", "patchIndices", "patchParams", "tessLevels"};
+    for (int k = 0; k < 4; ++k) {
+        gl.ActiveTexture(GL_TEXTURE1 + k);
+        gl.BindTexture(GL_TEXTURE_BUFFER, textures[k]);
+        gl.Uniform1i(loc(p, names[k]), 1 + k);
+    }
+    gl.BindVertexArray(_patchVao);
+    gl.PatchParameteri(GL_PATCH_VERTICES, 1);
+    for (OpenSubdiv::Osd::PatchArray const& a : surface.GetPatchTable()->GetPatchArrays()) {
+        Descriptor::Type type = a.GetDescriptor().GetType();
+        if (type != Descriptor::REGULAR && type != Descriptor::GREGORY_BASIS)
+            continue;  // (the factory makes no other kinds)
+        gl.Uniform1i(loc(p, "patchType"), int(type));
+        gl.Uniform1i(loc(p, "stride"), a.GetStride());
+        // In chunks: llvmpipe drops the patches past some count in one draw
+        // (the last pole of finger_tips.obj went missing in one 9120-patch draw).
+        int const chunk = 1024;
+        for (int first = 0; first < a.GetNumPatches(); first += chunk) {
+            gl.Uniform1i(loc(p, "indexBase"), a.GetIndexBase() + first * a.GetStride());
+            gl.Uniform1i(loc(p, "primitiveIdBase"), a.GetPrimitiveIdBase() + first);
+            gl.DrawArrays(GL_PATCHES, 0, std::min(chunk, a.GetNumPatches() - first));
+        }
+    }
+    for (int k = 0; k < 4; ++k) {
+        gl.ActiveTexture(GL_TEXTURE1 + k);
+        gl.BindTexture(GL_TEXTURE_BUFFER, 0);
+    }
+    gl.ActiveTexture(GL_TEXTURE0);
+    (void)state;
 }
 
 void Renderer::drawOverlay(Overlay const& overlay, int width, int height) {

@@ -6,6 +6,7 @@
 #ifndef FAR_POLAR_VIEWER_RENDERER_H
 #define FAR_POLAR_VIEWER_RENDERER_H
 
+#include "camera.h"
 #include "hud.h"
 #include "state.h"
 
@@ -14,6 +15,8 @@ namespace viewer {
 
 class Scene;
 class MeshBuffers;
+class Surface;
+struct SurfaceBuffers;
 
 class Renderer {
 public:
@@ -28,10 +31,21 @@ public:
     void Draw(ViewerState const& state, Scene const& scene, MeshBuffers const& buffers,
               HudTimings const& timings, int width, int height, float uiScale);
 
+    /// \brief Whether surface \p i is drawn by the GLSL patch shaders (limit
+    /// display, --limit-draw glsl, a context with tessellation shaders).
+    bool UsesGlslPatches(ViewerState const& state, Scene const& scene, MeshBuffers const& buffers,
+                         int i) const;
+    /// \brief Whether this context can draw the limit display with GLSL patch shaders.
+    bool HasGlslPatches() const { return _limitProgram != 0; }
+
 private:
+    void drawPatches(ViewerState const& state, Surface const& surface, SurfaceBuffers const& b,
+                     Mat4 const& view, Mat4 const& proj, int mode, float scale);
     void drawOverlay(Overlay const& overlay, int width, int height);
 
-    unsigned _surfaceProgram = 0, _lineProgram = 0, _overlayProgram = 0;
+    unsigned _surfaceProgram = 0, _lineProgram = 0, _overlayProgram = 0, _limitProgram = 0;
+    unsigned _patchVao = 0;
+    bool _warnedNoTessellation = false;
     unsigned _fontTexture = 0, _overlayVao = 0, _overlayVbo = 0;
 };
 

@@ -56,6 +56,14 @@ bool ParseLimitColor(std::string const& s, LimitColor* out) {
     return false;
 }
 
+bool ParseLimitDraw(std::string const& s, LimitDraw* out) {
+    if (s == "glsl" || s == "cpu") {
+        *out = s == "glsl" ? LimitDraw::Glsl : LimitDraw::Cpu;
+        return true;
+    }
+    return false;
+}
+
 int LimitTessellationRate(int level) {
     // 2^level segments, as many as uniform refinement to that level has edges
     // along a control face's side, but at least 4 (level 0..2 would be too coarse).

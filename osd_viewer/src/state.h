@@ -21,6 +21,10 @@ enum class SchemeMode { C2PS, Catmark, Split };
 enum class DisplayMode { Cage, Wire, Shaded, Gauss, Mean, Lines, Limit };
 constexpr int kNumDisplayModes = 7;
 
+/// How the limit display draws the patches: GLSL tessellation shaders (where
+/// the context has them) or the CPU tessellation.
+enum class LimitDraw { Glsl, Cpu };
+
 /// How the limit display (the patch table's surface) is coloured.
 enum class LimitColor { Gauss, Mean, Shaded };
 
@@ -49,6 +53,7 @@ struct ViewerState {
     DisplayMode display = DisplayMode::Shaded;
     EvaluatorKind evaluator = EvaluatorKind::Cpu;
     LimitColor limitColor = LimitColor::Gauss;  ///< colouring of DisplayMode::Limit
+    LimitDraw limitDraw = LimitDraw::Cpu;       ///< how DisplayMode::Limit is drawn
     Camera camera;
     int focusPole = -1;    ///< frame this polar configuration (-1: the whole mesh)
     bool animate = false;  ///< move the control points every frame (glViewer's "animate vertices")
@@ -79,6 +84,8 @@ bool ParseScheme(std::string const& s, SchemeMode* out);
 bool ParseDisplay(std::string const& s, DisplayMode* out);
 /// \brief Parses "gauss", "mean", "shaded" (false when unknown).
 bool ParseLimitColor(std::string const& s, LimitColor* out);
+/// \brief Parses "glsl", "cpu" (false when unknown).
+bool ParseLimitDraw(std::string const& s, LimitDraw* out);
 
 }  // namespace viewer
 }  // namespace far_polar

@@ -84,6 +84,9 @@ public:
     PolarPatchTable const* GetPatchTable() const { return _patches.get(); }
     /// The tessellation rate of a limit surface (segments per ptex face edge).
     int GetTessellationRate() const { return _rate; }
+    /// A limit surface's point space as last evaluated (3 floats per point,
+    /// PolarPatchTable::GetNumPoints()): what the GLSL patch drawing reads.
+    float const* GetLimitPoints() const { return _points->BindCpuBuffer(); }
 
     /// Triangles of the level-L faces (quads split in two, pole triangles as they are).
     std::vector<uint32_t> const& GetTriangles() const { return _triangles; }

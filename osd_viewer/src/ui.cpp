@@ -75,6 +75,9 @@ void Ui::OnChar(unsigned c) {
         case 'l':
             s.display = DisplayMode::Limit;
             break;
+        case 'g':
+            s.limitDraw = s.limitDraw == LimitDraw::Cpu ? LimitDraw::Glsl : LimitDraw::Cpu;
+            break;
         case 'k':
             s.limitColor = LimitColor((int(s.limitColor) + 1) % 3);  // gauss -> mean -> shaded
             break;

@@ -262,3 +262,39 @@ TEST(LimitSurface, CurvatureNearThePolesIsCloseToThePoleJet) {
     EXPECT_GT(count, 100);
     EXPECT_LT(worst, 0.05);
 }
+// The GLSL path (tessellation shaders with Osd's patch basis, OSMesa's 4.5
+// core context) draws what the CPU tessellation draws: the same patches at
+// the same rates, so the shaded pictures agree but for rasterization.
+TEST(LimitDisplay, GlslPatchShadersDrawWhatTheCpuTessellationDraws) {
+    std::string dir = TempDir("limit_glsl");
+    for (char const* name : {"globe.obj", "finger_tips.obj"}) {
+        std::string const common = std::string(" --width 320 --height 240 --level 3 --no-hud ") +
+                                   "--scheme split --display limit --limit-color shaded '" +
+                                   DataMesh(name) + "'";
+        ASSERT_EQ(RunViewer("--offscreen " + dir + "/cpu.png --limit-draw cpu" + common), 0);
+        ASSERT_EQ(RunViewer("--offscreen " + dir + "/glsl.png --limit-draw glsl" + common,
+                            dir + "/err.txt"),
+                  0);
+        std::ifstream err(dir + "/err.txt");
+        std::string line;
+        EXPECT_FALSE(std::getline(err, line)) << "the GLSL path should run here: " << line;
+        Image a = ReadPng(dir + "/cpu.png"), b = ReadPng(dir + "/glsl.png");
+        ASSERT_EQ(a.rgba.size(), b.rgba.size());
+        size_t differ = 0, lit = 0, n = a.rgba.size() / 4;
+        for (size_t i = 0; i < a.rgba.size(); i += 4) {
+            int d = 0;
+            for (int c = 0; c < 3; ++c)
+                d = std::max(d, std::abs(int(a.rgba[i + c]) - b.rgba[i + c]));
+            differ += d > 24;
+            lit += a.rgba[i] > 100;  // the surface (the background is dark)
+        }
+        std::printf("%s: %zu of %zu pixels differ by more than 24 (%zu lit)\n", name, differ, n,
+                    lit);
+        EXPECT_GT(lit, n / 20) << name;
+        EXPECT_LT(differ, n / 200) << name << ": GLSL and CPU tessellation should agree";
+    }
+    // The curvature colouring runs on the GLSL path too.
+    EXPECT_EQ(RunViewer("--offscreen " + dir + "/g.png --limit-draw glsl --display limit" + kArgs +
+                        kGlobe),
+              0);
+}
