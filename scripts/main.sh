@@ -65,13 +65,14 @@ if [ $# -eq 0 ]; then
             --display lines --level "$LEVEL" --width "${SIZE%x*}" --height "${SIZE#*x}" \
             --pole "$pole" $flags "data/$name.obj" || failed+=("${name}_pole${pole}_lines")
     done
-    # The limit surface from the patch tables (--display limit; the bishop's and
+    # The limit surface from the patch tables (--display limit, CPU tessellation:
+    # exact curvature next to the poles, see NOTES-viewer.md; the bishop's and
     # pole64's patch tables are refused: irregular / boundary 2-links).
     for spec in "globe:--pole 0" "finger_tips:"; do
         IFS=: read -r name flags <<<"$spec"
         # shellcheck disable=SC2086
         build/bin/osd_viewer --offscreen "out/${name}_limit.png" --scheme split \
-            --display limit --level "$LEVEL" --width "${SIZE%x*}" --height "${SIZE#*x}" \
+            --display limit --limit-draw cpu --level "$LEVEL" --width "${SIZE%x*}" --height "${SIZE#*x}" \
             $flags "data/$name.obj" || failed+=("${name}_limit")
     done
 fi

@@ -53,7 +53,7 @@ struct ViewerState {
     DisplayMode display = DisplayMode::Shaded;
     EvaluatorKind evaluator = EvaluatorKind::Cpu;
     LimitColor limitColor = LimitColor::Gauss;  ///< colouring of DisplayMode::Limit
-    LimitDraw limitDraw = LimitDraw::Cpu;       ///< how DisplayMode::Limit is drawn
+    LimitDraw limitDraw = LimitDraw::Glsl;      ///< how DisplayMode::Limit is drawn
     Camera camera;
     int focusPole = -1;    ///< frame this polar configuration (-1: the whole mesh)
     bool animate = false;  ///< move the control points every frame (glViewer's "animate vertices")

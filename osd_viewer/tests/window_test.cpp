@@ -73,3 +73,23 @@ TEST(WindowedViewer, GLComputeEvaluatorDrawsWhatTheCpuEvaluatorDraws) {
     EXPECT_GT(lit, a.rgba.size() / 4 / 10);
     EXPECT_LT(differ, a.rgba.size() / 4 / 100) << "GPU positions should match the CPU ones";
 }
+
+TEST(WindowedViewer, LimitDisplayDrawsWithGlslPatchShaders) {
+    if (!haveXvfb())
+        GTEST_SKIP() << "xvfb-run is not installed";
+    std::string dir = TempDir("window_limit");
+    ASSERT_EQ(runUnderXvfb("--frames 3 --width 320 --height 240 --level 2 --pitch 60 --no-hud "
+                           "--display limit --limit-draw glsl --screenshot " +
+                               dir + "/limit.png '" + DataMesh("globe.obj") + "'",
+                           dir + "/err.txt"),
+              0)
+        << readAll(dir + "/err.txt");
+    // No fallback note: the window's context has tessellation shaders.
+    EXPECT_EQ(readAll(dir + "/err.txt").find("tessellation"), std::string::npos)
+        << readAll(dir + "/err.txt");
+    Image a = ReadPng(dir + "/limit.png");
+    size_t lit = 0;
+    for (size_t i = 0; i < a.rgba.size(); i += 4)
+        lit += a.rgba[i] > 100;  // the red sphere
+    EXPECT_GT(lit, a.rgba.size() / 4 / 10);
+}
