@@ -2,10 +2,15 @@
 // with Osd's patch basis (Osd::GLSLPatchShaderSource::GetPatchBasisShaderSource(),
 // prepended with OSD_PATCH_BASIS_GLSL defined). The table's buffers are
 // texture buffers in the layout Osd::GLPatchTable gives them: the point space
-// (one RGB32F texel per point), the patch index buffer, the patch params (3 ints).
+// (one RGB32F texel per point: numPoints high parts, then the low parts of
+// the double points), the patch index buffer, the patch params (3 ints).
+// The sums run over the points minus the patch's first point, differences
+// taken from the high and low parts: the derivatives of the small deep ring
+// patches keep their digits in float (their weights sum to 0).
 layout(quads, equal_spacing, ccw) in;
 
 uniform samplerBuffer points;
+uniform int numPoints;
 uniform isamplerBuffer patchIndices;
 uniform isamplerBuffer patchParams;
 uniform int patchType;        // OSD_PATCH_DESCRIPTOR_REGULAR or _GREGORY_BASIS
@@ -30,9 +35,11 @@ void main() {
     vec3 P = vec3(0.0), Ds = vec3(0.0), Dt = vec3(0.0);
     vec3 Dss = vec3(0.0), Dst = vec3(0.0), Dtt = vec3(0.0);
     int first = indexBase + (patchId - primitiveIdBase) * stride;
+    int i0 = texelFetch(patchIndices, first).x;
+    vec3 hi0 = texelFetch(points, i0).xyz, lo0 = texelFetch(points, numPoints + i0).xyz;
     for (int k = 0; k < n; ++k) {
         int i = texelFetch(patchIndices, first + k).x;
-        vec3 x = texelFetch(points, i).xyz;
+        vec3 x = (texelFetch(points, i).xyz - hi0) + (texelFetch(points, numPoints + i).xyz - lo0);
         P += wP[k] * x;
         Ds += wDs[k] * x;
         Dt += wDt[k] * x;
@@ -40,6 +47,7 @@ void main() {
         Dst += wDst[k] * x;
         Dtt += wDtt[k] * x;
     }
+    P += hi0 + lo0;  // the position weights sum to 1
     vec3 N = cross(Ds, Dt);
     float has = 1.0, K = 0.0, H = 0.0;
     if (dot(N, N) <= 1e-12 * dot(Ds, Ds) * dot(Ds, Ds)) {

@@ -112,7 +112,7 @@ void MeshBuffers::uploadTopology(Scene const& scene) {
             b->limitParams =
                 makeBuffer(GL_TEXTURE_BUFFER, T.GetPatchParams().size() * sizeof(Osd::PatchParam),
                            T.GetPatchParams().data());
-            b->limitPoints = makeBuffer(GL_TEXTURE_BUFFER, size_t(T.GetNumPoints()) * 12, nullptr);
+            b->limitPoints = makeBuffer(GL_TEXTURE_BUFFER, size_t(T.GetNumPoints()) * 24, nullptr);
             // Tessellation level per patch: the rate of its ptex face (N on a
             // quad's, N/2 on a sub-face of a non-quad) over the patch's
             // extent in it: 2^depth (Far's depth counts the sub-face as one
@@ -179,7 +179,7 @@ void MeshBuffers::uploadValues(Scene const& scene, ViewerState& state) {
         if (b.limitPoints) {
             gl.BindBuffer(GL_TEXTURE_BUFFER, b.limitPoints);
             gl.BufferSubData(GL_TEXTURE_BUFFER, 0,
-                             GLsizeiptr(size_t(surf.GetPatchTable()->GetNumPoints()) * 12),
+                             GLsizeiptr(size_t(surf.GetPatchTable()->GetNumPoints()) * 24),
                              surf.GetLimitPoints());
             gl.BindBuffer(GL_TEXTURE_BUFFER, 0);
         }

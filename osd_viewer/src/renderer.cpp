@@ -261,6 +261,7 @@ void Renderer::drawPatches(ViewerState const& state, Surface const& surface,
     gl.Uniform1f(loc(p, "scale"), scale);
     gl.Uniform1f(loc(p, "stripes"), 18.0f);
     gl.Uniform3f(loc(p, "baseColor"), 0.78f, 0.74f, 0.66f);
+    gl.Uniform1i(loc(p, "numPoints"), surface.GetPatchTable()->GetNumPoints());
     unsigned const textures[4] = {b.limitPointsTex, b.limitIndicesTex, b.limitParamsTex,
                                   b.limitLevelsTex};
     char const* const names[4] = {"points", "patchIndices", "patchParams", "tessLevels"};

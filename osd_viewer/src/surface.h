@@ -84,9 +84,10 @@ public:
     PolarPatchTable const* GetPatchTable() const { return _patches.get(); }
     /// The tessellation rate of a limit surface (segments per ptex face edge).
     int GetTessellationRate() const { return _rate; }
-    /// A limit surface's point space as last evaluated (3 floats per point,
-    /// PolarPatchTable::GetNumPoints()): what the GLSL patch drawing reads.
-    float const* GetLimitPoints() const { return _points->BindCpuBuffer(); }
+    /// A limit surface's point space as last evaluated, in double split into
+    /// two floats: GetNumPoints() high parts (3 floats each), then the low
+    /// parts (the double minus the high part): what the GLSL patch drawing reads.
+    float const* GetLimitPoints() const { return _pointsHiLo.data(); }
 
     /// Triangles of the level-L faces (quads split in two, pole triangles as they are).
     std::vector<uint32_t> const& GetTriangles() const { return _triangles; }
@@ -131,6 +132,7 @@ private:
     std::unique_ptr<PolarPatchTable const> _patches;
     std::unique_ptr<OpenSubdiv::Far::StencilTableReal<float> const> _momentTable, _localTable;
     std::unique_ptr<OpenSubdiv::Osd::CpuVertexBuffer> _points;
+    std::vector<float> _pointsHiLo;  // the double point space as high and low floats
     struct NudgedCoord {
         PolarPatchTable::PatchHandle handle;
         double s, t;

@@ -136,9 +136,17 @@ void Surface::evaluateLimit(float const* control) {
     // The polar samples' derivatives, in double (PolarPatchTable::Evaluate).
     std::vector<int> nudgedOf(n, -1);
     std::vector<std::array<double, 15>> nudgedD(_nudged.size());
+    // The point space in double: for these derivatives and, split into high
+    // and low floats, for the GLSL path.
+    std::vector<double> points =
+        _patches->ComputePoints(std::vector<double>(control, control + 3 * _numControl));
+    _pointsHiLo.resize(2 * points.size());
+    for (size_t k = 0; k < points.size(); ++k) {
+        float hi = float(points[k]);
+        _pointsHiLo[k] = hi;
+        _pointsHiLo[points.size() + k] = float(points[k] - double(hi));
+    }
     if (!_nudged.empty()) {
-        std::vector<double> points =
-            _patches->ComputePoints(std::vector<double>(control, control + 3 * _numControl));
         for (size_t k = 0; k < _nudged.size(); ++k) {
             NudgedCoord const& c = _nudgedCoords[k];
             double* o = nudgedD[k].data();

@@ -293,8 +293,35 @@ TEST(LimitDisplay, GlslPatchShadersDrawWhatTheCpuTessellationDraws) {
         EXPECT_GT(lit, n / 20) << name;
         EXPECT_LT(differ, n / 200) << name << ": GLSL and CPU tessellation should agree";
     }
-    // The curvature colouring runs on the GLSL path too.
-    EXPECT_EQ(RunViewer("--offscreen " + dir + "/g.png --limit-draw glsl --display limit" + kArgs +
+    // The C2PS Gaussian curvature maps (left half of the split) agree too,
+    // looking down at the globe's pole: the GLSL path sums the deep ring
+    // patches' points relative to their first point from double points (high
+    // + low floats); plain float sums gave a noisy spot at the pole. (The
+    // Catmull-Clark half differs in the curvature star: there the CPU path is
+    // Osd's float EvalPatches, less precise than those sums.)
+    ASSERT_EQ(RunViewer("--offscreen " + dir + "/gc.png --limit-draw cpu --display limit" + kArgs +
                         kGlobe),
               0);
+    ASSERT_EQ(RunViewer("--offscreen " + dir + "/gg.png --limit-draw glsl --display limit" + kArgs +
+                        kGlobe),
+              0);
+    Image a = ReadPng(dir + "/gc.png"), b = ReadPng(dir + "/gg.png");
+    ASSERT_EQ(a.rgba.size(), b.rgba.size());
+    size_t differ = 0, n = 0, other = 0;
+    for (int y = 0; y < a.height; ++y)
+        for (int x = 0; x < a.width; ++x) {
+            size_t i = (size_t(y) * a.width + x) * 4;
+            int d = 0;
+            for (int c = 0; c < 3; ++c)
+                d = std::max(d, std::abs(int(a.rgba[i + c]) - b.rgba[i + c]));
+            if (x < a.width / 2)
+                ++n, differ += d > 24;
+            else
+                other += d > 24;
+        }
+    std::printf(
+        "globe pole, Gaussian map: C2PS %zu of %zu pixels differ by more than 24 "
+        "(Catmull-Clark half: %zu)\n",
+        differ, n, other);
+    EXPECT_LT(differ, n / 1000);
 }
