@@ -81,7 +81,8 @@ void RunOffscreen(AppOptions o) {
 void RunWindow(AppOptions o) {
     ViewerState& s = o.state;
     Scene scene;
-    scene.Update(s);
+    scene.Update(s);  // a refused first mesh ends the viewer (exit 2), as offscreen
+    s.interactive = true;
     auto backend = CreateGlfwBackend(o.width, o.height, "osd_viewer - far_polar C2PS");
     Ui ui(&s);
     Renderer renderer;

@@ -4,10 +4,12 @@
 #include "scene.h"
 #include "colormap.h"
 
+#include <far_polar/error.h>
 #include <far_polar/objIO.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace far_polar {
 namespace viewer {
@@ -134,7 +136,17 @@ void Scene::Update(ViewerState& state) {
         state.levelDirty = true;  // into or out of the limit display: other surfaces
     if (state.levelDirty) {
         state.levelDirty = false;
-        rebuild(state);
+        if (state.interactive && state.display == DisplayMode::Limit) {
+            try {
+                rebuild(state);
+            } catch (Error const& e) {
+                std::fprintf(stderr, "osd_viewer: %s (limit display off)\n", e.what());
+                state.display = DisplayMode::Gauss;
+                rebuild(state);
+            }
+        } else {
+            rebuild(state);
+        }
         evaluate = true;
     }
     if (state.animate) {

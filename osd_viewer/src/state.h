@@ -61,6 +61,9 @@ struct ViewerState {
     bool showHelp = false;
     bool showCageOverlay = false;  ///< the control cage over any display mode
     int frame = 0;                 ///< frames drawn (animation time is frame / 60 s)
+    /// A window: a mesh whose patch table is refused switches the limit
+    /// display to gauss (with a note) instead of ending the viewer.
+    bool interactive = false;
 
     // Requests and dirty flags, consumed by Scene::Update() / the app loop.
     bool meshDirty = true;       ///< load meshPaths[meshIndex]

@@ -3,9 +3,11 @@
 // surface tessellated on the CPU through Osd::CpuEvaluator::EvalPatches.
 //
 #include "pngImage.h"
+#include "scene.h"
 #include "surface.h"
 #include "testUtil.h"
 
+#include <far_polar/error.h>
 #include <far_polar/objIO.h>
 #include <far_polar/polarLimit.h>
 #include <far_polar/polarPatchMap.h>
@@ -324,4 +326,26 @@ TEST(LimitDisplay, GlslPatchShadersDrawWhatTheCpuTessellationDraws) {
         "(Catmull-Clark half: %zu)\n",
         differ, n, other);
     EXPECT_LT(differ, n / 1000);
+}
+
+// In a window, a mesh whose patch table is refused (the bishop) turns the
+// limit display into the gauss display instead of ending the viewer.
+TEST(LimitDisplay, InAWindowARefusedMeshFallsBackToGauss) {
+    ViewerState state;
+    state.meshPaths = {kGlobe, DataMesh("catmark_bishop.obj")};
+    state.display = DisplayMode::Limit;
+    state.level = 1;
+    state.interactive = true;
+    Scene scene;
+    scene.Update(state);
+    ASSERT_EQ(scene.GetNumSurfaces(), 2);
+    EXPECT_TRUE(scene.GetSurface(0).IsLimit());
+    state.meshIndex = 1;
+    state.meshDirty = true;
+    EXPECT_NO_THROW(scene.Update(state));
+    EXPECT_EQ(state.display, DisplayMode::Gauss);
+    EXPECT_FALSE(scene.GetSurface(0).IsLimit());
+    state.interactive = false;  // offscreen: the error ends the run
+    state.display = DisplayMode::Limit;
+    EXPECT_THROW(scene.Update(state), far_polar::Error);
 }
