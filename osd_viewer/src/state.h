@@ -18,7 +18,15 @@ namespace viewer {
 enum class SchemeMode { C2PS, Catmark, Split };
 
 /// What is drawn on the surface.
-enum class DisplayMode { Cage, Wire, Shaded, Gauss, Mean, Lines };
+enum class DisplayMode { Cage, Wire, Shaded, Gauss, Mean, Lines, Limit };
+constexpr int kNumDisplayModes = 7;
+
+/// How the limit display draws the patches: GLSL tessellation shaders (where
+/// the context has them) or the CPU tessellation.
+enum class LimitDraw { Glsl, Cpu };
+
+/// How the limit display (the patch table's surface) is coloured.
+enum class LimitColor { Gauss, Mean, Shaded };
 
 /// Which Osd evaluator refines the positions that are drawn.
 enum class EvaluatorKind { Cpu, GLCompute };
@@ -44,6 +52,8 @@ struct ViewerState {
     SchemeMode scheme = SchemeMode::Split;
     DisplayMode display = DisplayMode::Shaded;
     EvaluatorKind evaluator = EvaluatorKind::Cpu;
+    LimitColor limitColor = LimitColor::Gauss;  ///< colouring of DisplayMode::Limit
+    LimitDraw limitDraw = LimitDraw::Glsl;      ///< how DisplayMode::Limit is drawn
     Camera camera;
     int focusPole = -1;    ///< frame this polar configuration (-1: the whole mesh)
     bool animate = false;  ///< move the control points every frame (glViewer's "animate vertices")
@@ -51,6 +61,9 @@ struct ViewerState {
     bool showHelp = false;
     bool showCageOverlay = false;  ///< the control cage over any display mode
     int frame = 0;                 ///< frames drawn (animation time is frame / 60 s)
+    /// A window: a mesh whose patch table is refused switches the limit
+    /// display to gauss (with a note) instead of ending the viewer.
+    bool interactive = false;
 
     // Requests and dirty flags, consumed by Scene::Update() / the app loop.
     bool meshDirty = true;       ///< load meshPaths[meshIndex]
@@ -63,11 +76,19 @@ struct ViewerState {
 char const* ToString(SchemeMode s);
 char const* ToString(DisplayMode d);
 char const* ToString(EvaluatorKind e);
+char const* ToString(LimitColor c);
+
+/// \brief The limit display's tessellation rate (segments per ptex face edge) at \p level.
+int LimitTessellationRate(int level);
 
 /// \brief Parses "c2ps", "catmark", "split" (false when unknown).
 bool ParseScheme(std::string const& s, SchemeMode* out);
-/// \brief Parses "cage", "wire", "shaded", "gauss", "mean", "lines" (false when unknown).
+/// \brief Parses "cage", "wire", "shaded", "gauss", "mean", "lines", "limit" (false when unknown).
 bool ParseDisplay(std::string const& s, DisplayMode* out);
+/// \brief Parses "gauss", "mean", "shaded" (false when unknown).
+bool ParseLimitColor(std::string const& s, LimitColor* out);
+/// \brief Parses "glsl", "cpu" (false when unknown).
+bool ParseLimitDraw(std::string const& s, LimitDraw* out);
 
 }  // namespace viewer
 }  // namespace far_polar
