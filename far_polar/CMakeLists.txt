@@ -13,17 +13,9 @@ target_include_directories(far_polar PUBLIC
     $<INSTALL_INTERFACE:include>)
 target_link_libraries(far_polar
     PUBLIC OpenSubdiv::osdCPU
-    PRIVATE OpenMeshCore $<BUILD_INTERFACE:far_polar_warnings>)
-# OpenMesh's headers are not ours: keep their warnings out of our build.
-get_target_property(_om_inc OpenMeshCore INTERFACE_INCLUDE_DIRECTORIES)
-if(_om_inc)
-    target_include_directories(far_polar SYSTEM PRIVATE ${_om_inc})
-endif()
-# GCC 12 reports a false -Wmaybe-uninitialized inside OpenMesh's property
-# containers (OpenMesh/Core/Utils/Property.hh) when inlined into objIO.cpp.
-if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-    set_source_files_properties(src/objIO.cpp PROPERTIES COMPILE_OPTIONS "-Wno-maybe-uninitialized")
-endif()
+    PRIVATE $<BUILD_INTERFACE:far_polar_warnings>)
+# The library needs OpenSubdiv only (the OBJ reader no longer assembles
+# through OpenMesh, which stays the benchmark's peer in bench/).
 set_target_properties(far_polar PROPERTIES
     VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
     PUBLIC_HEADER "${FAR_POLAR_PUBLIC_HEADERS}")
