@@ -10,6 +10,7 @@
 #include "far_polar/polarRefiner.h"
 
 #include "testUtils.h"
+#include "toolRun.h"
 
 #include <gtest/gtest.h>
 
@@ -25,36 +26,9 @@ using namespace far_polar;
 
 namespace {
 
-struct ToolRun {
-    int status;
-    std::string out, err;
-};
-
-ToolRun RunTool(std::string const& args) {
-    static int calls = 0;
-    std::string errPath = testing::TempDir() + "/polar_patch_tool." + std::to_string(getpid()) +
-                          "." + std::to_string(calls++) + ".err";
-    std::string cmd =
-        std::string(FAR_POLAR_BINARY_DIR) + "/bin/polar_refine " + args + " 2>" + errPath;
-    ToolRun r;
-    FILE* p = popen(cmd.c_str(), "r");
-    char buf[4096];
-    size_t n;
-    while ((n = fread(buf, 1, sizeof buf, p)) > 0)
-        r.out.append(buf, n);
-    int st = pclose(p);
-    r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-    std::ifstream e(errPath);
-    std::stringstream ss;
-    ss << e.rdbuf();
-    r.err = ss.str();
-    std::remove(errPath.c_str());
-    return r;
-}
-
-bool Exists(std::string const& path) {
-    return std::ifstream(path).good();
-}
+using test::Exists;
+using test::RunTool;
+using test::ToolRun;
 
 // The vn lines of an OBJ file, 3 doubles each.
 std::vector<double> ReadNormals(std::string const& path) {

@@ -7,6 +7,7 @@
 #include "far_polar/primvarRefiner.h"
 
 #include "testUtils.h"
+#include "toolRun.h"
 
 #include <gtest/gtest.h>
 
@@ -21,33 +22,9 @@ using namespace far_polar;
 
 namespace {
 
-struct ToolRun {
-    int status;
-    std::string out, err;
-};
-
-ToolRun RunTool(std::string const& args) {
-    // one file per process and call: ctest runs these tests in parallel
-    static int calls = 0;
-    std::string errPath = testing::TempDir() + "/polar_refine." + std::to_string(getpid()) + "." +
-                          std::to_string(calls++) + ".err";
-    std::string cmd =
-        std::string(FAR_POLAR_BINARY_DIR) + "/bin/polar_refine " + args + " 2>" + errPath;
-    ToolRun r;
-    FILE* p = popen(cmd.c_str(), "r");
-    char buf[4096];
-    size_t n;
-    while ((n = fread(buf, 1, sizeof buf, p)) > 0)
-        r.out.append(buf, n);
-    int st = pclose(p);
-    r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-    std::ifstream e(errPath);
-    std::stringstream ss;
-    ss << e.rdbuf();
-    r.err = ss.str();
-    std::remove(errPath.c_str());
-    return r;
-}
+using test::Exists;
+using test::RunTool;
+using test::ToolRun;
 
 std::vector<double> Numbers(std::string const& s) {
     std::vector<double> v;
@@ -56,10 +33,6 @@ std::vector<double> Numbers(std::string const& s) {
          ++it)
         v.push_back(std::stod(it->str()));
     return v;
-}
-
-bool Exists(std::string const& path) {
-    return std::ifstream(path).good();
 }
 
 }  // namespace

@@ -20,12 +20,6 @@ namespace viewer {
 
 namespace Osd = OpenSubdiv::Osd;
 
-namespace {
-double msSince(std::chrono::steady_clock::time_point t0) {
-    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
-}  // namespace
-
 Surface::Surface(ControlMesh const& mesh, PolarRefiner::Scheme scheme, int level) : _level(level) {
     auto t0 = std::chrono::steady_clock::now();
     PolarRefiner::Options options;
@@ -56,7 +50,7 @@ Surface::Surface(ControlMesh const& mesh, PolarRefiner::Scheme scheme, int level
     for (auto& b : _limit)
         b.reset(Osd::CpuVertexBuffer::Create(3, _numVertices));
     buildTopology();
-    _buildMs = msSince(t0);
+    _buildMs = MsSince(t0);
 }
 
 Surface::~Surface() = default;
@@ -96,7 +90,7 @@ void Surface::Evaluate(float const* control) {
         Osd::BufferDescriptor src(3 * s.srcOffset, 3, 3), dst(3 * s.dstOffset, 3, 3);
         Osd::CpuEvaluator::EvalStencils(_chain.get(), src, _chain.get(), dst, s.table);
     }
-    _refineMs = msSince(t0);
+    _refineMs = MsSince(t0);
 
     t0 = std::chrono::steady_clock::now();
     Osd::BufferDescriptor src(3 * _levelOffset, 3, 3), dst(0, 3, 3);
@@ -164,7 +158,7 @@ void Surface::Evaluate(float const* control) {
                     nn[k] = acc[3 * i + k] / l;
         }
     }
-    _limitMs = msSince(t0);
+    _limitMs = MsSince(t0);
 }
 
 }  // namespace viewer

@@ -30,12 +30,18 @@
 #include <opensubdiv/far/stencilTable.h>
 #include <opensubdiv/osd/cpuVertexBuffer.h>
 
+#include <chrono>
 #include <cstdint>
 #include <memory>
 #include <vector>
 
 namespace far_polar {
 namespace viewer {
+
+/// \brief Milliseconds of the steady clock since \p t0 (the HUD's timings).
+inline double MsSince(std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
 
 /// \brief One stencil pass in the chained buffer (offsets in elements of 3 floats).
 struct EvalStep {

@@ -20,12 +20,6 @@ namespace viewer {
 
 namespace Osd = OpenSubdiv::Osd;
 
-namespace {
-double msSince(std::chrono::steady_clock::time_point t0) {
-    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
-}  // namespace
-
 std::unique_ptr<Surface> Surface::CreateLimit(ControlMesh const& mesh, PolarRefiner::Scheme scheme,
                                               int rate) {
     return std::unique_ptr<Surface>(new Surface(LimitTag{}, mesh, scheme, rate));
@@ -45,7 +39,7 @@ Surface::Surface(LimitTag, ControlMesh const& mesh, PolarRefiner::Scheme scheme,
     _localTable = _patches->CreateLocalPointStencilTable<float>();
     _points.reset(Osd::CpuVertexBuffer::Create(3, _patches->GetNumPoints()));
     buildLimitSamples();
-    _buildMs = msSince(t0);
+    _buildMs = MsSince(t0);
 }
 
 // The samples: an (R+1) x (R+1) grid on every ptex face (R = rate on the ptex
@@ -120,7 +114,7 @@ void Surface::evaluateLimit(float const* control) {
                                         _momentTable.get());
     if (_patches->GetNumLocalPoints() > 0)
         Osd::CpuEvaluator::EvalStencils(_points.get(), src, _points.get(), dstL, _localTable.get());
-    _refineMs = msSince(t0);
+    _refineMs = MsSince(t0);
 
     t0 = std::chrono::steady_clock::now();
     int const total = (int)_coords.coords.size();
@@ -210,7 +204,7 @@ void Surface::evaluateLimit(float const* control) {
                 }
             }
     }
-    _limitMs = msSince(t0);
+    _limitMs = MsSince(t0);
 }
 
 }  // namespace viewer

@@ -1,0 +1,58 @@
+//
+// far_polar tests -- running build/bin/polar_refine from a test: exit status,
+// stdout and stderr (stderr through a file per process and call, since ctest
+// runs the tests in parallel).
+//
+#ifndef FAR_POLAR_TESTS_TOOL_RUN_H
+#define FAR_POLAR_TESTS_TOOL_RUN_H
+
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace far_polar {
+namespace test {
+
+struct ToolRun {
+    int status;
+    std::string out, err;
+};
+
+/// Runs `polar_refine ARGS` (a shell word list) and collects what it printed.
+inline ToolRun RunTool(std::string const& args) {
+    static int calls = 0;
+    std::string errPath = testing::TempDir() + "/polar_refine." + std::to_string(getpid()) + "." +
+                          std::to_string(calls++) + ".err";
+    std::string cmd =
+        std::string(FAR_POLAR_BINARY_DIR) + "/bin/polar_refine " + args + " 2>" + errPath;
+    ToolRun r;
+    FILE* p = popen(cmd.c_str(), "r");
+    char buf[4096];
+    size_t n;
+    while ((n = fread(buf, 1, sizeof buf, p)) > 0)
+        r.out.append(buf, n);
+    int st = pclose(p);
+    r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+    std::ifstream e(errPath);
+    std::stringstream ss;
+    ss << e.rdbuf();
+    r.err = ss.str();
+    std::remove(errPath.c_str());
+    return r;
+}
+
+/// Whether a file exists (and can be opened).
+inline bool Exists(std::string const& path) {
+    return std::ifstream(path).good();
+}
+
+}  // namespace test
+}  // namespace far_polar
+
+#endif  // FAR_POLAR_TESTS_TOOL_RUN_H
