@@ -70,93 +70,116 @@ std::string HelpText() {
     return s;
 }
 
-AppOptions ParseOptions(int argc, char** argv, std::string const& dataDir) {
-    AppOptions o;
-    ViewerState& s = o.state;
-    float zoom = 1.0f;
-    for (int i = 1; i < argc; ++i) {
-        std::string a = argv[i];
-        auto value = [&]() -> std::string {
-            if (i + 1 >= argc)
-                throw UsageError(a + " needs a value");
-            return argv[++i];
-        };
-        if (a == "--help" || a == "-h") {
-            o.help = true;
-        } else if (a == "--offscreen") {
-            o.offscreen = value();
-            if (o.offscreen.empty())
-                throw UsageError("--offscreen needs a file name");
-        } else if (a == "--screenshot") {
-            o.screenshot = value();
-            if (o.screenshot.empty())
-                throw UsageError("--screenshot needs a file name");
-        } else if (a == "--width") {
-            o.width = parseInt(a, value(), 16, 8192);
-        } else if (a == "--height") {
-            o.height = parseInt(a, value(), 16, 8192);
-        } else if (a == "--level") {
-            s.level = parseInt(a, value(), kMinLevel, kMaxLevel);
-        } else if (a == "--scheme") {
-            std::string v = value();
-            if (!ParseScheme(v, &s.scheme))
-                throw UsageError("--scheme expects c2ps, catmark or split, got '" + v + "'");
-        } else if (a == "--display") {
-            std::string v = value();
-            if (!ParseDisplay(v, &s.display))
-                throw UsageError(
-                    "--display expects cage, wire, shaded, gauss, mean, lines or limit, got '" + v +
-                    "'");
-        } else if (a == "--limit-color") {
-            std::string v = value();
-            if (!ParseLimitColor(v, &s.limitColor))
-                throw UsageError("--limit-color expects gauss, mean or shaded, got '" + v + "'");
-        } else if (a == "--limit-draw") {
-            std::string v = value();
-            if (!ParseLimitDraw(v, &s.limitDraw))
-                throw UsageError("--limit-draw expects cpu or glsl, got '" + v + "'");
-        } else if (a == "--frames") {
-            o.frames = parseInt(a, value(), 1, 1000000);
-        } else if (a == "--animate") {
-            s.animate = true;
-        } else if (a == "--yaw") {
-            s.camera.yaw = parseFloat(a, value());
-        } else if (a == "--pitch") {
-            s.camera.pitch = std::clamp(parseFloat(a, value()), -89.0f, 89.0f);
-        } else if (a == "--up") {
-            std::string v = value();
-            if (v != "y" && v != "z")
-                throw UsageError("--up expects y or z, got '" + v + "'");
-            s.camera.upAxis = v == "z" ? 2 : 1;
-        } else if (a == "--pole") {
-            s.focusPole = parseInt(a, value(), 0, 1000000);
-        } else if (a == "--zoom") {
-            zoom = parseFloat(a, value());
-            if (!(zoom > 0))
-                throw UsageError("--zoom expects a positive number");
-        } else if (a == "--supersample") {
-            o.supersample = parseInt(a, value(), 1, 4);
-        } else if (a == "--evaluator") {
-            std::string v = value();
-            if (v == "cpu")
-                s.evaluator = EvaluatorKind::Cpu;
-            else if (v == "glcompute")
-                s.evaluator = EvaluatorKind::GLCompute;
-            else
-                throw UsageError("--evaluator expects cpu or glcompute, got '" + v + "'");
-        } else if (a == "--cage") {
-            s.showCageOverlay = true;
-        } else if (a == "--no-hud") {
-            s.showHud = false;
-        } else if (!a.empty() && a[0] == '-') {
-            throw UsageError("unknown flag '" + a + "' (see --help)");
-        } else {
-            s.meshPaths.push_back(a);
-        }
+namespace {
+
+/// Reads one value of the flag being parsed (argv[i + 1]).
+struct FlagValue {
+    int argc;
+    char** argv;
+    int& i;
+    std::string const& flag;
+    std::string operator()() const {
+        if (i + 1 >= argc)
+            throw UsageError(flag + " needs a value");
+        return argv[++i];
     }
-    o.zoom = zoom;
-    if (o.help)
-        return o;
+};
+
+/// Output flags (files, sizes, frames); false when \p a is none of them.
+bool parseOutputFlag(std::string const& a, FlagValue const& value, AppOptions& o) {
+    if (a == "--offscreen") {
+        o.offscreen = value();
+        if (o.offscreen.empty())
+            throw UsageError("--offscreen needs a file name");
+    } else if (a == "--screenshot") {
+        o.screenshot = value();
+        if (o.screenshot.empty())
+            throw UsageError("--screenshot needs a file name");
+    } else if (a == "--width") {
+        o.width = parseInt(a, value(), 16, 8192);
+    } else if (a == "--height") {
+        o.height = parseInt(a, value(), 16, 8192);
+    } else if (a == "--frames") {
+        o.frames = parseInt(a, value(), 1, 1000000);
+    } else if (a == "--supersample") {
+        o.supersample = parseInt(a, value(), 1, 4);
+    } else {
+        return false;
+    }
+    return true;
+}
+
+/// What is shown: level, scheme, display and its colouring; false when \p a
+/// is none of them.
+bool parseDisplayFlag(std::string const& a, FlagValue const& value, ViewerState& s) {
+    if (a == "--level") {
+        s.level = parseInt(a, value(), kMinLevel, kMaxLevel);
+    } else if (a == "--scheme") {
+        std::string v = value();
+        if (!ParseScheme(v, &s.scheme))
+            throw UsageError("--scheme expects c2ps, catmark or split, got '" + v + "'");
+    } else if (a == "--display") {
+        std::string v = value();
+        if (!ParseDisplay(v, &s.display))
+            throw UsageError(
+                "--display expects cage, wire, shaded, gauss, mean, lines or limit, got '" + v +
+                "'");
+    } else if (a == "--limit-color") {
+        std::string v = value();
+        if (!ParseLimitColor(v, &s.limitColor))
+            throw UsageError("--limit-color expects gauss, mean or shaded, got '" + v + "'");
+    } else if (a == "--limit-draw") {
+        std::string v = value();
+        if (!ParseLimitDraw(v, &s.limitDraw))
+            throw UsageError("--limit-draw expects cpu or glsl, got '" + v + "'");
+    } else if (a == "--evaluator") {
+        std::string v = value();
+        if (v == "cpu")
+            s.evaluator = EvaluatorKind::Cpu;
+        else if (v == "glcompute")
+            s.evaluator = EvaluatorKind::GLCompute;
+        else
+            throw UsageError("--evaluator expects cpu or glcompute, got '" + v + "'");
+    } else if (a == "--cage") {
+        s.showCageOverlay = true;
+    } else if (a == "--no-hud") {
+        s.showHud = false;
+    } else if (a == "--animate") {
+        s.animate = true;
+    } else {
+        return false;
+    }
+    return true;
+}
+
+/// The camera: yaw, pitch, up axis, pole to frame, zoom; false when \p a is
+/// none of them.
+bool parseCameraFlag(std::string const& a, FlagValue const& value, ViewerState& s, float& zoom) {
+    if (a == "--yaw") {
+        s.camera.yaw = parseFloat(a, value());
+    } else if (a == "--pitch") {
+        s.camera.pitch = std::clamp(parseFloat(a, value()), -89.0f, 89.0f);
+    } else if (a == "--up") {
+        std::string v = value();
+        if (v != "y" && v != "z")
+            throw UsageError("--up expects y or z, got '" + v + "'");
+        s.camera.upAxis = v == "z" ? 2 : 1;
+    } else if (a == "--pole") {
+        s.focusPole = parseInt(a, value(), 0, 1000000);
+    } else if (a == "--zoom") {
+        zoom = parseFloat(a, value());
+        if (!(zoom > 0))
+            throw UsageError("--zoom expects a positive number");
+    } else {
+        return false;
+    }
+    return true;
+}
+
+/// The meshes (every *.obj of \p dataDir when none is given) and the checks
+/// that need all flags.
+void finishOptions(AppOptions& o, std::string const& dataDir) {
+    ViewerState& s = o.state;
     if (s.meshPaths.empty()) {
         std::error_code ec;
         for (auto const& e : std::filesystem::directory_iterator(dataDir, ec))
@@ -170,6 +193,31 @@ AppOptions ParseOptions(int argc, char** argv, std::string const& dataDir) {
         throw UsageError("--offscreen renders exactly one IN.obj");
     if (o.supersample == 0)
         o.supersample = o.offscreen.empty() ? 1 : 2;
+}
+
+}  // namespace
+
+AppOptions ParseOptions(int argc, char** argv, std::string const& dataDir) {
+    AppOptions o;
+    ViewerState& s = o.state;
+    float zoom = 1.0f;
+    for (int i = 1; i < argc; ++i) {
+        std::string a = argv[i];
+        FlagValue value{argc, argv, i, a};
+        if (a == "--help" || a == "-h")
+            o.help = true;
+        else if (parseOutputFlag(a, value, o) || parseDisplayFlag(a, value, s) ||
+                 parseCameraFlag(a, value, s, zoom))
+            continue;
+        else if (!a.empty() && a[0] == '-')
+            throw UsageError("unknown flag '" + a + "' (see --help)");
+        else
+            s.meshPaths.push_back(a);
+    }
+    o.zoom = zoom;
+    if (o.help)
+        return o;
+    finishOptions(o, dataDir);
     return o;
 }
 
