@@ -34,7 +34,12 @@ std::unique_ptr<Far::TopologyRefiner> CreateFarRefiner(PolarLevel const& level,
 struct RefinerAccess {
     /// The control mesh's Far refiner: level 0 only before the first step,
     /// then refined once (Far's level 1 is the Catmull-Clark step of level 0).
-    static Far::TopologyRefiner const& BaseRefiner(PolarRefiner const& r) { return *r._farBase; }
+    static Far::TopologyRefiner const& BaseRefiner(PolarRefiner const& r) {
+        if (!r._farBase)  // only after a first step that threw
+            throw Error(r.GetControlMesh().name, 0,
+                        "the control mesh's Far refiner was lost by a failed refinement step");
+        return *r._farBase;
+    }
 };
 
 /// Records the weights of PrimvarRefiner::Interpolate / Limit: rows arrive one
