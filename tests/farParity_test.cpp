@@ -615,6 +615,24 @@ TEST(FarParityHoles, HolesAwayFromThePolesAreCarriedThroughTheRebuild) {
 // Chaikin's rule (child sharpness from the neighbouring edges' sharpness,
 // carried by the rebuild) with a pole: equal to Far away from the poles, and
 // different from the uniform rule (the option is not ignored).
+
+// Options of the plain Catmull-Clark scheme.
+PolarRefiner::Options CatmarkOptions() {
+    PolarRefiner::Options o;
+    o.scheme = PolarRefiner::Scheme::Catmark;
+    return o;
+}
+
+// Largest coordinate difference between the level-L C2PS refinements of two
+// meshes of the same topology (an option that matters changes it).
+double SurfaceDifference(ControlMesh const& a, ControlMesh const& b, int level) {
+    PolarRefiner ra(a), rb(b);
+    ra.RefineUniform(level);
+    rb.RefineUniform(level);
+    return test::MaxAbsDiff(RefinePositions(ra, a.positions, level),
+                            RefinePositions(rb, b.positions, level));
+}
+
 TEST(FarParityOptions, ChaikinWithAPoleEqualsFarAwayFromThePole) {
     int const n = 8, rings = 7;
     ControlMesh m = Globe(n, rings);
@@ -629,21 +647,12 @@ TEST(FarParityOptions, ChaikinWithAPoleEqualsFarAwayFromThePole) {
     EXPECT_EQ(CountPoles(r), 2);
     ParityResult res = CompareWithFar(m, PolarRefiner::Options(), kMaxLevel, false);
     EXPECT_GT(res.comparedVertices, 100);
-    PolarRefiner::Options cat;
-    cat.scheme = PolarRefiner::Scheme::Catmark;
-    CompareWithFar(m, cat, kMaxLevel, true);
+    CompareWithFar(m, CatmarkOptions(), kMaxLevel, true);
     // the creasing method matters here
     ControlMesh u = m;
     u.sdcOptions.SetCreasingMethod(Sdc::Options::CREASE_UNIFORM);
-    PolarRefiner ru(u), rc(m);
-    ru.RefineUniform(3);
-    rc.RefineUniform(3);
-    std::vector<double> pu = RefinePositions(ru, u.positions, 3),
-                        pc = RefinePositions(rc, m.positions, 3);
-    double diff = 0.0;
-    for (size_t i = 0; i < pu.size(); ++i)
-        diff = std::max(diff, std::fabs(pu[i] - pc[i]));
-    EXPECT_GT(diff, 1e-6) << "Chaikin and uniform creasing gave the same surface";
+    EXPECT_GT(SurfaceDifference(m, u, 3), 1e-6)
+        << "Chaikin and uniform creasing gave the same surface";
 }
 
 // TRI_SUB_SMOOTH with a pole: the polar fans are C2PS, the other triangles
@@ -673,20 +682,11 @@ TEST(FarParityOptions, SmoothTrianglesWithAPoleEqualFarAwayFromThePole) {
     EXPECT_EQ(CountPoles(r), 2);
     ParityResult res = CompareWithFar(m, PolarRefiner::Options(), kMaxLevel, false);
     EXPECT_GT(res.comparedVertices, 100);
-    PolarRefiner::Options cat;
-    cat.scheme = PolarRefiner::Scheme::Catmark;
-    CompareWithFar(m, cat, kMaxLevel, true);
+    CompareWithFar(m, CatmarkOptions(), kMaxLevel, true);
     ControlMesh c = m;
     c.sdcOptions.SetTriangleSubdivision(Sdc::Options::TRI_SUB_CATMARK);
-    PolarRefiner rs(m), rc(c);
-    rs.RefineUniform(1);
-    rc.RefineUniform(1);
-    std::vector<double> ps = RefinePositions(rs, m.positions, 1),
-                        pc = RefinePositions(rc, c.positions, 1);
-    double diff = 0.0;
-    for (size_t i = 0; i < ps.size(); ++i)
-        diff = std::max(diff, std::fabs(ps[i] - pc[i]));
-    EXPECT_GT(diff, 1e-6) << "TRI_SUB_SMOOTH and TRI_SUB_CATMARK gave the same surface";
+    EXPECT_GT(SurfaceDifference(m, c, 1), 1e-6)
+        << "TRI_SUB_SMOOTH and TRI_SUB_CATMARK gave the same surface";
 }
 
 }  // namespace
