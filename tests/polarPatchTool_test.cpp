@@ -122,11 +122,6 @@ TEST(PolarPatchTool, BadPatchOptionsFailWithExit2AndNoOutput) {
         {test::DataPath("catmark_bishop.obj") + " --tessellate 2 --out " + out,
          "pole 838 (valence 24): 2-link vertex 111 has valence 5 (4 needed)"},
     };
-    for (Case const& c : cases) {
-        ToolRun r = RunTool(c.args);
-        EXPECT_EQ(r.status, 2) << c.args;
-        EXPECT_NE(r.err.find(c.expect), std::string::npos) << c.args << " -> " << r.err;
-        EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-        EXPECT_FALSE(Exists(out)) << c.args;
-    }
+    for (Case const& c : cases)
+        test::ExpectRefused(c.args, c.expect, out);
 }

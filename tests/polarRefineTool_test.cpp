@@ -111,13 +111,8 @@ TEST(PolarRefineTool, BadInputFailsWithExit2AndNoOutput) {
         {"/nonexistent.obj --level 1 --out " + out, "/nonexistent.obj: cannot open"},
         {test::ShapePath("catmark_car.obj") + " --level 11 --out " + out, "MiB"},
     };
-    for (Case const& c : cases) {
-        ToolRun r = RunTool(c.args);
-        EXPECT_EQ(r.status, 2) << c.args;
-        EXPECT_NE(r.err.find(c.expect), std::string::npos) << c.args << " -> " << r.err;
-        EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-        EXPECT_FALSE(Exists(out)) << c.args;
-    }
+    for (Case const& c : cases)
+        test::ExpectRefused(c.args, c.expect, out);
 }
 
 // Non-manifold input (an edge in three faces) refines, with one warning line.

@@ -11,6 +11,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -50,6 +51,17 @@ inline ToolRun RunTool(std::string const& args) {
 /// Whether a file exists (and can be opened).
 inline bool Exists(std::string const& path) {
     return std::ifstream(path).good();
+}
+
+/// polar_refine ARGS must fail: exit status 2, one stderr line containing
+/// \p expect, and no file at \p out.
+inline void ExpectRefused(std::string const& args, std::string const& expect,
+                          std::string const& out) {
+    ToolRun r = RunTool(args);
+    EXPECT_EQ(r.status, 2) << args;
+    EXPECT_NE(r.err.find(expect), std::string::npos) << args << " -> " << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_FALSE(Exists(out)) << args;
 }
 
 }  // namespace test
