@@ -467,3 +467,23 @@ TEST(C2psStep, BoundaryInterpolationPassesThroughOnMeshesWithBoundaries) {
         }
     }
 }
+
+// Without configurations every level comes from a multi-level Far refiner:
+// the control mesh's own when refined at once, a new one when a later call
+// goes deeper. Both give the same levels (also where a rebuild from faces
+// would differ: faces that repeat a vertex).
+TEST(C2psStep, MeshesWithoutPolesRefinedLevelByLevelEqualAllAtOnce) {
+    for (char const* name : {"catmark_car.obj", "catmark_nonman_edges.obj"}) {
+        SCOPED_TRACE(name);
+        ControlMesh m = LoadShape(name);
+        PolarRefiner once(m), steps(m);
+        once.RefineUniform(3);
+        for (int lv = 1; lv <= 3; ++lv)
+            steps.RefineUniform(lv);
+        for (int lv = 0; lv < 3; ++lv) {
+            EXPECT_EQ(steps.GetLevelOperator(lv).indices, once.GetLevelOperator(lv).indices);
+            EXPECT_EQ(steps.GetLevelOperator(lv).weights, once.GetLevelOperator(lv).weights);
+            EXPECT_EQ(steps.GetLevel(lv + 1).faceVertices, once.GetLevel(lv + 1).faceVertices);
+        }
+    }
+}

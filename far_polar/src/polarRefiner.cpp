@@ -155,23 +155,34 @@ void PolarRefiner::refineOneLevel() {
     // Sharpness only needs carrying when the control mesh has tags: boundary
     // edges and corners Far marks sharp itself, again at every rebuilt level.
     step.carryTags = !_mesh.creaseSharpness.empty() || !_mesh.cornerSharpness.empty();
-    // The first step refines the control mesh's own Far refiner (the one
-    // detection ran on) and keeps it; later levels are rebuilt from faces.
-    // Without configurations every level is Far's own: read from Far's
-    // multi-level refiner (a rebuild from the face list can differ from it on
-    // non-manifold input, see StepFarLevel).
-    if (m > 0 && _levels[0].poles.empty()) {
-        if (!_farMulti || _farMulti->GetMaxLevel() <= m) {
-            _farMulti = internal::CreateFarRefiner(_levels[0], _mesh.sdcOptions, _mesh.name);
-            Far::TopologyRefiner::UniformOptions uo(std::max(m + 1, _refineTarget));
+    // Without configurations every level is Far's own, read from a
+    // multi-level Far refiner (a rebuild from the face list can differ from it
+    // on non-manifold input, see StepFarLevel): the control mesh's own refiner
+    // (the one detection ran on), refined at once to the level asked for, or,
+    // when a later call asks for more, a new one.
+    if (_levels[0].poles.empty()) {
+        if (m == 0 && _farBase && _farBase->GetMaxLevel() == 0) {
+            Far::TopologyRefiner::UniformOptions uo(std::max(1, _refineTarget));
             uo.fullTopologyInLastLevel = step.fullTopology;
-            _farMulti->RefineUniform(uo);
+            _farBase->RefineUniform(uo);
         }
-        internal::StepResult result = internal::StepFarLevel(_levels[m], *_farMulti, m, step);
+        Far::TopologyRefiner const* far = _farBase.get();
+        if (!far || far->GetMaxLevel() <= m) {
+            if (!_farMulti || _farMulti->GetMaxLevel() <= m) {
+                _farMulti = internal::CreateFarRefiner(_levels[0], _mesh.sdcOptions, _mesh.name);
+                Far::TopologyRefiner::UniformOptions uo(std::max(m + 1, _refineTarget));
+                uo.fullTopologyInLastLevel = step.fullTopology;
+                _farMulti->RefineUniform(uo);
+            }
+            far = _farMulti.get();
+        }
+        internal::StepResult result = internal::StepFarLevel(_levels[m], *far, m, step);
         _operators.push_back(std::move(result.op));
         _levels.push_back(std::move(result.next));
         return;
     }
+    // With configurations, the first step refines the control mesh's own Far
+    // refiner and keeps it; later levels are rebuilt from faces.
     internal::StepResult result =
         m == 0 ? internal::StepLevel(_levels[0], std::move(_farBase), step)
                : internal::StepLevel(_levels[m], _mesh.sdcOptions, _mesh.name, step);

@@ -176,12 +176,13 @@ private:
     SparseRows _fourier;
     std::vector<PoleCandidate> _candidates;
     // Far's refiner of the control mesh: built once, for detection, then
-    // refined by the first step.
+    // refined by the first step (without configurations: at once to the first
+    // RefineUniform() level, and every level is read from it).
     std::unique_ptr<OpenSubdiv::Far::TopologyRefiner> _farBase;
-    // Far's multi-level refiner of the control mesh, for meshes without
-    // configurations (levels 2 and up are read from it, not rebuilt).
+    // Without configurations, a new multi-level refiner when a later
+    // RefineUniform() goes deeper than _farBase was refined.
     std::unique_ptr<OpenSubdiv::Far::TopologyRefiner> _farMulti;
-    int _refineTarget = 0;  // the level RefineUniform() refines to (_farMulti's depth)
+    int _refineTarget = 0;  // the level RefineUniform() refines to
 };
 
 /// \brief The faces of \p level that are not holes, in the level's order:
