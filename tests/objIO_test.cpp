@@ -55,10 +55,15 @@ TEST(ObjReader, AcceptsTheCommonFaceFormsAndTags) {
     EXPECT_EQ(m.cornerVertices, (std::vector<int>{0}));
     EXPECT_EQ(m.sdcOptions.GetVtxBoundaryInterpolation(),
               OpenSubdiv::Sdc::Options::VTX_BOUNDARY_EDGE_AND_CORNER);
-    ASSERT_EQ(warnings.size(), 1u);
+    // One face has texture coordinates, the other none: no channel, a warning.
+    EXPECT_TRUE(m.fvarChannels.empty());
+    ASSERT_EQ(warnings.size(), 2u);
     EXPECT_NE(warnings[0].find(":16: tag 't frobnicate' is not supported and was ignored"),
               std::string::npos)
         << warnings[0];
+    EXPECT_NE(warnings[1].find("1 faces have texture coordinates and 1 have none"),
+              std::string::npos)
+        << warnings[1];
 }
 
 // The tags of OpenSubdiv's regression shapes, as its shape utilities

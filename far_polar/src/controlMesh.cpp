@@ -130,6 +130,38 @@ std::string FindTopologyProblem(int numVertices, std::vector<int> const& faceSiz
 
 }  // namespace internal
 
+namespace {
+
+void validateFVarChannel(ControlMesh const& mesh, size_t c, std::string const& name) {
+    FVarChannel const& ch = mesh.fvarChannels[c];
+    std::string what = "face-varying channel " + std::to_string(c) + " ('" + ch.name + "')";
+    if (ch.width < 1 || ch.width > 16)
+        throw Error(name, 0, what + ": width " + std::to_string(ch.width) + " is outside 1..16");
+    if (ch.numValues < 0 || ch.values.size() != (size_t)ch.width * (size_t)ch.numValues)
+        throw Error(name, 0,
+                    what + ": " + std::to_string(ch.values.size()) + " components, expected " +
+                        std::to_string(ch.width) + " per value (" + std::to_string(ch.numValues) +
+                        " values)");
+    if (ch.valueIndices.size() != mesh.faceVertices.size())
+        throw Error(name, 0,
+                    what + ": " + std::to_string(ch.valueIndices.size()) +
+                        " value indices, expected one per face-vertex (" +
+                        std::to_string(mesh.faceVertices.size()) + ")");
+    for (size_t i = 0; i < ch.valueIndices.size(); ++i)
+        if (ch.valueIndices[i] < 0 || ch.valueIndices[i] >= ch.numValues)
+            throw Error(name, 0,
+                        what + ": value index " + std::to_string(ch.valueIndices[i]) +
+                            " at face-vertex " + std::to_string(i) + " out of range (" +
+                            std::to_string(ch.numValues) + " values)");
+    for (size_t i = 0; i < ch.values.size(); ++i)
+        if (!std::isfinite(ch.values[i]) || std::fabs(ch.values[i]) > ControlMesh::kMaxCoordinate)
+            throw Error(name, 0,
+                        what + ": value " + std::to_string(i / ch.width) +
+                            " is not finite or above 1e30 in magnitude");
+}
+
+}  // namespace
+
 void ValidateControlMesh(ControlMesh const& mesh) {
     std::string const& name = mesh.name.empty() ? std::string("mesh") : mesh.name;
     if (mesh.numVertices <= 0)
@@ -182,6 +214,8 @@ void ValidateControlMesh(ControlMesh const& mesh) {
     for (int f : mesh.holeFaces)
         if (f < 0 || f >= mesh.GetNumFaces())
             throw Error(name, 0, "hole face " + std::to_string(f) + " out of range");
+    for (size_t c = 0; c < mesh.fvarChannels.size(); ++c)
+        validateFVarChannel(mesh, c, name);
 }
 
 }  // namespace far_polar

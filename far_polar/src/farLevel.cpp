@@ -54,6 +54,13 @@ std::unique_ptr<Far::TopologyRefiner> CreateFarRefiner(PolarLevel const& level,
             holes.push_back((int)f);
     desc.numHoles = (int)holes.size();
     desc.holeIndices = holes.data();
+    std::vector<Far::TopologyDescriptor::FVarChannel> channels(level.fvar.size());
+    for (size_t c = 0; c < level.fvar.size(); ++c) {
+        channels[c].numValues = level.fvar[c].numValues;
+        channels[c].valueIndices = level.fvar[c].valueIndices.data();
+    }
+    desc.numFVarChannels = (int)channels.size();
+    desc.fvarChannels = channels.data();
     using Factory = Far::TopologyRefinerFactory<Far::TopologyDescriptor>;
     Factory::Options options(Sdc::SCHEME_CATMARK, sdc);
     options.validateFullTopology = false;
@@ -86,6 +93,21 @@ void GetVisibleFaces(PolarLevel const& level, std::vector<int>& faceSizes,
             faceVertices.insert(faceVertices.end(), level.faceVertices.begin() + base,
                                 level.faceVertices.begin() + base + n);
         }
+        base += (size_t)n;
+    }
+}
+
+void GetVisibleFaceValues(PolarLevel const& level, int channel, std::vector<int>& valueIndices) {
+    FAR_POLAR_CHECK(channel >= 0 && channel < (int)level.fvar.size(),
+                    "GetVisibleFaceValues: no such face-varying channel");
+    std::vector<int> const& all = level.fvar[channel].valueIndices;
+    valueIndices.clear();
+    valueIndices.reserve(all.size());
+    size_t base = 0;
+    for (size_t f = 0; f < level.faceSizes.size(); ++f) {
+        int n = level.faceSizes[f];
+        if (f >= level.faceHole.size() || !level.faceHole[f])
+            valueIndices.insert(valueIndices.end(), all.begin() + base, all.begin() + base + n);
         base += (size_t)n;
     }
 }

@@ -169,6 +169,9 @@ struct ParsedObj {
     std::vector<int> corners, cornerLine;
     std::vector<float> cornerSharp;
     std::vector<int> holes, holeLine;
+    std::vector<double> uvs;     // vt: u, v per texture coordinate
+    std::vector<int> uvIndices;  // per face-vertex (faces with vt)
+    int facesWithUV = 0;
     OpenSubdiv::Sdc::Options sdc = ControlMesh::DefaultSdcOptions();
 };
 
@@ -204,6 +207,74 @@ void parseVertex(std::vector<std::string> const& tok, LineContext const& at, Par
     obj.facesAt.push_back(0);
 }
 
+// `vt u [v [w]]`: u and v (v = 0 when absent) are kept; w is checked only.
+void parseTexCoord(std::vector<std::string> const& tok, LineContext const& at, ParsedObj& obj) {
+    if (tok.size() < 2 || tok.size() > 4)
+        throw Error(at.path, at.lineNo, "'vt' needs 1 to 3 coordinates");
+    if (obj.uvs.size() / 2 >= size_t(INT_MAX))
+        throw Error(at.path, at.lineNo, "more than 2^31-1 texture coordinates");
+    double uv[2] = {0.0, 0.0};
+    for (size_t c = 1; c < tok.size(); ++c) {
+        double x;
+        if (!parseDouble(tok[c], &x))
+            throw Error(at.path, at.lineNo,
+                        "bad texture coordinate '" + tok[c].substr(0, 32) + "'");
+        if (!std::isfinite(x) || std::fabs(x) > ControlMesh::kMaxCoordinate)
+            throw Error(at.path, at.lineNo,
+                        "texture coordinate '" + tok[c].substr(0, 32) +
+                            "' is not finite or above 1e30 in magnitude");
+        if (c <= 2)
+            uv[c - 1] = x;
+    }
+    obj.uvs.push_back(uv[0]);
+    obj.uvs.push_back(uv[1]);
+}
+
+// The `vt` index of one face corner `v/vt[/vn]` (-1 when it has none).
+long long texIndex(std::string const& s, LineContext const& at, ParsedObj const& obj) {
+    size_t slash = s.find('/');
+    if (slash == std::string::npos)
+        return -1;
+    size_t end = s.find('/', slash + 1);
+    if (end == std::string::npos)
+        end = s.size();
+    if (end == slash + 1)
+        return -1;  // v//vn
+    long long idx;
+    if (!parseInt(s.data() + slash + 1, s.data() + end, &idx))
+        throw Error(at.path, at.lineNo,
+                    "bad texture coordinate index in '" + s.substr(0, 32) + "'");
+    long long nt = (long long)(obj.uvs.size() / 2);
+    if (idx < 0)
+        idx = nt + idx + 1;
+    if (idx < 1 || idx > nt)
+        throw Error(at.path, at.lineNo,
+                    "texture coordinate index in '" + s.substr(0, 32) + "' out of range (" +
+                        std::to_string(nt) + " 'vt' lines so far)");
+    return idx - 1;
+}
+
+// Either every corner of a face has a `vt` index or none (an error otherwise);
+// a file whose faces mix the two keeps no texture coordinates (assemble()).
+void parseFaceUVs(std::vector<std::string> const& tok, LineContext const& at, ParsedObj& obj) {
+    size_t with = 0;
+    size_t first = obj.uvIndices.size();
+    for (size_t i = 1; i < tok.size(); ++i) {
+        long long t = texIndex(tok[i], at, obj);
+        if (t >= 0) {
+            ++with;
+            obj.uvIndices.push_back((int)t);
+        }
+    }
+    if (with != 0 && with != tok.size() - 1)
+        throw Error(at.path, at.lineNo,
+                    "face gives texture coordinates for some corners only (" +
+                        std::to_string(with) + " of " + std::to_string(tok.size() - 1) + ")");
+    if (with == 0)
+        obj.uvIndices.resize(first);
+    obj.facesWithUV += with > 0;
+}
+
 // Sizes, index ranges and OpenSubdiv's valence limit are checked here, line
 // by line; everything else about the topology is Far's to judge.
 void parseFace(std::vector<std::string> const& tok, LineContext const& at, ParsedObj& obj) {
@@ -232,6 +303,7 @@ void parseFace(std::vector<std::string> const& tok, LineContext const& at, Parse
             throw Error(at.path, at.lineNo, problem);
         obj.faceVertices.push_back((int)(idx - 1));
     }
+    parseFaceUVs(tok, at, obj);
     obj.faceSizes.push_back((int)tok.size() - 1);
     obj.faceLine.push_back(at.lineNo);
 }
@@ -303,8 +375,7 @@ void applyTag(Tag const& t, LineContext const& at, ParsedObj& obj) {
         obj.sdc.SetFVarLinearInterpolation(rule[optionInt(t, at, 5)]);
     } else if (t.name == "facevaryingpropagatecorners") {
         // Sdc::Options has no such field (OpenSubdiv's shape utilities assert
-        // on it); it only concerns face-varying data, which far_polar does
-        // not refine: checked, then without effect.
+        // on it; only Hbr had it): checked, then without effect, as in Far.
         optionInt(t, at, 1);
     } else if (t.name == "creasemethod") {
         obj.sdc.SetCreasingMethod(optionString(t, at, "normal", "chaikin") ? Opt::CREASE_CHAIKIN
@@ -329,8 +400,10 @@ void parseLine(std::vector<std::string> const& tok, LineContext const& at, Parse
         parseFace(tok, at, obj);
     } else if (kw == "t") {
         applyTag(parseTag(tok, at.path, at.lineNo), at, obj);
-    } else if (kw == "vt" || kw == "vn" || kw == "vp" || kw == "g" || kw == "o" || kw == "s" ||
-               kw == "usemtl" || kw == "mtllib") {
+    } else if (kw == "vt") {
+        parseTexCoord(tok, at, obj);
+    } else if (kw == "vn" || kw == "vp" || kw == "g" || kw == "o" || kw == "s" || kw == "usemtl" ||
+               kw == "mtllib") {
         // not geometry far_polar refines
     } else if (kw == "l" || kw == "p") {
         at.warn("'" + kw + "' (line or point element) is not refined and was ignored");
@@ -420,6 +493,22 @@ ControlMesh assemble(ParsedObj& obj, std::string const& path, std::vector<std::s
     mesh.cornerSharpness = std::move(obj.cornerSharp);
     mesh.holeFaces = std::move(obj.holes);
     mesh.sdcOptions = obj.sdc;
+    int withoutUV = (int)mesh.faceSizes.size() - obj.facesWithUV;
+    if (obj.facesWithUV > 0 && withoutUV > 0) {
+        if (warnings)
+            warnings->push_back(path + ": " + std::to_string(obj.facesWithUV) +
+                                " faces have texture coordinates and " + std::to_string(withoutUV) +
+                                " have none; texture coordinates were dropped");
+    } else if (obj.facesWithUV > 0) {
+        FVarChannel uv;
+        uv.numValues = (int)(obj.uvs.size() / 2);
+        uv.width = 2;
+        uv.values = std::move(obj.uvs);
+        uv.valueIndices = std::move(obj.uvIndices);
+        mesh.fvarChannels.push_back(std::move(uv));
+    } else if (!obj.uvs.empty() && warnings) {
+        warnings->push_back(path + ": 'vt' lines but no face refers to them (no UVs kept)");
+    }
     return mesh;
 }
 
@@ -456,7 +545,11 @@ ControlMesh ReadObjFromString(std::string const& text, std::string const& name,
 
 void WriteObj(std::string const& path, std::vector<double> const& positions,
               std::vector<int> const& faceSizes, std::vector<int> const& faceVertices,
-              std::vector<double> const* normals, std::string const& header) {
+              std::vector<double> const* normals, std::string const& header,
+              FVarChannel const* uvs) {
+    if (uvs && (uvs->width < 2 || uvs->valueIndices.size() != faceVertices.size() ||
+                uvs->values.size() != (size_t)uvs->width * (size_t)uvs->numValues))
+        throw Error(path, 0, "WriteObj: texture coordinates do not match the faces");
     std::string tmp = path + ".tmp." + std::to_string((long)getpid());
     std::FILE* f = std::fopen(tmp.c_str(), "wb");
     if (!f)
@@ -472,13 +565,23 @@ void WriteObj(std::string const& path, std::vector<double> const& positions,
         for (size_t v = 0; v < nv && ok; ++v)
             ok &= std::fprintf(f, "vn %.17g %.17g %.17g\n", (*normals)[3 * v],
                                (*normals)[3 * v + 1], (*normals)[3 * v + 2]) > 0;
+    if (uvs)
+        for (int t = 0; t < uvs->numValues && ok; ++t)
+            ok &= std::fprintf(f, "vt %.17g %.17g\n", uvs->values[(size_t)uvs->width * t],
+                               uvs->values[(size_t)uvs->width * t + 1]) > 0;
     size_t base = 0;
     for (size_t i = 0; i < faceSizes.size() && ok; ++i) {
         ok &= std::fputc('f', f) != EOF;
         for (int k = 0; k < faceSizes[i] && ok; ++k) {
             int idx = faceVertices[base + k] + 1;
-            ok &=
-                (normals ? std::fprintf(f, " %d//%d", idx, idx) : std::fprintf(f, " %d", idx)) > 0;
+            if (uvs) {
+                int t = uvs->valueIndices[base + k] + 1;
+                ok &= (normals ? std::fprintf(f, " %d/%d/%d", idx, t, idx)
+                               : std::fprintf(f, " %d/%d", idx, t)) > 0;
+            } else {
+                ok &= (normals ? std::fprintf(f, " %d//%d", idx, idx)
+                               : std::fprintf(f, " %d", idx)) > 0;
+            }
         }
         ok &= std::fputc('\n', f) != EOF;
         base += (size_t)faceSizes[i];

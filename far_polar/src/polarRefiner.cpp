@@ -47,6 +47,12 @@ void PolarRefiner::buildBaseLevel() {
     level.creaseSharpness = _mesh.creaseSharpness;
     level.cornerVertices = _mesh.cornerVertices;
     level.cornerSharpness = _mesh.cornerSharpness;
+    for (FVarChannel const& ch : _mesh.fvarChannels) {
+        PolarFVarLevel fl;
+        fl.numValues = ch.numValues;
+        fl.valueIndices = ch.valueIndices;
+        level.fvar.push_back(std::move(fl));
+    }
     _levels.clear();
     _levels.push_back(std::move(level));
 }
@@ -81,6 +87,30 @@ void PolarRefiner::detectPoles() {
             _fourier.EndRow();
         }
     }
+
+    // Each face-varying channel: its continuous poles and their moments.
+    internal::FindFVarConfigs(_farBase->GetLevel(0), _mesh.sdcOptions, _levels[0]);
+    _fvarFourier.assign(_levels[0].fvar.size(), SparseRows());
+    _fvarOperators.assign(_levels[0].fvar.size(), std::vector<SparseRows>());
+    for (size_t ch = 0; ch < _levels[0].fvar.size(); ++ch) {
+        SparseRows& F = _fvarFourier[ch];
+        F.numColumns = _levels[0].fvar[ch].numValues;
+        for (PolarConfig const& c : _levels[0].fvar[ch].configs) {
+            int n = c.GetValence();
+            for (int k = 0; k < kNumMoments; ++k) {
+                for (int h = 0; h < n; ++h)
+                    F.Add(c.link1[h], PolarScheme::MomentWeight(Moment(k), n, h));
+                F.EndRow();
+            }
+        }
+    }
+}
+
+SparseRows const& PolarRefiner::GetVaryingLevelOperator(int m) const {
+    if (!_options.varying)
+        throw Error(_mesh.name, 0,
+                    "varying data needs a PolarRefiner built with Options::varying = true");
+    return _varyingOperators.at(m);
 }
 
 RefinementEstimate PolarRefiner::EstimateRefinement(int level) const {
@@ -155,6 +185,7 @@ void PolarRefiner::refineOneLevel() {
     // Sharpness only needs carrying when the control mesh has tags: boundary
     // edges and corners Far marks sharp itself, again at every rebuilt level.
     step.carryTags = !_mesh.creaseSharpness.empty() || !_mesh.cornerSharpness.empty();
+    step.varying = _options.varying;
     // Without configurations every level is Far's own, read from a
     // multi-level Far refiner (a rebuild from the face list can differ from it
     // on non-manifold input, see StepFarLevel): the control mesh's own refiner
@@ -177,8 +208,7 @@ void PolarRefiner::refineOneLevel() {
             far = _farMulti.get();
         }
         internal::StepResult result = internal::StepFarLevel(_levels[m], *far, m, step);
-        _operators.push_back(std::move(result.op));
-        _levels.push_back(std::move(result.next));
+        keepStep(result);
         return;
     }
     // With configurations, the first step refines the control mesh's own Far
@@ -188,7 +218,15 @@ void PolarRefiner::refineOneLevel() {
                : internal::StepLevel(_levels[m], _mesh.sdcOptions, _mesh.name, step);
     if (m == 0)
         _farBase = std::move(result.refiner);
+    keepStep(result);
+}
+
+void PolarRefiner::keepStep(internal::StepResult& result) {
     _operators.push_back(std::move(result.op));
+    for (size_t c = 0; c < result.fvarOps.size(); ++c)
+        _fvarOperators[c].push_back(std::move(result.fvarOps[c]));
+    if (_options.varying)
+        _varyingOperators.push_back(std::move(result.varyingOp));
     _levels.push_back(std::move(result.next));
 }
 

@@ -34,10 +34,69 @@ PolarBufferLayout::PolarBufferLayout(PolarRefiner const& refiner, int level) {
     totalSize = offset;
 }
 
-SparseRows ExtendedControlOperator(PolarRefiner const& refiner) {
-    SparseRows const& F = refiner.GetFourierOperator();
+namespace {
+
+/// The operators of one kind of data (vertex, varying, one face-varying
+/// channel) that the stencil chains are made of: per level the points and the
+/// moments of the extended space, the Fourier rows (control points -> level-0
+/// moments; none for varying data) and the level operators.
+struct OperatorSource {
+    std::vector<int> numPoints, numMoments;  // levels 0 .. L
+    SparseRows const* fourier = nullptr;
+    std::vector<SparseRows const*> ops;  // level m -> m+1, m < L
+    SparseRows noFourier;                // varying data: no moments
+    int Extended(int m) const { return numPoints[m] + numMoments[m]; }
+};
+
+OperatorSource vertexSource(PolarRefiner const& refiner, int level) {
+    OperatorSource src;
+    for (int m = 0; m <= level; ++m) {
+        src.numPoints.push_back(refiner.GetLevel(m).numVertices);
+        src.numMoments.push_back(refiner.GetLevel(m).GetNumMoments());
+        if (m < level)
+            src.ops.push_back(&refiner.GetLevelOperator(m));
+    }
+    src.fourier = &refiner.GetFourierOperator();
+    return src;
+}
+
+OperatorSource faceVaryingSource(PolarRefiner const& refiner, int channel, int level) {
+    if (channel < 0 || channel >= refiner.GetNumFVarChannels())
+        throw Error(refiner.GetControlMesh().name, 0,
+                    "PolarStencilTableFactory: face-varying channel " + std::to_string(channel) +
+                        " does not exist (the mesh has " +
+                        std::to_string(refiner.GetNumFVarChannels()) + ")");
+    OperatorSource src;
+    for (int m = 0; m <= level; ++m) {
+        PolarFVarLevel const& f = refiner.GetLevel(m).fvar[channel];
+        src.numPoints.push_back(f.numValues);
+        src.numMoments.push_back(f.GetNumMoments());
+        if (m < level)
+            src.ops.push_back(&refiner.GetFVarLevelOperator(channel, m));
+    }
+    src.fourier = &refiner.GetFVarFourierOperator(channel);
+    return src;
+}
+
+// Returned by value: the Fourier pointer refers to the member.
+std::unique_ptr<OperatorSource> varyingSource(PolarRefiner const& refiner, int level) {
+    std::unique_ptr<OperatorSource> src(new OperatorSource());
+    for (int m = 0; m <= level; ++m) {
+        src->numPoints.push_back(refiner.GetLevel(m).numVertices);
+        src->numMoments.push_back(0);
+        if (m < level)
+            src->ops.push_back(&refiner.GetVaryingLevelOperator(m));
+    }
+    src->noFourier.numColumns = src->numPoints[0];
+    src->noFourier.offsets.assign(1, 0);
+    src->fourier = &src->noFourier;
+    return src;
+}
+
+SparseRows extendedControl(OperatorSource const& src) {
+    SparseRows const& F = *src.fourier;
     SparseRows E;
-    int nv = refiner.GetLevel(0).numVertices;
+    int nv = src.numPoints[0];
     E.numColumns = nv;
     E.offsets.reserve(nv + F.GetNumRows() + 1);
     for (int v = 0; v < nv; ++v) {
@@ -52,19 +111,29 @@ SparseRows ExtendedControlOperator(PolarRefiner const& refiner) {
     return E;
 }
 
-SparseRows ComposeLevels(PolarRefiner const& refiner, int level, double dropTolerance) {
-    FAR_POLAR_CHECK(level >= 0 && level <= refiner.GetMaxLevel(), "ComposeLevels: refine first");
+SparseRows composeLevels(OperatorSource const& src, int level, double dropTolerance) {
     // Identity on S_0, then each level's operator.
     SparseRows W;
-    int n0 = refiner.GetLevel(0).GetExtendedSize();
+    int n0 = src.Extended(0);
     W.numColumns = n0;
     for (int i = 0; i < n0; ++i) {
         W.Add(i, 1.0);
         W.EndRow();
     }
     for (int m = 0; m < level; ++m)
-        W = Compose(refiner.GetLevelOperator(m), W, dropTolerance);
+        W = Compose(*src.ops[m], W, dropTolerance);
     return W;
+}
+
+}  // namespace
+
+SparseRows ExtendedControlOperator(PolarRefiner const& refiner) {
+    return extendedControl(vertexSource(refiner, 0));
+}
+
+SparseRows ComposeLevels(PolarRefiner const& refiner, int level, double dropTolerance) {
+    FAR_POLAR_CHECK(level >= 0 && level <= refiner.GetMaxLevel(), "ComposeLevels: refine first");
+    return composeLevels(vertexSource(refiner, level), level, dropTolerance);
 }
 
 namespace internal {
@@ -113,17 +182,17 @@ FAR_POLAR_LIMIT_FROM_ROWS(double)
 
 namespace {
 
-/// S_0 -> level-L vertices (the first numVertices rows of ComposeLevels), or
+/// S_0 -> level-L points (the first numPoints rows of composeLevels()), or
 /// control -> level L when \p flatten.
-SparseRows composedRows(PolarRefiner const& refiner, int level, bool flatten, double drop) {
-    SparseRows W = ComposeLevels(refiner, level, drop);
-    // Keep the level-L vertex rows only.
-    int nv = refiner.GetLevel(level).numVertices;
+SparseRows composedRows(OperatorSource const& src, int level, bool flatten, double drop) {
+    SparseRows W = composeLevels(src, level, drop);
+    // Keep the level-L point rows only.
+    int nv = src.numPoints[level];
     W.offsets.resize(nv + 1);
     W.indices.resize(W.offsets.back());
     W.weights.resize(W.offsets.back());
     if (flatten)
-        W = Compose(W, ExtendedControlOperator(refiner), drop);
+        W = Compose(W, extendedControl(src), drop);
     return W;
 }
 
@@ -142,44 +211,43 @@ void appendStage(PolarStencilChainReal<REAL>& chain,
 /// The stages and offsets of \p layout; returns the operator from the limit
 /// table's source range to S_L (empty: the source is S_L itself).
 template <typename REAL>
-SparseRows buildStages(PolarRefiner const& refiner, StencilLayout layout, int level, double drop,
+SparseRows buildStages(OperatorSource const& src, StencilLayout layout, int level, double drop,
                        bool limit, PolarStencilChainReal<REAL>& chain) {
-    PolarLevel const& L0 = refiner.GetLevel(0);
-    int V0 = L0.numVertices, M0 = L0.GetNumMoments(), VL = refiner.GetLevel(level).numVertices;
-    auto fourier = [&] { return internal::TableFromRows<REAL>(refiner.GetFourierOperator()); };
+    int V0 = src.numPoints[0], M0 = src.numMoments[0], VL = src.numPoints[level];
+    auto fourier = [&] { return internal::TableFromRows<REAL>(*src.fourier); };
     SparseRows toLimitSource;
     switch (layout) {
         case StencilLayout::Composed:
             appendStage(chain, fourier(), 0, V0);
-            appendStage(chain,
-                        internal::TableFromRows<REAL>(composedRows(refiner, level, false, drop)), 0,
-                        V0 + M0);
+            appendStage(chain, internal::TableFromRows<REAL>(composedRows(src, level, false, drop)),
+                        0, V0 + M0);
             chain.outputOffset = V0 + M0;
             chain.bufferSize = V0 + M0 + VL;
             chain.limitSrcOffset = 0;
             if (limit)
-                toLimitSource = ComposeLevels(refiner, level, drop);
+                toLimitSource = composeLevels(src, level, drop);
             break;
         case StencilLayout::Flattened:
-            appendStage(chain,
-                        internal::TableFromRows<REAL>(composedRows(refiner, level, true, drop)), 0,
-                        V0);
+            appendStage(chain, internal::TableFromRows<REAL>(composedRows(src, level, true, drop)),
+                        0, V0);
             chain.outputOffset = V0;
             chain.bufferSize = V0 + VL;
             chain.limitSrcOffset = 0;
             if (limit)
-                toLimitSource = Compose(ComposeLevels(refiner, level, drop),
-                                        ExtendedControlOperator(refiner), drop);
+                toLimitSource =
+                    Compose(composeLevels(src, level, drop), extendedControl(src), drop);
             break;
         case StencilLayout::PerLevel: {
-            PolarBufferLayout offsets(refiner, level);
+            std::vector<int> offset(level + 2, 0);
+            for (int m = 0; m <= level; ++m)
+                offset[m + 1] = offset[m] + src.Extended(m);
             appendStage(chain, fourier(), 0, V0);
             for (int m = 0; m < level; ++m)
-                appendStage(chain, internal::TableFromRows<REAL>(refiner.GetLevelOperator(m)),
-                            offsets.levelOffset[m], offsets.levelOffset[m + 1]);
-            chain.outputOffset = offsets.levelOffset[level];
-            chain.bufferSize = offsets.totalSize;
-            chain.limitSrcOffset = offsets.levelOffset[level];
+                appendStage(chain, internal::TableFromRows<REAL>(*src.ops[m]), offset[m],
+                            offset[m + 1]);
+            chain.outputOffset = offset[level];
+            chain.bufferSize = offset[level + 1];
+            chain.limitSrcOffset = offset[level];
             break;
         }
         default:
@@ -228,9 +296,33 @@ typename PolarStencilTableFactoryReal<REAL>::Chain PolarStencilTableFactoryReal<
     Chain chain;
     chain.layout = options.layout;
     chain.level = level;
-    chain.numControlVertices = refiner.GetLevel(0).numVertices;
-    chain.numOutputVertices = refiner.GetLevel(level).numVertices;
-    SparseRows toLimitSource = buildStages(refiner, options.layout, level, options.dropTolerance,
+    chain.interpolationMode = options.interpolationMode;
+    chain.fvarChannel = options.fvarChannel;
+    std::unique_ptr<OperatorSource> varying;
+    OperatorSource faceVarying, vertex;
+    OperatorSource const* src = &vertex;
+    switch (options.interpolationMode) {
+        case Options::Mode::INTERPOLATE_VERTEX:
+            vertex = vertexSource(refiner, level);
+            break;
+        case Options::Mode::INTERPOLATE_VARYING:
+            varying = varyingSource(refiner, level);
+            src = varying.get();
+            break;
+        case Options::Mode::INTERPOLATE_FACE_VARYING:
+            faceVarying = faceVaryingSource(refiner, options.fvarChannel, level);
+            src = &faceVarying;
+            break;
+        default:
+            throw Error("PolarStencilTableFactory: unknown interpolation mode " +
+                        std::to_string((int)options.interpolationMode));
+    }
+    if (options.limitStencils && options.interpolationMode != Options::Mode::INTERPOLATE_VERTEX)
+        throw Error(refiner.GetControlMesh().name, 0,
+                    "PolarStencilTableFactory: limit stencils are made for vertex data only");
+    chain.numControlVertices = src->numPoints[0];
+    chain.numOutputVertices = src->numPoints[level];
+    SparseRows toLimitSource = buildStages(*src, options.layout, level, options.dropTolerance,
                                            options.limitStencils, chain);
     if (options.limitStencils)
         chain.limit = limitTable<REAL>(refiner, level, toLimitSource,

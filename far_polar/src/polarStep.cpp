@@ -13,6 +13,8 @@
 
 #include <opensubdiv/sdc/crease.h>
 
+#include <unordered_map>
+
 namespace far_polar {
 namespace internal {
 
@@ -98,22 +100,26 @@ CarriedConfigs carryConfigurations(PolarLevel const& cur, Far::TopologyLevel con
     return out;
 }
 
-/// The operator [V_m | M_m] -> [V_m+1 | M_m+1]: Far's rows, the polar rows
-/// where \p polarRow says so, then the five refined moments of every pole.
-SparseRows assembleOperator(PolarLevel const& cur, RowRecorder const& rec,
-                            std::vector<PolarRow> const& polarRow, bool uniform2Link) {
+/// The operator [V_m | M_m] -> [V_m+1 | M_m+1] over a space of \p numColumns
+/// (values, then five moments per configuration from column \p momentBase):
+/// Far's rows, the polar rows where \p polarRow says so, then the five
+/// refined moments of every configuration. Vertices and face-varying values
+/// alike (a face-varying configuration holds value indices).
+SparseRows assembleRows(int numColumns, int momentBase, std::vector<PolarConfig> const& configs,
+                        RowRecorder const& rec, std::vector<PolarRow> const& polarRow,
+                        bool uniform2Link) {
     int V1 = (int)polarRow.size();
     SparseRows op;
-    op.numColumns = cur.GetExtendedSize();
+    op.numColumns = numColumns;
     // Far's rows where they are kept; a polar row has at most 16 weights
     // (rule 3: three spline weights on each link, the pole, five moments).
     size_t reserve = 0;
     for (int r = 0; r < V1; ++r)
         reserve += polarRow[r].kind < 0 ? rec.Size(r) : 16;
-    reserve += 6 * kNumMoments * cur.poles.size();
+    reserve += 6 * kNumMoments * configs.size();
     op.indices.reserve(reserve);
     op.weights.reserve(reserve);
-    op.offsets.reserve(V1 + 5 * cur.poles.size() + 1);
+    op.offsets.reserve(V1 + 5 * configs.size() + 1);
     auto add = [&op](int col, double w) { op.Add(col, w); };
     for (int r = 0; r < V1; ++r) {
         PolarRow const& pr = polarRow[r];
@@ -124,18 +130,24 @@ SparseRows assembleOperator(PolarLevel const& cur, RowRecorder const& rec,
             for (int k = 0; k < s; ++k)
                 op.Add(idx[k], w[k]);
         } else {
-            AddPolarRow(add, cur.poles[pr.config], cur.GetMomentIndex(pr.config, 0),
-                        PolarRowKind(pr.kind), pr.j, uniform2Link);
+            AddPolarRow(add, configs[pr.config], momentBase + 5 * pr.config, PolarRowKind(pr.kind),
+                        pr.j, uniform2Link);
         }
         op.EndRow();
     }
-    for (size_t c = 0; c < cur.poles.size(); ++c)
+    for (size_t c = 0; c < configs.size(); ++c)
         for (int k = 0; k < kNumMoments; ++k) {
-            AddFourierRow(add, PolarScheme::RefinedMoment(Moment(k)), cur.poles[c].pole,
-                          cur.GetMomentIndex((int)c, 0));
+            AddFourierRow(add, PolarScheme::RefinedMoment(Moment(k)), configs[c].pole,
+                          momentBase + 5 * (int)c);
             op.EndRow();
         }
     return op;
+}
+
+SparseRows assembleOperator(PolarLevel const& cur, RowRecorder const& rec,
+                            std::vector<PolarRow> const& polarRow, bool uniform2Link) {
+    return assembleRows(cur.GetExtendedSize(), cur.numVertices, cur.poles, rec, polarRow,
+                        uniform2Link);
 }
 
 /// Far's faces of level 1 as the next level's faces, with every fan-corner
@@ -156,12 +168,20 @@ void splitFanQuads(Far::TopologyLevel const& L1, std::vector<int> const& splitQu
     for (PolarConfig const& nc : next.poles)
         for (size_t j = 0; j < nc.link1.size(); ++j)
             linkPos[nc.link1[j]] = (int)j;
+    int numChannels = (int)next.fvar.size();
+    for (PolarFVarLevel& ch : next.fvar)
+        ch.valueIndices.reserve(4 * (size_t)nf1 + 2 * split);
     for (int f = 0; f < nf1; ++f) {
         auto fv = L1.GetFaceVertices(f);
         if (splitQuadOf[f] < 0) {
             next.faceSizes.push_back(fv.size());
             for (int k = 0; k < fv.size(); ++k)
                 next.faceVertices.push_back(fv[k]);
+            for (int c = 0; c < numChannels; ++c) {
+                auto fval = L1.GetFaceFVarValues(f, c);
+                next.fvar[c].valueIndices.insert(next.fvar[c].valueIndices.end(), fval.begin(),
+                                                 fval.end());
+            }
             next.poleTriangle.push_back(0);
             next.faceHole.push_back((uint8_t)L1.IsFaceHole(f));
             continue;
@@ -180,11 +200,21 @@ void splitFanQuads(Far::TopologyLevel const& L1, std::vector<int> const& splitQu
         next.faceVertices.insert(next.faceVertices.end(), {nc.pole, a, F});
         next.poleTriangle.push_back(1);
         next.faceHole.push_back((uint8_t)L1.IsFaceHole(f));
+        for (int c = 0; c < numChannels; ++c) {
+            auto fval = L1.GetFaceFVarValues(f, c);
+            next.fvar[c].valueIndices.insert(next.fvar[c].valueIndices.end(),
+                                             {fval[k], fval[(k + 1) % 4], fval[(k + 2) % 4]});
+        }
         nc.fanFaces[jF] = next.GetNumFaces();
         next.faceSizes.push_back(3);
         next.faceVertices.insert(next.faceVertices.end(), {nc.pole, F, b});
         next.poleTriangle.push_back(1);
         next.faceHole.push_back((uint8_t)L1.IsFaceHole(f));
+        for (int c = 0; c < numChannels; ++c) {
+            auto fval = L1.GetFaceFVarValues(f, c);
+            next.fvar[c].valueIndices.insert(next.fvar[c].valueIndices.end(),
+                                             {fval[k], fval[(k + 2) % 4], fval[(k + 3) % 4]});
+        }
     }
 }
 
@@ -235,7 +265,134 @@ void carryTags(Far::TopologyLevel const& L0, Sdc::Options const& sdc, PolarLevel
     }
 }
 
+/// Far's varying (linear) weights of level \p level's vertices.
+SparseRows recordVaryingRows(Far::TopologyRefiner const& refiner, int numParentVertices,
+                             int level) {
+    Far::TopologyLevel const& P = refiner.GetLevel(level - 1);
+    RowRecorder rec(
+        refiner.GetLevel(level).GetNumVertices(), numParentVertices,
+        (size_t)P.GetNumFaceVertices() + 2 * (size_t)P.GetNumEdges() + (size_t)P.GetNumVertices());
+    Far::PrimvarRefinerReal<double> primvar(refiner);
+    RowRecorder::SrcArray src;
+    auto dst = rec.Rows();
+    primvar.InterpolateVarying(level, src, dst);
+    rec.Finish();
+    SparseRows op;
+    op.numColumns = numParentVertices;
+    int rows = refiner.GetLevel(level).GetNumVertices();
+    op.offsets.reserve(rows + 1);
+    for (int r = 0; r < rows; ++r) {
+        for (int k = 0; k < rec.Size(r); ++k)
+            op.Add(rec.Indices(r)[k], rec.Weights(r)[k]);
+        op.EndRow();
+    }
+    return op;
+}
+
+/// The value of channel \p c at each vertex of the faces \p faces of \p L
+/// (the last one seen where a vertex has several).
+void collectValues(Far::TopologyLevel const& L, int c, Far::ConstIndexArray faces,
+                   std::unordered_map<int, int>& valueOf) {
+    for (int f : faces) {
+        auto fv = L.GetFaceVertices(f);
+        auto fval = L.GetFaceFVarValues(f, c);
+        for (int k = 0; k < fv.size(); ++k)
+            valueOf[fv[k]] = fval[k];
+    }
+}
+
+/// Face-varying channels of one step: Far's face-varying rows of \p refiner's
+/// level \p level, the C^2PS rows at the poles where a channel is continuous
+/// (their child values found in the children of the fan triangles), and the
+/// next level's value counts and configurations (the value indices of the
+/// faces are filled in by splitFanQuads()).
+void stepFaceVarying(PolarLevel const& cur, Far::TopologyRefiner const& refiner, int level,
+                     bool uniform2Link, PolarLevel& next, std::vector<SparseRows>& ops) {
+    Far::TopologyLevel const& L0 = refiner.GetLevel(level - 1);
+    Far::TopologyLevel const& L1 = refiner.GetLevel(level);
+    Far::PrimvarRefinerReal<double> primvar(refiner);
+    next.fvar.resize(cur.fvar.size());
+    ops.clear();
+    for (int c = 0; c < (int)cur.fvar.size(); ++c) {
+        PolarFVarLevel const& fc = cur.fvar[c];
+        PolarFVarLevel& fn = next.fvar[c];
+        FAR_POLAR_CHECK(L0.GetNumFVarValues(c) == fc.numValues,
+                        "Far changed the face-varying value count");
+        fn.numValues = L1.GetNumFVarValues(c);
+        RowRecorder rec(fn.numValues, fc.numValues, farRowsBound(L0));
+        RowRecorder::SrcArray src;
+        auto dst = rec.Rows();
+        primvar.InterpolateFaceVarying(level, src, dst, c);
+        rec.Finish();
+        std::vector<PolarRow> polarRow(fn.numValues, PolarRow{-1, -1, -1});
+        fn.poleConfig = fc.poleConfig;
+        fn.configs.resize(fc.configs.size());
+        std::unordered_map<int, int> valueOf;
+        for (size_t p = 0; p < cur.poles.size(); ++p) {
+            int i = p < fc.poleConfig.size() ? fc.poleConfig[p] : -1;
+            if (i < 0)
+                continue;
+            valueOf.clear();
+            for (int f : cur.poles[p].fanFaces)
+                collectValues(L1, c, L0.GetFaceChildFaces(f), valueOf);
+            PolarConfig const& nc = next.poles[p];
+            PolarConfig& vc = fn.configs[i];
+            auto value = [&](int v) {
+                auto it = valueOf.find(v);
+                FAR_POLAR_CHECK(it != valueOf.end(), "face-varying value of a polar vertex lost");
+                return it->second;
+            };
+            vc.pole = value(nc.pole);
+            vc.link1.resize(nc.link1.size());
+            vc.link2.resize(nc.link2.size());
+            polarRow[vc.pole] = PolarRow{0, i, 0};
+            for (size_t j = 0; j < nc.link1.size(); ++j) {
+                vc.link1[j] = value(nc.link1[j]);
+                vc.link2[j] = value(nc.link2[j]);
+                polarRow[vc.link1[j]] = PolarRow{1, i, (int)j};
+                polarRow[vc.link2[j]] = PolarRow{2, i, (int)j};
+            }
+        }
+        ops.push_back(assembleRows(fc.GetExtendedSize(), fc.numValues, fc.configs, rec, polarRow,
+                                   uniform2Link));
+    }
+}
+
 }  // namespace
+
+void FindFVarConfigs(Far::TopologyLevel const& L, Sdc::Options const& sdc, PolarLevel& level) {
+    bool linearAll = sdc.GetFVarLinearInterpolation() == Sdc::Options::FVAR_LINEAR_ALL;
+    for (int c = 0; c < (int)level.fvar.size(); ++c) {
+        PolarFVarLevel& ch = level.fvar[c];
+        ch.poleConfig.assign(level.poles.size(), -1);
+        ch.configs.clear();
+        if (linearAll)
+            continue;
+        std::unordered_map<int, int> valueOf;
+        for (size_t p = 0; p < level.poles.size(); ++p) {
+            PolarConfig const& cfg = level.poles[p];
+            bool continuous = L.DoesVertexFVarTopologyMatch(cfg.pole, c);
+            for (int h = 0; h < cfg.GetValence() && continuous; ++h)
+                continuous = L.DoesVertexFVarTopologyMatch(cfg.link1[h], c) &&
+                             L.DoesVertexFVarTopologyMatch(cfg.link2[h], c);
+            if (!continuous)
+                continue;
+            valueOf.clear();
+            for (int h = 0; h < cfg.GetValence(); ++h) {
+                collectValues(L, c, L.GetVertexFaces(cfg.link1[h]), valueOf);
+                collectValues(L, c, L.GetVertexFaces(cfg.link2[h]), valueOf);
+            }
+            PolarConfig vc;
+            vc.pole = valueOf.at(cfg.pole);
+            for (int h = 0; h < cfg.GetValence(); ++h) {
+                vc.link1.push_back(valueOf.at(cfg.link1[h]));
+                vc.link2.push_back(valueOf.at(cfg.link2[h]));
+            }
+            ch.poleConfig[p] = (int)ch.configs.size();
+            ch.configs.push_back(std::move(vc));
+        }
+    }
+}
 
 StepResult StepLevel(PolarLevel const& cur, std::unique_ptr<Far::TopologyRefiner> refiner,
                      StepOptions const& options) {
@@ -252,6 +409,9 @@ StepResult StepLevel(PolarLevel const& cur, std::unique_ptr<Far::TopologyRefiner
     RowRecorder rec = recordFarRows(*refiner, cur.numVertices);
     CarriedConfigs carried = carryConfigurations(cur, L0, L1, result.next);
     result.op = assembleOperator(cur, rec, carried.polarRow, options.uniform2Link);
+    stepFaceVarying(cur, *refiner, 1, options.uniform2Link, result.next, result.fvarOps);
+    if (options.varying)
+        result.varyingOp = recordVaryingRows(*refiner, cur.numVertices, 1);
     splitFanQuads(L1, carried.splitQuadOf, result.next);
     if (options.carryTags)
         carryTags(L0, refiner->GetSchemeOptions(), result.next);
@@ -272,6 +432,9 @@ StepResult StepFarLevel(PolarLevel const& cur, Far::TopologyRefiner const& refin
     RowRecorder rec = recordFarRows(refiner, cur.numVertices, m + 1);
     CarriedConfigs carried = carryConfigurations(cur, L0, L1, result.next);
     result.op = assembleOperator(cur, rec, carried.polarRow, options.uniform2Link);
+    stepFaceVarying(cur, refiner, m + 1, options.uniform2Link, result.next, result.fvarOps);
+    if (options.varying)
+        result.varyingOp = recordVaryingRows(refiner, cur.numVertices, m + 1);
     splitFanQuads(L1, carried.splitQuadOf, result.next);
     if (options.carryTags)
         carryTags(L0, refiner.GetSchemeOptions(), result.next);

@@ -33,6 +33,7 @@ struct StepOptions {
     bool uniform2Link = false;  ///< section 6: the 2-link by the uniform bi-3 rule
     bool carryTags = false;     ///< carry edge and vertex sharpness to the next level
     bool fullTopology = false;  ///< keep Far's full topology in the refined level (limit masks)
+    bool varying = false;       ///< record Far's varying (linear) rows as well
 };
 
 /// One refinement step of a level: the next level's topology and
@@ -41,8 +42,18 @@ struct StepOptions {
 struct StepResult {
     PolarLevel next;
     SparseRows op;
+    std::vector<SparseRows> fvarOps;  ///< per face-varying channel, extended value spaces
+    SparseRows varyingOp;             ///< with StepOptions::varying: level m -> m+1 vertices
     std::unique_ptr<Far::TopologyRefiner> refiner;
 };
+
+/// The configurations of every face-varying channel of \p level over Far's
+/// level \p L (the same topology, with the channels): a pole's configuration
+/// in value indices where the channel's topology matches the vertex topology
+/// at the pole and every vertex of links 1-2 (Far's
+/// DoesVertexFVarTopologyMatch: one value, refined as vertex data), unless
+/// the options interpolate face-varying data linearly everywhere.
+void FindFVarConfigs(Far::TopologyLevel const& L, Sdc::Options const& sdc, PolarLevel& level);
 
 /// Refines \p cur once. \p refiner is Far's refiner over \p cur, not yet
 /// refined (CreateFarRefiner()); it is refined here and returned in the result.

@@ -38,4 +38,47 @@ std::vector<double> RefinePositions(PolarRefiner const& refiner, std::vector<dou
     return ext;
 }
 
+std::vector<double> RefineFaceVaryingExtended(PolarRefiner const& refiner, int channel, int level) {
+    FAR_POLAR_CHECK(channel >= 0 && channel < refiner.GetNumFVarChannels(),
+                    "RefineFaceVarying: no such face-varying channel");
+    FAR_POLAR_CHECK(level >= 0 && level <= refiner.GetMaxLevel(),
+                    "RefineFaceVarying: refine to the level first");
+    FVarChannel const& ch = refiner.GetControlMesh().fvarChannels[channel];
+    int w = ch.width;
+    std::vector<double> cur(w * (size_t)refiner.GetLevel(0).fvar[channel].GetExtendedSize());
+    std::copy(ch.values.begin(), ch.values.end(), cur.begin());
+    refiner.GetFVarFourierOperator(channel).Apply(ch.values.data(), cur.data() + ch.values.size(),
+                                                  w);
+    for (int m = 0; m < level; ++m) {
+        SparseRows const& op = refiner.GetFVarLevelOperator(channel, m);
+        std::vector<double> nxt(w * (size_t)op.GetNumRows());
+        op.Apply(cur.data(), nxt.data(), w);
+        cur.swap(nxt);
+    }
+    return cur;
+}
+
+std::vector<double> RefineFaceVarying(PolarRefiner const& refiner, int channel, int level) {
+    std::vector<double> ext = RefineFaceVaryingExtended(refiner, channel, level);
+    ext.resize((size_t)refiner.GetControlMesh().fvarChannels[channel].width *
+               refiner.GetLevel(level).fvar[channel].numValues);
+    return ext;
+}
+
+std::vector<double> RefineVarying(PolarRefiner const& refiner, std::vector<double> const& control,
+                                  int width, int level) {
+    FAR_POLAR_CHECK(width >= 1 && control.size() == (size_t)width * refiner.GetLevel(0).numVertices,
+                    "RefineVarying: expected width values per control vertex");
+    FAR_POLAR_CHECK(level >= 0 && level <= refiner.GetMaxLevel(),
+                    "RefineVarying: refine to the level first");
+    std::vector<double> cur(control);
+    for (int m = 0; m < level; ++m) {
+        SparseRows const& op = refiner.GetVaryingLevelOperator(m);
+        std::vector<double> nxt(width * (size_t)op.GetNumRows());
+        op.Apply(cur.data(), nxt.data(), width);
+        cur.swap(nxt);
+    }
+    return cur;
+}
+
 }  // namespace far_polar

@@ -11,6 +11,23 @@
 
 namespace far_polar {
 
+/// \brief One face-varying channel in the layout of
+/// Far::TopologyDescriptor::FVarChannel, plus its values (texture coordinates
+/// by default: two components per value).
+///
+/// Every face-vertex of the mesh has one value index (valueIndices parallel
+/// to ControlMesh::faceVertices); faces that share a vertex and the same value
+/// index are continuous there, different indices make a seam. Refined by Far's
+/// face-varying rules (Sdc::Options::GetFVarLinearInterpolation()) away from
+/// the poles; at a pole as the README's "Face-varying data" section states.
+struct FVarChannel {
+    int numValues = 0;              ///< distinct values of the channel
+    int width = 2;                  ///< components per value (2 for u, v)
+    std::vector<int> valueIndices;  ///< one per face-vertex, in [0, numValues)
+    std::vector<double> values;     ///< width * numValues components
+    std::string name = "uv";        ///< used in messages and exports
+};
+
 /// \brief A control mesh in the layout of Far::TopologyDescriptor, plus positions.
 ///
 /// Faces are listed as in Far: faceSizes[f] vertices each, concatenated in
@@ -31,7 +48,9 @@ struct ControlMesh {
     /// exported, while their vertices refine as Far refines them.
     std::vector<int> holeFaces;
     std::vector<double> positions;  ///< 3 * numVertices coordinates (x, y, z)
-    std::string name;               ///< used in messages (the file path when read)
+    /// Face-varying channels (OBJ `vt` with `f v/vt` fills channel 0).
+    std::vector<FVarChannel> fvarChannels;
+    std::string name;  ///< used in messages (the file path when read)
 
     /// Largest coordinate magnitude accepted: far_polar forms products of up
     /// to four coordinates (curvature at the poles), which stay finite below it.
@@ -58,7 +77,9 @@ struct ControlMesh {
 /// >= 0, tag and hole indices in range, crease pairs that are edges of the
 /// faces (Far would drop them with a warning on stdout; a hash lookup of the
 /// pairs only), face sizes and vertex valences
-/// (faces per vertex) within OpenSubdiv's limit (65535). Linear in the mesh
+/// (faces per vertex) within OpenSubdiv's limit (65535), face-varying channels
+/// whose sizes agree, value indices in range and values finite and at most
+/// ControlMesh::kMaxCoordinate in magnitude. Linear in the mesh
 /// size, no hashing. Topology Far rejects is reported when Far's refiner is
 /// built (PolarRefiner's constructor).
 ///

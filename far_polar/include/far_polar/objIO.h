@@ -24,9 +24,12 @@ namespace far_polar {
 /// `t creasemethod 0/0/1 normal|chaikin`, `t smoothtriangles 0/0/1
 /// catmark|smooth`. Hierarchical edits (`t vertexedit`, `t edgeedit`,
 /// `t faceedit`), which Far does not implement, and unknown tags are ignored
-/// and listed in \p warnings; so are `vt`, `vn`, `g`, `o`, `s`, `usemtl`,
-/// `mtllib` lines (silently). Non-manifold edges and vertices and faces that
-/// repeat a vertex are valid (OpenSubdiv Far refines them).
+/// and listed in \p warnings; so are `vn`, `g`, `o`, `s`, `usemtl`,
+/// `mtllib` lines (silently). `vt u [v [w]]` with `f v/vt` or `f v/vt/vn`
+/// fills ControlMesh::fvarChannels[0] (u and v; a face with texture
+/// coordinates on some corners only is an error, a file whose faces mix faces
+/// with and without them keeps none and says so in \p warnings). Non-manifold edges and vertices
+/// and faces that repeat a vertex are valid (OpenSubdiv Far refines them).
 ///
 /// @param[in]  path      the file to read
 /// @param[out] warnings  if not null, receives one line per ignored construct
@@ -55,12 +58,16 @@ ControlMesh ReadObjFromString(std::string const& text, std::string const& name =
 ///
 /// @param[in] normals  optional, 3 per vertex; written as `vn` and referenced
 ///                     as `f v//n`
+/// @param[in] uvs      optional face-varying channel (width >= 2, value
+///                     indices parallel to \p faceVertices): its first two
+///                     components written as `vt` and referenced as `f v/t`
+///                     (or `f v/t/n`)
 /// \note Throws far_polar::Error when the file cannot be written; no partial
 ///       file is left behind.
 void WriteObj(std::string const& path, std::vector<double> const& positions,
               std::vector<int> const& faceSizes, std::vector<int> const& faceVertices,
               std::vector<double> const* normals = nullptr,
-              std::string const& header = std::string());
+              std::string const& header = std::string(), FVarChannel const* uvs = nullptr);
 
 }  // namespace far_polar
 

@@ -27,7 +27,8 @@ namespace far_polar {
 
 namespace internal {
 struct RefinerAccess;
-}
+struct StepResult;
+}  // namespace internal
 
 /// \brief One polar configuration at one level: the pole, its fan and two links.
 ///
@@ -51,6 +52,31 @@ struct PoleCandidate {
     std::string reason;     ///< why it was rejected (empty when accepted)
 };
 
+/// \brief One face-varying channel of one refinement level.
+///
+/// Values are numbered as Far numbers a refined level's face-varying values;
+/// the extended space appends five moment rows per configuration in which the
+/// channel is continuous (configs), refined there by the C^2PS rules as the
+/// positions are. At the other poles (a seam at the pole or on links 1-2) and
+/// everywhere else the channel is refined by Far's face-varying rules.
+struct PolarFVarLevel {
+    int numValues = 0;              ///< values of the level
+    std::vector<int> valueIndices;  ///< one per face-vertex, parallel to PolarLevel::faceVertices
+    /// Per pole of PolarLevel::poles: its index into configs when the channel
+    /// has one value at every vertex of links 0-2 there, else -1.
+    std::vector<int> poleConfig;
+    /// The continuous poles' configurations in value indices (pole, link1,
+    /// link2 hold value indices; fanFaces are the vertex configuration's).
+    std::vector<PolarConfig> configs;
+
+    /// \brief Moment rows of this channel (five per continuous pole).
+    int GetNumMoments() const { return 5 * (int)configs.size(); }
+    /// \brief The channel's extended space: values, then the moment rows.
+    int GetExtendedSize() const { return numValues + GetNumMoments(); }
+    /// \brief Index of moment k of configs[i] in the extended space.
+    int GetMomentIndex(int i, int k) const { return numValues + 5 * i + k; }
+};
+
 /// \brief The topology of one refinement level.
 struct PolarLevel {
     int numVertices = 0;                ///< vertices of the level
@@ -67,6 +93,7 @@ struct PolarLevel {
     std::vector<float> creaseSharpness;  ///< sharpness of each edge of creaseVertexPairs
     std::vector<int> cornerVertices;     ///< sharp vertices carried to the next level
     std::vector<float> cornerSharpness;  ///< sharpness of each vertex of cornerVertices
+    std::vector<PolarFVarLevel> fvar;    ///< face-varying channels (ControlMesh::fvarChannels)
 
     /// \brief Number of faces (entries of faceSizes).
     int GetNumFaces() const { return (int)faceSizes.size(); }
@@ -99,6 +126,9 @@ struct PolarRefinerOptions {
     bool uniformFirstStep = true;         ///< section 6: uniform bi-3 rule for the 2-link in step 1
     int minValence = 3;                   ///< smallest polar valence accepted
     int64_t maxBytes = int64_t(2) << 30;  ///< RefineUniform() refuses larger refinements
+    /// Also record Far's varying (linear) weights of every level
+    /// (GetVaryingLevelOperator(), INTERPOLATE_VARYING stencil tables).
+    bool varying = false;
 };
 
 /// \brief The C^2PS refiner stage: detects polar configurations and refines
@@ -163,17 +193,40 @@ public:
     /// \brief Level m's extended space -> level m+1's extended space, m < GetMaxLevel().
     SparseRows const& GetLevelOperator(int m) const { return _operators.at(m); }
 
+    /// \brief Number of face-varying channels (those of the control mesh).
+    int GetNumFVarChannels() const { return (int)_mesh.fvarChannels.size(); }
+
+    /// \brief Channel \p channel's control values -> its level-0 moments (5
+    /// rows per pole where the channel is continuous, PolarFVarLevel::configs).
+    SparseRows const& GetFVarFourierOperator(int channel) const { return _fvarFourier.at(channel); }
+
+    /// \brief Channel \p channel: level m's extended value space -> level
+    /// m+1's (values, then moments), m < GetMaxLevel().
+    SparseRows const& GetFVarLevelOperator(int channel, int m) const {
+        return _fvarOperators.at(channel).at(m);
+    }
+
+    /// \brief Far's varying (linear) weights, level-m vertices -> level-m+1
+    /// vertices, m < GetMaxLevel().
+    /// \note Throws far_polar::Error unless the refiner was built with
+    ///       Options::varying.
+    SparseRows const& GetVaryingLevelOperator(int m) const;
+
 private:
     friend struct internal::RefinerAccess;
     void buildBaseLevel();
     void detectPoles();
     void refineOneLevel();
+    void keepStep(internal::StepResult& result);
 
     ControlMesh _mesh;
     Options _options;
     std::vector<PolarLevel> _levels;
     std::vector<SparseRows> _operators;
     SparseRows _fourier;
+    std::vector<SparseRows> _fvarFourier;                 // per channel
+    std::vector<std::vector<SparseRows>> _fvarOperators;  // per channel, per level
+    std::vector<SparseRows> _varyingOperators;            // per level (Options::varying)
     std::vector<PoleCandidate> _candidates;
     // Far's refiner of the control mesh: built once, for detection, then
     // refined by the first step (without configurations: at once to the first
@@ -189,6 +242,10 @@ private:
 /// what WriteObj, the viewer and the stencil files show and export.
 void GetVisibleFaces(PolarLevel const& level, std::vector<int>& faceSizes,
                      std::vector<int>& faceVertices);
+
+/// \brief Channel \p channel's value indices of the faces GetVisibleFaces()
+/// returns, parallel to its faceVertices.
+void GetVisibleFaceValues(PolarLevel const& level, int channel, std::vector<int>& valueIndices);
 
 /// \brief One line naming the control mesh's non-manifold features (edges in
 /// more than two faces, vertices whose faces form more than one fan, as Far

@@ -9,6 +9,7 @@
 #include "far_polar/sparseRows.h"
 
 #include <opensubdiv/far/stencilTable.h>
+#include <opensubdiv/far/stencilTableFactory.h>
 
 #include <cstdint>
 #include <memory>
@@ -80,13 +81,20 @@ struct PolarStencilChainReal {
     using LimitTable = FarLimitStencilTableReal<REAL>;  ///< Far's limit stencil table in REAL
     using Stage = PolarStencilStageReal<REAL>;          ///< one table and its offsets
 
-    StencilLayout layout = StencilLayout::Composed;  ///< which chain
-    int level = 0;                                   ///< the refinement level L of the output
-    int numControlVertices = 0;  ///< control points, buffer elements [0, numControlVertices)
-    int bufferSize = 0;          ///< elements of the chained buffer
-    int outputOffset = 0;        ///< first buffer element of the level-L vertices
-    int numOutputVertices = 0;   ///< level-L vertices
-    std::vector<Stage> stages;   ///< in evaluation order (tables without stencils left out)
+    /// Far's interpolation modes (Far::StencilTableFactory::Mode).
+    using Mode = typename OpenSubdiv::Far::StencilTableFactoryReal<REAL>::Mode;
+
+    StencilLayout layout = StencilLayout::Composed;     ///< which chain
+    int level = 0;                                      ///< the refinement level L of the output
+    Mode interpolationMode = Mode::INTERPOLATE_VERTEX;  ///< what the chain refines
+    int fvarChannel = 0;  ///< with INTERPOLATE_FACE_VARYING: the channel
+    /// control points, buffer elements [0, numControlVertices): control
+    /// vertices, or the channel's control values with INTERPOLATE_FACE_VARYING
+    int numControlVertices = 0;
+    int bufferSize = 0;         ///< elements of the chained buffer
+    int outputOffset = 0;       ///< first buffer element of the level-L vertices
+    int numOutputVertices = 0;  ///< level-L vertices (or face-varying values)
+    std::vector<Stage> stages;  ///< in evaluation order (tables without stencils left out)
     std::unique_ptr<LimitTable const> limit;  ///< null unless limit stencils were asked for
     int limitSrcOffset = 0;                   ///< first buffer element the limit table reads
     std::vector<LimitKind> limitKind;         ///< with limit: how each row was obtained
@@ -127,8 +135,16 @@ public:
 
     /// \brief Options of Create().
     struct Options {
-        using Layout = StencilLayout;         ///< see StencilLayout
-        Layout layout = Layout::Composed;     ///< which chain of tables
+        using Layout = StencilLayout;  ///< see StencilLayout
+        /// Far's interpolation modes, as in Far::StencilTableFactory::Options.
+        using Mode = typename OpenSubdiv::Far::StencilTableFactoryReal<REAL>::Mode;
+        Layout layout = Layout::Composed;  ///< which chain of tables
+        /// INTERPOLATE_VERTEX (positions: C^2PS at the poles), INTERPOLATE_VARYING
+        /// (Far's linear weights; PolarRefiner::Options::varying) or
+        /// INTERPOLATE_FACE_VARYING (channel fvarChannel's values, numbered as
+        /// PolarFVarLevel numbers them; its moments where it is continuous at a pole).
+        Mode interpolationMode = Mode::INTERPOLATE_VERTEX;
+        int fvarChannel = 0;                  ///< the face-varying channel
         int level = -1;                       ///< output level L; -1: the refiner's max level
         bool limitStencils = false;           ///< add limit stencils of the level-L vertices
         bool limitSecondDerivatives = false;  ///< with limitStencils: duu, duv, dvv as well
@@ -136,7 +152,9 @@ public:
     };
 
     /// \brief The chain of tables from the control points to level L.
-    /// \note Throws far_polar::Error when the level is not refined yet.
+    /// \note Throws far_polar::Error when the level is not refined yet, the
+    ///       channel does not exist, varying data was not recorded, or limit
+    ///       stencils are asked for other than vertex data.
     static Chain Create(PolarRefiner const& refiner, Options const& options = Options());
 
     /// \brief One limit stencil per pole (position, du, dv, duu, duv, dvv of

@@ -19,6 +19,22 @@ std::vector<double> RefinePositions(PolarRefiner const& refiner, std::vector<dou
 std::vector<double> RefineExtended(PolarRefiner const& refiner, std::vector<double> const& control,
                                    int level);
 
+/// \brief Channel \p channel's level-L values (ControlMesh::FVarChannel::width
+/// components each; PolarLevel::fvar[channel] holds their face topology),
+/// refined from the control mesh's values through the channel's operators in
+/// double precision.
+std::vector<double> RefineFaceVarying(PolarRefiner const& refiner, int channel, int level);
+
+/// \brief RefineFaceVarying() with the channel's level-L moments appended
+/// (five per continuous pole, PolarFVarLevel::GetMomentIndex()): with
+/// PoleJet::DerivativeRow() they give the channel's limit at those poles.
+std::vector<double> RefineFaceVaryingExtended(PolarRefiner const& refiner, int channel, int level);
+
+/// \brief Varying data (\p width components per vertex) refined to level L by
+/// Far's varying (linear) weights; needs PolarRefiner::Options::varying.
+std::vector<double> RefineVarying(PolarRefiner const& refiner, std::vector<double> const& control,
+                                  int width, int level);
+
 }  // namespace far_polar
 
 #endif  // FAR_POLAR_PRIMVAR_REFINER_H
