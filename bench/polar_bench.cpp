@@ -154,7 +154,8 @@ void setCounters(benchmark::State& state, double vertices, double weights, doubl
 
 struct Mesh {
     std::string name;
-    ControlMesh control;
+    ControlMesh control;             // without face-varying channels (Far's rows have none)
+    ControlMesh withUVs;             // with channel 0, when the BuildUV cases run on it
     std::unique_ptr<PolyMesh> poly;  // built on first use
     std::vector<float> positions;    // float control points
 };
@@ -397,6 +398,76 @@ void BuildFar(benchmark::State& state, Mesh* m, int level) {
         refineSec * 1e9 / (double)state.iterations() / vertices;
 }
 
+// Refinement with texture coordinates: the vertex chain and channel 0's
+// face-varying chain (per level), against Far's refiner with the channel, its
+// vertex table and its INTERPOLATE_FACE_VARYING table (both composed).
+void BuildUVC2ps(benchmark::State& state, Mesh* m, int level) {
+    g_cache.use("");
+    resetPeakRss();
+    double vertices = 0, values = 0, weights = 0, bytes = 0;
+    for (auto _ : state) {
+        PolarRefiner r(m->withUVs, polarOptions(true));
+        r.RefineUniform(level);
+        PolarStencilChain v = makeChain(r, level, StencilLayout::PerLevel);
+        Factory::Options o;
+        o.layout = StencilLayout::PerLevel;
+        o.level = level;
+        o.interpolationMode = Factory::Options::Mode::INTERPOLATE_FACE_VARYING;
+        PolarStencilChain uv = Factory::Create(r, o);
+        benchmark::DoNotOptimize(v.stages.data());
+        benchmark::DoNotOptimize(uv.stages.data());
+        vertices = r.GetLevel(level).numVertices;
+        values = r.GetLevel(level).fvar[0].numValues;
+        weights = chainWeights(v) + chainWeights(uv);
+        bytes = chainBytes(v) + chainBytes(uv);
+    }
+    setCounters(state, vertices, weights, bytes);
+    state.counters["uv_values"] = values;
+}
+
+void BuildUVFar(benchmark::State& state, Mesh* m, int level) {
+    g_cache.use("");
+    if (farWeightEstimate(m->control, level) > g_config.farMaxWeights) {
+        state.SkipWithError("Far's table would exceed --far-max-weights (O(n^2) pole stencils)");
+        return;
+    }
+    resetPeakRss();
+    ControlMesh const& c = m->withUVs;
+    double vertices = 0, values = 0, weights = 0, bytes = 0;
+    for (auto _ : state) {
+        Far::TopologyDescriptor desc;
+        desc.numVertices = c.numVertices;
+        desc.numFaces = c.GetNumFaces();
+        desc.numVertsPerFace = c.faceSizes.data();
+        desc.vertIndicesPerFace = c.faceVertices.data();
+        Far::TopologyDescriptor::FVarChannel ch;
+        ch.numValues = c.fvarChannels[0].numValues;
+        ch.valueIndices = c.fvarChannels[0].valueIndices.data();
+        desc.numFVarChannels = 1;
+        desc.fvarChannels = &ch;
+        using F = Far::TopologyRefinerFactory<Far::TopologyDescriptor>;
+        std::unique_ptr<Far::TopologyRefiner> r(
+            F::Create(desc, F::Options(Sdc::SCHEME_CATMARK, c.sdcOptions)));
+        r->RefineUniform(Far::TopologyRefiner::UniformOptions(level));
+        auto vt = farTable(*r, level);
+        Far::StencilTableFactory::Options o;
+        o.generateIntermediateLevels = false;
+        o.generateOffsets = true;
+        o.maxLevel = level;
+        o.interpolationMode = Far::StencilTableFactory::INTERPOLATE_FACE_VARYING;
+        o.fvarChannel = 0;
+        std::unique_ptr<Table const> ut(Far::StencilTableFactory::Create(*r, o));
+        benchmark::DoNotOptimize(vt.get());
+        benchmark::DoNotOptimize(ut.get());
+        vertices = r->GetLevel(level).GetNumVertices();
+        values = r->GetLevel(level).GetNumFVarValues(0);
+        weights = (double)(tableWeights(vt.get()) + tableWeights(ut.get()));
+        bytes = (double)(tableBytes(vt.get()) + tableBytes(ut.get()));
+    }
+    setCounters(state, vertices, weights, bytes);
+    state.counters["uv_values"] = values;
+}
+
 void BuildOpenMesh(benchmark::State& state, Mesh* m, int level) {
     g_cache.use("");
     PolyMesh const& base = polyOf(*m);
@@ -529,6 +600,9 @@ std::string stem(std::string const& path) {
 bool addMesh(std::string const& name, ControlMesh mesh) {
     auto m = std::make_unique<Mesh>();
     m->name = name;
+    // Vertex data only, as Far's cases: a file's texture coordinates would
+    // add face-varying refinement to our side alone.
+    mesh.fvarChannels.clear();
     m->control = std::move(mesh);
     m->positions.assign(m->control.positions.begin(), m->control.positions.end());
     g_meshes.push_back(std::move(m));
@@ -545,8 +619,11 @@ void loadMeshes() {
                 std::fprintf(stderr, "polar_bench: skipping %s: %s\n", s, e.what());
             }
         }
-        for (int n : g_config.valences)
+        for (int n : g_config.valences) {
             addMesh("globe" + std::to_string(n), bench::MakeGlobe(n, g_config.globeFaces));
+            g_meshes.back()->withUVs = g_meshes.back()->control;
+            bench::AddGlobeUVs(g_meshes.back()->withUVs, n);
+        }
     }
     for (std::string const& p : g_config.meshPaths)
         addMesh(stem(p), ReadObj(p));
@@ -582,6 +659,10 @@ void registerAll() {
                 [=](benchmark::State& s) { BuildC2ps(s, m, L, true); });
             reg("Build/catmark" + tail, [=](benchmark::State& s) { BuildFar(s, m, L); });
             reg("Build/openmesh" + tail, [=](benchmark::State& s) { BuildOpenMesh(s, m, L); });
+            if (!m->withUVs.fvarChannels.empty()) {
+                reg("BuildUV/c2ps" + tail, [=](benchmark::State& s) { BuildUVC2ps(s, m, L); });
+                reg("BuildUV/catmark" + tail, [=](benchmark::State& s) { BuildUVFar(s, m, L); });
+            }
             reg("Evaluate/c2ps/per-level" + tail,
                 [=](benchmark::State& s) { EvaluatePolar(s, m, L, true, false); });
             reg("Evaluate/c2ps/composed" + tail,
