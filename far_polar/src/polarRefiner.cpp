@@ -147,6 +147,13 @@ RefinementEstimate PolarRefiner::EstimateRefinement(int level) const {
     est.faces = F;
     est.weights = weights;
     est.bytes = bytes + V * 3 * 8;
+    // Each face-varying channel refines as the vertices do, scaled by its
+    // values per vertex (seams split values, at most one per face-vertex).
+    for (FVarChannel const& ch : _mesh.fvarChannels) {
+        double ratio = std::max(1.0, (double)ch.numValues / std::max(1, base.numVertices));
+        est.weights += (int64_t)(ratio * (double)weights);
+        est.bytes += (int64_t)(ratio * (double)(bytes + V * ch.width * 8));
+    }
     return est;
 }
 
