@@ -142,6 +142,20 @@ std::vector<double> ToPoints(py::handle obj, char const* what) {
     return std::vector<double>(a.data(), a.data() + a.size());
 }
 
+// UV values: an array-like of shape (N, 2), converted to double.
+std::vector<double> ToUVs(py::handle obj, char const* what) {
+    DoubleArray a = DoubleArray::ensure(obj);
+    if (!a || a.ndim() != 2 || a.shape(1) != 2)
+        throw Error(std::string(what) + ": expected an array of shape (N, 2)");
+    return std::vector<double>(a.data(), a.data() + a.size());
+}
+
+py::array_t<double> Rows(std::vector<double> const& v, int width) {
+    py::array_t<double> out({(py::ssize_t)(v.size() / (size_t)width), (py::ssize_t)width});
+    std::copy(v.begin(), v.end(), out.mutable_data());
+    return out;
+}
+
 py::array_t<double> Points(std::vector<double> const& xyz) {
     py::array_t<double> out({(py::ssize_t)(xyz.size() / 3), (py::ssize_t)3});
     std::copy(xyz.begin(), xyz.end(), out.mutable_data());
@@ -174,11 +188,78 @@ struct PyMesh {
     std::vector<std::string> warnings;
 };
 
+// uvs: one (N, 2) array (channel 0) or a list of them (one channel each);
+// uv_indices: parallel to it, one value index per face-vertex, or None for one
+// value per vertex (indices = face_vertices); uv_names: a name per channel.
+void AddUVChannels(ControlMesh& c, py::handle uvs, py::handle uvIndices, py::handle uvNames) {
+    if (uvs.is_none()) {
+        if (!uvIndices.is_none())
+            throw Error("uv_indices: given without uvs");
+        if (!uvNames.is_none())
+            throw Error("uv_names: given without uvs");
+        return;
+    }
+    bool several = py::isinstance<py::list>(uvs) || py::isinstance<py::tuple>(uvs);
+    if (several) {  // a list of (N, 2) arrays, or one (N, 2) array as nested lists
+        py::sequence seq = py::reinterpret_borrow<py::sequence>(uvs);
+        py::array first = seq.size() > 0 ? py::array::ensure(seq[0]) : py::array();
+        several = first && first.ndim() == 2;
+    }
+    py::list values, indices, names;
+    if (several) {
+        values = py::list(py::reinterpret_borrow<py::object>(uvs));
+        if (!uvIndices.is_none()) {
+            if (!py::isinstance<py::list>(uvIndices) && !py::isinstance<py::tuple>(uvIndices))
+                throw Error("uv_indices: expected a list of index arrays, one per uvs array");
+            indices = py::list(py::reinterpret_borrow<py::object>(uvIndices));
+            if (indices.size() != values.size())
+                throw Error("uv_indices: " + std::to_string(indices.size()) + " index arrays for " +
+                            std::to_string(values.size()) + " uvs arrays");
+        }
+    } else {
+        values.append(uvs);
+        if (!uvIndices.is_none())
+            indices.append(uvIndices);
+    }
+    if (!uvNames.is_none()) {
+        if (py::isinstance<py::str>(uvNames))
+            names.append(uvNames);
+        else
+            names = py::list(py::reinterpret_borrow<py::object>(uvNames));
+        if (names.size() != values.size())
+            throw Error("uv_names: " + std::to_string(names.size()) + " names for " +
+                        std::to_string(values.size()) + " UV channels");
+    }
+    for (size_t k = 0; k < values.size(); ++k) {
+        std::string what = values.size() == 1 ? "uvs" : "uvs[" + std::to_string(k) + "]";
+        FVarChannel ch;
+        ch.width = 2;
+        ch.values = ToUVs(values[k], what.c_str());
+        ch.numValues = (int)(ch.values.size() / 2);
+        if (!names.empty())
+            ch.name = py::cast<std::string>(names[k]);
+        else if (values.size() > 1)
+            ch.name = "uv" + std::to_string(k);
+        if (indices.empty() || indices[k].is_none()) {
+            if (ch.numValues != c.numVertices)
+                throw Error(what + ": " + std::to_string(ch.numValues) +
+                            " values need uv_indices (one per face-vertex); without them uvs " +
+                            "needs one row per vertex (" + std::to_string(c.numVertices) + ")");
+            ch.valueIndices = c.faceVertices;
+        } else {
+            std::string iw =
+                values.size() == 1 ? "uv_indices" : "uv_indices[" + std::to_string(k) + "]";
+            ch.valueIndices = ToIntVector(indices[k], iw.c_str());
+        }
+        c.fvarChannels.push_back(std::move(ch));
+    }
+}
+
 PyMesh MakeMesh(py::handle points, py::handle faceSizes, py::handle faceVertices,
-                py::handle creases, py::handle corners, py::handle holes,
-                std::string const& boundary, std::string const& fvarLinear,
-                std::string const& creasing, std::string const& triangles,
-                std::string const& name) {
+                py::handle creases, py::handle corners, py::handle holes, py::handle uvs,
+                py::handle uvIndices, py::handle uvNames, std::string const& boundary,
+                std::string const& fvarLinear, std::string const& creasing,
+                std::string const& triangles, std::string const& name) {
     PyMesh m;
     ControlMesh& c = m.mesh;
     c.positions = ToPoints(points, "points");
@@ -202,6 +283,7 @@ PyMesh MakeMesh(py::handle points, py::handle faceSizes, py::handle faceVertices
     }
     if (!holes.is_none())
         c.holeFaces = ToIntVector(holes, "holes");
+    AddUVChannels(c, uvs, uvIndices, uvNames);
     c.sdcOptions.SetVtxBoundaryInterpolation(FromName(kBoundary, boundary, "boundary"));
     c.sdcOptions.SetFVarLinearInterpolation(FromName(kFVar, fvarLinear, "fvar_linear"));
     c.sdcOptions.SetCreasingMethod(FromName(kCreasing, creasing, "creasing"));
@@ -280,8 +362,16 @@ py::object ToCsr(OpenSubdiv::Far::StencilTableReal<double> const& t) {
 //   "flattened": [S]                S: control -> level L
 //   "composed":  [E, C]             C: S_0 = [control | moments] -> level L
 //   "per_level": [E, T_0..T_{L-1}]  T_m: S_m -> S_{m+1} (vertices, then moments)
+// Names of the chains' data (Far::StencilTableFactory::Mode).
+using StencilMode = OpenSubdiv::Far::StencilTableFactoryReal<double>::Mode;
+Named<StencilMode> const kInterpolation[] = {
+    {"vertex", StencilMode::INTERPOLATE_VERTEX},
+    {"varying", StencilMode::INTERPOLATE_VARYING},
+    {"face-varying", StencilMode::INTERPOLATE_FACE_VARYING},
+};
+
 py::list StencilMatrices(PolarRefiner const& refiner, int level, std::string const& layout,
-                         double dropTolerance) {
+                         double dropTolerance, std::string const& interpolation, int channel) {
     using Factory = PolarStencilTableFactoryReal<double>;
     Factory::Options o;
     o.level = level;
@@ -294,7 +384,18 @@ py::list StencilMatrices(PolarRefiner const& refiner, int level, std::string con
         o.layout = StencilLayout::PerLevel;
     else
         throw Error("unknown stencil layout '" + layout + "' (flattened, composed, per_level)");
+    o.interpolationMode = FromName(kInterpolation, interpolation, "interpolation");
+    o.fvarChannel = channel;
+    if (o.interpolationMode == StencilMode::INTERPOLATE_VARYING && !refiner.GetOptions().varying)
+        throw Error("stencils: interpolation='varying' needs Refiner(..., varying=True)");
     Factory::Chain chain = Factory::Create(refiner, o);
+    // The moments the Fourier stage writes: the poles' (vertex data), the
+    // continuous poles' of the channel (face-varying), none (varying).
+    int fourierRows = 0;
+    if (o.interpolationMode == StencilMode::INTERPOLATE_VERTEX)
+        fourierRows = refiner.GetFourierOperator().GetNumRows();
+    else if (o.interpolationMode == StencilMode::INTERPOLATE_FACE_VARYING)
+        fourierRows = refiner.GetFVarFourierOperator(channel).GetNumRows();
     py::list out;
     size_t k = 0;
     if (o.layout != StencilLayout::Flattened) {
@@ -302,10 +403,10 @@ py::list StencilMatrices(PolarRefiner const& refiner, int level, std::string con
         int n0 = chain.numControlVertices;
         py::object E = sp.attr("identity")(n0, py::arg("dtype") = py::dtype::of<double>(),
                                            py::arg("format") = "csr");
-        // The chain leaves out the (empty) Fourier stage of a mesh without poles.
-        if (refiner.GetNumPoles() > 0) {
+        // The chain leaves out an empty Fourier stage (no moments).
+        if (fourierRows > 0) {
             Factory::Chain::Stage const& f = chain.stages.at(0);
-            if (f.srcOffset != 0 || f.dstOffset != n0)
+            if (f.srcOffset != 0 || f.dstOffset != n0 || f.table->GetNumStencils() != fourierRows)
                 throw Error("stencils: unexpected first stage of the chain");
             E = sp.attr("vstack")(py::make_tuple(E, ToCsr(*f.table)), py::arg("format") = "csr");
             k = 1;
@@ -362,17 +463,27 @@ void bindMesh(py::module_& m) {
         .def(py::init(&MakeMesh), py::arg("points"), py::arg("face_sizes"),
              py::arg("face_vertices"), py::kw_only(), py::arg("creases") = py::none(),
              py::arg("corners") = py::none(), py::arg("holes") = py::none(),
-             py::arg("boundary") = "edge-only", py::arg("fvar_linear") = "all",
-             py::arg("creasing") = "uniform", py::arg("triangle_subdivision") = "catmark",
-             py::arg("name") = "<mesh>",
+             py::arg("uvs") = py::none(), py::arg("uv_indices") = py::none(),
+             py::arg("uv_names") = py::none(), py::arg("boundary") = "edge-only",
+             py::arg("fvar_linear") = "all", py::arg("creasing") = "uniform",
+             py::arg("triangle_subdivision") = "catmark", py::arg("name") = "<mesh>",
              "Mesh(points, face_sizes, face_vertices, *, creases=(edge_pairs, sharpness),\n"
              "     corners=(vertices, sharpness), holes=faces,\n"
+             "     uvs=values (N, 2), uv_indices=one per face-vertex, uv_names=None,\n"
              "     boundary='edge-only'|'edge-and-corner'|'none',\n"
-             "     fvar_linear='all'|..., creasing='uniform'|'chaikin',\n"
+             "     fvar_linear='all'|'none'|'corners-only'|'corners-plus1'|'corners-plus2'|\n"
+             "                 'boundaries', creasing='uniform'|'chaikin',\n"
              "     triangle_subdivision='catmark'|'smooth', name='<mesh>')\n"
              "Faces wind counter-clockwise seen from outside; indices 0-based.\n"
-             "Sharpness may be one number for all. fvar_linear is stored in the Sdc\n"
-             "options but has no effect: far_polar has no face-varying channels yet.")
+             "Sharpness may be one number for all.\n"
+             "uvs: texture coordinates as a face-varying channel (Far's FVarChannel):\n"
+             "  values (N, 2) float64 and uv_indices, one value index per face-vertex\n"
+             "  (parallel to face_vertices; faces sharing a vertex and an index are\n"
+             "  continuous there, different indices make a seam); without uv_indices\n"
+             "  uvs has one row per vertex. A list of such arrays (and of index arrays)\n"
+             "  gives several channels; uv_names names them ('uv' by default).\n"
+             "fvar_linear: Sdc's face-varying linear interpolation (Far's default\n"
+             "  'all': UVs interpolated linearly; 'none': smooth everywhere).")
         .def_property_readonly("points", [](PyMesh const& s) { return Points(s.mesh.positions); })
         .def_property_readonly("holes",
                                [](PyMesh const& s) { return Array1<int32_t>(s.mesh.holeFaces); })
@@ -413,6 +524,28 @@ void bindMesh(py::module_& m) {
                                    return ToName(kTriangle,
                                                  s.mesh.sdcOptions.GetTriangleSubdivision());
                                })
+        .def_property_readonly("num_uv_channels",
+                               [](PyMesh const& s) { return (int)s.mesh.fvarChannels.size(); })
+        .def_property_readonly("uv_names",
+                               [](PyMesh const& s) {
+                                   std::vector<std::string> names;
+                                   for (FVarChannel const& ch : s.mesh.fvarChannels)
+                                       names.push_back(ch.name);
+                                   return names;
+                               })
+        .def(
+            "uvs",
+            [](PyMesh const& s, int channel) {
+                if (channel < 0 || channel >= (int)s.mesh.fvarChannels.size())
+                    throw Error("UV channel " + std::to_string(channel) +
+                                " does not exist (the mesh has " +
+                                std::to_string(s.mesh.fvarChannels.size()) + ")");
+                FVarChannel const& ch = s.mesh.fvarChannels[(size_t)channel];
+                return py::make_tuple(Rows(ch.values, ch.width), Array1<int32_t>(ch.valueIndices));
+            },
+            py::arg("channel") = 0,
+            "(values (N, 2) float64, uv_indices int32 one per face-vertex) of a UV\n"
+            "channel (an OBJ's vt / f v/vt is channel 0).")
         .def_property_readonly("name", [](PyMesh const& s) { return s.mesh.name; })
         .def_property_readonly(
             "warnings", [](PyMesh const& s) { return s.warnings; },
@@ -435,8 +568,9 @@ void bindReaders(py::module_& m) {
             return pm;
         },
         py::arg("path"),
-        "Reads an OBJ file (v, f, OpenSubdiv's t crease/corner/interpolateboundary tags)\n"
-        "into a Mesh; ValueError 'PATH:LINE: problem' on bad input.");
+        "Reads an OBJ file (v, vt, f v/vt, OpenSubdiv's t crease/corner/\n"
+        "interpolateboundary/facevaryinginterpolateboundary tags) into a Mesh (vt as\n"
+        "UV channel 0); ValueError 'PATH:LINE: problem' on bad input.");
     m.def(
         "read_obj_string",
         [](std::string const& text, std::string const& name) {
@@ -450,19 +584,22 @@ void bindReaders(py::module_& m) {
 /// Refiner: construction, refinement and counts.
 void bindRefinerCore(py::class_<PyRefiner>& cls) {
     cls.def(py::init([](PyMesh const& mesh, std::string const& scheme, bool uniformFirstStep,
-                        int minValence, int64_t maxBytes) {
+                        int minValence, int64_t maxBytes, bool varying) {
                 PolarRefiner::Options o;
                 o.scheme = FromName(kScheme, scheme, "scheme");
                 o.uniformFirstStep = uniformFirstStep;
                 o.minValence = minValence;
                 o.maxBytes = maxBytes;
+                o.varying = varying;
                 return PyRefiner{std::make_shared<PolarRefiner>(mesh.mesh, o)};
             }),
             py::arg("mesh"), py::kw_only(), py::arg("scheme") = "c2ps",
             py::arg("uniform_first_step") = true, py::arg("min_valence") = 3,
-            py::arg("max_bytes") = PolarRefiner::Options().maxBytes,
+            py::arg("max_bytes") = PolarRefiner::Options().maxBytes, py::arg("varying") = false,
             "Refiner(mesh, *, scheme='c2ps'|'catmark', uniform_first_step=True,\n"
-            "        min_valence=3, max_bytes=2 GiB)")
+            "        min_valence=3, max_bytes=2 GiB, varying=False)\n"
+            "varying=True also records Far's varying (linear) weights of every level\n"
+            "(stencils(interpolation='varying')).")
         .def(
             "refine", [](PyRefiner& s, int level) { s.refiner->RefineUniform(level); },
             py::arg("level"),
@@ -557,14 +694,16 @@ void bindRefinerResults(py::class_<PyRefiner>& cls) {
         .def(
             "stencils",
             [](PyRefiner const& s, py::object level, std::string const& layout,
-               double dropTolerance) -> py::object {
-                py::list mats = StencilMatrices(s.r(), s.Level(level), layout, dropTolerance);
+               double dropTolerance, std::string const& interpolation, int channel) -> py::object {
+                py::list mats = StencilMatrices(s.r(), s.Level(level), layout, dropTolerance,
+                                                interpolation, channel);
                 if (layout == "flattened")
                     return mats[0];
                 return std::move(mats);
             },
             py::arg("level") = py::none(), py::arg("layout") = "flattened",
-            py::arg("drop_tolerance") = 0.0,
+            py::arg("drop_tolerance") = 0.0, py::kw_only(), py::arg("interpolation") = "vertex",
+            py::arg("channel") = 0,
             "Stencils of level L as scipy.sparse.csr_matrix in double precision.\n"
             "layout='flattened': one matrix S (V_L x V_0), P_L = S @ P0.\n"
             "layout='composed':  [E, C], E = [I; F] (|S_0| x V_0: the control points,\n"
@@ -572,7 +711,53 @@ void bindRefinerResults(py::class_<PyRefiner>& cls) {
             "layout='per_level': [E, T_0, ..., T_{L-1}], T_m (|S_{m+1}| x |S_m|) maps\n"
             "  level m's vertices and moments to level m+1's;\n"
             "  P_L = (T_{L-1} @ ... @ T_0 @ E @ P0)[:V_L].\n"
-            "drop_tolerance: composed tables drop weights with |w| <= it.")
+            "drop_tolerance: composed tables drop weights with |w| <= it.\n"
+            "interpolation='vertex' (positions), 'varying' (Far's linear weights; needs\n"
+            "  Refiner(..., varying=True)) or 'face-varying': UV channel `channel`'s\n"
+            "  values, numbered as refine_uvs() numbers them (V_0, V_L: the channel's\n"
+            "  control and level-L values; moments only at poles where it is continuous):\n"
+            "  refine_uvs(L)[0] = S @ mesh.uvs()[0].")
+        .def(
+            "refine_uvs",
+            [](PyRefiner const& s, py::object level, int channel, bool holes) {
+                int l = s.Level(level);
+                if (channel < 0 || channel >= s.r().GetNumFVarChannels())
+                    throw Error("UV channel " + std::to_string(channel) +
+                                " does not exist (the mesh has " +
+                                std::to_string(s.r().GetNumFVarChannels()) + ")");
+                PolarLevel const& L = s.r().GetLevel(l);
+                std::vector<double> values = RefineFaceVarying(s.r(), channel, l);
+                int width = s.r().GetControlMesh().fvarChannels[(size_t)channel].width;
+                std::vector<int> indices;
+                if (holes)
+                    indices = L.fvar[(size_t)channel].valueIndices;
+                else
+                    GetVisibleFaceValues(L, channel, indices);
+                return py::make_tuple(Rows(values, width), Array1<int32_t>(indices));
+            },
+            py::arg("level") = py::none(), py::arg("channel") = 0, py::arg("holes") = false,
+            "Level-L UVs of a channel: (values (N_L, 2) float64, uv_indices int32), one\n"
+            "index per face-vertex of faces(level, holes) (hole faces left out unless\n"
+            "holes=True). Far's face-varying rules (the mesh's fvar_linear) on the\n"
+            "level's topology, and where the channel is continuous at a pole and\n"
+            "fvar_linear is not 'all', the C2PS rules on the UVs as on the positions.")
+        .def(
+            "uv_pole_continuous",
+            [](PyRefiner const& s, int channel) {
+                if (channel < 0 || channel >= s.r().GetNumFVarChannels())
+                    throw Error("UV channel " + std::to_string(channel) +
+                                " does not exist (the mesh has " +
+                                std::to_string(s.r().GetNumFVarChannels()) + ")");
+                PolarFVarLevel const& f = s.r().GetLevel(0).fvar[(size_t)channel];
+                py::array_t<bool> out((py::ssize_t)f.poleConfig.size());
+                for (size_t p = 0; p < f.poleConfig.size(); ++p)
+                    out.mutable_data()[p] = f.poleConfig[p] >= 0;
+                return out;
+            },
+            py::arg("channel") = 0,
+            "Per pole (order of poles()): True where the UV channel is continuous over\n"
+            "links 0-2 (one value per vertex there): refined by the C2PS rules unless\n"
+            "fvar_linear is 'all'; False at a seam (Far's face-varying rules).")
         .def(
             "limit",
             [](PyRefiner const& s, py::object level, py::object points) {
@@ -663,7 +848,8 @@ PYBIND11_MODULE(far_polar, m) {
         "far_polar: Bi-3 C2 polar subdivision (Myles & Peters 2009) on OpenSubdiv Far.\n\n"
         "read_obj / Mesh give a control mesh, Refiner refines it (C2PS at poles,\n"
         "Catmull-Clark elsewhere, or plain Catmull-Clark); results are numpy arrays\n"
-        "(float64 positions, int32 faces) and scipy.sparse.csr_matrix stencils.\n"
+        "(float64 positions and UVs, int32 faces) and scipy.sparse.csr_matrix\n"
+        "stencils (vertex, varying or face-varying).\n"
         "Errors raise ValueError with polar_refine's one-line message.";
 
     py::register_exception_translator([](std::exception_ptr p) {
