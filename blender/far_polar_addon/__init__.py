@@ -4,7 +4,9 @@ Object > far_polar Subdivide (object.far_polar_subdivide), or the "far_polar" ta
 of the 3D view sidebar (N). Refines the active mesh object with the far_polar
 Python module: C2PS at the poles (UV-sphere poles, triangle-fan caps), OpenSubdiv
 Catmull-Clark elsewhere, or plain Catmull-Clark (CATMARK) for comparison with
-Blender's own Subdivision Surface modifier.
+Blender's own Subdivision Surface modifier. The UV maps (all, or the active one)
+are refined as face-varying data onto the result, smoothed as the modifier's
+"UV Smooth" option says (same items, same OpenSubdiv rules).
 
 The module (build/python/far_polar.cpython-311-*.so, built by the repository's
 CMake) is found through the add-on preference "far_polar module path", else a
@@ -37,6 +39,18 @@ LIB_DIR = os.path.join(ADDON_DIR, "lib")
 # subdiv.cc: ALL -> VTX_BOUNDARY_EDGE_ONLY, PRESERVE_CORNERS -> EDGE_AND_CORNER;
 # edge crease c -> sharpness 10 c^2, BKE_subdiv_crease_to_sharpness_f).
 BOUNDARY = {"ALL": "edge-only", "PRESERVE_CORNERS": "edge-and-corner"}
+# Blender's UV Smooth -> Sdc face-varying linear interpolation, as Blender's
+# subdiv.cc (BKE_subdiv_fvar_interpolation_from_uv_smooth) and Cycles map it:
+# "None" keeps UVs linear (FVAR_LINEAR_ALL), "All" smooths everything
+# (FVAR_LINEAR_NONE). Values are the far_polar module's fvar_linear names.
+UV_SMOOTH = {
+    "NONE": "all",
+    "PRESERVE_CORNERS": "corners-only",
+    "PRESERVE_CORNERS_AND_JUNCTIONS": "corners-plus1",
+    "PRESERVE_CORNERS_JUNCTIONS_AND_CONCAVE": "corners-plus2",
+    "PRESERVE_BOUNDARIES": "boundaries",
+    "SMOOTH_ALL": "none",
+}
 MAX_REPORTED_REJECTIONS = 12
 
 
@@ -86,22 +100,62 @@ def module_status(context=None):
 # ---------------------------------------------------------------------------
 # bpy mesh <-> arrays (foreach_get / foreach_set, no OBJ round trip).
 
-def mesh_to_far_polar(fp, me, boundary="edge-only", use_creases=True, name="<mesh>"):
-    nv, npoly, nl = len(me.vertices), len(me.polygons), len(me.loops)
-    co = np.empty(3 * nv, np.float32)
-    me.vertices.foreach_get("co", co)
+def loop_order(me):
+    """Loop indices in face-vertex order (polygon by polygon)."""
+    npoly = len(me.polygons)
     sizes = np.empty(npoly, np.int32)
     starts = np.empty(npoly, np.int32)
     me.polygons.foreach_get("loop_total", sizes)
     me.polygons.foreach_get("loop_start", starts)
+    if not npoly:
+        return sizes, np.zeros(0, np.int64)
+    if np.array_equal(starts, np.concatenate(([0], np.cumsum(sizes)[:-1]))):
+        return sizes, np.arange(int(sizes.sum()), dtype=np.int64)
+    return sizes, np.concatenate([np.arange(s, s + n) for s, n in zip(starts, sizes)])
+
+
+def uv_layer_names(me, uv_maps="ALL"):
+    """The UV maps carried: all, the active one, or none."""
+    if uv_maps == "NONE" or not len(me.uv_layers):
+        return []
+    if uv_maps == "ACTIVE":
+        act = me.uv_layers.active
+        return [act.name] if act is not None else []
+    return [l.name for l in me.uv_layers]
+
+
+def weld_uvs(loop_uv, fv):
+    """Per-loop UVs (face-vertex order) as a face-varying channel: loops of
+    the same vertex with exactly the same UV share one value (continuous
+    there); different UVs at a vertex make a seam. Returns (values, indices)."""
+    key = np.concatenate([fv[:, None].astype(np.float64), loop_uv.astype(np.float64)], axis=1)
+    _, first, inverse = np.unique(key, axis=0, return_index=True, return_inverse=True)
+    return loop_uv[first].astype(np.float64), inverse.ravel().astype(np.int32)
+
+
+def mesh_to_far_polar(fp, me, boundary="edge-only", use_creases=True, name="<mesh>",
+                      fvar_linear="boundaries", uv_maps="ALL"):
+    """A far_polar Mesh of a bpy mesh: positions, faces (loop order), creases,
+    and the UV maps (uv_maps 'ALL', 'ACTIVE' or 'NONE') as UV channels named
+    after them; fvar_linear is the module's name of the UV smoothing."""
+    nv, nl = len(me.vertices), len(me.loops)
+    co = np.empty(3 * nv, np.float32)
+    me.vertices.foreach_get("co", co)
+    sizes, order = loop_order(me)
     loop_v = np.empty(nl, np.int32)
     me.loops.foreach_get("vertex_index", loop_v)
-    if npoly and np.array_equal(starts, np.concatenate(([0], np.cumsum(sizes)[:-1]))):
-        fv = loop_v[: int(sizes.sum())]
-    else:
-        fv = (np.concatenate([loop_v[s:s + n] for s, n in zip(starts, sizes)]) if npoly
-              else loop_v[:0])
+    fv = loop_v[order]
     kw = {}
+    names = uv_layer_names(me, uv_maps)
+    if names:
+        values, indices = [], []
+        for n in names:
+            uv = np.empty(2 * nl, np.float32)
+            me.uv_layers[n].data.foreach_get("uv", uv)
+            v, i = weld_uvs(uv.reshape(-1, 2)[order], fv)
+            values.append(v)
+            indices.append(i)
+        kw.update(uvs=values, uv_indices=indices, uv_names=names)
     if use_creases:
         ne = len(me.edges)
         crease = np.zeros(ne, np.float32)
@@ -120,10 +174,12 @@ def mesh_to_far_polar(fp, me, boundary="edge-only", use_creases=True, name="<mes
             if len(selv):
                 kw["corners"] = (selv, crease_to_sharpness(vc[selv].astype(float)))
     return fp.Mesh(co.astype(np.float64).reshape(-1, 3), sizes, fv, boundary=boundary,
-                   name=name, **kw)
+                   fvar_linear=fvar_linear, name=name, **kw)
 
 
-def arrays_to_mesh(name, points, face_sizes, face_vertices, normals=None):
+def arrays_to_mesh(name, points, face_sizes, face_vertices, normals=None, uvs=(), active_uv=None):
+    """A bpy mesh from arrays; uvs: (name, per-loop UVs (loops, 2)) pairs, made
+    UV maps in that order, active_uv (a name) made the active and render one."""
     me = bpy.data.meshes.new(name)
     me.vertices.add(len(points))
     me.vertices.foreach_set("co", np.ascontiguousarray(points, np.float32).ravel())
@@ -135,6 +191,14 @@ def arrays_to_mesh(name, points, face_sizes, face_vertices, normals=None):
     me.polygons.foreach_set("loop_total", np.ascontiguousarray(face_sizes, np.int32))
     me.polygons.foreach_set("use_smooth", np.ones(len(face_sizes), bool))
     me.update(calc_edges=True)
+    for uv_name, loop_uv in uvs:
+        layer = me.uv_layers.new(name=uv_name, do_init=False)
+        layer.data.foreach_set("uv", np.ascontiguousarray(loop_uv, np.float32).ravel())
+    if uvs:
+        act = me.uv_layers.get(active_uv) if active_uv else None
+        act = act if act is not None else me.uv_layers[0]
+        me.uv_layers.active = act
+        act.active_render = True
     if normals is not None:
         # The exact limit normals as custom split normals (Blender 3.4 needs auto smooth on).
         me.use_auto_smooth = True
@@ -151,26 +215,54 @@ SCHEMES = [
     ("C2PS", "C\u00b2PS", "C2 polar subdivision at poles, Catmull-Clark elsewhere"),
     ("CATMARK", "Catmull-Clark", "Plain OpenSubdiv Catmull-Clark everywhere (as Blender's modifier)"),
 ]
+UV_SMOOTH_ITEMS = [  # Blender's own items and names (SubsurfModifier.uv_smooth)
+    ("NONE", "None", "UVs are not smoothed, boundaries are kept sharp (OpenSubdiv linear all)"),
+    ("PRESERVE_CORNERS", "Keep Corners",
+     "UVs are smoothed, corners on discontinuous boundary are kept sharp (corners only)"),
+    ("PRESERVE_CORNERS_AND_JUNCTIONS", "Keep Corners, Junctions",
+     "UVs are smoothed, corners on discontinuous boundary and junctions of 3 or more regions "
+     "are kept sharp (corners plus1)"),
+    ("PRESERVE_CORNERS_JUNCTIONS_AND_CONCAVE", "Keep Corners, Junctions, Concave",
+     "UVs are smoothed, corners on discontinuous boundary, junctions of 3 or more regions and "
+     "darts and concave corners are kept sharp (corners plus2)"),
+    ("PRESERVE_BOUNDARIES", "Keep Boundaries",
+     "UVs are smoothed, boundaries are kept sharp (OpenSubdiv boundaries; Blender's default)"),
+    ("SMOOTH_ALL", "All", "UVs and boundaries are smoothed (OpenSubdiv linear none)"),
+]
+UV_MAPS_ITEMS = [
+    ("ALL", "All", "Carry every UV map through face-varying refinement"),
+    ("ACTIVE", "Active", "Carry the active UV map only"),
+    ("NONE", "None", "No UV maps on the result"),
+]
 BOUNDARY_ITEMS = [
     ("ALL", "All", "Smooth boundaries and corners (OpenSubdiv edge-only; Blender's default)"),
     ("PRESERVE_CORNERS", "Keep Corners", "Sharp boundary corners (OpenSubdiv edge-and-corner)"),
 ]
 
 
-def refine_object(fp, obj, levels, scheme, limit_surface, boundary_smooth="ALL", use_creases=True):
+def refine_object(fp, obj, levels, scheme, limit_surface, boundary_smooth="ALL", use_creases=True,
+                  uv_smooth="PRESERVE_BOUNDARIES", uv_maps="ALL"):
     """Refines obj's base mesh (modifiers ignored) in its local coordinates.
-    Returns (refiner, points, face_sizes, face_vertices, normals or None)."""
-    mesh = mesh_to_far_polar(fp, obj.data, BOUNDARY[boundary_smooth], use_creases, obj.name)
+    Returns (refiner, points, face_sizes, face_vertices, normals or None, uvs),
+    uvs a list of (UV map name, per-loop UVs of the result (loops, 2)): the UV
+    maps refined as face-varying data (refined values, also with the limit
+    surface)."""
+    mesh = mesh_to_far_polar(fp, obj.data, BOUNDARY[boundary_smooth], use_creases, obj.name,
+                             UV_SMOOTH[uv_smooth], uv_maps)
     r = fp.Refiner(mesh, scheme=scheme.lower())
     r.refine(levels)
     fs, fv = r.faces(levels)
+    uvs = []
+    for c, name in enumerate(mesh.uv_names):
+        values, indices = r.refine_uvs(levels, channel=c)
+        uvs.append((name, values[indices]))
     if limit_surface:
         lim = r.limit(levels)
-        return r, lim["positions"], fs, fv, lim["normals"]
-    return r, r.positions(levels), fs, fv, None
+        return r, lim["positions"], fs, fv, lim["normals"], uvs
+    return r, r.positions(levels), fs, fv, None, uvs
 
 
-def report_lines(r, levels, scheme):
+def report_lines(r, levels, scheme, uv_names=()):
     acc = [c for c in r.candidates() if c["accepted"]]
     rej = r.rejected()
     head = "far_polar %s level %d: %d vertices, %d faces; %d pole%s found%s, %d rejected" % (
@@ -181,6 +273,12 @@ def report_lines(r, levels, scheme):
     if scheme == "CATMARK" and acc:
         head += "; CATMARK refines them by Catmull-Clark"
     lines = [head]
+    for c, name in enumerate(uv_names if r.num_poles else ()):
+        cont = r.uv_pole_continuous(c)
+        lines.append("far_polar: UV map '%s': %d pole%s continuous (C2PS on the UVs), %d on a seam "
+                     "(OpenSubdiv's face-varying rules)" % (
+                         name, int(cont.sum()), "" if int(cont.sum()) == 1 else "s",
+                         int((~cont).sum())))
     for c in rej[:MAX_REPORTED_REJECTIONS]:
         lines.append("far_polar: vertex %d rejected: %s" % (c["vertex"], c["reason"]))
     if len(rej) > MAX_REPORTED_REJECTIONS:
@@ -207,6 +305,11 @@ class OBJECT_OT_far_polar_subdivide(bpy.types.Operator):
     boundary_smooth: EnumProperty(name="Boundary Smooth", items=BOUNDARY_ITEMS, default="ALL")
     use_creases: BoolProperty(name="Use Creases", default=True,
                               description="Edge and vertex creases as OpenSubdiv sharpness")
+    uv_smooth: EnumProperty(name="UV Smooth", items=UV_SMOOTH_ITEMS, default="PRESERVE_BOUNDARIES",
+                            description="How UVs are smoothed, as the Subdivision Surface "
+                                        "modifier's UV Smooth (OpenSubdiv face-varying rules)")
+    uv_maps: EnumProperty(name="UV Maps", items=UV_MAPS_ITEMS, default="ALL",
+                          description="Which UV maps the result carries")
 
     @classmethod
     def poll(cls, context):
@@ -221,12 +324,15 @@ class OBJECT_OT_far_polar_subdivide(bpy.types.Operator):
             return {"CANCELLED"}
         src = context.active_object
         try:
-            r, P, fs, fv, N = refine_object(fp, src, self.levels, self.scheme, self.limit_surface,
-                                            self.boundary_smooth, self.use_creases)
+            r, P, fs, fv, N, uvs = refine_object(fp, src, self.levels, self.scheme,
+                                                 self.limit_surface, self.boundary_smooth,
+                                                 self.use_creases, self.uv_smooth, self.uv_maps)
         except (ValueError, MemoryError) as e:
             self.report({"ERROR"}, "far_polar: %s" % e)
             return {"CANCELLED"}
-        me = arrays_to_mesh(src.data.name + ".far_polar", P, fs, fv, N)
+        active = src.data.uv_layers.active
+        me = arrays_to_mesh(src.data.name + ".far_polar", P, fs, fv, N, uvs,
+                            active.name if active is not None else None)
         for mat in src.data.materials:
             me.materials.append(mat)
         if self.keep_original:
@@ -258,7 +364,7 @@ class OBJECT_OT_far_polar_subdivide(bpy.types.Operator):
         dst.hide_set(False)
         dst.select_set(True)
         context.view_layer.objects.active = dst
-        for line in report_lines(r, self.levels, self.scheme):
+        for line in report_lines(r, self.levels, self.scheme, [n for n, _ in uvs]):
             self.report({"INFO"}, line)
         return {"FINISHED"}
 
@@ -273,6 +379,12 @@ class FarPolarSettings(bpy.types.PropertyGroup):
     keep_original: BoolProperty(name="Keep Original", default=True)
     boundary_smooth: EnumProperty(name="Boundary Smooth", items=BOUNDARY_ITEMS, default="ALL")
     use_creases: BoolProperty(name="Use Creases", default=True)
+    uv_smooth: EnumProperty(name="UV Smooth", items=UV_SMOOTH_ITEMS, default="PRESERVE_BOUNDARIES")
+    uv_maps: EnumProperty(name="UV Maps", items=UV_MAPS_ITEMS, default="ALL")
+
+
+PANEL_PROPS = ("levels", "scheme", "limit_surface", "keep_original", "boundary_smooth",
+               "use_creases", "uv_smooth", "uv_maps")
 
 
 class VIEW3D_PT_far_polar(bpy.types.Panel):
@@ -286,12 +398,10 @@ class VIEW3D_PT_far_polar(bpy.types.Panel):
         layout = self.layout
         s = context.scene.far_polar_settings
         col = layout.column()
-        for prop in ("levels", "scheme", "limit_surface", "keep_original", "boundary_smooth",
-                     "use_creases"):
+        for prop in PANEL_PROPS:
             col.prop(s, prop)
         op = col.operator(OBJECT_OT_far_polar_subdivide.bl_idname, icon="MOD_SUBSURF")
-        for prop in ("levels", "scheme", "limit_surface", "keep_original", "boundary_smooth",
-                     "use_creases"):
+        for prop in PANEL_PROPS:
             setattr(op, prop, getattr(s, prop))
         ok, where = module_status(context)
         box = layout.box()

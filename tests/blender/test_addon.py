@@ -15,7 +15,11 @@ checks:
     (Use Limit Surface, same levels, same boundary option) on the same object, as
     point sets (Blender numbers vertices differently), to float rounding;
   - the poles and rejections the operator reports, selection, smooth shading,
-    replacing the previous result, replacing the mesh in place, and errors.
+    replacing the previous result, replacing the mesh in place, and errors;
+  - UV maps: CATMARK loop positions and UVs against Blender's own modifier
+    (without the limit surface: plain OpenSubdiv refinement) in all six UV
+    Smooth modes; C2PS on the UV sphere: the UV maps carried, one UV per loop,
+    inside [0, 1], the u = 0 | 1 seam kept; several maps, the active one, none.
 Any failed check raises; --python-exit-code 1 turns that into exit status 1.
 """
 import json
@@ -82,6 +86,8 @@ def make(kind):
         bpy.ops.mesh.primitive_cylinder_add(vertices=32, end_fill_type="TRIFAN")
     elif kind == "cone":
         bpy.ops.mesh.primitive_cone_add(vertices=32)
+    elif kind == "torus":
+        bpy.ops.mesh.primitive_torus_add(major_segments=24, minor_segments=8)
     elif kind == "open_cylinder":
         bpy.ops.mesh.primitive_cylinder_add(vertices=16, end_fill_type="NOTHING")
     elif kind == "grid":  # open, with four boundary corners
@@ -394,5 +400,166 @@ try:
 except RuntimeError as e:
     check(module_msg in str(e), "operator error carries the module's message (%s | %s)" % (
         module_msg, str(e).strip()))
+
+# ---------------------------------------------------------------------------
+# 4. UV maps: refined as face-varying data onto the result.
+
+
+def loop_uvs(me, name=None):
+    layer = me.uv_layers[name] if name else me.uv_layers.active
+    uv = np.empty(2 * len(me.loops), np.float32)
+    layer.data.foreach_get("uv", uv)
+    return uv.reshape(-1, 2).astype(np.float64)
+
+
+def modifier_mesh(obj, level, uv_smooth):
+    """Blender's Subdivision Surface modifier without the limit surface (plain
+    OpenSubdiv uniform refinement): positions and UVs of every loop."""
+    m = obj.modifiers.new("subsurf", "SUBSURF")
+    m.levels = level
+    m.use_limit_surface = False
+    m.uv_smooth = uv_smooth
+    deps = bpy.context.evaluated_depsgraph_get()
+    ev = obj.evaluated_get(deps)
+    me = ev.to_mesh()
+    _, lv = faces_of(me)
+    out = verts_of(me)[lv], loop_uvs(me)
+    ev.to_mesh_clear()
+    obj.modifiers.remove(m)
+    return out
+
+
+def loops_of(me):
+    _, lv = faces_of(me)
+    return verts_of(me)[lv], loop_uvs(me)
+
+
+def match_loops(A, B):
+    """Hausdorff distance in (position, uv) between loops A and B, inf when
+    their numbers differ. (Loops of one vertex with one UV coincide, so a
+    nearest-neighbour matching is no bijection; both directions instead.)"""
+    a, b = np.concatenate(A, axis=1), np.concatenate(B, axis=1)
+    if a.shape != b.shape:
+        return np.inf
+    return max(cKDTree(b).query(a)[0].max(), cKDTree(a).query(b)[0].max())
+
+
+uv_prop = bpy.types.SubsurfModifier.bl_rna.properties["uv_smooth"]
+blender_items = [(i.identifier, i.name) for i in uv_prop.enum_items]
+check(blender_items == [(k, n) for k, n, _ in mod.UV_SMOOTH_ITEMS],
+      "the add-on's UV Smooth items are Blender's modifier's (%s)" % blender_items)
+op_prop = bpy.ops.object.far_polar_subdivide.get_rna_type().properties["uv_smooth"]
+check(op_prop.default == uv_prop.default == "PRESERVE_BOUNDARIES",
+      "UV Smooth defaults to the modifier's default (Keep Boundaries)")
+
+# 4a. CATMARK: loop positions and UVs = Blender's own modifier, every UV Smooth
+# mode, on closed meshes (UV seams only). On the open grid Blender's modifier
+# keeps the mesh boundary's UVs linear in "Keep Corners", "Keep Corners,
+# Junctions" and "All" where OpenSubdiv Far (and so far_polar) smooths them
+# (0.0625 apart at level 2, see NOTES-fvarpy.md); the other three modes agree.
+UV_TOL = 2e-6
+GRID_MODES = ("NONE", "PRESERVE_CORNERS_JUNCTIONS_AND_CONCAVE", "PRESERVE_BOUNDARIES")
+for kind in ("uvsphere", "cylinder_trifan", "torus", "grid"):
+    src = make(kind)
+    check(len(src.data.uv_layers) == 1, kind + ": Blender's primitive has a UV map")
+    diffs = {}
+    for bl_mode in (GRID_MODES if kind == "grid" else mod.UV_SMOOTH):
+        ref = modifier_mesh(src, 2, bl_mode)
+        res = subdivide(src, levels=2, scheme="CATMARK", limit_surface=False, keep_original=True,
+                        uv_smooth=bl_mode)
+        got = loops_of(res.data)
+        d = match_loops(got, ref)
+        tag = "%s CATMARK level 2 uv_smooth %s" % (kind, bl_mode)
+        check(d <= UV_TOL, tag + ": loop positions and UVs = Blender's modifier (max %.3g)" % d)
+        MEASURED[tag] = d
+        diffs[bl_mode] = got
+        print("%-60s max |(P, uv) - modifier| %.3g" % (tag, d))
+    # The modes matter: linear UVs ("None") against fully smoothed ones ("All").
+    # (Not on the grid: its UVs are an affine image of its planar points there.)
+    if kind != "grid":
+        d = np.abs(diffs["NONE"][1] - diffs["SMOOTH_ALL"][1]).max()
+        check(d > 1e-3, kind + ": UV Smooth None and All give different UVs (%.3g)" % d)
+
+# 4b. C2PS on Blender's UV sphere: one UV per loop, inside [0, 1], the seam kept.
+for level in (1, 2, 3):
+    for bl_mode in ("PRESERVE_BOUNDARIES", "SMOOTH_ALL", "NONE"):
+        src = make("uvsphere")
+        names = [l.name for l in src.data.uv_layers]
+        uv0 = loop_uvs(src.data)
+        P0, _ = loops_of(src.data)
+        # The seam: loops with u = 0 and u = 1 at the same vertices.
+        seam0 = np.flatnonzero(uv0[:, 0] == 0.0)
+        _, lv0 = faces_of(src.data)
+        seam_verts0 = set(lv0[seam0].tolist())
+        check(seam_verts0 == set(lv0[uv0[:, 0] == 1.0].tolist()) and len(seam_verts0) == 15,
+              "Blender's UV sphere has a u = 0 | 1 seam on 15 ring vertices")
+        seam_x = P0[seam0, 0].mean()  # the seam meridian lies in y = 0 at this x sign
+        res = subdivide(src, levels=level, scheme="C2PS", limit_surface=False, keep_original=True,
+                        uv_smooth=bl_mode)
+        me = res.data
+        tag = "uvsphere C2PS level %d uv_smooth %s" % (level, bl_mode)
+        check([l.name for l in me.uv_layers] == names and me.uv_layers.active.name == names[0],
+              tag + ": the UV maps carried, the active one active")
+        check(len(me.uv_layers[0].data) == len(me.loops), tag + ": one UV per loop")
+        P, uv = loops_of(me)
+        check(uv.min() >= 0.0 and uv.max() <= 1.0,
+              tag + ": UVs inside [0, 1] (%.3g .. %.3g)" % (uv.min(), uv.max()))
+        _, lv = faces_of(me)
+        # Seam vertices of the result away from the poles (|z| < 0.65, well
+        # inside control rings 2..14; nearer the poles the value-space boundary
+        # runs on through the pole triangles' own UVs, which the smooth modes
+        # blend in, as Far and Blender do): u = 0 loops and u = 1 loops only.
+        on = (np.abs(P[:, 1]) < 1e-6) & (np.sign(P[:, 0]) == np.sign(seam_x)) & \
+             (np.abs(P[:, 2]) < 0.65)
+        verts = np.unique(lv[on])
+        check(len(verts) >= 7 * 2 ** level, tag + ": seam vertices found (%d)" % len(verts))
+        u_on = uv[on, 0]
+        check(np.all((u_on == 0.0) | (u_on == 1.0)), tag + ": seam loops keep u = 0 or u = 1")
+        both = all((uv[lv == v, 0] == 0.0).any() and (uv[lv == v, 0] == 1.0).any() for v in verts)
+        check(both, tag + ": every seam vertex has its u = 0 and its u = 1 loops")
+        # The add-on's UVs are the module's refine_uvs of the same mesh (float32 storage).
+        fm = mod.mesh_to_far_polar(fp, src.data, fvar_linear=mod.UV_SMOOTH[bl_mode])
+        r = fp.Refiner(fm)
+        r.refine(level)
+        values, idx = r.refine_uvs(level)
+        check(np.abs(uv - values[idx]).max() <= 6e-8, tag + ": UVs = the module's refine_uvs")
+        check(r.num_poles == 2 and not r.uv_pole_continuous().any(),
+              tag + ": both poles C2PS, their UVs on the seam (Far's face-varying rules)")
+        lines = mod.report_lines(r, level, "C2PS", fm.uv_names)
+        check(any("UV map 'UVMap': 0 poles continuous" in l and "2 on a seam" in l for l in lines),
+              tag + ": the report says which poles' UVs are on a seam")
+        print("%-50s loops %6d uv [%.3g, %.3g] seam vertices %d" % (
+            tag, len(lv), uv.min(), uv.max(), len(verts)))
+
+# 4c. Several UV maps; the active one only; none; the limit surface keeps the UVs.
+src = make("uvsphere")
+second = src.data.uv_layers.new(name="Second")
+P0, _ = loops_of(src.data)
+second.data.foreach_set("uv", (0.5 + 0.5 * P0[:, :2]).astype(np.float32).ravel())
+src.data.uv_layers.active = second
+res = subdivide(src, levels=2, scheme="C2PS", limit_surface=False, keep_original=True)
+check([l.name for l in res.data.uv_layers] == ["UVMap", "Second"]
+      and res.data.uv_layers.active.name == "Second", "all UV maps carried, the active one active")
+# "Second" has no seam (one UV per vertex): C2PS acts on it at both poles.
+fm = mod.mesh_to_far_polar(fp, src.data)
+r = fp.Refiner(fm)
+r.refine(2)
+check(fm.uv_names == ["UVMap", "Second"] and r.uv_pole_continuous(1).all(),
+      "a seamless UV map is continuous at both poles")
+P, uv2 = loops_of(res.data)  # the active map, "Second": 0.5 + 0.5 (x, y) of the refined points
+check(np.abs(uv2 - (0.5 + 0.5 * P[:, :2])).max() <= 1e-6,
+      "a UV map that is an affine image of the points refines as the points (C2PS at the poles)")
+with_limit = subdivide(src, levels=2, scheme="C2PS", limit_surface=True, keep_original=True)
+check(np.array_equal(loop_uvs(with_limit.data, "UVMap"), loop_uvs(res.data, "UVMap")),
+      "the limit surface keeps the refined UVs")
+res = subdivide(src, levels=2, scheme="C2PS", keep_original=True, uv_maps="ACTIVE")
+check([l.name for l in res.data.uv_layers] == ["Second"], "uv_maps ACTIVE: the active map only")
+res = subdivide(src, levels=2, scheme="C2PS", keep_original=True, uv_maps="NONE")
+check(len(res.data.uv_layers) == 0, "uv_maps NONE: no UV maps")
+src = make("cone")
+while len(src.data.uv_layers):
+    src.data.uv_layers.remove(src.data.uv_layers[0])
+res = subdivide(src, levels=2, scheme="C2PS", keep_original=True)
+check(len(res.data.uv_layers) == 0 and len(res.data.polygons) > 0, "a mesh without UV maps refines")
 
 print("test_addon: %d checks passed in %.1f s" % (len(CHECKS), time.time() - T0))
