@@ -301,7 +301,7 @@ class OBJECT_OT_far_polar_subdivide(bpy.types.Operator):
     keep_original: BoolProperty(
         name="Keep Original", default=True,
         description="Put the result in a new object (replaced on the next run) and hide the "
-                    "original; off: replace the object's own mesh")
+                    "original (viewport and render); off: replace the object's own mesh")
     boundary_smooth: EnumProperty(name="Boundary Smooth", items=BOUNDARY_ITEMS, default="ALL")
     use_creases: BoolProperty(name="Use Creases", default=True,
                               description="Edge and vertex creases as OpenSubdiv sharpness")
@@ -350,6 +350,7 @@ class OBJECT_OT_far_polar_subdivide(bpy.types.Operator):
                     bpy.data.meshes.remove(old)
             dst.matrix_world = src.matrix_world.copy()
             src.hide_set(True)
+            src.hide_render = True  # hidden in renders too: it would overlap the result
         else:
             dst = src
             old = src.data

@@ -210,8 +210,10 @@ for kind, levels in (("uvsphere", (1, 2, 3)), ("cylinder_trifan", (2,)), ("cone"
 
             res = subdivide(src, levels=level, scheme=scheme, limit_surface=False,
                             keep_original=True)
-            check(res is not src and res.select_get() and not src.visible_get(),
-                  tag + ": result is a new active, selected object; original hidden")
+            check(res is not src and res.select_get() and not src.visible_get()
+                  and src.hide_render and not res.hide_render,
+                  tag + ": result is a new active, selected object; original hidden (also in "
+                  "renders)")
             P = verts_of(res.data)
             fs, fv = faces_of(res.data)
             check(len(P) == rep_e["vertices"] == len(ve), tag + ": vertex count = polar_refine's")
