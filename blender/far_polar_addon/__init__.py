@@ -124,13 +124,43 @@ def uv_layer_names(me, uv_maps="ALL"):
     return [l.name for l in me.uv_layers]
 
 
-def weld_uvs(loop_uv, fv):
+# Blender's own converter (subdiv_converter_mesh.cc) joins the loops of a
+# vertex whose UVs differ by less than STD_UV_CONNECT_LIMIT in u and in v.
+UV_CONNECT_LIMIT = 1e-4
+
+
+def weld_uvs(loop_uv, fv, limit=UV_CONNECT_LIMIT):
     """Per-loop UVs (face-vertex order) as a face-varying channel: loops of
-    the same vertex with exactly the same UV share one value (continuous
-    there); different UVs at a vertex make a seam. Returns (values, indices)."""
+    the same vertex whose UVs are within limit (in u and v) of a first one
+    share its value (continuous there, as Blender's Subdivision Surface joins
+    them); UVs further apart at a vertex make a seam. Returns (values, indices)."""
     key = np.concatenate([fv[:, None].astype(np.float64), loop_uv.astype(np.float64)], axis=1)
     _, first, inverse = np.unique(key, axis=0, return_index=True, return_inverse=True)
-    return loop_uv[first].astype(np.float64), inverse.ravel().astype(np.int32)
+    inverse = inverse.ravel()
+    values = loop_uv[first].astype(np.float64)
+    vert = fv[first]
+    # Distinct UVs at one vertex closer than limit: join them to the first.
+    # (np.unique sorts by vertex, so a vertex's values are consecutive.)
+    remap = np.arange(len(values))
+    multi = np.flatnonzero(np.diff(vert) == 0)
+    if len(multi):
+        starts = np.flatnonzero(np.concatenate(([True], np.diff(vert) != 0)))
+        ends = np.concatenate((starts[1:], [len(values)]))
+        for s, e in zip(starts, ends):
+            if e - s < 2:
+                continue
+            reps = []
+            for k in range(s, e):
+                for r in reps:
+                    if np.all(np.abs(values[k] - values[r]) < limit):
+                        remap[k] = r
+                        break
+                else:
+                    reps.append(k)
+    kept = np.flatnonzero(remap == np.arange(len(values)))
+    new_index = np.full(len(values), -1)
+    new_index[kept] = np.arange(len(kept))
+    return values[kept], new_index[remap[inverse]].astype(np.int32)
 
 
 def mesh_to_far_polar(fp, me, boundary="edge-only", use_creases=True, name="<mesh>",

@@ -533,7 +533,25 @@ for level in (1, 2, 3):
         print("%-50s loops %6d uv [%.3g, %.3g] seam vertices %d" % (
             tag, len(lv), uv.min(), uv.max(), len(verts)))
 
-# 4c. Several UV maps; the active one only; none; the limit surface keeps the UVs.
+# 4c. Welding loop UVs into values as Blender's converter does: UVs of a vertex
+# closer than 1e-4 (in u and v) are one value, further apart a seam.
+src = make("uvsphere")
+layer = src.data.uv_layers.active
+uv = loop_uvs(src.data)
+values0, idx0 = mod.mesh_to_far_polar(fp, src.data).uvs()
+jitter = uv + np.where(np.arange(len(uv)) % 3 == 0, 3e-5, 0.0)[:, None]
+layer.data.foreach_set("uv", jitter.astype(np.float32).ravel())
+values1, idx1 = mod.mesh_to_far_polar(fp, src.data).uvs()
+check(len(values1) == len(values0) and np.array_equal(idx1, idx0),
+      "UVs 3e-5 apart at a vertex are welded into one value (%d values)" % len(values1))
+shared = np.flatnonzero(np.bincount(idx0)[idx0] >= 3)[0]  # a loop whose value 3+ loops share
+gap = uv.copy()
+gap[shared] += 1e-3
+layer.data.foreach_set("uv", gap.astype(np.float32).ravel())
+values2, idx2 = mod.mesh_to_far_polar(fp, src.data).uvs()
+check(len(values2) == len(values0) + 1, "a UV 1e-3 apart makes its own value (a seam)")
+
+# 4d. Several UV maps; the active one only; none; the limit surface keeps the UVs.
 src = make("uvsphere")
 second = src.data.uv_layers.new(name="Second")
 P0, _ = loops_of(src.data)
