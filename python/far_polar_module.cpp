@@ -755,9 +755,11 @@ void bindRefinerResults(py::class_<PyRefiner>& cls) {
                 return out;
             },
             py::arg("channel") = 0,
-            "Per pole (order of poles()): True where the UV channel is continuous over\n"
-            "links 0-2 (one value per vertex there): refined by the C2PS rules unless\n"
-            "fvar_linear is 'all'; False at a seam (Far's face-varying rules).")
+            "Per pole (order of poles()): True where the C2PS rules refine the UV\n"
+            "channel there (it is continuous over links 0-2 as Far's face-varying\n"
+            "topology sees it, and fvar_linear is not 'all'); False where Far's\n"
+            "face-varying rules do (a seam at the pole or on links 1-2, links made\n"
+            "linear by the mode, or fvar_linear='all').")
         .def(
             "limit",
             [](PyRefiner const& s, py::object level, py::object points) {

@@ -305,8 +305,8 @@ def report_lines(r, levels, scheme, uv_names=()):
     lines = [head]
     for c, name in enumerate(uv_names if r.num_poles else ()):
         cont = r.uv_pole_continuous(c)
-        lines.append("far_polar: UV map '%s': %d pole%s continuous (C2PS on the UVs), %d on a seam "
-                     "(OpenSubdiv's face-varying rules)" % (
+        lines.append("far_polar: UV map '%s': C2PS on the UVs at %d pole%s, OpenSubdiv's "
+                     "face-varying rules at %d (a UV seam there, or linear UVs)" % (
                          name, int(cont.sum()), "" if int(cont.sum()) == 1 else "s",
                          int((~cont).sum())))
     for c in rej[:MAX_REPORTED_REJECTIONS]:

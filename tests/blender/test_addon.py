@@ -528,8 +528,8 @@ for level in (1, 2, 3):
         check(r.num_poles == 2 and not r.uv_pole_continuous().any(),
               tag + ": both poles C2PS, their UVs on the seam (Far's face-varying rules)")
         lines = mod.report_lines(r, level, "C2PS", fm.uv_names)
-        check(any("UV map 'UVMap': 0 poles continuous" in l and "2 on a seam" in l for l in lines),
-              tag + ": the report says which poles' UVs are on a seam")
+        check(any("UV map 'UVMap': C2PS on the UVs at 0 poles" in l and "rules at 2" in l
+                  for l in lines), tag + ": the report says which rules refine the poles' UVs")
         print("%-50s loops %6d uv [%.3g, %.3g] seam vertices %d" % (
             tag, len(lv), uv.min(), uv.max(), len(verts)))
 
@@ -566,6 +566,9 @@ r = fp.Refiner(fm)
 r.refine(2)
 check(fm.uv_names == ["UVMap", "Second"] and r.uv_pole_continuous(1).all(),
       "a seamless UV map is continuous at both poles")
+lines = mod.report_lines(r, 2, "C2PS", fm.uv_names)
+check(any("UV map 'Second': C2PS on the UVs at 2 poles" in l for l in lines),
+      "the report names the UV map refined by C2PS at both poles")
 P, uv2 = loops_of(res.data)  # the active map, "Second": 0.5 + 0.5 (x, y) of the refined points
 check(np.abs(uv2 - (0.5 + 0.5 * P[:, :2])).max() <= 1e-6,
       "a UV map that is an affine image of the points refines as the points (C2PS at the poles)")

@@ -483,3 +483,19 @@ def test_bad_uvs_raise_value_error_naming_the_problem():
         r.stencils(1, interpolation="varying")
     with pytest.raises(ValueError, match="face-varying channel 1 does not exist"):
         r.stencils(1, interpolation="face-varying", channel=1)
+
+
+@pytest.mark.parametrize("name,axes,mode,want", [
+    ("cap_valence20.obj", [0, 2], "boundaries", True),   # boundary at ring 4, links 1-2 inside
+    ("catmark_pole64.obj", [0, 1], "boundaries", False),  # the 2-link is the boundary: linear
+    ("catmark_pole64.obj", [0, 1], "corners-plus2", True),
+    ("globe.obj", [0, 2], "all", False),                  # linear UVs: Far's rules everywhere
+])
+def test_uv_pole_continuous_says_which_rules_refine_the_pole(name, axes, mode, want):
+    m = fp.read_obj(data(name))
+    r = refined(with_uvs(m, m.points[:, axes], fvar_linear=mode), 2)
+    cont = r.uv_pole_continuous()
+    assert cont.dtype == bool and len(cont) == r.num_poles and np.all(cont == want)
+    # The channel's moments: five per pole where C2PS refines it.
+    E, _ = r.stencils(2, layout="composed", interpolation="face-varying")
+    assert E.shape[0] - E.shape[1] == 5 * int(cont.sum())
