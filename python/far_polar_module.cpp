@@ -6,9 +6,11 @@
 //   r = fp.Refiner(mesh, scheme="c2ps")
 //   r.refine(3)
 //   r.positions(3), r.faces(3), r.stencils(3), r.limit(3), r.poles(), r.rejected()
+//   r.refine_uvs(3), r.stencils(3, interpolation="face-varying")   # UVs (OBJ vt)
 //
 // The binding is thin: every number comes from the library (RefinePositions,
-// the stencil factory, CreateLimitRows + EvaluateLimits, ComputePoleJets).
+// RefineFaceVarying, the stencil factory, CreateLimitRows + EvaluateLimits,
+// ComputePoleJets).
 // far_polar::Error becomes ValueError with the library's one-line message,
 // the text polar_refine prints after "polar_refine: ". Every call holds the
 // GIL (refine() mutates the refiner that the other calls read).
@@ -457,9 +459,10 @@ namespace {
 
 /// Mesh: the control mesh class.
 void bindMesh(py::module_& m) {
-    py::class_<PyMesh>(m, "Mesh",
-                       "A control mesh: points (N, 3), faces as Far::TopologyDescriptor arrays,\n"
-                       "crease/corner tags and Sdc options. Validated on construction.")
+    py::class_<PyMesh>(
+        m, "Mesh",
+        "A control mesh: points (N, 3), faces as Far::TopologyDescriptor arrays,\n"
+        "crease/corner tags, UV channels and Sdc options. Validated on construction.")
         .def(py::init(&MakeMesh), py::arg("points"), py::arg("face_sizes"),
              py::arg("face_vertices"), py::kw_only(), py::arg("creases") = py::none(),
              py::arg("corners") = py::none(), py::arg("holes") = py::none(),

@@ -370,7 +370,8 @@ def test_corners_only_keeps_the_fvar_corners_and_none_moves_them(name):
         values, idx = r.refine_uvs(level)
         fs, fv = r.faces(level)
         # Seams neither lost nor added.
-        assert seam_edges(fs, fv, idx) == seam_edges(m.face_sizes, m.face_vertices, uvi) * 2 ** level
+        n0 = seam_edges(m.face_sizes, m.face_vertices, uvi)
+        assert n0 > 0 and seam_edges(fs, fv, idx) == n0 * 2 ** level
         d, _ = cKDTree(values).query(uvs[corners])
         moved[mode] = d
     assert moved["corners-only"].max() <= 1e-15
@@ -452,7 +453,8 @@ def test_bad_uvs_raise_value_error_naming_the_problem():
         mk(uvs=nan, uv_indices=uvi)
     bad = uvi.copy()
     bad[5] = len(uvs)
-    with pytest.raises(ValueError, match=r"value index %d at face-vertex 5 out of range" % len(uvs)):
+    with pytest.raises(ValueError,
+                       match=r"value index %d at face-vertex 5 out of range" % len(uvs)):
         mk(uvs=uvs, uv_indices=bad)
     bad[5] = -1
     with pytest.raises(ValueError, match=r"value index -1 at face-vertex 5 out of range"):
