@@ -86,6 +86,8 @@ def make(kind):
         bpy.ops.mesh.primitive_cylinder_add(vertices=32, end_fill_type="TRIFAN")
     elif kind == "cone":
         bpy.ops.mesh.primitive_cone_add(vertices=32)
+    elif kind == "cube":
+        bpy.ops.mesh.primitive_cube_add()
     elif kind == "torus":
         bpy.ops.mesh.primitive_torus_add(major_segments=24, minor_segments=8)
     elif kind == "open_cylinder":
@@ -461,7 +463,7 @@ check(op_prop.default == uv_prop.default == "PRESERVE_BOUNDARIES",
 # (0.0625 apart at level 2, see NOTES-fvarpy.md); the other three modes agree.
 UV_TOL = 2e-6
 GRID_MODES = ("NONE", "PRESERVE_CORNERS_JUNCTIONS_AND_CONCAVE", "PRESERVE_BOUNDARIES")
-for kind in ("uvsphere", "cylinder_trifan", "torus", "grid"):
+for kind in ("uvsphere", "cylinder_trifan", "cube", "torus", "grid"):
     src = make(kind)
     check(len(src.data.uv_layers) == 1, kind + ": Blender's primitive has a UV map")
     diffs = {}
