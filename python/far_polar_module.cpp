@@ -745,6 +745,25 @@ void bindRefinerResults(py::class_<PyRefiner>& cls) {
             "level's topology, and where the channel is continuous at a pole and\n"
             "fvar_linear is not 'all', the C2PS rules on the UVs as on the positions.")
         .def(
+            "refine_varying",
+            [](PyRefiner const& s, py::handle data, py::object level) {
+                int l = s.Level(level);
+                if (!s.r().GetOptions().varying)
+                    throw Error("refine_varying: needs Refiner(..., varying=True)");
+                DoubleArray a = DoubleArray::ensure(data);
+                int nv = s.r().GetLevel(0).numVertices;
+                if (!a || a.ndim() != 2 || a.shape(0) != nv || a.shape(1) < 1)
+                    throw Error("refine_varying: expected an array of shape (" +
+                                std::to_string(nv) + ", K), one row per control vertex");
+                int width = (int)a.shape(1);
+                std::vector<double> control(a.data(), a.data() + a.size());
+                return Rows(RefineVarying(s.r(), control, width, l), width);
+            },
+            py::arg("data"), py::arg("level") = py::none(),
+            "Varying data (V_0, K) refined to level L (V_L, K) by Far's varying\n"
+            "(linear) weights, as stencils(interpolation='varying'); needs\n"
+            "Refiner(..., varying=True).")
+        .def(
             "uv_pole_continuous",
             [](PyRefiner const& s, int channel) {
                 if (channel < 0 || channel >= s.r().GetNumFVarChannels())

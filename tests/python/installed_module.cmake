@@ -15,6 +15,11 @@ r = fp.Refiner(fp.read_obj('${SOURCE_DIR}/data/globe.obj'))
 r.refine(2)
 assert r.num_poles == 2, r
 assert r.positions(2).shape == (r.num_vertices(2), 3)
+m = fp.read_obj('${SOURCE_DIR}/tests/data/opensubdiv-shapes/catmark_fvar_bound1.obj')
+r = fp.Refiner(m)
+r.refine(2)
+uv, uvi = r.refine_uvs(2)
+assert m.uvs()[0].shape == (38, 2) and uvi.shape == r.faces(2)[1].shape and uvi.max() < len(uv)
 print('installed module OK:', fp.__file__, r)
 ")
 execute_process(COMMAND ${CMAKE_COMMAND} -E env "PYTHONPATH=${prefix}/${PYDIR}"

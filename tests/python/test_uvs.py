@@ -435,6 +435,14 @@ def test_linear_uvs_equal_far_varying_interpolation():
     for layout in ("composed", "per_level"):
         mats = r.stencils(3, layout=layout, interpolation="varying")
         assert np.abs(chain_apply(mats, xz)[: r.num_vertices(3)] - S @ xz).max() <= 1e-14
+    # refine_varying: the same rows applied level by level, any width.
+    rgb = np.random.default_rng(1).random((g.num_vertices, 3))
+    assert np.abs(r.refine_varying(rgb, 3) - S @ rgb).max() <= 1e-14
+    assert np.abs(r.refine_varying(xz, 3)[fv] - values[idx]).max() <= 1e-14
+    with pytest.raises(ValueError, match=r"expected an array of shape \(182, K\)"):
+        r.refine_varying(rgb[:-1], 3)
+    with pytest.raises(ValueError, match=r"needs Refiner\(\.\.\., varying=True\)"):
+        refined(g, 1).refine_varying(rgb, 1)
 
 
 # ---------------------------------------------------------------------------
