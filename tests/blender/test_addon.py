@@ -484,6 +484,45 @@ for kind in ("uvsphere", "cylinder_trifan", "cube", "torus", "grid"):
         d = np.abs(diffs["NONE"][1] - diffs["SMOOTH_ALL"][1]).max()
         check(d > 1e-3, kind + ": UV Smooth None and All give different UVs (%.3g)" % d)
 
+# 4a'. OpenSubdiv's face-varying regression shapes (seams, islands, open
+# boundaries), imported with their vt by Blender's OBJ importer: loop positions
+# and UVs = Blender's modifier in every UV Smooth mode and both boundary options.
+SHAPES = ROOT / "tests" / "data" / "opensubdiv-shapes"
+for name in ("catmark_fvar_bound0", "catmark_fvar_bound1", "catmark_fvar_bound2",
+             "catmark_fvar_bound3", "catmark_fvar_bound4", "catmark_fvar_project0"):
+    clear_scene()
+    bpy.ops.wm.obj_import(filepath=str(SHAPES / (name + ".obj")), forward_axis="Y", up_axis="Z")
+    src = bpy.context.selected_objects[0]
+    vt_count = sum(1 for line in open(SHAPES / (name + ".obj")) if line.startswith("vt "))
+    check(len(src.data.uv_layers) == 1, name + ": imported with its UVs")
+    # Welded by value as Blender's modifier welds them: at most the file's vt
+    # (a file may repeat one UV under two vt indices at a vertex).
+    n_values = len(mod.mesh_to_far_polar(fp, src.data).uvs()[0])
+    check(0 < n_values <= vt_count,
+          name + ": %d welded UV values for the file's %d vt" % (n_values, vt_count))
+    worst = 0.0
+    for bs in ("ALL", "PRESERVE_CORNERS"):
+        for bl_mode in mod.UV_SMOOTH:
+            m = src.modifiers.new("subsurf", "SUBSURF")
+            m.levels = 2
+            m.use_limit_surface = False
+            m.uv_smooth = bl_mode
+            m.boundary_smooth = bs
+            deps = bpy.context.evaluated_depsgraph_get()
+            ev = src.evaluated_get(deps)
+            me = ev.to_mesh()
+            ref = loops_of(me)
+            ev.to_mesh_clear()
+            src.modifiers.remove(m)
+            res = subdivide(src, levels=2, scheme="CATMARK", limit_surface=False,
+                            keep_original=True, uv_smooth=bl_mode, boundary_smooth=bs)
+            d = match_loops(loops_of(res.data), ref)
+            check(d <= UV_TOL, "%s CATMARK level 2 %s %s: loop positions and UVs = Blender's "
+                  "modifier (max %.3g)" % (name, bs, bl_mode, d))
+            worst = max(worst, d)
+    MEASURED[name + " fvar vs modifier"] = worst
+    print("%-30s 12 modes x boundaries: max |(P, uv) - modifier| %.3g" % (name, worst))
+
 # 4b. C2PS on Blender's UV sphere: one UV per loop, inside [0, 1], the seam kept.
 for level in (1, 2, 3):
     for bl_mode in ("PRESERVE_BOUNDARIES", "SMOOTH_ALL", "NONE"):
