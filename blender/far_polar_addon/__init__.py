@@ -140,14 +140,17 @@ def weld_uvs(loop_uv, fv, limit=UV_CONNECT_LIMIT):
     values = loop_uv[first].astype(np.float64)
     vert = fv[first]
     # Distinct UVs at one vertex closer than limit: join them to the first.
-    # (np.unique sorts by vertex, so a vertex's values are consecutive.)
+    # np.unique sorts by (vertex, u, v), so a vertex's values are consecutive
+    # and two of them within limit in u have neighbours within limit in u:
+    # only such vertices need the pairwise look.
     remap = np.arange(len(values))
-    multi = np.flatnonzero(np.diff(vert) == 0)
-    if len(multi):
+    near = (np.diff(vert) == 0) & (np.abs(np.diff(values[:, 0])) < limit)
+    if near.any():
         starts = np.flatnonzero(np.concatenate(([True], np.diff(vert) != 0)))
         ends = np.concatenate((starts[1:], [len(values)]))
+        todo = set(vert[np.flatnonzero(near)].tolist())
         for s, e in zip(starts, ends):
-            if e - s < 2:
+            if vert[s] not in todo:
                 continue
             reps = []
             for k in range(s, e):
