@@ -23,6 +23,7 @@ uniform mat4 projection;
 out vec3 vPosition;  // eye space
 out vec3 vNormal;    // eye space
 out vec3 vCurvature;
+out vec2 vUV;  // (no UVs on the limit display)
 
 void main() {
     int patchId = primitiveIdBase + gl_PrimitiveID;
@@ -66,5 +67,6 @@ void main() {
     vPosition = e.xyz;
     vNormal = mat3(modelView) * N;
     vCurvature = vec3(K, H, has);
+    vUV = vec2(0.0);
     gl_Position = projection * e;
 }

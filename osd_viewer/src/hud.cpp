@@ -93,9 +93,12 @@ std::vector<std::string> const& KeyHelp() {
         "n / p        next / previous mesh (data/*.obj or the command line)",
         "s            scheme: split (C2PS | Catmull-Clark) -> c2ps -> catmark",
         "0 .. 6       refinement level; + / - one up / down",
-        "d / D        display: cage, wire, shaded, gauss, mean, lines, limit (next / previous)",
-        "F1 .. F7     display cage / wire / shaded / gauss / mean / lines / limit",
+        "d / D        display: cage, wire, shaded, gauss, mean, lines, limit, texture (next / "
+        "previous)",
+        "F1 .. F8     display cage / wire / shaded / gauss / mean / lines / limit / texture",
         "l            limit display: the patch table's limit surface",
+        "t            texture display: a checker through the UVs (face-varying channel 0)",
+        "v            UV interpolation: the file's -> none -> corners-only -> ... -> all",
         "k            limit display colouring: gauss -> mean -> shaded",
         "g            limit display drawing: CPU tessellation <-> GLSL tessellation shaders",
         "c            control cage over any display",
@@ -108,6 +111,84 @@ std::vector<std::string> const& KeyHelp() {
         "mouse        left: orbit, middle or shift+left: pan, right or wheel: zoom",
         "q / Esc      quit",
     };
+    return lines;
+}
+
+std::vector<std::string> HudLines(ViewerState const& state, Scene const& scene, HudTimings const& t,
+                                  std::string const& gpuNote) {
+    std::vector<std::string> lines;
+    lines.push_back(scene.GetMeshName() + "  (" + std::to_string(state.meshIndex + 1) + "/" +
+                    std::to_string(state.meshPaths.size()) + ")");
+    lines.push_back(std::string("scheme ") + ToString(state.scheme) + "  level " +
+                    std::to_string(state.level) + "  display " + ToString(state.display) +
+                    (state.display == DisplayMode::Limit
+                         ? std::string(" (") + ToString(state.limitColor) + ")"
+                         : std::string()));
+    bool limit = false;
+    for (int i = 0; i < scene.GetNumSurfaces(); ++i) {
+        Surface const& s = scene.GetSurface(i);
+        if (s.IsLimit()) {
+            limit = true;
+            lines.push_back(std::string(scene.GetSurfaceLabel(i)) + ": " +
+                            std::to_string(s.GetPatchTable()->GetNumPatches()) + " patches, " +
+                            std::to_string(s.GetNumFaces()) + " grid quads, " +
+                            std::to_string(countPoles(s)) + " polar configs");
+            continue;
+        }
+        lines.push_back(std::string(scene.GetSurfaceLabel(i)) + ": " +
+                        std::to_string(s.GetNumVertices()) + " verts, " +
+                        std::to_string(s.GetNumFaces()) + " faces, " +
+                        std::to_string(countPoles(s)) + " polar configs");
+    }
+    if (limit && scene.GetNumSurfaces() > 0) {
+        double N = scene.GetSurface(0).GetTessellationRate();
+        if (state.limitDraw == LimitDraw::Glsl && gl.HasTessellation())
+            lines.push_back(
+                format("GLSL tessellation shaders (Osd patch basis, float), "
+                       "%.0fx%.0f per ptex face",
+                       N, N));
+        else
+            lines.push_back(
+                format(state.limitDraw == LimitDraw::Glsl
+                           ? "CPU tessellation %.0fx%.0f per ptex face (no tessellation "
+                             "shaders in this context)"
+                           : "CPU tessellation %.0fx%.0f per ptex face (Osd::CpuEvaluator::"
+                             "EvalPatches; polar patches' derivatives in double)",
+                       N, N));
+    }
+    if (state.display == DisplayMode::Texture) {
+        if (!scene.HasUVs()) {
+            lines.push_back("no UVs (channel 0 missing): shaded display instead");
+        } else {
+            lines.push_back(std::string("UVs: channel 0, fvar interpolation ") +
+                            FVarInterpolationName(scene.GetFVarInterpolation()) + " (" +
+                            scene.GetFVarSource() + "); checker of 1/16 squares");
+            for (int i = 0; i < scene.GetNumSurfaces(); ++i) {
+                Surface const& s = scene.GetSurface(i);
+                if (!s.HasUVs())
+                    continue;
+                PolarLevel const& base = s.GetRefiner().GetLevel(0);
+                int continuous = base.fvar.empty() ? 0 : (int)base.fvar[0].configs.size();
+                std::string rule = base.poles.empty()
+                                       ? std::string("Far's face-varying rules")
+                                       : "C2PS on the UVs at " + std::to_string(continuous) +
+                                             " of " + std::to_string(base.poles.size()) +
+                                             " poles (continuous there), Far's rules elsewhere";
+                lines.push_back(std::string(scene.GetSurfaceLabel(i)) + ": " +
+                                std::to_string(s.GetNumUVValues()) + " UV values, " +
+                                std::to_string(s.GetCornerVertices().size()) + " corners; " + rule);
+            }
+        }
+    }
+    lines.push_back(format(limit ? "Osd::CpuEvaluator %.2f ms (points + patches)"
+                                 : "Osd::CpuEvaluator %.2f ms (refine + limit)",
+                           t.cpuEvalMs));
+    if (t.gpuEvalMs >= 0)
+        lines.push_back(format("Osd::GLComputeEvaluator %.2f ms (refine)", t.gpuEvalMs));
+    else if (!gpuNote.empty())
+        lines.push_back(gpuNote);
+    if (t.fps > 0)
+        lines.push_back(format("%.0f fps", t.fps) + (state.animate ? "  animated" : ""));
     return lines;
 }
 
@@ -125,55 +206,7 @@ void BuildHud(Overlay* o, ViewerState const& state, Scene const& scene, HudTimin
     if (scene.GetNumSurfaces() == 2)
         o->AddRect(width * 0.5f - 0.5f, 0, width * 0.5f + 0.5f, height, kDim);
     if (state.showHud) {
-        std::vector<std::string> lines;
-        lines.push_back(scene.GetMeshName() + "  (" + std::to_string(state.meshIndex + 1) + "/" +
-                        std::to_string(state.meshPaths.size()) + ")");
-        lines.push_back(std::string("scheme ") + ToString(state.scheme) + "  level " +
-                        std::to_string(state.level) + "  display " + ToString(state.display) +
-                        (state.display == DisplayMode::Limit
-                             ? std::string(" (") + ToString(state.limitColor) + ")"
-                             : std::string()));
-        bool limit = false;
-        for (int i = 0; i < scene.GetNumSurfaces(); ++i) {
-            Surface const& s = scene.GetSurface(i);
-            if (s.IsLimit()) {
-                limit = true;
-                lines.push_back(std::string(scene.GetSurfaceLabel(i)) + ": " +
-                                std::to_string(s.GetPatchTable()->GetNumPatches()) + " patches, " +
-                                std::to_string(s.GetNumFaces()) + " grid quads, " +
-                                std::to_string(countPoles(s)) + " polar configs");
-                continue;
-            }
-            lines.push_back(std::string(scene.GetSurfaceLabel(i)) + ": " +
-                            std::to_string(s.GetNumVertices()) + " verts, " +
-                            std::to_string(s.GetNumFaces()) + " faces, " +
-                            std::to_string(countPoles(s)) + " polar configs");
-        }
-        if (limit && scene.GetNumSurfaces() > 0) {
-            double N = scene.GetSurface(0).GetTessellationRate();
-            if (state.limitDraw == LimitDraw::Glsl && gl.HasTessellation())
-                lines.push_back(
-                    format("GLSL tessellation shaders (Osd patch basis, float), "
-                           "%.0fx%.0f per ptex face",
-                           N, N));
-            else
-                lines.push_back(
-                    format(state.limitDraw == LimitDraw::Glsl
-                               ? "CPU tessellation %.0fx%.0f per ptex face (no tessellation "
-                                 "shaders in this context)"
-                               : "CPU tessellation %.0fx%.0f per ptex face (Osd::CpuEvaluator::"
-                                 "EvalPatches; polar patches' derivatives in double)",
-                           N, N));
-        }
-        lines.push_back(format(limit ? "Osd::CpuEvaluator %.2f ms (points + patches)"
-                                     : "Osd::CpuEvaluator %.2f ms (refine + limit)",
-                               t.cpuEvalMs));
-        if (t.gpuEvalMs >= 0)
-            lines.push_back(format("Osd::GLComputeEvaluator %.2f ms (refine)", t.gpuEvalMs));
-        else if (!gpuNote.empty())
-            lines.push_back(gpuNote);
-        if (t.fps > 0)
-            lines.push_back(format("%.0f fps", t.fps) + (state.animate ? "  animated" : ""));
+        std::vector<std::string> const lines = HudLines(state, scene, t, gpuNote);
         float y = pad + 1.5f * lh, w = 0;
         for (auto const& line : lines)
             w = std::max(w, cw * line.size());

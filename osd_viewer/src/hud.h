@@ -53,6 +53,11 @@ struct ViewportRect {
 };
 std::vector<ViewportRect> LayoutViewports(int numSurfaces, int width, int height);
 
+/// \brief The HUD's text lines (mesh, scheme, level, display, surfaces,
+/// UVs in the texture display, timings), top to bottom.
+std::vector<std::string> HudLines(ViewerState const& state, Scene const& scene,
+                                  HudTimings const& timings, std::string const& gpuNote);
+
 /// \brief Fills \p overlay with the HUD, labels and (colour modes) the colour bar.
 void BuildHud(Overlay* overlay, ViewerState const& state, Scene const& scene,
               HudTimings const& timings, int width, int height, std::string const& gpuNote);

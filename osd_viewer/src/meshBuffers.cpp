@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdio>
 #include <exception>
+#include <utility>
 
 namespace far_polar {
 namespace viewer {
@@ -52,8 +53,10 @@ MeshBuffers::~MeshBuffers() {
 void MeshBuffers::release() {
     for (auto& s : _surfaces) {
         s->gpu.reset();
-        for (unsigned* b : {&s->positions, &s->normals, &s->curvature, &s->triangles, &s->edges,
-                            &s->limitPoints, &s->limitIndices, &s->limitParams, &s->limitLevels})
+        for (unsigned* b :
+             {&s->positions, &s->normals, &s->curvature, &s->triangles, &s->edges, &s->limitPoints,
+              &s->limitIndices, &s->limitParams, &s->limitLevels, &s->cornerPositions,
+              &s->cornerNormals, &s->cornerCurvature, &s->cornerUVs, &s->cornerTriangles})
             deleteBuffer(b);
         for (unsigned* t :
              {&s->limitPointsTex, &s->limitIndicesTex, &s->limitParamsTex, &s->limitLevelsTex})
@@ -63,6 +66,8 @@ void MeshBuffers::release() {
             }
         gl.DeleteVertexArrays(1, &s->vao);
         gl.DeleteVertexArrays(1, &s->lineVao);
+        if (s->cornerVao)
+            gl.DeleteVertexArrays(1, &s->cornerVao);
     }
     _surfaces.clear();
     if (_cageVao)
@@ -95,6 +100,22 @@ void MeshBuffers::uploadTopology(Scene const& scene) {
         gl.BindVertexArray(b->lineVao);
         b->edges = makeBuffer(GL_ELEMENT_ARRAY_BUFFER, edges.size() * 4, edges.data());
         attrib(0, b->positions, 3);
+        if (surf.HasUVs()) {
+            size_t nc = surf.GetCornerVertices().size();
+            auto const& ct = surf.GetCornerTriangles();
+            b->numCornerTriangleIndices = (int)ct.size();
+            gl.GenVertexArrays(1, &b->cornerVao);
+            gl.BindVertexArray(b->cornerVao);
+            b->cornerTriangles = makeBuffer(GL_ELEMENT_ARRAY_BUFFER, ct.size() * 4, ct.data());
+            b->cornerPositions = makeBuffer(GL_ARRAY_BUFFER, nc * 12, nullptr);
+            b->cornerNormals = makeBuffer(GL_ARRAY_BUFFER, nc * 12, nullptr);
+            b->cornerCurvature = makeBuffer(GL_ARRAY_BUFFER, nc * 12, nullptr);
+            b->cornerUVs = makeBuffer(GL_ARRAY_BUFFER, nc * 8, surf.GetCornerUVs().data());
+            attrib(0, b->cornerPositions, 3);
+            attrib(1, b->cornerNormals, 3);
+            attrib(2, b->cornerCurvature, 3);
+            attrib(3, b->cornerUVs, 2);
+        }
         if (surf.IsLimit() && gl.HasTessellation()) {
             // The patch table as Osd::GLPatchTable holds it: the index and
             // patch-param arrays as texture buffers (bytes unchanged), and
@@ -187,6 +208,22 @@ void MeshBuffers::uploadValues(Scene const& scene, ViewerState& state) {
         gl.BufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(n * 12), v.normals.data());
         gl.BindBuffer(GL_ARRAY_BUFFER, b.curvature);
         gl.BufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(n * 12), curv.data());
+        if (b.cornerVao) {
+            // Each corner takes its vertex's values (the CPU evaluation's).
+            auto const& cv = surf.GetCornerVertices();
+            std::vector<float> gathered(3 * cv.size());
+            using Source = std::pair<unsigned, std::vector<float> const*>;
+            for (auto [buffer, source] :
+                 {Source{b.cornerPositions, &v.positions}, Source{b.cornerNormals, &v.normals},
+                  Source{b.cornerCurvature, &curv}}) {
+                for (size_t k = 0; k < cv.size(); ++k)
+                    for (int c = 0; c < 3; ++c)
+                        gathered[3 * k + c] = (*source)[3 * size_t(cv[k]) + c];
+                gl.BindBuffer(GL_ARRAY_BUFFER, buffer);
+                gl.BufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(gathered.size() * 4),
+                                 gathered.data());
+            }
+        }
         if (useGpu && surf.IsLimit()) {
             // The limit display evaluates patches on the CPU (no GL stencil chain).
             _gpuNote = "limit display: Osd::CpuEvaluator::EvalPatches (GL compute not used)";

@@ -5,7 +5,8 @@
 // Surface evaluated (uploaded here), or the Osd::GLVertexBuffer that
 // Osd::GLComputeEvaluator wrote (bound directly, no copy). Normals and
 // curvature come from the Osd-evaluated limit stencils. Nothing here
-// computes geometry.
+// computes geometry. The texture display's corner buffers copy the CPU
+// evaluation's values of each corner's vertex (also with the GL evaluator).
 //
 #ifndef FAR_POLAR_VIEWER_MESH_BUFFERS_H
 #define FAR_POLAR_VIEWER_MESH_BUFFERS_H
@@ -28,6 +29,13 @@ struct SurfaceBuffers {
     unsigned positions = 0, normals = 0, curvature = 0, triangles = 0, edges = 0;
     int numTriangleIndices = 0, numEdgeIndices = 0;
     std::unique_ptr<OsdGlCompute> gpu;  ///< set while the GL compute evaluator is in use
+    // Texture display (Surface::HasUVs()): one vertex per corner (a vertex split
+    // at UV seams), its position, normal and curvature gathered from the
+    // vertex's, its UV from the face-varying chain.
+    unsigned cornerVao = 0;
+    unsigned cornerPositions = 0, cornerNormals = 0, cornerCurvature = 0, cornerUVs = 0,
+             cornerTriangles = 0;
+    int numCornerTriangleIndices = 0;
     // Limit surfaces, GLSL patch drawing: the patch table as texture buffers.
     unsigned limitPoints = 0, limitIndices = 0, limitParams = 0, limitLevels = 0;  ///< buffers
     unsigned limitPointsTex = 0, limitIndicesTex = 0, limitParamsTex = 0,

@@ -45,8 +45,12 @@ std::string HelpText() {
         "  --width W --height H       framebuffer size (default 1280 x 720)\n"
         "  --level L                  refinement level 0..6 (default 3)\n"
         "  --scheme c2ps|catmark|split  (default split: both, one shared camera)\n"
-        "  --display cage|wire|shaded|gauss|mean|lines|limit  (default shaded; limit: the\n"
-        "                             patch table's limit surface, CPU tessellation)\n"
+        "  --display cage|wire|shaded|gauss|mean|lines|limit|texture  (default shaded;\n"
+        "                             limit: the patch table's limit surface; texture: a\n"
+        "                             checker through the UVs, face-varying channel 0)\n"
+        "  --fvar-interpolation none|corners-only|corners-plus1|corners-plus2|boundaries|all\n"
+        "                             Sdc face-varying interpolation of the UVs (default: the\n"
+        "                             file's t facevaryinginterpolateboundary, else none)\n"
         "  --limit-color gauss|mean|shaded  colouring of --display limit (default gauss)\n"
         "  --limit-draw glsl|cpu      --display limit drawn by GLSL tessellation shaders (Osd's\n"
         "                             patch basis, float; default where the context has them)\n"
@@ -122,8 +126,16 @@ bool parseDisplayFlag(std::string const& a, FlagValue const& value, ViewerState&
         std::string v = value();
         if (!ParseDisplay(v, &s.display))
             throw UsageError(
-                "--display expects cage, wire, shaded, gauss, mean, lines or limit, got '" + v +
-                "'");
+                "--display expects cage, wire, shaded, gauss, mean, lines, limit or texture, "
+                "got '" +
+                v + "'");
+    } else if (a == "--fvar-interpolation") {
+        std::string v = value();
+        if (!ParseFVarInterpolation(v, &s.fvarInterpolation))
+            throw UsageError(
+                "--fvar-interpolation expects none, corners-only, corners-plus1, "
+                "corners-plus2, boundaries or all, got '" +
+                v + "'");
     } else if (a == "--limit-color") {
         std::string v = value();
         if (!ParseLimitColor(v, &s.limitColor))

@@ -91,7 +91,10 @@ int loc(unsigned program, char const* name) {
 }
 
 // Surface fragment modes (shaders/surface.frag).
-enum SurfaceMode { kShaded = 0, kGauss = 1, kMean = 2, kLines = 3, kFlat = 4 };
+enum SurfaceMode { kShaded = 0, kGauss = 1, kMean = 2, kLines = 3, kFlat = 4, kTexture = 5 };
+
+// The texture display's checker: squares of 1/16 of UV space.
+constexpr float kChecksPerUnit = 16.0f;
 
 }  // namespace
 
@@ -193,7 +196,13 @@ void Renderer::Draw(ViewerState const& state, Scene const& scene, MeshBuffers co
             mode = kGauss, scale = scene.GetGaussScale();
         if (d == DisplayMode::Limit && state.limitColor == LimitColor::Mean)
             mode = kMean, scale = scene.GetMeanScale();
+        // The texture display on a surface without UVs falls back to the shaded
+        // one (the HUD says "no UVs").
+        bool const textured = d == DisplayMode::Texture && b.cornerVao;
+        if (textured)
+            mode = kTexture;
         gl.Uniform1i(loc(_surfaceProgram, "mode"), mode);
+        gl.Uniform1f(loc(_surfaceProgram, "checks"), kChecksPerUnit);
         gl.Uniform1f(loc(_surfaceProgram, "scale"), scale);
         gl.Uniform1f(loc(_surfaceProgram, "stripes"), 18.0f);
         if (d == DisplayMode::Wire)
@@ -206,6 +215,9 @@ void Renderer::Draw(ViewerState const& state, Scene const& scene, MeshBuffers co
         gl.PolygonOffset(1.0f, 1.0f);
         if (UsesGlslPatches(state, scene, buffers, i)) {
             drawPatches(state, scene.GetSurface(i), b, view, proj, mode, scale);
+        } else if (textured) {
+            gl.BindVertexArray(b.cornerVao);
+            gl.DrawElements(GL_TRIANGLES, b.numCornerTriangleIndices, GL_UNSIGNED_INT, nullptr);
         } else {
             gl.BindVertexArray(b.vao);
             gl.DrawElements(GL_TRIANGLES, b.numTriangleIndices, GL_UNSIGNED_INT, nullptr);

@@ -10,6 +10,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <sstream>
 
 namespace far_polar {
 namespace viewer {
@@ -18,8 +20,28 @@ char const* Scene::GetSurfaceLabel(int i) const {
     return _labels[i];
 }
 
+namespace {
+
+// Whether the OBJ has a `t facevaryinginterpolateboundary` tag (ReadObj sets
+// the mode, but Far's default FVAR_LINEAR_ALL and a tag of 5 look the same).
+bool hasFVarTag(std::string const& path) {
+    std::ifstream in(path);
+    std::string line;
+    while (std::getline(in, line)) {
+        std::istringstream words(line);
+        std::string t, name;
+        if (words >> t >> name && t == "t" && name == "facevaryinginterpolateboundary")
+            return true;
+    }
+    return false;
+}
+
+}  // namespace
+
 void Scene::load(std::string const& path) {
     _mesh = ReadObj(path);
+    _fvarTagged = hasFVarTag(path);
+    _fileFVar = int(_mesh.sdcOptions.GetFVarLinearInterpolation());
     _name = path.substr(path.find_last_of('/') + 1);
     _base.assign(_mesh.positions.begin(), _mesh.positions.end());
     _control = _base;
@@ -40,22 +62,38 @@ void Scene::load(std::string const& path) {
         _cageEdges.insert(_cageEdges.end(), {e.first, e.second});
 }
 
-std::unique_ptr<Surface> Scene::makeSurface(ViewerState const& state, PolarRefiner::Scheme scheme) {
+std::unique_ptr<Surface> Scene::makeSurface(ViewerState const& state, PolarRefiner::Scheme scheme,
+                                            bool shown) {
     if (state.display == DisplayMode::Limit)
         return Surface::CreateLimit(_mesh, scheme, LimitTessellationRate(state.level));
-    return std::make_unique<Surface>(_mesh, scheme, state.level);
+    return std::make_unique<Surface>(_mesh, scheme, state.level,
+                                     shown && state.display == DisplayMode::Texture);
 }
 
 void Scene::rebuild(ViewerState const& state) {
     _limitShown = state.display == DisplayMode::Limit;
+    _textureShown = state.display == DisplayMode::Texture;
+    // The UVs' face-varying interpolation (positions do not depend on it).
+    if (state.fvarInterpolation != kFVarFromFile) {
+        _fvarMode = state.fvarInterpolation;
+        _fvarSource = "--fvar-interpolation";
+    } else if (_fvarTagged) {
+        _fvarMode = _fileFVar;
+        _fvarSource = "the file's tag";
+    } else {
+        _fvarMode = int(OpenSubdiv::Sdc::Options::FVAR_LINEAR_NONE);
+        _fvarSource = "no tag in the file";
+    }
+    _mesh.sdcOptions.SetFVarLinearInterpolation(
+        OpenSubdiv::Sdc::Options::FVarLinearInterpolation(_fvarMode));
     _surfaces.clear();
     _labels.clear();
     if (state.scheme != SchemeMode::Catmark) {
-        _surfaces.push_back(makeSurface(state, PolarRefiner::Scheme::C2PS));
+        _surfaces.push_back(makeSurface(state, PolarRefiner::Scheme::C2PS, true));
         _labels.push_back("C2PS");
     }
     if (state.scheme != SchemeMode::C2PS) {
-        _surfaces.push_back(makeSurface(state, PolarRefiner::Scheme::Catmark));
+        _surfaces.push_back(makeSurface(state, PolarRefiner::Scheme::Catmark, true));
         _labels.push_back("Catmull-Clark");
     }
     // The colour scale comes from the rest shape, so it stays put while animating,
@@ -67,7 +105,7 @@ void Scene::rebuild(ViewerState const& state) {
     if (_surfaces.size() == 1) {
         auto other = state.scheme == SchemeMode::C2PS ? PolarRefiner::Scheme::Catmark
                                                       : PolarRefiner::Scheme::C2PS;
-        others.push_back(makeSurface(state, other));
+        others.push_back(makeSurface(state, other, false));
         all.push_back(others.back().get());
     }
     std::vector<std::vector<float> const*> gauss, mean;
@@ -132,8 +170,9 @@ void Scene::Update(ViewerState& state) {
         load(state.meshPaths.at(state.meshIndex));
         state.levelDirty = true;
     }
-    if ((state.display == DisplayMode::Limit) != _limitShown)
-        state.levelDirty = true;  // into or out of the limit display: other surfaces
+    if ((state.display == DisplayMode::Limit) != _limitShown ||
+        (state.display == DisplayMode::Texture) != _textureShown)
+        state.levelDirty = true;  // into or out of the limit / texture display: other surfaces
     if (state.levelDirty) {
         state.levelDirty = false;
         if (state.interactive && state.display == DisplayMode::Limit) {

@@ -38,6 +38,14 @@ public:
 
     Bounds const& GetBounds() const { return _bounds; }
 
+    /// Whether the mesh has face-varying channel 0 (UVs).
+    bool HasUVs() const { return !_mesh.fvarChannels.empty(); }
+    /// Sdc::Options::FVarLinearInterpolation of the surfaces (0..5).
+    int GetFVarInterpolation() const { return _fvarMode; }
+    /// Where GetFVarInterpolation() comes from: "--fvar-interpolation", "the
+    /// file's tag", or "no tag in the file".
+    char const* GetFVarSource() const { return _fvarSource; }
+
     /// \brief A detected pole of the control mesh, for framing it.
     struct PoleView {
         Vec3f position;  ///< the control pole q00
@@ -58,7 +66,8 @@ public:
 private:
     void load(std::string const& path);
     void rebuild(ViewerState const& state);
-    std::unique_ptr<Surface> makeSurface(ViewerState const& state, PolarRefiner::Scheme scheme);
+    std::unique_ptr<Surface> makeSurface(ViewerState const& state, PolarRefiner::Scheme scheme,
+                                         bool shown);
     void animate(int frame);
 
     ControlMesh _mesh;
@@ -73,7 +82,12 @@ private:
     int _topologyVersion = 0, _positionsVersion = 0;
     double _evalMs = 0;
     bool _wasAnimated = false;
-    bool _limitShown = false;  // the surfaces are limit (patch table) surfaces
+    bool _limitShown = false;    // the surfaces are limit (patch table) surfaces
+    bool _textureShown = false;  // the surfaces carry UV corners
+    bool _fvarTagged = false;    // the file has t facevaryinginterpolateboundary
+    int _fileFVar = 0;           // the mode the file's tag sets
+    int _fvarMode = 0;
+    char const* _fvarSource = "";
 };
 
 }  // namespace viewer

@@ -11,8 +11,12 @@ namespace viewer {
 namespace {
 constexpr char const* kSchemeNames[] = {"c2ps", "catmark", "split"};
 constexpr char const* kDisplayNames[] = {"cage", "wire",  "shaded", "gauss",
-                                         "mean", "lines", "limit"};
+                                         "mean", "lines", "limit",  "texture"};
 constexpr char const* kLimitColorNames[] = {"gauss", "mean", "shaded"};
+// In Sdc::Options::FVarLinearInterpolation's order (FVAR_LINEAR_NONE .. FVAR_LINEAR_ALL).
+constexpr char const* kFVarNames[] = {"none",          "corners-only", "corners-plus1",
+                                      "corners-plus2", "boundaries",   "all"};
+static_assert(sizeof(kFVarNames) / sizeof(kFVarNames[0]) == kNumFVarModes, "six Sdc modes");
 }  // namespace
 
 char const* ToString(SchemeMode s) {
@@ -61,6 +65,19 @@ bool ParseLimitDraw(std::string const& s, LimitDraw* out) {
         *out = s == "glsl" ? LimitDraw::Glsl : LimitDraw::Cpu;
         return true;
     }
+    return false;
+}
+
+char const* FVarInterpolationName(int mode) {
+    return mode >= 0 && mode < kNumFVarModes ? kFVarNames[mode] : "?";
+}
+
+bool ParseFVarInterpolation(std::string const& s, int* out) {
+    for (int i = 0; i < kNumFVarModes; ++i)
+        if (s == kFVarNames[i]) {
+            *out = i;
+            return true;
+        }
     return false;
 }
 

@@ -17,9 +17,16 @@ namespace viewer {
 /// Which refinement rules are shown.
 enum class SchemeMode { C2PS, Catmark, Split };
 
-/// What is drawn on the surface.
-enum class DisplayMode { Cage, Wire, Shaded, Gauss, Mean, Lines, Limit };
-constexpr int kNumDisplayModes = 7;
+/// What is drawn on the surface (Texture: a checker through face-varying channel 0).
+enum class DisplayMode { Cage, Wire, Shaded, Gauss, Mean, Lines, Limit, Texture };
+constexpr int kNumDisplayModes = 8;
+
+/// \brief The face-varying interpolation of channel 0 when none is asked for
+/// (--fvar-interpolation): the file's `t facevaryinginterpolateboundary` tag,
+/// or else FVAR_LINEAR_NONE (so the texture display shows C2PS on the UVs
+/// where they are continuous at a pole).
+constexpr int kFVarFromFile = -1;
+constexpr int kNumFVarModes = 6;  ///< Sdc::Options::FVarLinearInterpolation 0..5
 
 /// How the limit display draws the patches: GLSL tessellation shaders (where
 /// the context has them) or the CPU tessellation.
@@ -54,6 +61,9 @@ struct ViewerState {
     EvaluatorKind evaluator = EvaluatorKind::Cpu;
     LimitColor limitColor = LimitColor::Gauss;  ///< colouring of DisplayMode::Limit
     LimitDraw limitDraw = LimitDraw::Glsl;      ///< how DisplayMode::Limit is drawn
+    /// Sdc::Options::FVarLinearInterpolation of face-varying channel 0 (0..5),
+    /// or kFVarFromFile: the file's tag, FVAR_LINEAR_NONE without one.
+    int fvarInterpolation = kFVarFromFile;
     Camera camera;
     int focusPole = -1;    ///< frame this polar configuration (-1: the whole mesh)
     bool animate = false;  ///< move the control points every frame (glViewer's "animate vertices")
@@ -89,6 +99,12 @@ bool ParseDisplay(std::string const& s, DisplayMode* out);
 bool ParseLimitColor(std::string const& s, LimitColor* out);
 /// \brief Parses "glsl", "cpu" (false when unknown).
 bool ParseLimitDraw(std::string const& s, LimitDraw* out);
+
+/// \brief The flag name of Sdc::Options::FVarLinearInterpolation \p mode (0..5):
+/// none, corners-only, corners-plus1, corners-plus2, boundaries, all (polar_refine's names).
+char const* FVarInterpolationName(int mode);
+/// \brief Parses one of FVarInterpolationName()'s names into 0..5 (false when unknown).
+bool ParseFVarInterpolation(std::string const& s, int* out);
 
 }  // namespace viewer
 }  // namespace far_polar

@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <unordered_map>
 #include <utility>
 
 namespace far_polar {
@@ -20,7 +21,8 @@ namespace viewer {
 
 namespace Osd = OpenSubdiv::Osd;
 
-Surface::Surface(ControlMesh const& mesh, PolarRefiner::Scheme scheme, int level) : _level(level) {
+Surface::Surface(ControlMesh const& mesh, PolarRefiner::Scheme scheme, int level, bool withUVs)
+    : _level(level) {
     auto t0 = std::chrono::steady_clock::now();
     PolarRefiner::Options options;
     options.scheme = scheme;
@@ -50,7 +52,62 @@ Surface::Surface(ControlMesh const& mesh, PolarRefiner::Scheme scheme, int level
     for (auto& b : _limit)
         b.reset(Osd::CpuVertexBuffer::Create(3, _numVertices));
     buildTopology();
+    if (withUVs && !mesh.fvarChannels.empty())
+        buildUVs(mesh);
     _buildMs = MsSince(t0);
+}
+
+void Surface::buildUVs(ControlMesh const& mesh) {
+    // Channel 0's chain: the same per-level layout as the positions, over its
+    // control values (two floats each: u, v), refined by Far's face-varying
+    // rules and C2PS's where the channel is continuous at a pole.
+    FVarChannel const& channel = mesh.fvarChannels[0];
+    PolarStencilTableFactory::Options options;
+    options.layout = StencilLayout::PerLevel;
+    options.level = _level;
+    options.interpolationMode = PolarStencilTableFactory::Options::Mode::INTERPOLATE_FACE_VARYING;
+    options.fvarChannel = 0;
+    PolarStencilChain chain = PolarStencilTableFactory::Create(*_refiner, options);
+    _numUVValues = chain.numOutputVertices;
+
+    auto t0 = std::chrono::steady_clock::now();
+    std::unique_ptr<Osd::CpuVertexBuffer> buffer(Osd::CpuVertexBuffer::Create(2, chain.bufferSize));
+    std::vector<float> control(2 * size_t(channel.numValues));
+    for (int i = 0; i < channel.numValues; ++i)
+        for (int c = 0; c < 2; ++c)
+            control[2 * i + c] = float(channel.values[size_t(channel.width) * i + c]);
+    buffer->UpdateData(control.data(), 0, channel.numValues);
+    for (auto const& stage : chain.stages) {
+        Osd::BufferDescriptor src(2 * stage.srcOffset, 2, 2), dst(2 * stage.dstOffset, 2, 2);
+        Osd::CpuEvaluator::EvalStencils(buffer.get(), src, buffer.get(), dst, stage.table.get());
+    }
+    float const* values = buffer->BindCpuBuffer() + 2 * chain.outputOffset;
+    _uvMs = MsSince(t0);
+
+    // One corner per distinct (vertex, value) of the visible faces.
+    PolarLevel const& last = _refiner->GetLevel(_level);
+    std::vector<int> faceSizes, faceVertices, faceValues;
+    GetVisibleFaces(last, faceSizes, faceVertices);
+    GetVisibleFaceValues(last, 0, faceValues);
+    std::unordered_map<uint64_t, uint32_t> cornerOf;
+    std::vector<uint32_t> corners(faceVertices.size());
+    for (size_t k = 0; k < faceVertices.size(); ++k) {
+        uint64_t key = uint64_t(uint32_t(faceVertices[k])) << 32 | uint32_t(faceValues[k]);
+        auto it = cornerOf.emplace(key, uint32_t(_cornerVertex.size()));
+        if (it.second) {
+            _cornerVertex.push_back(uint32_t(faceVertices[k]));
+            _cornerUV.insert(_cornerUV.end(),
+                             {values[2 * faceValues[k]], values[2 * faceValues[k] + 1]});
+        }
+        corners[k] = it.first->second;
+    }
+    int at = 0;
+    for (int n : faceSizes) {  // the fans of buildTopology()
+        for (int k = 1; k + 1 < n; ++k)
+            _cornerTriangles.insert(_cornerTriangles.end(),
+                                    {corners[at], corners[at + k], corners[at + k + 1]});
+        at += n;
+    }
 }
 
 Surface::~Surface() = default;

@@ -10,6 +10,15 @@
 // over S_L) are evaluated by the same evaluator into position, du, dv, duu,
 // duv and dvv buffers; curvature comes from those derivatives.
 //
+// With UVs (the --display texture mode, a mesh with face-varying channel 0)
+// a second chain of the same layout refines the channel's values
+// (PolarStencilTableFactory with Far's INTERPOLATE_FACE_VARYING: Far's
+// face-varying rules, C2PS where the channel is continuous at a pole),
+// evaluated once by Osd::CpuEvaluator (2 floats per value). The drawn corners
+// are the distinct (vertex, value) pairs of the visible level-L faces: a vertex
+// on a UV seam is split into one corner per value, each with the vertex's
+// position, normal and curvature, so seams stay seams.
+//
 // A limit Surface (the --display limit mode) instead builds the scheme's
 // patch table (far_polar::PolarPatchTableFactory; for Catmark, Far's own
 // patches through the same factory) and tessellates every ptex face on an
@@ -61,9 +70,10 @@ struct SurfaceValues {
 
 class Surface {
 public:
-    /// \brief Refines \p mesh to \p level with \p scheme and builds the tables.
+    /// \brief Refines \p mesh to \p level with \p scheme and builds the tables;
+    /// with \p withUVs and a face-varying channel 0, also its UV corners.
     /// \note Throws far_polar::Error for a mesh the refiner rejects.
-    Surface(ControlMesh const& mesh, PolarRefiner::Scheme scheme, int level);
+    Surface(ControlMesh const& mesh, PolarRefiner::Scheme scheme, int level, bool withUVs = false);
 
     /// \brief The limit surface of \p mesh with \p scheme from its patch
     /// table, tessellated on a \p rate x \p rate grid of every ptex face
@@ -100,6 +110,19 @@ public:
     /// Unique edges of the level-L faces, 2 indices each.
     std::vector<uint32_t> const& GetEdges() const { return _edges; }
 
+    /// Whether the UV corners were built (withUVs and a channel 0).
+    bool HasUVs() const { return !_cornerVertex.empty(); }
+    /// Level-L values of channel 0 (PolarLevel::fvar[0].numValues).
+    int GetNumUVValues() const { return _numUVValues; }
+    /// The drawn corners: the level-L vertex of each (its position, normal, curvature).
+    std::vector<uint32_t> const& GetCornerVertices() const { return _cornerVertex; }
+    /// The UV of each corner (2 floats), from the face-varying chain through Osd.
+    std::vector<float> const& GetCornerUVs() const { return _cornerUV; }
+    /// Triangles over the corners (the same triangles as GetTriangles()).
+    std::vector<uint32_t> const& GetCornerTriangles() const { return _cornerTriangles; }
+    /// Milliseconds of the UV chain's Osd evaluation.
+    double GetUVMs() const { return _uvMs; }
+
     /// The stencil passes that take control points to level L, in order.
     std::vector<EvalStep> const& GetSteps() const { return _steps; }
     int GetChainSize() const { return _chainSize; }      ///< elements of [S_0 | ... | S_L]
@@ -114,6 +137,7 @@ private:
     struct LimitTag {};
     Surface(LimitTag, ControlMesh const& mesh, PolarRefiner::Scheme scheme, int rate);
     void buildTopology();
+    void buildUVs(ControlMesh const& mesh);
     void buildLimitSamples();
     void evaluateLimit(float const* control);
 
@@ -128,6 +152,11 @@ private:
     std::vector<uint32_t> _triangles, _edges;
     SurfaceValues _values;
     double _refineMs = 0, _limitMs = 0, _buildMs = 0;
+    // UV corners (withUVs).
+    int _numUVValues = 0;
+    std::vector<uint32_t> _cornerVertex, _cornerTriangles;
+    std::vector<float> _cornerUV;
+    double _uvMs = 0;
 
     // Limit surfaces only.
     struct CoordBuffer {

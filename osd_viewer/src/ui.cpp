@@ -2,7 +2,7 @@
 // far_polar osd_viewer -- keys and mouse turned into state edits.
 //
 // Letters arrive through OnChar (layout-aware, case-sensitive); keys without a
-// character (Esc, F1..F7, arrows) through OnKey. See KeyHelp() in hud.cpp.
+// character (Esc, F1..F8, arrows) through OnKey. See KeyHelp() in hud.cpp.
 //
 #include "ui.h"
 #include "camera.h"
@@ -26,7 +26,7 @@ void Ui::OnKey(int key, int /*mods*/) {
     ViewerState& s = *_state;
     if (key == GLFW_KEY_ESCAPE)
         s.quit = true;
-    if (key >= GLFW_KEY_F1 && key <= GLFW_KEY_F7)
+    if (key >= GLFW_KEY_F1 && key <= GLFW_KEY_F8)
         s.display = DisplayMode(key - GLFW_KEY_F1);
     if (key == GLFW_KEY_RIGHT)
         OnChar('n');
@@ -74,6 +74,13 @@ void Ui::OnChar(unsigned c) {
             break;
         case 'l':
             s.display = DisplayMode::Limit;
+            break;
+        case 't':
+            s.display = DisplayMode::Texture;
+            break;
+        case 'v':  // the file's (or none) -> none -> ... -> all -> the file's
+            s.fvarInterpolation = (s.fvarInterpolation + 2) % (kNumFVarModes + 1) - 1;
+            s.levelDirty = true;
             break;
         case 'g':
             s.limitDraw = s.limitDraw == LimitDraw::Cpu ? LimitDraw::Glsl : LimitDraw::Cpu;
