@@ -72,6 +72,7 @@ if(FAR_POLAR_BUILD_TESTS)
         tests/camera_test.cpp
         tests/offscreen_test.cpp
         tests/limit_test.cpp
+        tests/texture_test.cpp
         tests/window_test.cpp)
     target_compile_definitions(osd_viewer_tests PRIVATE
         OSD_VIEWER_EXE="$<TARGET_FILE:osd_viewer>"

@@ -41,6 +41,7 @@ bool hasFVarTag(std::string const& path) {
 void Scene::load(std::string const& path) {
     _mesh = ReadObj(path);
     _fvarTagged = hasFVarTag(path);
+    _warnedNoUVs = false;
     _fileFVar = int(_mesh.sdcOptions.GetFVarLinearInterpolation());
     _name = path.substr(path.find_last_of('/') + 1);
     _base.assign(_mesh.positions.begin(), _mesh.positions.end());
@@ -86,6 +87,13 @@ void Scene::rebuild(ViewerState const& state) {
     }
     _mesh.sdcOptions.SetFVarLinearInterpolation(
         OpenSubdiv::Sdc::Options::FVarLinearInterpolation(_fvarMode));
+    if (_textureShown && !HasUVs() && !_warnedNoUVs) {
+        std::fprintf(stderr,
+                     "osd_viewer: %s: no UVs (channel 0 missing): the texture display shows the "
+                     "shaded one\n",
+                     _name.c_str());
+        _warnedNoUVs = true;
+    }
     _surfaces.clear();
     _labels.clear();
     if (state.scheme != SchemeMode::Catmark) {

@@ -88,6 +88,7 @@ private:
     int _fileFVar = 0;           // the mode the file's tag sets
     int _fvarMode = 0;
     char const* _fvarSource = "";
+    bool _warnedNoUVs = false;  // said once per mesh on stderr
 };
 
 }  // namespace viewer
