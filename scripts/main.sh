@@ -2,7 +2,9 @@
 # The README's main command: builds everything into build/ and, for every mesh in
 # data/, renders C2PS beside Catmull-Clark with the Gaussian-curvature map of the
 # limit surface into out/NAME.png (osd_viewer --offscreen, OSMesa: no display
-# needed) and writes out/NAME.report.json (polar_refine --report).
+# needed) and writes out/NAME.report.json (polar_refine --report). The UV meshes
+# (data/*_uv.obj) are also rendered with --display texture (a checker through
+# their UVs) into out/NAME_texture.png.
 #
 #   scripts/main.sh            all of data/*.obj
 #   scripts/main.sh data/globe.obj ...   only these
@@ -28,7 +30,18 @@ view_flags() {
         globe) echo "--pitch 55" ;;
         catmark_pole64) echo "--pitch -55" ;;  # the pole points down (-y)
         saddle3 | saddle4) echo "--pitch 50" ;;
+        globe_uv) echo "--pitch 55" ;;
+        dome_uv) echo "--up z --pitch 50" ;;  # z up, UVs projected from above
         *) echo "" ;;
+    esac
+}
+
+# Camera of the texture display: the UV sphere's north pole close up (its 16 UV
+# values at the pole, a seam per spoke), the dome from above (one UV island).
+texture_flags() {
+    case "$1" in
+        globe_uv) echo "--pole 1 --zoom 0.6" ;;
+        *) view_flags "$1" ;;
     esac
 }
 
@@ -42,6 +55,13 @@ for obj in "${meshes[@]}"; do
     if ! build/bin/osd_viewer --offscreen "out/$name.png" --scheme split --display gauss \
         --level "$LEVEL" --width "${SIZE%x*}" --height "${SIZE#*x}" $(view_flags "$name") "$obj"; then
         failed+=("$name (render)")
+    fi
+    if [[ "$name" == *_uv ]]; then
+        # shellcheck disable=SC2046
+        build/bin/osd_viewer --offscreen "out/${name}_texture.png" --scheme split \
+            --display texture --level "$LEVEL" --width "${SIZE%x*}" --height "${SIZE#*x}" \
+            $(texture_flags "$name") "$obj" || failed+=("$name (texture)")
+        echo "main: $name -> out/${name}_texture.png"
     fi
     if build/bin/polar_refine "$obj" --level 3 --report >"out/$name.report.json.tmp"; then
         mv "out/$name.report.json.tmp" "out/$name.report.json"
