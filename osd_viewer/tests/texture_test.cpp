@@ -13,9 +13,12 @@
 #include "scene.h"
 #include "surface.h"
 #include "testUtil.h"
+#include "ui.h"
 
 #include <far_polar/objIO.h>
 
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
 #include <opensubdiv/far/primvarRefiner.h>
 #include <opensubdiv/far/topologyDescriptor.h>
 
@@ -454,5 +457,24 @@ TEST(TextureDisplay, BadFVarInterpolationExitsTwoWithOneLineAndNoPng) {
         std::string text = readAll(err);
         EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 1) << text;
         EXPECT_NE(text.find(bad.substr(0, bad.find(' '))), std::string::npos) << text;
+    }
+}
+
+TEST(TextureDisplay, KeysTAndF8ShowItAndVCyclesTheInterpolationWithARebuild) {
+    ViewerState s;
+    Ui ui(&s);
+    ui.OnChar('t');
+    EXPECT_EQ(s.display, DisplayMode::Texture);
+    s.display = DisplayMode::Shaded;
+    ui.OnKey(GLFW_KEY_F8, 0);
+    EXPECT_EQ(s.display, DisplayMode::Texture);
+    ui.OnChar('d');  // the last display wraps to the first
+    EXPECT_EQ(s.display, DisplayMode::Cage);
+    ASSERT_EQ(s.fvarInterpolation, kFVarFromFile);
+    for (int expected : {0, 1, 2, 3, 4, 5, kFVarFromFile}) {
+        s.levelDirty = false;
+        ui.OnChar('v');
+        EXPECT_EQ(s.fvarInterpolation, expected);
+        EXPECT_TRUE(s.levelDirty);
     }
 }

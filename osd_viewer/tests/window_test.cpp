@@ -93,3 +93,41 @@ TEST(WindowedViewer, LimitDisplayDrawsWithGlslPatchShaders) {
         lit += a.rgba[i] > 100;  // the red sphere
     EXPECT_GT(lit, a.rgba.size() / 4 / 10);
 }
+
+TEST(WindowedViewer, TextureDisplayDrawsTheCheckerWithEitherEvaluator) {
+    if (!haveXvfb())
+        GTEST_SKIP() << "xvfb-run is not installed";
+    std::string dir = TempDir("window_texture");
+    std::string const common =
+        " --frames 3 --width 320 --height 240 --level 3 --up z --pitch 60 "
+        "--no-hud '" +
+        DataMesh("dome_uv.obj") + "'";
+    struct Run {
+        char const *name, *flags;
+    };
+    for (Run r : {Run{"cpu", "--display texture --evaluator cpu"},
+                  Run{"gpu", "--display texture --evaluator glcompute"},
+                  Run{"shaded", "--display shaded --evaluator cpu"}}) {
+        std::string png = dir + "/" + r.name + ".png", err = dir + "/" + r.name + ".txt";
+        ASSERT_EQ(runUnderXvfb(std::string(r.flags) + " --screenshot " + png + common, err), 0)
+            << readAll(err);
+    }
+    EXPECT_EQ(readAll(dir + "/gpu.txt").find("CPU used"), std::string::npos)
+        << "Osd::GLComputeEvaluator ran: " << readAll(dir + "/gpu.txt");
+    Image cpu = ReadPng(dir + "/cpu.png"), gpu = ReadPng(dir + "/gpu.png"),
+          shaded = ReadPng(dir + "/shaded.png");
+    ASSERT_EQ(cpu.rgba.size(), gpu.rgba.size());
+    ASSERT_EQ(cpu.rgba.size(), shaded.rgba.size());
+    size_t differGpu = 0, differShaded = 0;
+    for (size_t i = 0; i < cpu.rgba.size(); i += 4) {
+        int dg = 0, ds = 0;
+        for (int c = 0; c < 3; ++c) {
+            dg = std::max(dg, std::abs(int(cpu.rgba[i + c]) - gpu.rgba[i + c]));
+            ds = std::max(ds, std::abs(int(cpu.rgba[i + c]) - shaded.rgba[i + c]));
+        }
+        differGpu += dg > 16;
+        differShaded += ds > 40;
+    }
+    EXPECT_LT(differGpu, cpu.rgba.size() / 4 / 100) << "the same checker with GL compute";
+    EXPECT_GT(differShaded, cpu.rgba.size() / 4 / 10) << "the checker, not the shaded surface";
+}
