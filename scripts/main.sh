@@ -37,10 +37,12 @@ view_flags() {
 }
 
 # Camera of the texture display: the UV sphere's north pole close up (its 16 UV
-# values at the pole, a seam per spoke), the dome from above (one UV island).
+# values at the pole, a seam per spoke), the cylinder's top cap (a UV island cut
+# at the rim, the pole's 1-link), the dome from above (one UV island).
 texture_flags() {
     case "$1" in
         globe_uv) echo "--pole 1 --zoom 0.6" ;;
+        cylinder_uv) echo "--pole 0" ;;  # the top cap: its own UV island, cut at the rim
         *) view_flags "$1" ;;
     esac
 }

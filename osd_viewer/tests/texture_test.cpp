@@ -478,3 +478,45 @@ TEST(TextureDisplay, KeysTAndF8ShowItAndVCyclesTheInterpolationWithARebuild) {
         EXPECT_TRUE(s.levelDirty);
     }
 }
+
+TEST(TextureUVs, CylinderCapIslandsKeepTheirRimSeamAndStayInTheirIslands) {
+    // cylinder_uv.obj (data/tools/make_uv_cylinder.py): the side unrolled into
+    // [0, 1] x [0.05, 0.55], each triangle-fan cap a disk of radius 0.2 around
+    // (0.25, 0.8) / (0.75, 0.8): a UV seam along each rim, the poles' 1-link.
+    // At every level every rim vertex keeps one corner in its cap's island and
+    // one in the side's, and every UV stays inside its own island's hull.
+    ControlMesh m = withMode(DataMesh("cylinder_uv.obj"), Sdc::Options::FVAR_LINEAR_NONE);
+    for (auto scheme : {PolarRefiner::Scheme::C2PS, PolarRefiner::Scheme::Catmark}) {
+        for (int level = 1; level <= 3; ++level) {
+            SCOPED_TRACE(std::string(scheme == PolarRefiner::Scheme::C2PS ? "c2ps" : "catmark") +
+                         " level " + std::to_string(level));
+            Surface s(m, scheme, level, true);
+            std::vector<float> control(m.positions.begin(), m.positions.end());
+            s.Evaluate(control.data());
+            if (scheme == PolarRefiner::Scheme::C2PS) {
+                ASSERT_EQ(s.GetNumPoles(), 2);
+            }
+            // Per vertex: which islands its corners lie in (bit 0 side, 1 top cap, 2 bottom cap).
+            std::vector<int> islands(s.GetNumVertices(), 0);
+            auto const& uv = s.GetCornerUVs();
+            for (size_t k = 0; k < s.GetCornerVertices().size(); ++k) {
+                double u = uv[2 * k], v = uv[2 * k + 1];
+                double top = std::hypot(u - 0.25, v - 0.8), bottom = std::hypot(u - 0.75, v - 0.8);
+                int bit = v <= 0.55 + 1e-6       ? 1
+                          : top <= 0.2 + 1e-6    ? 2
+                          : bottom <= 0.2 + 1e-6 ? 4
+                                                 : 0;
+                ASSERT_NE(bit, 0) << "UV (" << u << ", " << v << ") outside every island";
+                if (bit == 1) {
+                    ASSERT_TRUE(u >= -1e-6 && u <= 1 + 1e-6 && v >= 0.05 - 1e-6);
+                }
+                islands[s.GetCornerVertices()[k]] |= bit;
+            }
+            int topRim = (int)std::count(islands.begin(), islands.end(), 1 | 2);
+            int bottomRim = (int)std::count(islands.begin(), islands.end(), 1 | 4);
+            EXPECT_EQ(topRim, 12 << level) << "the top rim: a closed loop of seam vertices";
+            EXPECT_EQ(bottomRim, 12 << level);
+            EXPECT_EQ(std::count(islands.begin(), islands.end(), 2 | 4), 0);
+        }
+    }
+}
