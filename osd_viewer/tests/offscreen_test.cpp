@@ -97,6 +97,7 @@ TEST(OffscreenRender, HelpListsKeysAndFlags) {
     std::ifstream in(out);
     std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     for (char const* s : {"--offscreen", "--scheme", "--display", "--frames", "--level",
-                          "keys:", "screenshot", "GLComputeEvaluator", "frame the mesh"})
+                          "keys:", "screenshot", "GLComputeEvaluator", "frame the mesh",
+                          "--fvar-interpolation", "corners-plus2", "texture display"})
         EXPECT_NE(text.find(s), std::string::npos) << s;
 }
