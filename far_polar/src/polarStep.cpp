@@ -301,6 +301,93 @@ void collectValues(Far::TopologyLevel const& L, int c, Far::ConstIndexArray face
     }
 }
 
+/// A seam pole's fan, linear in the C^2PS split: at a pole where channel \p c
+/// is not continuous (a value per fan triangle at the pole, or a seam on links
+/// 1-2) and the mode is not FVAR_LINEAR_ALL, each fan triangle (pole, l_h,
+/// l_h+1) with its own values (P, A, B) gives its children at the new pole P,
+/// on the spokes (P + A) / 2 and (P + B) / 2, at its face point
+/// (2 P + A + B) / 4 -- the triangle's own values, linear along the spokes, so
+/// the new 1-link contracts by 1/2 in value space as the positions' does.
+/// Values outside the fan keep Far's rows (boundary rules at every seam).
+void linearSeamFans(PolarLevel const& cur, PolarFVarLevel const& fc, Far::TopologyLevel const& L0,
+                    Far::TopologyLevel const& L1, Sdc::Options const& sdc, int c,
+                    PolarLevel const& next, SparseRows& op) {
+    if (sdc.GetFVarLinearInterpolation() == Sdc::Options::FVAR_LINEAR_ALL)
+        return;
+    struct Lin {
+        int p, a, b;
+        double wp, wa, wb;
+    };
+    std::unordered_map<int, Lin> rows;  // child value -> its linear row
+    for (size_t q = 0; q < cur.poles.size(); ++q) {
+        if (q < fc.poleConfig.size() && fc.poleConfig[q] >= 0)
+            continue;  // continuous: the C^2PS rules
+        PolarConfig const& cfg = cur.poles[q];
+        int n = cfg.GetValence(), pole1 = next.poles[q].pole;
+        for (int h = 0; h < n; ++h) {
+            int f = cfg.fanFaces[h], lh = cfg.link1[h], lh1 = cfg.link1[(h + 1) % n];
+            auto fv = L0.GetFaceVertices(f);
+            auto fval = L0.GetFaceFVarValues(f, c);
+            int P = -1, A = -1, B = -1;
+            for (int k = 0; k < fv.size(); ++k) {
+                if (fv[k] == cfg.pole)
+                    P = fval[k];
+                else if (fv[k] == lh)
+                    A = fval[k];
+                else if (fv[k] == lh1)
+                    B = fval[k];
+            }
+            FAR_POLAR_CHECK(P >= 0 && A >= 0 && B >= 0, "fan triangle without its polar values");
+            int eA = L0.GetEdgeChildVertex(L0.FindEdge(cfg.pole, lh));
+            int eB = L0.GetEdgeChildVertex(L0.FindEdge(cfg.pole, lh1));
+            int fc1 = L0.GetFaceChildVertex(f);
+            for (int g : L0.GetFaceChildFaces(f)) {
+                auto gv = L1.GetFaceVertices(g);
+                auto gval = L1.GetFaceFVarValues(g, c);
+                for (int k = 0; k < gv.size(); ++k) {
+                    int v = gv[k];
+                    if (v == pole1)
+                        rows[gval[k]] = Lin{P, A, B, 1.0, 0.0, 0.0};
+                    else if (v == eA)
+                        rows[gval[k]] = Lin{P, A, B, 0.5, 0.5, 0.0};
+                    else if (v == eB)
+                        rows[gval[k]] = Lin{P, A, B, 0.5, 0.0, 0.5};
+                    else if (v == fc1)
+                        rows[gval[k]] = Lin{P, A, B, 0.5, 0.25, 0.25};
+                }
+            }
+        }
+    }
+    if (rows.empty())
+        return;
+    SparseRows out;
+    out.numColumns = op.numColumns;
+    out.offsets.reserve(op.offsets.size());
+    out.indices.reserve(op.indices.size());
+    out.weights.reserve(op.weights.size());
+    for (int r = 0; r < op.GetNumRows(); ++r) {
+        auto it = rows.find(r);
+        if (it == rows.end()) {
+            for (int k = op.offsets[r]; k < op.offsets[r + 1]; ++k)
+                out.Add(op.indices[k], op.weights[k]);
+        } else {
+            Lin const& l = it->second;
+            // A row may name the same value twice (a degenerate layout): merged.
+            std::pair<int, double> e[3] = {{l.p, l.wp}, {l.a, l.wa}, {l.b, l.wb}};
+            for (int i = 0; i < 3; ++i) {
+                if (e[i].second == 0.0)
+                    continue;
+                for (int j = i + 1; j < 3; ++j)
+                    if (e[j].first == e[i].first)
+                        e[i].second += e[j].second, e[j].second = 0.0;
+                out.Add(e[i].first, e[i].second);
+            }
+        }
+        out.EndRow();
+    }
+    op = std::move(out);
+}
+
 /// Face-varying channels of one step: Far's face-varying rows of \p refiner's
 /// level \p level, the C^2PS rows at the poles where a channel is continuous
 /// (their child values found in the children of the fan triangles), and the
@@ -355,6 +442,7 @@ void stepFaceVarying(PolarLevel const& cur, Far::TopologyRefiner const& refiner,
         }
         ops.push_back(assembleRows(fc.GetExtendedSize(), fc.numValues, fc.configs, rec, polarRow,
                                    uniform2Link));
+        linearSeamFans(cur, fc, L0, L1, refiner.GetSchemeOptions(), c, next, ops.back());
     }
 }
 
