@@ -186,6 +186,7 @@ void PolarRefiner::refineOneLevel() {
     // edges and corners Far marks sharp itself, again at every rebuilt level.
     step.carryTags = !_mesh.creaseSharpness.empty() || !_mesh.cornerSharpness.empty();
     step.varying = _options.varying;
+    step.level = m;
     // Without configurations every level is Far's own, read from a
     // multi-level Far refiner (a rebuild from the face list can differ from it
     // on non-manifold input, see StepFarLevel): the control mesh's own refiner

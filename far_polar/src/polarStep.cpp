@@ -301,13 +301,74 @@ void collectValues(Far::TopologyLevel const& L, int c, Far::ConstIndexArray face
     }
 }
 
+/// Far's CORNERS_ONLY / CORNERS_PLUS1 / CORNERS_PLUS2 keep a face-varying
+/// value of one face a corner (linear: it stays). At a seam pole Far's own
+/// multi-level refinement keeps each fan triangle's pole value in one face at
+/// every level, but the split fan-corner quads give that value 2^m triangles
+/// at far_polar's level \p m, which Far's rules on the rebuilt level smooth as
+/// a boundary value from level 2 on. The pole values whose sector is one
+/// control fan triangle (2^m triangles, m >= 1) keep their value, as in Far.
+void keepSeamPoleCorners(PolarLevel const& cur, PolarFVarLevel const& fc,
+                         Far::TopologyRefiner const& refiner, int level, int c, int m,
+                         SparseRows& op) {
+    auto mode = refiner.GetSchemeOptions().GetFVarLinearInterpolation();
+    if (m < 1 || (mode != Sdc::Options::FVAR_LINEAR_CORNERS_ONLY &&
+                  mode != Sdc::Options::FVAR_LINEAR_CORNERS_PLUS1 &&
+                  mode != Sdc::Options::FVAR_LINEAR_CORNERS_PLUS2))
+        return;
+    Far::TopologyLevel const& L0 = refiner.GetLevel(level - 1);
+    Far::TopologyLevel const& L1 = refiner.GetLevel(level);
+    std::unordered_map<int, int> keep;  // child pole value -> parent pole value
+    std::unordered_map<int, int> faces;
+    for (size_t p = 0; p < cur.poles.size(); ++p) {
+        if (p < fc.poleConfig.size() && fc.poleConfig[p] >= 0)
+            continue;  // continuous: the C^2PS rules
+        int pole = cur.poles[p].pole, child = L0.GetVertexChildVertex(pole);
+        auto poleValue = [&](Far::TopologyLevel const& L, int f, int v) {
+            auto fv = L.GetFaceVertices(f);
+            int k = 0;
+            while (fv[k] != v)
+                ++k;
+            return L.GetFaceFVarValues(f, c)[k];
+        };
+        faces.clear();
+        for (int f : L0.GetVertexFaces(pole))
+            ++faces[poleValue(L0, f, pole)];
+        for (int f : L0.GetVertexFaces(pole)) {
+            int a = poleValue(L0, f, pole);
+            if (faces[a] != (1 << m))
+                continue;
+            for (int g : L0.GetFaceChildFaces(f))
+                for (int v : L1.GetFaceVertices(g))
+                    if (v == child)
+                        keep[poleValue(L1, g, child)] = a;
+        }
+    }
+    if (keep.empty())
+        return;
+    SparseRows out;
+    out.numColumns = op.numColumns;
+    for (int r = 0; r < op.GetNumRows(); ++r) {
+        auto it = keep.find(r);
+        if (it != keep.end()) {
+            out.Add(it->second, 1.0);
+        } else {
+            for (int k = op.offsets[r]; k < op.offsets[r + 1]; ++k)
+                out.Add(op.indices[k], op.weights[k]);
+        }
+        out.EndRow();
+    }
+    op = std::move(out);
+}
+
 /// Face-varying channels of one step: Far's face-varying rows of \p refiner's
 /// level \p level, the C^2PS rows at the poles where a channel is continuous
 /// (their child values found in the children of the fan triangles), and the
 /// next level's value counts and configurations (the value indices of the
 /// faces are filled in by splitFanQuads()).
 void stepFaceVarying(PolarLevel const& cur, Far::TopologyRefiner const& refiner, int level,
-                     bool uniform2Link, PolarLevel& next, std::vector<SparseRows>& ops) {
+                     bool uniform2Link, int polarLevel, PolarLevel& next,
+                     std::vector<SparseRows>& ops) {
     Far::TopologyLevel const& L0 = refiner.GetLevel(level - 1);
     Far::TopologyLevel const& L1 = refiner.GetLevel(level);
     Far::PrimvarRefinerReal<double> primvar(refiner);
@@ -355,6 +416,7 @@ void stepFaceVarying(PolarLevel const& cur, Far::TopologyRefiner const& refiner,
         }
         ops.push_back(assembleRows(fc.GetExtendedSize(), fc.numValues, fc.configs, rec, polarRow,
                                    uniform2Link));
+        keepSeamPoleCorners(cur, fc, refiner, level, c, polarLevel, ops.back());
     }
 }
 
@@ -409,7 +471,8 @@ StepResult StepLevel(PolarLevel const& cur, std::unique_ptr<Far::TopologyRefiner
     RowRecorder rec = recordFarRows(*refiner, cur.numVertices);
     CarriedConfigs carried = carryConfigurations(cur, L0, L1, result.next);
     result.op = assembleOperator(cur, rec, carried.polarRow, options.uniform2Link);
-    stepFaceVarying(cur, *refiner, 1, options.uniform2Link, result.next, result.fvarOps);
+    stepFaceVarying(cur, *refiner, 1, options.uniform2Link, options.level, result.next,
+                    result.fvarOps);
     if (options.varying)
         result.varyingOp = recordVaryingRows(*refiner, cur.numVertices, 1);
     splitFanQuads(L1, carried.splitQuadOf, result.next);
@@ -432,7 +495,8 @@ StepResult StepFarLevel(PolarLevel const& cur, Far::TopologyRefiner const& refin
     RowRecorder rec = recordFarRows(refiner, cur.numVertices, m + 1);
     CarriedConfigs carried = carryConfigurations(cur, L0, L1, result.next);
     result.op = assembleOperator(cur, rec, carried.polarRow, options.uniform2Link);
-    stepFaceVarying(cur, refiner, m + 1, options.uniform2Link, result.next, result.fvarOps);
+    stepFaceVarying(cur, refiner, m + 1, options.uniform2Link, options.level, result.next,
+                    result.fvarOps);
     if (options.varying)
         result.varyingOp = recordVaryingRows(refiner, cur.numVertices, m + 1);
     splitFanQuads(L1, carried.splitQuadOf, result.next);

@@ -34,6 +34,7 @@ struct StepOptions {
     bool carryTags = false;     ///< carry edge and vertex sharpness to the next level
     bool fullTopology = false;  ///< keep Far's full topology in the refined level (limit masks)
     bool varying = false;       ///< record Far's varying (linear) rows as well
+    int level = 0;              ///< the level m refined (seam-pole corners, polarStep.cpp)
 };
 
 /// One refinement step of a level: the next level's topology and
