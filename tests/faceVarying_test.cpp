@@ -841,6 +841,37 @@ AwayResult CompareAway(PolarRefiner const& ours, ControlMesh const& m, LevelTrac
     return r;
 }
 
+/// The values at vertex \p pole of Far's level \p L (sorted (u, v)).
+std::vector<std::array<double, 2>> PoleValuesFar(Far::TopologyLevel const& L,
+                                                 std::vector<double> const& uv, int pole) {
+    std::set<int> ids;
+    for (int f = 0; f < L.GetNumFaces(); ++f) {
+        auto fv = L.GetFaceVertices(f);
+        auto fval = L.GetFaceFVarValues(f, 0);
+        for (int k = 0; k < fv.size(); ++k)
+            if (fv[k] == pole)
+                ids.insert(fval[k]);
+    }
+    std::vector<std::array<double, 2>> out;
+    for (int i : ids)
+        out.push_back({uv[2 * i], uv[2 * i + 1]});
+    std::sort(out.begin(), out.end());
+    return out;
+}
+/// The values at vertex \p pole of far_polar's level \p L (sorted (u, v)).
+std::vector<std::array<double, 2>> PoleValuesOurs(PolarLevel const& L,
+                                                  std::vector<double> const& uv, int pole) {
+    std::set<int> ids;
+    for (size_t i = 0; i < L.faceVertices.size(); ++i)
+        if (L.faceVertices[i] == pole)
+            ids.insert(L.fvar[0].valueIndices[i]);
+    std::vector<std::array<double, 2>> out;
+    for (int i : ids)
+        out.push_back({uv[2 * i], uv[2 * i + 1]});
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
 /// \p x in %.3g, for RecordProperty.
 std::string Fmt(double x) {
     char b[32];
@@ -929,10 +960,76 @@ TEST(FaceVaryingSeams, UvSphereAndCylinderKeepSeamsContinuityAndHullsAtLevels1To
     }
 }
 
+namespace {
+
+/// Control fan triangles of \p m whose pole corner has a value of its own
+/// (the pole values that are corners: one face each), over all poles.
+int PoleSectors(ControlMesh const& m) {
+    PolarRefiner r(m);
+    PolarLevel const& L = r.GetLevel(0);
+    int corners = 0;
+    for (PolarConfig const& c : L.poles) {
+        std::map<int, int> faces;
+        for (size_t i = 0; i < L.faceVertices.size(); ++i)
+            if (L.faceVertices[i] == c.pole)
+                ++faces[L.fvar[0].valueIndices[i]];
+        for (auto const& f : faces)
+            corners += f.second == 1;
+    }
+    return corners;
+}
+
+/// In \p expected (level m+1 values from Far's rules on the rebuild \p R of
+/// level \p m): the pole's child values whose parent value has 2^m faces at
+/// the pole (one control fan triangle) set to that parent value of \p here,
+/// in the CORNERS_* modes and m >= 1. Returns how many were set.
+int KeepSeamPoleCorners(PolarLevel const& cur, Far::TopologyRefiner const& R, FVarMode mode, int m,
+                        std::vector<double> const& here, std::vector<double>& expected) {
+    if (m < 1 || mode < Sdc::Options::FVAR_LINEAR_CORNERS_ONLY ||
+        mode > Sdc::Options::FVAR_LINEAR_CORNERS_PLUS2)
+        return 0;
+    Far::TopologyLevel const& R0 = R.GetLevel(0);
+    Far::TopologyLevel const& R1 = R.GetLevel(1);
+    int kept = 0;
+    for (PolarConfig const& c : cur.poles) {
+        auto valueAt = [](Far::TopologyLevel const& L, int f, int v) {
+            auto fv = L.GetFaceVertices(f);
+            return L.GetFaceFVarValues(f,
+                                       0)[(int)(std::find(fv.begin(), fv.end(), v) - fv.begin())];
+        };
+        std::map<int, int> faces;
+        for (int f : R0.GetVertexFaces(c.pole))
+            ++faces[valueAt(R0, f, c.pole)];
+        int child = R0.GetVertexChildVertex(c.pole);
+        std::set<int> done;
+        for (int f : R0.GetVertexFaces(c.pole)) {
+            int a = valueAt(R0, f, c.pole);
+            if (faces[a] != (1 << m))
+                continue;
+            for (int g : R0.GetFaceChildFaces(f)) {
+                auto gv = R1.GetFaceVertices(g);
+                if (std::find(gv.begin(), gv.end(), child) == gv.end())
+                    continue;
+                int b = valueAt(R1, g, child);
+                if (!done.insert(b).second)
+                    continue;
+                expected[2 * b] = here[2 * a];
+                expected[2 * b + 1] = here[2 * a + 1];
+                ++kept;
+            }
+        }
+    }
+    return kept;
+}
+
+}  // namespace
+
 // The rule at a seam pole and at a cap whose rim is a seam, as the README
 // states it: each level is Far's own face-varying refinement of the level
 // before on the C^2PS topology (split fan triangles, doubled valence), values
-// and value topology alike, at the poles too.
+// and value topology alike, at the poles too -- but in the CORNERS_* modes a
+// pole value whose sector is one control fan triangle stays, as Far's own
+// refinement keeps it (a corner: one face there at every level).
 TEST(FaceVaryingSeams, SeamPolesRefineByFarsFaceVaryingRulesOnThePolarTopology) {
     for (ControlMesh const& base : {UvSphere(8, 6), UvCylinder(8, 4), GlobeWithUVs()}) {
         for (FVarMode mode : AllModes()) {
@@ -960,6 +1057,14 @@ TEST(FaceVaryingSeams, SeamPolesRefineByFarsFaceVaryingRulesOnThePolarTopology) 
                 for (size_t i = 0; i < dst.size(); ++i)
                     for (int c = 0; c < 2; ++c)
                         farNext[2 * i + c] = dst[i].v[c];
+                // Except in the CORNERS_* modes a pole value whose sector is
+                // one control fan triangle (2^m triangles at level m >= 1):
+                // a corner as in Far's own refinement, it keeps its value.
+                int kept = KeepSeamPoleCorners(cur, *R, mode, level, here, farNext);
+                EXPECT_EQ(kept, level >= 1 && mode >= Sdc::Options::FVAR_LINEAR_CORNERS_ONLY &&
+                                        mode <= Sdc::Options::FVAR_LINEAR_CORNERS_PLUS2
+                                    ? PoleSectors(m)
+                                    : 0);
                 double d = MaxDiff(RefineFaceVarying(r, 0, level + 1), farNext);
                 EXPECT_LE(d, 1e-12);
                 worst = std::max(worst, d);
@@ -980,6 +1085,58 @@ TEST(FaceVaryingSeams, SeamPolesRefineByFarsFaceVaryingRulesOnThePolarTopology) 
                 EXPECT_EQ(mismatched, 0);
             }
             RecordProperty(m.name + "_" + ModeName(mode), Fmt(worst));
+        }
+    }
+}
+
+// At a UV sphere's (and the globe's) seam poles every fan triangle keeps a
+// value of its own: the pole values equal those of Far's own multi-level
+// refinement in every mode (where the sector stays one face). In NONE they
+// move by Far's smooth boundary rule (3/4 P + 1/8 (L_h + L_h+1): v = 1 -
+// 1 / (4 bands) at level 1); in the other modes they stay at the control
+// values (corners, junctions, linear boundaries).
+TEST(FaceVaryingSeams, SeamPoleValuesEqualFarsOwnRefinementInEveryMode) {
+    for (ControlMesh const& base : {UvSphere(8, 6), GlobeWithUVs()}) {
+        for (FVarMode mode : AllModes()) {
+            ControlMesh m = base;
+            m.sdcOptions.SetFVarLinearInterpolation(mode);
+            PolarRefiner r(m);
+            r.RefineUniform(4);
+            auto far = FarWithUVs(m, 4);
+            ASSERT_TRUE(far);
+            std::vector<std::array<double, 2>> control = PoleValuesOurs(
+                r.GetLevel(0), m.fvarChannels[0].values, r.GetLevel(0).poles[0].pole);
+            int farPole = r.GetLevel(0).poles[0].pole;
+            double worst = 0.0, moved = 0.0;
+            for (int level = 1; level <= 4; ++level) {
+                SCOPED_TRACE(m.name + " mode " + ModeName(mode) + " level " +
+                             std::to_string(level));
+                farPole = far->GetLevel(level - 1).GetVertexChildVertex(farPole);
+                auto theirs =
+                    PoleValuesFar(far->GetLevel(level), FarValues(*far, m, level), farPole);
+                auto mine = PoleValuesOurs(r.GetLevel(level), RefineFaceVarying(r, 0, level),
+                                           r.GetLevel(level).poles[0].pole);
+                ASSERT_EQ(mine.size(), control.size());
+                ASSERT_EQ(theirs.size(), control.size());
+                for (size_t i = 0; i < mine.size(); ++i)
+                    for (int c = 0; c < 2; ++c) {
+                        worst = std::max(worst, std::fabs(mine[i][c] - theirs[i][c]));
+                        moved = std::max(moved, std::fabs(mine[i][c] - control[i][c]));
+                        EXPECT_NEAR(mine[i][c], theirs[i][c], 1e-12);
+                    }
+                if (m.name.rfind("uvsphere", 0) == 0 && level == 1 &&
+                    mode == Sdc::Options::FVAR_LINEAR_NONE) {
+                    for (auto const& v : mine) {
+                        EXPECT_NEAR(v[1], 1.0 - 1.0 / 24.0, 1e-12);
+                    }
+                }
+            }
+            if (mode == Sdc::Options::FVAR_LINEAR_NONE) {
+                EXPECT_GT(moved, 0.01);
+            } else {
+                EXPECT_EQ(moved, 0.0);
+            }
+            RecordProperty(m.name + "_" + ModeName(mode), Fmt(worst) + " moved " + Fmt(moved));
         }
     }
 }
