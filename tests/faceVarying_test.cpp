@@ -417,6 +417,7 @@ ControlMesh UvCylinder(int n, int height) {
 /// every spoke is a seam (Blender's layout).
 ControlMesh GlobeWithUVs() {
     ControlMesh m = ReadObj(test::DataPath("globe.obj"));
+    m.name = "globe_uv";
     FVarChannel uv;
     std::map<std::pair<int, long long>, int> valueOf;  // (vertex, u key) -> value
     auto add = [&](int v, double u, double w) {
@@ -1461,7 +1462,7 @@ TEST(FaceVaryingStencils, VaryingChainEqualsFarsVaryingTableWithoutPoles) {
             Far::StencilTableFactoryReal<double>::Create(*far, fo));
         ASSERT_EQ(ft->GetNumStencils(), r.GetLevel(3).numVertices) << name;
         std::vector<double> theirs = test::ApplyTable(*ft, m.positions);
-        // Varying data unlike positions: a twisted copy of them.
+        // The positions as varying data.
         EXPECT_LE(MaxDiff(RefineVarying(r, m.positions, 3, 3), theirs), 1e-12) << name;
         for (StencilLayout layout : AllLayouts()) {
             PolarStencilTableFactoryReal<double>::Options o;
