@@ -307,7 +307,8 @@ void collectValues(Far::TopologyLevel const& L, int c, Far::ConstIndexArray face
 /// every level, but the split fan-corner quads give that value 2^m triangles
 /// at far_polar's level \p m, which Far's rules on the rebuilt level smooth as
 /// a boundary value from level 2 on. The pole values whose sector is one
-/// control fan triangle (2^m triangles, m >= 1) keep their value, as in Far.
+/// control fan triangle (2^m triangles, m >= 1) keep their value, as in Far
+/// (in CORNERS_PLUS2 with them the other value of a two-valued pole).
 void keepSeamPoleCorners(PolarLevel const& cur, PolarFVarLevel const& fc,
                          Far::TopologyRefiner const& refiner, int level, int c, int m,
                          SparseRows& op) {
@@ -334,9 +335,15 @@ void keepSeamPoleCorners(PolarLevel const& cur, PolarFVarLevel const& fc,
         faces.clear();
         for (int f : L0.GetVertexFaces(pole))
             ++faces[poleValue(L0, f, pole)];
+        // CORNERS_PLUS2 sharpens both values of a two-valued vertex when one
+        // is a corner (Far's sharpenBothIfOneCorner).
+        bool both = false;
+        if (mode == Sdc::Options::FVAR_LINEAR_CORNERS_PLUS2 && faces.size() == 2)
+            for (auto const& fa : faces)
+                both = both || fa.second == (1 << m);
         for (int f : L0.GetVertexFaces(pole)) {
             int a = poleValue(L0, f, pole);
-            if (faces[a] != (1 << m))
+            if (faces[a] != (1 << m) && !both)
                 continue;
             for (int g : L0.GetFaceChildFaces(f))
                 for (int v : L1.GetFaceVertices(g))
