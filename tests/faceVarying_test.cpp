@@ -983,7 +983,8 @@ int PoleSectors(ControlMesh const& m) {
 /// In \p expected (level m+1 values from Far's rules on the rebuild \p R of
 /// level \p m): the pole's child values whose parent value has 2^m faces at
 /// the pole (one control fan triangle) set to that parent value of \p here,
-/// in the CORNERS_* modes and m >= 1. Returns how many were set.
+/// in the CORNERS_* modes and m >= 1 (in CORNERS_PLUS2 both values of a
+/// two-valued pole with such a corner). Returns how many were set.
 int KeepSeamPoleCorners(PolarLevel const& cur, Far::TopologyRefiner const& R, FVarMode mode, int m,
                         std::vector<double> const& here, std::vector<double>& expected) {
     if (m < 1 || mode < Sdc::Options::FVAR_LINEAR_CORNERS_ONLY ||
@@ -1003,9 +1004,12 @@ int KeepSeamPoleCorners(PolarLevel const& cur, Far::TopologyRefiner const& R, FV
             ++faces[valueAt(R0, f, c.pole)];
         int child = R0.GetVertexChildVertex(c.pole);
         std::set<int> done;
+        // CORNERS_PLUS2: one corner of a two-valued vertex sharpens both.
+        bool both = mode == Sdc::Options::FVAR_LINEAR_CORNERS_PLUS2 && faces.size() == 2 &&
+                    (faces.begin()->second == (1 << m) || faces.rbegin()->second == (1 << m));
         for (int f : R0.GetVertexFaces(c.pole)) {
             int a = valueAt(R0, f, c.pole);
-            if (faces[a] != (1 << m))
+            if (faces[a] != (1 << m) && !both)
                 continue;
             for (int g : R0.GetFaceChildFaces(f)) {
                 auto gv = R1.GetFaceVertices(g);
@@ -1139,6 +1143,58 @@ TEST(FaceVaryingSeams, SeamPoleValuesEqualFarsOwnRefinementInEveryMode) {
             }
             RecordProperty(m.name + "_" + ModeName(mode), Fmt(worst) + " moved " + Fmt(moved));
         }
+    }
+}
+
+// A pole with two values: the dome's first fan triangle has a pole value of
+// its own (a corner: one face), the other n-1 triangles share one. In every
+// mode both values equal Far's own multi-level refinement at levels 1-4; the
+// corner value stays in the CORNERS_* modes (and in BOUNDARIES and ALL).
+TEST(FaceVaryingSeams, TwoValuedSeamPoleEqualsFarsOwnRefinementInEveryMode) {
+    ControlMesh base = Dome(7, 6);
+    base.name = "dome7_slice";
+    FVarChannel& uv = base.fvarChannels[0];
+    uv.values.insert(uv.values.end(), {0.1, 0.05});
+    int corner = uv.numValues++;
+    ASSERT_EQ(base.faceVertices[0], 0);  // fan triangle 0's first corner is the pole
+    uv.valueIndices[0] = corner;
+    for (FVarMode mode : AllModes()) {
+        ControlMesh m = base;
+        m.sdcOptions.SetFVarLinearInterpolation(mode);
+        PolarRefiner r(m);
+        ASSERT_EQ(r.GetNumPoles(), 1);
+        EXPECT_TRUE(r.GetLevel(0).fvar[0].configs.empty());
+        r.RefineUniform(4);
+        auto far = FarWithUVs(m, 4);
+        ASSERT_TRUE(far);
+        int farPole = 0;
+        double worst = 0.0, cornerMoved = 0.0;
+        for (int level = 1; level <= 4; ++level) {
+            SCOPED_TRACE(std::string("mode ") + ModeName(mode) + " level " + std::to_string(level));
+            farPole = far->GetLevel(level - 1).GetVertexChildVertex(farPole);
+            auto theirs = PoleValuesFar(far->GetLevel(level), FarValues(*far, m, level), farPole);
+            std::vector<double> values = RefineFaceVarying(r, 0, level);
+            PolarLevel const& L = r.GetLevel(level);
+            auto mine = PoleValuesOurs(L, values, L.poles[0].pole);
+            ASSERT_EQ(mine.size(), 2u);
+            ASSERT_EQ(theirs.size(), 2u);
+            for (size_t i = 0; i < 2; ++i)
+                for (int c = 0; c < 2; ++c)
+                    worst = std::max(worst, std::fabs(mine[i][c] - theirs[i][c]));
+            // The corner value: face 0 is the child of fan triangle 0 at its
+            // pole corner (Far lists a face's children in corner order).
+            ASSERT_EQ(L.faceVertices[0], L.poles[0].pole);
+            int t = L.fvar[0].valueIndices[0];
+            cornerMoved =
+                std::max(cornerMoved, std::hypot(values[2 * t] - 0.1, values[2 * t + 1] - 0.05));
+        }
+        EXPECT_LE(worst, 1e-12) << ModeName(mode);
+        if (mode == Sdc::Options::FVAR_LINEAR_NONE) {
+            EXPECT_GT(cornerMoved, 0.01);
+        } else {
+            EXPECT_EQ(cornerMoved, 0.0) << ModeName(mode);
+        }
+        RecordProperty(ModeName(mode), Fmt(worst) + " corner moved " + Fmt(cornerMoved));
     }
 }
 
