@@ -1,7 +1,10 @@
 //
 // far_polar tests -- face-varying data: OBJ texture coordinates, Far's
 // face-varying rules away from the poles (against Far's own refiner), the
-// C^2PS rules on a channel that is continuous at a pole.
+// C^2PS rules on a channel that is continuous at a pole, seams through and
+// around poles (a UV sphere in Blender's layout, a cylinder with UV-island
+// caps, the globe with projected UVs), and the face-varying and varying
+// stencil tables.
 //
 #include "farReference.h"
 #include "far_polar/error.h"
