@@ -468,6 +468,19 @@ ControlMesh GlobeWithUVs() {
     return m;
 }
 
+/// \p m with every value of channel 0 moved by a fixed pseudo-random offset
+/// of at most \p amount per component (islands and seams unchanged), so
+/// that no check passes by the layout's symmetry.
+ControlMesh Jittered(ControlMesh m, double amount) {
+    std::vector<double>& x = m.fvarChannels[0].values;
+    for (size_t i = 0; i < x.size(); ++i) {
+        double r = std::sin(12.9898 * (double)i + 4.1414) * 43758.5453;
+        x[i] += amount * (2.0 * (r - std::floor(r)) - 1.0);
+    }
+    m.name += "_jitter";
+    return m;
+}
+
 long long EdgeKey(int a, int b) {
     return a < b ? ((long long)a << 32) | (unsigned)b : ((long long)b << 32) | (unsigned)a;
 }
@@ -934,7 +947,9 @@ TEST(FaceVaryingSeams, GeneratedLayoutsHaveTheirIslandsAndSeamPoles) {
 // (their two sides keep different values), every other edge is continuous,
 // and every value lies in the convex hull of its own island's control values.
 TEST(FaceVaryingSeams, UvSphereAndCylinderKeepSeamsContinuityAndHullsAtLevels1To4) {
-    for (ControlMesh const& base : {UvSphere(8, 6), UvCylinder(8, 4)}) {
+    for (ControlMesh const& base :
+         {UvSphere(8, 6), UvCylinder(8, 4), Jittered(UvSphere(8, 6), 0.01),
+          Jittered(UvCylinder(8, 4), 0.01)}) {
         for (FVarMode mode : AllModes()) {
             ControlMesh m = base;
             m.sdcOptions.SetFVarLinearInterpolation(mode);
@@ -1104,7 +1119,8 @@ TEST(FaceVaryingSeams, SeamPolesRefineByFarsFaceVaryingRulesOnThePolarTopology) 
 // 1 / (4 bands) at level 1); in the other modes they stay at the control
 // values (corners, junctions, linear boundaries).
 TEST(FaceVaryingSeams, SeamPoleValuesEqualFarsOwnRefinementInEveryMode) {
-    for (ControlMesh const& base : {UvSphere(8, 6), GlobeWithUVs()}) {
+    for (ControlMesh const& base :
+         {UvSphere(8, 6), GlobeWithUVs(), Jittered(UvSphere(8, 6), 0.01)}) {
         for (FVarMode mode : AllModes()) {
             ControlMesh m = base;
             m.sdcOptions.SetFVarLinearInterpolation(mode);
@@ -1132,7 +1148,7 @@ TEST(FaceVaryingSeams, SeamPoleValuesEqualFarsOwnRefinementInEveryMode) {
                         moved = std::max(moved, std::fabs(mine[i][c] - control[i][c]));
                         EXPECT_NEAR(mine[i][c], theirs[i][c], 1e-12);
                     }
-                if (m.name.rfind("uvsphere", 0) == 0 && level == 1 &&
+                if (m.name == "uvsphere8x6" && level == 1 &&
                     mode == Sdc::Options::FVAR_LINEAR_NONE) {
                     for (auto const& v : mine) {
                         EXPECT_NEAR(v[1], 1.0 - 1.0 / 24.0, 1e-12);
@@ -1226,101 +1242,106 @@ void AddSide(SideValues& out, int v, int island, double const* uv) {
 // CORNERS_PLUS2 the caps' rim values are pulled inwards as a B-spline
 // boundary, in BOUNDARIES and ALL they stay on the control rim polygon.
 TEST(FaceVaryingSeams, CylinderSeamValuesEqualFarsOwnRefinementInEveryMode) {
-    ControlMesh base = UvCylinder(8, 4);
-    for (FVarMode mode : AllModes()) {
-        ControlMesh m = base;
-        m.sdcOptions.SetFVarLinearInterpolation(mode);
-        PolarRefiner r(m);
-        r.RefineUniform(4);
-        auto far = FarWithUVs(m, 4);
-        ASSERT_TRUE(far);
-        std::vector<LevelTrack> t = TrackLevels(r, nullptr, 4);
-        std::vector<int> island = Islands(m, t[0].seams);
-        std::unordered_map<int, int> vmap;  // our seam vertex -> Far's vertex
-        for (long long key : t[0].seams) {
-            vmap[(int)(key >> 32)] = (int)(key >> 32);
-            vmap[(int)(key & 0xffffffff)] = (int)(key & 0xffffffff);
-        }
-        std::vector<int> farAncestor(m.GetNumFaces());
-        for (int f = 0; f < m.GetNumFaces(); ++f)
-            farAncestor[f] = f;
-        double worst = 0.0, rimMoved = 0.0;
-        int compared = 0;
-        for (int level = 1; level <= 4; ++level) {
-            SCOPED_TRACE(m.name + " mode " + ModeName(mode) + " level " + std::to_string(level));
-            auto R = RebuildWithValues(r.GetLevel(level - 1), m.sdcOptions);
-            ASSERT_TRUE(R);
-            Far::TopologyLevel const& R0 = R->GetLevel(0);
-            Far::TopologyLevel const& F0 = far->GetLevel(level - 1);
-            Far::TopologyLevel const& F1 = far->GetLevel(level);
-            std::unordered_map<int, int> vmap1;
-            for (long long key : t[level - 1].seams) {
-                int a = (int)(key >> 32), b = (int)(key & 0xffffffff);
-                int e = R0.FindEdge(a, b), fe = F0.FindEdge(vmap.at(a), vmap.at(b));
-                ASSERT_TRUE(e >= 0 && fe >= 0);
-                vmap1[R0.GetEdgeChildVertex(e)] = F0.GetEdgeChildVertex(fe);
-                vmap1[R0.GetVertexChildVertex(a)] = F0.GetVertexChildVertex(vmap.at(a));
-                vmap1[R0.GetVertexChildVertex(b)] = F0.GetVertexChildVertex(vmap.at(b));
+    for (ControlMesh const& base : {UvCylinder(8, 4), Jittered(UvCylinder(8, 4), 0.01)})
+        for (FVarMode mode : AllModes()) {
+            ControlMesh m = base;
+            m.sdcOptions.SetFVarLinearInterpolation(mode);
+            PolarRefiner r(m);
+            r.RefineUniform(4);
+            auto far = FarWithUVs(m, 4);
+            ASSERT_TRUE(far);
+            std::vector<LevelTrack> t = TrackLevels(r, nullptr, 4);
+            std::vector<int> island = Islands(m, t[0].seams);
+            std::unordered_map<int, int> vmap;  // our seam vertex -> Far's vertex
+            for (long long key : t[0].seams) {
+                vmap[(int)(key >> 32)] = (int)(key >> 32);
+                vmap[(int)(key & 0xffffffff)] = (int)(key & 0xffffffff);
             }
-            vmap.swap(vmap1);
-            std::vector<int> farAncestor1(F1.GetNumFaces());
-            for (int f = 0; f < F1.GetNumFaces(); ++f)
-                farAncestor1[f] = farAncestor[F1.GetFaceParentFace(f)];
-            farAncestor.swap(farAncestor1);
-            // Far's values at the mapped vertices, per island.
-            std::unordered_map<int, int> farToOurs;
-            for (auto const& p : vmap)
-                farToOurs[p.second] = p.first;
-            std::vector<double> farUV = FarValues(*far, m, level);
-            SideValues theirs, mine;
-            for (int f = 0; f < F1.GetNumFaces(); ++f) {
-                auto fv = F1.GetFaceVertices(f);
-                auto fval = F1.GetFaceFVarValues(f, 0);
-                for (int k = 0; k < fv.size(); ++k) {
-                    auto it = farToOurs.find(fv[k]);
-                    if (it != farToOurs.end())
-                        AddSide(theirs, it->second, island[farAncestor[f]], &farUV[2 * fval[k]]);
+            std::vector<int> farAncestor(m.GetNumFaces());
+            for (int f = 0; f < m.GetNumFaces(); ++f)
+                farAncestor[f] = f;
+            double worst = 0.0, rimMoved = 0.0;
+            int compared = 0;
+            for (int level = 1; level <= 4; ++level) {
+                SCOPED_TRACE(m.name + " mode " + ModeName(mode) + " level " +
+                             std::to_string(level));
+                auto R = RebuildWithValues(r.GetLevel(level - 1), m.sdcOptions);
+                ASSERT_TRUE(R);
+                Far::TopologyLevel const& R0 = R->GetLevel(0);
+                Far::TopologyLevel const& F0 = far->GetLevel(level - 1);
+                Far::TopologyLevel const& F1 = far->GetLevel(level);
+                std::unordered_map<int, int> vmap1;
+                for (long long key : t[level - 1].seams) {
+                    int a = (int)(key >> 32), b = (int)(key & 0xffffffff);
+                    int e = R0.FindEdge(a, b), fe = F0.FindEdge(vmap.at(a), vmap.at(b));
+                    ASSERT_TRUE(e >= 0 && fe >= 0);
+                    vmap1[R0.GetEdgeChildVertex(e)] = F0.GetEdgeChildVertex(fe);
+                    vmap1[R0.GetVertexChildVertex(a)] = F0.GetVertexChildVertex(vmap.at(a));
+                    vmap1[R0.GetVertexChildVertex(b)] = F0.GetVertexChildVertex(vmap.at(b));
+                }
+                vmap.swap(vmap1);
+                std::vector<int> farAncestor1(F1.GetNumFaces());
+                for (int f = 0; f < F1.GetNumFaces(); ++f)
+                    farAncestor1[f] = farAncestor[F1.GetFaceParentFace(f)];
+                farAncestor.swap(farAncestor1);
+                // Far's values at the mapped vertices, per island.
+                std::unordered_map<int, int> farToOurs;
+                for (auto const& p : vmap)
+                    farToOurs[p.second] = p.first;
+                std::vector<double> farUV = FarValues(*far, m, level);
+                SideValues theirs, mine;
+                for (int f = 0; f < F1.GetNumFaces(); ++f) {
+                    auto fv = F1.GetFaceVertices(f);
+                    auto fval = F1.GetFaceFVarValues(f, 0);
+                    for (int k = 0; k < fv.size(); ++k) {
+                        auto it = farToOurs.find(fv[k]);
+                        if (it != farToOurs.end())
+                            AddSide(theirs, it->second, island[farAncestor[f]],
+                                    &farUV[2 * fval[k]]);
+                    }
+                }
+                PolarLevel const& L = r.GetLevel(level);
+                std::vector<double> uv = RefineFaceVarying(r, 0, level);
+                int at = 0;
+                for (int f = 0; f < L.GetNumFaces(); ++f) {
+                    for (int k = 0; k < L.faceSizes[f]; ++k)
+                        if (vmap.count(L.faceVertices[at + k]))
+                            AddSide(mine, L.faceVertices[at + k], island[t[level].ancestor[f]],
+                                    CornerValue(uv, L, at, k));
+                    at += L.faceSizes[f];
+                }
+                ASSERT_EQ(mine.size(), theirs.size());
+                for (auto const& side : mine) {
+                    auto const& other = theirs.at(side.first);
+                    ASSERT_EQ(side.second.size(), other.size());
+                    for (size_t i = 0; i < other.size(); ++i)
+                        for (int c = 0; c < 2; ++c)
+                            worst = std::max(worst, std::fabs(side.second[i][c] - other[i][c]));
+                    ++compared;
+                    // A cap's rim: how far its values left the control rim circle
+                    // (radius 0.2 about the cap's centre).
+                    double cx = side.second[0][0] < 0.5 ? 0.25 : 0.75;
+                    if (side.second[0][1] > 0.5)
+                        for (auto const& x : side.second)
+                            rimMoved = std::max(rimMoved, 0.2 * std::cos(M_PI / 8) -
+                                                              std::hypot(x[0] - cx, x[1] - 0.75));
                 }
             }
-            PolarLevel const& L = r.GetLevel(level);
-            std::vector<double> uv = RefineFaceVarying(r, 0, level);
-            int at = 0;
-            for (int f = 0; f < L.GetNumFaces(); ++f) {
-                for (int k = 0; k < L.faceSizes[f]; ++k)
-                    if (vmap.count(L.faceVertices[at + k]))
-                        AddSide(mine, L.faceVertices[at + k], island[t[level].ancestor[f]],
-                                CornerValue(uv, L, at, k));
-                at += L.faceSizes[f];
+            EXPECT_LE(worst, 1e-12);
+            EXPECT_GT(compared, 0);
+            // Inside the rim polygon (apothem 0.2 cos(pi / 8)) or on it (the
+            // layout without jitter).
+            bool exactRim = m.name == "uvcylinder8x4";
+            if (exactRim && (mode == Sdc::Options::FVAR_LINEAR_BOUNDARIES ||
+                             mode == Sdc::Options::FVAR_LINEAR_ALL)) {
+                EXPECT_LE(rimMoved, 1e-12);
+            } else if (exactRim) {
+                EXPECT_GT(rimMoved, 1e-3);
             }
-            ASSERT_EQ(mine.size(), theirs.size());
-            for (auto const& side : mine) {
-                auto const& other = theirs.at(side.first);
-                ASSERT_EQ(side.second.size(), other.size());
-                for (size_t i = 0; i < other.size(); ++i)
-                    for (int c = 0; c < 2; ++c)
-                        worst = std::max(worst, std::fabs(side.second[i][c] - other[i][c]));
-                ++compared;
-                // A cap's rim: how far its values left the control rim circle
-                // (radius 0.2 about the cap's centre).
-                double cx = side.second[0][0] < 0.5 ? 0.25 : 0.75;
-                if (side.second[0][1] > 0.5)
-                    for (auto const& x : side.second)
-                        rimMoved = std::max(rimMoved, 0.2 * std::cos(M_PI / 8) -
-                                                          std::hypot(x[0] - cx, x[1] - 0.75));
-            }
+            RecordProperty(m.name + "_" + ModeName(mode), Fmt(worst) + " sides " +
+                                                              std::to_string(compared) +
+                                                              " rim inwards " + Fmt(rimMoved));
         }
-        EXPECT_LE(worst, 1e-12);
-        EXPECT_GT(compared, 0);
-        // Inside the rim polygon (apothem 0.2 cos(pi / 8)) or on it.
-        if (mode == Sdc::Options::FVAR_LINEAR_BOUNDARIES || mode == Sdc::Options::FVAR_LINEAR_ALL) {
-            EXPECT_LE(rimMoved, 1e-12);
-        } else {
-            EXPECT_GT(rimMoved, 1e-3);
-        }
-        RecordProperty(
-            std::string(ModeName(mode)),
-            Fmt(worst) + " sides " + std::to_string(compared) + " rim inwards " + Fmt(rimMoved));
-    }
 }
 
 // Away from the poles (faces no C^2PS row and no polar topology reaches, see
