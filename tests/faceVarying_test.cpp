@@ -981,9 +981,6 @@ TEST(FaceVaryingSeams, UvSphereAndCylinderKeepSeamsContinuityAndHullsAtLevels1To
 
 namespace {
 
-/// Control fan triangles of \p m whose pole corner has a value of its own
-/// (the pole values that are corners: one face each), over all poles.
-
 /// In \p expected (level m+1 values from Far's rules on the rebuild \p R of
 /// level \p m): the values of every seam pole's fan as the README states the
 /// rule -- each fan triangle's own values P (pole), A, B (its 1-link corners)
