@@ -5,11 +5,14 @@
 //
 // Reads the file format of docs/stencil-format.md with its own reader (no
 // far_polar code), takes the control points from the `v` lines of CONTROL.obj,
-// runs the chain of tables in one buffer and writes the level-L mesh. Float
-// files are evaluated with Osd::CpuEvaluator::EvalStencils on an
-// Osd::CpuVertexBuffer; double files with Far::StencilTableReal<double>::
-// UpdateValues (Osd's CPU evaluator is float only). Makes every check of the
-// document's "Checks a reader must make". Errors: one line, exit 2.
+// runs the chain of tables in one buffer and writes the level-L mesh; when the
+// file has face-varying channels (version 3), channel 0's chain runs on its
+// control values (stored in the file) in a buffer of its own and the level-L
+// values are written as `vt` with `f v/vt`. Float files are evaluated with
+// Osd::CpuEvaluator::EvalStencils on an Osd::CpuVertexBuffer; double files
+// with Far::StencilTableReal<double>::UpdateValues (Osd's CPU evaluator is
+// float only). Makes every check of the document's "Checks a reader must
+// make". Errors: one line, exit 2.
 //
 #include <opensubdiv/far/stencilTable.h>
 #include <opensubdiv/osd/bufferDescriptor.h>
@@ -115,12 +118,18 @@ struct Point {  // Far's UpdateValues interface
             p[i] += w * s.p[i];
     }
 };
+struct Scalar {  // one component of a face-varying value
+    double x;
+    void Clear() { x = 0; }
+    void AddWithWeight(Scalar const& s, double w) { x += w * s.x; }
+};
 
 // The fixed header (72 bytes), checked.
 struct Header {
     int prec = 4;
     int numControl = 0, bufferSize = 0, outOffset = 0, numOut = 0, numTables = 0, hasLimit = 0;
     int numFaces = 0, numFaceVerts = 0;
+    int numChannels = 0;  // face-varying channel sections (version 3)
 };
 
 Header readHeader(Reader& in) {
@@ -129,7 +138,7 @@ Header readHeader(Reader& in) {
         fail("bad magic");
     in.pos = 8;
     uint64_t version = in.le(4);
-    if (version != 1 && version != 2)
+    if (version < 1 || version > 3)
         fail("unsupported version " + std::to_string(version));
     Header h;
     h.prec = (int)in.le(4);
@@ -137,8 +146,8 @@ Header readHeader(Reader& in) {
         fail("bad precision");
     if (in.le(8) != in.d.size())
         fail("file size mismatch (truncated?)");
-    // Version 2: the CRC of bytes [0, 24) and [28, end); version 1: [28, end).
-    uint32_t crc = version == 2 ? crc32(in.d.data(), 24) : 0;
+    // Versions 2 and 3: the CRC of bytes [0, 24) and [28, end); version 1: [28, end).
+    uint32_t crc = version >= 2 ? crc32(in.d.data(), 24) : 0;
     if (in.le(4) != crc32(in.d.data() + 28, in.d.size() - 28, crc))
         fail("CRC mismatch");
     if (in.le(4) > 2)  // layout: informational, but 0, 1 or 2
@@ -150,8 +159,13 @@ Header readHeader(Reader& in) {
     h.numFaces = in.count(), h.numFaceVerts = in.count();
     if (h.hasLimit > 1)
         fail("bad hasLimit");
-    if (in.le(4) != 0)
+    // Version 3: numFVarChannels; before: reserved, 0.
+    uint64_t field68 = in.le(4);
+    if (version < 3 && field68 != 0)
         fail("reserved field is not 0");
+    if (field68 > in.d.size() / 32)  // a channel record alone takes 32 bytes
+        fail("bad numFVarChannels");
+    h.numChannels = (int)field68;
     if (h.numControl < 1 || h.bufferSize < h.numControl ||
         (uint64_t)h.bufferSize - h.numControl > in.d.size() / 8 ||  // each stencil takes >= 8 bytes
         (int64_t)h.outOffset + h.numOut > h.bufferSize)
@@ -182,7 +196,8 @@ void readTableArrays(Reader& in, Table& T, int numWeights, int prec, bool limit)
 
 // The tables (and the limit table), checked as a chain: which buffer elements
 // hold values -- the control points, then what each table writes. A table
-// reads only values and writes only new elements.
+// reads only values and writes only new elements. A channel's chain is read
+// with its own numbers in \p h (and hasLimit 0).
 std::vector<Table> readTables(Reader& in, Header const& h) {
     std::vector<char> defined(h.bufferSize, 0);
     std::fill(defined.begin(), defined.begin() + h.numControl, 1);
@@ -239,8 +254,43 @@ void readTopology(Reader& in, Header const& h, std::vector<int>& faceSizes,
     for (int f = 0; f < h.numFaces; ++f)
         if (in.d[in.pos + f] > 1 || (in.d[in.pos + f] == 1 && faceSizes[f] != 3))
             fail("bad pole-triangle flag");
-    if (in.pos + h.numFaces != in.d.size())
-        fail("unexpected bytes at the end");
+    in.pos += h.numFaces;
+}
+
+// A face-varying channel section: its record, control values, chain and
+// value index per face-vertex.
+struct Channel {
+    int width = 0;
+    Header chain;  // numControl, bufferSize, outOffset, numOut, numTables of its buffer
+    std::vector<double> control;
+    std::vector<Table> tables;
+    std::vector<int> valueIndices;
+};
+
+Channel readChannel(Reader& in, Header const& h) {
+    Channel c;
+    c.width = in.count();
+    if (c.width < 1 || c.width > 64)
+        fail("bad channel width");
+    if (in.le(4) > 5)  // fvarInterpolation: informational, Sdc's 0..5
+        fail("bad channel interpolation");
+    Header& k = c.chain;
+    k.prec = h.prec;
+    k.numControl = in.count(), k.bufferSize = in.count(), k.outOffset = in.count();
+    k.numOut = in.count(), k.numTables = in.count();
+    if (in.le(4) != 0)
+        fail("channel reserved field is not 0");
+    if (k.numControl < 1 || k.bufferSize < k.numControl ||
+        (uint64_t)k.bufferSize - k.numControl > in.d.size() / 8 ||
+        (int64_t)k.outOffset + k.numOut > k.bufferSize)
+        fail("bad channel buffer layout");
+    c.control = in.reals((int)std::min<uint64_t>((uint64_t)c.width * k.numControl, 0x7fffffff), 8);
+    c.tables = readTables(in, k);
+    c.valueIndices = in.ints(h.numFaceVerts);
+    for (int v : c.valueIndices)
+        if (v < 0 || v >= k.numOut)
+            fail("channel value index out of range");
+    return c;
 }
 
 // Control points: the `v` lines of an OBJ file.
@@ -265,14 +315,15 @@ std::vector<double> readControl(char const* path, int numControl) {
     return control;
 }
 
-// The chain, in one buffer of bufferSize 3D points: float files through
-// Osd::CpuEvaluator, double files through Far's UpdateValues. Returns the
-// level-L vertices.
+// The chain, in one buffer of bufferSize elements of \p width values (3 for
+// points, a channel's width for its values): float files through
+// Osd::CpuEvaluator, double files through Far's UpdateValues (on 3D points,
+// or one component at a time). Returns the level-L elements.
 std::vector<double> evaluate(Header const& h, std::vector<Table> const& tables,
-                             std::vector<double> const& control) {
-    std::vector<double> out(3 * (size_t)h.numOut);
+                             std::vector<double> const& control, int width = 3) {
+    std::vector<double> out((size_t)width * h.numOut);
     if (h.prec == 4) {
-        Osd::CpuVertexBuffer* buffer = Osd::CpuVertexBuffer::Create(3, h.bufferSize);
+        Osd::CpuVertexBuffer* buffer = Osd::CpuVertexBuffer::Create(width, h.bufferSize);
         std::vector<float> c(control.begin(), control.end());
         buffer->UpdateData(c.data(), 0, h.numControl);
         for (int t = 0; t < h.numTables; ++t) {
@@ -280,15 +331,16 @@ std::vector<double> evaluate(Header const& h, std::vector<Table> const& tables,
             if (T.numStencils == 0)
                 continue;
             std::vector<float> w(T.weights.begin(), T.weights.end());
-            Osd::BufferDescriptor src(3 * T.srcOffset, 3, 3), dst(3 * T.dstOffset, 3, 3);
+            Osd::BufferDescriptor src(width * T.srcOffset, width, width),
+                dst(width * T.dstOffset, width, width);
             Osd::CpuEvaluator::EvalStencils(buffer->BindCpuBuffer(), src, buffer->BindCpuBuffer(),
                                             dst, T.sizes.data(), T.offsets.data(), T.indices.data(),
                                             w.data(), 0, T.numStencils);
         }
-        float const* b = buffer->BindCpuBuffer() + 3 * (size_t)h.outOffset;
+        float const* b = buffer->BindCpuBuffer() + (size_t)width * h.outOffset;
         out.assign(b, b + out.size());
         delete buffer;
-    } else {
+    } else if (width == 3) {
         std::vector<Point> buffer(h.bufferSize, Point{{0, 0, 0}});
         std::memcpy(buffer.data(), control.data(), control.size() * sizeof(double));
         for (int t = 0; t < h.numTables; ++t) {
@@ -296,23 +348,48 @@ std::vector<double> evaluate(Header const& h, std::vector<Table> const& tables,
             FarTableD(tables[t]).UpdateValues(buffer.data() + tables[t].srcOffset, dst);
         }
         std::memcpy(out.data(), buffer.data() + h.outOffset, out.size() * sizeof(double));
+    } else {
+        for (int k = 0; k < width; ++k) {  // component k of every element
+            std::vector<Scalar> buffer(h.bufferSize, Scalar{0});
+            for (int i = 0; i < h.numControl; ++i)
+                buffer[i].x = control[(size_t)width * i + k];
+            for (int t = 0; t < h.numTables; ++t) {
+                Scalar* dst = buffer.data() + tables[t].dstOffset;
+                FarTableD(tables[t]).UpdateValues(buffer.data() + tables[t].srcOffset, dst);
+            }
+            for (int i = 0; i < h.numOut; ++i)
+                out[(size_t)width * i + k] = buffer[h.outOffset + i].x;
+        }
     }
     return out;
 }
 
-// The level-L mesh, written to a temporary file renamed over \p path.
+// The level-L mesh, written to a temporary file renamed over \p path; with
+// \p uv (a channel's level-L values, \p uvWidth components each) also `vt`
+// (its first two components, or one) and `f v/vt`.
 void writeObj(char const* path, std::vector<double> const& out, std::vector<int> const& faceSizes,
-              std::vector<int> const& faceVerts) {
+              std::vector<int> const& faceVerts, std::vector<double> const* uv = nullptr,
+              int uvWidth = 0, std::vector<int> const* uvIndices = nullptr) {
     std::string tmp = std::string(path) + ".tmp";
     std::FILE* o = std::fopen(tmp.c_str(), "w");
     if (!o)
         fail(std::string("cannot write ") + path);
     for (size_t v = 0; v < out.size() / 3; ++v)
         std::fprintf(o, "v %.17g %.17g %.17g\n", out[3 * v], out[3 * v + 1], out[3 * v + 2]);
+    for (size_t t = 0; uv && t < uv->size() / uvWidth; ++t) {
+        std::fprintf(o, "vt %.17g", (*uv)[uvWidth * t]);
+        if (uvWidth > 1)
+            std::fprintf(o, " %.17g", (*uv)[uvWidth * t + 1]);
+        std::fputc('\n', o);
+    }
     for (size_t f = 0, k = 0; f < faceSizes.size(); ++f) {
         std::fputc('f', o);
-        for (int j = 0; j < faceSizes[f]; ++j)
-            std::fprintf(o, " %d", faceVerts[k++] + 1);
+        for (int j = 0; j < faceSizes[f]; ++j, ++k) {
+            if (uv)
+                std::fprintf(o, " %d/%d", faceVerts[k] + 1, (*uvIndices)[k] + 1);
+            else
+                std::fprintf(o, " %d", faceVerts[k] + 1);
+        }
         std::fputc('\n', o);
     }
     if (std::fclose(o) != 0 || std::rename(tmp.c_str(), path) != 0) {
@@ -333,7 +410,19 @@ int main(int argc, char** argv) {
     std::vector<Table> tables = readTables(in, h);
     std::vector<int> faceSizes, faceVerts;
     readTopology(in, h, faceSizes, faceVerts);
+    std::vector<Channel> channels;
+    for (int c = 0; c < h.numChannels; ++c)
+        channels.push_back(readChannel(in, h));
+    if (in.pos != in.d.size())
+        fail("unexpected bytes at the end");
     std::vector<double> control = readControl(argv[2], h.numControl);
-    writeObj(argv[3], evaluate(h, tables, control), faceSizes, faceVerts);
+    std::vector<double> points = evaluate(h, tables, control);
+    if (channels.empty()) {
+        writeObj(argv[3], points, faceSizes, faceVerts);
+    } else {  // channel 0 as texture coordinates
+        Channel const& c = channels[0];
+        std::vector<double> uv = evaluate(c.chain, c.tables, c.control, c.width);
+        writeObj(argv[3], points, faceSizes, faceVerts, &uv, c.width, &c.valueIndices);
+    }
     return 0;
 }

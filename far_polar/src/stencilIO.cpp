@@ -3,7 +3,9 @@
 //
 // Stencil files (docs/stencil-format.md): a chain of Far stencil tables, each
 // with its source and destination offsets in one buffer, optional limit
-// stencils and the level-L topology, little-endian, protected by a CRC-32.
+// stencils, the level-L topology and the face-varying channels (each its own
+// chain, control values and value topology), little-endian, protected by a
+// CRC-32.
 //
 #include "far_polar/stencilIO.h"
 
@@ -30,14 +32,19 @@ namespace {
 namespace Far = OpenSubdiv::Far;
 
 constexpr char kMagic[8] = {'F', 'P', 'S', 'T', 'E', 'N', 'C', 'L'};
-// Version 2: the CRC covers every byte but its own field. Version 1 (far_polar
-// 0.1) is the same layout with a CRC of bytes [28, fileSize) only; it is still
-// read (the fields it leaves out are each checked by value, see fileCrc()).
-constexpr uint32_t kVersion = 2;
+// Version 3: face-varying channel sections after the topology, counted by
+// header field 68 (reserved, 0, before). Version 2: the CRC covers every byte
+// but its own field. Version 1 (far_polar 0.1) is version 2's layout with a
+// CRC of bytes [28, fileSize) only; it is still read (the fields it leaves out
+// are each checked by value, see fileCrc()).
+constexpr uint32_t kVersion = 3;
 constexpr uint32_t kOldestVersion = 1;
+constexpr uint32_t kFirstVersionWithChannels = 3;
 constexpr size_t kHeaderSize = 72;
 constexpr size_t kCrcField = 24;  // the u32 crc32 field: bytes [24, 28)
 constexpr size_t kTableHeaderSize = 20;
+constexpr size_t kChannelHeaderSize = 32;
+constexpr uint32_t kMaxChannelWidth = 64;
 
 static_assert(std::numeric_limits<float>::is_iec559 && std::numeric_limits<double>::is_iec559,
               "stencil files store IEEE 754 weights");
@@ -253,9 +260,16 @@ StencilFileInfo parseHeader(Reader& in, unsigned char const* data, size_t size, 
     info.hasLimit = hasLimit == 1;
     info.numFaces = in.count("numFaces");
     *numFaceVertices = in.count("numFaceVertices");
-    uint32_t reserved = in.u32("reserved");
-    if (reserved != 0)
-        in.fail("reserved header field is " + std::to_string(reserved) + ", not 0");
+    if (version >= kFirstVersionWithChannels) {
+        info.numFVarChannels = in.count("numFVarChannels");
+        if (uint64_t(info.numFVarChannels) > size / kChannelHeaderSize)
+            in.fail("numFVarChannels " + std::to_string(info.numFVarChannels) +
+                    " channel sections cannot fit a " + std::to_string(size) + "-byte file");
+    } else {
+        uint32_t reserved = in.u32("reserved");
+        if (reserved != 0)
+            in.fail("reserved header field is " + std::to_string(reserved) + ", not 0");
+    }
     if (info.numControlVertices < 1)
         in.fail("no control vertices");
     if (info.bufferSize < info.numControlVertices)
@@ -279,13 +293,31 @@ void checkCrc(Reader& in, unsigned char const* data, size_t size, StencilFileInf
         in.fail("CRC mismatch (file corrupted)");
 }
 
+// One chain's buffer as a file declares it: the vertex chain's (header
+// fields) or a face-varying channel's (its section's fields). \p what names
+// it in messages: "" for the vertex chain, "channel C " for a channel.
+struct ChainInfo {
+    int numControl = 0, bufferSize = 0, outputOffset = 0, numOutput = 0, numTables = 0;
+    std::string what;
+    std::string outputName = "level-L vertex";
+};
+
+ChainInfo vertexChainInfo(StencilFileInfo const& info) {
+    ChainInfo c;
+    c.numControl = info.numControlVertices;
+    c.bufferSize = info.bufferSize;
+    c.outputOffset = info.outputOffset;
+    c.numOutput = info.numOutputVertices;
+    c.numTables = info.numTables;
+    return c;
+}
+
 // Which buffer elements hold values: the control points, then each element a
 // table wrote (and which table), in evaluation order.
 class BufferRecord {
 public:
-    explicit BufferRecord(StencilFileInfo const& info)
-        : _numControl(info.numControlVertices),
-          _writer(info.bufferSize - info.numControlVertices, -1) {}
+    explicit BufferRecord(ChainInfo const& info)
+        : _numControl(info.numControl), _writer(info.bufferSize - info.numControl, -1) {}
     int GetNumControlVertices() const { return _numControl; }
     // The first element of [first, first + n) that holds no value, or -1.
     int FirstUndefined(int first, int n) const {
@@ -324,7 +356,7 @@ struct TableRecord {
     std::vector<int> sizes, offsets, indices;
 };
 
-TableRecord readTableRecord(Reader& in, StencilFileInfo const& info, std::string const& what) {
+TableRecord readTableRecord(Reader& in, ChainInfo const& info, std::string const& what) {
     TableRecord a;
     in.need(kTableHeaderSize, what.c_str());
     a.numStencils = in.count("numStencils");
@@ -374,7 +406,7 @@ void checkSourceDefined(Reader& in, TableRecord const& a, BufferRecord const& bu
 
 // Where a chain table may write: inside the buffer, not onto the control
 // points, not onto its own source, not onto what an earlier table wrote.
-void checkDestination(Reader& in, StencilFileInfo const& info, TableRecord const& a,
+void checkDestination(Reader& in, ChainInfo const& info, TableRecord const& a,
                       BufferRecord const& buffer, std::string const& what) {
     std::string dst = span(a.dstOffset, a.numStencils);
     if (int64_t(a.dstOffset) + a.numStencils > info.bufferSize)
@@ -395,10 +427,10 @@ void checkDestination(Reader& in, StencilFileInfo const& info, TableRecord const
 }
 
 template <typename REAL>
-void readStages(Reader& in, StencilFileInfo const& info, BufferRecord& buffer, bool build,
-                StencilFileReal<REAL>& file) {
+void readStages(Reader& in, ChainInfo const& info, BufferRecord& buffer, bool build,
+                PolarStencilChainReal<REAL>& file) {
     for (int t = 0; t < info.numTables; ++t) {
-        std::string what = "table " + std::to_string(t);
+        std::string what = info.what + "table " + std::to_string(t);
         TableRecord a = readTableRecord(in, info, what);
         checkSourceDefined(in, a, buffer, what);
         checkDestination(in, info, a, buffer, what);
@@ -415,9 +447,10 @@ void readStages(Reader& in, StencilFileInfo const& info, BufferRecord& buffer, b
             file.stages.push_back(std::move(stage));
         }
     }
-    int i = buffer.FirstUndefined(info.outputOffset, info.numOutputVertices);
+    int i = buffer.FirstUndefined(info.outputOffset, info.numOutput);
     if (i >= 0)
-        in.fail("the tables leave level-L vertex " + std::to_string(i - info.outputOffset) +
+        in.fail(info.what + (info.what.empty() ? "the tables" : "tables") + " leave " +
+                info.outputName + " " + std::to_string(i - info.outputOffset) +
                 " (buffer element " + std::to_string(i) + ") unwritten");
 }
 
@@ -425,7 +458,7 @@ template <typename REAL>
 void readLimit(Reader& in, StencilFileInfo const& info, BufferRecord const& buffer, bool build,
                StencilFileReal<REAL>& file) {
     std::string what = "the limit table";
-    TableRecord a = readTableRecord(in, info, what);
+    TableRecord a = readTableRecord(in, vertexChainInfo(info), what);
     checkSourceDefined(in, a, buffer, what);
     if (a.numStencils != info.numOutputVertices)
         in.fail("the limit table has " + std::to_string(a.numStencils) + " stencils for " +
@@ -471,12 +504,84 @@ void readTopology(Reader& in, StencilFileInfo const& info, int numFaceVertices, 
             in.fail("face " + std::to_string(f) + " has " + std::to_string(faceSizes[f]) +
                     " vertices but a pole-triangle flag of 1 (only triangles are)");
     }
-    if (in.remaining() != 0)
-        in.fail(std::to_string(in.remaining()) + " unexpected bytes after the topology");
     if (build) {
         file.faceSizes = std::move(faceSizes);
         file.faceVertices = std::move(faceVertices);
         file.poleTriangle = std::move(pole);
+    }
+}
+
+// The buffer a channel section declares, checked as the header's (check 4).
+void checkChainBuffer(Reader& in, ChainInfo const& c, size_t size) {
+    if (c.numControl < 1)
+        in.fail(c.what + "has no control values");
+    if (c.bufferSize < c.numControl)
+        in.fail(c.what + "bufferSize " + std::to_string(c.bufferSize) +
+                " is below its numControlValues " + std::to_string(c.numControl));
+    if (uint64_t(c.bufferSize - c.numControl) > size / 8)
+        in.fail(c.what + "bufferSize " + std::to_string(c.bufferSize) +
+                " cannot be filled by the stencils of a " + std::to_string(size) + "-byte file");
+    if (int64_t(c.outputOffset) + c.numOutput > c.bufferSize)
+        in.fail(c.what + "level-L values " + span(c.outputOffset, c.numOutput) +
+                " exceed its buffer size " + std::to_string(c.bufferSize));
+}
+
+// Channel section \p index (version 3): its 32-byte record, control values,
+// chain and value topology (one value index per face-vertex of the topology).
+template <typename REAL>
+void readChannel(Reader& in, int index, size_t size, int numFaceVertices, bool build,
+                 StencilFileReal<REAL>& file) {
+    ChainInfo c;
+    c.what = "channel " + std::to_string(index) + " ";
+    c.outputName = "level-L value";
+    in.need(kChannelHeaderSize, ("the record of " + c.what).c_str());
+    uint32_t width = in.u32("width");
+    if (width < 1 || width > kMaxChannelWidth)
+        in.fail(c.what + "width " + std::to_string(width) + " (1 to " +
+                std::to_string(kMaxChannelWidth) + " components per value)");
+    uint32_t interpolation = in.u32("fvarInterpolation");
+    if (interpolation > OpenSubdiv::Sdc::Options::FVAR_LINEAR_ALL)
+        in.fail(c.what + "invalid fvarInterpolation " + std::to_string(interpolation) +
+                " (0 none .. 5 all)");
+    c.numControl = in.count("numControlValues");
+    c.bufferSize = in.count("bufferSize");
+    c.outputOffset = in.count("outputOffset");
+    c.numOutput = in.count("numOutputValues");
+    c.numTables = in.count("numTables");
+    uint32_t reserved = in.u32("reserved");
+    if (reserved != 0)
+        in.fail(c.what + "reserved field is " + std::to_string(reserved) + ", not 0");
+    checkChainBuffer(in, c, size);
+    uint64_t components = uint64_t(width) * uint64_t(c.numControl);
+    if (components > (uint64_t)std::numeric_limits<int>::max())
+        in.fail(c.what + "has " + std::to_string(components) + " control value components");
+    in.need(8 * components, "control values");
+    std::vector<double> control = in.reals<double>((int)components, "control value");
+
+    StencilFVarChannelReal<REAL> channel;
+    BufferRecord buffer(c);
+    readStages(in, c, buffer, build, channel);
+    std::vector<int> values = in.ints(numFaceVertices, "value indices");
+    for (int v : values)
+        if (v < 0 || v >= c.numOutput)
+            in.fail(c.what + "value index " + std::to_string(v) + " outside its " +
+                    std::to_string(c.numOutput) + " level-L values");
+    if (build) {
+        channel.layout = file.layout;
+        channel.level = file.level;
+        channel.interpolationMode =
+            PolarStencilChainReal<REAL>::Mode::INTERPOLATE_FACE_VARYING;
+        channel.fvarChannel = index;
+        channel.numControlVertices = c.numControl;
+        channel.bufferSize = c.bufferSize;
+        channel.outputOffset = c.outputOffset;
+        channel.numOutputVertices = c.numOutput;
+        channel.width = (int)width;
+        channel.fvarInterpolation =
+            OpenSubdiv::Sdc::Options::FVarLinearInterpolation(interpolation);
+        channel.controlValues = std::move(control);
+        channel.valueIndices = std::move(values);
+        file.fvarChannels.push_back(std::move(channel));
     }
 }
 
@@ -500,11 +605,16 @@ StencilFileReal<REAL> parse(unsigned char const* data, size_t size, std::string 
     file.outputOffset = info.outputOffset;
     file.numOutputVertices = info.numOutputVertices;
 
-    BufferRecord buffer(info);
-    readStages(in, info, buffer, build, file);
+    BufferRecord buffer(vertexChainInfo(info));
+    readStages(in, vertexChainInfo(info), buffer, build, file);
     if (info.hasLimit)
         readLimit(in, info, buffer, build, file);
     readTopology(in, info, numFaceVertices, build, file);
+    for (int c = 0; c < info.numFVarChannels; ++c)
+        readChannel(in, c, size, numFaceVertices, build, file);
+    if (in.remaining() != 0)
+        in.fail(std::to_string(in.remaining()) + " unexpected bytes after the " +
+                (info.numFVarChannels ? "last channel" : "topology"));
     return file;
 }
 
@@ -539,7 +649,7 @@ std::vector<unsigned char> serialize(StencilFileReal<REAL> const& file) {
     out.u32(file.limit ? 1 : 0);
     out.u32((uint32_t)file.faceSizes.size());
     out.u32((uint32_t)file.faceVertices.size());
-    out.u32(0);  // reserved
+    out.u32((uint32_t)file.fvarChannels.size());
     for (StencilStageReal<REAL> const& s : file.stages) {
         FAR_POLAR_CHECK(s.table, "WriteStencils: null table");
         writeArrays<REAL>(out, *s.table, s.srcOffset, s.dstOffset);
@@ -558,6 +668,26 @@ std::vector<unsigned char> serialize(StencilFileReal<REAL> const& file) {
     FAR_POLAR_CHECK(file.poleTriangle.size() == file.faceSizes.size(),
                     "WriteStencils: one pole-triangle flag per face");
     out.bytes(file.poleTriangle.data(), file.poleTriangle.size());
+    for (StencilFVarChannelReal<REAL> const& c : file.fvarChannels) {
+        FAR_POLAR_CHECK(c.controlValues.size() == (size_t)c.width * c.numControlVertices &&
+                            c.valueIndices.size() == file.faceVertices.size(),
+                        "WriteStencils: a channel needs width values per control value and "
+                        "one value index per face-vertex");
+        out.u32((uint32_t)c.width);
+        out.u32((uint32_t)c.fvarInterpolation);
+        out.u32((uint32_t)c.numControlVertices);
+        out.u32((uint32_t)c.bufferSize);
+        out.u32((uint32_t)c.outputOffset);
+        out.u32((uint32_t)c.numOutputVertices);
+        out.u32((uint32_t)c.stages.size());
+        out.u32(0);  // reserved
+        out.array(c.controlValues);
+        for (StencilStageReal<REAL> const& s : c.stages) {
+            FAR_POLAR_CHECK(s.table, "WriteStencils: null table");
+            writeArrays<REAL>(out, *s.table, s.srcOffset, s.dstOffset);
+        }
+        out.array(c.valueIndices);
+    }
     std::vector<unsigned char>& bytes = out.data();
     out.patch64(16, bytes.size());
     out.patch32(kCrcField, fileCrc(bytes.data(), bytes.size(), kVersion));
@@ -586,6 +716,24 @@ StencilFileReal<REAL> CreateStencilFile(PolarRefiner const& refiner, int level,
     for (int f = 0; f < LL.GetNumFaces(); ++f)
         if (f >= (int)LL.faceHole.size() || !LL.faceHole[f])
             file.poleTriangle.push_back(LL.poleTriangle[f]);
+    if (!options.faceVarying)
+        return file;
+    ControlMesh const& mesh = refiner.GetControlMesh();
+    for (int c = 0; c < refiner.GetNumFVarChannels(); ++c) {
+        chainOptions.interpolationMode =
+            PolarStencilTableFactoryReal<REAL>::Options::Mode::INTERPOLATE_FACE_VARYING;
+        chainOptions.fvarChannel = c;
+        chainOptions.limitStencils = false;  // vertex data only
+        StencilFVarChannelReal<REAL> channel;
+        static_cast<PolarStencilChainReal<REAL>&>(channel) =
+            PolarStencilTableFactoryReal<REAL>::Create(refiner, chainOptions);
+        FVarChannel const& source = mesh.fvarChannels[c];
+        channel.width = source.width;
+        channel.fvarInterpolation = mesh.sdcOptions.GetFVarLinearInterpolation();
+        channel.controlValues = source.values;
+        GetVisibleFaceValues(LL, c, channel.valueIndices);
+        file.fvarChannels.push_back(std::move(channel));
+    }
     return file;
 }
 
@@ -600,7 +748,14 @@ uint64_t GetStencilFileSize(StencilFileReal<REAL> const& file) {
         n += tableBytes(*s.table, 1);
     if (file.limit)
         n += tableBytes(*file.limit, 3);
-    return n + 5 * (uint64_t)file.faceSizes.size() + 4 * (uint64_t)file.faceVertices.size();
+    n += 5 * (uint64_t)file.faceSizes.size() + 4 * (uint64_t)file.faceVertices.size();
+    for (StencilFVarChannelReal<REAL> const& c : file.fvarChannels) {
+        n += kChannelHeaderSize + 8 * (uint64_t)c.controlValues.size() +
+             4 * (uint64_t)c.valueIndices.size();
+        for (auto const& s : c.stages)
+            n += tableBytes(*s.table, 1);
+    }
+    return n;
 }
 
 template <typename REAL>
@@ -664,6 +819,17 @@ std::vector<REAL> EvaluateStencilFile(StencilFileReal<REAL> const& file,
     return file.Evaluate(control, 3);
 }
 
+template <typename REAL>
+std::vector<REAL> EvaluateStencilFileChannel(StencilFileReal<REAL> const& file, int channel) {
+    if (channel < 0 || channel >= (int)file.fvarChannels.size())
+        throw Error("EvaluateStencilFileChannel: no face-varying channel " +
+                    std::to_string(channel) + " (the file has " +
+                    std::to_string(file.fvarChannels.size()) + ")");
+    StencilFVarChannelReal<REAL> const& c = file.fvarChannels[channel];
+    std::vector<REAL> control(c.controlValues.begin(), c.controlValues.end());
+    return c.EvaluateOutput(control, c.width);
+}
+
 #define FAR_POLAR_INSTANTIATE(REAL)                                                      \
     template StencilFileReal<REAL> CreateStencilFile<REAL>(PolarRefiner const&, int,     \
                                                            StencilExportOptions const&); \
@@ -671,6 +837,8 @@ std::vector<REAL> EvaluateStencilFile(StencilFileReal<REAL> const& file,
     template StencilFileReal<REAL> ReadStencils<REAL>(std::string const&);               \
     template std::vector<REAL> EvaluateStencilFile<REAL>(StencilFileReal<REAL> const&,   \
                                                          std::vector<REAL> const&);      \
+    template std::vector<REAL> EvaluateStencilFileChannel<REAL>(StencilFileReal<REAL> const&, \
+                                                                int);                       \
     template uint64_t GetStencilFileSize<REAL>(StencilFileReal<REAL> const&);
 
 FAR_POLAR_INSTANTIATE(float)

@@ -3,11 +3,13 @@
 // Catmull-Clark), write the level-L mesh and report the poles.
 //
 // Usage: polar_refine IN.obj --level L [--scheme c2ps|catmark]
-//            [--no-uniform-first-step] [--out OUT.obj [--limit-positions]] [--report]
-//            [--max-memory MIB]
+//            [--no-uniform-first-step] [--fvar-interpolation MODE]
+//            [--out OUT.obj [--limit-positions]] [--report] [--max-memory MIB]
 //            [--stencils OUT.fps [--per-level | --flatten] [--limit]
 //             [--precision float|double]]
 //
+// Texture coordinates (OBJ vt, face-varying channel 0) are refined with the
+// mesh and written by --out; stencil files carry every channel's tables.
 // Stencil files are described in docs/stencil-format.md.
 //
 #include "far_polar/error.h"
@@ -40,7 +42,8 @@ void usage(FILE* to) {
     std::fprintf(
         to,
         "usage: polar_refine IN.obj --level L [--scheme c2ps|catmark]\n"
-        "                    [--no-uniform-first-step] [--out OUT.obj [--limit-positions\n"
+        "                    [--no-uniform-first-step] [--fvar-interpolation MODE]\n"
+        "                    [--out OUT.obj [--limit-positions\n"
         "                    [--limit-from patches|stencils]] [--tessellate N]]\n"
         "                    [--report] [--max-memory MIB]\n"
         "                    [--stencils OUT.fps [--per-level | --flatten] [--limit]\n"
@@ -50,7 +53,14 @@ void usage(FILE* to) {
         "                            OpenSubdiv Catmull-Clark everywhere\n"
         "  --no-uniform-first-step   use rule (3) for the 2-link in the first step too\n"
         "                            (default: uniform bi-3 there, as in section 6)\n"
-        "  --out OUT.obj             write the level-L mesh (positions in double, %%.17g)\n"
+        "  --fvar-interpolation none|corners-only|corners-plus1|corners-plus2|boundaries|all\n"
+        "                            face-varying (texture coordinate) interpolation, as\n"
+        "                            OpenSubdiv's Sdc FVarLinearInterpolation; overrides the\n"
+        "                            file's t facevaryinginterpolateboundary (default: the\n"
+        "                            file's, else all, OpenSubdiv's default)\n"
+        "  --out OUT.obj             write the level-L mesh (positions in double, %%.17g), with\n"
+        "                            the level-L texture coordinates (vt, f v/vt) when the\n"
+        "                            input has them\n"
         "  --report                  print a JSON report of poles and rejected candidates\n"
         "  --max-memory MIB          refuse refinements estimated above MIB (default 2048)\n"
         "  --limit-positions         with --out: move the level-L vertices to the limit\n"
@@ -60,10 +70,11 @@ void usage(FILE* to) {
         "                            through the limit stencils\n"
         "  --tessellate N            with --out: write the limit surface sampled on an N x N grid\n"
         "                            of every ptex face, welded, with vn normals (no --level\n"
-        "                            needed)\n"
+        "                            needed; no texture coordinates)\n"
         "  --stencils OUT.fps        write stencil tables (docs/stencil-format.md): by\n"
         "                            default the composed table, level L from the control\n"
-        "                            points (after the Fourier table of the pole moments)\n"
+        "                            points (after the Fourier table of the pole moments),\n"
+        "                            and the same chain for every face-varying channel\n"
         "  --per-level               with --stencils: the factorized tables, one per level\n"
         "  --flatten                 with --stencils: one table, control -> level L\n"
         "  --limit                   with --stencils: add limit stencils (position, du, dv)\n"
@@ -110,6 +121,16 @@ std::string vec(std::array<double, 3> const& v) {
     return "[" + num(v[0]) + "," + num(v[1]) + "," + num(v[2]) + "]";
 }
 
+using FVarInterpolation = OpenSubdiv::Sdc::Options::FVarLinearInterpolation;
+
+/// --fvar-interpolation's names, in Sdc's order (FVAR_LINEAR_NONE .. FVAR_LINEAR_ALL).
+char const* const kFVarNames[] = {"none",          "corners-only", "corners-plus1",
+                                  "corners-plus2", "boundaries",   "all"};
+
+std::string fvarName(FVarInterpolation mode) {
+    return (unsigned)mode < 6 ? kFVarNames[(unsigned)mode] : std::to_string((int)mode);
+}
+
 /// Everything the command line asks for.
 struct ToolOptions {
     std::string in, out, stencils;
@@ -121,6 +142,7 @@ struct ToolOptions {
     long maxMiB = 2048;
     long tessellate = 0;                 ///< --tessellate N (patches)
     std::string limitFrom = "stencils";  ///< --limit-from patches|stencils
+    int fvarInterpolation = -1;          ///< --fvar-interpolation (Sdc's value), -1: the file's
     PolarRefiner::Options refiner;
 };
 
@@ -147,6 +169,15 @@ bool parseArgument(int argc, char** argv, int& i, ToolOptions& o) {
             fail("unknown scheme '" + s + "' (c2ps or catmark)");
     } else if (a == "--no-uniform-first-step") {
         o.refiner.uniformFirstStep = false;
+    } else if (a == "--fvar-interpolation") {
+        std::string m = value("--fvar-interpolation");
+        o.fvarInterpolation = -1;
+        for (int k = 0; k < 6; ++k)
+            if (m == kFVarNames[k])
+                o.fvarInterpolation = k;
+        if (o.fvarInterpolation < 0)
+            fail("unknown --fvar-interpolation '" + m +
+                 "' (none, corners-only, corners-plus1, corners-plus2, boundaries or all)");
     } else if (a == "--out") {
         o.out = value("--out");
     } else if (a == "--limit-positions") {
@@ -221,13 +252,37 @@ void checkOptions(ToolOptions& o) {
         fail("--stencils and --out name the same file");
 }
 
-/// The level-L positions (or limit positions and normals) that --out writes;
-/// with --tessellate the welded limit tessellation and its quads.
+/// What --out writes: positions, normals (limit positions, tessellation),
+/// faces, and the level-L texture coordinates (channel 0) when the input had them.
+struct OutMesh {
+    std::vector<double> pos, normals;
+    std::vector<int> faceSizes, faceVertices;
+    bool hasUVs = false;
+    FVarChannel uvs;  ///< level-L values, value indices of the visible faces
+};
+
+/// The level-L positions (or limit positions and normals) that --out writes,
+/// with channel 0's level-L values (the refined values, also with
+/// --limit-positions); with --tessellate the welded limit tessellation and
+/// its quads (no texture coordinates).
 void computeMesh(ToolOptions const& o, PolarRefiner const& refiner, ControlMesh const& mesh,
-                 std::vector<double>& pos, std::vector<double>& normals,
-                 std::vector<int>& faceSizes, std::vector<int>& faceVertices) {
+                 OutMesh& out) {
+    std::vector<double>& pos = out.pos;
+    std::vector<double>& normals = out.normals;
+    std::vector<int>& faceSizes = out.faceSizes;
+    std::vector<int>& faceVertices = out.faceVertices;
     int level = (int)o.level;
-    GetVisibleFaces(refiner.GetLevel(level), faceSizes, faceVertices);  // hole faces left out
+    PolarLevel const& LL = refiner.GetLevel(level);
+    GetVisibleFaces(LL, faceSizes, faceVertices);  // hole faces left out
+    if (!o.tessellate && refiner.GetNumFVarChannels() > 0) {
+        FVarChannel const& source = mesh.fvarChannels[0];
+        out.hasUVs = true;
+        out.uvs.name = source.name;
+        out.uvs.width = source.width;
+        out.uvs.numValues = LL.fvar[0].numValues;
+        out.uvs.values = RefineFaceVarying(refiner, 0, level);
+        GetVisibleFaceValues(LL, 0, out.uvs.valueIndices);
+    }
     if (o.tessellate) {
         auto table = PolarPatchTableFactory::Create(refiner);
         LimitTessellation t = TessellateLimit(refiner, *table, table->ComputePoints(mesh.positions),
@@ -255,6 +310,7 @@ void writeStencilFile(ToolOptions const& o, PolarRefiner const& refiner) {
                 : o.flatten ? StencilFileLayout::Flattened
                             : StencilFileLayout::Composed;
     so.limit = o.limitStencils;
+    so.faceVarying = true;  // every channel of the input
     if (o.doublePrecision)
         WriteStencils(o.stencils, CreateStencilFile<double>(refiner, (int)o.level, so));
     else
@@ -291,7 +347,32 @@ std::string reportJson(ToolOptions const& o, PolarRefiner const& refiner, Contro
     GetVisibleFaces(L, visibleSizes, visibleVertices);
     s += "],\"level\":" + std::to_string(o.level) +
          ",\"vertices\":" + std::to_string(L.numVertices) +
-         ",\"faces\":" + std::to_string(visibleSizes.size()) + "}\n";
+         ",\"faces\":" + std::to_string(visibleSizes.size());
+    // Face-varying channels: values per level 0..L, and per pole (in the order
+    // of "poles") whether the channel is continuous there (C^2PS rules on its
+    // values) or has a seam at the pole or on links 1-2 (Far's rules).
+    s += ",\"fvarChannels\":[";
+    for (int c = 0; c < refiner.GetNumFVarChannels(); ++c) {
+        FVarChannel const& ch = mesh.fvarChannels[c];
+        if (c)
+            s += ",";
+        s += "{\"name\":" + jsonString(ch.name) + ",\"width\":" + std::to_string(ch.width) +
+             ",\"interpolation\":" +
+             jsonString(fvarName(mesh.sdcOptions.GetFVarLinearInterpolation())) +
+             ",\"values\":[";
+        for (int m = 0; m <= (int)o.level; ++m)
+            s += (m ? "," : "") + std::to_string(refiner.GetLevel(m).fvar[c].numValues);
+        s += "],\"continuousPoles\":[";
+        std::vector<int> const& config = L0.fvar[c].poleConfig;
+        bool firstPole = true;
+        for (size_t p = 0; p < L0.poles.size(); ++p)
+            if (p < config.size() && config[p] >= 0) {
+                s += (firstPole ? "" : ",") + std::to_string(L0.poles[p].pole);
+                firstPole = false;
+            }
+        s += "]}";
+    }
+    s += "]}\n";
     return s;
 }
 
@@ -299,6 +380,10 @@ std::string reportJson(ToolOptions const& o, PolarRefiner const& refiner, Contro
 void run(ToolOptions const& o) {
     std::vector<std::string> warnings;
     ControlMesh mesh = ReadObj(o.in, &warnings);
+    if (o.fvarInterpolation >= 0)  // overrides t facevaryinginterpolateboundary
+        mesh.sdcOptions.SetFVarLinearInterpolation(FVarInterpolation(o.fvarInterpolation));
+    if (o.tessellate && !mesh.fvarChannels.empty())
+        warnings.push_back(o.in + ": --tessellate writes no texture coordinates (vt left out)");
     for (std::string const& w : warnings)
         std::fprintf(stderr, "polar_refine: warning: %s\n", w.c_str());
     PolarRefiner refiner(mesh, o.refiner);
@@ -308,22 +393,24 @@ void run(ToolOptions const& o) {
     refiner.RefineUniform((int)o.level);
     // Everything is computed before anything is written, and a failed
     // second write removes the first, so an error leaves no output file.
-    std::vector<double> pos, normals;
-    std::vector<int> faceSizes, faceVertices;
+    OutMesh m;
     if (!o.out.empty())
-        computeMesh(o, refiner, mesh, pos, normals, faceSizes, faceVertices);
+        computeMesh(o, refiner, mesh, m);
     if (!o.stencils.empty())
         writeStencilFile(o, refiner);
     if (!o.out.empty()) {
         try {
-            WriteObj(o.out, pos, faceSizes, faceVertices,
-                     o.limitPositions || o.tessellate ? &normals : nullptr,
+            WriteObj(o.out, m.pos, m.faceSizes, m.faceVertices,
+                     o.limitPositions || o.tessellate ? &m.normals : nullptr,
                      "# polar_refine " + o.in + " level " + std::to_string(o.level) + " scheme " +
                          (o.refiner.scheme == PolarRefiner::Scheme::C2PS ? "c2ps" : "catmark") +
                          (o.limitPositions ? " limit positions" : "") +
                          (o.tessellate ? " limit tessellation " + std::to_string(o.tessellate)
                                        : std::string()) +
-                         "\n");
+                         (m.hasUVs ? " fvar " + fvarName(mesh.sdcOptions.GetFVarLinearInterpolation())
+                                   : std::string()) +
+                         "\n",
+                     m.hasUVs ? &m.uvs : nullptr);
         } catch (...) {
             if (!o.stencils.empty())
                 std::remove(o.stencils.c_str());

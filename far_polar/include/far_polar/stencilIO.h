@@ -7,6 +7,8 @@
 #include "far_polar/polarRefiner.h"
 #include "far_polar/polarStencilTableFactory.h"
 
+#include <opensubdiv/sdc/options.h>
+
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -28,15 +30,40 @@ struct StencilExportOptions {
     StencilFileLayout layout = StencilFileLayout::Composed;  ///< which chain to export
     bool limit = false;          ///< add limit stencils (position, du, dv) of the level-L vertices
     double dropTolerance = 0.0;  ///< composed tables drop weights with |w| <= this
+    /// add every face-varying channel of the control mesh (its chain, control
+    /// values and level-L value indices; StencilFVarChannelReal)
+    bool faceVarying = true;
 };
 
 /// \brief One table of a stencil file's chain (see PolarStencilStageReal).
 template <typename REAL>
 using StencilStageReal = PolarStencilStageReal<REAL>;
 
+/// \brief One face-varying channel of a stencil file (version 3): the chain
+/// PolarStencilTableFactoryReal::Create() builds with
+/// Options::interpolationMode = INTERPOLATE_FACE_VARYING (same layout and
+/// precision as the vertex chain, no limit table), the channel's control
+/// values and the level-L value topology.
+///
+/// The chain's control points are the channel's control values (buffer
+/// elements [0, numControlVertices), width components each); its output,
+/// elements [outputOffset, outputOffset + numOutputVertices), are the level-L
+/// values, numbered as PolarLevel::fvar[channel] numbers them.
+template <typename REAL>
+struct StencilFVarChannelReal : PolarStencilChainReal<REAL> {
+    int width = 2;  ///< components per value (2 for texture coordinates)
+    /// the Sdc face-varying interpolation the tables were built with (informational)
+    OpenSubdiv::Sdc::Options::FVarLinearInterpolation fvarInterpolation =
+        OpenSubdiv::Sdc::Options::FVAR_LINEAR_ALL;
+    std::vector<double> controlValues;  ///< width * numControlVertices components
+    /// one level-L value index per face-vertex, parallel to
+    /// StencilFileReal::faceVertices (relative to outputOffset)
+    std::vector<int> valueIndices;
+};
+
 /// \brief The content of a stencil file: a chain of real Far tables
-/// (PolarStencilChainReal: stages, buffer offsets, optional limit table) and
-/// the level-L topology.
+/// (PolarStencilChainReal: stages, buffer offsets, optional limit table), the
+/// level-L topology and the face-varying channels.
 ///
 /// Evaluate it as a chain. Limit stencils in a file give one position, du and
 /// dv per level-L vertex (second derivatives are not stored).
@@ -46,13 +73,17 @@ struct StencilFileReal : PolarStencilChainReal<REAL> {
     std::vector<int> faceVertices;      ///< level-L vertex indices (0-based, relative
                                         ///< to outputOffset), concatenated
     std::vector<uint8_t> poleTriangle;  ///< 1 for a face of a polar fan
+    /// face-varying channels, as ControlMesh::fvarChannels (none in files of
+    /// versions 1 and 2)
+    std::vector<StencilFVarChannelReal<REAL>> fvarChannels;
 };
 
 using StencilFile = StencilFileReal<float>;
 
 /// \brief What the fixed header of a stencil file says (see ReadStencilFileInfo()).
 struct StencilFileInfo {
-    uint32_t version = 0;  ///< 2 as written now; 1 for files of far_polar 0.1 (still read)
+    /// 3 as written now; 2 (no face-varying channels) and 1 (far_polar 0.1) are still read
+    uint32_t version = 0;
     StencilPrecision precision = StencilPrecision::Float;    ///< float or double weights
     StencilFileLayout layout = StencilFileLayout::Composed;  ///< which chain of tables
     int level = 0;                                           ///< refinement level L of the output
@@ -63,6 +94,7 @@ struct StencilFileInfo {
     int numTables = 0;           ///< stencil tables in the chain
     bool hasLimit = false;       ///< whether limit stencils follow the tables
     int numFaces = 0;            ///< level-L faces of the topology section
+    int numFVarChannels = 0;     ///< face-varying channel sections (version 3; else 0)
     uint64_t fileSize = 0;       ///< bytes
 };
 
@@ -77,8 +109,10 @@ struct StencilFileInfo {
 /// \note Stages with no stencils (the Fourier table of a mesh without poles)
 ///       are left out. Limit stencils are composed onto the buffer range the
 ///       layout holds: S_0 = [control | moments] for Composed, the control
-///       points for Flattened, S_L for PerLevel. Throws far_polar::Error when
-///       level is out of range.
+///       points for Flattened, S_L for PerLevel. With options.faceVarying
+///       every channel of the control mesh gets its own chain in the same
+///       layout (StencilFVarChannelReal). Throws far_polar::Error when level
+///       is out of range.
 template <typename REAL>
 StencilFileReal<REAL> CreateStencilFile(PolarRefiner const& refiner, int level = -1,
                                         StencilExportOptions const& options = {});
@@ -93,7 +127,7 @@ void WriteStencils(std::string const& path, StencilFileReal<REAL> const& file);
 
 /// \brief Reads and checks only the fixed header of \p path.
 /// \note Throws far_polar::Error "PATH: problem" for a short file, a wrong
-///       magic, an unknown version (this reader reads 1 and 2) or precision,
+///       magic, an unknown version (this reader reads 1 to 3) or precision,
 ///       a file size field that disagrees with the file, an invalid layout,
 ///       hasLimit or level, a reserved field that is not 0, a count above
 ///       2^31-1, a buffer layout that does not add up. The CRC and the tables
@@ -104,9 +138,10 @@ StencilFileInfo ReadStencilFileInfo(std::string const& path);
 /// REAL = float, Far::StencilTableReal<double> for double). A round trip
 /// through WriteStencils() is bit-exact.
 ///
-/// Version-2 files (the writer's) carry a CRC of every byte but the CRC
-/// field; version-1 files (far_polar 0.1, CRC of bytes [28, end)) are read
-/// too, and checked as strictly.
+/// Version-3 files (the writer's) carry a CRC of every byte but the CRC
+/// field and may hold face-varying channels; version-2 files (the same
+/// without channels) and version-1 files (far_polar 0.1, CRC of bytes
+/// [28, end)) are read too, and checked as strictly.
 ///
 /// \note Throws far_polar::Error "PATH: problem" when the file's precision is
 ///       not REAL's, and for any malformed file, with one message per problem
@@ -121,8 +156,10 @@ StencilFileInfo ReadStencilFileInfo(std::string const& path);
 ///       vertices left unwritten; a limit table of the wrong size or with
 ///       dstOffset not 0; non-finite weights; bad topology (face sizes below 3,
 ///       vertices out of range, a pole-triangle flag other than 0 and 1, or 1
-///       on a face that is not a triangle). Nothing is read past the end of
-///       the file.
+///       on a face that is not a triangle); in a channel section a width of 0
+///       or above 64, an interpolation above 5, non-finite control values,
+///       the chain checks above on the channel's own buffer, value indices
+///       outside the level-L values. Nothing is read past the end of the file.
 template <typename REAL>
 StencilFileReal<REAL> ReadStencils(std::string const& path);
 
@@ -133,7 +170,14 @@ template <typename REAL>
 std::vector<REAL> EvaluateStencilFile(StencilFileReal<REAL> const& file,
                                       std::vector<REAL> const& control);
 
-/// \brief Bytes a file holding \p file takes (header, tables, limit, topology).
+/// \brief Evaluates channel \p channel's chain of \p file on its control
+/// values (StencilFVarChannelReal::controlValues rounded to REAL); returns
+/// the level-L values, width components each (numOutputVertices values).
+/// \note Throws far_polar::Error when the file has no such channel.
+template <typename REAL>
+std::vector<REAL> EvaluateStencilFileChannel(StencilFileReal<REAL> const& file, int channel);
+
+/// \brief Bytes a file holding \p file takes (header, tables, limit, topology, channels).
 template <typename REAL>
 uint64_t GetStencilFileSize(StencilFileReal<REAL> const& file);
 
