@@ -60,7 +60,7 @@ inline uint32_t Get32(std::vector<unsigned char> const& b, size_t at) {
     return v;
 }
 
-/// Version 2's CRC: bytes [0, 24) then [28, end) (everything but the field).
+/// Version 2's and 3's CRC: bytes [0, 24) then [28, end) (everything but the field).
 inline void Reseal(std::vector<unsigned char>& b) {
     Put32(b, 24, Crc(b.data() + 28, b.size() - 28, Crc(b.data(), 24)));
 }
@@ -73,7 +73,8 @@ inline void ResealVersion1(std::vector<unsigned char>& b) {
 constexpr size_t kVersionAt = 8, kPrecisionAt = 12, kFileSizeAt = 16, kLayoutAt = 28, kLevelAt = 32,
                  kNumControlAt = 36, kBufferSizeAt = 40, kOutputOffsetAt = 44, kNumOutputAt = 48,
                  kNumTablesAt = 52, kHasLimitAt = 56, kNumFacesAt = 60, kNumFaceVerticesAt = 64,
-                 kReservedAt = 68;
+                 kReservedAt = 68;         // version 1 and 2: reserved, 0
+constexpr size_t kNumFVarChannelsAt = 68;  // version 3: channel sections after the topology
 
 /// Where the tables (and the limit table) of a file start: its 20-byte records.
 inline std::vector<size_t> TableStarts(std::vector<unsigned char> const& b) {
@@ -89,6 +90,49 @@ inline std::vector<size_t> TableStarts(std::vector<unsigned char> const& b) {
     }
     starts.push_back(pos);  // the topology
     return starts;
+}
+
+/// Where a file's face-varying channel sections (version 3) are, as the
+/// document describes them: each 32-byte record, its control values
+/// (f64[width * numControlValues]), its tables, its value indices
+/// (i32[numFaceVertices]); \p end is where the last section ends (the file's
+/// end for a well-formed file).
+struct ChannelSection {
+    size_t record = 0, controlValues = 0, valueIndices = 0;
+    std::vector<size_t> tables;  ///< each table's 20-byte record
+    uint32_t width = 0, numControl = 0, bufferSize = 0, outputOffset = 0, numOutput = 0,
+             numTables = 0;
+};
+inline std::vector<ChannelSection> ChannelSections(std::vector<unsigned char> const& b,
+                                                   size_t* end = nullptr) {
+    uint32_t precision = Get32(b, kPrecisionAt);
+    uint32_t numFaces = Get32(b, kNumFacesAt), numFaceVerts = Get32(b, kNumFaceVerticesAt);
+    size_t pos = TableStarts(b).back() + 5 * (size_t)numFaces + 4 * (size_t)numFaceVerts;
+    std::vector<ChannelSection> out;
+    uint32_t n = Get32(b, kVersionAt) >= 3 ? Get32(b, kNumFVarChannelsAt) : 0;
+    for (uint32_t c = 0; c < n; ++c) {
+        ChannelSection s;
+        s.record = pos;
+        s.width = Get32(b, pos);
+        s.numControl = Get32(b, pos + 8);
+        s.bufferSize = Get32(b, pos + 12);
+        s.outputOffset = Get32(b, pos + 16);
+        s.numOutput = Get32(b, pos + 20);
+        s.numTables = Get32(b, pos + 24);
+        s.controlValues = pos + 32;
+        pos = s.controlValues + 8 * (size_t)s.width * s.numControl;
+        for (uint32_t t = 0; t < s.numTables; ++t) {
+            s.tables.push_back(pos);
+            uint32_t ns = Get32(b, pos), nw = Get32(b, pos + 16);
+            pos += 20 + 8 * (size_t)ns + (4 + precision) * (size_t)nw;
+        }
+        s.valueIndices = pos;
+        pos += 4 * (size_t)numFaceVerts;
+        out.push_back(s);
+    }
+    if (end)
+        *end = pos;
+    return out;
 }
 
 /// Cuts table \p t out of the chain (numTables, fileSize follow), unsealed.
@@ -156,13 +200,55 @@ inline std::vector<BadStencilFile> SemanticCorruptions(std::vector<unsigned char
         add("a quad flagged as a pole triangle", "pole-triangle flag of 1",
             [&](auto& b) { b[flags + quad] = 1; });
     add("layout 3", "layout 3", [&](auto& b) { Put32(b, kLayoutAt, 3); });
-    add("a reserved field set", "reserved", [&](auto& b) { Put32(b, kReservedAt, 1); });
+    if (Get32(good, kVersionAt) < 3)
+        add("a reserved field set", "reserved", [&](auto& b) { Put32(b, kReservedAt, 1); });
+    else  // a file without channels that says it has one
+        add("numFVarChannels 1 with no channel section", "channel 0",
+            [&](auto& b) { Put32(b, kNumFVarChannelsAt, 1); });
     add("level 2^31", "level", [&](auto& b) { Put32(b, kLevelAt, 0x80000000u); });
     add("level 13, above any level far_polar refines to", "level 13",
         [&](auto& b) { Put32(b, kLevelAt, 13); });
     add("hasLimit 2", "hasLimit", [&](auto& b) { Put32(b, kHasLimitAt, 2); });
     add("output range beyond the buffer", "exceed the buffer",
         [&](auto& b) { Put32(b, kOutputOffsetAt, Get32(good, kBufferSizeAt)); });
+    return out;
+}
+
+/// The semantic corruptions of channel 0 of \p good (a version-3 file with
+/// a channel of a mesh with poles, composed layout: the channel's Fourier
+/// table, then its composed table), sealed.
+inline std::vector<BadStencilFile> ChannelCorruptions(std::vector<unsigned char> const& good) {
+    std::vector<BadStencilFile> out;
+    auto add = [&](std::string name, std::string expected,
+                   std::function<void(std::vector<unsigned char>&)> edit) {
+        std::vector<unsigned char> b = good;
+        edit(b);
+        Reseal(b);
+        out.push_back({std::move(name), std::move(expected), std::move(b)});
+    };
+    ChannelSection c = ChannelSections(good).at(0);
+    add("channel width 0", "width 0", [&](auto& b) { Put32(b, c.record, 0); });
+    add("channel fvarInterpolation 6", "fvarInterpolation 6",
+        [&](auto& b) { Put32(b, c.record + 4, 6); });
+    add("channel reserved field set", "channel 0 reserved",
+        [&](auto& b) { Put32(b, c.record + 28, 1); });
+    add("channel without control values", "no control values",
+        [&](auto& b) { Put32(b, c.record + 8, 0); });
+    add("channel level-L values beyond its buffer", "exceed its buffer",
+        [&](auto& b) { Put32(b, c.record + 16, c.bufferSize); });
+    add("a channel control value NaN", "not finite",
+        [&](auto& b) { Put64(b, c.controlValues + 8, 0x7ff8000000000000ull); });
+    add("channel table 0 writes onto its control values", "channel 0 table 0 destination",
+        [&](auto& b) { Put32(b, c.tables.at(0) + 12, 0); });
+    add("channel table 1 reads what no table wrote", "channel 0 table 1 reads", [&](auto& b) {
+        // Source: from the control values on, one element past what
+        // table 0 wrote (the composed table's span is control | moments).
+        Put32(b, c.tables.at(1) + 4, Get32(good, c.tables.at(1) + 4) + 1);
+    });
+    add("a channel value index past the level-L values", "value index",
+        [&](auto& b) { Put32(b, c.valueIndices, c.numOutput); });
+    add("a negative channel value index", "value index",
+        [&](auto& b) { Put32(b, c.valueIndices + 4, 0xffffffffu); });
     return out;
 }
 

@@ -9,6 +9,7 @@
 #include "far_polar/polarRefiner.h"
 #include "far_polar/polarStencilTableFactory.h"
 #include "stencilFileBytes.h"
+#include "stencilIOMeshes_test.h"
 #include "testUtils.h"
 
 #include <gtest/gtest.h>
@@ -406,7 +407,7 @@ TEST_F(StencilIOBadFile, HeaderFieldsAreChecked) {
     b[0] = 'X';
     ExpectRefused(b, "magic");
     b = good;
-    Put32(b, 8, 3);  // the version after this reader's (2)
+    Put32(b, 8, 4);  // the version after this reader's (3)
     ExpectRefused(b, "version");
     b = good;
     Put32(b, 12, 2);
@@ -502,9 +503,9 @@ TEST_F(StencilIOBadFile, CrcCoversThePrecisionField) {
 }
 
 // The writer seals every byte but the CRC field, as the document says.
-TEST_F(StencilIOBadFile, WriterSealsVersion2) {
-    EXPECT_EQ(Get32(good, test::kVersionAt), 2u);
-    EXPECT_EQ(ReadStencilFileInfo(path).version, 2u);
+TEST_F(StencilIOBadFile, WriterSealsVersion3) {
+    EXPECT_EQ(Get32(good, test::kVersionAt), 3u);
+    EXPECT_EQ(ReadStencilFileInfo(path).version, 3u);
     std::vector<unsigned char> b = good;
     Put32(b, 24, 0);
     Reseal(b);
@@ -534,6 +535,294 @@ TEST_F(StencilIOBadFile, Version1FilesAreRead) {
         test::ResealVersion1(v1);
         ExpectRefused(v1, f.expected);
     }
+}
+
+// Version-2 files (no channels; the same bytes as a version-3 file without
+// channels but for the version field and the CRC) are read into the same
+// tables, and checked as strictly; field 68 is reserved there.
+TEST_F(StencilIOBadFile, Version2FilesAreRead) {
+    StencilFile current = ReadStencils<float>(path);
+    ASSERT_EQ(Get32(good, test::kNumFVarChannelsAt), 0u);
+    std::vector<unsigned char> b = good;
+    Put32(b, test::kVersionAt, 2);
+    Reseal(b);
+    Spit(path, b);
+    EXPECT_EQ(ReadStencilFileInfo(path).version, 2u);
+    StencilFile old = ReadStencils<float>(path);
+    ASSERT_EQ(old.stages.size(), current.stages.size());
+    for (size_t s = 0; s < old.stages.size(); ++s)
+        ExpectSameTable(*old.stages[s].table, *current.stages[s].table);
+    ASSERT_TRUE(old.limit);
+    ExpectSameTable(*old.limit, *current.limit);
+    EXPECT_EQ(old.faceVertices, current.faceVertices);
+    EXPECT_TRUE(old.fvarChannels.empty());
+    std::vector<test::BadStencilFile> bad = test::SemanticCorruptions(b);
+    ASSERT_EQ(bad.size(), 13u);
+    for (test::BadStencilFile const& f : bad) {
+        SCOPED_TRACE(f.name);
+        ExpectRefused(f.bytes, f.expected);
+    }
+    // A version-3 file with a channel relabelled version 2: field 68 is reserved there.
+    PolarRefiner r(test::UvDome(5, 4));
+    r.RefineUniform(1);
+    WriteStencils(path, CreateStencilFile<float>(r, 1));
+    b = Slurp(path);
+    ASSERT_EQ(Get32(b, test::kNumFVarChannelsAt), 1u);
+    Put32(b, test::kVersionAt, 2);
+    Reseal(b);
+    ExpectRefused(b, "reserved header field is 1");
+}
+
+// --- Face-varying channels (version 3) ------------------------------------
+
+// The dome with UVs continuous at its pole (corners-only: C^2PS rules on the
+// channel there, with its own Fourier table) and the UV sphere (a seam at
+// both poles: Far's rules on the C^2PS topology).
+ControlMesh CornersOnly(ControlMesh m) {
+    m.sdcOptions.SetFVarLinearInterpolation(OpenSubdiv::Sdc::Options::FVAR_LINEAR_CORNERS_ONLY);
+    return m;
+}
+std::vector<ControlMesh> UvMeshes() {
+    ControlMesh bound1 = LoadShape("catmark_fvar_bound1.obj");
+    bound1.sdcOptions.SetFVarLinearInterpolation(OpenSubdiv::Sdc::Options::FVAR_LINEAR_BOUNDARIES);
+    return {CornersOnly(test::UvDome(6, 5)), CornersOnly(test::UvSphere(8, 6)), bound1};
+}
+
+// Round trip of files with channels: every table bit-exact, the control
+// values and the value topology as written; the channel's content is the
+// factory's face-varying chain, the mesh's values and GetVisibleFaceValues().
+template <typename REAL>
+void RoundTripChannels(ControlMesh const& mesh, int level) {
+    SCOPED_TRACE(mesh.name);
+    PolarRefiner r(mesh);
+    r.RefineUniform(level);
+    for (StencilFileLayout layout : kLayouts) {
+        SCOPED_TRACE("layout " + std::to_string((int)layout));
+        StencilExportOptions o;
+        o.layout = layout;
+        o.limit = true;
+        StencilFileReal<REAL> a = CreateStencilFile<REAL>(r, level, o);
+        ASSERT_EQ(a.fvarChannels.size(), 1u);
+        std::string path = TempPath("channels.fps");
+        WriteStencils(path, a);
+        EXPECT_EQ(GetStencilFileSize(a), Slurp(path).size());
+        EXPECT_EQ(ReadStencilFileInfo(path).numFVarChannels, 1);
+        StencilFileReal<REAL> b = ReadStencils<REAL>(path);
+        std::remove(path.c_str());
+        ASSERT_EQ(b.fvarChannels.size(), 1u);
+        StencilFVarChannelReal<REAL> const& ca = a.fvarChannels[0];
+        StencilFVarChannelReal<REAL> const& cb = b.fvarChannels[0];
+        EXPECT_EQ(cb.interpolationMode,
+                  PolarStencilChainReal<REAL>::Mode::INTERPOLATE_FACE_VARYING);
+        EXPECT_EQ(cb.fvarChannel, 0);
+        EXPECT_EQ(cb.layout, layout);
+        EXPECT_EQ(cb.level, level);
+        EXPECT_EQ(cb.width, 2);
+        EXPECT_EQ(cb.fvarInterpolation, mesh.sdcOptions.GetFVarLinearInterpolation());
+        EXPECT_EQ(cb.numControlVertices, mesh.fvarChannels[0].numValues);
+        EXPECT_EQ(cb.numOutputVertices, r.GetLevel(level).fvar[0].numValues);
+        EXPECT_EQ(cb.bufferSize, ca.bufferSize);
+        EXPECT_EQ(cb.outputOffset, ca.outputOffset);
+        EXPECT_EQ(cb.controlValues, mesh.fvarChannels[0].values);
+        std::vector<int> visible;
+        GetVisibleFaceValues(r.GetLevel(level), 0, visible);
+        EXPECT_EQ(cb.valueIndices, visible);
+        EXPECT_FALSE(cb.limit);  // limit stencils: vertex data only
+        // The factory's face-varying chain, table for table.
+        typename PolarStencilTableFactoryReal<REAL>::Options fo;
+        fo.layout = layout;
+        fo.level = level;
+        fo.interpolationMode = PolarStencilChainReal<REAL>::Mode::INTERPOLATE_FACE_VARYING;
+        auto chain = PolarStencilTableFactoryReal<REAL>::Create(r, fo);
+        EXPECT_EQ(cb.bufferSize, chain.bufferSize);
+        EXPECT_EQ(cb.outputOffset, chain.outputOffset);
+        ASSERT_EQ(cb.stages.size(), chain.stages.size());
+        ASSERT_EQ(cb.stages.size(), ca.stages.size());
+        for (size_t s = 0; s < cb.stages.size(); ++s) {
+            EXPECT_EQ(cb.stages[s].srcOffset, chain.stages[s].srcOffset);
+            EXPECT_EQ(cb.stages[s].dstOffset, chain.stages[s].dstOffset);
+            ExpectSameTable(*cb.stages[s].table, *chain.stages[s].table);
+        }
+        // The vertex chain is unchanged by the channels.
+        EXPECT_EQ(b.faceVertices, a.faceVertices);
+        ASSERT_EQ(b.stages.size(), a.stages.size());
+    }
+}
+
+TEST(StencilIOChannels, RoundTripIsBitExactFloat) {
+    for (ControlMesh const& m : UvMeshes())
+        RoundTripChannels<float>(m, 2);
+}
+TEST(StencilIOChannels, RoundTripIsBitExactDouble) {
+    for (ControlMesh const& m : UvMeshes())
+        RoundTripChannels<double>(m, 2);
+}
+
+// Evaluating a channel read back reproduces RefineFaceVarying (the refiner's
+// per-level face-varying operators): 1e-12 in double, float within 1e-6.
+TEST(StencilIOChannels, ChannelChainReproducesRefineFaceVarying) {
+    for (ControlMesh const& mesh : UvMeshes()) {
+        PolarRefiner r(mesh);
+        r.RefineUniform(3);
+        std::vector<double> ref = RefineFaceVarying(r, 0, 3);
+        for (StencilFileLayout layout : kLayouts) {
+            StencilExportOptions o;
+            o.layout = layout;
+            std::string path = TempPath("fvar_eval.fps");
+            WriteStencils(path, CreateStencilFile<double>(r, 3, o));
+            std::vector<double> d = EvaluateStencilFileChannel(ReadStencils<double>(path), 0);
+            WriteStencils(path, CreateStencilFile<float>(r, 3, o));
+            std::vector<float> f = EvaluateStencilFileChannel(ReadStencils<float>(path), 0);
+            std::remove(path.c_str());
+            EXPECT_LT(MaxAbsDiff(d, ref), 1e-12) << mesh.name << " layout " << (int)layout;
+            EXPECT_LT(MaxAbsDiff(std::vector<double>(f.begin(), f.end()), ref), 1e-6)
+                << mesh.name << " layout " << (int)layout;
+        }
+    }
+}
+
+// Where the channel is continuous at the pole (the dome, corners-only), its
+// chain carries the channel's own Fourier table (five moments per pole); at
+// a seam pole (the sphere) there is none.
+TEST(StencilIOChannels, ContinuousPolesGetTheirOwnFourierTable) {
+    ControlMesh dome = CornersOnly(test::UvDome(6, 5)), sphere = CornersOnly(test::UvSphere(8, 6));
+    for (ControlMesh const* m : {&dome, &sphere}) {
+        PolarRefiner r(*m);
+        r.RefineUniform(1);
+        ASSERT_FALSE(r.GetLevel(0).poles.empty()) << m->name;
+        StencilFile f = CreateStencilFile<float>(r, 1);
+        StencilFVarChannelReal<float> const& c = f.fvarChannels.at(0);
+        int V0 = m->fvarChannels[0].numValues;
+        int M0 = r.GetLevel(0).fvar[0].GetNumMoments();
+        EXPECT_EQ(M0, m == &dome ? 5 : 0) << m->name;
+        ASSERT_EQ(c.stages.size(), m == &dome ? 2u : 1u) << m->name;
+        EXPECT_EQ(c.outputOffset, V0 + M0);
+        EXPECT_EQ(c.bufferSize, V0 + M0 + r.GetLevel(1).fvar[0].numValues);
+    }
+}
+
+TEST(StencilIOChannels, ExportWithoutFaceVaryingHasNoChannelSection) {
+    PolarRefiner r(CornersOnly(test::UvDome(5, 4)));
+    r.RefineUniform(1);
+    StencilExportOptions o;
+    o.faceVarying = false;
+    std::string path = TempPath("nofvar.fps");
+    StencilFile f = CreateStencilFile<float>(r, 1, o);
+    EXPECT_TRUE(f.fvarChannels.empty());
+    WriteStencils(path, f);
+    std::vector<unsigned char> b = Slurp(path);
+    EXPECT_EQ(Get32(b, test::kNumFVarChannelsAt), 0u);
+    size_t end = 0;
+    EXPECT_TRUE(test::ChannelSections(b, &end).empty());
+    EXPECT_EQ(end, b.size());
+    std::remove(path.c_str());
+    EXPECT_THROW(EvaluateStencilFileChannel(f, 0), Error);
+}
+
+// The document's description of the channel sections (test::ChannelSections,
+// written from docs/stencil-format.md alone) walks a written file to its last
+// byte and finds there the mesh's control values, the chain's records and the
+// value topology.
+TEST(StencilIOChannels, DocumentedLayoutWalksTheFile) {
+    for (ControlMesh const& mesh : UvMeshes())
+        for (StencilFileLayout layout : kLayouts) {
+            SCOPED_TRACE(mesh.name + " layout " + std::to_string((int)layout));
+            PolarRefiner r(mesh);
+            r.RefineUniform(2);
+            StencilExportOptions o;
+            o.layout = layout;
+            o.limit = true;
+            std::string path = TempPath("walk.fps");
+            StencilFileReal<double> f = CreateStencilFile<double>(r, 2, o);
+            WriteStencils(path, f);
+            std::vector<unsigned char> b = Slurp(path);
+            std::remove(path.c_str());
+            size_t end = 0;
+            std::vector<test::ChannelSection> cs = test::ChannelSections(b, &end);
+            EXPECT_EQ(end, b.size());
+            ASSERT_EQ(cs.size(), 1u);
+            test::ChannelSection const& c = cs[0];
+            FVarChannel const& ch = mesh.fvarChannels[0];
+            EXPECT_EQ(c.width, 2u);
+            EXPECT_EQ(Get32(b, c.record + 4),
+                      (uint32_t)mesh.sdcOptions.GetFVarLinearInterpolation());
+            EXPECT_EQ(c.numControl, (uint32_t)ch.numValues);
+            EXPECT_EQ(c.numOutput, (uint32_t)r.GetLevel(2).fvar[0].numValues);
+            EXPECT_EQ(c.numTables, (uint32_t)f.fvarChannels[0].stages.size());
+            EXPECT_EQ(0, std::memcmp(b.data() + c.controlValues, ch.values.data(),
+                                     8 * ch.values.size()));  // little-endian host
+            std::vector<int> visible;
+            GetVisibleFaceValues(r.GetLevel(2), 0, visible);
+            for (size_t k = 0; k < visible.size(); ++k)
+                ASSERT_EQ(Get32(b, c.valueIndices + 4 * k), (uint32_t)visible[k]) << k;
+            // The channel's tables read and write its own buffer: the first reads
+            // the control values.
+            EXPECT_EQ(Get32(b, c.tables.at(0) + 8), 0u);
+        }
+}
+
+class StencilIOBadChannel : public StencilIOBadFile {
+protected:
+    void SetUp() override {
+        PolarRefiner r(CornersOnly(test::UvDome(5, 4)));
+        r.RefineUniform(1);
+        StencilExportOptions o;
+        o.limit = true;
+        path = TempPath("badchannel.fps");
+        WriteStencils(path, CreateStencilFile<float>(r, 1, o));
+        good = Slurp(path);
+        numControl = r.GetLevel(0).numVertices;
+    }
+};
+
+TEST_F(StencilIOBadChannel, EveryTruncationIsRefused) {
+    ASSERT_NO_THROW(ReadStencils<float>(path));
+    size_t channels = test::ChannelSections(good).at(0).record;
+    for (size_t n = channels - 8; n < good.size(); n += 7) {
+        std::vector<unsigned char> cut(good.begin(), good.begin() + n);
+        test::Put64(cut, test::kFileSizeAt, cut.size());  // even with the size field adjusted
+        Reseal(cut);
+        Spit(path, cut);
+        EXPECT_THROW(ReadStencils<float>(path), Error) << n << " bytes";
+    }
+    std::vector<unsigned char> longer = good;
+    longer.push_back(0);
+    test::Put64(longer, test::kFileSizeAt, longer.size());
+    Reseal(longer);
+    ExpectRefused(longer, "unexpected bytes after the last channel");
+}
+
+TEST_F(StencilIOBadChannel, FlippedBitsInChannelsAreRefused) {
+    std::mt19937 rng(11);
+    size_t channels = test::ChannelSections(good).at(0).record;
+    for (int k = 0; k < 100; ++k) {
+        std::vector<unsigned char> b = good;
+        size_t at = channels + rng() % (b.size() - channels);
+        b[at] ^= (unsigned char)(1u << (rng() % 8));
+        Spit(path, b);
+        EXPECT_THROW(ReadStencils<float>(path), Error) << "byte " << at;
+    }
+}
+
+// Sealed channel sections whose meaning is wrong: one message each.
+TEST_F(StencilIOBadChannel, SealedChannelsWithWrongMeaningAreRefusedOneErrorEach) {
+    ASSERT_EQ(test::ChannelSections(good).at(0).numTables, 2u);  // Fourier + composed
+    std::vector<test::BadStencilFile> bad = test::ChannelCorruptions(good);
+    ASSERT_EQ(bad.size(), 10u);
+    for (test::BadStencilFile const& f : bad) {
+        SCOPED_TRACE(f.name);
+        ExpectRefused(f.bytes, f.expected);
+    }
+    // ...and the vertex part's corruptions still are, with a channel after it.
+    for (test::BadStencilFile const& f : test::SemanticCorruptions(good)) {
+        SCOPED_TRACE(f.name);
+        if (f.name.find("numFVarChannels") == std::string::npos)
+            ExpectRefused(f.bytes, f.expected);
+    }
+    std::vector<unsigned char> b = good;
+    Put32(b, test::kNumFVarChannelsAt, 2);  // a second channel that is not there
+    Reseal(b);
+    ExpectRefused(b, "channel 1");
 }
 
 TEST(StencilIO, WritesAreAtomic) {

@@ -534,7 +534,7 @@ void readChannel(Reader& in, int index, size_t size, int numFaceVertices, bool b
     ChainInfo c;
     c.what = "channel " + std::to_string(index) + " ";
     c.outputName = "level-L value";
-    in.need(kChannelHeaderSize, ("the record of " + c.what).c_str());
+    in.need(kChannelHeaderSize, ("the record of channel " + std::to_string(index)).c_str());
     uint32_t width = in.u32("width");
     if (width < 1 || width > kMaxChannelWidth)
         in.fail(c.what + "width " + std::to_string(width) + " (1 to " +
@@ -569,8 +569,7 @@ void readChannel(Reader& in, int index, size_t size, int numFaceVertices, bool b
     if (build) {
         channel.layout = file.layout;
         channel.level = file.level;
-        channel.interpolationMode =
-            PolarStencilChainReal<REAL>::Mode::INTERPOLATE_FACE_VARYING;
+        channel.interpolationMode = PolarStencilChainReal<REAL>::Mode::INTERPOLATE_FACE_VARYING;
         channel.fvarChannel = index;
         channel.numControlVertices = c.numControl;
         channel.bufferSize = c.bufferSize;
@@ -830,15 +829,15 @@ std::vector<REAL> EvaluateStencilFileChannel(StencilFileReal<REAL> const& file, 
     return c.EvaluateOutput(control, c.width);
 }
 
-#define FAR_POLAR_INSTANTIATE(REAL)                                                      \
-    template StencilFileReal<REAL> CreateStencilFile<REAL>(PolarRefiner const&, int,     \
-                                                           StencilExportOptions const&); \
-    template void WriteStencils<REAL>(std::string const&, StencilFileReal<REAL> const&); \
-    template StencilFileReal<REAL> ReadStencils<REAL>(std::string const&);               \
-    template std::vector<REAL> EvaluateStencilFile<REAL>(StencilFileReal<REAL> const&,   \
-                                                         std::vector<REAL> const&);      \
+#define FAR_POLAR_INSTANTIATE(REAL)                                                           \
+    template StencilFileReal<REAL> CreateStencilFile<REAL>(PolarRefiner const&, int,          \
+                                                           StencilExportOptions const&);      \
+    template void WriteStencils<REAL>(std::string const&, StencilFileReal<REAL> const&);      \
+    template StencilFileReal<REAL> ReadStencils<REAL>(std::string const&);                    \
+    template std::vector<REAL> EvaluateStencilFile<REAL>(StencilFileReal<REAL> const&,        \
+                                                         std::vector<REAL> const&);           \
     template std::vector<REAL> EvaluateStencilFileChannel<REAL>(StencilFileReal<REAL> const&, \
-                                                                int);                       \
+                                                                int);                         \
     template uint64_t GetStencilFileSize<REAL>(StencilFileReal<REAL> const&);
 
 FAR_POLAR_INSTANTIATE(float)

@@ -358,8 +358,7 @@ std::string reportJson(ToolOptions const& o, PolarRefiner const& refiner, Contro
             s += ",";
         s += "{\"name\":" + jsonString(ch.name) + ",\"width\":" + std::to_string(ch.width) +
              ",\"interpolation\":" +
-             jsonString(fvarName(mesh.sdcOptions.GetFVarLinearInterpolation())) +
-             ",\"values\":[";
+             jsonString(fvarName(mesh.sdcOptions.GetFVarLinearInterpolation())) + ",\"values\":[";
         for (int m = 0; m <= (int)o.level; ++m)
             s += (m ? "," : "") + std::to_string(refiner.GetLevel(m).fvar[c].numValues);
         s += "],\"continuousPoles\":[";
@@ -400,17 +399,18 @@ void run(ToolOptions const& o) {
         writeStencilFile(o, refiner);
     if (!o.out.empty()) {
         try {
-            WriteObj(o.out, m.pos, m.faceSizes, m.faceVertices,
-                     o.limitPositions || o.tessellate ? &m.normals : nullptr,
-                     "# polar_refine " + o.in + " level " + std::to_string(o.level) + " scheme " +
-                         (o.refiner.scheme == PolarRefiner::Scheme::C2PS ? "c2ps" : "catmark") +
-                         (o.limitPositions ? " limit positions" : "") +
-                         (o.tessellate ? " limit tessellation " + std::to_string(o.tessellate)
-                                       : std::string()) +
-                         (m.hasUVs ? " fvar " + fvarName(mesh.sdcOptions.GetFVarLinearInterpolation())
-                                   : std::string()) +
-                         "\n",
-                     m.hasUVs ? &m.uvs : nullptr);
+            WriteObj(
+                o.out, m.pos, m.faceSizes, m.faceVertices,
+                o.limitPositions || o.tessellate ? &m.normals : nullptr,
+                "# polar_refine " + o.in + " level " + std::to_string(o.level) + " scheme " +
+                    (o.refiner.scheme == PolarRefiner::Scheme::C2PS ? "c2ps" : "catmark") +
+                    (o.limitPositions ? " limit positions" : "") +
+                    (o.tessellate ? " limit tessellation " + std::to_string(o.tessellate)
+                                  : std::string()) +
+                    (m.hasUVs ? " fvar " + fvarName(mesh.sdcOptions.GetFVarLinearInterpolation())
+                              : std::string()) +
+                    "\n",
+                m.hasUVs ? &m.uvs : nullptr);
         } catch (...) {
             if (!o.stencils.empty())
                 std::remove(o.stencils.c_str());
