@@ -7,6 +7,7 @@
 #include "far_polar/polarRefiner.h"
 #include "far_polar/primvarRefiner.h"
 #include "stencilFileBytes.h"
+#include "stencilIOMeshes_test.h"
 #include "testUtils.h"
 
 #include <gtest/gtest.h>
@@ -44,8 +45,9 @@ bool Exists(std::string const& path) {
 }
 
 struct Obj {
-    std::vector<double> v, vn;
+    std::vector<double> v, vn, vt;
     std::vector<std::vector<int>> f;
+    std::vector<std::vector<int>> ft;  // vt index of each face corner ("i/t", "i/t/n"), 0 if none
 };
 Obj ReadPlainObj(std::string const& path) {
     Obj o;
@@ -59,11 +61,19 @@ Obj ReadPlainObj(std::string const& path) {
             o.v.insert(o.v.end(), {x, y, z});
         if (tag == "vn" && ls >> x >> y >> z)
             o.vn.insert(o.vn.end(), {x, y, z});
+        if (tag == "vt" && ls >> x >> y)
+            o.vt.insert(o.vt.end(), {x, y});
         if (tag == "f") {
-            std::vector<int> face;
-            for (std::string t; ls >> t;)
-                face.push_back(std::stoi(t));  // "i" or "i//n"
+            std::vector<int> face, tex;
+            for (std::string t; ls >> t;) {
+                face.push_back(std::stoi(t));  // "i", "i//n", "i/t" or "i/t/n"
+                size_t slash = t.find('/');
+                bool hasTex =
+                    slash != std::string::npos && slash + 1 < t.size() && t[slash + 1] != '/';
+                tex.push_back(hasTex ? std::stoi(t.substr(slash + 1)) : 0);
+            }
             o.f.push_back(face);
+            o.ft.push_back(tex);
         }
     }
     return o;
@@ -86,6 +96,10 @@ void ExpectConsumerMatches(std::string const& shape, int level, std::string cons
     ASSERT_FALSE(a.v.empty());
     EXPECT_LT(MaxAbsDiff(a.v, b.v), tol);
     EXPECT_EQ(a.f, b.f);
+    // The shapes' texture coordinates (channel 0) too.
+    EXPECT_EQ(a.vt.empty(), b.vt.empty());
+    EXPECT_LT(MaxAbsDiff(a.vt, b.vt), tol);
+    EXPECT_EQ(a.ft, b.ft);
     std::remove(ref.c_str());
     std::remove(fps.c_str());
     std::remove(out.c_str());
@@ -188,22 +202,26 @@ TEST(ConsumeStencils, SealedFilesWithWrongMeaningExitTwoWithoutOutput) {
     std::remove(bad.c_str());
 }
 
-// Version-1 files (CRC of bytes [28, end)) are read as the document says.
+// Version-1 files (CRC of bytes [28, end), no channels) are read as the
+// document says: the bishop's version-3 file without its channel (its OBJ has
+// vt) gives the same positions and faces, without vt.
 TEST(ConsumeStencils, Version1FilesAreRead) {
     std::string in = ShapePath("catmark_bishop.obj"), fps = Tmp("v.fps"), out2 = Tmp("v2.obj"),
                 out1 = Tmp("v1.obj");
     ASSERT_EQ(0, Shell(Refine(in, 1, "--stencils '" + fps + "'")));
     ASSERT_EQ(0, Shell(kBin + "consume_stencils '" + fps + "' '" + in + "' '" + out2 + "'"));
     std::vector<unsigned char> b = test::Slurp(fps);
-    ASSERT_EQ(test::Get32(b, test::kVersionAt), 2u);
-    test::Put32(b, test::kVersionAt, 1);
-    test::ResealVersion1(b);
+    ASSERT_EQ(test::Get32(b, test::kVersionAt), 3u);
+    ASSERT_EQ(test::Get32(b, test::kNumFVarChannelsAt), 1u);  // the bishop's vt
+    b = test::AsOldVersion(b, 1);
     test::Spit(fps, b);
     ASSERT_EQ(0, Shell(kBin + "consume_stencils '" + fps + "' '" + in + "' '" + out1 + "'"));
     Obj a = ReadPlainObj(out2), c = ReadPlainObj(out1);
     ASSERT_FALSE(a.v.empty());
     EXPECT_EQ(a.v, c.v);
     EXPECT_EQ(a.f, c.f);
+    EXPECT_FALSE(a.vt.empty());
+    EXPECT_TRUE(c.vt.empty());
     // A version-2 file sealed the version-1 way is corrupt.
     test::Put32(b, test::kVersionAt, 2);
     test::ResealVersion1(b);
@@ -212,6 +230,144 @@ TEST(ConsumeStencils, Version1FilesAreRead) {
               Shell(kBin + "consume_stencils '" + fps + "' '" + in + "' '" + Tmp("x.obj") + "'"));
     EXPECT_FALSE(Exists(Tmp("x.obj")));
     for (std::string const& p : {fps, out1, out2})
+        std::remove(p.c_str());
+}
+
+// Version-2 files (version 3 without channels, field 68 reserved) are read.
+TEST(ConsumeStencils, Version2FilesAreRead) {
+    std::string in = ShapePath("catmark_bishop.obj"), fps = Tmp("v2.fps"), out3 = Tmp("v3.obj"),
+                out2 = Tmp("v2.obj");
+    ASSERT_EQ(0, Shell(Refine(in, 1, "--stencils '" + fps + "'")));
+    ASSERT_EQ(0, Shell(kBin + "consume_stencils '" + fps + "' '" + in + "' '" + out3 + "'"));
+    std::vector<unsigned char> b = test::AsOldVersion(test::Slurp(fps), 2);
+    test::Spit(fps, b);
+    ASSERT_EQ(0, Shell(kBin + "consume_stencils '" + fps + "' '" + in + "' '" + out2 + "'"));
+    Obj a = ReadPlainObj(out3), c = ReadPlainObj(out2);
+    ASSERT_FALSE(a.v.empty());
+    EXPECT_EQ(a.v, c.v);
+    EXPECT_EQ(a.f, c.f);
+    EXPECT_TRUE(c.vt.empty());
+    test::Put32(b, test::kReservedAt, 1);
+    test::Reseal(b);
+    test::Spit(fps, b);
+    EXPECT_EQ(2,
+              Shell(kBin + "consume_stencils '" + fps + "' '" + in + "' '" + Tmp("x.obj") + "'"));
+    EXPECT_FALSE(Exists(Tmp("x.obj")));
+    for (std::string const& p : {fps, out2, out3})
+        std::remove(p.c_str());
+}
+
+// --- Texture coordinates (face-varying channel 0) --------------------------
+
+// consume_stencils evaluates channel 0's chain with Osd / Far alone and its
+// vt (and the f v/vt references) equal polar_refine --out's.
+void ExpectConsumerUVsMatch(std::string const& in, int level, std::string const& flags,
+                            double tol) {
+    SCOPED_TRACE(in + " level " + std::to_string(level) + " " + flags);
+    std::string ref = Tmp("uvref.obj"), fps = Tmp("uv.fps"), out = Tmp("uvout.obj");
+    ASSERT_EQ(0, Shell(Refine(in, level, "--out '" + ref + "'")));
+    ASSERT_EQ(0, Shell(Refine(in, level, "--stencils '" + fps + "' " + flags)));
+    ASSERT_EQ(0, Shell(kBin + "consume_stencils '" + fps + "' '" + in + "' '" + out + "'"));
+    Obj a = ReadPlainObj(ref), b = ReadPlainObj(out);
+    ASSERT_FALSE(a.vt.empty());
+    ASSERT_EQ(a.vt.size(), b.vt.size());
+    double d = MaxAbsDiff(a.vt, b.vt);
+    EXPECT_LT(d, tol);
+    std::printf("%s level %d %s: %zu vt, max |vt - polar_refine vt| = %.2e\n", in.c_str(), level,
+                flags.c_str(), a.vt.size() / 2, d);
+    EXPECT_LT(MaxAbsDiff(a.v, b.v), tol);
+    EXPECT_EQ(a.f, b.f);
+    EXPECT_EQ(a.ft, b.ft);
+    for (std::vector<int> const& face : b.ft)
+        for (int t : face)
+            ASSERT_GT(t, 0);  // every corner has its texture coordinate
+    std::remove(ref.c_str());
+    std::remove(fps.c_str());
+    std::remove(out.c_str());
+}
+
+// A dome whose UVs are its (x, y), corners-only (t facevaryinginterpolateboundary
+// 1/0/0 1): the channel is continuous at the pole, so its chain holds its own
+// Fourier table; a UV sphere with a seam through both poles and a u-seam;
+// OpenSubdiv's catmark_fvar_bound1 (no pole).
+std::vector<std::string> UvInputs() {
+    std::string dome = Tmp("uvdome.obj"), sphere = Tmp("uvsphere.obj");
+    test::WriteUvObj(dome, test::UvDome(6, 6), 1);
+    test::WriteUvObj(sphere, test::UvSphere(8, 6), 1);
+    return {dome, sphere, ShapePath("catmark_fvar_bound1.obj")};
+}
+
+TEST(ConsumeStencilsUVs, FloatFilesReproducePolarRefineVt) {
+    std::vector<std::string> inputs = UvInputs();
+    for (std::string const& in : inputs) {
+        ExpectConsumerUVsMatch(in, 2, "", 1e-6);
+        ExpectConsumerUVsMatch(in, 2, "--per-level --limit", 1e-6);
+        ExpectConsumerUVsMatch(in, 2, "--flatten", 1e-6);
+    }
+    std::remove(inputs[0].c_str());
+    std::remove(inputs[1].c_str());
+}
+
+TEST(ConsumeStencilsUVs, DoubleFilesReproducePolarRefineVt) {
+    std::vector<std::string> inputs = UvInputs();
+    for (std::string const& in : inputs) {
+        ExpectConsumerUVsMatch(in, 3, "--precision double", 1e-12);
+        ExpectConsumerUVsMatch(in, 2, "--precision double --per-level", 1e-12);
+        ExpectConsumerUVsMatch(in, 2, "--precision double --flatten", 1e-12);
+    }
+    std::remove(inputs[0].c_str());
+    std::remove(inputs[1].c_str());
+}
+
+// The polar_refine run is what the file's channel depends on: the dome's vt
+// differ between corners-only (C^2PS rules on the channel at the pole) and
+// Far's linear-all, and the consumer follows the file it is given.
+TEST(ConsumeStencilsUVs, FollowsTheFileInterpolation) {
+    std::string dome = Tmp("uvdome_modes.obj"), fps = Tmp("modes.fps"), out = Tmp("modes.obj"),
+                ref = Tmp("modes_ref.obj");
+    test::WriteUvObj(dome, test::UvDome(6, 6), 1);
+    ASSERT_EQ(0, Shell(Refine(dome, 2, "--stencils '" + fps + "' --fvar-interpolation all")));
+    ASSERT_EQ(0, Shell(kBin + "consume_stencils '" + fps + "' '" + dome + "' '" + out + "'"));
+    ASSERT_EQ(0, Shell(Refine(dome, 2, "--out '" + ref + "'")));  // the file's corners-only
+    Obj all = ReadPlainObj(out), cornersOnly = ReadPlainObj(ref);
+    ASSERT_EQ(all.vt.size(), cornersOnly.vt.size());
+    EXPECT_GT(MaxAbsDiff(all.vt, cornersOnly.vt), 1e-3);
+    ASSERT_EQ(0, Shell(Refine(dome, 2, "--out '" + ref + "' --fvar-interpolation all")));
+    EXPECT_LT(MaxAbsDiff(all.vt, ReadPlainObj(ref).vt), 1e-6);
+    for (std::string const& p : {dome, fps, out, ref})
+        std::remove(p.c_str());
+}
+
+// Channel sections whose CRC is right but whose meaning is not (the edits
+// stencilIO_test feeds far_polar's reader): the consumer exits 2, writes nothing.
+TEST(ConsumeStencilsUVs, SealedChannelsWithWrongMeaningExitTwoWithoutOutput) {
+    std::string dome = Tmp("uvdome_bad.obj"), fps = Tmp("uvgood.fps"), bad = Tmp("uvbad.fps"),
+                out = Tmp("uvbad.obj");
+    test::WriteUvObj(dome, test::UvDome(5, 4), 1);
+    ASSERT_EQ(0, Shell(Refine(dome, 1, "--stencils '" + fps + "'")));
+    std::vector<unsigned char> good = test::Slurp(fps);
+    ASSERT_EQ(0, Shell(kBin + "consume_stencils '" + fps + "' '" + dome + "' '" + out + "'"));
+    ASSERT_TRUE(Exists(out));
+    std::remove(out.c_str());
+    std::vector<test::BadStencilFile> files = test::ChannelCorruptions(good);
+    ASSERT_EQ(files.size(), 10u);
+    std::vector<unsigned char> b = good;
+    test::Put32(b, test::kNumFVarChannelsAt, 2);
+    test::Reseal(b);
+    files.push_back({"a second channel that is not there", "", b});
+    b = good;
+    b.push_back(0);
+    test::Put64(b, test::kFileSizeAt, b.size());
+    test::Reseal(b);
+    files.push_back({"a byte after the last channel", "", b});
+    for (test::BadStencilFile const& f : files) {
+        SCOPED_TRACE(f.name);
+        test::Spit(bad, f.bytes);
+        EXPECT_EQ(2, Shell(kBin + "consume_stencils '" + bad + "' '" + dome + "' '" + out + "'"));
+        EXPECT_FALSE(Exists(out));
+        std::remove(out.c_str());
+    }
+    for (std::string const& p : {dome, fps, bad})
         std::remove(p.c_str());
 }
 

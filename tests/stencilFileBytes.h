@@ -135,6 +135,23 @@ inline std::vector<ChannelSection> ChannelSections(std::vector<unsigned char> co
     return out;
 }
 
+/// \p b (version 3) without its channel sections, as version \p version
+/// (1 or 2: the same layout without channels, field 68 reserved), sealed as
+/// that version.
+inline std::vector<unsigned char> AsOldVersion(std::vector<unsigned char> const& b,
+                                               uint32_t version) {
+    std::vector<ChannelSection> c = ChannelSections(b);
+    std::vector<unsigned char> out(b.begin(), c.empty() ? b.end() : b.begin() + (long)c[0].record);
+    Put32(out, kVersionAt, version);
+    Put32(out, kReservedAt, 0);
+    Put64(out, kFileSizeAt, out.size());
+    if (version == 1)
+        ResealVersion1(out);
+    else
+        Reseal(out);
+    return out;
+}
+
 /// Cuts table \p t out of the chain (numTables, fileSize follow), unsealed.
 inline std::vector<unsigned char> WithoutTable(std::vector<unsigned char> const& b, int t) {
     std::vector<size_t> s = TableStarts(b);
@@ -202,9 +219,10 @@ inline std::vector<BadStencilFile> SemanticCorruptions(std::vector<unsigned char
     add("layout 3", "layout 3", [&](auto& b) { Put32(b, kLayoutAt, 3); });
     if (Get32(good, kVersionAt) < 3)
         add("a reserved field set", "reserved", [&](auto& b) { Put32(b, kReservedAt, 1); });
-    else  // a file without channels that says it has one
-        add("numFVarChannels 1 with no channel section", "channel 0",
-            [&](auto& b) { Put32(b, kNumFVarChannelsAt, 1); });
+    else  // one channel more than the file holds
+        add("numFVarChannels one above the channel sections",
+            "channel " + std::to_string(Get32(good, kNumFVarChannelsAt)),
+            [&](auto& b) { Put32(b, kNumFVarChannelsAt, Get32(good, kNumFVarChannelsAt) + 1); });
     add("level 2^31", "level", [&](auto& b) { Put32(b, kLevelAt, 0x80000000u); });
     add("level 13, above any level far_polar refines to", "level 13",
         [&](auto& b) { Put32(b, kLevelAt, 13); });
