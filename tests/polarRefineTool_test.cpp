@@ -6,6 +6,7 @@
 #include "far_polar/polarRefiner.h"
 #include "far_polar/primvarRefiner.h"
 
+#include "stencilIOMeshes_test.h"
 #include "testUtils.h"
 #include "toolRun.h"
 
@@ -48,7 +49,7 @@ TEST(PolarRefineTool, ReportGivesThePolesClosedForm) {
     ASSERT_EQ(jets.size(), 3u);
     // one JSON object with the documented keys, in order
     std::regex shape(
-        R"(^\{"poles":\[.*\],"rejected":\[.*\],"level":2,"vertices":[0-9]+,"faces":[0-9]+\}\n$)");
+        R"(^\{"poles":\[.*\],"rejected":\[.*\],"level":2,"vertices":[0-9]+,"faces":[0-9]+,"fvarChannels":\[.*\]\}\n$)");
     EXPECT_TRUE(std::regex_match(r.out, shape)) << r.out.substr(0, 300);
     for (size_t p = 0; p < jets.size(); ++p) {
         std::string key =
@@ -153,11 +154,201 @@ TEST(PolarRefineTool, OutLeavesHoleFacesOut) {
         GetVisibleFaces(L, sizes, verts);
         EXPECT_EQ(written.faceSizes, sizes);
         EXPECT_EQ(written.faceVertices, verts);
-        EXPECT_NE(r.out.find("\"faces\":" + std::to_string(sizes.size()) + "}"), std::string::npos)
+        EXPECT_NE(r.out.find("\"faces\":" + std::to_string(sizes.size()) + ","), std::string::npos)
             << r.out;
         std::remove(out.c_str());
     }
     // catmark_edgenone: Far shows 208 faces at level 2
     ToolRun r = RunTool(test::ShapePath("catmark_edgenone.obj") + " --level 2 --report");
-    EXPECT_NE(r.out.find("\"faces\":208}"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("\"faces\":208,"), std::string::npos) << r.out;
+}
+
+// --- Texture coordinates (face-varying channel 0) --------------------------
+
+namespace {
+
+using FVar = OpenSubdiv::Sdc::Options;
+
+std::string Tmp(std::string const& name) {
+    return testing::TempDir() + "/polarRefineTool_" + std::to_string(getpid()) + "_" + name;
+}
+
+// The level-L values of channel 0 and the value indices of the visible faces,
+// from far_polar's refiner in this process (with \p mode, or the file's).
+struct LevelUVs {
+    std::vector<double> values;
+    std::vector<int> indices;
+};
+LevelUVs ExpectedUVs(std::string const& in, int level, int mode = -1) {
+    ControlMesh m = ReadObj(in);
+    if (mode >= 0)
+        m.sdcOptions.SetFVarLinearInterpolation(FVar::FVarLinearInterpolation(mode));
+    PolarRefiner r(m);
+    r.RefineUniform(level);
+    LevelUVs uv;
+    uv.values = RefineFaceVarying(r, 0, level);
+    GetVisibleFaceValues(r.GetLevel(level), 0, uv.indices);
+    return uv;
+}
+
+// Inputs with texture coordinates: the dome (UVs its (x, y), corners-only:
+// continuous at the pole), the UV sphere (seams through both poles),
+// OpenSubdiv's catmark_fvar_bound1 and, with hole faces, catmark_hole_test2.
+std::vector<std::string> UvInputs() {
+    std::string dome = Tmp("dome.obj"), sphere = Tmp("sphere.obj");
+    test::WriteUvObj(dome, test::UvDome(6, 6), 1);
+    test::WriteUvObj(sphere, test::UvSphere(8, 6), 1);
+    return {dome, sphere, test::ShapePath("catmark_fvar_bound1.obj"),
+            test::ShapePath("catmark_hole_test2.obj")};
+}
+
+std::string ReadText(std::string const& path) {
+    std::ifstream f(path);
+    std::stringstream ss;
+    ss << f.rdbuf();
+    return ss.str();
+}
+
+}  // namespace
+
+// --out writes vt (the level-L values of RefineFaceVarying, %.17g: exact) and
+// f v/vt (GetVisibleFaceValues: hole faces left out), read back by ReadObj.
+TEST(PolarRefineToolUVs, OutWritesTheLevelTextureCoordinates) {
+    std::vector<std::string> inputs = UvInputs();
+    std::string out = Tmp("uv_out.obj");
+    for (std::string const& in : inputs)
+        for (int level : {1, 3}) {
+            SCOPED_TRACE(in + " level " + std::to_string(level));
+            ToolRun r = RunTool(in + " --level " + std::to_string(level) + " --out " + out);
+            ASSERT_EQ(r.status, 0) << r.err;
+            ControlMesh written = ReadObj(out);
+            ASSERT_EQ(written.fvarChannels.size(), 1u);
+            LevelUVs uv = ExpectedUVs(in, level);
+            EXPECT_EQ(written.fvarChannels[0].values, uv.values);
+            EXPECT_EQ(written.fvarChannels[0].valueIndices, uv.indices);
+            EXPECT_EQ(written.faceVertices.size(), uv.indices.size());
+            std::remove(out.c_str());
+        }
+    std::remove(inputs[0].c_str());
+    std::remove(inputs[1].c_str());
+}
+
+// With --limit-positions the faces are f v/t/n: limit positions and normals,
+// the level-L texture coordinates (not limits) unchanged.
+TEST(PolarRefineToolUVs, LimitPositionsWriteVtAndVn) {
+    std::string in = Tmp("dome_limit.obj"), out = Tmp("dome_limit_out.obj");
+    test::WriteUvObj(in, test::UvDome(6, 6), 1);
+    ToolRun r = RunTool(in + " --level 2 --limit-positions --out " + out);
+    ASSERT_EQ(r.status, 0) << r.err;
+    std::string text = ReadText(out);
+    EXPECT_TRUE(std::regex_search(text, std::regex(R"(\nf [0-9]+/[0-9]+/[0-9]+ )")))
+        << text.substr(0, 200);
+    EXPECT_NE(text.find("\nvn "), std::string::npos);
+    ControlMesh written = ReadObj(out);
+    LevelUVs uv = ExpectedUVs(in, 2);
+    ASSERT_EQ(written.fvarChannels.size(), 1u);
+    EXPECT_EQ(written.fvarChannels[0].values, uv.values);
+    EXPECT_EQ(written.fvarChannels[0].valueIndices, uv.indices);
+    for (std::string const& p : {in, out})
+        std::remove(p.c_str());
+}
+
+// --fvar-interpolation overrides the file's t facevaryinginterpolateboundary;
+// without it the file's mode applies, and without the tag Far's default (all).
+TEST(PolarRefineToolUVs, FVarInterpolationFlagOverridesTheFile) {
+    std::string in = Tmp("dome_modes.obj"), untagged = Tmp("dome_untagged.obj"),
+                out = Tmp("dome_modes_out.obj");
+    test::WriteUvObj(in, test::UvDome(6, 6), 1);  // corners-only
+    test::WriteUvObj(untagged, test::UvDome(6, 6), -1);
+    char const* names[] = {"none",          "corners-only", "corners-plus1",
+                           "corners-plus2", "boundaries",   "all"};
+    std::vector<std::vector<double>> byMode;
+    for (int mode = 0; mode < 6; ++mode) {
+        SCOPED_TRACE(names[mode]);
+        ToolRun r = RunTool(in + " --level 2 --report --fvar-interpolation " + names[mode] +
+                            " --out " + out);
+        ASSERT_EQ(r.status, 0) << r.err;
+        EXPECT_NE(r.out.find(std::string("\"interpolation\":\"") + names[mode] + "\""),
+                  std::string::npos)
+            << r.out;
+        LevelUVs uv = ExpectedUVs(in, 2, mode);
+        EXPECT_EQ(ReadObj(out).fvarChannels.at(0).values, uv.values);
+        byMode.push_back(uv.values);
+    }
+    // The modes differ on this dome (its rim is a UV boundary): the flag acts.
+    EXPECT_GT(test::MaxAbsDiff(byMode[1], byMode[5]), 1e-3);
+    EXPECT_GT(test::MaxAbsDiff(byMode[0], byMode[4]), 1e-3);
+    ToolRun file = RunTool(in + " --level 2 --report --out " + out);
+    EXPECT_NE(file.out.find("\"interpolation\":\"corners-only\""), std::string::npos) << file.out;
+    EXPECT_EQ(ReadObj(out).fvarChannels.at(0).values, byMode[1]);
+    ToolRun dflt = RunTool(untagged + " --level 2 --report --out " + out);
+    EXPECT_NE(dflt.out.find("\"interpolation\":\"all\""), std::string::npos) << dflt.out;
+    EXPECT_EQ(ReadObj(out).fvarChannels.at(0).values, byMode[5]);
+    for (std::string const& p : {in, untagged, out})
+        std::remove(p.c_str());
+}
+
+TEST(PolarRefineToolUVs, BadFVarInterpolationIsRefused) {
+    std::string in = test::ShapePath("catmark_fvar_bound1.obj"), out = Tmp("never.obj");
+    test::ExpectRefused(in + " --level 1 --fvar-interpolation linear --out " + out,
+                        "unknown --fvar-interpolation 'linear' (none, corners-only, "
+                        "corners-plus1, corners-plus2, boundaries or all)",
+                        out);
+    test::ExpectRefused(in + " --level 1 --fvar-interpolation ALL --out " + out,
+                        "unknown --fvar-interpolation 'ALL'", out);
+    test::ExpectRefused(in + " --level 1 --out " + out + " --fvar-interpolation",
+                        "--fvar-interpolation needs a value", out);
+}
+
+// --report's fvarChannels: values per level (the refiner's), and the poles
+// where the channel is continuous (C^2PS rules on it): the dome's pole with
+// corners-only, none with linear-all, none on the sphere (seams at the poles).
+TEST(PolarRefineToolUVs, ReportListsChannelsAndContinuousPoles) {
+    std::string dome = Tmp("dome_report.obj"), sphere = Tmp("sphere_report.obj");
+    test::WriteUvObj(dome, test::UvDome(6, 6), 1);
+    test::WriteUvObj(sphere, test::UvSphere(8, 6), 1);
+    auto values = [](std::string const& in, int level) {
+        ControlMesh m = ReadObj(in);
+        PolarRefiner r(m);
+        r.RefineUniform(level);
+        std::string s;
+        for (int l = 0; l <= level; ++l)
+            s += (l ? "," : "") + std::to_string(r.GetLevel(l).fvar[0].numValues);
+        return s;
+    };
+    ToolRun r = RunTool(dome + " --level 2 --report");
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find("\"fvarChannels\":[{\"name\":\"uv\",\"width\":2,\"interpolation\":"
+                         "\"corners-only\",\"values\":[" +
+                         values(dome, 2) + "],\"continuousPoles\":[0]}]}"),
+              std::string::npos)
+        << r.out;
+    r = RunTool(dome + " --level 2 --report --fvar-interpolation all");
+    EXPECT_NE(r.out.find("\"continuousPoles\":[]"), std::string::npos) << r.out;
+    r = RunTool(sphere + " --level 3 --report");
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find("{\"vertex\":0,\"valence\":8,"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("{\"vertex\":41,\"valence\":8,"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("\"values\":[" + values(sphere, 3) + "],\"continuousPoles\":[]"),
+              std::string::npos)
+        << r.out;
+    r = RunTool(test::ShapePath("catmark_pole8.obj") + " --level 1 --report");
+    EXPECT_NE(r.out.find(",\"fvarChannels\":[]}\n"), std::string::npos) << r.out;
+    for (std::string const& p : {dome, sphere})
+        std::remove(p.c_str());
+}
+
+// --tessellate writes no texture coordinates, and says so in one warning line.
+TEST(PolarRefineToolUVs, TessellateWarnsThatItWritesNoVt) {
+    std::string in = Tmp("dome_tess.obj"), out = Tmp("dome_tess_out.obj");
+    test::WriteUvObj(in, test::UvDome(6, 6), 1);
+    ToolRun r = RunTool(in + " --tessellate 4 --out " + out);
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.err, "polar_refine: warning: " + in +
+                         ": --tessellate writes no texture coordinates (vt left out)\n");
+    std::string text = ReadText(out);
+    EXPECT_EQ(text.find("\nvt "), std::string::npos);
+    EXPECT_NE(text.find("\nvn "), std::string::npos);
+    for (std::string const& p : {in, out})
+        std::remove(p.c_str());
 }
