@@ -4,9 +4,11 @@
 // tests/robustness_test.cpp.
 //
 // Bytes -> a file -> ReadStencilFileInfo, ReadStencils<float|double> ->
-// EvaluateStencilFile. So that mutations get past the checksum, the input's
-// fileSize and CRC-32 fields are set to what the bytes hold when its first
-// byte is odd (even: the bytes as they are, the checksum checks themselves).
+// EvaluateStencilFile and EvaluateStencilFileChannel for every face-varying
+// channel. So that mutations get past the checksum, the input's fileSize and
+// CRC-32 fields are set to what the bytes hold (the CRC of the version the
+// bytes state) when its first byte is odd (even: the bytes as they are, the
+// checksum checks themselves).
 // far_polar::Error is the expected outcome of a malformed file; anything else
 // is a finding and aborts: a crash or sanitizer report (a read past a table),
 // another exception, a multi-line message, an evaluated buffer of the wrong
@@ -38,8 +40,8 @@ constexpr int64_t kMaxBufferElements = 1 << 16;
     std::abort();
 }
 
-inline uint32_t Crc32(unsigned char const* p, size_t n) {
-    uint32_t c = 0xFFFFFFFFu;
+inline uint32_t Crc32(unsigned char const* p, size_t n, uint32_t crc = 0) {
+    uint32_t c = ~crc;
     for (size_t i = 0; i < n; ++i) {
         c ^= p[i];
         for (int k = 0; k < 8; ++k)
@@ -48,15 +50,19 @@ inline uint32_t Crc32(unsigned char const* p, size_t n) {
     return c ^ 0xFFFFFFFFu;
 }
 
-/// Header fields fileSize (offset 16, u64) and crc32 (offset 24, over bytes
-/// [28, size)) made consistent with the bytes (docs/stencil-format.md).
+/// Header fields fileSize (offset 16, u64) and crc32 (offset 24) made
+/// consistent with the bytes (docs/stencil-format.md): for version 1 the CRC
+/// of bytes [28, size), for any other version that of [0, 24) and [28, size).
 inline void FixChecksum(std::string& bytes) {
     if (bytes.size() < 28)
         return;
     uint64_t size = bytes.size();
     for (int i = 0; i < 8; ++i)
         bytes[16 + i] = (char)((size >> (8 * i)) & 0xFF);
-    uint32_t crc = Crc32(reinterpret_cast<unsigned char const*>(bytes.data()) + 28, size - 28);
+    auto const* d = reinterpret_cast<unsigned char const*>(bytes.data());
+    uint32_t version =
+        uint32_t(d[8]) | uint32_t(d[9]) << 8 | uint32_t(d[10]) << 16 | uint32_t(d[11]) << 24;
+    uint32_t crc = Crc32(d + 28, size - 28, version == 1 ? 0 : Crc32(d, 24));
     for (int i = 0; i < 4; ++i)
         bytes[24 + i] = (char)((crc >> (8 * i)) & 0xFF);
 }
@@ -72,6 +78,16 @@ void ReadAndEvaluate(std::string const& path) {
     std::vector<REAL> buffer = far_polar::EvaluateStencilFile(file, control);
     if (buffer.size() != 3 * (size_t)file.bufferSize)
         Finding("evaluated buffer of the wrong size");
+    for (size_t c = 0; c < file.fvarChannels.size(); ++c) {
+        auto const& ch = file.fvarChannels[c];
+        if (ch.bufferSize > kMaxBufferElements || ch.width > 8)
+            continue;  // valid but too large to evaluate quickly
+        std::vector<REAL> values = far_polar::EvaluateStencilFileChannel(file, (int)c);
+        if (values.size() != (size_t)ch.width * (size_t)ch.numOutputVertices)
+            Finding("evaluated channel of the wrong size");
+        if (ch.valueIndices.size() != file.faceVertices.size())
+            Finding("channel value topology of the wrong size");
+    }
 }
 
 /// One input; returns 0 (libFuzzer's convention).

@@ -4,6 +4,7 @@
 #include "far_polar/stencilIO.h"
 #include "far_polar/primvarRefiner.h"
 
+#include "../fuzz/stencilFuzzTarget.h"
 #include "far_polar/error.h"
 #include "far_polar/polarLimit.h"
 #include "far_polar/polarRefiner.h"
@@ -24,6 +25,7 @@
 #include <fstream>
 #include <iterator>
 #include <random>
+#include <set>
 
 namespace far_polar {
 namespace {
@@ -823,6 +825,39 @@ TEST_F(StencilIOBadChannel, SealedChannelsWithWrongMeaningAreRefusedOneErrorEach
     Put32(b, test::kNumFVarChannelsAt, 2);  // a second channel that is not there
     Reseal(b);
     ExpectRefused(b, "channel 1");
+}
+
+// The stencil fuzzer's seeds (fuzz/corpus-stencil) are valid files of
+// versions 1 and 3, with and without channels, and its FixChecksum seals
+// each as the version it states: a *_fixcrc.bin seed (an odd first byte,
+// then the file) with its size and CRC fields cleared is sealed back into
+// the .fps file, so mutations of either get past the checksum.
+TEST(StencilIO, FuzzSeedsAreValidAndFixChecksumSealsEveryVersion) {
+    std::string dir = std::string(FAR_POLAR_SOURCE_DIR) + "/fuzz/corpus-stencil/";
+    std::set<uint32_t> versions;
+    int withChannels = 0;
+    for (char seed : std::string("abcdef")) {
+        std::string fps = dir + "seed_" + seed + ".fps";
+        SCOPED_TRACE(fps);
+        StencilFileInfo info = ReadStencilFileInfo(fps);
+        versions.insert(info.version);
+        if (info.precision == StencilPrecision::Double)
+            EXPECT_NO_THROW(ReadStencils<double>(fps));
+        else
+            EXPECT_NO_THROW(ReadStencils<float>(fps));
+        withChannels += info.numFVarChannels > 0;
+        std::vector<unsigned char> good = Slurp(fps),
+                                   fix = Slurp(dir + "seed_" + seed + "_fixcrc.bin");
+        ASSERT_EQ(fix.size(), good.size() + 1);
+        EXPECT_EQ(fix[0] & 1, 1);
+        std::string bytes(fix.begin() + 1, fix.end());
+        for (int i = 16; i < 28; ++i)
+            bytes[i] = 0;
+        far_polar_stencil_fuzz::FixChecksum(bytes);
+        EXPECT_EQ(std::vector<unsigned char>(bytes.begin(), bytes.end()), good);
+    }
+    EXPECT_EQ(versions, (std::set<uint32_t>{1, 3}));
+    EXPECT_EQ(withChannels, 2);
 }
 
 TEST(StencilIO, WritesAreAtomic) {
