@@ -381,8 +381,6 @@ void run(ToolOptions const& o) {
     ControlMesh mesh = ReadObj(o.in, &warnings);
     if (o.fvarInterpolation >= 0)  // overrides t facevaryinginterpolateboundary
         mesh.sdcOptions.SetFVarLinearInterpolation(FVarInterpolation(o.fvarInterpolation));
-    if (o.tessellate && !mesh.fvarChannels.empty())
-        warnings.push_back(o.in + ": --tessellate writes no texture coordinates (vt left out)");
     for (std::string const& w : warnings)
         std::fprintf(stderr, "polar_refine: warning: %s\n", w.c_str());
     PolarRefiner refiner(mesh, o.refiner);
@@ -417,6 +415,12 @@ void run(ToolOptions const& o) {
             throw;
         }
     }
+    // After the output is written, so that a failing run prints one line.
+    if (o.tessellate && !mesh.fvarChannels.empty())
+        std::fprintf(stderr,
+                     "polar_refine: warning: %s: --tessellate writes no texture coordinates (vt "
+                     "left out)\n",
+                     o.in.c_str());
     if (o.report)
         std::fputs(reportJson(o, refiner, mesh).c_str(), stdout);
 }
