@@ -129,7 +129,8 @@ void WriteStencils(std::string const& path, StencilFileReal<REAL> const& file);
 /// \note Throws far_polar::Error "PATH: problem" for a short file, a wrong
 ///       magic, an unknown version (this reader reads 1 to 3) or precision,
 ///       a file size field that disagrees with the file, an invalid layout,
-///       hasLimit or level, a reserved field that is not 0, a count above
+///       hasLimit or level, a reserved field that is not 0 (field 68 in
+///       versions 1 and 2; numFVarChannels in version 3), a count above
 ///       2^31-1, a buffer layout that does not add up. The CRC and the tables
 ///       are not checked (ReadStencils() checks them).
 StencilFileInfo ReadStencilFileInfo(std::string const& path);
