@@ -348,9 +348,10 @@ std::string reportJson(ToolOptions const& o, PolarRefiner const& refiner, Contro
     s += "],\"level\":" + std::to_string(o.level) +
          ",\"vertices\":" + std::to_string(L.numVertices) +
          ",\"faces\":" + std::to_string(visibleSizes.size());
-    // Face-varying channels: values per level 0..L, and per pole (in the order
-    // of "poles") whether the channel is continuous there (C^2PS rules on its
-    // values) or has a seam at the pole or on links 1-2 (Far's rules).
+    // Face-varying channels: values per level 0..L, and the poles (their
+    // control vertices, as in "poles") where the channel is continuous (C^2PS
+    // rules on its values); at the others it has a seam at the pole or on
+    // links 1-2, or the mode is all (Far's rules).
     s += ",\"fvarChannels\":[";
     for (int c = 0; c < refiner.GetNumFVarChannels(); ++c) {
         FVarChannel const& ch = mesh.fvarChannels[c];
