@@ -637,6 +637,28 @@ void bindRefinerResults(py::class_<PyRefiner>& cls) {
                 std::vector<int> sizes, verts;  // visible faces, as polar_refine --report
                 GetVisibleFaces(s.r().GetLevel(l), sizes, verts);
                 d["faces"] = (int)sizes.size();
+                // As polar_refine --report: channels, values per level, continuous poles.
+                char const* fvarNames[] = {"none",          "corners-only", "corners-plus1",
+                                           "corners-plus2", "boundaries",   "all"};
+                ControlMesh const& cm = s.r().GetControlMesh();
+                PolarLevel const& L0 = s.r().GetLevel(0);
+                py::list channels;
+                for (int c = 0; c < s.r().GetNumFVarChannels(); ++c) {
+                    py::dict ch;
+                    ch["name"] = cm.fvarChannels[c].name;
+                    ch["width"] = cm.fvarChannels[c].width;
+                    ch["interpolation"] = fvarNames[cm.sdcOptions.GetFVarLinearInterpolation()];
+                    py::list values, poles;
+                    for (int m = 0; m <= l; ++m)
+                        values.append(s.r().GetLevel(m).fvar[c].numValues);
+                    for (size_t p = 0; p < L0.poles.size(); ++p)
+                        if (p < L0.fvar[c].poleConfig.size() && L0.fvar[c].poleConfig[p] >= 0)
+                            poles.append(L0.poles[p].pole);
+                    ch["values"] = values;
+                    ch["continuousPoles"] = poles;
+                    channels.append(ch);
+                }
+                d["fvarChannels"] = channels;
                 return d;
             },
             py::arg("level") = py::none(),

@@ -207,7 +207,10 @@ def test_mesh_from_arrays_equals_read_obj():
         a.refine(level)
         b.refine(level)
         assert np.array_equal(a.positions(level), b.positions(level))
-        assert a.report(level) == b.report(level)
+        ra, rb = a.report(level), b.report(level)
+        # The file's vt make a face-varying channel the arrays (no UVs) lack.
+        assert len(ra.pop("fvarChannels")) == 1 and rb.pop("fvarChannels") == []
+        assert ra == rb
     # Python lists work as well as arrays.
     m3 = fp.Mesh(m.points.tolist(), list(m.face_sizes), list(m.face_vertices))
     assert m3.num_vertices == m.num_vertices and m3.num_faces == m.num_faces
