@@ -327,7 +327,7 @@ PtexLocation inverseIn(PolarPatchTable const& T, int F, double r, double tau) {
     auto const& R = T.GetPtexRegions()[F];
     PtexLocation L;
     L.face = F;
-    if (R.kind == 1) {
+    if (R.kind != 2) {  // affine: ring/cap cells (1) and Far's 1-2 quads (3)
         double X[2] = {r - R.O[0], tau - R.O[1]};
         double aa = R.A[0] * R.A[0] + R.A[1] * R.A[1];
         L.u = (X[0] * R.A[0] + X[1] * R.A[1]) / aa;
@@ -344,23 +344,49 @@ PtexLocation inverseIn(PolarPatchTable const& T, int F, double r, double tau) {
     return L;
 }
 
+bool IsRegularPatch(PolarPatchTable const& T, Handle const& h) {
+    return T.GetPatchArrays()[h.arrayIndex].desc.GetType() == Far::PatchDescriptor::REGULAR;
+}
+
+// The largest gaps across the shared edges of the polar ptex faces. Normal
+// gaps where either side is one of Far's end caps (Gregory basis: tangent
+// planes match only at the corners) are kept apart in capNrmErr.
+struct Continuity {
+    int edges = 0, farEdges = 0;
+    double posErr = 0.0, nrmErr = 0.0, capNrmErr = 0.0;
+};
+
 // Continuity: both sides of every edge of every polar ptex face (ring/ring,
-// ring/end cap inside the pole corners, ring/Far patch at r = 2, all n
-// sectors around the pole) give the same position and normal.
-TEST(PolarPatchTable, ContinuousAcrossEverySharedEdge) {
-    for (ControlMesh const& mesh : PolarMeshes()) {
+// ring/end cap inside the pole corners, ring/Far patch at r = 2 -- or, where
+// the 2-link is irregular, ring level 2/Far's patches of the 1-2 quads at r =
+// 1 -- all n sectors around the pole) give the same position and normal.
+void MeasureContinuity(ControlMesh const& mesh, Continuity* out) {
+    Continuity& C = *out;
+    {
         PolarRefiner refiner(mesh);
         auto T = PolarPatchTableFactory::Create(refiner);
         PolarPatchMap map(*T);
         std::vector<double> pts = T->ComputePoints(mesh.positions);
         double size = diagonal(mesh);
         auto const& regions = T->GetPtexRegions();
-        double posErr = 0.0, nrmErr = 0.0;
-        int edges = 0;
+        double& posErr = C.posErr;
+        int& edges = C.edges;
+        auto compareAt = [&](int F, double u, double v, int G, double ug, double vg, bool normal) {
+            Sample a = eval(*T, map, pts, F, u, v), b = eval(*T, map, pts, G, ug, vg);
+            posErr = std::max(posErr, dist(a.P.data(), b.P.data()) / size);
+            if (!normal)
+                return;
+            Handle ha, hb;
+            double s, t;
+            map.FindPatch(F, u, v, &ha, &s, &t);
+            map.FindPatch(G, ug, vg, &hb, &s, &t);
+            double& e = IsRegularPatch(*T, ha) && IsRegularPatch(*T, hb) ? C.nrmErr : C.capNrmErr;
+            e = std::max(e, dist(a.N.data(), b.N.data()));
+        };
         auto compare = [&](Sample const& a, Sample const& b, bool normal) {
             posErr = std::max(posErr, dist(a.P.data(), b.P.data()) / size);
             if (normal)
-                nrmErr = std::max(nrmErr, dist(a.N.data(), b.N.data()));
+                C.nrmErr = std::max(C.nrmErr, dist(a.N.data(), b.N.data()));
         };
         // 1. Polar ptex faces against their polar neighbours.
         for (int F = 0; F < (int)regions.size(); ++F) {
@@ -392,8 +418,7 @@ TEST(PolarPatchTable, ContinuousAcrossEverySharedEdge) {
                     if (std::fabs(to - tau) > 1.0)  // across tau = 0 = n
                         tauG = tau < 1.0 ? tau + n : tau - n;
                     PtexLocation LG = inverseIn(*T, G, r, tauG);
-                    compare(eval(*T, map, pts, F, u, v), eval(*T, map, pts, G, LG.u, LG.v),
-                            r > 1e-9);
+                    compareAt(F, u, v, G, LG.u, LG.v, r > 1e-9);
                 }
                 edges += other >= 0;
             }
@@ -402,7 +427,7 @@ TEST(PolarPatchTable, ContinuousAcrossEverySharedEdge) {
         // end cap meeting the last ring (r = 2 2^-D), through patch handles.
         int D = T->GetPolarDepth();
         for (auto const& pp : T->GetPolePatches())
-            for (int m = 3; m <= D; ++m) {
+            for (int m = std::max(3, pp.firstLevel); m <= D; ++m) {
                 int N = pp.valence << m;
                 for (int j = 0; j < N; j += std::max(1, N / 37))
                     for (double t : {0.0, 0.3, 1.0}) {
@@ -436,7 +461,6 @@ TEST(PolarPatchTable, ContinuousAcrossEverySharedEdge) {
         auto far = test::FarRefiner(mesh, 0);
         Far::PtexIndices ptex(*far);
         Far::TopologyLevel const& FL = far->GetLevel(0);
-        int farEdges = 0;
         for (int p = 0; p < refiner.GetNumPoles(); ++p) {
             PolarConfig const& cfg = refiner.GetLevel(0).poles[p];
             int n = cfg.GetValence();
@@ -448,6 +472,10 @@ TEST(PolarPatchTable, ContinuousAcrossEverySharedEdge) {
                     if (regions[G].kind != 0)
                         continue;
                     auto fv = FL.GetFaceVertices(f);
+                    // Beyond an irregular 2-link (Far's patches on both sides)
+                    // a non-quad may follow: the bishop's triangle at vertex 111.
+                    if (fv.size() != 4 && T->GetPolePatches()[p].firstLevel == 2)
+                        continue;
                     ASSERT_EQ(fv.size(), 4);
                     static const double corner[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
                     int ka = 0, kb = 0;
@@ -459,21 +487,28 @@ TEST(PolarPatchTable, ContinuousAcrossEverySharedEdge) {
                         double vg = corner[ka][1] + phi * (corner[kb][1] - corner[ka][1]);
                         PtexLocation L =
                             inverseIn(*T, T->GetPolePatches()[p].quadPtex[h], 2.0, h + phi);
-                        compare(eval(*T, map, pts, L.face, L.u, L.v), eval(*T, map, pts, G, ug, vg),
-                                true);
+                        compareAt(L.face, L.u, L.v, G, ug, vg, true);
                     }
-                    ++farEdges;
+                    ++C.farEdges;
                 }
             }
         }
         std::printf(
-            "%s: %d polar ptex edges with a polar neighbour, %d ring/Far edges: max "
-            "position gap / size %.2e, normal gap %.2e\n",
-            mesh.name.c_str(), edges, farEdges, posErr, nrmErr);
-        EXPECT_GT(edges, 0);
-        EXPECT_GT(farEdges, 0);
-        EXPECT_LT(posErr, 1e-9) << mesh.name;
-        EXPECT_LT(nrmErr, 1e-6) << mesh.name;
+            "%s: %d polar ptex edges with a polar neighbour, %d 1-2 quad/Far edges at r = 2: max "
+            "position gap / size %.2e, normal gap %.2e (%.2e where an end cap of Far's meets "
+            "it)\n",
+            mesh.name.c_str(), edges, C.farEdges, posErr, C.nrmErr, C.capNrmErr);
+    }
+}
+
+TEST(PolarPatchTable, ContinuousAcrossEverySharedEdge) {
+    for (ControlMesh const& mesh : PolarMeshes()) {
+        Continuity C;
+        MeasureContinuity(mesh, &C);
+        EXPECT_GT(C.edges, 0);
+        EXPECT_GT(C.farEdges, 0);
+        EXPECT_LT(C.posErr, 1e-9) << mesh.name;
+        EXPECT_LT(std::max(C.nrmErr, C.capNrmErr), 1e-6) << mesh.name;
     }
 }
 
@@ -661,6 +696,305 @@ TEST(PolarPatchTable, OsdCpuEvaluatorEqualsTheDoubleEvaluation) {
         EXPECT_LT(worstPos, 1e-6) << mesh.name;
         for (int k = 0; k < 6; ++k)
             EXPECT_LT(worst[k], 64.0) << mesh.name << " output " << k;
+    }
+}
+
+}  // namespace
+}  // namespace far_polar
+
+namespace far_polar {
+namespace {
+
+// ---- Poles whose 2-link is irregular: the bishop's pole 838 (2-link vertex
+// 111 has valence 5) and catmark_pole64 (its 2-link is the boundary). Their
+// 1-2 quads are Far's patches over the C^2PS level-1 points, their rings
+// start at level 2.
+
+std::vector<ControlMesh> IrregularPoleMeshes() {
+    return {test::LoadShape("catmark_bishop.obj"), test::LoadShape("catmark_pole64.obj")};
+}
+
+int NumIrregularPoles(PolarPatchTable const& T) {
+    int k = 0;
+    for (auto const& pp : T.GetPolePatches())
+        k += pp.firstLevel == 2;
+    return k;
+}
+
+TEST(IrregularPoles, EveryPtexFaceIsCoveredAndTheQuadsAreFarsPatchesOnLevel0Ptex) {
+    for (ControlMesh const& mesh : IrregularPoleMeshes()) {
+        PolarRefiner refiner(mesh);
+        auto T = PolarPatchTableFactory::Create(refiner);
+        PolarPatchMap map(*T);
+        std::vector<double> pts = T->ComputePoints(mesh.positions);
+        auto far = test::FarRefiner(mesh, 0);
+        ASSERT_EQ(T->GetNumPtexFaces(), Far::PtexIndices(*far).GetNumFaces());
+        EXPECT_EQ(NumIrregularPoles(*T), 1) << mesh.name;
+        int found = 0, quadSamples = 0;
+        for (int F = 0; F < T->GetNumPtexFaces(); ++F) {
+            int kind = T->GetPtexRegions()[F].kind;
+            for (int i = 0; i <= 8; ++i)
+                for (int l = 0; l <= 8; ++l) {
+                    Handle h;
+                    double s, t;
+                    ASSERT_TRUE(map.FindPatch(F, l / 8.0, i / 8.0, &h, &s, &t))
+                        << mesh.name << " ptex face " << F;
+                    Osd::PatchParam const& pp = T->GetPatchParams()[h.patchIndex];
+                    EXPECT_EQ(pp.GetFaceId(), F) << mesh.name;
+                    Vec3 P;
+                    T->Evaluate(h, s, t, pts, P.data());
+                    EXPECT_TRUE(std::isfinite(P[0] + P[1] + P[2]));
+                    ++found;
+                    if (kind == 3) {  // a 1-2 quad of the irregular pole: Far's, refined
+                        EXPECT_EQ(T->GetPatchKind(h.patchIndex), PolarPatchKind::Far);
+                        EXPECT_GE(pp.GetDepth(), 1);
+                        ++quadSamples;
+                    }
+                }
+        }
+        int n = 0;
+        for (auto const& pp : T->GetPolePatches())
+            if (pp.firstLevel == 2)
+                n = pp.valence;
+        std::printf("%s: %d ptex faces, %d samples found, %d on the %d Far-covered 1-2 quads\n",
+                    mesh.name.c_str(), T->GetNumPtexFaces(), found, quadSamples, n);
+        EXPECT_EQ(quadSamples, 81 * n);
+    }
+}
+
+// The bishop without its crease tags: pole 838 keeps its valence-5 2-link
+// vertex, and Far's patches are exact wherever they are regular (with the
+// sharpness-6 creases beyond the isolation level 4 Far's own patches differ
+// from its limit masks by up to 3e-3 of the size near them).
+ControlMesh SmoothBishop() {
+    ControlMesh m = test::LoadShape("catmark_bishop.obj");
+    m.creaseVertexPairs.clear();
+    m.creaseSharpness.clear();
+    m.name += " (crease tags removed)";
+    return m;
+}
+
+struct AroundThePole {
+    double polar = 0, quads = 0, around = 0, normal = 0, capPos = 0, capNormal = 0;
+    int nPolar = 0, nQuads = 0, nAround = 0, nCap = 0;
+};
+
+// |patch - CreateLimitRows| / size at the ptex locations of the level-L
+// vertices in the polar ptex faces of the irregular poles (rings and cap:
+// kinds 1, 2; Far's 1-2 quads: kind 3) and on the control faces around their
+// 2-links; where the patch is one of Far's end caps, apart.
+void MeasureAroundThePole(PolarRefiner const& refiner, PolarPatchTable const& T, int L,
+                          AroundThePole* out) {
+    ControlMesh const& mesh = refiner.GetControlMesh();
+    PolarPatchMap map(T);
+    std::vector<double> pts = T.ComputePoints(mesh.positions);
+    double size = diagonal(mesh);
+    std::vector<uint8_t> near(T.GetNumPtexFaces(), 0);
+    {
+        auto far = test::FarRefiner(mesh, 0);
+        Far::PtexIndices ptex(*far);
+        Far::TopologyLevel const& FL = far->GetLevel(0);
+        for (int p = 0; p < refiner.GetNumPoles(); ++p) {
+            if (T.GetPolePatches()[p].firstLevel != 2)
+                continue;
+            for (int q : refiner.GetLevel(0).poles[p].link2)
+                for (int f : FL.GetVertexFaces(q)) {
+                    int k = FL.GetFaceVertices(f).size() == 4 ? 1 : FL.GetFaceVertices(f).size();
+                    for (int c = 0; c < k; ++c)
+                        near[ptex.GetFaceId(f) + c] = 1;
+                }
+        }
+    }
+    LimitRows rows = CreateLimitRows(refiner, L);
+    VertexLimits lim = EvaluateLimits(rows, RefineExtended(refiner, mesh.positions, L));
+    std::vector<PtexLocation> loc = ComputeVertexLocations(refiner, T, L);
+    AroundThePole& A = *out;
+    for (size_t v = 0; v < loc.size(); ++v) {
+        auto const& R = T.GetPtexRegions()[loc[v].face];
+        bool ours = R.kind != 0 && T.GetPolePatches()[R.pole].firstLevel == 2;
+        if (!ours && !near[loc[v].face])
+            continue;
+        Handle h;
+        double s, t;
+        ASSERT_TRUE(map.FindPatch(loc[v].face, loc[v].u, loc[v].v, &h, &s, &t));
+        Sample S = eval(T, map, pts, loc[v].face, loc[v].u, loc[v].v);
+        double e = dist(S.P.data(), &lim.position[3 * v]) / size;
+        double en = dist(S.N.data(), &lim.normal[3 * v]);
+        if (!IsRegularPatch(T, h)) {
+            A.capPos = std::max(A.capPos, e);
+            A.capNormal = std::max(A.capNormal, en);
+            ++A.nCap;
+            continue;
+        }
+        if (R.kind == 3)
+            A.quads = std::max(A.quads, e), ++A.nQuads;
+        else if (R.kind != 0)
+            A.polar = std::max(A.polar, e), ++A.nPolar;
+        else
+            A.around = std::max(A.around, e), ++A.nAround;
+        if (lim.kind[v] == LimitKind::Bicubic)
+            A.normal = std::max(A.normal, en);
+    }
+    std::printf(
+        "%s level %d: max |patch - limit| / size: rings and cap %.2e (%d vertices), Far's 1-2 "
+        "quads %.2e (%d), Far's faces at the 2-link %.2e (%d); bi-3 normals %.2e; in Far's end "
+        "caps (%d vertices) position %.2e, normal %.2e\n",
+        mesh.name.c_str(), L, A.polar, A.nPolar, A.quads, A.nQuads, A.around, A.nAround, A.normal,
+        A.nCap, A.capPos, A.capNormal);
+}
+
+// Exactness: the rings, the cap and Far's patches of the 1-2 quads (over the
+// C^2PS level-1 points) give CreateLimitRows' limit at the ptex locations of
+// the level-L vertices; so do Far's regular patches around the 2-link and --
+// at their corners, which every level-L vertex in them is for L < the
+// isolation level 4 -- Far's Gregory end caps at the valence-5 vertex
+// (positions; their corner normals differ from Far's limit masks by up to
+// 1.7e-3 here, Far's own Gregory patches of the same mesh by 3.9e-3).
+TEST(IrregularPoles, PatchesEqualTheVertexLimitsOfLevels1To3) {
+    for (ControlMesh const& mesh : {SmoothBishop(), test::LoadShape("catmark_pole64.obj")}) {
+        PolarRefiner refiner(mesh);
+        refiner.RefineUniform(3);
+        auto T = PolarPatchTableFactory::Create(refiner);
+        ASSERT_EQ(NumIrregularPoles(*T), 1) << mesh.name;
+        bool bishop = mesh.name.find("bishop") != std::string::npos;
+        for (int L = 1; L <= 3; ++L) {
+            AroundThePole A;
+            MeasureAroundThePole(refiner, *T, L, &A);
+            EXPECT_GT(A.nPolar, 0);
+            EXPECT_GT(A.nQuads, 0);
+            EXPECT_LT(A.polar, 1e-12) << mesh.name << " level " << L;
+            EXPECT_LT(A.quads, 1e-12) << mesh.name << " level " << L;
+            EXPECT_LT(A.normal, 1e-9) << mesh.name << " level " << L;
+            if (bishop) {  // pole64's 2-link is the boundary: no faces beyond it
+                EXPECT_GT(A.nAround, 0);
+                EXPECT_GT(A.nCap, 0);
+            }
+            EXPECT_LT(A.around, 1e-12) << mesh.name << " level " << L;
+            EXPECT_LT(A.capPos, 1e-12) << mesh.name << " level " << L;
+            // Their normals are Far's: its Gregory corners' tangent planes
+            // differ from its limit masks' (reported, not asserted).
+        }
+    }
+}
+
+// The bishop with its creases: the C^2PS part is as exact; Far's patches near
+// the sharpness-6 creases differ from the limit masks as Far's own do.
+TEST(IrregularPoles, TheCreasedBishopsRingsAndQuadsEqualTheVertexLimits) {
+    ControlMesh mesh = test::LoadShape("catmark_bishop.obj");
+    PolarRefiner refiner(mesh);
+    refiner.RefineUniform(3);
+    auto T = PolarPatchTableFactory::Create(refiner);
+    for (int L = 1; L <= 3; ++L) {
+        AroundThePole A;
+        MeasureAroundThePole(refiner, *T, L, &A);
+        EXPECT_LT(A.polar, 1e-12) << "level " << L;
+        EXPECT_LT(A.quads, 1e-12) << "level " << L;
+        EXPECT_LT(A.normal, 1e-9) << "level " << L;
+    }
+}
+
+TEST(IrregularPoles, ContinuousAcrossEverySharedEdgeIncludingTheRadius1Seam) {
+    for (ControlMesh const& mesh : IrregularPoleMeshes()) {
+        Continuity C;
+        MeasureContinuity(mesh, &C);
+        EXPECT_GT(C.edges, 0);
+        EXPECT_LT(C.posErr, 1e-9) << mesh.name;
+        EXPECT_LT(C.nrmErr, 1e-6) << mesh.name;
+    }
+}
+
+// Far's end caps at the bishop's valence-5 2-link vertex are approximate (as
+// Far's are anywhere): against the same table at isolation level 10, where
+// they shrink to 2^-10 of a face, the regular patches of the 1-2 quads are
+// unchanged and the difference inside the level-4 end caps is reported.
+TEST(IrregularPoles, OnlyFarsEndCapsChangeWithTheIsolationLevel) {
+    ControlMesh mesh = SmoothBishop();
+    PolarRefiner refiner(mesh);
+    PolarPatchTableFactory::Options deep;
+    deep.isolationLevel = 10;
+    auto T = PolarPatchTableFactory::Create(refiner);
+    auto T10 = PolarPatchTableFactory::Create(refiner, deep);
+    PolarPatchMap map(*T), map10(*T10);
+    std::vector<double> pts = T->ComputePoints(mesh.positions);
+    std::vector<double> pts10 = T10->ComputePoints(mesh.positions);
+    double size = diagonal(mesh);
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> U(0.0, 1.0);
+    double regular = 0.0, cap = 0.0, capN = 0.0;
+    int nRegular = 0, nCap = 0;
+    for (int F = 0; F < T->GetNumPtexFaces(); ++F) {
+        if (T->GetPtexRegions()[F].kind != 3)
+            continue;
+        for (int i = 0; i < 400; ++i) {
+            double u = U(rng), v = U(rng);
+            Handle h;
+            double s, t;
+            ASSERT_TRUE(map.FindPatch(F, u, v, &h, &s, &t));
+            Sample a = eval(*T, map, pts, F, u, v), b = eval(*T10, map10, pts10, F, u, v);
+            double e = dist(a.P.data(), b.P.data()) / size;
+            if (IsRegularPatch(*T, h)) {
+                regular = std::max(regular, e), ++nRegular;
+            } else {
+                cap = std::max(cap, e), ++nCap;
+                capN = std::max(capN, dist(a.N.data(), b.N.data()));
+            }
+        }
+    }
+    std::printf(
+        "%s, Far's 1-2 quads, isolation 4 vs 10: regular patches %.2e (%d samples), Far's end "
+        "caps %.2e of the size, normals %.2e (%d samples)\n",
+        mesh.name.c_str(), regular, nRegular, cap, capN, nCap);
+    EXPECT_GT(nRegular, 0);
+    EXPECT_GT(nCap, 0);
+    EXPECT_LT(regular, 1e-12);
+}
+
+// Watertight: the welded tessellation (4 x 4 per ptex face) has the control
+// mesh's topology -- no non-manifold edge, 4 open edges per boundary edge of
+// the control mesh (the bishop's open base: 24; catmark_pole64's rim: 64) and
+// the control mesh's Euler characteristic (bishop 3, pole64 1).
+TEST(IrregularPoles, TessellationIsWatertight) {
+    for (ControlMesh const& mesh : IrregularPoleMeshes()) {
+        PolarRefiner refiner(mesh);
+        auto T = PolarPatchTableFactory::Create(refiner);
+        LimitTessellation tess = TessellateLimit(refiner, *T, T->ComputePoints(mesh.positions), 4);
+        std::map<std::pair<int, int>, int> directed;
+        for (size_t q = 0; q < tess.quads.size(); q += 4)
+            for (int k = 0; k < 4; ++k) {
+                int a = tess.quads[q + k], b = tess.quads[q + (k + 1) % 4];
+                ASSERT_NE(a, b) << "degenerate quad " << q / 4;
+                directed[{a, b}] += 1;
+            }
+        int boundary = 0, nonManifold = 0, undirected = 0;
+        for (auto const& e : directed) {
+            if (e.second != 1)
+                ++nonManifold;
+            bool twin = directed.count({e.first.second, e.first.first}) != 0;
+            boundary += !twin;
+            undirected += twin ? (e.first.first < e.first.second) : 1;
+        }
+        int V = (int)tess.positions.size() / 3, F = (int)tess.quads.size() / 4;
+        std::printf(
+            "%s tessellated 4x4 per ptex face: %d vertices, %d quads, %d boundary edges, "
+            "Euler characteristic %d\n",
+            mesh.name.c_str(), V, F, boundary, V - undirected + F);
+        std::map<std::pair<int, int>, int> controlEdges;
+        size_t o = 0;
+        for (int s : mesh.faceSizes) {
+            for (int k = 0; k < s; ++k) {
+                int a = mesh.faceVertices[o + k], b = mesh.faceVertices[o + (k + 1) % s];
+                controlEdges[{std::min(a, b), std::max(a, b)}] += 1;
+            }
+            o += s;
+        }
+        int controlBoundary = 0;
+        for (auto const& e : controlEdges)
+            controlBoundary += e.second == 1;
+        int chi = mesh.numVertices - (int)controlEdges.size() + (int)mesh.faceSizes.size();
+        EXPECT_EQ(nonManifold, 0) << mesh.name;
+        EXPECT_GT(controlBoundary, 0) << mesh.name;
+        EXPECT_EQ(boundary, 4 * controlBoundary) << mesh.name;
+        EXPECT_EQ(V - undirected + F, chi) << mesh.name;
     }
 }
 

@@ -79,6 +79,57 @@ TEST(PolarPatchTool, TessellateWritesTheWeldedLimitTessellation) {
     }
 }
 
+// The bishop's pole 838 has an irregular 2-link (vertex 111 has valence 5):
+// its 1-2 quads are Far's patches over the C^2PS level-1 points, and the
+// tessellation is watertight: every edge in two quads but the 4 segments of
+// each of the control mesh's 24 open base edges, and the control mesh's Euler
+// characteristic (917 - 1882 + 968 = 3).
+TEST(PolarPatchTool, TessellateOfTheBishopIsWatertight) {
+    std::string in = test::DataPath("catmark_bishop.obj");
+    std::string out = testing::TempDir() + "/bishop_tess.obj";
+    std::remove(out.c_str());
+    ToolRun r = RunTool(in + " --tessellate 4 --out " + out);
+    ASSERT_EQ(r.status, 0) << r.err;
+    ControlMesh written = ReadObj(out);
+    ControlMesh m = ReadObj(in);
+    PolarRefiner ref(m);
+    auto T = PolarPatchTableFactory::Create(ref);
+    LimitTessellation t = TessellateLimit(ref, *T, T->ComputePoints(m.positions), 4);
+    EXPECT_EQ(written.positions, t.positions);
+    EXPECT_EQ(written.faceVertices, t.quads);
+    std::map<std::pair<int, int>, int> edges;
+    for (size_t q = 0; q < written.faceVertices.size(); q += 4)
+        for (int k = 0; k < 4; ++k) {
+            int a = written.faceVertices[q + k], b = written.faceVertices[q + (k + 1) % 4];
+            edges[{std::min(a, b), std::max(a, b)}] += 1;
+        }
+    int open = 0;
+    for (auto const& e : edges)
+        open += e.second != 2;
+    int V = written.numVertices, F = (int)written.faceVertices.size() / 4, E = (int)edges.size();
+    std::printf(
+        "bishop --tessellate 4: %d vertices, %d quads, %d edges not in two quads, Euler "
+        "characteristic %d\n",
+        V, F, open, V - E + F);
+    std::map<std::pair<int, int>, int> control;
+    size_t o = 0;
+    for (int s : m.faceSizes) {
+        for (int k = 0; k < s; ++k) {
+            int a = m.faceVertices[o + k], b = m.faceVertices[o + (k + 1) % s];
+            control[{std::min(a, b), std::max(a, b)}] += 1;
+        }
+        o += s;
+    }
+    int controlOpen = 0;
+    for (auto const& e : control)
+        controlOpen += e.second == 1;
+    for (auto const& e : edges)
+        EXPECT_LE(e.second, 2) << "non-manifold edge";
+    EXPECT_EQ(controlOpen, 24);
+    EXPECT_EQ(open, 4 * controlOpen);
+    EXPECT_EQ(V - E + F, m.numVertices - (int)control.size() + (int)m.faceSizes.size());
+}
+
 TEST(PolarPatchTool, LimitFromPatchesEqualsLimitFromStencils) {
     std::string in = test::DataPath("cap_valence20.obj");
     std::string a = testing::TempDir() + "/cap_patches.obj", b = testing::TempDir() + "/cap_st.obj";
@@ -119,8 +170,6 @@ TEST(PolarPatchTool, BadPatchOptionsFailWithExit2AndNoOutput) {
          "--limit-from needs --limit-positions"},
         {globe + " --level 2 --limit-positions --limit-from nurbs --out " + out,
          "unknown --limit-from 'nurbs'"},
-        {test::DataPath("catmark_bishop.obj") + " --tessellate 2 --out " + out,
-         "pole 838 (valence 24): 2-link vertex 111 has valence 5 (4 needed)"},
     };
     for (Case const& c : cases)
         test::ExpectRefused(c.args, c.expect, out);

@@ -32,7 +32,7 @@ bool PtexToPolar(PolarPatchTable const& table, int ptexFace, double u, double v,
         return false;
     PolarPatchTable::PtexRegion const& R = regions[ptexFace];
     *pole = R.pole;
-    if (R.kind == 1) {
+    if (R.kind != 2) {  // affine (kind 1, and kind 3: Far's patches on a 1-2 quad)
         *r = R.O[0] + u * R.A[0] + v * R.B[0];
         *tau = R.O[1] + u * R.A[1] + v * R.B[1];
     } else if (u >= v) {
@@ -86,7 +86,7 @@ bool PolarPatchMap::FindPatch(int ptexFace, double u, double v,
     u = std::min(std::max(u, 0.0), 1.0);
     v = std::min(std::max(v, 0.0), 1.0);
     PolarPatchTable::PtexRegion const& R = regions[ptexFace];
-    if (R.kind == 0) {
+    if (R.kind == 0 || R.kind == 3) {
         if (!_farMap)
             return false;
         Far::PatchTable::PatchHandle const* h = _farMap->FindPatch(ptexFace, u, v);

@@ -12,8 +12,10 @@
 #include "far_polar/polarLimit.h"
 #include "far_polar/polarScheme.h"
 #include "polarRings.h"
+#include "polarRows.h"
 
 #include <opensubdiv/far/patchTableFactory.h>
+#include <opensubdiv/far/primvarRefiner.h>
 #include <opensubdiv/far/ptexIndices.h>
 #include <opensubdiv/far/stencilTableFactory.h>
 
@@ -64,8 +66,13 @@ int findQuad(Far::TopologyLevel const& L, int a, int b, int c, int d) {
     return -1;
 }
 
-PoleRings extractRings(Far::TopologyLevel const& L, PolarConfig const& cfg,
-                       std::string const& name) {
+// The rings of one pole. The quads between links 1 and 2 always exist (polar
+// detection); *irregular is set to why the 2-link is not regular (every
+// 2-link vertex interior, smooth, 4-valent with four quads, the 3-link a loop
+// of n distinct vertices joined by quads), empty when it is. Only a regular
+// 2-link gets the C^2PS rings of level 1 (they read link 3).
+PoleRings extractRings(Far::TopologyLevel const& L, PolarConfig const& cfg, std::string const& name,
+                       std::string* irregular) {
     int n = cfg.GetValence();
     PoleRings R;
     R.link1 = cfg.link1;
@@ -73,44 +80,51 @@ PoleRings extractRings(Far::TopologyLevel const& L, PolarConfig const& cfg,
     R.fan = cfg.fanFaces;
     R.link3.assign(n, -1);
     R.quad12.assign(n, -1);
-    auto fail = [&](std::string const& why) {
-        throw Error(name, 0,
-                    "polar patches: pole " + str(cfg.pole) + " (valence " + str(n) + "): " + why);
+    for (int h = 0; h < n; ++h) {
+        R.quad12[h] =
+            findQuad(L, R.link1[h], R.link1[(h + 1) % n], R.link2[(h + 1) % n], R.link2[h]);
+        if (R.quad12[h] < 0)
+            throw Error(name, 0,
+                        "polar patches: pole " + str(cfg.pole) + " (valence " + str(n) +
+                            "): no quad between links 1 and 2 at column " + str(h));
+    }
+    irregular->clear();
+    auto why = [&](std::string const& w) {
+        *irregular = w;
+        R.link3.assign(n, -1);
+        return R;
     };
     for (int h = 0; h < n; ++h) {
         int q = R.link2[h];
         if (L.IsVertexBoundary(q) || L.IsVertexNonManifold(q))
-            fail("2-link vertex " + str(q) + " is on a boundary");
+            return why("2-link vertex " + str(q) + " is on a boundary");
         auto edges = L.GetVertexEdges(q);
         auto faces = L.GetVertexFaces(q);
         if (edges.size() != 4 || faces.size() != 4)
-            fail("2-link vertex " + str(q) + " has valence " + str(edges.size()) + " (4 needed)");
+            return why("2-link vertex " + str(q) + " has valence " + str(edges.size()));
         for (int f : faces)
             if (L.GetFaceVertices(f).size() != 4)
-                fail("2-link vertex " + str(q) + " touches a face that is not a quad");
+                return why("2-link vertex " + str(q) + " touches a face that is not a quad");
         if (L.GetVertexSharpness(q) > 0.0f)
-            fail("2-link vertex " + str(q) + " has a corner tag");
+            return why("2-link vertex " + str(q) + " has a corner tag");
         int prev = R.link2[(h + n - 1) % n], next = R.link2[(h + 1) % n];
         for (int e : edges) {
             if (L.GetEdgeSharpness(e) > 0.0f)
-                fail("an edge at 2-link vertex " + str(q) + " has a crease tag");
+                return why("an edge at 2-link vertex " + str(q) + " has a crease tag");
             int o = otherEnd(L, e, q);
             if (o != R.link1[h] && o != prev && o != next)
                 R.link3[h] = o;
         }
         if (R.link3[h] < 0)
-            fail("2-link vertex " + str(q) + " has no outward edge");
-        R.quad12[h] = findQuad(L, R.link1[h], R.link1[(h + 1) % n], R.link2[(h + 1) % n], q);
-        if (R.quad12[h] < 0)
-            fail("no quad between links 1 and 2 at column " + str(h));
+            return why("2-link vertex " + str(q) + " has no outward edge");
     }
     std::vector<int> s(R.link3);
     std::sort(s.begin(), s.end());
     if (std::adjacent_find(s.begin(), s.end()) != s.end())
-        fail("the 3-link visits a vertex twice");
+        return why("the 3-link visits a vertex twice");
     for (int h = 0; h < n; ++h)
         if (findQuad(L, R.link2[h], R.link2[(h + 1) % n], R.link3[(h + 1) % n], R.link3[h]) < 0)
-            fail("no quad between links 2 and 3 at column " + str(h));
+            return why("no quad between links 2 and 3 at column " + str(h));
     return R;
 }
 
@@ -123,6 +137,14 @@ struct RowBuilder {
     void begin() {
         ++gen;
         cols.clear();
+    }
+    void add(int c, double w) {
+        if (mark[c] != gen) {
+            mark[c] = gen;
+            acc[c] = 0.0;
+            cols.push_back(c);
+        }
+        acc[c] += w;
     }
     void addRow(SparseRows const& S, int r, double w) {
         if (w == 0.0)
@@ -151,6 +173,110 @@ void appendRows(SparseRows& dst, SparseRows const& src, int first, int count) {
             dst.Add(src.indices[k], src.weights[k]);
         dst.EndRow();
     }
+}
+
+// Far's refined and local points over [control | moments] when some pole is
+// irregular: Far's rows level by level (each over the level before), with the
+// level-1 rows of the C^2PS vertices of every irregular pole -- its new pole,
+// 1-link (edge children of the spokes, face children of the fan triangles)
+// and 2-link (vertex children of the 1-link, edge children of the rims) --
+// replaced by rules (1)-(3) over [control | moments], composed level by level,
+// then Far's local (end-cap) points on top. Every refined or end-cap point
+// that reads a level-1 C^2PS vertex then sees the C^2PS value; the others are
+// Far's Catmull-Clark points, which C^2PS does not change.
+SparseRows c2psFarRows(Far::TopologyRefiner const& far, Far::PatchTable const& table,
+                       PolarLevel const& L0, std::vector<PoleRings> const& rings,
+                       std::vector<uint8_t> const& irregular, int V0, int M, bool uniformFirst) {
+    SparseRows out;
+    out.numColumns = V0 + M;
+    int maxLevel = far.GetMaxLevel();
+    if (maxLevel < 1)
+        return out;
+    // Which level-1 vertices follow the C^2PS rules.
+    struct PolarRef {
+        int pole = -1;
+        internal::PolarRowKind kind = internal::PolarRowKind::Pole;
+        int j = 0;
+    };
+    Far::TopologyLevel const& FL = far.GetLevel(0);
+    std::vector<PolarRef> polar(far.GetLevel(1).GetNumVertices());
+    for (int p = 0; p < (int)rings.size(); ++p) {
+        if (!irregular[p])
+            continue;
+        PolarConfig const& cfg = L0.poles[p];
+        int n = cfg.GetValence();
+        auto mark = [&](int child, internal::PolarRowKind kind, int j) {
+            if (child < 0)  // not refined (sparse): nothing reads it
+                return;
+            polar[child].pole = p;
+            polar[child].kind = kind;
+            polar[child].j = j;
+        };
+        mark(FL.GetVertexChildVertex(cfg.pole), internal::PolarRowKind::Pole, 0);
+        for (int h = 0; h < n; ++h) {
+            int a = cfg.link1[h], b = cfg.link1[(h + 1) % n];
+            mark(FL.GetEdgeChildVertex(FL.FindEdge(cfg.pole, a)), internal::PolarRowKind::Link1,
+                 2 * h);
+            mark(FL.GetFaceChildVertex(cfg.fanFaces[h]), internal::PolarRowKind::Link1, 2 * h + 1);
+            mark(FL.GetVertexChildVertex(a), internal::PolarRowKind::Link2, 2 * h);
+            mark(FL.GetEdgeChildVertex(FL.FindEdge(a, b)), internal::PolarRowKind::Link2,
+                 2 * h + 1);
+        }
+    }
+    Far::PrimvarRefinerReal<double> primvar(far);
+    SparseRows prev;  // the previous level over [control | moments]
+    for (int level = 1; level <= maxLevel; ++level) {
+        int numParent = far.GetLevel(level - 1).GetNumVertices();
+        int numChild = far.GetLevel(level).GetNumVertices();
+        internal::RowRecorder rec(numChild, numParent, 16 * (size_t)numChild);
+        internal::RowRecorder::SrcArray src;
+        auto dst = rec.Rows();
+        primvar.Interpolate(level, src, dst);
+        rec.Finish();
+        SparseRows cur;
+        cur.numColumns = level == 1 ? V0 + M : numParent;
+        RowBuilder rb(cur.numColumns);
+        for (int r = 0; r < numChild; ++r) {
+            if (level == 1 && polar[r].pole >= 0) {
+                PolarRef const& pr = polar[r];
+                rb.begin();
+                internal::AddPolarRow([&rb](int c, double w) { rb.add(c, w); }, L0.poles[pr.pole],
+                                      V0 + 5 * pr.pole, pr.kind, pr.j, uniformFirst);
+                rb.end(cur);
+                continue;
+            }
+            FAR_POLAR_CHECK(rec.Has(r), "Far refined a vertex without a row");
+            for (int k = 0; k < rec.Size(r); ++k)
+                cur.Add(rec.Indices(r)[k], rec.Weights(r)[k]);
+            cur.EndRow();
+        }
+        if (level > 1)
+            cur = Compose(cur, prev);
+        appendRows(out, cur, 0, cur.GetNumRows());
+        prev = std::move(cur);
+    }
+    // Local points: indices into all levels of the refiner, level 0 first.
+    Far::StencilTableReal<double> const* local = table.GetLocalPointStencilTable<double>();
+    if (local && local->GetNumStencils() > 0) {
+        int refined = out.GetNumRows();
+        RowBuilder rb(V0 + M);
+        for (int i = 0; i < local->GetNumStencils(); ++i) {
+            auto st = local->GetStencil(i);
+            rb.begin();
+            for (int k = 0; k < st.GetSize(); ++k) {
+                int idx = st.GetVertexIndices()[k];
+                double w = st.GetWeights()[k];
+                FAR_POLAR_CHECK(idx >= 0 && idx < V0 + refined,
+                                "Far's local point refers past its refined points");
+                if (idx < V0)
+                    rb.add(idx, w);
+                else
+                    rb.addRow(out, idx - V0, w);
+            }
+            rb.end(out);
+        }
+    }
+    return out;
 }
 
 Osd::PatchParam makeParam(int ptex, int u, int v, int depth, bool nonquad) {
@@ -189,15 +315,31 @@ std::unique_ptr<PolarPatchTable const> PolarPatchTableFactory::Create(PolarRefin
     T->_moments = refiner.GetFourierOperator();
 
     auto far = internal::CreateFarRefiner(L0, mesh.sdcOptions, mesh.name);
-    Far::TopologyLevel const& FL = far->GetLevel(0);
+    // (Taken again after RefineAdaptive: refining may move the refiner's levels.)
+    Far::TopologyLevel const* FL = &far->GetLevel(0);
     std::vector<PoleRings> rings;
     std::vector<uint8_t> polarFace(L0.GetNumFaces(), 0);
-    for (PolarConfig const& c : L0.poles) {
-        rings.push_back(extractRings(FL, c, mesh.name));
+    // Irregular poles (a 2-link that is not regular): their 1-2 quads go to
+    // Far's patches over the C^2PS level-1 points, their rings start at level 2.
+    std::vector<uint8_t> irregular(P, 0);
+    bool anyIrregular = false;
+    for (int p = 0; p < P; ++p) {
+        PolarConfig const& c = L0.poles[p];
+        std::string why;
+        rings.push_back(extractRings(*FL, c, mesh.name, &why));
+        irregular[p] = !why.empty();
+        anyIrregular |= irregular[p] != 0;
+        if (irregular[p] && options.isolationLevel < 1)
+            throw Error(mesh.name, 0,
+                        "polar patches: pole " + str(c.pole) + " (valence " + str(c.GetValence()) +
+                            "): " + why +
+                            "; its 1-2 quads need Far's patches at isolation level 1 or more "
+                            "(isolation level 0 given)");
         for (int f : rings.back().fan)
             polarFace[f] = 1;
-        for (int f : rings.back().quad12)
-            polarFace[f] = 1;
+        if (!irregular[p])
+            for (int f : rings.back().quad12)
+                polarFace[f] = 1;
     }
     Far::PtexIndices ptex(*far);
     T->_numPtexFaces = ptex.GetNumFaces();
@@ -220,30 +362,37 @@ std::unique_ptr<PolarPatchTable const> PolarPatchTableFactory::Create(PolarRefin
         Far::ConstIndexArray sel(selected.data(), (int)selected.size());
         far->RefineAdaptive(po.GetRefineAdaptiveOptions(), sel);
         T->_far.reset(Far::PatchTableFactory::Create(*far, po, sel));
-        Far::StencilTableFactoryReal<double>::Options so;
-        so.generateControlVerts = false;
-        so.generateIntermediateLevels = true;
-        so.generateOffsets = true;
-        std::unique_ptr<Far::StencilTableReal<double> const> st;
-        if (far->GetMaxLevel() > 0)
-            st.reset(Far::StencilTableFactoryReal<double>::Create(*far, so));
-        Far::StencilTableReal<double> const* local = T->_far->GetLocalPointStencilTable<double>();
-        if (local && local->GetNumStencils() > 0) {
+        if (!anyIrregular) {
+            Far::StencilTableFactoryReal<double>::Options so;
+            so.generateControlVerts = false;
+            so.generateIntermediateLevels = true;
+            so.generateOffsets = true;
+            std::unique_ptr<Far::StencilTableReal<double> const> st;
+            if (far->GetMaxLevel() > 0)
+                st.reset(Far::StencilTableFactoryReal<double>::Create(*far, so));
+            Far::StencilTableReal<double> const* local =
+                T->_far->GetLocalPointStencilTable<double>();
+            if (local && local->GetNumStencils() > 0) {
+                if (st) {
+                    st.reset(Far::StencilTableFactoryReal<double>::AppendLocalPointStencilTable(
+                        *far, st.get(), local));
+                } else {
+                    st.reset(new Far::StencilTableReal<double>(*local));
+                }
+            }
             if (st) {
-                st.reset(Far::StencilTableFactoryReal<double>::AppendLocalPointStencilTable(
-                    *far, st.get(), local));
-            } else {
-                st.reset(new Far::StencilTableReal<double>(*local));
+                farPoints = st->GetNumStencils();
+                for (int r = 0; r < farPoints; ++r) {
+                    auto s = st->GetStencil(r);
+                    for (int k = 0; k < s.GetSize(); ++k)
+                        farRows.Add(s.GetVertexIndices()[k], s.GetWeights()[k]);
+                    farRows.EndRow();
+                }
             }
-        }
-        if (st) {
-            farPoints = st->GetNumStencils();
-            for (int r = 0; r < farPoints; ++r) {
-                auto s = st->GetStencil(r);
-                for (int k = 0; k < s.GetSize(); ++k)
-                    farRows.Add(s.GetVertexIndices()[k], s.GetWeights()[k]);
-                farRows.EndRow();
-            }
+        } else {
+            farRows = c2psFarRows(*far, *T->_far, L0, rings, irregular, V0, M,
+                                  refiner.GetOptions().uniformFirstStep);
+            farPoints = farRows.GetNumRows();
         }
         // Far's arrays, its patches and indices (remapped into our point space).
         Far::PatchTable const& FT = *T->_far;
@@ -272,6 +421,7 @@ std::unique_ptr<PolarPatchTable const> PolarPatchTableFactory::Create(PolarRefin
         T->_numFarPatches = base;
     }
     T->_numFarLocal = farPoints;
+    FL = &far->GetLevel(0);
 
     // --- The local point rows: Far's, then the rings and caps of every pole.
     SparseRows& local = T->_local;
@@ -316,9 +466,12 @@ std::unique_ptr<PolarPatchTable const> PolarPatchTableFactory::Create(PolarRefin
             lev.Add(V0 + 5 * p + k, 1.0);
             lev.EndRow();
         }
+        // An irregular pole has no link 3: rows 1..3 of level 1 read rows
+        // 1..2 only, and rows 4..5 of level 1 (which read it) are dropped.
         for (auto const* link : {&R.link1, &R.link2, &R.link3})
             for (int h = 0; h < n; ++h) {
-                lev.Add((*link)[h], 1.0);
+                if ((*link)[h] >= 0)
+                    lev.Add((*link)[h], 1.0);
                 lev.EndRow();
             }
         ringBase[p].assign(D + 1, -1);
@@ -333,6 +486,15 @@ std::unique_ptr<PolarPatchTable const> PolarPatchTableFactory::Create(PolarRefin
             internal::EmitRingStep(N, uniformFirst && m == 0, op);
             lev = Compose(op, lev);
             N *= 2;
+            if (irregular[p] && m == 0) {
+                // Level 1 of an irregular pole: only the end cap of D = 1 reads
+                // it (rows 1..3); the 1-2 quads are Far's.
+                if (D == 1) {
+                    ringBase[p][1] = localBase + local.GetNumRows();
+                    appendRows(local, lev, 6, 3 * N);
+                }
+                continue;
+            }
             ringBase[p][m + 1] = localBase + local.GetNumRows();
             appendRows(local, lev, 6, internal::kRingRowsOut * N);
         }
@@ -367,6 +529,7 @@ std::unique_ptr<PolarPatchTable const> PolarPatchTableFactory::Create(PolarRefin
         // Ptex regions of this pole.
         PolarPatchTable::PolePatches pp;
         pp.valence = n;
+        pp.firstLevel = irregular[p] && D > 1 ? 2 : 1;
         pp.cornerPtex.resize(n);
         pp.quadPtex.resize(n);
         pp.linkPtex.resize(2 * n);
@@ -374,7 +537,7 @@ std::unique_ptr<PolarPatchTable const> PolarPatchTableFactory::Create(PolarRefin
             int hn = (h + 1) % n;
             // the 1-2 quad: corners to (r, tau)
             int qf = R.quad12[h];
-            auto fv = FL.GetFaceVertices(qf);
+            auto fv = FL->GetFaceVertices(qf);
             auto polar = [&](int v, double out[2]) {
                 if (v == R.link1[h])
                     out[0] = 1, out[1] = h;
@@ -392,7 +555,7 @@ std::unique_ptr<PolarPatchTable const> PolarPatchTableFactory::Create(PolarRefin
             int qp = ptex.GetFaceId(qf);
             pp.quadPtex[h] = qp;
             auto& RQ = T->_regions[qp];
-            RQ.kind = 1;
+            RQ.kind = irregular[p] ? 3 : 1;
             RQ.pole = p;
             RQ.sector = h;
             for (int i = 0; i < 2; ++i) {
@@ -402,7 +565,7 @@ std::unique_ptr<PolarPatchTable const> PolarPatchTableFactory::Create(PolarRefin
             }
             // the fan triangle's three ptex faces
             int tf = R.fan[h];
-            auto tv = FL.GetFaceVertices(tf);
+            auto tv = FL->GetFaceVertices(tf);
             int first = ptex.GetFaceId(tf);
             for (int c = 0; c < 3; ++c) {
                 auto& RG = T->_regions[first + c];
@@ -448,11 +611,13 @@ std::unique_ptr<PolarPatchTable const> PolarPatchTableFactory::Create(PolarRefin
             FAR_POLAR_CHECK(m == D && k >= -1, "cap row out of range");
             return capBase[p] + (k + 1) * N + jj;
         };
-        for (int m = 1; m <= D; ++m) {
+        for (int m = pp.firstLevel; m <= D; ++m) {
             int N = n << m;
             pp.firstPatch[m] = (int)T->_params.size();
             double delta = std::ldexp(1.0, -m);
-            for (int k = pp.firstBand[m]; k <= 3; ++k)
+            // Level 1 of an irregular pole (D = 1): the end cap only, radii [0, 1].
+            int lastBand = m == 1 && irregular[p] ? 1 : 3;
+            for (int k = pp.firstBand[m]; k <= lastBand; ++k)
                 for (int j = 0; j < N; ++j) {
                     int h = j >> m;
                     double r0 = k * delta, t0 = j * delta;

@@ -36,6 +36,10 @@ struct PtexLocation {
 ///    The map is continuous: on v = 0 and u = 0 it is the radial edges
 ///    (r = u/2, r = v/2), on u = 1 and v = 1 the edges shared with the link
 ///    corners (r = 1/2), and the diagonal u = v is the split edge.
+///
+/// Faces outside the poles, and the 1-2 quads of a pole whose 2-link is
+/// irregular (PtexRegion kind 3: Far's patches; PtexToPolar still gives
+/// their affine (r, tau)), are found by Far::PatchMap.
 class PolarPatchMap {
 public:
     /// \brief A map of \p table (kept by reference; it must outlive the map).

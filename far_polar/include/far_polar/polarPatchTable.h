@@ -155,7 +155,10 @@ private:
 public:
     /// \brief (Internal) how a ptex face is covered, for PolarPatchMap.
     struct PtexRegion {
-        int kind = 0;          ///< 0 Far's patches, 1 polar affine (ring/cap cells), 2 pole corner
+        /// 0 Far's patches; 1 polar affine (ring/cap cells); 2 pole corner; 3
+        /// polar affine but covered by Far's patches (the 1-2 quad of a pole
+        /// whose 2-link is irregular: Far's patches over C^2PS level-1 points)
+        int kind = 0;
         int pole = -1;         ///< configuration index
         int sector = 0;        ///< fan triangle h of the pole
         double O[2] = {0, 0};  ///< (r, tau) = O + u A + v B: the origin
@@ -165,8 +168,11 @@ public:
     /// \brief (Internal) polar patches of one pole: first patch of level m
     /// (index m, m = 1..D) and the first band stored at that level.
     struct PolePatches {
-        int valence = 0;              ///< n, the pole's valence at level 0
-        std::vector<int> firstPatch;  ///< per level, -1 for level 0
+        int valence = 0;  ///< n, the pole's valence at level 0
+        /// The first level with ring patches: 1, or 2 where the 2-link is
+        /// irregular (the 1-2 quads are then Far's patches, PtexRegion kind 3)
+        int firstLevel = 1;
+        std::vector<int> firstPatch;  ///< per level, -1 below firstLevel
         std::vector<int> firstBand;   ///< 2 below D, 0 at D
         std::vector<int> cornerPtex;  ///< ptex id of the pole corner of fan triangle h
         std::vector<int> quadPtex;    ///< ptex id of the 1-2 quad h
@@ -187,7 +193,8 @@ private:
 /// element 0 the pole, element 1 + (k-1) N + j the
 /// point of link k, column j (N = n 2^level, columns in link1 order), k = 1..5
 /// (level 0: k = 1..3). Requires the configuration's 2-link to be regular
-/// (see PolarPatchTableFactory).
+/// (PolarPatchTable::PolePatches::firstLevel 1): rows 4, 5 of level 1 read
+/// link 3.
 std::vector<double> RefinePolarRings(PolarRefiner const& refiner,
                                      std::vector<double> const& controlPositions, int pole,
                                      int level);

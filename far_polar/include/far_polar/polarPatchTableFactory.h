@@ -51,9 +51,22 @@ struct PolarPatchTableOptions {
 ///    the spline of T_j, lies in the span of p1 and p2: the normal there is
 ///    eq. (32)'s.
 ///
-/// \note Throws far_polar::Error when a pole's 2-link is not regular (every
-///       2-link vertex interior, smooth, 4-valent with four quads, and its
-///       outward neighbours a loop of n distinct vertices).
+/// A pole whose 2-link is not regular (a 2-link vertex that is not interior,
+/// smooth and 4-valent with four quads, or outward neighbours that are not a
+/// loop of n distinct vertices: the bishop's pole 838, catmark_pole64) has
+/// no level-1 rings (they read link 3). Its ring patches start at level 2
+/// (radii [1/2, 1] and inward, from the level-1 rings, which read links 0-2
+/// only), and its 1-2 quads are given to Far::PatchTableFactory with the
+/// other faces: Far's refined points are taken level by level, the level-1
+/// rows of that pole's C^2PS vertices (the new pole, 1-link and 2-link) are
+/// replaced by rules (1)-(3), and every later level and end-cap point is
+/// composed from them. Those patches are then the C^2PS limit wherever Far's
+/// patch is regular (C^2PS is Catmull-Clark beyond the level-1 2-link), and
+/// Far's end caps approximate it at the irregular vertex, as anywhere else.
+///
+/// \note Throws far_polar::Error for options out of range, and for
+///       isolationLevel 0 when a pole's 2-link is not regular (its 1-2 quads
+///       need Far's patches of level 1 or deeper).
 class PolarPatchTableFactory {
 public:
     /// \brief The options (nested, as Far's factories have them).
