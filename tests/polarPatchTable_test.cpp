@@ -6,6 +6,7 @@
 // deep refinement and eq. (32), Osd's CPU evaluator against the double path.
 //
 #include "farReference.h"
+#include "far_polar/error.h"
 #include "far_polar/objIO.h"
 #include "far_polar/polarLimit.h"
 #include "far_polar/polarPatchMap.h"
@@ -360,11 +361,12 @@ struct Continuity {
 // ring/end cap inside the pole corners, ring/Far patch at r = 2 -- or, where
 // the 2-link is irregular, ring level 2/Far's patches of the 1-2 quads at r =
 // 1 -- all n sectors around the pole) give the same position and normal.
-void MeasureContinuity(ControlMesh const& mesh, Continuity* out) {
+void MeasureContinuity(ControlMesh const& mesh, Continuity* out,
+                       PolarPatchTableFactory::Options opt = PolarPatchTableFactory::Options()) {
     Continuity& C = *out;
     {
         PolarRefiner refiner(mesh);
-        auto T = PolarPatchTableFactory::Create(refiner);
+        auto T = PolarPatchTableFactory::Create(refiner, opt);
         PolarPatchMap map(*T);
         std::vector<double> pts = T->ComputePoints(mesh.positions);
         double size = diagonal(mesh);
@@ -474,7 +476,7 @@ void MeasureContinuity(ControlMesh const& mesh, Continuity* out) {
                     auto fv = FL.GetFaceVertices(f);
                     // Beyond an irregular 2-link (Far's patches on both sides)
                     // a non-quad may follow: the bishop's triangle at vertex 111.
-                    if (fv.size() != 4 && T->GetPolePatches()[p].firstLevel == 2)
+                    if (fv.size() != 4 && T->GetPolePatches()[p].farQuads)
                         continue;
                     ASSERT_EQ(fv.size(), 4);
                     static const double corner[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
@@ -494,10 +496,10 @@ void MeasureContinuity(ControlMesh const& mesh, Continuity* out) {
             }
         }
         std::printf(
-            "%s: %d polar ptex edges with a polar neighbour, %d 1-2 quad/Far edges at r = 2: max "
-            "position gap / size %.2e, normal gap %.2e (%.2e where an end cap of Far's meets "
-            "it)\n",
-            mesh.name.c_str(), edges, C.farEdges, posErr, C.nrmErr, C.capNrmErr);
+            "%s, D = %d: %d polar ptex edges with a polar neighbour, %d 1-2 quad/Far edges at r "
+            "= 2: max position gap / size %.2e, normal gap %.2e (%.2e where an end cap of Far's "
+            "meets it)\n",
+            mesh.name.c_str(), opt.polarDepth, edges, C.farEdges, posErr, C.nrmErr, C.capNrmErr);
     }
 }
 
@@ -717,7 +719,7 @@ std::vector<ControlMesh> IrregularPoleMeshes() {
 int NumIrregularPoles(PolarPatchTable const& T) {
     int k = 0;
     for (auto const& pp : T.GetPolePatches())
-        k += pp.firstLevel == 2;
+        k += pp.farQuads;
     return k;
 }
 
@@ -754,7 +756,7 @@ TEST(IrregularPoles, EveryPtexFaceIsCoveredAndTheQuadsAreFarsPatchesOnLevel0Ptex
         }
         int n = 0;
         for (auto const& pp : T->GetPolePatches())
-            if (pp.firstLevel == 2)
+            if (pp.farQuads)
                 n = pp.valence;
         std::printf("%s: %d ptex faces, %d samples found, %d on the %d Far-covered 1-2 quads\n",
                     mesh.name.c_str(), T->GetNumPtexFaces(), found, quadSamples, n);
@@ -795,7 +797,7 @@ void MeasureAroundThePole(PolarRefiner const& refiner, PolarPatchTable const& T,
         Far::PtexIndices ptex(*far);
         Far::TopologyLevel const& FL = far->GetLevel(0);
         for (int p = 0; p < refiner.GetNumPoles(); ++p) {
-            if (T.GetPolePatches()[p].firstLevel != 2)
+            if (!T.GetPolePatches()[p].farQuads)
                 continue;
             for (int q : refiner.GetLevel(0).poles[p].link2)
                 for (int f : FL.GetVertexFaces(q)) {
@@ -811,7 +813,7 @@ void MeasureAroundThePole(PolarRefiner const& refiner, PolarPatchTable const& T,
     AroundThePole& A = *out;
     for (size_t v = 0; v < loc.size(); ++v) {
         auto const& R = T.GetPtexRegions()[loc[v].face];
-        bool ours = R.kind != 0 && T.GetPolePatches()[R.pole].firstLevel == 2;
+        bool ours = R.kind != 0 && T.GetPolePatches()[R.pole].farQuads;
         if (!ours && !near[loc[v].face])
             continue;
         Handle h;
@@ -836,11 +838,12 @@ void MeasureAroundThePole(PolarRefiner const& refiner, PolarPatchTable const& T,
             A.normal = std::max(A.normal, en);
     }
     std::printf(
-        "%s level %d: max |patch - limit| / size: rings and cap %.2e (%d vertices), Far's 1-2 "
+        "%s%s level %d: max |patch - limit| / size: rings and cap %.2e (%d vertices), Far's 1-2 "
         "quads %.2e (%d), Far's faces at the 2-link %.2e (%d); bi-3 normals %.2e; in Far's end "
         "caps (%d vertices) position %.2e, normal %.2e\n",
-        mesh.name.c_str(), L, A.polar, A.nPolar, A.quads, A.nQuads, A.around, A.nAround, A.normal,
-        A.nCap, A.capPos, A.capNormal);
+        mesh.name.c_str(), refiner.GetOptions().uniformFirstStep ? "" : " (rule 3 in step 1)", L,
+        A.polar, A.nPolar, A.quads, A.nQuads, A.around, A.nAround, A.normal, A.nCap, A.capPos,
+        A.capNormal);
 }
 
 // Exactness: the rings, the cap and Far's patches of the 1-2 quads (over the
@@ -851,30 +854,33 @@ void MeasureAroundThePole(PolarRefiner const& refiner, PolarPatchTable const& T,
 // (positions; their corner normals differ from Far's limit masks by up to
 // 1.7e-3 here, Far's own Gregory patches of the same mesh by 3.9e-3).
 TEST(IrregularPoles, PatchesEqualTheVertexLimitsOfLevels1To3) {
-    for (ControlMesh const& mesh : {SmoothBishop(), test::LoadShape("catmark_pole64.obj")}) {
-        PolarRefiner refiner(mesh);
-        refiner.RefineUniform(3);
-        auto T = PolarPatchTableFactory::Create(refiner);
-        ASSERT_EQ(NumIrregularPoles(*T), 1) << mesh.name;
-        bool bishop = mesh.name.find("bishop") != std::string::npos;
-        for (int L = 1; L <= 3; ++L) {
-            AroundThePole A;
-            MeasureAroundThePole(refiner, *T, L, &A);
-            EXPECT_GT(A.nPolar, 0);
-            EXPECT_GT(A.nQuads, 0);
-            EXPECT_LT(A.polar, 1e-12) << mesh.name << " level " << L;
-            EXPECT_LT(A.quads, 1e-12) << mesh.name << " level " << L;
-            EXPECT_LT(A.normal, 1e-9) << mesh.name << " level " << L;
-            if (bishop) {  // pole64's 2-link is the boundary: no faces beyond it
-                EXPECT_GT(A.nAround, 0);
-                EXPECT_GT(A.nCap, 0);
+    for (bool uniformFirstStep : {true, false})
+        for (ControlMesh const& mesh : {SmoothBishop(), test::LoadShape("catmark_pole64.obj")}) {
+            PolarRefiner::Options ro;
+            ro.uniformFirstStep = uniformFirstStep;
+            PolarRefiner refiner(mesh, ro);
+            refiner.RefineUniform(3);
+            auto T = PolarPatchTableFactory::Create(refiner);
+            ASSERT_EQ(NumIrregularPoles(*T), 1) << mesh.name;
+            bool bishop = mesh.name.find("bishop") != std::string::npos;
+            for (int L = 1; L <= 3; ++L) {
+                AroundThePole A;
+                MeasureAroundThePole(refiner, *T, L, &A);
+                EXPECT_GT(A.nPolar, 0);
+                EXPECT_GT(A.nQuads, 0);
+                EXPECT_LT(A.polar, 1e-12) << mesh.name << " level " << L;
+                EXPECT_LT(A.quads, 1e-12) << mesh.name << " level " << L;
+                EXPECT_LT(A.normal, 1e-9) << mesh.name << " level " << L;
+                if (bishop) {  // pole64's 2-link is the boundary: no faces beyond it
+                    EXPECT_GT(A.nAround, 0);
+                    EXPECT_GT(A.nCap, 0);
+                }
+                EXPECT_LT(A.around, 1e-12) << mesh.name << " level " << L;
+                EXPECT_LT(A.capPos, 1e-12) << mesh.name << " level " << L;
+                // Their normals are Far's: its Gregory corners' tangent planes
+                // differ from its limit masks' (reported, not asserted).
             }
-            EXPECT_LT(A.around, 1e-12) << mesh.name << " level " << L;
-            EXPECT_LT(A.capPos, 1e-12) << mesh.name << " level " << L;
-            // Their normals are Far's: its Gregory corners' tangent planes
-            // differ from its limit masks' (reported, not asserted).
         }
-    }
 }
 
 // The bishop with its creases: the C^2PS part is as exact; Far's patches near
@@ -893,14 +899,19 @@ TEST(IrregularPoles, TheCreasedBishopsRingsAndQuadsEqualTheVertexLimits) {
     }
 }
 
+// At D = 6 the rings of level 2 meet Far's 1-2 quads at r = 1; at D = 2 the
+// last ring does; at D = 1 the end cap does (no ring patches at all).
 TEST(IrregularPoles, ContinuousAcrossEverySharedEdgeIncludingTheRadius1Seam) {
-    for (ControlMesh const& mesh : IrregularPoleMeshes()) {
-        Continuity C;
-        MeasureContinuity(mesh, &C);
-        EXPECT_GT(C.edges, 0);
-        EXPECT_LT(C.posErr, 1e-9) << mesh.name;
-        EXPECT_LT(C.nrmErr, 1e-6) << mesh.name;
-    }
+    for (int D : {6, 2, 1})
+        for (ControlMesh const& mesh : IrregularPoleMeshes()) {
+            PolarPatchTableFactory::Options opt;
+            opt.polarDepth = D;
+            Continuity C;
+            MeasureContinuity(mesh, &C, opt);
+            EXPECT_GT(C.edges, 0);
+            EXPECT_LT(C.posErr, 1e-9) << mesh.name << " D = " << D;
+            EXPECT_LT(C.nrmErr, 1e-6) << mesh.name << " D = " << D;
+        }
 }
 
 // Far's end caps at the bishop's valence-5 2-link vertex are approximate (as
@@ -996,6 +1007,29 @@ TEST(IrregularPoles, TessellationIsWatertight) {
         EXPECT_EQ(boundary, 4 * controlBoundary) << mesh.name;
         EXPECT_EQ(V - undirected + F, chi) << mesh.name;
     }
+}
+
+// Far's patches of level 0 cannot carry the C^2PS level-1 points: isolation
+// level 0 is refused for a mesh with an irregular 2-link, naming why.
+TEST(IrregularPoles, IsolationLevel0IsRefusedNamingThePoleAndWhy) {
+    ControlMesh mesh = test::LoadShape("catmark_bishop.obj");
+    PolarRefiner refiner(mesh);
+    PolarPatchTableFactory::Options opt;
+    opt.isolationLevel = 0;
+    try {
+        PolarPatchTableFactory::Create(refiner, opt);
+        FAIL() << "isolation level 0 accepted";
+    } catch (Error const& e) {
+        std::string what = e.what();
+        EXPECT_NE(what.find("pole 838 (valence 24): 2-link vertex 111 has valence 5 (4 needed); "
+                            "its 1-2 quads need Far's patches at isolation level 1 or more"),
+                  std::string::npos)
+            << what;
+    }
+    // A mesh whose poles are all regular keeps isolation level 0.
+    ControlMesh globe = ReadObj(test::DataPath("globe.obj"));
+    PolarRefiner g(globe);
+    EXPECT_NO_THROW(PolarPatchTableFactory::Create(g, opt));
 }
 
 }  // namespace

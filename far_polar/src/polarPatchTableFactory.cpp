@@ -101,7 +101,8 @@ PoleRings extractRings(Far::TopologyLevel const& L, PolarConfig const& cfg, std:
         auto edges = L.GetVertexEdges(q);
         auto faces = L.GetVertexFaces(q);
         if (edges.size() != 4 || faces.size() != 4)
-            return why("2-link vertex " + str(q) + " has valence " + str(edges.size()));
+            return why("2-link vertex " + str(q) + " has valence " + str(edges.size()) +
+                       " (4 needed)");
         for (int f : faces)
             if (L.GetFaceVertices(f).size() != 4)
                 return why("2-link vertex " + str(q) + " touches a face that is not a quad");
@@ -529,6 +530,7 @@ std::unique_ptr<PolarPatchTable const> PolarPatchTableFactory::Create(PolarRefin
         // Ptex regions of this pole.
         PolarPatchTable::PolePatches pp;
         pp.valence = n;
+        pp.farQuads = irregular[p] != 0;
         pp.firstLevel = irregular[p] && D > 1 ? 2 : 1;
         pp.cornerPtex.resize(n);
         pp.quadPtex.resize(n);

@@ -169,8 +169,11 @@ public:
     /// (index m, m = 1..D) and the first band stored at that level.
     struct PolePatches {
         int valence = 0;  ///< n, the pole's valence at level 0
-        /// The first level with ring patches: 1, or 2 where the 2-link is
-        /// irregular (the 1-2 quads are then Far's patches, PtexRegion kind 3)
+        /// The 2-link is irregular: the 1-2 quads are Far's patches (PtexRegion
+        /// kind 3) and the polar patches start at level 2 (at level 1 only the
+        /// end cap of polar depth 1, radii [0, 1])
+        bool farQuads = false;
+        /// The first level with polar patches: 1, or 2 where farQuads and D > 1
         int firstLevel = 1;
         std::vector<int> firstPatch;  ///< per level, -1 below firstLevel
         std::vector<int> firstBand;   ///< 2 below D, 0 at D
