@@ -11,7 +11,13 @@
 //   EvalPatches/catmark/<mesh>     the same on Osd::CpuPatchTable of Far's table,
 //                                  at the same random ptex points; counter ns/point
 //
+// Meshes: globes of valence 16, 64, 256, and catmark_bishop (FAR_POLAR_SHAPES_DIR;
+// creases passed to Far too) at the default D = 6: its pole 838 has an
+// irregular 2-link, whose 1-2 quads are Far's patches over C^2PS level-1 points.
+//
 #include "benchMeshes.h"
+#include "far_polar/error.h"
+#include "far_polar/objIO.h"
 #include "far_polar/polarPatchMap.h"
 #include "far_polar/polarPatchTableFactory.h"
 
@@ -25,6 +31,7 @@
 #include <opensubdiv/osd/cpuPatchTable.h>
 #include <opensubdiv/osd/cpuVertexBuffer.h>
 
+#include <cstdio>
 #include <memory>
 #include <random>
 #include <string>
@@ -45,6 +52,14 @@ std::unique_ptr<Far::TopologyRefiner> farRefiner(ControlMesh const& m) {
     d.numFaces = m.GetNumFaces();
     d.numVertsPerFace = m.faceSizes.data();
     d.vertIndicesPerFace = m.faceVertices.data();
+    d.numCreases = (int)m.creaseSharpness.size();
+    d.creaseVertexIndexPairs = m.creaseVertexPairs.data();
+    d.creaseWeights = m.creaseSharpness.data();
+    d.numCorners = (int)m.cornerSharpness.size();
+    d.cornerVertexIndices = m.cornerVertices.data();
+    d.cornerWeights = m.cornerSharpness.data();
+    d.numHoles = (int)m.holeFaces.size();
+    d.holeIndices = m.holeFaces.data();
     using Factory = Far::TopologyRefinerFactory<Far::TopologyDescriptor>;
     return std::unique_ptr<Far::TopologyRefiner>(
         Factory::Create(d, Factory::Options(OpenSubdiv::Sdc::SCHEME_CATMARK, m.sdcOptions)));
@@ -189,6 +204,25 @@ void RegisterPatchBenchmarks(bool smoke) {
         reg("EvalPatches/c2ps/" + name, [=](benchmark::State& s) { EvalPatchesC2ps(s, m); });
         reg("EvalPatches/catmark/" + name, [=](benchmark::State& s) { EvalPatchesFar(s, m); });
     }
+    if (smoke)
+        return;
+#ifdef FAR_POLAR_SHAPES_DIR
+    try {
+        g_patchMeshes.push_back(std::make_unique<ControlMesh>(
+            ReadObj(std::string(FAR_POLAR_SHAPES_DIR) + "/catmark_bishop.obj")));
+    } catch (Error const& e) {
+        std::fprintf(stderr, "polar_bench: no patch cases for the bishop: %s\n", e.what());
+        return;
+    }
+    ControlMesh const* m = g_patchMeshes.back().get();
+    auto reg = [](std::string const& s, auto fn) {
+        benchmark::RegisterBenchmark(s.c_str(), fn)->Unit(benchmark::kMillisecond);
+    };
+    reg("BuildPatches/c2ps/bishop/6", [=](benchmark::State& s) { BuildPatchesC2ps(s, m, 6); });
+    reg("BuildPatches/catmark/bishop", [=](benchmark::State& s) { BuildPatchesFar(s, m); });
+    reg("EvalPatches/c2ps/bishop", [=](benchmark::State& s) { EvalPatchesC2ps(s, m); });
+    reg("EvalPatches/catmark/bishop", [=](benchmark::State& s) { EvalPatchesFar(s, m); });
+#endif
 }
 
 }  // namespace bench
