@@ -87,6 +87,12 @@ std::vector<ControlMesh> PolarMeshes() {
             ReadObj(test::DataPath("polar_cap_convex.obj")), WavyCap(7)};
 }
 
+// Poles whose 2-link is irregular: the bishop's pole 838 (2-link vertex 111
+// has valence 5) and catmark_pole64 (its 2-link is the boundary).
+std::vector<ControlMesh> IrregularPoleMeshes() {
+    return {test::LoadShape("catmark_bishop.obj"), test::LoadShape("catmark_pole64.obj")};
+}
+
 // Neighbours of every vertex of a level (for walking links outwards).
 std::vector<std::vector<int>> adjacency(PolarLevel const& L) {
     std::vector<std::vector<int>> adj(L.numVertices);
@@ -628,7 +634,10 @@ struct CoordBuffer {
 
 TEST(PolarPatchTable, OsdCpuEvaluatorEqualsTheDoubleEvaluation) {
     namespace OsdNS = OpenSubdiv::Osd;
-    for (ControlMesh const& mesh : PolarMeshes()) {
+    std::vector<ControlMesh> meshes = PolarMeshes();
+    for (ControlMesh& m : IrregularPoleMeshes())  // with Far's Gregory arrays among the 1-2 quads
+        meshes.push_back(std::move(m));
+    for (ControlMesh const& mesh : meshes) {
         PolarRefiner refiner(mesh);
         auto T = PolarPatchTableFactory::Create(refiner);
         PolarPatchMap map(*T);
@@ -711,10 +720,6 @@ namespace {
 // 111 has valence 5) and catmark_pole64 (its 2-link is the boundary). Their
 // 1-2 quads are Far's patches over the C^2PS level-1 points, their rings
 // start at level 2.
-
-std::vector<ControlMesh> IrregularPoleMeshes() {
-    return {test::LoadShape("catmark_bishop.obj"), test::LoadShape("catmark_pole64.obj")};
-}
 
 int NumIrregularPoles(PolarPatchTable const& T) {
     int k = 0;
