@@ -1037,5 +1037,82 @@ TEST(IrregularPoles, IsolationLevel0IsRefusedNamingThePoleAndWhy) {
     EXPECT_NO_THROW(PolarPatchTableFactory::Create(g, opt));
 }
 
+// Ptex derivatives: PtexJacobian turns the (s, t) derivatives of every
+// ptex face into derivatives with respect to its ptex (u, v), checked against
+// central differences of the positions (h = 1e-5, all four points in the same
+// patch) in the pole corners (off their diagonal u = v, where the map has a
+// kink), the link corners (sub-faces of the fan triangles: Far's 2^depth
+// scaling, J = 1/2), the 1-2 quads and Far's faces (quads and sub-faces), on
+// every REGULAR patch. (In Far's Gregory end caps Far's own derivatives
+// differ from differences of its positions, by up to 1.2e-3 of the size on
+// the bishop: reported.)
+TEST(PolarPatchMap, PtexJacobianGivesPtexDerivativesAgainstFiniteDifferences) {
+    for (ControlMesh const& mesh : {ReadObj(test::DataPath("globe.obj")), WavyCap(7),
+                                    test::LoadShape("catmark_bishop.obj")}) {
+        PolarRefiner refiner(mesh);
+        auto T = PolarPatchTableFactory::Create(refiner);
+        PolarPatchMap map(*T);
+        std::vector<double> pts = T->ComputePoints(mesh.positions);
+        double size = diagonal(mesh);
+        std::mt19937 rng(17);
+        std::uniform_real_distribution<double> U(0.05, 0.95);
+        double const h = 1e-5;
+        double worst[4] = {0, 0, 0, 0};  // by region kind
+        double gregory = 0.0;
+        int nGregory = 0;
+        int count[4] = {0, 0, 0, 0};
+        for (int F = 0; F < T->GetNumPtexFaces(); ++F) {
+            int kind = T->GetPtexRegions()[F].kind;
+            for (int i = 0; i < 8; ++i) {
+                double u = U(rng), v = U(rng);
+                if (kind == 2 && std::fabs(u - v) < 4 * h)
+                    continue;
+                Handle hc, hx;
+                double s, t;
+                ASSERT_TRUE(map.FindPatch(F, u, v, &hc, &s, &t));
+                bool onePatch = true;
+                for (auto const& d : {std::array<double, 2>{h, 0}, std::array<double, 2>{-h, 0},
+                                      std::array<double, 2>{0, h}, std::array<double, 2>{0, -h}}) {
+                    map.FindPatch(F, u + d[0], v + d[1], &hx, &s, &t);
+                    onePatch &= hx.patchIndex == hc.patchIndex;
+                }
+                if (!onePatch)
+                    continue;
+                double J[4];
+                ASSERT_TRUE(PtexJacobian(map, *T, F, u, v, J));
+                Sample S = eval(*T, map, pts, F, u, v);
+                Vec3 Du, Dv;
+                for (int c = 0; c < 3; ++c) {
+                    Du[c] = S.Ds[c] * J[0] + S.Dt[c] * J[2];
+                    Dv[c] = S.Ds[c] * J[1] + S.Dt[c] * J[3];
+                }
+                Sample a = eval(*T, map, pts, F, u + h, v), b = eval(*T, map, pts, F, u - h, v);
+                Sample c = eval(*T, map, pts, F, u, v + h), d = eval(*T, map, pts, F, u, v - h);
+                Vec3 fu, fv;
+                for (int k = 0; k < 3; ++k) {
+                    fu[k] = (a.P[k] - b.P[k]) / (2 * h);
+                    fv[k] = (c.P[k] - d.P[k]) / (2 * h);
+                }
+                double e = std::max(dist(Du.data(), fu.data()), dist(Dv.data(), fv.data())) / size;
+                if (!IsRegularPatch(*T, hc)) {  // Far's Gregory end caps: apart
+                    gregory = std::max(gregory, e), ++nGregory;
+                    continue;
+                }
+                worst[kind] = std::max(worst[kind], e);
+                ++count[kind];
+            }
+        }
+        std::printf(
+            "%s: |J-chain - central difference| / size: Far's faces %.2e (%d), link corners and "
+            "ring quads %.2e (%d), pole corners %.2e (%d), Far's 1-2 quads %.2e (%d); in Far's "
+            "Gregory end caps %.2e (%d, Far's own derivatives)\n",
+            mesh.name.c_str(), worst[0], count[0], worst[1], count[1], worst[2], count[2], worst[3],
+            count[3], gregory, nGregory);
+        EXPECT_GT(count[2], 0);
+        for (int k = 0; k <= 3; ++k)
+            EXPECT_LT(worst[k], 1e-7) << mesh.name << " region kind " << k;
+    }
+}
+
 }  // namespace
 }  // namespace far_polar

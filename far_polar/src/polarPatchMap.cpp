@@ -147,6 +147,38 @@ Osd::PatchCoord PolarPatchMap::FindPatch(int ptexFace, double u, double v) const
     return Osd::PatchCoord(h, (float)s, (float)t);
 }
 
+bool PtexJacobian(PolarPatchMap const& map, PolarPatchTable const& table, int ptexFace, double u,
+                  double v, double J[4]) {
+    auto const& regions = table.GetPtexRegions();
+    if (ptexFace < 0 || ptexFace >= (int)regions.size())
+        return false;
+    u = std::min(std::max(u, 0.0), 1.0);
+    v = std::min(std::max(v, 0.0), 1.0);
+    bool corner = regions[ptexFace].kind == 2;
+    if (corner && u <= 0.0 && v <= 0.0)
+        return false;
+    PolarPatchTable::PatchHandle h;
+    double s, t;
+    if (!map.FindPatch(ptexFace, u, v, &h, &s, &t))
+        return false;
+    if (!corner) {
+        // (s, t) = (u, v); Far scales a sub-face of a non-quad by 2^depth,
+        // twice its own ptex parameter's 2^(depth-1).
+        double f = table.GetPatchParams()[h.patchIndex].NonQuadRoot() ? 0.5 : 1.0;
+        J[0] = f, J[1] = 0.0, J[2] = 0.0, J[3] = f;
+        return true;
+    }
+    double scale = std::ldexp(1.0, table.GetPatchLevel(h.patchIndex));  // 2^m
+    if (u >= v) {                                                       // r = u/2, tau = h + v/(2u)
+        J[0] = 0.5 * scale, J[1] = 0.0;
+        J[2] = -scale * v / (2.0 * u * u), J[3] = scale / (2.0 * u);
+    } else {  // r = v/2, tau = h + 1 - u/(2v)
+        J[0] = 0.0, J[1] = 0.5 * scale;
+        J[2] = -scale / (2.0 * v), J[3] = scale * u / (2.0 * v * v);
+    }
+    return true;
+}
+
 namespace {
 
 // Where a face of some level lies: in one ptex face (corners in (u, v)), in the

@@ -75,6 +75,26 @@ bool PtexToPolar(PolarPatchTable const& table, int ptexFace, double u, double v,
 /// 0 <= r <= 2, tau in [0, n].
 PtexLocation PolarToPtex(PolarPatchTable const& table, int pole, double r, double tau);
 
+/// \brief The Jacobian of the patch coordinates (s, t) that PolarPatchMap::FindPatch
+/// gives at ptex (u, v) of \p ptexFace: J = {ds/du, ds/dv, dt/du, dt/dv}.
+///
+/// Osd's EvalPatches and PolarPatchTable::Evaluate return derivatives with
+/// respect to (s, t); the ptex derivatives are dP/du = Ds J[0] + Dt J[2] and
+/// dP/dv = Ds J[1] + Dt J[3] (second derivatives follow by the chain rule, J
+/// being constant along each patch only away from the pole corners). Outside
+/// the pole corners (s, t) is (u, v): J is the identity, or 1/2 the identity
+/// on a sub-face of a non-quad (PatchParam::NonQuadRoot(): Far and Osd scale
+/// its derivatives by 2^depth, twice the sub-face's own ptex parameter). In a
+/// pole corner (s, t) is the ring cell's own radial and
+/// angular coordinate of level m (r = max(u, v) / 2, see PolarPatchMap): for
+/// u >= v, J = 2^m {1/2, 0, -v/(2u^2), 1/(2u)}, for v > u, J = 2^m {0, 1/2,
+/// -1/(2v), u/(2v^2)}: derivatives with respect to the corner's own ptex (u, v)
+/// (the map has a kink on the diagonal u = v, where they jump; the normal does
+/// not). Returns false outside the ptex range and at the pole itself (u = v =
+/// 0), where the angular coordinate is singular.
+bool PtexJacobian(PolarPatchMap const& map, PolarPatchTable const& table, int ptexFace, double u,
+                  double v, double J[4]);
+
 /// \brief Position and unit normal at a ptex location (at the pole, where the
 /// angular tangent vanishes, the limit of Ds x Dt / r there: Ds x Dst).
 void SamplePositionNormal(PolarPatchTable const& table, PolarPatchMap const& map,
