@@ -191,8 +191,10 @@ SparseRows c2psFarRows(Far::TopologyRefiner const& far, Far::PatchTable const& t
     SparseRows out;
     out.numColumns = V0 + M;
     int maxLevel = far.GetMaxLevel();
-    if (maxLevel < 1)
-        return out;
+    // Far refines the 1-2 quads at least once (their corners touch the fan
+    // triangles, which Far's adaptive refinement isolates), so their patches
+    // are over level-1 points.
+    FAR_POLAR_CHECK(maxLevel >= 1, "Far did not refine the 1-2 quads of an irregular pole");
     // Which level-1 vertices follow the C^2PS rules.
     struct PolarRef {
         int pole = -1;
@@ -204,6 +206,9 @@ SparseRows c2psFarRows(Far::TopologyRefiner const& far, Far::PatchTable const& t
     for (int p = 0; p < (int)rings.size(); ++p) {
         if (!irregular[p])
             continue;
+        for (int f : rings[p].quad12)
+            FAR_POLAR_CHECK(FL.GetFaceChildVertex(f) >= 0,
+                            "Far did not refine a 1-2 quad of an irregular pole");
         PolarConfig const& cfg = L0.poles[p];
         int n = cfg.GetValence();
         auto mark = [&](int child, internal::PolarRowKind kind, int j) {
