@@ -360,6 +360,8 @@ bool IsRegularPatch(PolarPatchTable const& T, Handle const& h) {
 // planes match only at the corners) are kept apart in capNrmErr.
 struct Continuity {
     int edges = 0, farEdges = 0;
+    int seamSamples = 0;  // ring or cap (kind 1) against Far's 1-2 quad (kind 3) at r = 1
+    int seamEdges = 0;    // 3 n per irregular pole: 2n link-corner edges, n quad edges
     double posErr = 0.0, nrmErr = 0.0, capNrmErr = 0.0;
 };
 
@@ -377,11 +379,15 @@ void MeasureContinuity(ControlMesh const& mesh, Continuity* out,
         std::vector<double> pts = T->ComputePoints(mesh.positions);
         double size = diagonal(mesh);
         auto const& regions = T->GetPtexRegions();
+        for (auto const& pp : T->GetPolePatches())
+            C.seamEdges += pp.farQuads ? 3 * pp.valence : 0;
         double& posErr = C.posErr;
         int& edges = C.edges;
         auto compareAt = [&](int F, double u, double v, int G, double ug, double vg, bool normal) {
             Sample a = eval(*T, map, pts, F, u, v), b = eval(*T, map, pts, G, ug, vg);
             posErr = std::max(posErr, dist(a.P.data(), b.P.data()) / size);
+            C.seamSamples += (regions[F].kind == 1 && regions[G].kind == 3) ||
+                             (regions[F].kind == 3 && regions[G].kind == 1);
             if (!normal)
                 return;
             Handle ha, hb;
@@ -502,10 +508,11 @@ void MeasureContinuity(ControlMesh const& mesh, Continuity* out,
             }
         }
         std::printf(
-            "%s, D = %d: %d polar ptex edges with a polar neighbour, %d 1-2 quad/Far edges at r "
-            "= 2: max position gap / size %.2e, normal gap %.2e (%.2e where an end cap of Far's "
-            "meets it)\n",
-            mesh.name.c_str(), opt.polarDepth, edges, C.farEdges, posErr, C.nrmErr, C.capNrmErr);
+            "%s, D = %d: %d polar ptex edges with a polar neighbour (%d samples on the r = 1 seam "
+            "with Far's 1-2 quads), %d 1-2 quad/Far edges at r = 2: max position gap / size "
+            "%.2e, normal gap %.2e (%.2e where an end cap of Far's meets it)\n",
+            mesh.name.c_str(), opt.polarDepth, edges, C.seamSamples, C.farEdges, posErr, C.nrmErr,
+            C.capNrmErr);
     }
 }
 
@@ -914,6 +921,8 @@ TEST(IrregularPoles, ContinuousAcrossEverySharedEdgeIncludingTheRadius1Seam) {
             Continuity C;
             MeasureContinuity(mesh, &C, opt);
             EXPECT_GT(C.edges, 0);
+            EXPECT_GT(C.seamEdges, 0);
+            EXPECT_EQ(C.seamSamples, 15 * C.seamEdges) << mesh.name;  // 15 samples per edge
             EXPECT_LT(C.posErr, 1e-9) << mesh.name << " D = " << D;
             EXPECT_LT(C.nrmErr, 1e-6) << mesh.name << " D = " << D;
         }
