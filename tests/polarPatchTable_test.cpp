@@ -631,6 +631,35 @@ TEST(PolarPatchTable, FarPartEqualsFarsPatchTable) {
         }
 }
 
+// Far's level 0 is read again after RefineAdaptive (which may move the
+// refiner's levels: at isolation level 10 the factory used to read freed
+// memory on finger_tips and crash): the ptex regions made from it equal those
+// of the isolation-4 table, and every ptex face has its patches.
+TEST(PolarPatchTable, IsolationLevel10GivesTheSamePtexRegions) {
+    ControlMesh mesh = ReadObj(test::DataPath("finger_tips.obj"));
+    PolarRefiner refiner(mesh);
+    PolarPatchTableFactory::Options deep;
+    deep.isolationLevel = 10;
+    auto T4 = PolarPatchTableFactory::Create(refiner);
+    auto T10 = PolarPatchTableFactory::Create(refiner, deep);
+    ASSERT_EQ(T4->GetNumPtexFaces(), T10->GetNumPtexFaces());
+    PolarPatchMap map(*T10);
+    for (int F = 0; F < T10->GetNumPtexFaces(); ++F) {
+        auto const &a = T4->GetPtexRegions()[F], &b = T10->GetPtexRegions()[F];
+        EXPECT_EQ(a.kind, b.kind) << F;
+        EXPECT_EQ(a.pole, b.pole) << F;
+        EXPECT_EQ(a.sector, b.sector) << F;
+        for (int i = 0; i < 2; ++i) {
+            EXPECT_EQ(a.O[i], b.O[i]) << F;
+            EXPECT_EQ(a.A[i], b.A[i]) << F;
+            EXPECT_EQ(a.B[i], b.B[i]) << F;
+        }
+        Handle h;
+        double s, t;
+        EXPECT_TRUE(map.FindPatch(F, 0.5, 0.5, &h, &s, &t)) << F;
+    }
+}
+
 // Osd: CpuEvaluator::EvalPatches consumes the table (its three buffers) and
 // the float stencil tables fill the point buffer through EvalStencils; the
 // result equals the double path to float rounding.
