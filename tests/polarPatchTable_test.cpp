@@ -109,14 +109,17 @@ std::vector<std::vector<int>> adjacency(PolarLevel const& L) {
     return adj;
 }
 
-TEST(PolarRings, RingRefinementEqualsTheFullRefinerLevels1To4) {
+// Rows 1..5 of level L of RefinePolarRings against the refiner's own level L
+// (rows 3..5 walked outwards from the links).
+void CompareRingsWithTheFullRefiner(std::vector<ControlMesh> const& meshes, int firstLevel,
+                                    int lastLevel) {
     for (bool uniformFirstStep : {true, false})
-        for (ControlMesh const& mesh : PolarMeshes()) {
+        for (ControlMesh const& mesh : meshes) {
             PolarRefiner::Options ro;
             ro.uniformFirstStep = uniformFirstStep;
             PolarRefiner refiner(mesh, ro);
-            refiner.RefineUniform(4);
-            for (int L = 1; L <= 4; ++L) {
+            refiner.RefineUniform(lastLevel);
+            for (int L = firstLevel; L <= lastLevel; ++L) {
                 std::vector<double> full = RefinePositions(refiner, mesh.positions, L);
                 PolarLevel const& lev = refiner.GetLevel(L);
                 auto adj = adjacency(lev);
@@ -151,6 +154,22 @@ TEST(PolarRings, RingRefinementEqualsTheFullRefinerLevels1To4) {
                 }
             }
         }
+}
+
+TEST(PolarRings, RingRefinementEqualsTheFullRefinerLevels1To4) {
+    CompareRingsWithTheFullRefiner(PolarMeshes(), 1, 4);
+}
+
+// An irregular 2-link: levels 2 and up read links 0-2 only and are exact;
+// levels 0 and 1 (which read link 3) are refused.
+TEST(PolarRings, IrregularTwoLinksRefineFromLevel2AndRefuseLevels0And1) {
+    CompareRingsWithTheFullRefiner(IrregularPoleMeshes(), 2, 3);
+    for (ControlMesh const& mesh : IrregularPoleMeshes()) {
+        PolarRefiner refiner(mesh);
+        int p = refiner.GetNumPoles() - 1;  // the bishop's pole 838, pole64's only pole
+        for (int L : {0, 1})
+            EXPECT_THROW(RefinePolarRings(refiner, mesh.positions, p, L), Error) << mesh.name;
+    }
 }
 
 // Exactness: at the ptex location of every level-L vertex, the patches give
@@ -241,8 +260,10 @@ double capError(PolarRefiner const& refiner, PolarPatchTable const& T, int p, do
 }
 
 TEST(PolarEndCap, ErrorBelow1e6OfTheMeshSizeOnTheMeshesOfData) {
-    for (char const* name : {"globe.obj", "cap_valence20.obj", "polar_cap_convex.obj",
-                             "mushroom.obj", "finger_tips.obj", "saddle3.obj", "saddle4.obj"}) {
+    for (char const* name :
+         {"globe.obj", "cap_valence20.obj", "polar_cap_convex.obj", "mushroom.obj",
+          "finger_tips.obj", "saddle3.obj", "saddle4.obj", "catmark_bishop.obj",
+          "catmark_pole64.obj"}) {  // the last two: irregular 2-links (rings from level 2)
         ControlMesh mesh = ReadObj(test::DataPath(name));
         PolarRefiner refiner(mesh);
         auto T = PolarPatchTableFactory::Create(refiner);

@@ -10,6 +10,7 @@
 #include "far_polar/error.h"
 #include "polarRings.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace far_polar {
@@ -191,13 +192,18 @@ std::vector<double> RefinePolarRings(PolarRefiner const& refiner,
         }
         for (int h = 0; h < n; ++h) {
             int q = cfg.link2[h];
-            for (int x : adj[q])
+            std::vector<int> nb(adj[q]);
+            std::sort(nb.begin(), nb.end());
+            nb.erase(std::unique(nb.begin(), nb.end()), nb.end());
+            for (int x : nb)
                 if (x != cfg.link1[h] && x != cfg.link2[(h + 1) % n] &&
                     x != cfg.link2[(h + n - 1) % n])
                     link3[h] = x;
-            if (link3[h] < 0)
-                throw Error("RefinePolarRings: 2-link vertex " + std::to_string(q) +
-                            " has no outward edge");
+            // Levels 2 and up read links 0-2 only (rows 1..3 of level 1); levels
+            // 0 and 1 need one outward neighbour of every 2-link vertex.
+            if (level <= 1 && (link3[h] < 0 || nb.size() != 4))
+                throw Error("RefinePolarRings: 2-link vertex " + std::to_string(q) + " has " +
+                            std::to_string(nb.size()) + " neighbours (4 needed below level 2)");
         }
     }
     std::vector<double> cur(3 * (size_t)internal::RingSize(n, 3));
@@ -211,7 +217,8 @@ std::vector<double> RefinePolarRings(PolarRefiner const& refiner,
     for (int h = 0; h < n; ++h) {
         put(internal::RingIndex(n, 1, h), &control[3 * (size_t)cfg.link1[h]]);
         put(internal::RingIndex(n, 2, h), &control[3 * (size_t)cfg.link2[h]]);
-        put(internal::RingIndex(n, 3, h), &control[3 * (size_t)link3[h]]);
+        double const zero[3] = {0.0, 0.0, 0.0};  // link 3 unread from level 2 on
+        put(internal::RingIndex(n, 3, h), link3[h] >= 0 ? &control[3 * (size_t)link3[h]] : zero);
     }
     bool uniformFirst = refiner.GetOptions().uniformFirstStep;
     int N = n;

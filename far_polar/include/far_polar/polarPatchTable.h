@@ -195,9 +195,10 @@ private:
 /// in O(n 2^level), from the control positions: 3 doubles per element,
 /// element 0 the pole, element 1 + (k-1) N + j the
 /// point of link k, column j (N = n 2^level, columns in link1 order), k = 1..5
-/// (level 0: k = 1..3). Requires the configuration's 2-link to be regular
-/// (PolarPatchTable::PolePatches::firstLevel 1): rows 4, 5 of level 1 read
-/// link 3.
+/// (level 0: k = 1..3). Levels 0 and 1 require the configuration's 2-link to
+/// be regular (rows 3 of level 0 and 4, 5 of level 1 are link 3 and read it;
+/// an error when a 2-link vertex has not 4 neighbours); levels 2 and up read
+/// links 0-2 only and take any accepted pole.
 std::vector<double> RefinePolarRings(PolarRefiner const& refiner,
                                      std::vector<double> const& controlPositions, int pole,
                                      int level);
