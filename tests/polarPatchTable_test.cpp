@@ -1173,5 +1173,36 @@ TEST(PolarPatchMap, PtexJacobianGivesPtexDerivativesAgainstFiniteDifferences) {
     }
 }
 
+// Hole faces have no patches (as in Far) and no tessellation; the rest of
+// the surface is tessellated as without them: N x N quads per ptex face of
+// every other face (c8ab674 stopped with "no patch at a ptex location").
+TEST(TessellateLimit, LeavesHoleFacesOut) {
+    for (char const* name : {"catmark_hole_test1.obj", "catmark_hole_test2.obj"}) {
+        ControlMesh mesh = test::LoadShape(name);
+        ASSERT_FALSE(mesh.holeFaces.empty()) << name;
+        PolarRefiner refiner(mesh);
+        auto T = PolarPatchTableFactory::Create(refiner);
+        PolarPatchMap map(*T);
+        std::vector<uint8_t> hole(mesh.faceSizes.size(), 0);
+        for (int f : mesh.holeFaces)
+            hole[f] = 1;
+        int expected = 0, ptex = 0;
+        for (size_t f = 0; f < mesh.faceSizes.size(); ++f) {
+            int k = mesh.faceSizes[f] == 4 ? 1 : mesh.faceSizes[f];
+            for (int c = 0; c < k; ++c, ++ptex) {
+                Handle h;
+                double s, t;
+                EXPECT_EQ(map.FindPatch(ptex, 0.5, 0.5, &h, &s, &t), !hole[f]) << name << " " << f;
+                if (!hole[f])
+                    expected += mesh.faceSizes[f] == 4 ? 4 * 4 : 2 * 2;
+            }
+        }
+        LimitTessellation tess = TessellateLimit(refiner, *T, T->ComputePoints(mesh.positions), 4);
+        std::printf("%s: %zu hole faces, %zu quads tessellated (4 x 4 per ptex face)\n", name,
+                    mesh.holeFaces.size(), tess.quads.size() / 4);
+        EXPECT_EQ((int)tess.quads.size() / 4, expected) << name;
+    }
+}
+
 }  // namespace
 }  // namespace far_polar

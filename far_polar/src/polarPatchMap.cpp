@@ -454,6 +454,10 @@ LimitTessellation TessellateLimit(PolarRefiner const& refiner, PolarPatchTable c
     std::vector<int> ids;
     for (int face = 0; face < table.GetNumPtexFaces(); ++face) {
         int R = rate[face];
+        PolarPatchTable::PatchHandle h;
+        double s, t;
+        if (!map.FindPatch(face, 0.5, 0.5, &h, &s, &t))
+            continue;  // a hole face: Far makes no patches there, no surface
         ids.assign((R + 1) * (R + 1), -1);
         for (int i = 0; i <= R; ++i)
             for (int l = 0; l <= R; ++l) {

@@ -120,7 +120,8 @@ struct LimitTessellation {
 /// PolarPatchTable::ComputePoints): N x N segments on every quad's ptex face
 /// and (N/2) x (N/2) on each sub-face of a non-quad (N rounded up to even), so
 /// that the samples of every shared edge coincide; vertices on shared edges
-/// are evaluated from both sides and welded (they agree to rounding).
+/// are evaluated from both sides and welded (they agree to rounding). Hole
+/// faces (no patches, as in Far) are left out.
 LimitTessellation TessellateLimit(PolarRefiner const& refiner, PolarPatchTable const& table,
                                   std::vector<double> const& points, int N);
 
