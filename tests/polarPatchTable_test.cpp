@@ -1204,5 +1204,55 @@ TEST(TessellateLimit, LeavesHoleFacesOut) {
     }
 }
 
+// Vertex limits from the patches on a mesh with holes: vertices of visible
+// faces are located in them (hole faces have no patches) and equal
+// CreateLimitRows' limit; vertices of hole faces only get CreateLimitRows'
+// limit itself (c8ab674 stopped with "no patch at a ptex location").
+// (hole_test2's sharpness-7.5 crease is deeper than the isolation level, where
+// Far's patches differ from its limit masks: left out.)
+TEST(EvaluateVertexLimitsFromPatches, HoleMeshesTakeVisibleFacesFirst) {
+    for (char const* name : {"catmark_hole_test1.obj", "catmark_hole_test3.obj"}) {
+        ControlMesh mesh = test::LoadShape(name);
+        PolarRefiner refiner(mesh);
+        refiner.RefineUniform(2);
+        auto T = PolarPatchTableFactory::Create(refiner);
+        PolarPatchMap map(*T);
+        std::vector<double> P, N;
+        EvaluateVertexLimitsFromPatches(refiner, *T, 2, mesh.positions, &P, &N);
+        VertexLimits lim =
+            EvaluateLimits(CreateLimitRows(refiner, 2), RefineExtended(refiner, mesh.positions, 2));
+        std::vector<PtexLocation> loc = ComputeVertexLocations(refiner, *T, 2);
+        double size = diagonal(mesh), worst = 0.0;
+        int onPatches = 0, holeOnly = 0;
+        for (size_t v = 0; v < loc.size(); ++v) {
+            Handle h;
+            double s, t;
+            bool found = map.FindPatch(loc[v].face, loc[v].u, loc[v].v, &h, &s, &t);
+            onPatches += found;
+            holeOnly += !found;
+            worst = std::max(worst, dist(&P[3 * v], &lim.position[3 * v]) / size);
+        }
+        // Vertices on visible faces: all of them (a vertex of a hole face that
+        // a visible face shares is found on the visible face).
+        PolarLevel const& L = refiner.GetLevel(2);
+        std::vector<uint8_t> visible(L.numVertices, 0);
+        size_t o = 0;
+        for (int f = 0; f < L.GetNumFaces(); ++f) {
+            for (int k = 0; k < L.faceSizes[f]; ++k)
+                if (!L.faceHole[f])
+                    visible[L.faceVertices[o + k]] = 1;
+            o += L.faceSizes[f];
+        }
+        int numVisible = (int)std::count(visible.begin(), visible.end(), 1);
+        std::printf(
+            "%s level 2: %d vertices on patches (%d on visible faces), %d on hole faces "
+            "only; max |patches - limit| / size %.2e\n",
+            name, onPatches, numVisible, holeOnly, worst);
+        EXPECT_EQ(onPatches, numVisible) << name;
+        EXPECT_GT(holeOnly, 0) << name;
+        EXPECT_LT(worst, 1e-12) << name;
+    }
+}
+
 }  // namespace
 }  // namespace far_polar

@@ -8,6 +8,8 @@
 #include "far_polar/polarPatchMap.h"
 
 #include "far_polar/error.h"
+#include "far_polar/polarLimit.h"
+#include "far_polar/primvarRefiner.h"
 
 #include <algorithm>
 #include <array>
@@ -327,27 +329,37 @@ std::vector<PtexLocation> ComputeVertexLocations(PolarRefiner const& refiner,
     PolarLevel const& L = refiner.GetLevel(level);
     std::vector<PtexLocation> out(L.numVertices);
     std::vector<uint8_t> done(L.numVertices, 0);
-    size_t o = 0;
-    for (int f = 0; f < L.GetNumFaces(); ++f) {
-        int s = L.faceSizes[f];
-        FaceLoc const& F = faces[f];
-        for (int k = 0; k < s; ++k) {
-            int v = L.faceVertices[o + k];
-            if (done[v])
+    // Visible faces first: a vertex they share with a hole face (which has no
+    // patches) is located in one of them.
+    bool holes = L.faceHole.size() == (size_t)L.GetNumFaces() &&
+                 std::find(L.faceHole.begin(), L.faceHole.end(), 1) != L.faceHole.end();
+    for (int pass = 0; pass < (holes ? 2 : 1); ++pass) {
+        size_t o = 0;
+        for (int f = 0; f < L.GetNumFaces(); ++f) {
+            int s = L.faceSizes[f];
+            if (holes && (L.faceHole[f] != 0) != (pass == 1)) {
+                o += s;
                 continue;
-            done[v] = 1;
-            if (F.kind == 1) {
-                out[v] = PolarToPtex(table, F.pole, F.c[k][0], F.c[k][1]);
-            } else if (F.kind == 2) {
-                out[v].face = F.ptex + k;
-                out[v].u = out[v].v = 0.0;
-            } else {
-                out[v].face = F.ptex;
-                out[v].u = F.c[k][0];
-                out[v].v = F.c[k][1];
             }
+            FaceLoc const& F = faces[f];
+            for (int k = 0; k < s; ++k) {
+                int v = L.faceVertices[o + k];
+                if (done[v])
+                    continue;
+                done[v] = 1;
+                if (F.kind == 1) {
+                    out[v] = PolarToPtex(table, F.pole, F.c[k][0], F.c[k][1]);
+                } else if (F.kind == 2) {
+                    out[v].face = F.ptex + k;
+                    out[v].u = out[v].v = 0.0;
+                } else {
+                    out[v].face = F.ptex;
+                    out[v].u = F.c[k][0];
+                    out[v].v = F.c[k][1];
+                }
+            }
+            o += s;
         }
-        o += s;
     }
     return out;
 }
@@ -382,9 +394,28 @@ void EvaluateVertexLimitsFromPatches(PolarRefiner const& refiner, PolarPatchTabl
     PolarPatchMap map(table);
     positions->assign(3 * loc.size(), 0.0);
     normals->assign(3 * loc.size(), 0.0);
-    for (size_t v = 0; v < loc.size(); ++v)
+    std::vector<int> noSurface;  // vertices of hole faces only: no patch
+    for (size_t v = 0; v < loc.size(); ++v) {
+        PolarPatchTable::PatchHandle h;
+        double s, t;
+        if (!map.FindPatch(loc[v].face, loc[v].u, loc[v].v, &h, &s, &t)) {
+            noSurface.push_back((int)v);
+            continue;
+        }
         SamplePositionNormal(table, map, points, loc[v].face, loc[v].u, loc[v].v,
                              &(*positions)[3 * v], &(*normals)[3 * v]);
+    }
+    if (noSurface.empty())
+        return;
+    // Those get the vertex limits of CreateLimitRows (Far's limit masks there),
+    // as --limit-from stencils gives them.
+    VertexLimits lim = EvaluateLimits(CreateLimitRows(refiner, level),
+                                      RefineExtended(refiner, controlPositions, level));
+    for (int v : noSurface)
+        for (int c = 0; c < 3; ++c) {
+            (*positions)[3 * (size_t)v + c] = lim.position[3 * (size_t)v + c];
+            (*normals)[3 * (size_t)v + c] = lim.normal[3 * (size_t)v + c];
+        }
 }
 
 LimitTessellation TessellateLimit(PolarRefiner const& refiner, PolarPatchTable const& table,
