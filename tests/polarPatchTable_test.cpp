@@ -812,6 +812,13 @@ TEST(IrregularPoles, EveryPtexFaceIsCoveredAndTheQuadsAreFarsPatchesOnLevel0Ptex
                     if (kind == 3) {  // a 1-2 quad of the irregular pole: Far's, refined
                         EXPECT_EQ(T->GetPatchKind(h.patchIndex), PolarPatchKind::Far);
                         EXPECT_GE(pp.GetDepth(), 1);
+                        // its sub-square (u0, v0, depth) of the level-0 ptex face holds (u, v)
+                        double un = l / 8.0, vn = i / 8.0;
+                        pp.Normalize(un, vn);
+                        EXPECT_GE(un, 0.0);
+                        EXPECT_LE(un, 1.0);
+                        EXPECT_GE(vn, 0.0);
+                        EXPECT_LE(vn, 1.0);
                         ++quadSamples;
                     }
                 }
