@@ -6,6 +6,7 @@
 // deep refinement and eq. (32), Osd's CPU evaluator against the double path.
 //
 #include "farReference.h"
+#include "far_polar/error.h"
 #include "far_polar/objIO.h"
 #include "far_polar/polarLimit.h"
 #include "far_polar/polarPatchMap.h"
@@ -86,6 +87,12 @@ std::vector<ControlMesh> PolarMeshes() {
             ReadObj(test::DataPath("polar_cap_convex.obj")), WavyCap(7)};
 }
 
+// Poles whose 2-link is irregular: the bishop's pole 838 (2-link vertex 111
+// has valence 5) and catmark_pole64 (its 2-link is the boundary).
+std::vector<ControlMesh> IrregularPoleMeshes() {
+    return {test::LoadShape("catmark_bishop.obj"), test::LoadShape("catmark_pole64.obj")};
+}
+
 // Neighbours of every vertex of a level (for walking links outwards).
 std::vector<std::vector<int>> adjacency(PolarLevel const& L) {
     std::vector<std::vector<int>> adj(L.numVertices);
@@ -102,14 +109,17 @@ std::vector<std::vector<int>> adjacency(PolarLevel const& L) {
     return adj;
 }
 
-TEST(PolarRings, RingRefinementEqualsTheFullRefinerLevels1To4) {
+// Rows 1..5 of level L of RefinePolarRings against the refiner's own level L
+// (rows 3..5 walked outwards from the links).
+void CompareRingsWithTheFullRefiner(std::vector<ControlMesh> const& meshes, int firstLevel,
+                                    int lastLevel) {
     for (bool uniformFirstStep : {true, false})
-        for (ControlMesh const& mesh : PolarMeshes()) {
+        for (ControlMesh const& mesh : meshes) {
             PolarRefiner::Options ro;
             ro.uniformFirstStep = uniformFirstStep;
             PolarRefiner refiner(mesh, ro);
-            refiner.RefineUniform(4);
-            for (int L = 1; L <= 4; ++L) {
+            refiner.RefineUniform(lastLevel);
+            for (int L = firstLevel; L <= lastLevel; ++L) {
                 std::vector<double> full = RefinePositions(refiner, mesh.positions, L);
                 PolarLevel const& lev = refiner.GetLevel(L);
                 auto adj = adjacency(lev);
@@ -144,6 +154,22 @@ TEST(PolarRings, RingRefinementEqualsTheFullRefinerLevels1To4) {
                 }
             }
         }
+}
+
+TEST(PolarRings, RingRefinementEqualsTheFullRefinerLevels1To4) {
+    CompareRingsWithTheFullRefiner(PolarMeshes(), 1, 4);
+}
+
+// An irregular 2-link: levels 2 and up read links 0-2 only and are exact;
+// levels 0 and 1 (which read link 3) are refused.
+TEST(PolarRings, IrregularTwoLinksRefineFromLevel2AndRefuseLevels0And1) {
+    CompareRingsWithTheFullRefiner(IrregularPoleMeshes(), 2, 3);
+    for (ControlMesh const& mesh : IrregularPoleMeshes()) {
+        PolarRefiner refiner(mesh);
+        int p = refiner.GetNumPoles() - 1;  // the bishop's pole 838, pole64's only pole
+        for (int L : {0, 1})
+            EXPECT_THROW(RefinePolarRings(refiner, mesh.positions, p, L), Error) << mesh.name;
+    }
 }
 
 // Exactness: at the ptex location of every level-L vertex, the patches give
@@ -234,8 +260,10 @@ double capError(PolarRefiner const& refiner, PolarPatchTable const& T, int p, do
 }
 
 TEST(PolarEndCap, ErrorBelow1e6OfTheMeshSizeOnTheMeshesOfData) {
-    for (char const* name : {"globe.obj", "cap_valence20.obj", "polar_cap_convex.obj",
-                             "mushroom.obj", "finger_tips.obj", "saddle3.obj", "saddle4.obj"}) {
+    for (char const* name :
+         {"globe.obj", "cap_valence20.obj", "polar_cap_convex.obj", "mushroom.obj",
+          "finger_tips.obj", "saddle3.obj", "saddle4.obj", "catmark_bishop.obj",
+          "catmark_pole64.obj"}) {  // the last two: irregular 2-links (rings from level 2)
         ControlMesh mesh = ReadObj(test::DataPath(name));
         PolarRefiner refiner(mesh);
         auto T = PolarPatchTableFactory::Create(refiner);
@@ -327,7 +355,7 @@ PtexLocation inverseIn(PolarPatchTable const& T, int F, double r, double tau) {
     auto const& R = T.GetPtexRegions()[F];
     PtexLocation L;
     L.face = F;
-    if (R.kind == 1) {
+    if (R.kind != 2) {  // affine: ring/cap cells (1) and Far's 1-2 quads (3)
         double X[2] = {r - R.O[0], tau - R.O[1]};
         double aa = R.A[0] * R.A[0] + R.A[1] * R.A[1];
         L.u = (X[0] * R.A[0] + X[1] * R.A[1]) / aa;
@@ -344,23 +372,56 @@ PtexLocation inverseIn(PolarPatchTable const& T, int F, double r, double tau) {
     return L;
 }
 
+bool IsRegularPatch(PolarPatchTable const& T, Handle const& h) {
+    return T.GetPatchArrays()[h.arrayIndex].desc.GetType() == Far::PatchDescriptor::REGULAR;
+}
+
+// The largest gaps across the shared edges of the polar ptex faces. Normal
+// gaps where either side is one of Far's end caps (Gregory basis: tangent
+// planes match only at the corners) are kept apart in capNrmErr.
+struct Continuity {
+    int edges = 0, farEdges = 0;
+    int seamSamples = 0;  // ring or cap (kind 1) against Far's 1-2 quad (kind 3) at r = 1
+    int seamEdges = 0;    // 3 n per irregular pole: 2n link-corner edges, n quad edges
+    double posErr = 0.0, nrmErr = 0.0, capNrmErr = 0.0;
+};
+
 // Continuity: both sides of every edge of every polar ptex face (ring/ring,
-// ring/end cap inside the pole corners, ring/Far patch at r = 2, all n
-// sectors around the pole) give the same position and normal.
-TEST(PolarPatchTable, ContinuousAcrossEverySharedEdge) {
-    for (ControlMesh const& mesh : PolarMeshes()) {
+// ring/end cap inside the pole corners, ring/Far patch at r = 2 -- or, where
+// the 2-link is irregular, ring level 2/Far's patches of the 1-2 quads at r =
+// 1 -- all n sectors around the pole) give the same position and normal.
+void MeasureContinuity(ControlMesh const& mesh, Continuity* out,
+                       PolarPatchTableFactory::Options opt = PolarPatchTableFactory::Options()) {
+    Continuity& C = *out;
+    {
         PolarRefiner refiner(mesh);
-        auto T = PolarPatchTableFactory::Create(refiner);
+        auto T = PolarPatchTableFactory::Create(refiner, opt);
         PolarPatchMap map(*T);
         std::vector<double> pts = T->ComputePoints(mesh.positions);
         double size = diagonal(mesh);
         auto const& regions = T->GetPtexRegions();
-        double posErr = 0.0, nrmErr = 0.0;
-        int edges = 0;
+        for (auto const& pp : T->GetPolePatches())
+            C.seamEdges += pp.farQuads ? 3 * pp.valence : 0;
+        double& posErr = C.posErr;
+        int& edges = C.edges;
+        auto compareAt = [&](int F, double u, double v, int G, double ug, double vg, bool normal) {
+            Sample a = eval(*T, map, pts, F, u, v), b = eval(*T, map, pts, G, ug, vg);
+            posErr = std::max(posErr, dist(a.P.data(), b.P.data()) / size);
+            C.seamSamples += (regions[F].kind == 1 && regions[G].kind == 3) ||
+                             (regions[F].kind == 3 && regions[G].kind == 1);
+            if (!normal)
+                return;
+            Handle ha, hb;
+            double s, t;
+            map.FindPatch(F, u, v, &ha, &s, &t);
+            map.FindPatch(G, ug, vg, &hb, &s, &t);
+            double& e = IsRegularPatch(*T, ha) && IsRegularPatch(*T, hb) ? C.nrmErr : C.capNrmErr;
+            e = std::max(e, dist(a.N.data(), b.N.data()));
+        };
         auto compare = [&](Sample const& a, Sample const& b, bool normal) {
             posErr = std::max(posErr, dist(a.P.data(), b.P.data()) / size);
             if (normal)
-                nrmErr = std::max(nrmErr, dist(a.N.data(), b.N.data()));
+                C.nrmErr = std::max(C.nrmErr, dist(a.N.data(), b.N.data()));
         };
         // 1. Polar ptex faces against their polar neighbours.
         for (int F = 0; F < (int)regions.size(); ++F) {
@@ -392,8 +453,7 @@ TEST(PolarPatchTable, ContinuousAcrossEverySharedEdge) {
                     if (std::fabs(to - tau) > 1.0)  // across tau = 0 = n
                         tauG = tau < 1.0 ? tau + n : tau - n;
                     PtexLocation LG = inverseIn(*T, G, r, tauG);
-                    compare(eval(*T, map, pts, F, u, v), eval(*T, map, pts, G, LG.u, LG.v),
-                            r > 1e-9);
+                    compareAt(F, u, v, G, LG.u, LG.v, r > 1e-9);
                 }
                 edges += other >= 0;
             }
@@ -402,7 +462,7 @@ TEST(PolarPatchTable, ContinuousAcrossEverySharedEdge) {
         // end cap meeting the last ring (r = 2 2^-D), through patch handles.
         int D = T->GetPolarDepth();
         for (auto const& pp : T->GetPolePatches())
-            for (int m = 3; m <= D; ++m) {
+            for (int m = std::max(3, pp.firstLevel); m <= D; ++m) {
                 int N = pp.valence << m;
                 for (int j = 0; j < N; j += std::max(1, N / 37))
                     for (double t : {0.0, 0.3, 1.0}) {
@@ -436,7 +496,6 @@ TEST(PolarPatchTable, ContinuousAcrossEverySharedEdge) {
         auto far = test::FarRefiner(mesh, 0);
         Far::PtexIndices ptex(*far);
         Far::TopologyLevel const& FL = far->GetLevel(0);
-        int farEdges = 0;
         for (int p = 0; p < refiner.GetNumPoles(); ++p) {
             PolarConfig const& cfg = refiner.GetLevel(0).poles[p];
             int n = cfg.GetValence();
@@ -448,6 +507,10 @@ TEST(PolarPatchTable, ContinuousAcrossEverySharedEdge) {
                     if (regions[G].kind != 0)
                         continue;
                     auto fv = FL.GetFaceVertices(f);
+                    // Beyond an irregular 2-link (Far's patches on both sides)
+                    // a non-quad may follow: the bishop's triangle at vertex 111.
+                    if (fv.size() != 4 && T->GetPolePatches()[p].farQuads)
+                        continue;
                     ASSERT_EQ(fv.size(), 4);
                     static const double corner[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
                     int ka = 0, kb = 0;
@@ -459,21 +522,29 @@ TEST(PolarPatchTable, ContinuousAcrossEverySharedEdge) {
                         double vg = corner[ka][1] + phi * (corner[kb][1] - corner[ka][1]);
                         PtexLocation L =
                             inverseIn(*T, T->GetPolePatches()[p].quadPtex[h], 2.0, h + phi);
-                        compare(eval(*T, map, pts, L.face, L.u, L.v), eval(*T, map, pts, G, ug, vg),
-                                true);
+                        compareAt(L.face, L.u, L.v, G, ug, vg, true);
                     }
-                    ++farEdges;
+                    ++C.farEdges;
                 }
             }
         }
         std::printf(
-            "%s: %d polar ptex edges with a polar neighbour, %d ring/Far edges: max "
-            "position gap / size %.2e, normal gap %.2e\n",
-            mesh.name.c_str(), edges, farEdges, posErr, nrmErr);
-        EXPECT_GT(edges, 0);
-        EXPECT_GT(farEdges, 0);
-        EXPECT_LT(posErr, 1e-9) << mesh.name;
-        EXPECT_LT(nrmErr, 1e-6) << mesh.name;
+            "%s, D = %d: %d polar ptex edges with a polar neighbour (%d samples on the r = 1 seam "
+            "with Far's 1-2 quads), %d 1-2 quad/Far edges at r = 2: max position gap / size "
+            "%.2e, normal gap %.2e (%.2e where an end cap of Far's meets it)\n",
+            mesh.name.c_str(), opt.polarDepth, edges, C.seamSamples, C.farEdges, posErr, C.nrmErr,
+            C.capNrmErr);
+    }
+}
+
+TEST(PolarPatchTable, ContinuousAcrossEverySharedEdge) {
+    for (ControlMesh const& mesh : PolarMeshes()) {
+        Continuity C;
+        MeasureContinuity(mesh, &C);
+        EXPECT_GT(C.edges, 0);
+        EXPECT_GT(C.farEdges, 0);
+        EXPECT_LT(C.posErr, 1e-9) << mesh.name;
+        EXPECT_LT(std::max(C.nrmErr, C.capNrmErr), 1e-6) << mesh.name;
     }
 }
 
@@ -581,6 +652,35 @@ TEST(PolarPatchTable, FarPartEqualsFarsPatchTable) {
         }
 }
 
+// Far's level 0 is read again after RefineAdaptive (which may move the
+// refiner's levels: at isolation level 10 the factory used to read freed
+// memory on finger_tips and crash): the ptex regions made from it equal those
+// of the isolation-4 table, and every ptex face has its patches.
+TEST(PolarPatchTable, IsolationLevel10GivesTheSamePtexRegions) {
+    ControlMesh mesh = ReadObj(test::DataPath("finger_tips.obj"));
+    PolarRefiner refiner(mesh);
+    PolarPatchTableFactory::Options deep;
+    deep.isolationLevel = 10;
+    auto T4 = PolarPatchTableFactory::Create(refiner);
+    auto T10 = PolarPatchTableFactory::Create(refiner, deep);
+    ASSERT_EQ(T4->GetNumPtexFaces(), T10->GetNumPtexFaces());
+    PolarPatchMap map(*T10);
+    for (int F = 0; F < T10->GetNumPtexFaces(); ++F) {
+        auto const &a = T4->GetPtexRegions()[F], &b = T10->GetPtexRegions()[F];
+        EXPECT_EQ(a.kind, b.kind) << F;
+        EXPECT_EQ(a.pole, b.pole) << F;
+        EXPECT_EQ(a.sector, b.sector) << F;
+        for (int i = 0; i < 2; ++i) {
+            EXPECT_EQ(a.O[i], b.O[i]) << F;
+            EXPECT_EQ(a.A[i], b.A[i]) << F;
+            EXPECT_EQ(a.B[i], b.B[i]) << F;
+        }
+        Handle h;
+        double s, t;
+        EXPECT_TRUE(map.FindPatch(F, 0.5, 0.5, &h, &s, &t)) << F;
+    }
+}
+
 // Osd: CpuEvaluator::EvalPatches consumes the table (its three buffers) and
 // the float stencil tables fill the point buffer through EvalStencils; the
 // result equals the double path to float rounding.
@@ -591,7 +691,10 @@ struct CoordBuffer {
 
 TEST(PolarPatchTable, OsdCpuEvaluatorEqualsTheDoubleEvaluation) {
     namespace OsdNS = OpenSubdiv::Osd;
-    for (ControlMesh const& mesh : PolarMeshes()) {
+    std::vector<ControlMesh> meshes = PolarMeshes();
+    for (ControlMesh& m : IrregularPoleMeshes())  // with Far's Gregory arrays among the 1-2 quads
+        meshes.push_back(std::move(m));
+    for (ControlMesh const& mesh : meshes) {
         PolarRefiner refiner(mesh);
         auto T = PolarPatchTableFactory::Create(refiner);
         PolarPatchMap map(*T);
@@ -661,6 +764,500 @@ TEST(PolarPatchTable, OsdCpuEvaluatorEqualsTheDoubleEvaluation) {
         EXPECT_LT(worstPos, 1e-6) << mesh.name;
         for (int k = 0; k < 6; ++k)
             EXPECT_LT(worst[k], 64.0) << mesh.name << " output " << k;
+    }
+}
+
+}  // namespace
+}  // namespace far_polar
+
+namespace far_polar {
+namespace {
+
+// ---- Poles whose 2-link is irregular: the bishop's pole 838 (2-link vertex
+// 111 has valence 5) and catmark_pole64 (its 2-link is the boundary). Their
+// 1-2 quads are Far's patches over the C^2PS level-1 points, their rings
+// start at level 2.
+
+int NumIrregularPoles(PolarPatchTable const& T) {
+    int k = 0;
+    for (auto const& pp : T.GetPolePatches())
+        k += pp.farQuads;
+    return k;
+}
+
+TEST(IrregularPoles, EveryPtexFaceIsCoveredAndTheQuadsAreFarsPatchesOnLevel0Ptex) {
+    for (ControlMesh const& mesh : IrregularPoleMeshes()) {
+        PolarRefiner refiner(mesh);
+        auto T = PolarPatchTableFactory::Create(refiner);
+        PolarPatchMap map(*T);
+        std::vector<double> pts = T->ComputePoints(mesh.positions);
+        auto far = test::FarRefiner(mesh, 0);
+        ASSERT_EQ(T->GetNumPtexFaces(), Far::PtexIndices(*far).GetNumFaces());
+        EXPECT_EQ(NumIrregularPoles(*T), 1) << mesh.name;
+        int found = 0, quadSamples = 0;
+        for (int F = 0; F < T->GetNumPtexFaces(); ++F) {
+            int kind = T->GetPtexRegions()[F].kind;
+            for (int i = 0; i <= 8; ++i)
+                for (int l = 0; l <= 8; ++l) {
+                    Handle h;
+                    double s, t;
+                    ASSERT_TRUE(map.FindPatch(F, l / 8.0, i / 8.0, &h, &s, &t))
+                        << mesh.name << " ptex face " << F;
+                    Osd::PatchParam const& pp = T->GetPatchParams()[h.patchIndex];
+                    EXPECT_EQ(pp.GetFaceId(), F) << mesh.name;
+                    Vec3 P;
+                    T->Evaluate(h, s, t, pts, P.data());
+                    EXPECT_TRUE(std::isfinite(P[0] + P[1] + P[2]));
+                    ++found;
+                    if (kind == 3) {  // a 1-2 quad of the irregular pole: Far's, refined
+                        EXPECT_EQ(T->GetPatchKind(h.patchIndex), PolarPatchKind::Far);
+                        EXPECT_GE(pp.GetDepth(), 1);
+                        // its sub-square (u0, v0, depth) of the level-0 ptex face holds (u, v)
+                        double un = l / 8.0, vn = i / 8.0;
+                        pp.Normalize(un, vn);
+                        EXPECT_GE(un, 0.0);
+                        EXPECT_LE(un, 1.0);
+                        EXPECT_GE(vn, 0.0);
+                        EXPECT_LE(vn, 1.0);
+                        ++quadSamples;
+                    }
+                }
+        }
+        int n = 0;
+        for (auto const& pp : T->GetPolePatches())
+            if (pp.farQuads)
+                n = pp.valence;
+        std::printf("%s: %d ptex faces, %d samples found, %d on the %d Far-covered 1-2 quads\n",
+                    mesh.name.c_str(), T->GetNumPtexFaces(), found, quadSamples, n);
+        EXPECT_EQ(quadSamples, 81 * n);
+    }
+}
+
+// The bishop without its crease tags: pole 838 keeps its valence-5 2-link
+// vertex, and Far's patches are exact wherever they are regular (with the
+// sharpness-6 creases beyond the isolation level 4 Far's own patches differ
+// from its limit masks by up to 3e-3 of the size near them).
+ControlMesh SmoothBishop() {
+    ControlMesh m = test::LoadShape("catmark_bishop.obj");
+    m.creaseVertexPairs.clear();
+    m.creaseSharpness.clear();
+    m.name += " (crease tags removed)";
+    return m;
+}
+
+struct AroundThePole {
+    double polar = 0, quads = 0, around = 0, normal = 0, capPos = 0, capNormal = 0;
+    int nPolar = 0, nQuads = 0, nAround = 0, nCap = 0;
+};
+
+// |patch - CreateLimitRows| / size at the ptex locations of the level-L
+// vertices in the polar ptex faces of the irregular poles (rings and cap:
+// kinds 1, 2; Far's 1-2 quads: kind 3) and on the control faces around their
+// 2-links; where the patch is one of Far's end caps, apart.
+void MeasureAroundThePole(PolarRefiner const& refiner, PolarPatchTable const& T, int L,
+                          AroundThePole* out) {
+    ControlMesh const& mesh = refiner.GetControlMesh();
+    PolarPatchMap map(T);
+    std::vector<double> pts = T.ComputePoints(mesh.positions);
+    double size = diagonal(mesh);
+    std::vector<uint8_t> near(T.GetNumPtexFaces(), 0);
+    {
+        auto far = test::FarRefiner(mesh, 0);
+        Far::PtexIndices ptex(*far);
+        Far::TopologyLevel const& FL = far->GetLevel(0);
+        for (int p = 0; p < refiner.GetNumPoles(); ++p) {
+            if (!T.GetPolePatches()[p].farQuads)
+                continue;
+            for (int q : refiner.GetLevel(0).poles[p].link2)
+                for (int f : FL.GetVertexFaces(q)) {
+                    int k = FL.GetFaceVertices(f).size() == 4 ? 1 : FL.GetFaceVertices(f).size();
+                    for (int c = 0; c < k; ++c)
+                        near[ptex.GetFaceId(f) + c] = 1;
+                }
+        }
+    }
+    LimitRows rows = CreateLimitRows(refiner, L);
+    VertexLimits lim = EvaluateLimits(rows, RefineExtended(refiner, mesh.positions, L));
+    std::vector<PtexLocation> loc = ComputeVertexLocations(refiner, T, L);
+    AroundThePole& A = *out;
+    for (size_t v = 0; v < loc.size(); ++v) {
+        auto const& R = T.GetPtexRegions()[loc[v].face];
+        bool ours = R.kind != 0 && T.GetPolePatches()[R.pole].farQuads;
+        if (!ours && !near[loc[v].face])
+            continue;
+        Handle h;
+        double s, t;
+        ASSERT_TRUE(map.FindPatch(loc[v].face, loc[v].u, loc[v].v, &h, &s, &t));
+        Sample S = eval(T, map, pts, loc[v].face, loc[v].u, loc[v].v);
+        double e = dist(S.P.data(), &lim.position[3 * v]) / size;
+        double en = dist(S.N.data(), &lim.normal[3 * v]);
+        if (!IsRegularPatch(T, h)) {
+            A.capPos = std::max(A.capPos, e);
+            A.capNormal = std::max(A.capNormal, en);
+            ++A.nCap;
+            continue;
+        }
+        if (R.kind == 3)
+            A.quads = std::max(A.quads, e), ++A.nQuads;
+        else if (R.kind != 0)
+            A.polar = std::max(A.polar, e), ++A.nPolar;
+        else
+            A.around = std::max(A.around, e), ++A.nAround;
+        if (lim.kind[v] == LimitKind::Bicubic)
+            A.normal = std::max(A.normal, en);
+    }
+    std::printf(
+        "%s%s level %d: max |patch - limit| / size: rings and cap %.2e (%d vertices), Far's 1-2 "
+        "quads %.2e (%d), Far's faces at the 2-link %.2e (%d); bi-3 normals %.2e; in Far's end "
+        "caps (%d vertices) position %.2e, normal %.2e\n",
+        mesh.name.c_str(), refiner.GetOptions().uniformFirstStep ? "" : " (rule 3 in step 1)", L,
+        A.polar, A.nPolar, A.quads, A.nQuads, A.around, A.nAround, A.normal, A.nCap, A.capPos,
+        A.capNormal);
+}
+
+// Exactness: the rings, the cap and Far's patches of the 1-2 quads (over the
+// C^2PS level-1 points) give CreateLimitRows' limit at the ptex locations of
+// the level-L vertices; so do Far's regular patches around the 2-link and --
+// at their corners, which every level-L vertex in them is for L < the
+// isolation level 4 -- Far's Gregory end caps at the valence-5 vertex
+// (positions; their corner normals differ from Far's limit masks by up to
+// 1.7e-3 here, Far's own Gregory patches of the same mesh by 3.9e-3).
+TEST(IrregularPoles, PatchesEqualTheVertexLimitsOfLevels1To3) {
+    for (bool uniformFirstStep : {true, false})
+        for (ControlMesh const& mesh : {SmoothBishop(), test::LoadShape("catmark_pole64.obj")}) {
+            PolarRefiner::Options ro;
+            ro.uniformFirstStep = uniformFirstStep;
+            PolarRefiner refiner(mesh, ro);
+            refiner.RefineUniform(3);
+            auto T = PolarPatchTableFactory::Create(refiner);
+            ASSERT_EQ(NumIrregularPoles(*T), 1) << mesh.name;
+            bool bishop = mesh.name.find("bishop") != std::string::npos;
+            for (int L = 1; L <= 3; ++L) {
+                AroundThePole A;
+                MeasureAroundThePole(refiner, *T, L, &A);
+                EXPECT_GT(A.nPolar, 0);
+                EXPECT_GT(A.nQuads, 0);
+                EXPECT_LT(A.polar, 1e-12) << mesh.name << " level " << L;
+                EXPECT_LT(A.quads, 1e-12) << mesh.name << " level " << L;
+                EXPECT_LT(A.normal, 1e-9) << mesh.name << " level " << L;
+                if (bishop) {  // pole64's 2-link is the boundary: no faces beyond it
+                    EXPECT_GT(A.nAround, 0);
+                    EXPECT_GT(A.nCap, 0);
+                }
+                EXPECT_LT(A.around, 1e-12) << mesh.name << " level " << L;
+                EXPECT_LT(A.capPos, 1e-12) << mesh.name << " level " << L;
+                // Their normals are Far's: its Gregory corners' tangent planes
+                // differ from its limit masks' (reported, not asserted).
+            }
+        }
+}
+
+// The bishop with its creases: the C^2PS part is as exact; Far's patches near
+// the sharpness-6 creases differ from the limit masks as Far's own do.
+TEST(IrregularPoles, TheCreasedBishopsRingsAndQuadsEqualTheVertexLimits) {
+    ControlMesh mesh = test::LoadShape("catmark_bishop.obj");
+    PolarRefiner refiner(mesh);
+    refiner.RefineUniform(3);
+    auto T = PolarPatchTableFactory::Create(refiner);
+    for (int L = 1; L <= 3; ++L) {
+        AroundThePole A;
+        MeasureAroundThePole(refiner, *T, L, &A);
+        EXPECT_LT(A.polar, 1e-12) << "level " << L;
+        EXPECT_LT(A.quads, 1e-12) << "level " << L;
+        EXPECT_LT(A.normal, 1e-9) << "level " << L;
+    }
+}
+
+// At D = 6 the rings of level 2 meet Far's 1-2 quads at r = 1; at D = 2 the
+// last ring does; at D = 1 the end cap does (no ring patches at all).
+TEST(IrregularPoles, ContinuousAcrossEverySharedEdgeIncludingTheRadius1Seam) {
+    for (int D : {6, 2, 1})
+        for (ControlMesh const& mesh : IrregularPoleMeshes()) {
+            PolarPatchTableFactory::Options opt;
+            opt.polarDepth = D;
+            Continuity C;
+            MeasureContinuity(mesh, &C, opt);
+            EXPECT_GT(C.edges, 0);
+            EXPECT_GT(C.seamEdges, 0);
+            EXPECT_EQ(C.seamSamples, 15 * C.seamEdges) << mesh.name;  // 15 samples per edge
+            EXPECT_LT(C.posErr, 1e-9) << mesh.name << " D = " << D;
+            EXPECT_LT(C.nrmErr, 1e-6) << mesh.name << " D = " << D;
+        }
+}
+
+// Far's end caps at the bishop's valence-5 2-link vertex are approximate (as
+// Far's are anywhere): against the same table at isolation level 10, where
+// they shrink to 2^-10 of a face, the regular patches of the 1-2 quads are
+// unchanged and the difference inside the level-4 end caps is reported.
+TEST(IrregularPoles, OnlyFarsEndCapsChangeWithTheIsolationLevel) {
+    ControlMesh mesh = SmoothBishop();
+    PolarRefiner refiner(mesh);
+    PolarPatchTableFactory::Options deep;
+    deep.isolationLevel = 10;
+    auto T = PolarPatchTableFactory::Create(refiner);
+    auto T10 = PolarPatchTableFactory::Create(refiner, deep);
+    PolarPatchMap map(*T), map10(*T10);
+    std::vector<double> pts = T->ComputePoints(mesh.positions);
+    std::vector<double> pts10 = T10->ComputePoints(mesh.positions);
+    double size = diagonal(mesh);
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> U(0.0, 1.0);
+    double regular = 0.0, cap = 0.0, capN = 0.0;
+    int nRegular = 0, nCap = 0;
+    for (int F = 0; F < T->GetNumPtexFaces(); ++F) {
+        if (T->GetPtexRegions()[F].kind != 3)
+            continue;
+        for (int i = 0; i < 400; ++i) {
+            double u = U(rng), v = U(rng);
+            Handle h;
+            double s, t;
+            ASSERT_TRUE(map.FindPatch(F, u, v, &h, &s, &t));
+            Sample a = eval(*T, map, pts, F, u, v), b = eval(*T10, map10, pts10, F, u, v);
+            double e = dist(a.P.data(), b.P.data()) / size;
+            if (IsRegularPatch(*T, h)) {
+                regular = std::max(regular, e), ++nRegular;
+            } else {
+                cap = std::max(cap, e), ++nCap;
+                capN = std::max(capN, dist(a.N.data(), b.N.data()));
+            }
+        }
+    }
+    std::printf(
+        "%s, Far's 1-2 quads, isolation 4 vs 10: regular patches %.2e (%d samples), Far's end "
+        "caps %.2e of the size, normals %.2e (%d samples)\n",
+        mesh.name.c_str(), regular, nRegular, cap, capN, nCap);
+    EXPECT_GT(nRegular, 0);
+    EXPECT_GT(nCap, 0);
+    EXPECT_LT(regular, 1e-12);
+}
+
+// Watertight: the welded tessellation (4 x 4 per ptex face) has the control
+// mesh's topology -- no non-manifold edge, 4 open edges per boundary edge of
+// the control mesh (the bishop's open base: 24; catmark_pole64's rim: 64) and
+// the control mesh's Euler characteristic (bishop 3, pole64 1).
+TEST(IrregularPoles, TessellationIsWatertight) {
+    for (ControlMesh const& mesh : IrregularPoleMeshes()) {
+        PolarRefiner refiner(mesh);
+        auto T = PolarPatchTableFactory::Create(refiner);
+        LimitTessellation tess = TessellateLimit(refiner, *T, T->ComputePoints(mesh.positions), 4);
+        std::map<std::pair<int, int>, int> directed;
+        for (size_t q = 0; q < tess.quads.size(); q += 4)
+            for (int k = 0; k < 4; ++k) {
+                int a = tess.quads[q + k], b = tess.quads[q + (k + 1) % 4];
+                ASSERT_NE(a, b) << "degenerate quad " << q / 4;
+                directed[{a, b}] += 1;
+            }
+        int boundary = 0, nonManifold = 0, undirected = 0;
+        for (auto const& e : directed) {
+            if (e.second != 1)
+                ++nonManifold;
+            bool twin = directed.count({e.first.second, e.first.first}) != 0;
+            boundary += !twin;
+            undirected += twin ? (e.first.first < e.first.second) : 1;
+        }
+        int V = (int)tess.positions.size() / 3, F = (int)tess.quads.size() / 4;
+        std::printf(
+            "%s tessellated 4x4 per ptex face: %d vertices, %d quads, %d boundary edges, "
+            "Euler characteristic %d\n",
+            mesh.name.c_str(), V, F, boundary, V - undirected + F);
+        std::map<std::pair<int, int>, int> controlEdges;
+        size_t o = 0;
+        for (int s : mesh.faceSizes) {
+            for (int k = 0; k < s; ++k) {
+                int a = mesh.faceVertices[o + k], b = mesh.faceVertices[o + (k + 1) % s];
+                controlEdges[{std::min(a, b), std::max(a, b)}] += 1;
+            }
+            o += s;
+        }
+        int controlBoundary = 0;
+        for (auto const& e : controlEdges)
+            controlBoundary += e.second == 1;
+        int chi = mesh.numVertices - (int)controlEdges.size() + (int)mesh.faceSizes.size();
+        EXPECT_EQ(nonManifold, 0) << mesh.name;
+        EXPECT_GT(controlBoundary, 0) << mesh.name;
+        EXPECT_EQ(boundary, 4 * controlBoundary) << mesh.name;
+        EXPECT_EQ(V - undirected + F, chi) << mesh.name;
+    }
+}
+
+// Far's patches of level 0 cannot carry the C^2PS level-1 points: isolation
+// level 0 is refused for a mesh with an irregular 2-link, naming why.
+TEST(IrregularPoles, IsolationLevel0IsRefusedNamingThePoleAndWhy) {
+    ControlMesh mesh = test::LoadShape("catmark_bishop.obj");
+    PolarRefiner refiner(mesh);
+    PolarPatchTableFactory::Options opt;
+    opt.isolationLevel = 0;
+    try {
+        PolarPatchTableFactory::Create(refiner, opt);
+        FAIL() << "isolation level 0 accepted";
+    } catch (Error const& e) {
+        std::string what = e.what();
+        EXPECT_NE(what.find("pole 838 (valence 24): 2-link vertex 111 has valence 5 (4 needed); "
+                            "its 1-2 quads need Far's patches at isolation level 1 or more"),
+                  std::string::npos)
+            << what;
+    }
+    // A mesh whose poles are all regular keeps isolation level 0.
+    ControlMesh globe = ReadObj(test::DataPath("globe.obj"));
+    PolarRefiner g(globe);
+    EXPECT_NO_THROW(PolarPatchTableFactory::Create(g, opt));
+}
+
+// Ptex derivatives: PtexJacobian turns the (s, t) derivatives of every
+// ptex face into derivatives with respect to its ptex (u, v), checked against
+// central differences of the positions (h = 1e-5, all four points in the same
+// patch) in the pole corners (off their diagonal u = v, where the map has a
+// kink), the link corners (sub-faces of the fan triangles: Far's 2^depth
+// scaling, J = 1/2), the 1-2 quads and Far's faces (quads and sub-faces), on
+// every REGULAR patch. (In Far's Gregory end caps Far's own derivatives
+// differ from differences of its positions, by up to 1.2e-3 of the size on
+// the bishop: reported.)
+TEST(PolarPatchMap, PtexJacobianGivesPtexDerivativesAgainstFiniteDifferences) {
+    for (ControlMesh const& mesh : {ReadObj(test::DataPath("globe.obj")), WavyCap(7),
+                                    test::LoadShape("catmark_bishop.obj")}) {
+        PolarRefiner refiner(mesh);
+        auto T = PolarPatchTableFactory::Create(refiner);
+        PolarPatchMap map(*T);
+        std::vector<double> pts = T->ComputePoints(mesh.positions);
+        double size = diagonal(mesh);
+        std::mt19937 rng(17);
+        std::uniform_real_distribution<double> U(0.05, 0.95);
+        double const h = 1e-5;
+        double worst[4] = {0, 0, 0, 0};  // by region kind
+        double gregory = 0.0;
+        int nGregory = 0;
+        int count[4] = {0, 0, 0, 0};
+        for (int F = 0; F < T->GetNumPtexFaces(); ++F) {
+            int kind = T->GetPtexRegions()[F].kind;
+            for (int i = 0; i < 8; ++i) {
+                double u = U(rng), v = U(rng);
+                if (kind == 2 && std::fabs(u - v) < 4 * h)
+                    continue;
+                Handle hc, hx;
+                double s, t;
+                ASSERT_TRUE(map.FindPatch(F, u, v, &hc, &s, &t));
+                bool onePatch = true;
+                for (auto const& d : {std::array<double, 2>{h, 0}, std::array<double, 2>{-h, 0},
+                                      std::array<double, 2>{0, h}, std::array<double, 2>{0, -h}}) {
+                    map.FindPatch(F, u + d[0], v + d[1], &hx, &s, &t);
+                    onePatch &= hx.patchIndex == hc.patchIndex;
+                }
+                if (!onePatch)
+                    continue;
+                double J[4];
+                ASSERT_TRUE(PtexJacobian(map, *T, F, u, v, J));
+                Sample S = eval(*T, map, pts, F, u, v);
+                Vec3 Du, Dv;
+                for (int c = 0; c < 3; ++c) {
+                    Du[c] = S.Ds[c] * J[0] + S.Dt[c] * J[2];
+                    Dv[c] = S.Ds[c] * J[1] + S.Dt[c] * J[3];
+                }
+                Sample a = eval(*T, map, pts, F, u + h, v), b = eval(*T, map, pts, F, u - h, v);
+                Sample c = eval(*T, map, pts, F, u, v + h), d = eval(*T, map, pts, F, u, v - h);
+                Vec3 fu, fv;
+                for (int k = 0; k < 3; ++k) {
+                    fu[k] = (a.P[k] - b.P[k]) / (2 * h);
+                    fv[k] = (c.P[k] - d.P[k]) / (2 * h);
+                }
+                double e = std::max(dist(Du.data(), fu.data()), dist(Dv.data(), fv.data())) / size;
+                if (!IsRegularPatch(*T, hc)) {  // Far's Gregory end caps: apart
+                    gregory = std::max(gregory, e), ++nGregory;
+                    continue;
+                }
+                worst[kind] = std::max(worst[kind], e);
+                ++count[kind];
+            }
+        }
+        std::printf(
+            "%s: |J-chain - central difference| / size: Far's faces %.2e (%d), link corners and "
+            "ring quads %.2e (%d), pole corners %.2e (%d), Far's 1-2 quads %.2e (%d); in Far's "
+            "Gregory end caps %.2e (%d, Far's own derivatives)\n",
+            mesh.name.c_str(), worst[0], count[0], worst[1], count[1], worst[2], count[2], worst[3],
+            count[3], gregory, nGregory);
+        EXPECT_GT(count[2], 0);
+        for (int k = 0; k <= 3; ++k)
+            EXPECT_LT(worst[k], 1e-7) << mesh.name << " region kind " << k;
+    }
+}
+
+// Hole faces have no patches (as in Far) and no tessellation; the rest of
+// the surface is tessellated as without them: N x N quads per ptex face of
+// every other face (c8ab674 stopped with "no patch at a ptex location").
+TEST(TessellateLimit, LeavesHoleFacesOut) {
+    for (char const* name : {"catmark_hole_test1.obj", "catmark_hole_test2.obj"}) {
+        ControlMesh mesh = test::LoadShape(name);
+        ASSERT_FALSE(mesh.holeFaces.empty()) << name;
+        PolarRefiner refiner(mesh);
+        auto T = PolarPatchTableFactory::Create(refiner);
+        PolarPatchMap map(*T);
+        std::vector<uint8_t> hole(mesh.faceSizes.size(), 0);
+        for (int f : mesh.holeFaces)
+            hole[f] = 1;
+        int expected = 0, ptex = 0;
+        for (size_t f = 0; f < mesh.faceSizes.size(); ++f) {
+            int k = mesh.faceSizes[f] == 4 ? 1 : mesh.faceSizes[f];
+            for (int c = 0; c < k; ++c, ++ptex) {
+                Handle h;
+                double s, t;
+                EXPECT_EQ(map.FindPatch(ptex, 0.5, 0.5, &h, &s, &t), !hole[f]) << name << " " << f;
+                if (!hole[f])
+                    expected += mesh.faceSizes[f] == 4 ? 4 * 4 : 2 * 2;
+            }
+        }
+        LimitTessellation tess = TessellateLimit(refiner, *T, T->ComputePoints(mesh.positions), 4);
+        std::printf("%s: %zu hole faces, %zu quads tessellated (4 x 4 per ptex face)\n", name,
+                    mesh.holeFaces.size(), tess.quads.size() / 4);
+        EXPECT_EQ((int)tess.quads.size() / 4, expected) << name;
+    }
+}
+
+// Vertex limits from the patches on a mesh with holes: vertices of visible
+// faces are located in them (hole faces have no patches) and equal
+// CreateLimitRows' limit; vertices of hole faces only get CreateLimitRows'
+// limit itself (c8ab674 stopped with "no patch at a ptex location").
+// (hole_test2's sharpness-7.5 crease is deeper than the isolation level, where
+// Far's patches differ from its limit masks: left out.)
+TEST(EvaluateVertexLimitsFromPatches, HoleMeshesTakeVisibleFacesFirst) {
+    for (char const* name : {"catmark_hole_test1.obj", "catmark_hole_test3.obj"}) {
+        ControlMesh mesh = test::LoadShape(name);
+        PolarRefiner refiner(mesh);
+        refiner.RefineUniform(2);
+        auto T = PolarPatchTableFactory::Create(refiner);
+        PolarPatchMap map(*T);
+        std::vector<double> P, N;
+        EvaluateVertexLimitsFromPatches(refiner, *T, 2, mesh.positions, &P, &N);
+        VertexLimits lim =
+            EvaluateLimits(CreateLimitRows(refiner, 2), RefineExtended(refiner, mesh.positions, 2));
+        std::vector<PtexLocation> loc = ComputeVertexLocations(refiner, *T, 2);
+        double size = diagonal(mesh), worst = 0.0;
+        int onPatches = 0, holeOnly = 0;
+        for (size_t v = 0; v < loc.size(); ++v) {
+            Handle h;
+            double s, t;
+            bool found = map.FindPatch(loc[v].face, loc[v].u, loc[v].v, &h, &s, &t);
+            onPatches += found;
+            holeOnly += !found;
+            worst = std::max(worst, dist(&P[3 * v], &lim.position[3 * v]) / size);
+        }
+        // Vertices on visible faces: all of them (a vertex of a hole face that
+        // a visible face shares is found on the visible face).
+        PolarLevel const& L = refiner.GetLevel(2);
+        std::vector<uint8_t> visible(L.numVertices, 0);
+        size_t o = 0;
+        for (int f = 0; f < L.GetNumFaces(); ++f) {
+            for (int k = 0; k < L.faceSizes[f]; ++k)
+                if (!L.faceHole[f])
+                    visible[L.faceVertices[o + k]] = 1;
+            o += L.faceSizes[f];
+        }
+        int numVisible = (int)std::count(visible.begin(), visible.end(), 1);
+        std::printf(
+            "%s level 2: %d vertices on patches (%d on visible faces), %d on hole faces "
+            "only; max |patches - limit| / size %.2e\n",
+            name, onPatches, numVisible, holeOnly, worst);
+        EXPECT_EQ(onPatches, numVisible) << name;
+        EXPECT_GT(holeOnly, 0) << name;
+        EXPECT_LT(worst, 1e-12) << name;
     }
 }
 

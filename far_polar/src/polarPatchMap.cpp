@@ -8,6 +8,8 @@
 #include "far_polar/polarPatchMap.h"
 
 #include "far_polar/error.h"
+#include "far_polar/polarLimit.h"
+#include "far_polar/primvarRefiner.h"
 
 #include <algorithm>
 #include <array>
@@ -32,7 +34,7 @@ bool PtexToPolar(PolarPatchTable const& table, int ptexFace, double u, double v,
         return false;
     PolarPatchTable::PtexRegion const& R = regions[ptexFace];
     *pole = R.pole;
-    if (R.kind == 1) {
+    if (R.kind != 2) {  // affine (kind 1, and kind 3: Far's patches on a 1-2 quad)
         *r = R.O[0] + u * R.A[0] + v * R.B[0];
         *tau = R.O[1] + u * R.A[1] + v * R.B[1];
     } else if (u >= v) {
@@ -86,7 +88,7 @@ bool PolarPatchMap::FindPatch(int ptexFace, double u, double v,
     u = std::min(std::max(u, 0.0), 1.0);
     v = std::min(std::max(v, 0.0), 1.0);
     PolarPatchTable::PtexRegion const& R = regions[ptexFace];
-    if (R.kind == 0) {
+    if (R.kind == 0 || R.kind == 3) {
         if (!_farMap)
             return false;
         Far::PatchTable::PatchHandle const* h = _farMap->FindPatch(ptexFace, u, v);
@@ -145,6 +147,38 @@ Osd::PatchCoord PolarPatchMap::FindPatch(int ptexFace, double u, double v) const
     if (!FindPatch(ptexFace, u, v, &h, &s, &t))
         throw Error("PolarPatchMap::FindPatch: no patch at ptex face " + std::to_string(ptexFace));
     return Osd::PatchCoord(h, (float)s, (float)t);
+}
+
+bool PtexJacobian(PolarPatchMap const& map, PolarPatchTable const& table, int ptexFace, double u,
+                  double v, double J[4]) {
+    auto const& regions = table.GetPtexRegions();
+    if (ptexFace < 0 || ptexFace >= (int)regions.size())
+        return false;
+    u = std::min(std::max(u, 0.0), 1.0);
+    v = std::min(std::max(v, 0.0), 1.0);
+    bool corner = regions[ptexFace].kind == 2;
+    if (corner && u <= 0.0 && v <= 0.0)
+        return false;
+    PolarPatchTable::PatchHandle h;
+    double s, t;
+    if (!map.FindPatch(ptexFace, u, v, &h, &s, &t))
+        return false;
+    if (!corner) {
+        // (s, t) = (u, v); Far scales a sub-face of a non-quad by 2^depth,
+        // twice its own ptex parameter's 2^(depth-1).
+        double f = table.GetPatchParams()[h.patchIndex].NonQuadRoot() ? 0.5 : 1.0;
+        J[0] = f, J[1] = 0.0, J[2] = 0.0, J[3] = f;
+        return true;
+    }
+    double scale = std::ldexp(1.0, table.GetPatchLevel(h.patchIndex));  // 2^m
+    if (u >= v) {                                                       // r = u/2, tau = h + v/(2u)
+        J[0] = 0.5 * scale, J[1] = 0.0;
+        J[2] = -scale * v / (2.0 * u * u), J[3] = scale / (2.0 * u);
+    } else {  // r = v/2, tau = h + 1 - u/(2v)
+        J[0] = 0.0, J[1] = 0.5 * scale;
+        J[2] = -scale / (2.0 * v), J[3] = scale * u / (2.0 * v * v);
+    }
+    return true;
 }
 
 namespace {
@@ -295,27 +329,37 @@ std::vector<PtexLocation> ComputeVertexLocations(PolarRefiner const& refiner,
     PolarLevel const& L = refiner.GetLevel(level);
     std::vector<PtexLocation> out(L.numVertices);
     std::vector<uint8_t> done(L.numVertices, 0);
-    size_t o = 0;
-    for (int f = 0; f < L.GetNumFaces(); ++f) {
-        int s = L.faceSizes[f];
-        FaceLoc const& F = faces[f];
-        for (int k = 0; k < s; ++k) {
-            int v = L.faceVertices[o + k];
-            if (done[v])
+    // Visible faces first: a vertex they share with a hole face (which has no
+    // patches) is located in one of them.
+    bool holes = L.faceHole.size() == (size_t)L.GetNumFaces() &&
+                 std::find(L.faceHole.begin(), L.faceHole.end(), 1) != L.faceHole.end();
+    for (int pass = 0; pass < (holes ? 2 : 1); ++pass) {
+        size_t o = 0;
+        for (int f = 0; f < L.GetNumFaces(); ++f) {
+            int s = L.faceSizes[f];
+            if (holes && (L.faceHole[f] != 0) != (pass == 1)) {
+                o += s;
                 continue;
-            done[v] = 1;
-            if (F.kind == 1) {
-                out[v] = PolarToPtex(table, F.pole, F.c[k][0], F.c[k][1]);
-            } else if (F.kind == 2) {
-                out[v].face = F.ptex + k;
-                out[v].u = out[v].v = 0.0;
-            } else {
-                out[v].face = F.ptex;
-                out[v].u = F.c[k][0];
-                out[v].v = F.c[k][1];
             }
+            FaceLoc const& F = faces[f];
+            for (int k = 0; k < s; ++k) {
+                int v = L.faceVertices[o + k];
+                if (done[v])
+                    continue;
+                done[v] = 1;
+                if (F.kind == 1) {
+                    out[v] = PolarToPtex(table, F.pole, F.c[k][0], F.c[k][1]);
+                } else if (F.kind == 2) {
+                    out[v].face = F.ptex + k;
+                    out[v].u = out[v].v = 0.0;
+                } else {
+                    out[v].face = F.ptex;
+                    out[v].u = F.c[k][0];
+                    out[v].v = F.c[k][1];
+                }
+            }
+            o += s;
         }
-        o += s;
     }
     return out;
 }
@@ -350,9 +394,28 @@ void EvaluateVertexLimitsFromPatches(PolarRefiner const& refiner, PolarPatchTabl
     PolarPatchMap map(table);
     positions->assign(3 * loc.size(), 0.0);
     normals->assign(3 * loc.size(), 0.0);
-    for (size_t v = 0; v < loc.size(); ++v)
+    std::vector<int> noSurface;  // vertices of hole faces only: no patch
+    for (size_t v = 0; v < loc.size(); ++v) {
+        PolarPatchTable::PatchHandle h;
+        double s, t;
+        if (!map.FindPatch(loc[v].face, loc[v].u, loc[v].v, &h, &s, &t)) {
+            noSurface.push_back((int)v);
+            continue;
+        }
         SamplePositionNormal(table, map, points, loc[v].face, loc[v].u, loc[v].v,
                              &(*positions)[3 * v], &(*normals)[3 * v]);
+    }
+    if (noSurface.empty())
+        return;
+    // Those get the vertex limits of CreateLimitRows (Far's limit masks there),
+    // as --limit-from stencils gives them.
+    VertexLimits lim = EvaluateLimits(CreateLimitRows(refiner, level),
+                                      RefineExtended(refiner, controlPositions, level));
+    for (int v : noSurface)
+        for (int c = 0; c < 3; ++c) {
+            (*positions)[3 * (size_t)v + c] = lim.position[3 * (size_t)v + c];
+            (*normals)[3 * (size_t)v + c] = lim.normal[3 * (size_t)v + c];
+        }
 }
 
 LimitTessellation TessellateLimit(PolarRefiner const& refiner, PolarPatchTable const& table,
@@ -422,6 +485,10 @@ LimitTessellation TessellateLimit(PolarRefiner const& refiner, PolarPatchTable c
     std::vector<int> ids;
     for (int face = 0; face < table.GetNumPtexFaces(); ++face) {
         int R = rate[face];
+        PolarPatchTable::PatchHandle h;
+        double s, t;
+        if (!map.FindPatch(face, 0.5, 0.5, &h, &s, &t))
+            continue;  // a hole face: Far makes no patches there, no surface
         ids.assign((R + 1) * (R + 1), -1);
         for (int i = 0; i <= R; ++i)
             for (int l = 0; l <= R; ++l) {

@@ -36,6 +36,10 @@ struct PtexLocation {
 ///    The map is continuous: on v = 0 and u = 0 it is the radial edges
 ///    (r = u/2, r = v/2), on u = 1 and v = 1 the edges shared with the link
 ///    corners (r = 1/2), and the diagonal u = v is the split edge.
+///
+/// Faces outside the poles, and the 1-2 quads of a pole whose 2-link is
+/// irregular (PtexRegion kind 3: Far's patches; PtexToPolar still gives
+/// their affine (r, tau)), are found by Far::PatchMap.
 class PolarPatchMap {
 public:
     /// \brief A map of \p table (kept by reference; it must outlive the map).
@@ -71,6 +75,26 @@ bool PtexToPolar(PolarPatchTable const& table, int ptexFace, double u, double v,
 /// 0 <= r <= 2, tau in [0, n].
 PtexLocation PolarToPtex(PolarPatchTable const& table, int pole, double r, double tau);
 
+/// \brief The Jacobian of the patch coordinates (s, t) that PolarPatchMap::FindPatch
+/// gives at ptex (u, v) of \p ptexFace: J = {ds/du, ds/dv, dt/du, dt/dv}.
+///
+/// Osd's EvalPatches and PolarPatchTable::Evaluate return derivatives with
+/// respect to (s, t); the ptex derivatives are dP/du = Ds J[0] + Dt J[2] and
+/// dP/dv = Ds J[1] + Dt J[3] (second derivatives follow by the chain rule, J
+/// being constant along each patch only away from the pole corners). Outside
+/// the pole corners (s, t) is (u, v): J is the identity, or 1/2 the identity
+/// on a sub-face of a non-quad (PatchParam::NonQuadRoot(): Far and Osd scale
+/// its derivatives by 2^depth, twice the sub-face's own ptex parameter). In a
+/// pole corner (s, t) is the ring cell's own radial and
+/// angular coordinate of level m (r = max(u, v) / 2, see PolarPatchMap): for
+/// u >= v, J = 2^m {1/2, 0, -v/(2u^2), 1/(2u)}, for v > u, J = 2^m {0, 1/2,
+/// -1/(2v), u/(2v^2)}: derivatives with respect to the corner's own ptex (u, v)
+/// (the map has a kink on the diagonal u = v, where they jump; the normal does
+/// not). Returns false outside the ptex range and at the pole itself (u = v =
+/// 0), where the angular coordinate is singular.
+bool PtexJacobian(PolarPatchMap const& map, PolarPatchTable const& table, int ptexFace, double u,
+                  double v, double J[4]);
+
 /// \brief Position and unit normal at a ptex location (at the pole, where the
 /// angular tangent vanishes, the limit of Ds x Dt / r there: Ds x Dst).
 void SamplePositionNormal(PolarPatchTable const& table, PolarPatchMap const& map,
@@ -96,7 +120,8 @@ struct LimitTessellation {
 /// PolarPatchTable::ComputePoints): N x N segments on every quad's ptex face
 /// and (N/2) x (N/2) on each sub-face of a non-quad (N rounded up to even), so
 /// that the samples of every shared edge coincide; vertices on shared edges
-/// are evaluated from both sides and welded (they agree to rounding).
+/// are evaluated from both sides and welded (they agree to rounding). Hole
+/// faces (no patches, as in Far) are left out.
 LimitTessellation TessellateLimit(PolarRefiner const& refiner, PolarPatchTable const& table,
                                   std::vector<double> const& points, int N);
 

@@ -155,7 +155,10 @@ private:
 public:
     /// \brief (Internal) how a ptex face is covered, for PolarPatchMap.
     struct PtexRegion {
-        int kind = 0;          ///< 0 Far's patches, 1 polar affine (ring/cap cells), 2 pole corner
+        /// 0 Far's patches; 1 polar affine (ring/cap cells); 2 pole corner; 3
+        /// polar affine but covered by Far's patches (the 1-2 quad of a pole
+        /// whose 2-link is irregular: Far's patches over C^2PS level-1 points)
+        int kind = 0;
         int pole = -1;         ///< configuration index
         int sector = 0;        ///< fan triangle h of the pole
         double O[2] = {0, 0};  ///< (r, tau) = O + u A + v B: the origin
@@ -165,8 +168,14 @@ public:
     /// \brief (Internal) polar patches of one pole: first patch of level m
     /// (index m, m = 1..D) and the first band stored at that level.
     struct PolePatches {
-        int valence = 0;              ///< n, the pole's valence at level 0
-        std::vector<int> firstPatch;  ///< per level, -1 for level 0
+        int valence = 0;  ///< n, the pole's valence at level 0
+        /// The 2-link is irregular: the 1-2 quads are Far's patches (PtexRegion
+        /// kind 3) and the polar patches start at level 2 (at level 1 only the
+        /// end cap of polar depth 1, radii [0, 1])
+        bool farQuads = false;
+        /// The first level with polar patches: 1, or 2 where farQuads and D > 1
+        int firstLevel = 1;
+        std::vector<int> firstPatch;  ///< per level, -1 below firstLevel
         std::vector<int> firstBand;   ///< 2 below D, 0 at D
         std::vector<int> cornerPtex;  ///< ptex id of the pole corner of fan triangle h
         std::vector<int> quadPtex;    ///< ptex id of the 1-2 quad h
@@ -186,8 +195,10 @@ private:
 /// in O(n 2^level), from the control positions: 3 doubles per element,
 /// element 0 the pole, element 1 + (k-1) N + j the
 /// point of link k, column j (N = n 2^level, columns in link1 order), k = 1..5
-/// (level 0: k = 1..3). Requires the configuration's 2-link to be regular
-/// (see PolarPatchTableFactory).
+/// (level 0: k = 1..3). Levels 0 and 1 require the configuration's 2-link to
+/// be regular (rows 3 of level 0 and 4, 5 of level 1 are link 3 and read it;
+/// an error when a 2-link vertex has not 4 neighbours); levels 2 and up read
+/// links 0-2 only and take any accepted pole.
 std::vector<double> RefinePolarRings(PolarRefiner const& refiner,
                                      std::vector<double> const& controlPositions, int pole,
                                      int level);
