@@ -88,9 +88,9 @@ if [ $# -eq 0 ]; then
             --pole "$pole" $flags "data/$name.obj" || failed+=("${name}_pole${pole}_lines")
     done
     # The limit surface from the patch tables (--display limit, CPU tessellation:
-    # exact curvature next to the poles, see NOTES-viewer.md; the bishop's and
-    # pole64's patch tables are refused: irregular / boundary 2-links).
-    for spec in "globe:--pole 0" "finger_tips:"; do
+    # exact curvature next to the poles; the bishop's pole 2 has an irregular
+    # 2-link, whose 1-2 quads are Far's patches over C2PS level-1 points).
+    for spec in "globe:--pole 0" "finger_tips:" "catmark_bishop:--pole 2 --up z"; do
         IFS=: read -r name flags <<<"$spec"
         # shellcheck disable=SC2086
         build/bin/osd_viewer --offscreen "out/${name}_limit.png" --scheme split \

@@ -96,19 +96,17 @@ TEST(LimitDisplay, CurvatureMapDiffersBetweenSchemesNearThePole) {
     EXPECT_FALSE(std::filesystem::exists(dir + "/x.png"));
 }
 
-// The refused patch table (an irregular 2-link) is one line and exit 2.
-TEST(LimitDisplay, BishopIsRefusedWithOneLine) {
+// The bishop's pole 838 has an irregular 2-link (vertex 111, valence 5): its
+// 1-2 quads are Far's patches over C^2PS level-1 points, so the limit display
+// draws it like any other mesh.
+TEST(LimitDisplay, BishopWithAnIrregular2LinkRenders) {
     std::string dir = TempDir("limit_bishop");
     std::string png = dir + "/b.png", err = dir + "/err.txt";
-    EXPECT_EQ(
-        RunViewer("--offscreen " + png + " --display limit " + DataMesh("catmark_bishop.obj"), err),
-        2);
-    EXPECT_FALSE(std::filesystem::exists(png));
-    std::ifstream in(err);
-    std::string line, rest;
-    std::getline(in, line);
-    EXPECT_NE(line.find("2-link"), std::string::npos) << line;
-    EXPECT_FALSE(std::getline(in, rest)) << "one line only";
+    EXPECT_EQ(RunViewer("--offscreen " + png + " --display limit --width 160 --height 120 " +
+                            DataMesh("catmark_bishop.obj"),
+                        err),
+              0);
+    EXPECT_TRUE(std::filesystem::exists(png));
 }
 
 // The stencil surfaces are grey (no curvature) at Catmull-Clark extraordinary,
@@ -328,9 +326,9 @@ TEST(LimitDisplay, GlslPatchShadersDrawWhatTheCpuTessellationDraws) {
     EXPECT_LT(differ, n / 1000);
 }
 
-// In a window, a mesh whose patch table is refused (the bishop) turns the
-// limit display into the gauss display instead of ending the viewer.
-TEST(LimitDisplay, InAWindowARefusedMeshFallsBackToGauss) {
+// Switching to the bishop in a window keeps the limit display (its patch
+// table is built; the gauss fallback is for a table that is refused).
+TEST(LimitDisplay, InAWindowTheBishopKeepsTheLimitDisplay) {
     ViewerState state;
     state.meshPaths = {kGlobe, DataMesh("catmark_bishop.obj")};
     state.display = DisplayMode::Limit;
@@ -343,9 +341,6 @@ TEST(LimitDisplay, InAWindowARefusedMeshFallsBackToGauss) {
     state.meshIndex = 1;
     state.meshDirty = true;
     EXPECT_NO_THROW(scene.Update(state));
-    EXPECT_EQ(state.display, DisplayMode::Gauss);
-    EXPECT_FALSE(scene.GetSurface(0).IsLimit());
-    state.interactive = false;  // offscreen: the error ends the run
-    state.display = DisplayMode::Limit;
-    EXPECT_THROW(scene.Update(state), far_polar::Error);
+    EXPECT_EQ(state.display, DisplayMode::Limit);
+    EXPECT_TRUE(scene.GetSurface(0).IsLimit());
 }
