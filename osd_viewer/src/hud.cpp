@@ -173,7 +173,8 @@ std::vector<std::string> HudLines(ViewerState const& state, Scene const& scene, 
                                        ? std::string("Far's face-varying rules")
                                        : "C2PS on the UVs at " + std::to_string(continuous) +
                                              " of " + std::to_string(base.poles.size()) +
-                                             " poles (continuous there), Far's rules elsewhere";
+                                             " poles (continuous there), linear seam fans "
+                                             "at the others, Far's rules elsewhere";
                 lines.push_back(std::string(scene.GetSurfaceLabel(i)) + ": " +
                                 std::to_string(s.GetNumUVValues()) + " UV values, " +
                                 std::to_string(s.GetCornerVertices().size()) + " corners; " + rule);
