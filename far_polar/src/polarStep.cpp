@@ -51,9 +51,18 @@ RowRecorder recordFarRows(Far::TopologyRefiner const& refiner, int numParentVert
 
 /// Which C^2PS rule, if any, replaces Far's row of a child vertex.
 struct PolarRow {
-    int kind;  // -1 Far's row; else a PolarRowKind: 0 pole, 1 1-link, 2 2-link
-    int config, j;
+    int kind;       // -1 Far's row; a PolarRowKind: 0 pole, 1 1-link, 2 2-link; 3 a seam fan's row
+    int config, j;  // kind 3: config indexes the LinearRow list
 };
+
+/// A seam fan's row (face-varying only): wp P + wa A + wb B over the values
+/// of one fan triangle (see seamFanRows()).
+struct LinearRow {
+    int p, a, b;
+    double wp, wa, wb;
+};
+
+constexpr int kSeamFanRow = 3;
 
 /// What carrying the configurations tells the later parts.
 struct CarriedConfigs {
@@ -100,6 +109,20 @@ CarriedConfigs carryConfigurations(PolarLevel const& cur, Far::TopologyLevel con
     return out;
 }
 
+/// Appends a seam fan's row, merging a value named twice (a degenerate
+/// layout), without zero weights.
+void addLinearRow(LinearRow const& l, SparseRows& op) {
+    std::pair<int, double> e[3] = {{l.p, l.wp}, {l.a, l.wa}, {l.b, l.wb}};
+    for (int i = 0; i < 3; ++i) {
+        if (e[i].second == 0.0)
+            continue;
+        for (int j = i + 1; j < 3; ++j)
+            if (e[j].first == e[i].first)
+                e[i].second += e[j].second, e[j].second = 0.0;
+        op.Add(e[i].first, e[i].second);
+    }
+}
+
 /// The operator [V_m | M_m] -> [V_m+1 | M_m+1] over a space of \p numColumns
 /// (values, then five moments per configuration from column \p momentBase):
 /// Far's rows, the polar rows where \p polarRow says so, then the five
@@ -107,7 +130,7 @@ CarriedConfigs carryConfigurations(PolarLevel const& cur, Far::TopologyLevel con
 /// alike (a face-varying configuration holds value indices).
 SparseRows assembleRows(int numColumns, int momentBase, std::vector<PolarConfig> const& configs,
                         RowRecorder const& rec, std::vector<PolarRow> const& polarRow,
-                        bool uniform2Link) {
+                        bool uniform2Link, std::vector<LinearRow> const* linear = nullptr) {
     int V1 = (int)polarRow.size();
     SparseRows op;
     op.numColumns = numColumns;
@@ -129,6 +152,8 @@ SparseRows assembleRows(int numColumns, int momentBase, std::vector<PolarConfig>
             double const* w = rec.Weights(r);
             for (int k = 0; k < s; ++k)
                 op.Add(idx[k], w[k]);
+        } else if (pr.kind == kSeamFanRow) {
+            addLinearRow((*linear)[pr.config], op);
         } else {
             AddPolarRow(add, configs[pr.config], momentBase + 5 * pr.config, PolarRowKind(pr.kind),
                         pr.j, uniform2Link);
@@ -309,16 +334,14 @@ void collectValues(Far::TopologyLevel const& L, int c, Far::ConstIndexArray face
 /// (2 P + A + B) / 4 -- the triangle's own values, linear along the spokes, so
 /// the new 1-link contracts by 1/2 in value space as the positions' does.
 /// Values outside the fan keep Far's rows (boundary rules at every seam).
-void linearSeamFans(PolarLevel const& cur, PolarFVarLevel const& fc, Far::TopologyLevel const& L0,
-                    Far::TopologyLevel const& L1, Sdc::Options const& sdc, int c,
-                    PolarLevel const& next, SparseRows& op) {
+/// Marks those child values in \p polarRow (kind kSeamFanRow) with their rows
+/// in \p linear, which assembleRows() emits in place of Far's.
+void seamFanRows(PolarLevel const& cur, PolarFVarLevel const& fc, Far::TopologyLevel const& L0,
+                 Far::TopologyLevel const& L1, Sdc::Options const& sdc, int c,
+                 PolarLevel const& next, std::vector<PolarRow>& polarRow,
+                 std::vector<LinearRow>& linear) {
     if (sdc.GetFVarLinearInterpolation() == Sdc::Options::FVAR_LINEAR_ALL)
         return;
-    struct Lin {
-        int p, a, b;
-        double wp, wa, wb;
-    };
-    std::unordered_map<int, Lin> rows;  // child value -> its linear row
     for (size_t q = 0; q < cur.poles.size(); ++q) {
         if (q < fc.poleConfig.size() && fc.poleConfig[q] >= 0)
             continue;  // continuous: the C^2PS rules
@@ -346,46 +369,25 @@ void linearSeamFans(PolarLevel const& cur, PolarFVarLevel const& fc, Far::Topolo
                 auto gval = L1.GetFaceFVarValues(g, c);
                 for (int k = 0; k < gv.size(); ++k) {
                     int v = gv[k];
+                    LinearRow row{P, A, B, 0.5, 0.25, 0.25};  // the face child
                     if (v == pole1)
-                        rows[gval[k]] = Lin{P, A, B, 1.0, 0.0, 0.0};
+                        row.wp = 1.0, row.wa = row.wb = 0.0;
                     else if (v == eA)
-                        rows[gval[k]] = Lin{P, A, B, 0.5, 0.5, 0.0};
+                        row.wp = row.wa = 0.5, row.wb = 0.0;
                     else if (v == eB)
-                        rows[gval[k]] = Lin{P, A, B, 0.5, 0.0, 0.5};
-                    else if (v == fc1)
-                        rows[gval[k]] = Lin{P, A, B, 0.5, 0.25, 0.25};
+                        row.wp = row.wb = 0.5, row.wa = 0.0;
+                    else if (v != fc1)
+                        continue;
+                    // A value shared by two fan triangles (a spoke that is no
+                    // seam, a pole value of several) gets the same row from both.
+                    if (polarRow[gval[k]].kind != kSeamFanRow) {
+                        polarRow[gval[k]] = PolarRow{kSeamFanRow, (int)linear.size(), 0};
+                        linear.push_back(row);
+                    }
                 }
             }
         }
     }
-    if (rows.empty())
-        return;
-    SparseRows out;
-    out.numColumns = op.numColumns;
-    out.offsets.reserve(op.offsets.size());
-    out.indices.reserve(op.indices.size());
-    out.weights.reserve(op.weights.size());
-    for (int r = 0; r < op.GetNumRows(); ++r) {
-        auto it = rows.find(r);
-        if (it == rows.end()) {
-            for (int k = op.offsets[r]; k < op.offsets[r + 1]; ++k)
-                out.Add(op.indices[k], op.weights[k]);
-        } else {
-            Lin const& l = it->second;
-            // A row may name the same value twice (a degenerate layout): merged.
-            std::pair<int, double> e[3] = {{l.p, l.wp}, {l.a, l.wa}, {l.b, l.wb}};
-            for (int i = 0; i < 3; ++i) {
-                if (e[i].second == 0.0)
-                    continue;
-                for (int j = i + 1; j < 3; ++j)
-                    if (e[j].first == e[i].first)
-                        e[i].second += e[j].second, e[j].second = 0.0;
-                out.Add(e[i].first, e[i].second);
-            }
-        }
-        out.EndRow();
-    }
-    op = std::move(out);
 }
 
 /// Face-varying channels of one step: Far's face-varying rows of \p refiner's
@@ -440,9 +442,10 @@ void stepFaceVarying(PolarLevel const& cur, Far::TopologyRefiner const& refiner,
                 polarRow[vc.link2[j]] = PolarRow{2, i, (int)j};
             }
         }
+        std::vector<LinearRow> linear;
+        seamFanRows(cur, fc, L0, L1, refiner.GetSchemeOptions(), c, next, polarRow, linear);
         ops.push_back(assembleRows(fc.GetExtendedSize(), fc.numValues, fc.configs, rec, polarRow,
-                                   uniform2Link));
-        linearSeamFans(cur, fc, L0, L1, refiner.GetSchemeOptions(), c, next, ops.back());
+                                   uniform2Link, &linear));
     }
 }
 
