@@ -7,8 +7,8 @@
 #include "far_polar/polarRefiner.h"
 #include "far_polar/primvarRefiner.h"
 #include "stencilFileBytes.h"
-#include "stencilIOMeshes_test.h"
 #include "testUtils.h"
+#include "uvMeshes.h"
 
 #include <gtest/gtest.h>
 

@@ -14,6 +14,7 @@
 #include "far_polar/polarStencilTableFactory.h"
 #include "far_polar/primvarRefiner.h"
 #include "testUtils.h"
+#include "uvMeshes.h"
 
 #include <gtest/gtest.h>
 #include <opensubdiv/far/primvarRefiner.h>
@@ -57,30 +58,9 @@ struct UV {
     }
 };
 
-// Far's own refiner with channel 0 of \p m, refined uniformly to \p level.
+// Far's own refiner with the channels of \p m, refined uniformly to \p level.
 std::unique_ptr<Far::TopologyRefiner> FarWithUVs(ControlMesh const& m, int level) {
-    Far::TopologyDescriptor d;
-    d.numVertices = m.numVertices;
-    d.numFaces = m.GetNumFaces();
-    d.numVertsPerFace = m.faceSizes.data();
-    d.vertIndicesPerFace = m.faceVertices.data();
-    d.numCreases = (int)m.creaseSharpness.size();
-    d.creaseVertexIndexPairs = m.creaseVertexPairs.data();
-    d.creaseWeights = m.creaseSharpness.data();
-    d.numCorners = (int)m.cornerSharpness.size();
-    d.cornerVertexIndices = m.cornerVertices.data();
-    d.cornerWeights = m.cornerSharpness.data();
-    Far::TopologyDescriptor::FVarChannel ch;
-    ch.numValues = m.fvarChannels[0].numValues;
-    ch.valueIndices = m.fvarChannels[0].valueIndices.data();
-    d.numFVarChannels = 1;
-    d.fvarChannels = &ch;
-    using Factory = Far::TopologyRefinerFactory<Far::TopologyDescriptor>;
-    std::unique_ptr<Far::TopologyRefiner> r(
-        Factory::Create(d, Factory::Options(Sdc::SCHEME_CATMARK, m.sdcOptions)));
-    if (r)
-        r->RefineUniform(Far::TopologyRefiner::UniformOptions(level));
-    return r;
+    return test::FarRefiner(m, level, true);
 }
 
 // Far's values of channel 0 at \p level.
@@ -116,37 +96,11 @@ std::vector<std::string> FVarShapes() {
             "catmark_fvar_bound3.obj", "catmark_fvar_bound4.obj", "catmark_fvar_project0.obj"};
 }
 
-// A dome: a pole of valence n, \p rings rings of quads (ring k at radius k,
-// height 2 - 0.05 k^2, angles twisted so that no ring is planar-symmetric),
-// its UVs the (x, y) of the control points.
+// A dome with a pole of valence n and \p rings rings of quads, radii wobbling
+// by 3 % (no ring is a circle), its UVs the (x, y) of its control points.
 ControlMesh Dome(int n, int rings) {
-    ControlMesh m;
+    ControlMesh m = test::UvDome(n, rings, 0.03);
     m.name = "dome" + std::to_string(n);
-    auto vid = [n](int k, int h) { return k == 0 ? 0 : 1 + (k - 1) * n + ((h % n) + n) % n; };
-    m.numVertices = 1 + rings * n;
-    m.positions = {0.0, 0.0, 2.0};
-    for (int k = 1; k <= rings; ++k)
-        for (int h = 0; h < n; ++h) {
-            double a = 2.0 * M_PI * (h + 0.1 * k) / n, r = k * (1.0 + 0.03 * std::sin(3.0 * a));
-            m.positions.insert(m.positions.end(),
-                               {r * std::cos(a), r * std::sin(a), 2.0 - 0.05 * k * k});
-        }
-    for (int h = 0; h < n; ++h) {
-        m.faceSizes.push_back(3);
-        m.faceVertices.insert(m.faceVertices.end(), {vid(0, 0), vid(1, h), vid(1, h + 1)});
-    }
-    for (int k = 1; k < rings; ++k)
-        for (int h = 0; h < n; ++h) {
-            m.faceSizes.push_back(4);
-            m.faceVertices.insert(m.faceVertices.end(),
-                                  {vid(k, h), vid(k + 1, h), vid(k + 1, h + 1), vid(k, h + 1)});
-        }
-    FVarChannel uv;
-    uv.numValues = m.numVertices;
-    uv.valueIndices = m.faceVertices;
-    for (int v = 0; v < m.numVertices; ++v)
-        uv.values.insert(uv.values.end(), {m.positions[3 * v], m.positions[3 * v + 1]});
-    m.fvarChannels.push_back(uv);
     return m;
 }
 
@@ -297,61 +251,7 @@ TEST(FaceVarying, ContinuousChannelLimitAtThePoleIsTheXYOfEq27) {
 namespace {
 
 using test::Point3;
-
-/// A unit UV sphere as Blender lays it out: \p n segments, \p bands latitude
-/// bands (the first and last are triangle fans around the poles on the z
-/// axis), vertex 0 the north pole, then rings 1 .. bands-1 of n vertices, then
-/// the south pole. UVs: ring i column j at (j / n, 1 - i / bands) for j = 0 ..
-/// n (column n is the u-seam, u = 1 beside u = 0), and each fan triangle's
-/// pole corner at its triangle's centroid u, (j + 0.5) / n, v = 1 or 0: a seam
-/// along every spoke.
-ControlMesh UvSphere(int n, int bands) {
-    ControlMesh m;
-    m.name = "uvsphere" + std::to_string(n) + "x" + std::to_string(bands);
-    int rings = bands - 1, south = 1 + rings * n;
-    m.numVertices = south + 1;
-    auto vid = [n](int i, int j) { return 1 + (i - 1) * n + ((j % n) + n) % n; };
-    m.positions = {0.0, 0.0, 1.0};
-    for (int i = 1; i <= rings; ++i)
-        for (int j = 0; j < n; ++j) {
-            double t = M_PI * i / bands, p = 2.0 * M_PI * j / n;
-            m.positions.insert(m.positions.end(),
-                               {std::sin(t) * std::cos(p), std::sin(t) * std::sin(p), std::cos(t)});
-        }
-    m.positions.insert(m.positions.end(), {0.0, 0.0, -1.0});
-    FVarChannel uv;
-    auto tid = [n](int i, int j) { return (i - 1) * (n + 1) + j; };  // j = 0 .. n
-    int northValue = rings * (n + 1), southValue = northValue + n;
-    for (int i = 1; i <= rings; ++i)
-        for (int j = 0; j <= n; ++j)
-            uv.values.insert(uv.values.end(), {double(j) / n, 1.0 - double(i) / bands});
-    for (int j = 0; j < n; ++j)
-        uv.values.insert(uv.values.end(), {(j + 0.5) / n, 1.0});
-    for (int j = 0; j < n; ++j)
-        uv.values.insert(uv.values.end(), {(j + 0.5) / n, 0.0});
-    uv.numValues = (int)uv.values.size() / 2;
-    for (int j = 0; j < n; ++j) {
-        m.faceSizes.push_back(3);
-        m.faceVertices.insert(m.faceVertices.end(), {0, vid(1, j), vid(1, j + 1)});
-        uv.valueIndices.insert(uv.valueIndices.end(), {northValue + j, tid(1, j), tid(1, j + 1)});
-    }
-    for (int i = 1; i < rings; ++i)
-        for (int j = 0; j < n; ++j) {
-            m.faceSizes.push_back(4);
-            m.faceVertices.insert(m.faceVertices.end(),
-                                  {vid(i, j), vid(i + 1, j), vid(i + 1, j + 1), vid(i, j + 1)});
-            uv.valueIndices.insert(uv.valueIndices.end(),
-                                   {tid(i, j), tid(i + 1, j), tid(i + 1, j + 1), tid(i, j + 1)});
-        }
-    for (int j = 0; j < n; ++j) {
-        m.faceSizes.push_back(3);
-        m.faceVertices.insert(m.faceVertices.end(), {south, vid(rings, j + 1), vid(rings, j)});
-        uv.valueIndices.insert(uv.valueIndices.end(),
-                               {southValue + j, tid(rings, j + 1), tid(rings, j)});
-    }
-    m.fvarChannels.push_back(uv);
-    return m;
-}
+using test::UvSphere;
 
 /// A closed cylinder of radius 1: vertex rings k = 0 .. \p height at z = k
 /// (n vertices each), capped by triangle fans around a bottom pole (vertex 0)

@@ -52,13 +52,15 @@ struct FarResult {
     std::vector<int> numFaces;                                  ///< per level
 };
 
-/// Far's refiner over raw descriptor arrays (holes included), unrefined;
-/// null when Far rejects the topology.
+/// Far's refiner over raw descriptor arrays (holes included, and the
+/// face-varying channels when \p fvar is given), unrefined; null when Far
+/// rejects the topology.
 inline std::unique_ptr<OpenSubdiv::Far::TopologyRefiner> FarRefinerFromArrays(
     int numVertices, std::vector<int> const& sizes, std::vector<int> const& verts,
     std::vector<int> const& creasePairs, std::vector<float> const& creases,
     std::vector<int> const& cornerVerts, std::vector<float> const& corners,
-    std::vector<int> const& holes, OpenSubdiv::Sdc::Options const& sdc) {
+    std::vector<int> const& holes, OpenSubdiv::Sdc::Options const& sdc,
+    std::vector<FVarChannel> const* fvar = nullptr) {
     namespace Far = OpenSubdiv::Far;
     Far::TopologyDescriptor d;
     d.numVertices = numVertices;
@@ -73,19 +75,27 @@ inline std::unique_ptr<OpenSubdiv::Far::TopologyRefiner> FarRefinerFromArrays(
     d.cornerWeights = corners.data();
     d.numHoles = (int)holes.size();
     d.holeIndices = holes.data();
+    std::vector<Far::TopologyDescriptor::FVarChannel> channels(fvar ? fvar->size() : 0);
+    for (size_t c = 0; c < channels.size(); ++c) {
+        channels[c].numValues = (*fvar)[c].numValues;
+        channels[c].valueIndices = (*fvar)[c].valueIndices.data();
+    }
+    d.numFVarChannels = (int)channels.size();
+    d.fvarChannels = channels.data();
     using Factory = Far::TopologyRefinerFactory<Far::TopologyDescriptor>;
     return std::unique_ptr<Far::TopologyRefiner>(
         Factory::Create(d, Factory::Options(OpenSubdiv::Sdc::SCHEME_CATMARK, sdc)));
 }
 
 /// Far's own refiner for \p m, refined uniformly to \p level (full topology
-/// in the last level, so that PrimvarRefiner::Limit may run on it); null when
-/// Far rejects the topology.
-inline std::unique_ptr<OpenSubdiv::Far::TopologyRefiner> FarRefiner(ControlMesh const& m,
-                                                                    int level) {
+/// in the last level, so that PrimvarRefiner::Limit may run on it), with the
+/// mesh's face-varying channels when \p withFVar; null when Far rejects the
+/// topology.
+inline std::unique_ptr<OpenSubdiv::Far::TopologyRefiner> FarRefiner(ControlMesh const& m, int level,
+                                                                    bool withFVar = false) {
     auto r = FarRefinerFromArrays(m.numVertices, m.faceSizes, m.faceVertices, m.creaseVertexPairs,
                                   m.creaseSharpness, m.cornerVertices, m.cornerSharpness,
-                                  m.holeFaces, m.sdcOptions);
+                                  m.holeFaces, m.sdcOptions, withFVar ? &m.fvarChannels : nullptr);
     if (!r)
         return r;
     OpenSubdiv::Far::TopologyRefiner::UniformOptions uo(level);

@@ -6,9 +6,9 @@
 #include "far_polar/polarRefiner.h"
 #include "far_polar/primvarRefiner.h"
 
-#include "stencilIOMeshes_test.h"
 #include "testUtils.h"
 #include "toolRun.h"
+#include "uvMeshes.h"
 
 #include <gtest/gtest.h>
 

@@ -10,8 +10,8 @@
 #include "far_polar/polarRefiner.h"
 #include "far_polar/polarStencilTableFactory.h"
 #include "stencilFileBytes.h"
-#include "stencilIOMeshes_test.h"
 #include "testUtils.h"
+#include "uvMeshes.h"
 
 #include <gtest/gtest.h>
 

@@ -1,13 +1,14 @@
 //
 // far_polar tests -- meshes with texture coordinates (face-varying channel 0)
-// shared by stencilIO_test, consumeStencils_test and polarRefineTool_test:
+// shared by faceVarying_test, stencilIO_test, consumeStencils_test and
+// polarRefineTool_test:
 // a dome whose UVs are the (x, y) of its control points (one value per
 // vertex, continuous at the pole) and a UV sphere in Blender's layout (a seam
 // through each pole: every fan triangle has its own pole value; a u-seam from
 // pole to pole).
 //
-#ifndef FAR_POLAR_TESTS_STENCIL_IO_MESHES_H
-#define FAR_POLAR_TESTS_STENCIL_IO_MESHES_H
+#ifndef FAR_POLAR_TESTS_UV_MESHES_H
+#define FAR_POLAR_TESTS_UV_MESHES_H
 
 #include "far_polar/controlMesh.h"
 #include "far_polar/objIO.h"
@@ -20,10 +21,11 @@ namespace far_polar {
 namespace test {
 
 /// A dome: a pole of valence \p n at (0, 0, 2), \p rings rings of quads (ring
-/// k at radius k, height 2 - 0.05 k^2, twisted by 0.1 k / n of a turn); UVs
-/// are the (x, y) of the control points (valueIndices = faceVertices), so the
-/// channel is continuous over the polar configuration.
-inline ControlMesh UvDome(int n, int rings) {
+/// k at radius k (1 + \p wobble sin 3a) at angle a, height 2 - 0.05 k^2,
+/// twisted by 0.1 k / n of a turn); UVs are the (x, y) of the control points
+/// (valueIndices = faceVertices), so the channel is continuous over the polar
+/// configuration.
+inline ControlMesh UvDome(int n, int rings, double wobble = 0.0) {
     ControlMesh m;
     m.name = "uvdome" + std::to_string(n);
     auto vid = [n](int k, int h) { return k == 0 ? 0 : 1 + (k - 1) * n + ((h % n) + n) % n; };
@@ -31,9 +33,9 @@ inline ControlMesh UvDome(int n, int rings) {
     m.positions = {0.0, 0.0, 2.0};
     for (int k = 1; k <= rings; ++k)
         for (int h = 0; h < n; ++h) {
-            double a = 2.0 * M_PI * (h + 0.1 * k) / n;
+            double a = 2.0 * M_PI * (h + 0.1 * k) / n, r = k * (1.0 + wobble * std::sin(3.0 * a));
             m.positions.insert(m.positions.end(),
-                               {k * std::cos(a), k * std::sin(a), 2.0 - 0.05 * k * k});
+                               {r * std::cos(a), r * std::sin(a), 2.0 - 0.05 * k * k});
         }
     for (int h = 0; h < n; ++h) {
         m.faceSizes.push_back(3);
@@ -61,7 +63,7 @@ inline ControlMesh UvDome(int n, int rings) {
 /// the u of the triangle's centroid ((j + 1/2) / n): a seam along every spoke.
 inline ControlMesh UvSphere(int n, int rings) {
     ControlMesh m;
-    m.name = "uvsphere" + std::to_string(n);
+    m.name = "uvsphere" + std::to_string(n) + "x" + std::to_string(rings);
     int R = rings - 1;  // latitude rings of n vertices
     m.numVertices = 2 + R * n;
     int north = 0, south = 1 + R * n;
@@ -121,4 +123,4 @@ inline void WriteUvObj(std::string const& path, ControlMesh const& mesh, int fva
 }  // namespace test
 }  // namespace far_polar
 
-#endif  // FAR_POLAR_TESTS_STENCIL_IO_MESHES_H
+#endif  // FAR_POLAR_TESTS_UV_MESHES_H
