@@ -181,6 +181,7 @@ PolyMesh const& polyOf(Mesh& m) {
     return *m.poly;
 }
 
+// Far's refiner of \p mesh (with its face-varying channels, if it has any).
 std::unique_ptr<Far::TopologyRefiner> farRefiner(ControlMesh const& mesh) {
     Far::TopologyDescriptor desc;
     desc.numVertices = mesh.numVertices;
@@ -193,6 +194,13 @@ std::unique_ptr<Far::TopologyRefiner> farRefiner(ControlMesh const& mesh) {
     desc.numCorners = (int)mesh.cornerSharpness.size();
     desc.cornerVertexIndices = mesh.cornerVertices.data();
     desc.cornerWeights = mesh.cornerSharpness.data();
+    std::vector<Far::TopologyDescriptor::FVarChannel> channels(mesh.fvarChannels.size());
+    for (size_t c = 0; c < channels.size(); ++c) {
+        channels[c].numValues = mesh.fvarChannels[c].numValues;
+        channels[c].valueIndices = mesh.fvarChannels[c].valueIndices.data();
+    }
+    desc.numFVarChannels = (int)channels.size();
+    desc.fvarChannels = channels.data();
     using F = Far::TopologyRefinerFactory<Far::TopologyDescriptor>;
     return std::unique_ptr<Far::TopologyRefiner>(
         F::Create(desc, F::Options(Sdc::SCHEME_CATMARK, mesh.sdcOptions)));
@@ -435,19 +443,7 @@ void BuildUVFar(benchmark::State& state, Mesh* m, int level) {
     ControlMesh const& c = m->withUVs;
     double vertices = 0, values = 0, weights = 0, bytes = 0;
     for (auto _ : state) {
-        Far::TopologyDescriptor desc;
-        desc.numVertices = c.numVertices;
-        desc.numFaces = c.GetNumFaces();
-        desc.numVertsPerFace = c.faceSizes.data();
-        desc.vertIndicesPerFace = c.faceVertices.data();
-        Far::TopologyDescriptor::FVarChannel ch;
-        ch.numValues = c.fvarChannels[0].numValues;
-        ch.valueIndices = c.fvarChannels[0].valueIndices.data();
-        desc.numFVarChannels = 1;
-        desc.fvarChannels = &ch;
-        using F = Far::TopologyRefinerFactory<Far::TopologyDescriptor>;
-        std::unique_ptr<Far::TopologyRefiner> r(
-            F::Create(desc, F::Options(Sdc::SCHEME_CATMARK, c.sdcOptions)));
+        auto r = farRefiner(c);
         r->RefineUniform(Far::TopologyRefiner::UniformOptions(level));
         auto vt = farTable(*r, level);
         Far::StencilTableFactory::Options o;
