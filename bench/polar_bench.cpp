@@ -360,7 +360,7 @@ void BuildC2ps(benchmark::State& state, Mesh* m, int level, bool composed) {
         composeSec += t3 - t2;
         benchmark::DoNotOptimize(perLevel.stages.data());
         benchmark::DoNotOptimize(comp.stages.data());
-        vertices = r.GetLevel(level).numVertices;
+        vertices = r.GetLevelData(level).numVertices;
         poles = r.GetNumPoles();
         // The per-level chain, plus the composed table (its Fourier stage is
         // the per-level chain's own).
@@ -424,8 +424,8 @@ void BuildUVC2ps(benchmark::State& state, Mesh* m, int level) {
         PolarStencilChain uv = Factory::Create(r, o);
         benchmark::DoNotOptimize(v.stages.data());
         benchmark::DoNotOptimize(uv.stages.data());
-        vertices = r.GetLevel(level).numVertices;
-        values = r.GetLevel(level).fvar[0].numValues;
+        vertices = r.GetLevelData(level).numVertices;
+        values = r.GetLevelData(level).fvar[0].numValues;
         weights = chainWeights(v) + chainWeights(uv);
         bytes = chainBytes(v) + chainBytes(uv);
     }

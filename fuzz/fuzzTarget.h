@@ -100,7 +100,7 @@ inline int RunScheme(far_polar::ControlMesh const& mesh, far_polar::SubdivisionS
 
     std::vector<double> ref = RefinePositions(refiner, mesh.positions, levels);
     CheckFinite(ref, "RefinePositions");
-    if (ref.size() != 3 * (size_t)refiner.GetLevel(levels).numVertices)
+    if (ref.size() != 3 * (size_t)refiner.GetLevelData(levels).numVertices)
         Finding("RefinePositions size");
 
     using F = PolarStencilTableFactoryReal<double>;

@@ -319,7 +319,7 @@ struct PyRefiner {
             return r().GetControlMesh().positions;
         std::vector<double> p = ToPoints(points, "points");
         if (p.size() != r().GetControlMesh().positions.size())
-            throw Error("points: expected " + std::to_string(r().GetLevel(0).numVertices) +
+            throw Error("points: expected " + std::to_string(r().GetLevelData(0).numVertices) +
                         " control points, got " + std::to_string(p.size() / 3));
         return p;
     }
@@ -433,7 +433,7 @@ py::dict PoleDict(PolarConfig const& cfg, PoleJet const& j) {
 
 py::list Poles(PyRefiner const& self, py::object points) {
     std::vector<PoleJet> jets = ComputePoleJets(self.r(), self.Control(points));
-    PolarLevel const& L0 = self.r().GetLevel(0);
+    internal::PolarLevel const& L0 = self.r().GetLevelData(0);
     py::list out;
     for (size_t p = 0; p < jets.size(); ++p)
         out.append(PoleDict(L0.poles[p], jets[p]));
@@ -629,14 +629,14 @@ void bindRefinerCore(py::class_<PyRefiner>& cls) {
         .def(
             "num_vertices",
             [](PyRefiner const& s, py::object level) {
-                return s.r().GetLevel(s.Level(level)).numVertices;
+                return s.r().GetLevelData(s.Level(level)).numVertices;
             },
             py::arg("level") = py::none())
         .def(
             "num_faces",
             [](PyRefiner const& s, py::object level) {
                 std::vector<int> sizes, verts;  // visible faces, as faces()
-                GetVisibleFaces(s.r().GetLevel(s.Level(level)), sizes, verts);
+                GetVisibleFaces(s.r().GetLevelData(s.Level(level)), sizes, verts);
                 return (int)sizes.size();
             },
             py::arg("level") = py::none(), "Faces of level L that are not holes.");
@@ -657,7 +657,7 @@ void bindRefinerResults(py::class_<PyRefiner>& cls) {
         .def(
             "faces",
             [](PyRefiner const& s, py::object level, bool holes) {
-                PolarLevel const& L = s.r().GetLevel(s.Level(level));
+                internal::PolarLevel const& L = s.r().GetLevelData(s.Level(level));
                 if (holes)
                     return py::make_tuple(Array1<int32_t>(L.faceSizes),
                                           Array1<int32_t>(L.faceVertices));
@@ -671,7 +671,7 @@ void bindRefinerResults(py::class_<PyRefiner>& cls) {
         .def(
             "pole_faces",
             [](PyRefiner const& s, py::object level, bool holes) {
-                PolarLevel const& L = s.r().GetLevel(s.Level(level));
+                internal::PolarLevel const& L = s.r().GetLevelData(s.Level(level));
                 std::vector<bool> flags;
                 for (size_t f = 0; f < L.poleTriangle.size(); ++f)
                     if (holes || f >= L.faceHole.size() || !L.faceHole[f])
@@ -686,7 +686,7 @@ void bindRefinerResults(py::class_<PyRefiner>& cls) {
         .def(
             "hole_faces",
             [](PyRefiner const& s, py::object level) {
-                PolarLevel const& L = s.r().GetLevel(s.Level(level));
+                internal::PolarLevel const& L = s.r().GetLevelData(s.Level(level));
                 py::array_t<bool> out((py::ssize_t)L.GetNumFaces());
                 for (int f = 0; f < L.GetNumFaces(); ++f)
                     out.mutable_data()[f] = f < (int)L.faceHole.size() && L.faceHole[f];
@@ -728,7 +728,7 @@ void bindRefinerResults(py::class_<PyRefiner>& cls) {
                     throw Error("UV channel " + std::to_string(channel) +
                                 " does not exist (the mesh has " +
                                 std::to_string(s.r().GetNumFVarChannels()) + ")");
-                PolarLevel const& L = s.r().GetLevel(l);
+                internal::PolarLevel const& L = s.r().GetLevelData(l);
                 std::vector<double> values = RefineFaceVarying(s.r(), channel, l);
                 int width = s.r().GetControlMesh().fvarChannels[(size_t)channel].width;
                 std::vector<int> indices;
@@ -751,7 +751,7 @@ void bindRefinerResults(py::class_<PyRefiner>& cls) {
                 if (!s.r().GetOptions().varying)
                     throw Error("refine_varying: needs Refiner(..., varying=True)");
                 DoubleArray a = DoubleArray::ensure(data);
-                int nv = s.r().GetLevel(0).numVertices;
+                int nv = s.r().GetLevelData(0).numVertices;
                 if (!a || a.ndim() != 2 || a.shape(0) != nv || a.shape(1) < 1)
                     throw Error("refine_varying: expected an array of shape (" +
                                 std::to_string(nv) + ", K), one row per control vertex");
@@ -770,7 +770,7 @@ void bindRefinerResults(py::class_<PyRefiner>& cls) {
                     throw Error("UV channel " + std::to_string(channel) +
                                 " does not exist (the mesh has " +
                                 std::to_string(s.r().GetNumFVarChannels()) + ")");
-                PolarFVarLevel const& f = s.r().GetLevel(0).fvar[(size_t)channel];
+                internal::PolarFVarLevel const& f = s.r().GetLevelData(0).fvar[(size_t)channel];
                 py::array_t<bool> out((py::ssize_t)f.poleConfig.size());
                 for (size_t p = 0; p < f.poleConfig.size(); ++p)
                     out.mutable_data()[p] = f.poleConfig[p] >= 0;
@@ -842,15 +842,15 @@ void bindRefinerResults(py::class_<PyRefiner>& cls) {
                 d["poles"] = Poles(s, py::none());
                 d["rejected"] = Rejected(s);
                 d["level"] = l;
-                d["vertices"] = s.r().GetLevel(l).numVertices;
+                d["vertices"] = s.r().GetLevelData(l).numVertices;
                 std::vector<int> sizes, verts;  // visible faces, as polar_refine --report
-                GetVisibleFaces(s.r().GetLevel(l), sizes, verts);
+                GetVisibleFaces(s.r().GetLevelData(l), sizes, verts);
                 d["faces"] = (int)sizes.size();
                 // As polar_refine --report: channels, values per level, continuous poles.
                 char const* fvarNames[] = {"none",          "corners-only", "corners-plus1",
                                            "corners-plus2", "boundaries",   "all"};
                 ControlMesh const& cm = s.r().GetControlMesh();
-                PolarLevel const& L0 = s.r().GetLevel(0);
+                internal::PolarLevel const& L0 = s.r().GetLevelData(0);
                 py::list channels;
                 for (int c = 0; c < s.r().GetNumFVarChannels(); ++c) {
                     py::dict ch;
@@ -859,7 +859,7 @@ void bindRefinerResults(py::class_<PyRefiner>& cls) {
                     ch["interpolation"] = fvarNames[cm.sdcOptions.GetFVarLinearInterpolation()];
                     py::list values, poles;
                     for (int m = 0; m <= l; ++m)
-                        values.append(s.r().GetLevel(m).fvar[c].numValues);
+                        values.append(s.r().GetLevelData(m).fvar[c].numValues);
                     for (size_t p = 0; p < L0.poles.size(); ++p)
                         if (p < L0.fvar[c].poleConfig.size() && L0.fvar[c].poleConfig[p] >= 0)
                             poles.append(L0.poles[p].pole);

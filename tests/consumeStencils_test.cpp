@@ -402,7 +402,7 @@ TEST(PolarRefineStencils, LimitPositionsWithNormals) {
     VertexLimits lim = EvaluateLimits(CreateLimitRows(r, 1), RefineExtended(r, mesh.positions, 1));
     EXPECT_LT(MaxAbsDiff(o.v, lim.position), 1e-12);
     EXPECT_LT(MaxAbsDiff(o.vn, lim.normal), 1e-12);
-    EXPECT_EQ(o.f.size(), r.GetLevel(1).faceSizes.size());
+    EXPECT_EQ(o.f.size(), r.GetLevelData(1).faceSizes.size());
     // Limit positions differ from the refined ones, but not by much.
     double d = MaxAbsDiff(o.v, RefinePositions(r, mesh.positions, 1));
     EXPECT_GT(d, 1e-4);

@@ -166,7 +166,7 @@ TEST(FaceVarying, RegressionShapesEqualFarInEveryModeAtLevels1To3) {
                 for (int f = 0; f < FL.GetNumFaces(); ++f)
                     for (int v : FL.GetFaceFVarValues(f, 0))
                         farIndices.push_back(v);
-                EXPECT_EQ(ours.GetLevel(level).fvar[0].valueIndices, farIndices) << name;
+                EXPECT_EQ(ours.GetLevelData(level).fvar[0].valueIndices, farIndices) << name;
             }
         }
     }
@@ -181,12 +181,12 @@ TEST(FaceVarying, ContinuousDomeChannelFollowsThePositionsNearThePole) {
             m.sdcOptions.SetFVarLinearInterpolation(mode);
             PolarRefiner r(m);
             ASSERT_EQ(r.GetNumPoles(), 1) << m.name;
-            ASSERT_EQ(r.GetLevel(0).fvar[0].configs.size(), 1u) << "channel not continuous";
+            ASSERT_EQ(r.GetLevelData(0).fvar[0].configs.size(), 1u) << "channel not continuous";
             r.RefineUniform(3);
             for (int level = 1; level <= 3; ++level) {
                 std::vector<double> pos = RefinePositions(r, m.positions, level);
                 std::vector<double> uv = RefineFaceVarying(r, 0, level);
-                PolarLevel const& L = r.GetLevel(level);
+                internal::PolarLevel const& L = r.GetLevelData(level);
                 double worst = 0.0;
                 int compared = 0;
                 for (size_t i = 0; i < L.faceVertices.size(); ++i) {
@@ -208,16 +208,16 @@ TEST(FaceVarying, ContinuousDomeChannelFollowsThePositionsNearThePole) {
 TEST(FaceVarying, ContinuousChannelLimitAtThePoleIsTheXYOfEq27) {
     ControlMesh m = Dome(7, 6);
     // Far's default (FVAR_LINEAR_ALL) is linear everywhere: no configuration.
-    EXPECT_TRUE(PolarRefiner(m).GetLevel(0).fvar[0].configs.empty());
+    EXPECT_TRUE(PolarRefiner(m).GetLevelData(0).fvar[0].configs.empty());
     m.sdcOptions.SetFVarLinearInterpolation(Sdc::Options::FVAR_LINEAR_NONE);
     PolarRefiner r(m);
     r.RefineUniform(2);
     FourierRow p0 = PoleJet::DerivativeRow(0);
     for (int level = 0; level <= 2; ++level) {
-        PolarLevel const& L = r.GetLevel(level);
+        internal::PolarLevel const& L = r.GetLevelData(level);
         std::vector<double> ext = RefineExtended(r, m.positions, level);
         std::vector<double> uvx = RefineFaceVaryingExtended(r, 0, level);
-        PolarFVarLevel const& F = L.fvar[0];
+        internal::PolarFVarLevel const& F = L.fvar[0];
         ASSERT_EQ(F.configs.size(), 1u);
         for (int c = 0; c < 2; ++c) {
             double pos = p0.pole * ext[3 * L.poles[0].pole + c];
@@ -231,11 +231,11 @@ TEST(FaceVarying, ContinuousChannelLimitAtThePoleIsTheXYOfEq27) {
     }
     // The eq. (27) limit itself: from the level-0 control points' 1-link.
     std::vector<double> link1;
-    for (int v : r.GetLevel(0).poles[0].link1)
+    for (int v : r.GetLevelData(0).poles[0].link1)
         link1.insert(link1.end(), m.positions.begin() + 3 * v, m.positions.begin() + 3 * v + 3);
     PoleJet jet = PoleJet::FromLink({m.positions[0], m.positions[1], m.positions[2]}, link1);
     std::vector<double> uvx = RefineFaceVaryingExtended(r, 0, 0);
-    PolarFVarLevel const& F = r.GetLevel(0).fvar[0];
+    internal::PolarFVarLevel const& F = r.GetLevelData(0).fvar[0];
     for (int c = 0; c < 2; ++c) {
         double val = p0.pole * uvx[2 * F.configs[0].pole + c];
         for (int k = 0; k < kNumMoments; ++k)
@@ -391,7 +391,7 @@ struct EdgeUse {
     int face, corner, first, size;
 };
 
-std::unordered_map<long long, std::vector<EdgeUse>> EdgeUses(PolarLevel const& L) {
+std::unordered_map<long long, std::vector<EdgeUse>> EdgeUses(internal::PolarLevel const& L) {
     std::unordered_map<long long, std::vector<EdgeUse>> uses;
     int at = 0;
     for (int f = 0; f < L.GetNumFaces(); ++f) {
@@ -407,7 +407,7 @@ std::unordered_map<long long, std::vector<EdgeUse>> EdgeUses(PolarLevel const& L
 /// Far's refiner of one far_polar level (faces, carried sharpness, holes and
 /// channel 0's value indices), refined once: the rebuild whose child
 /// numbering far_polar's next level has.
-std::unique_ptr<Far::TopologyRefiner> RebuildWithValues(PolarLevel const& L, Sdc::Options sdc) {
+std::unique_ptr<Far::TopologyRefiner> RebuildWithValues(internal::PolarLevel const& L, Sdc::Options sdc) {
     std::vector<int> holes;
     for (size_t f = 0; f < L.faceHole.size(); ++f)
         if (L.faceHole[f])
@@ -453,7 +453,7 @@ struct LevelTrack {
 };
 
 /// Value of channel 0 at corner \p k of the face whose corners start at \p first.
-inline double const* CornerValue(std::vector<double> const& values, PolarLevel const& L, int first,
+inline double const* CornerValue(std::vector<double> const& values, internal::PolarLevel const& L, int first,
                                  int k) {
     return &values[2 * L.fvar[0].valueIndices[first + k]];
 }
@@ -469,7 +469,7 @@ inline double const* CornerValue(std::vector<double> const& values, PolarLevel c
 std::vector<LevelTrack> TrackLevels(PolarRefiner const& ours, Far::TopologyRefiner const* far,
                                     int maxLevel) {
     std::vector<LevelTrack> tracks(maxLevel + 1);
-    PolarLevel const& L0 = ours.GetLevel(0);
+    internal::PolarLevel const& L0 = ours.GetLevelData(0);
     LevelTrack& t0 = tracks[0];
     std::vector<uint8_t> polar(L0.numVertices, 0);
     for (PolarConfig const& c : L0.poles) {
@@ -501,8 +501,8 @@ std::vector<LevelTrack> TrackLevels(PolarRefiner const& ours, Far::TopologyRefin
             t0.seams.insert(e.first);
     }
     for (int m = 0; m < maxLevel; ++m) {
-        PolarLevel const& cur = ours.GetLevel(m);
-        PolarLevel const& next = ours.GetLevel(m + 1);
+        internal::PolarLevel const& cur = ours.GetLevelData(m);
+        internal::PolarLevel const& next = ours.GetLevelData(m + 1);
         LevelTrack const& tc = tracks[m];
         LevelTrack& tn = tracks[m + 1];
         auto R = RebuildWithValues(cur, ours.GetControlMesh().sdcOptions);
@@ -638,7 +638,7 @@ struct SeamResult {
     double outside = 0.0;     // the farthest a value lies outside its island's hull
 };
 
-SeamResult CheckSeams(PolarLevel const& L, LevelTrack const& t, std::vector<double> const& values,
+SeamResult CheckSeams(internal::PolarLevel const& L, LevelTrack const& t, std::vector<double> const& values,
                       std::vector<int> const& island,
                       std::map<int, std::vector<std::array<double, 2>>> const& hulls) {
     SeamResult r;
@@ -726,7 +726,7 @@ AwayResult CompareAway(PolarRefiner const& ours, ControlMesh const& m, LevelTrac
                        int level, Far::TopologyRefiner const& far,
                        std::vector<double> const& farPos, std::vector<double> const& farUV) {
     AwayResult r;
-    PolarLevel const& L = ours.GetLevel(level);
+    internal::PolarLevel const& L = ours.GetLevelData(level);
     std::vector<double> pos = RefinePositions(ours, m.positions, level);
     std::vector<double> uv = RefineFaceVarying(ours, 0, level);
     Far::TopologyLevel const& FL = far.GetLevel(level);
@@ -776,7 +776,7 @@ std::vector<std::array<double, 2>> PoleValuesFar(Far::TopologyLevel const& L,
     return out;
 }
 /// The values at vertex \p pole of far_polar's level \p L (sorted (u, v)).
-std::vector<std::array<double, 2>> PoleValuesOurs(PolarLevel const& L,
+std::vector<std::array<double, 2>> PoleValuesOurs(internal::PolarLevel const& L,
                                                   std::vector<double> const& uv, int pole) {
     std::set<int> ids;
     for (size_t i = 0; i < L.faceVertices.size(); ++i)
@@ -827,7 +827,7 @@ TEST(FaceVaryingSeams, GeneratedLayoutsHaveTheirIslandsAndSeamPoles) {
         ASSERT_NO_THROW(ValidateControlMesh(m)) << m.name;
         PolarRefiner r(m);
         ASSERT_EQ(r.GetNumPoles(), 2) << m.name;
-        EXPECT_TRUE(r.GetLevel(0).fvar[0].configs.empty()) << m.name << ": a seam at every pole";
+        EXPECT_TRUE(r.GetLevelData(0).fvar[0].configs.empty()) << m.name << ": a seam at every pole";
         std::vector<LevelTrack> t = TrackLevels(r, nullptr, 0);
         std::vector<int> island = Islands(m, t[0].seams);
         EXPECT_EQ(std::set<int>(island.begin(), island.end()).size(), c.islands) << m.name;
@@ -863,7 +863,7 @@ TEST(FaceVaryingSeams, UvSphereAndCylinderKeepSeamsContinuityAndHullsAtLevels1To
             for (int level = 1; level <= 4; ++level) {
                 SCOPED_TRACE(m.name + " mode " + ModeName(mode) + " level " +
                              std::to_string(level));
-                SeamResult s = CheckSeams(r.GetLevel(level), t[level],
+                SeamResult s = CheckSeams(r.GetLevelData(level), t[level],
                                           RefineFaceVarying(r, 0, level), island, hulls);
                 EXPECT_EQ(s.seamEdges, (1 << level) * (int)t[0].seams.size());
                 EXPECT_EQ(s.brokenSeams, 0);
@@ -887,7 +887,7 @@ namespace {
 /// give the child pole P, the spoke children (P + A) / 2 and (P + B) / 2, the
 /// face child (2 P + A + B) / 4 -- except in FVAR_LINEAR_ALL. Returns how many
 /// values were set.
-int LinearSeamFans(PolarLevel const& cur, Far::TopologyRefiner const& R, FVarMode mode,
+int LinearSeamFans(internal::PolarLevel const& cur, Far::TopologyRefiner const& R, FVarMode mode,
                    std::vector<double> const& here, std::vector<double>& expected) {
     if (mode == Sdc::Options::FVAR_LINEAR_ALL)
         return 0;
@@ -952,8 +952,8 @@ TEST(FaceVaryingSeams, SeamPoleFansAreLinearAndTheRestFarsRulesOnThePolarTopolog
             for (int level = 0; level < 4; ++level) {
                 SCOPED_TRACE(m.name + " mode " + ModeName(mode) + " level " +
                              std::to_string(level + 1));
-                PolarLevel const& cur = r.GetLevel(level);
-                PolarLevel const& next = r.GetLevel(level + 1);
+                internal::PolarLevel const& cur = r.GetLevelData(level);
+                internal::PolarLevel const& next = r.GetLevelData(level + 1);
                 ASSERT_TRUE(cur.fvar[0].configs.empty());
                 auto R = RebuildWithValues(cur, m.sdcOptions);
                 ASSERT_TRUE(R);
@@ -1014,8 +1014,8 @@ TEST(FaceVaryingSeams, SeamPoleValuesStayTheControlValuesInEveryMode) {
             auto far = FarWithUVs(m, 4);
             ASSERT_TRUE(far);
             std::vector<std::array<double, 2>> control = PoleValuesOurs(
-                r.GetLevel(0), m.fvarChannels[0].values, r.GetLevel(0).poles[0].pole);
-            int farPole = r.GetLevel(0).poles[0].pole;
+                r.GetLevelData(0), m.fvarChannels[0].values, r.GetLevelData(0).poles[0].pole);
+            int farPole = r.GetLevelData(0).poles[0].pole;
             double worst = 0.0, moved = 0.0;
             for (int level = 1; level <= 4; ++level) {
                 SCOPED_TRACE(m.name + " mode " + ModeName(mode) + " level " +
@@ -1023,8 +1023,8 @@ TEST(FaceVaryingSeams, SeamPoleValuesStayTheControlValuesInEveryMode) {
                 farPole = far->GetLevel(level - 1).GetVertexChildVertex(farPole);
                 auto theirs =
                     PoleValuesFar(far->GetLevel(level), FarValues(*far, m, level), farPole);
-                auto mine = PoleValuesOurs(r.GetLevel(level), RefineFaceVarying(r, 0, level),
-                                           r.GetLevel(level).poles[0].pole);
+                auto mine = PoleValuesOurs(r.GetLevelData(level), RefineFaceVarying(r, 0, level),
+                                           r.GetLevelData(level).poles[0].pole);
                 ASSERT_EQ(mine.size(), control.size());
                 ASSERT_EQ(theirs.size(), control.size());
                 for (size_t i = 0; i < mine.size(); ++i)
@@ -1067,7 +1067,7 @@ TEST(FaceVaryingSeams, TwoValuedSeamPoleValuesStayTheControlValuesInEveryMode) {
         m.sdcOptions.SetFVarLinearInterpolation(mode);
         PolarRefiner r(m);
         ASSERT_EQ(r.GetNumPoles(), 1);
-        EXPECT_TRUE(r.GetLevel(0).fvar[0].configs.empty());
+        EXPECT_TRUE(r.GetLevelData(0).fvar[0].configs.empty());
         r.RefineUniform(4);
         auto far = FarWithUVs(m, 4);
         ASSERT_TRUE(far);
@@ -1078,7 +1078,7 @@ TEST(FaceVaryingSeams, TwoValuedSeamPoleValuesStayTheControlValuesInEveryMode) {
             farPole = far->GetLevel(level - 1).GetVertexChildVertex(farPole);
             auto theirs = PoleValuesFar(far->GetLevel(level), FarValues(*far, m, level), farPole);
             std::vector<double> values = RefineFaceVarying(r, 0, level);
-            PolarLevel const& L = r.GetLevel(level);
+            internal::PolarLevel const& L = r.GetLevelData(level);
             auto mine = PoleValuesOurs(L, values, L.poles[0].pole);
             ASSERT_EQ(mine.size(), 2u);
             ASSERT_EQ(theirs.size(), 2u);
@@ -1154,7 +1154,7 @@ TEST(FaceVaryingSeams, CylinderSeamValuesEqualFarsOwnRefinementInEveryMode) {
             for (int level = 1; level <= 4; ++level) {
                 SCOPED_TRACE(m.name + " mode " + ModeName(mode) + " level " +
                              std::to_string(level));
-                auto R = RebuildWithValues(r.GetLevel(level - 1), m.sdcOptions);
+                auto R = RebuildWithValues(r.GetLevelData(level - 1), m.sdcOptions);
                 ASSERT_TRUE(R);
                 Far::TopologyLevel const& R0 = R->GetLevel(0);
                 Far::TopologyLevel const& F0 = far->GetLevel(level - 1);
@@ -1189,7 +1189,7 @@ TEST(FaceVaryingSeams, CylinderSeamValuesEqualFarsOwnRefinementInEveryMode) {
                                     &farUV[2 * fval[k]]);
                     }
                 }
-                PolarLevel const& L = r.GetLevel(level);
+                internal::PolarLevel const& L = r.GetLevelData(level);
                 std::vector<double> uv = RefineFaceVarying(r, 0, level);
                 int at = 0;
                 for (int f = 0; f < L.GetNumFaces(); ++f) {
@@ -1278,7 +1278,7 @@ TEST(FaceVaryingParity, GlobeAndDomeEqualFarAwayFromThePolesAtLevels1To3) {
             PolarRefiner r(m);
             ASSERT_GE(r.GetNumPoles(), 1) << m.name;
             bool continuous = m.name.rfind("dome", 0) == 0 && mode != Sdc::Options::FVAR_LINEAR_ALL;
-            EXPECT_EQ(r.GetLevel(0).fvar[0].configs.size(), continuous ? 1u : 0u) << m.name;
+            EXPECT_EQ(r.GetLevelData(0).fvar[0].configs.size(), continuous ? 1u : 0u) << m.name;
             r.RefineUniform(3);
             auto far = FarWithUVs(m, 3);
             ASSERT_TRUE(far);
@@ -1358,7 +1358,7 @@ double FaceVaryingChainError(PolarRefiner const& r, StencilLayout layout, int le
     auto chain = PolarStencilTableFactoryReal<REAL>::Create(r, o);
     EXPECT_EQ(chain.interpolationMode, decltype(o)::Mode::INTERPOLATE_FACE_VARYING);
     EXPECT_EQ(chain.numControlVertices, r.GetControlMesh().fvarChannels[0].numValues);
-    EXPECT_EQ(chain.numOutputVertices, r.GetLevel(level).fvar[0].numValues);
+    EXPECT_EQ(chain.numOutputVertices, r.GetLevelData(level).fvar[0].numValues);
     std::vector<double> mine =
         ApplyChainWithFar(chain, r.GetControlMesh().fvarChannels[0].values, 2);
     double d = MaxDiff(mine, RefineFaceVarying(r, 0, level));
@@ -1387,7 +1387,7 @@ TEST(FaceVaryingStencils, EveryLayoutReproducesRefineFaceVaryingInDoubleAndFloat
                    Case{UvSphere(8, 6), Sdc::Options::FVAR_LINEAR_CORNERS_ONLY, false}}) {
         c.mesh.sdcOptions.SetFVarLinearInterpolation(c.mode);
         PolarRefiner r(c.mesh);
-        ASSERT_EQ(r.GetLevel(0).fvar[0].configs.empty(), !c.continuous) << c.mesh.name;
+        ASSERT_EQ(r.GetLevelData(0).fvar[0].configs.empty(), !c.continuous) << c.mesh.name;
         r.RefineUniform(3);
         for (StencilLayout layout : AllLayouts()) {
             for (int level = 1; level <= 3; ++level) {
@@ -1429,7 +1429,7 @@ TEST(FaceVaryingStencils, VaryingChainEqualsFarsVaryingTableWithoutPoles) {
         fo.maxLevel = 3;
         std::unique_ptr<Far::StencilTableReal<double> const> ft(
             Far::StencilTableFactoryReal<double>::Create(*far, fo));
-        ASSERT_EQ(ft->GetNumStencils(), r.GetLevel(3).numVertices) << name;
+        ASSERT_EQ(ft->GetNumStencils(), r.GetLevelData(3).numVertices) << name;
         std::vector<double> theirs = test::ApplyTable(*ft, m.positions);
         // The positions as varying data.
         EXPECT_LE(MaxDiff(RefineVarying(r, m.positions, 3, 3), theirs), 1e-12) << name;
@@ -1478,10 +1478,10 @@ TEST(FaceVaryingStencils, VaryingOnPoledMeshesIsFarsLinearRule) {
         for (int level = 0; level < 3; ++level) {
             std::vector<double> cur = RefineVarying(r, data, 3, level);
             std::vector<double> next = RefineVarying(r, data, 3, level + 1);
-            auto R = RebuildWithValues(r.GetLevel(level), m.sdcOptions);
+            auto R = RebuildWithValues(r.GetLevelData(level), m.sdcOptions);
             ASSERT_TRUE(R);
             Far::TopologyLevel const& R0 = R->GetLevel(0);
-            ASSERT_EQ(R->GetLevel(1).GetNumVertices(), r.GetLevel(level + 1).numVertices);
+            ASSERT_EQ(R->GetLevel(1).GetNumVertices(), r.GetLevel(level + 1).GetNumVertices());
             auto check = [&](int child, std::vector<int> const& parents) {
                 for (int c = 0; c < 3; ++c) {
                     double avg = 0.0;

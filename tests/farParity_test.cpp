@@ -44,7 +44,7 @@ int const kMaxLevel = 3;
 
 /// A Far refiner of one far_polar level (its faces, carried sharpness and
 /// holes), refined once: the parent-child relations of the rebuild.
-std::unique_ptr<Far::TopologyRefiner> RebuildLevel(PolarLevel const& lv, Sdc::Options sdc) {
+std::unique_ptr<Far::TopologyRefiner> RebuildLevel(internal::PolarLevel const& lv, Sdc::Options sdc) {
     std::vector<int> holes;
     for (size_t f = 0; f < lv.faceHole.size(); ++f)
         if (lv.faceHole[f])
@@ -67,7 +67,7 @@ struct ParityResult {
 /// Whether far_polar's level equals Far's level as it is: the previous map
 /// is the identity and the face lists are identical.
 bool IdentityLevel(std::vector<int> const& vmap, std::vector<int> const& fmap,
-                   PolarLevel const& next, Far::TopologyLevel const& F1) {
+                   internal::PolarLevel const& next, Far::TopologyLevel const& F1) {
     for (size_t v = 0; v < vmap.size(); ++v)
         if (vmap[v] != (int)v)
             return false;
@@ -92,7 +92,7 @@ bool IdentityLevel(std::vector<int> const& vmap, std::vector<int> const& fmap,
 /// The vertex and face maps of level m+1 from those of level m, through the
 /// parent-child relations of a Far refiner rebuilt from far_polar's level m,
 /// and the vertices C2PS taints (its rows, and every vertex depending on one).
-bool MapThroughRebuild(ControlMesh const& mesh, PolarLevel const& cur, PolarLevel const& next,
+bool MapThroughRebuild(ControlMesh const& mesh, internal::PolarLevel const& cur, internal::PolarLevel const& next,
                        Far::TopologyLevel const& F0, std::vector<int> const& vmap,
                        std::vector<int> const& fmap, std::vector<uint8_t> const& tainted,
                        std::vector<int>& vmap1, std::vector<int>& fmap1,
@@ -187,7 +187,7 @@ void CheckLevel(PolarRefiner const& ours, ControlMesh const& mesh, int level,
                 std::vector<uint8_t> const& tainted1, double tol, bool expectAll,
                 ParityResult& out) {
     int const m = level - 1;
-    PolarLevel const& next = ours.GetLevel(level);
+    internal::PolarLevel const& next = ours.GetLevelData(level);
     // Positions of every vertex that C2PS leaves alone.
     std::vector<double> pos = RefinePositions(ours, mesh.positions, m + 1);
     int mismatched = 0;
@@ -268,7 +268,7 @@ ParityResult CompareWithFar(ControlMesh const& mesh, PolarRefiner::Options optio
         scale = std::max(scale, std::fabs(x));
     double const tol = 1e-12 * scale;
 
-    PolarLevel const& base = ours.GetLevel(0);
+    internal::PolarLevel const& base = ours.GetLevelData(0);
     std::vector<int> vmap(base.numVertices), fmap(base.GetNumFaces());
     for (int v = 0; v < base.numVertices; ++v)
         vmap[v] = v;
@@ -280,8 +280,8 @@ ParityResult CompareWithFar(ControlMesh const& mesh, PolarRefiner::Options optio
     std::vector<uint8_t> tainted(base.numVertices, 0);
 
     for (int m = 0; m < maxLevel; ++m) {
-        PolarLevel const& cur = ours.GetLevel(m);
-        PolarLevel const& next = ours.GetLevel(m + 1);
+        internal::PolarLevel const& cur = ours.GetLevelData(m);
+        internal::PolarLevel const& next = ours.GetLevelData(m + 1);
         Far::TopologyLevel const& F1 = far.refiner->GetLevel(m + 1);
         std::vector<int> vmap1, fmap1;
         std::vector<uint8_t> tainted1;
@@ -365,14 +365,14 @@ TEST(FarParityHoles, BoundaryNoneLeavesBoundaryFacesOut) {
     PolarRefiner r(mesh);
     r.RefineUniform(2);
     std::vector<int> sizes, verts;
-    GetVisibleFaces(r.GetLevel(2), sizes, verts);
+    GetVisibleFaces(r.GetLevelData(2), sizes, verts);
     test::FarResult far = test::FarRefine(mesh, 2);
     int farVisible = 0;
     for (int f = 0; f < far.refiner->GetLevel(2).GetNumFaces(); ++f)
         farVisible += !far.refiner->GetLevel(2).IsFaceHole(f);
     EXPECT_EQ((int)sizes.size(), farVisible);
     EXPECT_EQ((int)sizes.size(), 208);
-    EXPECT_EQ(r.GetLevel(2).GetNumFaces(), 576);
+    EXPECT_EQ(r.GetLevelData(2).GetNumFaces(), 576);
 }
 
 // t hole: the tagged faces and their children are holes at every level.
@@ -382,7 +382,7 @@ TEST(FarParityHoles, HoleTagsAreCarried) {
     PolarRefiner r(mesh);
     r.RefineUniform(2);
     int holes = 0;
-    for (uint8_t h : r.GetLevel(2).faceHole)
+    for (uint8_t h : r.GetLevelData(2).faceHole)
         holes += h;
     EXPECT_EQ(holes, 16 * (int)mesh.holeFaces.size());
 }
@@ -409,8 +409,8 @@ TEST(FarParityHoles, StencilFilesLeaveHoleFacesOut) {
     r.RefineUniform(2);
     StencilFileReal<double> file = CreateStencilFile<double>(r, 2);
     std::vector<int> sizes, verts;
-    GetVisibleFaces(r.GetLevel(2), sizes, verts);
-    EXPECT_LT(sizes.size(), r.GetLevel(2).faceSizes.size());
+    GetVisibleFaces(r.GetLevelData(2), sizes, verts);
+    EXPECT_LT(sizes.size(), r.GetLevelData(2).faceSizes.size());
     EXPECT_EQ(file.faceSizes, sizes);
     EXPECT_EQ(file.faceVertices, verts);
     EXPECT_EQ(file.poleTriangle.size(), sizes.size());
@@ -607,7 +607,7 @@ TEST(FarParityHoles, HolesAwayFromThePolesAreCarriedThroughTheRebuild) {
     EXPECT_GT(res.comparedVertices, 100);
     r.RefineUniform(3);
     int holes = 0;
-    for (uint8_t h : r.GetLevel(3).faceHole)
+    for (uint8_t h : r.GetLevelData(3).faceHole)
         holes += h;
     EXPECT_EQ(holes, 64);
 }

@@ -80,8 +80,8 @@ TEST(InstallPackage, FindPackageBuildsAndRunsAnOutOfTreeProject) {
     ASSERT_EQ(4, std::sscanf(out.c_str(), "vertices %d faces %d poles %d maxdiff %lf", &vertices,
                              &faces, &poles, &maxdiff))
         << out;
-    EXPECT_EQ(vertices, r.GetLevel(2).numVertices);
-    EXPECT_EQ(faces, r.GetLevel(2).GetNumFaces());
+    EXPECT_EQ(vertices, r.GetLevelData(2).numVertices);
+    EXPECT_EQ(faces, r.GetLevelData(2).GetNumFaces());
     EXPECT_EQ(poles, r.GetNumPoles());
     EXPECT_LT(maxdiff, 1e-12);
 

@@ -66,7 +66,7 @@ TEST(PoleLimit, TaylorReproductionOfEigenNets) {
         std::cout << "Taylor residual / r^2 near the pole, n=" << n << ":";
         for (int L = 1; L <= 5; ++L) {
             VertexLimits lim = LimitsAt(r, m, L);
-            PolarConfig const& cfg = r.GetLevel(L).poles[0];
+            PolarConfig const& cfg = r.GetLevelData(L).poles[0];
             double worst = 0.0;
             for (auto const* link : {&cfg.link1, &cfg.link2})
                 for (int v : *link) {
@@ -100,7 +100,7 @@ TEST(PoleLimit, RingCurvatureConvergesToTheClosedForm) {
     std::string rates;
     for (int L = 1; L <= 5; ++L) {
         VertexLimits lim = LimitsAt(r, m, L);
-        PolarConfig const& cfg = r.GetLevel(L).poles[0];
+        PolarConfig const& cfg = r.GetLevelData(L).poles[0];
         // the pole row itself is the closed form
         EXPECT_NEAR(lim.gaussian[cfg.pole], jet.gaussian, 1e-9 * std::fabs(jet.gaussian));
         EXPECT_NEAR(lim.mean[cfg.pole], jet.mean, 1e-9 * std::fabs(jet.mean));
@@ -170,7 +170,7 @@ TEST(VertexLimits, RegularLimitsEqualFarsLimitMasks) {
         std::vector<double> ours = RefinePositions(r, m.positions, 2);
         PointIndex index(far.positions[2], 1e-7);
         double worstPos = 0.0, worstNormal = 0.0;
-        for (int v = 0; v < r.GetLevel(2).numVertices; ++v) {
+        for (int v = 0; v < r.GetLevelData(2).numVertices; ++v) {
             int w = -1;
             ASSERT_LE(index.Nearest(&ours[3 * v], &w), 1e-12);
             double dn = 0.0;
@@ -204,10 +204,10 @@ TEST(VertexLimits, OneLinkLimitsAreOneStepThenTheBicubicRule) {
         for (int L = 0; L <= 2; ++L) {
             VertexLimits lim = LimitsAt(r, m, L);
             std::vector<double> next = RefinePositions(r, m.positions, L + 1);
-            PolarConfig const& cfg = r.GetLevel(L).poles[0];
-            PolarConfig const& nc = r.GetLevel(L + 1).poles[0];
+            PolarConfig const& cfg = r.GetLevelData(L).poles[0];
+            PolarConfig const& nc = r.GetLevelData(L + 1).poles[0];
             // the refined 3-link: radial neighbours of the refined 2-link
-            PolarLevel const& NL = r.GetLevel(L + 1);
+            internal::PolarLevel const& NL = r.GetLevelData(L + 1);
             int N = nc.GetValence();
             std::vector<int> link3(N, -1);
             for (int f = 0, base = 0; f < NL.GetNumFaces(); base += NL.faceSizes[f++]) {

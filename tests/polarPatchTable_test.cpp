@@ -94,7 +94,7 @@ std::vector<ControlMesh> IrregularPoleMeshes() {
 }
 
 // Neighbours of every vertex of a level (for walking links outwards).
-std::vector<std::vector<int>> adjacency(PolarLevel const& L) {
+std::vector<std::vector<int>> adjacency(internal::PolarLevel const& L) {
     std::vector<std::vector<int>> adj(L.numVertices);
     size_t o = 0;
     for (int f = 0; f < L.GetNumFaces(); ++f) {
@@ -121,7 +121,7 @@ void CompareRingsWithTheFullRefiner(std::vector<ControlMesh> const& meshes, int 
             refiner.RefineUniform(lastLevel);
             for (int L = firstLevel; L <= lastLevel; ++L) {
                 std::vector<double> full = RefinePositions(refiner, mesh.positions, L);
-                PolarLevel const& lev = refiner.GetLevel(L);
+                internal::PolarLevel const& lev = refiner.GetLevelData(L);
                 auto adj = adjacency(lev);
                 for (int p = 0; p < refiner.GetNumPoles(); ++p) {
                     std::vector<double> ring = RefinePolarRings(refiner, mesh.positions, p, L);
@@ -497,7 +497,7 @@ void MeasureContinuity(ControlMesh const& mesh, Continuity* out,
         Far::PtexIndices ptex(*far);
         Far::TopologyLevel const& FL = far->GetLevel(0);
         for (int p = 0; p < refiner.GetNumPoles(); ++p) {
-            PolarConfig const& cfg = refiner.GetLevel(0).poles[p];
+            PolarConfig const& cfg = refiner.GetLevelData(0).poles[p];
             int n = cfg.GetValence();
             for (int h = 0; h < n; ++h) {
                 int a = cfg.link2[h], b = cfg.link2[(h + 1) % n];
@@ -868,7 +868,7 @@ void MeasureAroundThePole(PolarRefiner const& refiner, PolarPatchTable const& T,
         for (int p = 0; p < refiner.GetNumPoles(); ++p) {
             if (!T.GetPolePatches()[p].farQuads)
                 continue;
-            for (int q : refiner.GetLevel(0).poles[p].link2)
+            for (int q : refiner.GetLevelData(0).poles[p].link2)
                 for (int f : FL.GetVertexFaces(q)) {
                     int k = FL.GetFaceVertices(f).size() == 4 ? 1 : FL.GetFaceVertices(f).size();
                     for (int c = 0; c < k; ++c)
@@ -1241,7 +1241,7 @@ TEST(EvaluateVertexLimitsFromPatches, HoleMeshesTakeVisibleFacesFirst) {
         }
         // Vertices on visible faces: all of them (a vertex of a hole face that
         // a visible face shares is found on the visible face).
-        PolarLevel const& L = refiner.GetLevel(2);
+        internal::PolarLevel const& L = refiner.GetLevelData(2);
         std::vector<uint8_t> visible(L.numVertices, 0);
         size_t o = 0;
         for (int f = 0; f < L.GetNumFaces(); ++f) {

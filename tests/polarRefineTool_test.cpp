@@ -53,7 +53,7 @@ TEST(PolarRefineTool, ReportGivesThePolesClosedForm) {
     EXPECT_TRUE(std::regex_match(r.out, shape)) << r.out.substr(0, 300);
     for (size_t p = 0; p < jets.size(); ++p) {
         std::string key =
-            "{\"vertex\":" + std::to_string(ref.GetLevel(0).poles[p].pole) + ",\"valence\":24,";
+            "{\"vertex\":" + std::to_string(ref.GetLevelData(0).poles[p].pole) + ",\"valence\":24,";
         size_t at = r.out.find(key);
         ASSERT_NE(at, std::string::npos) << key;
         std::vector<double> v = Numbers(r.out.substr(at, r.out.find('}', at) - at));
@@ -68,7 +68,7 @@ TEST(PolarRefineTool, ReportGivesThePolesClosedForm) {
     }
     EXPECT_NE(r.out.find("{\"vertex\":844,\"reason\":\"crease tag on a fan edge\"}"),
               std::string::npos);
-    EXPECT_NE(r.out.find("\"vertices\":" + std::to_string(ref.GetLevel(2).numVertices)),
+    EXPECT_NE(r.out.find("\"vertices\":" + std::to_string(ref.GetLevelData(2).numVertices)),
               std::string::npos);
 }
 
@@ -87,8 +87,8 @@ TEST(PolarRefineTool, OutWritesTheLevelMeshInDouble) {
         PolarRefiner ref(m, o);
         ref.RefineUniform(3);
         EXPECT_EQ(written.positions, RefinePositions(ref, m.positions, 3));  // %.17g: exact
-        EXPECT_EQ(written.faceSizes, ref.GetLevel(3).faceSizes);
-        EXPECT_EQ(written.faceVertices, ref.GetLevel(3).faceVertices);
+        EXPECT_EQ(written.faceSizes, ref.GetLevelData(3).faceSizes);
+        EXPECT_EQ(written.faceVertices, ref.GetLevelData(3).faceVertices);
     }
 }
 
@@ -143,7 +143,7 @@ TEST(PolarRefineTool, OutLeavesHoleFacesOut) {
         ControlMesh m = ReadObj(in);
         PolarRefiner ref(m);
         ref.RefineUniform(2);
-        PolarLevel const& L = ref.GetLevel(2);
+        internal::PolarLevel const& L = ref.GetLevelData(2);
         int holes = 0;
         for (uint8_t h : L.faceHole)
             holes += h;
@@ -187,7 +187,7 @@ LevelUVs ExpectedUVs(std::string const& in, int level, int mode = -1) {
     r.RefineUniform(level);
     LevelUVs uv;
     uv.values = RefineFaceVarying(r, 0, level);
-    GetVisibleFaceValues(r.GetLevel(level), 0, uv.indices);
+    GetVisibleFaceValues(r.GetLevelData(level), 0, uv.indices);
     return uv;
 }
 
@@ -313,7 +313,7 @@ TEST(PolarRefineToolUVs, ReportListsChannelsAndContinuousPoles) {
         r.RefineUniform(level);
         std::string s;
         for (int l = 0; l <= level; ++l)
-            s += (l ? "," : "") + std::to_string(r.GetLevel(l).fvar[0].numValues);
+            s += (l ? "," : "") + std::to_string(r.GetLevelData(l).fvar[0].numValues);
         return s;
     };
     ToolRun r = RunTool(dome + " --level 2 --report");

@@ -93,7 +93,7 @@ void ExpectNear3(std::array<double, 3> const& a, std::array<double, 3> const& b,
 
 // Build a ControlMesh from a refined level, to run detection/validation on it.
 ControlMesh LevelMesh(PolarRefiner const& r, int m, std::vector<double> const& pos) {
-    PolarLevel const& L = r.GetLevel(m);
+    internal::PolarLevel const& L = r.GetLevelData(m);
     ControlMesh cm;
     cm.numVertices = L.numVertices;
     cm.faceSizes = L.faceSizes;
@@ -116,7 +116,7 @@ TEST(PolarDetection, FindsTheBishopsPolesAndRejectsItsCreasedFans) {
     // and refine by Catmull-Clark.
     PolarRefiner r(Shape("catmark_bishop.obj"));
     std::vector<int> poles;
-    for (PolarConfig const& c : r.GetLevel(0).poles) {
+    for (PolarConfig const& c : r.GetLevelData(0).poles) {
         poles.push_back(c.pole);
         EXPECT_EQ(c.GetValence(), 24);
     }
@@ -139,7 +139,7 @@ TEST(PolarDetection, OrdersTheLinksByTheFanWinding) {
     ControlMesh m = FlatCap(7);
     PolarRefiner r(m);
     ASSERT_EQ(r.GetNumPoles(), 1);
-    PolarConfig const& c = r.GetLevel(0).poles[0];
+    PolarConfig const& c = r.GetLevelData(0).poles[0];
     EXPECT_EQ(c.pole, 0);
     // FlatCap's ring 1 is 1..7 counter-clockwise, ring 2 is 8..14 radially outside.
     int start = c.link1[0] - 1;
@@ -190,8 +190,8 @@ TEST(C2psStep, MatchesRules1To3OnAPolarCap) {
             for (int lvl = 0; lvl < 2; ++lvl) {
                 std::vector<double> P = RefinePositions(r, m.positions, lvl);
                 std::vector<double> Q = RefinePositions(r, m.positions, lvl + 1);
-                PolarConfig const& cfg = r.GetLevel(lvl).poles[0];
-                PolarConfig const& nc = r.GetLevel(lvl + 1).poles[0];
+                PolarConfig const& cfg = r.GetLevelData(lvl).poles[0];
+                PolarConfig const& nc = r.GetLevelData(lvl + 1).poles[0];
                 Expected e = ApplyRulesDensely(P, cfg, uniform && lvl == 0);
                 std::string tag = "n=" + std::to_string(n) + " level " + std::to_string(lvl + 1);
                 ExpectNear3(at(Q, nc.pole), e.pole, 1e-12, tag + " pole");
@@ -215,8 +215,8 @@ TEST(C2psStep, VerticesOutsideThe2LinksEqualFarOnMeshesWithPoles) {
         std::vector<double> ours = RefinePositions(r, m.positions, 1);
         FarResult far = FarRefine(m, 1);
         ASSERT_EQ(ours.size(), far.positions[1].size());  // same numbering: Far refines level 0
-        std::vector<uint8_t> polar(r.GetLevel(1).numVertices, 0);
-        for (PolarConfig const& c : r.GetLevel(1).poles) {
+        std::vector<uint8_t> polar(r.GetLevelData(1).numVertices, 0);
+        for (PolarConfig const& c : r.GetLevelData(1).poles) {
             polar[c.pole] = 1;
             for (int v : c.link1)
                 polar[v] = 1;
@@ -225,7 +225,7 @@ TEST(C2psStep, VerticesOutsideThe2LinksEqualFarOnMeshesWithPoles) {
         }
         int compared = 0;
         double worst = 0.0;
-        for (int v = 0; v < r.GetLevel(1).numVertices; ++v) {
+        for (int v = 0; v < r.GetLevelData(1).numVertices; ++v) {
             if (polar[v])
                 continue;
             for (int c = 0; c < 3; ++c)
@@ -252,7 +252,7 @@ TEST(C2psStep, MeshesWithoutPolesRefineAsFarAtEveryLevel) {
         for (int l = 1; l <= levels; ++l) {
             std::vector<double> ours = RefinePositions(r, m.positions, l);
             ASSERT_EQ(ours.size(), far.positions[l].size()) << name << " level " << l;
-            EXPECT_EQ(r.GetLevel(l).GetNumFaces(), far.numFaces[l]) << name;
+            EXPECT_EQ(r.GetLevelData(l).GetNumFaces(), far.numFaces[l]) << name;
             EXPECT_LE(PointSetDistance(ours, far.positions[l]), 1e-12) << name << " level " << l;
             EXPECT_LE(PointSetDistance(far.positions[l], ours), 1e-12) << name << " level " << l;
         }
@@ -281,12 +281,12 @@ TEST(C2psStep, BishopNonPolarVerticesMatchFarAtLevel3) {
     ControlMesh m = Shape("catmark_bishop.obj");
     PolarRefiner r(m);
     r.RefineUniform(3);
-    std::vector<uint8_t> touched(r.GetLevel(0).GetExtendedSize(), 0);
-    for (int i = r.GetLevel(0).numVertices; i < (int)touched.size(); ++i)
+    std::vector<uint8_t> touched(r.GetLevelData(0).GetExtendedSize(), 0);
+    for (int i = r.GetLevelData(0).numVertices; i < (int)touched.size(); ++i)
         touched[i] = 1;
     for (int l = 0; l < 3; ++l) {
         SparseRows const& op = r.GetLevelOperator(l);
-        PolarLevel const& next = r.GetLevel(l + 1);
+        internal::PolarLevel const& next = r.GetLevelData(l + 1);
         std::vector<uint8_t> t(next.GetExtendedSize(), 0);
         for (int row = 0; row < op.GetNumRows(); ++row)
             for (int k = op.offsets[row]; k < op.offsets[row + 1]; ++k)
@@ -305,7 +305,7 @@ TEST(C2psStep, BishopNonPolarVerticesMatchFarAtLevel3) {
     PointIndex index(far.positions[3], 1e-7);
     int compared = 0, touchedCount = 0;
     double worst = 0.0;
-    for (int v = 0; v < r.GetLevel(3).numVertices; ++v) {
+    for (int v = 0; v < r.GetLevelData(3).numVertices; ++v) {
         if (touched[v]) {
             ++touchedCount;
             continue;
@@ -324,7 +324,7 @@ TEST(C2psTopology, ValenceDoublesAndTheConfigurationStaysPolar) {
     ASSERT_EQ(r.GetNumPoles(), 1);
     r.RefineUniform(6);
     for (int l = 0; l <= 6; ++l) {
-        PolarLevel const& L = r.GetLevel(l);
+        internal::PolarLevel const& L = r.GetLevelData(l);
         ASSERT_EQ(L.poles.size(), 1u);
         PolarConfig const& c = L.poles[0];
         EXPECT_EQ(c.GetValence(), 8 << l);
@@ -354,7 +354,7 @@ TEST(C2psTopology, ValenceDoublesAndTheConfigurationStaysPolar) {
         EXPECT_NO_THROW(ValidateControlMesh(lm));
         PolarRefiner again(lm);
         ASSERT_EQ(again.GetNumPoles(), 1) << "level " << l;
-        PolarConfig const& d = again.GetLevel(0).poles[0];
+        PolarConfig const& d = again.GetLevelData(0).poles[0];
         EXPECT_EQ(d.pole, c.pole);
         auto sorted = [](std::vector<int> v) {
             std::sort(v.begin(), v.end());
@@ -374,7 +374,7 @@ TEST(C2psStep, EigencoefficientsScaleAsInLemma5) {
     std::vector<double> P0 = RefinePositions(r, m.positions, 0);
     auto jetAt = [&](int l) {
         std::vector<double> P = RefinePositions(r, m.positions, l);
-        PolarConfig const& c = r.GetLevel(l).poles[0];
+        PolarConfig const& c = r.GetLevelData(l).poles[0];
         std::vector<double> link;
         for (int v : c.link1)
             link.insert(link.end(), {P[3 * v], P[3 * v + 1], P[3 * v + 2]});
@@ -483,7 +483,7 @@ TEST(C2psStep, MeshesWithoutPolesRefinedLevelByLevelEqualAllAtOnce) {
         for (int lv = 0; lv < 3; ++lv) {
             EXPECT_EQ(steps.GetLevelOperator(lv).indices, once.GetLevelOperator(lv).indices);
             EXPECT_EQ(steps.GetLevelOperator(lv).weights, once.GetLevelOperator(lv).weights);
-            EXPECT_EQ(steps.GetLevel(lv + 1).faceVertices, once.GetLevel(lv + 1).faceVertices);
+            EXPECT_EQ(steps.GetLevelData(lv + 1).faceVertices, once.GetLevelData(lv + 1).faceVertices);
         }
     }
 }

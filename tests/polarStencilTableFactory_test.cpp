@@ -75,7 +75,7 @@ std::vector<double> EvalPerLevelOsd(PolarRefiner const& r, std::vector<double> c
 // Evaluates Fourier + composed tables (or the flattened table) through Osd.
 std::vector<double> EvalComposedOsd(PolarRefiner const& r, std::vector<double> const& control,
                                     bool flatten) {
-    int v0 = r.GetLevel(0).numVertices, s0 = r.GetLevel(0).GetExtendedSize();
+    int v0 = r.GetLevelData(0).numVertices, s0 = r.GetLevelData(0).GetExtendedSize();
     PolarStencilChain chain = PolarStencilTableFactory::Create(
         r, ChainOptions(flatten ? StencilLayout::Flattened : StencilLayout::Composed));
     EXPECT_EQ(chain.stages.back().table->GetNumControlVertices(), flatten ? v0 : s0);
@@ -180,7 +180,7 @@ TEST(PolarStencilTables, EveryStencilIsAnAffineCombination) {
         r.RefineUniform(3);
         for (int l = 0; l < 3; ++l) {
             SparseRows const& op = r.GetLevelOperator(l);
-            PolarLevel const& L = r.GetLevel(l);
+            internal::PolarLevel const& L = r.GetLevelData(l);
             for (int row = 0; row < op.GetNumRows(); ++row) {
                 double sum = 0.0;
                 for (int k = op.offsets[row]; k < op.offsets[row + 1]; ++k) {
@@ -190,8 +190,8 @@ TEST(PolarStencilTables, EveryStencilIsAnAffineCombination) {
                                         : ((col - L.numVertices) % 5 == kMean ? 1.0 : 0.0);
                     sum += affine * op.weights[k];
                 }
-                bool momentRow = row >= r.GetLevel(l + 1).numVertices;
-                bool meanRow = momentRow && (row - r.GetLevel(l + 1).numVertices) % 5 == kMean;
+                bool momentRow = row >= r.GetLevelData(l + 1).numVertices;
+                bool meanRow = momentRow && (row - r.GetLevelData(l + 1).numVertices) % 5 == kMean;
                 EXPECT_NEAR(sum, momentRow && !meanRow ? 0.0 : 1.0, 1e-12)
                     << "level " << l << " row " << row;
             }
@@ -222,13 +222,13 @@ TEST(PolarStencilTables, PerLevelCostIsFlatInValence) {
         for (int l = 0; l < level; ++l) {
             SparseRows const& op = r.GetLevelOperator(l);
             weights += op.GetNumWeights();
-            PolarConfig const& c = r.GetLevel(l + 1).poles[0];
+            PolarConfig const& c = r.GetLevelData(l + 1).poles[0];
             for (int v : c.link1)
                 *maxPolarRow = std::max(*maxPolarRow, op.GetRowSize(v));
             for (int v : c.link2)
                 *maxPolarRow = std::max(*maxPolarRow, op.GetRowSize(v));
         }
-        return double(weights) / r.GetLevel(level).numVertices;
+        return double(weights) / r.GetLevelData(level).numVertices;
     };
     int maxRow8 = 0, maxRow2048 = 0;
     double w8 = weightsPerVertex(8, 257, 3, &maxRow8);
@@ -287,7 +287,7 @@ TEST(PoleLimitStencils, VertexLimitRowsBecomeAFarLimitTable) {
         auto const* table = chain.limit.get();
         EXPECT_EQ(chain.limitSrcOffset, chain.outputOffset);
         ASSERT_GT(table->GetNumStencils(), table->GetNumControlVertices() / 2);
-        ASSERT_EQ(table->GetNumStencils(), r.GetLevel(1).numVertices);
+        ASSERT_EQ(table->GetNumStencils(), r.GetLevelData(1).numVertices);
         std::vector<double> ext = RefineExtended(r, m.positions, 1);
         std::vector<Point3> src(ext.size() / 3), pos(table->GetNumStencils()), du(pos.size()),
             dv(pos.size());

@@ -23,7 +23,7 @@ namespace Sdc = OpenSubdiv::Sdc;
 using EdgeTags = std::map<std::pair<int, int>, float>;
 using VertexTags = std::map<int, float>;
 
-EdgeTags edgeTags(PolarLevel const& L) {
+EdgeTags edgeTags(internal::PolarLevel const& L) {
     EdgeTags t;
     for (size_t i = 0; i < L.creaseSharpness.size(); ++i) {
         int a = L.creaseVertexPairs[2 * i], b = L.creaseVertexPairs[2 * i + 1];
@@ -33,7 +33,7 @@ EdgeTags edgeTags(PolarLevel const& L) {
     return t;
 }
 
-VertexTags vertexTags(PolarLevel const& L) {
+VertexTags vertexTags(internal::PolarLevel const& L) {
     VertexTags t;
     for (size_t i = 0; i < L.cornerSharpness.size(); ++i)
         t.emplace(L.cornerVertices[i], L.cornerSharpness[i]);
@@ -52,8 +52,8 @@ void farTags(Far::TopologyLevel const& L1, EdgeTags& edges, VertexTags& vertices
             vertices.emplace(v, L1.GetVertexSharpness(v));
 }
 
-PolarLevel baseLevel(ControlMesh const& m) {
-    PolarLevel L;
+internal::PolarLevel baseLevel(ControlMesh const& m) {
+    internal::PolarLevel L;
     L.numVertices = m.numVertices;
     L.faceSizes = m.faceSizes;
     L.faceVertices = m.faceVertices;
@@ -95,7 +95,7 @@ void expectTagsMatchFar(ControlMesh const& mesh, Sdc::Options::CreasingMethod me
                         std::string const& name) {
     Sdc::Options sdc = mesh.sdcOptions;
     sdc.SetCreasingMethod(method);
-    PolarLevel cur = baseLevel(mesh);
+    internal::PolarLevel cur = baseLevel(mesh);
     for (int level = 0; level < 3; ++level) {
         internal::StepOptions carried;
         carried.carryTags = true;
@@ -134,7 +134,7 @@ TEST(PolarStep, CarriedSharpnessIsFarsRefinedSharpness) {
 TEST(PolarStep, ChaikinChangesTheCarriedSharpnessOfAVaryingCrease) {
     // The test above would pass vacuously if Chaikin's rule did nothing here.
     ControlMesh m = CreaseChainGrid();
-    PolarLevel base = baseLevel(m);
+    internal::PolarLevel base = baseLevel(m);
     internal::StepOptions o;
     o.carryTags = true;
     Sdc::Options uniform = m.sdcOptions, chaikin = m.sdcOptions;

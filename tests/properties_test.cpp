@@ -164,8 +164,8 @@ TEST(Properties, RotatingLinkIndicesRotatesTheResult) {
             std::vector<double> pa = RefinePositions(ra, a.positions, L);
             std::vector<double> pb = RefinePositions(rb, b.positions, L);
             double tol = 1e-12 * Extent(pa) * 16;
-            PolarConfig const& ca = ra.GetLevel(L).poles.at(0);
-            PolarConfig const& cb = rb.GetLevel(L).poles.at(0);
+            PolarConfig const& ca = ra.GetLevelData(L).poles.at(0);
+            PolarConfig const& cb = rb.GetLevelData(L).poles.at(0);
             ASSERT_EQ(ca.link1, cb.link1);  // same topology, same configuration
             int N = ca.GetValence();
             ASSERT_EQ(N, n << L);
@@ -282,7 +282,7 @@ TEST(Properties, PerLevelEqualsComposed) {
             SparseRows c = ComposeLevels(r, lv);
             std::vector<double> y(3 * (size_t)c.GetNumRows());
             c.Apply(s0.data(), y.data());
-            y.resize(3 * (size_t)r.GetLevel(lv).numVertices);
+            y.resize(3 * (size_t)r.GetLevelData(lv).numVertices);
             EXPECT_LE(test::MaxAbsDiff(y, RefinePositions(r, m.positions, lv)), tol) << lv;
         }
         // level by level through the API = all at once

@@ -385,7 +385,7 @@ TEST_P(RefiningCorpus, RefinesAndSaysWhatItDid) {
     }
     refiner.RefineUniform(3);
     std::vector<double> pos = RefinePositions(refiner, mesh.positions, 3);
-    ASSERT_EQ(pos.size(), 3 * (size_t)refiner.GetLevel(3).numVertices);
+    ASSERT_EQ(pos.size(), 3 * (size_t)refiner.GetLevelData(3).numVertices);
     for (double x : pos)
         ASSERT_TRUE(std::isfinite(x));
 
@@ -396,7 +396,7 @@ TEST_P(RefiningCorpus, RefinesAndSaysWhatItDid) {
     RunResult r = RunTool({path, "--level", "3", "--out", out, "--report"});
     ASSERT_TRUE(r.exited && r.code == 0) << Describe(r);
     EXPECT_EQ(dir.Entries(), std::vector<std::string>{"out.obj"}) << "no temporary file left";
-    EXPECT_EQ(CheckFiniteObj(out), refiner.GetLevel(3).numVertices);
+    EXPECT_EQ(CheckFiniteObj(out), refiner.GetLevelData(3).numVertices);
     EXPECT_EQ(r.out.find("null"), std::string::npos) << "non-finite value in the report: " << r.out;
     EXPECT_EQ(r.out.find("nan"), std::string::npos) << r.out;
     for (int p : c.poles)
@@ -855,7 +855,7 @@ TEST(LimitTest, EstimateBoundsTheRefinement) {
         PolarRefiner refiner(mesh);
         RefinementEstimate est = refiner.EstimateRefinement(c.level);
         refiner.RefineUniform(c.level);
-        PolarLevel const& L = refiner.GetLevel(c.level);
+        internal::PolarLevel const& L = refiner.GetLevelData(c.level);
         EXPECT_GE(est.vertices, L.numVertices) << c.shape;
         EXPECT_GE(est.faces, L.GetNumFaces()) << c.shape;
         EXPECT_LE(est.vertices, 2 * (int64_t)L.numVertices) << c.shape;

@@ -99,9 +99,9 @@ void RoundTrip(ControlMesh const& mesh, int level) {
         EXPECT_EQ(a.faceVertices, b.faceVertices);
         EXPECT_EQ(a.poleTriangle, b.poleTriangle);
         // The topology is the refiner's level L.
-        EXPECT_EQ(b.faceSizes, r.GetLevel(level).faceSizes);
-        EXPECT_EQ(b.faceVertices, r.GetLevel(level).faceVertices);
-        EXPECT_EQ(b.poleTriangle, r.GetLevel(level).poleTriangle);
+        EXPECT_EQ(b.faceSizes, r.GetLevelData(level).faceSizes);
+        EXPECT_EQ(b.faceVertices, r.GetLevelData(level).faceVertices);
+        EXPECT_EQ(b.poleTriangle, r.GetLevelData(level).poleTriangle);
     }
 }
 
@@ -131,12 +131,12 @@ TEST(StencilIO, TablesAreTheFactoryTables) {
     ControlMesh mesh = WavyCap(5);
     PolarRefiner r(mesh);
     r.RefineUniform(2);
-    int V0 = r.GetLevel(0).numVertices, M0 = r.GetLevel(0).GetNumMoments();
+    int V0 = r.GetLevelData(0).numVertices, M0 = r.GetLevelData(0).GetNumMoments();
     StencilFileReal<double> c = CreateStencilFile<double>(r, 2);
     ASSERT_EQ(c.stages.size(), 2u);
     ExpectTableIsRows(*c.stages[0].table, r.GetFourierOperator());
     SparseRows composed = ComposeLevels(r, 2);  // S_0 -> S_2; the table keeps the vertex rows
-    int V2 = r.GetLevel(2).numVertices;
+    int V2 = r.GetLevelData(2).numVertices;
     composed.offsets.resize(V2 + 1);
     composed.indices.resize(composed.offsets.back());
     composed.weights.resize(composed.offsets.back());
@@ -214,7 +214,7 @@ TEST(StencilIO, LimitStencilsMatchLimitRows) {
         ASSERT_TRUE(f.limit);
         std::vector<double> buf = EvaluateStencilFile(f, mesh.positions);
         int n = f.limit->GetNumStencils();
-        ASSERT_EQ(n, r.GetLevel(1).numVertices);
+        ASSERT_EQ(n, r.GetLevelData(1).numVertices);
         std::vector<P> pos(n), pu(n), pv(n);
         P const* src = reinterpret_cast<P const*>(buf.data()) + f.limitSrcOffset;
         P* dst = pos.data();
@@ -290,7 +290,7 @@ TEST(StencilIO, LimitNormalsOfFloatAndDoubleFiles) {
     r.RefineUniform(L);
     LimitRows rows = CreateLimitRows(r, L);
     VertexLimits ref = EvaluateLimits(rows, RefineExtended(r, mesh.positions, L));
-    int nv = r.GetLevel(L).numVertices;
+    int nv = r.GetLevelData(L).numVertices;
     char const* kindName[3] = {"pole", "bi-3", "Catmull-Clark mask"};
     for (StencilFileLayout layout : kLayouts) {
         StencilExportOptions o;
@@ -356,7 +356,7 @@ protected:
         path = TempPath("bad.fps");
         WriteStencils(path, CreateStencilFile<float>(r, 1, o));
         good = Slurp(path);
-        numControl = r.GetLevel(0).numVertices;
+        numControl = r.GetLevelData(0).numVertices;
     }
     void TearDown() override { std::remove(path.c_str()); }
     // Writes \p bytes and expects ReadStencils to refuse them naming \p what.
@@ -622,12 +622,12 @@ void RoundTripChannels(ControlMesh const& mesh, int level) {
         EXPECT_EQ(cb.width, 2);
         EXPECT_EQ(cb.fvarInterpolation, mesh.sdcOptions.GetFVarLinearInterpolation());
         EXPECT_EQ(cb.numControlVertices, mesh.fvarChannels[0].numValues);
-        EXPECT_EQ(cb.numOutputVertices, r.GetLevel(level).fvar[0].numValues);
+        EXPECT_EQ(cb.numOutputVertices, r.GetLevelData(level).fvar[0].numValues);
         EXPECT_EQ(cb.bufferSize, ca.bufferSize);
         EXPECT_EQ(cb.outputOffset, ca.outputOffset);
         EXPECT_EQ(cb.controlValues, mesh.fvarChannels[0].values);
         std::vector<int> visible;
-        GetVisibleFaceValues(r.GetLevel(level), 0, visible);
+        GetVisibleFaceValues(r.GetLevelData(level), 0, visible);
         EXPECT_EQ(cb.valueIndices, visible);
         EXPECT_FALSE(cb.limit);  // limit stencils: vertex data only
         // The factory's face-varying chain, table for table.
@@ -691,15 +691,15 @@ TEST(StencilIOChannels, ContinuousPolesGetTheirOwnFourierTable) {
     for (ControlMesh const* m : {&dome, &sphere}) {
         PolarRefiner r(*m);
         r.RefineUniform(1);
-        ASSERT_FALSE(r.GetLevel(0).poles.empty()) << m->name;
+        ASSERT_FALSE(r.GetLevelData(0).poles.empty()) << m->name;
         StencilFile f = CreateStencilFile<float>(r, 1);
         StencilFVarChannelReal<float> const& c = f.fvarChannels.at(0);
         int V0 = m->fvarChannels[0].numValues;
-        int M0 = r.GetLevel(0).fvar[0].GetNumMoments();
+        int M0 = r.GetLevelData(0).fvar[0].GetNumMoments();
         EXPECT_EQ(M0, m == &dome ? 5 : 0) << m->name;
         ASSERT_EQ(c.stages.size(), m == &dome ? 2u : 1u) << m->name;
         EXPECT_EQ(c.outputOffset, V0 + M0);
-        EXPECT_EQ(c.bufferSize, V0 + M0 + r.GetLevel(1).fvar[0].numValues);
+        EXPECT_EQ(c.bufferSize, V0 + M0 + r.GetLevelData(1).fvar[0].numValues);
     }
 }
 
@@ -749,12 +749,12 @@ TEST(StencilIOChannels, DocumentedLayoutWalksTheFile) {
             EXPECT_EQ(Get32(b, c.record + 4),
                       (uint32_t)mesh.sdcOptions.GetFVarLinearInterpolation());
             EXPECT_EQ(c.numControl, (uint32_t)ch.numValues);
-            EXPECT_EQ(c.numOutput, (uint32_t)r.GetLevel(2).fvar[0].numValues);
+            EXPECT_EQ(c.numOutput, (uint32_t)r.GetLevelData(2).fvar[0].numValues);
             EXPECT_EQ(c.numTables, (uint32_t)f.fvarChannels[0].stages.size());
             EXPECT_EQ(0, std::memcmp(b.data() + c.controlValues, ch.values.data(),
                                      8 * ch.values.size()));  // little-endian host
             std::vector<int> visible;
-            GetVisibleFaceValues(r.GetLevel(2), 0, visible);
+            GetVisibleFaceValues(r.GetLevelData(2), 0, visible);
             for (size_t k = 0; k < visible.size(); ++k)
                 ASSERT_EQ(Get32(b, c.valueIndices + 4 * k), (uint32_t)visible[k]) << k;
             // The channel's tables read and write its own buffer: the first reads
@@ -773,7 +773,7 @@ protected:
         path = TempPath("badchannel.fps");
         WriteStencils(path, CreateStencilFile<float>(r, 1, o));
         good = Slurp(path);
-        numControl = r.GetLevel(0).numVertices;
+        numControl = r.GetLevelData(0).numVertices;
     }
 };
 

@@ -105,9 +105,9 @@ int main() {
 
     std::printf("%s: %d vertices, %d faces, %d pole(s)\n", mesh.name.c_str(), mesh.numVertices,
                 mesh.GetNumFaces(), refiner.GetNumPoles());
-    if (refiner.GetNumPoles() != 1 || chain.numOutputVertices != refiner.GetLevel(4).numVertices) {
+    if (refiner.GetNumPoles() != 1 || chain.numOutputVertices != refiner.GetLevelData(4).numVertices) {
         std::printf("WRONG: expected one pole and %d level-4 vertices\n",
-                    refiner.GetLevel(4).numVertices);
+                    refiner.GetLevelData(4).numVertices);
         return 1;
     }
     far_polar::PoleJet const& jet = jets[0];
@@ -116,7 +116,7 @@ int main() {
 
     std::printf("level  valence  pole z (refined)       p0 - p3/(12*4^(L-1))\n");
     for (int L = 1; L <= refiner.GetMaxLevel(); ++L) {
-        far_polar::PolarConfig const& pole = refiner.GetLevel(L).poles[0];
+        far_polar::PolarConfig const& pole = refiner.GetLevelData(L).poles[0];
         std::vector<double> x = far_polar::RefinePositions(refiner, mesh.positions, L);
         double z = x[3 * pole.pole + 2], expected = p0 - c / (12.0 * std::pow(4.0, L - 1));
         std::printf("%5d  %7d  %.17f  %.17f\n", L, pole.GetValence(), z, expected);
@@ -125,7 +125,7 @@ int main() {
         Check("refined pole z", z, expected);
     }
     Check("level-4 pole (RefinePositions of the snippet)",
-          level4[3 * refiner.GetLevel(4).poles[0].pole + 2], p0 - c / (12.0 * 64.0));
+          level4[3 * refiner.GetLevelData(4).poles[0].pole + 2], p0 - c / (12.0 * 64.0));
 
     std::printf("limit    (%.15f, %.15f, %.15f)\n", jet.limit[0], jet.limit[1], jet.limit[2]);
     std::printf("normal   (%.15f, %.15f, %.15f)\n", jet.normal[0], jet.normal[1], jet.normal[2]);

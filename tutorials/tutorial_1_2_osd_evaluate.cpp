@@ -67,7 +67,7 @@ int main(int argc, char** argv) {
         refiner.RefineUniform(level);
         std::printf("%s: %d control vertices, %d poles, level %d: %d vertices\n", path,
                     mesh.numVertices, refiner.GetNumPoles(), level,
-                    refiner.GetLevel(level).numVertices);
+                    refiner.GetLevelData(level).numVertices);
 
         std::vector<double> reference = far_polar::RefinePositions(refiner, mesh.positions, level);
         std::vector<float> control(mesh.positions.begin(), mesh.positions.end());

@@ -96,7 +96,7 @@ int main(int argc, char** argv) {
 
         // Check 2: the limit stencils at the poles against eq. (32).
         std::vector<far_polar::PoleJet> jets = far_polar::ComputePoleJets(refiner, mesh.positions);
-        far_polar::PolarLevel const& last = refiner.GetLevel(level);
+        far_polar::internal::PolarLevel const& last = refiner.GetLevelData(level);
         for (size_t i = 0; i < jets.size(); ++i) {
             int v = last.poles[i].pole;
             double const *a = du[v].p, *b = dv[v].p;

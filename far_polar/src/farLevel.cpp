@@ -34,7 +34,7 @@ std::string farReason(std::string const& message) {
 
 }  // namespace
 
-std::unique_ptr<Far::TopologyRefiner> CreateFarRefiner(PolarLevel const& level,
+std::unique_ptr<Far::TopologyRefiner> CreateFarRefiner(internal::PolarLevel const& level,
                                                        Sdc::Options const& sdc,
                                                        std::string const& name) {
     Far::TopologyDescriptor desc;
@@ -79,7 +79,7 @@ std::unique_ptr<Far::TopologyRefiner> CreateFarRefiner(PolarLevel const& level,
 
 }  // namespace internal
 
-void GetVisibleFaces(PolarLevel const& level, std::vector<int>& faceSizes,
+void GetVisibleFaces(internal::PolarLevel const& level, std::vector<int>& faceSizes,
                      std::vector<int>& faceVertices) {
     faceSizes.clear();
     faceVertices.clear();
@@ -97,7 +97,7 @@ void GetVisibleFaces(PolarLevel const& level, std::vector<int>& faceSizes,
     }
 }
 
-void GetVisibleFaceValues(PolarLevel const& level, int channel, std::vector<int>& valueIndices) {
+void GetVisibleFaceValues(internal::PolarLevel const& level, int channel, std::vector<int>& valueIndices) {
     FAR_POLAR_CHECK(channel >= 0 && channel < (int)level.fvar.size(),
                     "GetVisibleFaceValues: no such face-varying channel");
     std::vector<int> const& all = level.fvar[channel].valueIndices;

@@ -26,7 +26,7 @@ namespace Far = OpenSubdiv::Far;
 namespace Sdc = OpenSubdiv::Sdc;
 
 /// A Catmull-Clark refiner over one level's faces and sharpness.
-std::unique_ptr<Far::TopologyRefiner> CreateFarRefiner(PolarLevel const& level,
+std::unique_ptr<Far::TopologyRefiner> CreateFarRefiner(internal::PolarLevel const& level,
                                                        Sdc::Options const& sdc,
                                                        std::string const& name);
 

@@ -140,7 +140,7 @@ private:
 // the (unrefined) Far refiner of the level.
 void catmarkLimitRows(PolarRefiner const& refiner, int level, Far::TopologyRefiner const& far,
                       std::vector<uint8_t> const& wanted, std::vector<Row6>& out) {
-    PolarLevel const& cur = refiner.GetLevel(level);
+    internal::PolarLevel const& cur = refiner.GetLevelData(level);
     ControlMesh const& mesh = refiner.GetControlMesh();
     bool anyWanted = false;
     for (uint8_t w : wanted)
@@ -210,7 +210,7 @@ constexpr double kS1 = 0.5, kS2 = 0.25;
 
 // Eq. (32) from the level-L eigencoefficients of configuration p; p_k of
 // level L+1 are p_k / 2 (k = 1, 2) and p_k / 4 (k = 3, 4, 5) (Lemma 5).
-void poleRow(PolarLevel const& cur, int p, Row6& row) {
+void poleRow(internal::PolarLevel const& cur, int p, Row6& row) {
     const double scale[6] = {1, kS1, kS1, kS2, kS2, kS2};
     std::array<FourierRow, 6> jet;
     for (int d = 0; d < 6; ++d)
@@ -230,7 +230,7 @@ void poleRow(PolarLevel const& cur, int p, Row6& row) {
 // the refined 2-link point j = 2h of configuration c. Its 3x3 grid is
 // (radially) the refined 1-, 2- and 3-link at j-1, j, j+1; u runs outwards, v
 // along the links in the fan's winding.
-void oneLinkRow(PolarLevel const& cur, int c, int h, bool uniform2Link, Row6& row) {
+void oneLinkRow(internal::PolarLevel const& cur, int c, int h, bool uniform2Link, Row6& row) {
     PolarConfig const& cfg = cur.poles[c];
     int N = 2 * cfg.GetValence(), j = 2 * h;
     int base = cur.GetMomentIndex(c, 0);
@@ -290,7 +290,7 @@ void emitRows(std::vector<Row6> const& rows, int numColumns, LimitRows& out) {
 
 LimitRows CreateLimitRows(PolarRefiner const& refiner, int level) {
     FAR_POLAR_CHECK(level >= 0 && level <= refiner.GetMaxLevel(), "CreateLimitRows: refine first");
-    PolarLevel const& cur = refiner.GetLevel(level);
+    internal::PolarLevel const& cur = refiner.GetLevelData(level);
     ControlMesh const& mesh = refiner.GetControlMesh();
     int nv = cur.numVertices;
     bool uniform2Link = refiner.GetOptions().uniformFirstStep && level == 0;
@@ -382,7 +382,7 @@ VertexLimits EvaluateLimits(LimitRows const& rows, std::vector<double> const& ex
 
 std::vector<PoleJet> ComputePoleJets(PolarRefiner const& refiner,
                                      std::vector<double> const& controlPositions) {
-    PolarLevel const& L0 = refiner.GetLevel(0);
+    internal::PolarLevel const& L0 = refiner.GetLevelData(0);
     FAR_POLAR_CHECK(controlPositions.size() == 3 * (size_t)L0.numVertices,
                     "ComputePoleJets: expected 3 coordinates per control vertex");
     SparseRows const& F = refiner.GetFourierOperator();

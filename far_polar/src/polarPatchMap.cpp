@@ -224,7 +224,7 @@ std::vector<PtexLocation> ComputeVertexLocations(PolarRefiner const& refiner,
                                                  PolarPatchTable const& table, int level) {
     FAR_POLAR_CHECK(level >= 0 && level <= refiner.GetMaxLevel(),
                     "ComputeVertexLocations: refine to the level first");
-    PolarLevel const& L0 = refiner.GetLevel(0);
+    internal::PolarLevel const& L0 = refiner.GetLevelData(0);
     FAR_POLAR_CHECK(table.GetNumControlVertices() == L0.numVertices,
                     "ComputeVertexLocations: the table is not of this refiner");
     // Level 0.
@@ -272,8 +272,8 @@ std::vector<PtexLocation> ComputeVertexLocations(PolarRefiner const& refiner,
         }
     }
     for (int m = 0; m < level; ++m) {
-        PolarLevel const& cur = refiner.GetLevel(m);
-        PolarLevel const& nxt = refiner.GetLevel(m + 1);
+        internal::PolarLevel const& cur = refiner.GetLevelData(m);
+        internal::PolarLevel const& nxt = refiner.GetLevelData(m + 1);
         int Vm = cur.numVertices;
         std::vector<FaceLoc> next;
         next.reserve(nxt.GetNumFaces());
@@ -326,7 +326,7 @@ std::vector<PtexLocation> ComputeVertexLocations(PolarRefiner const& refiner,
         FAR_POLAR_CHECK(cf == nxt.GetNumFaces(), "child faces do not follow their parents");
         faces.swap(next);
     }
-    PolarLevel const& L = refiner.GetLevel(level);
+    internal::PolarLevel const& L = refiner.GetLevelData(level);
     std::vector<PtexLocation> out(L.numVertices);
     std::vector<uint8_t> done(L.numVertices, 0);
     // Visible faces first: a vertex they share with a hole face (which has no
@@ -472,7 +472,7 @@ LimitTessellation TessellateLimit(PolarRefiner const& refiner, PolarPatchTable c
     int Nq = N + (N & 1), Ns = Nq / 2;
     std::vector<int> rate;
     {
-        PolarLevel const& L0 = refiner.GetLevel(0);
+        internal::PolarLevel const& L0 = refiner.GetLevelData(0);
         for (int s : L0.faceSizes) {
             if (s == 4)
                 rate.push_back(Nq);

@@ -165,7 +165,7 @@ PolarPatchTable::CreateLocalPointStencilTable<double>() const;
 
 std::vector<double> RefinePolarRings(PolarRefiner const& refiner,
                                      std::vector<double> const& control, int pole, int level) {
-    PolarLevel const& L0 = refiner.GetLevel(0);
+    internal::PolarLevel const& L0 = refiner.GetLevelData(0);
     FAR_POLAR_CHECK(pole >= 0 && pole < (int)L0.poles.size(), "RefinePolarRings: no such pole");
     FAR_POLAR_CHECK(level >= 0 && level <= 20, "RefinePolarRings: level outside 0..20");
     FAR_POLAR_CHECK(control.size() == 3 * (size_t)L0.numVertices,

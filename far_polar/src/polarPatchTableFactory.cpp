@@ -186,7 +186,7 @@ void appendRows(SparseRows& dst, SparseRows const& src, int first, int count) {
 // that reads a level-1 C^2PS vertex then sees the C^2PS value; the others are
 // Far's Catmull-Clark points, which C^2PS does not change.
 SparseRows c2psFarRows(Far::TopologyRefiner const& far, Far::PatchTable const& table,
-                       PolarLevel const& L0, std::vector<PoleRings> const& rings,
+                       internal::PolarLevel const& L0, std::vector<PoleRings> const& rings,
                        std::vector<uint8_t> const& irregular, int V0, int M, bool uniformFirst) {
     SparseRows out;
     out.numColumns = V0 + M;
@@ -297,7 +297,7 @@ Osd::PatchParam makeParam(int ptex, int u, int v, int depth, bool nonquad) {
 std::unique_ptr<PolarPatchTable const> PolarPatchTableFactory::Create(PolarRefiner const& refiner,
                                                                       Options options) {
     ControlMesh const& mesh = refiner.GetControlMesh();
-    PolarLevel const& L0 = refiner.GetLevel(0);
+    internal::PolarLevel const& L0 = refiner.GetLevelData(0);
     int D = options.polarDepth;
     if (D < 1 || D > 16)
         throw Error(mesh.name, 0, "polar patches: polar depth " + str(D) + " is outside 1..16");

@@ -35,7 +35,7 @@ PolarRefiner::PolarRefiner(ControlMesh const& mesh, Options options)
 PolarRefiner::~PolarRefiner() = default;
 
 void PolarRefiner::buildBaseLevel() {
-    PolarLevel level;
+    internal::PolarLevel level;
     level.numVertices = _mesh.numVertices;
     level.faceSizes = _mesh.faceSizes;
     level.faceVertices = _mesh.faceVertices;
@@ -48,13 +48,14 @@ void PolarRefiner::buildBaseLevel() {
     level.cornerVertices = _mesh.cornerVertices;
     level.cornerSharpness = _mesh.cornerSharpness;
     for (FVarChannel const& ch : _mesh.fvarChannels) {
-        PolarFVarLevel fl;
+        internal::PolarFVarLevel fl;
         fl.numValues = ch.numValues;
         fl.valueIndices = ch.valueIndices;
         level.fvar.push_back(std::move(fl));
     }
     _levels.clear();
-    _levels.push_back(std::move(level));
+    _views.clear();
+    appendLevel(std::move(level));
 }
 
 namespace {
@@ -114,7 +115,7 @@ SparseRows const& PolarRefiner::GetVaryingLevelOperator(int m) const {
 }
 
 RefinementEstimate PolarRefiner::EstimateRefinement(int level) const {
-    PolarLevel const& base = _levels[0];
+    internal::PolarLevel const& base = _levels[0];
     // Counts of the base level: V vertices, F faces, C face corners, T fan
     // triangles. Edges are bounded by the corners (every edge has a face;
     // closed meshes have C/2), so the estimate errs high.
@@ -234,7 +235,39 @@ void PolarRefiner::keepStep(internal::StepResult& result) {
         _fvarOperators[c].push_back(std::move(result.fvarOps[c]));
     if (_options.varying)
         _varyingOperators.push_back(std::move(result.varyingOp));
-    _levels.push_back(std::move(result.next));
+    appendLevel(std::move(result.next));
+}
+
+void PolarRefiner::appendLevel(internal::PolarLevel level) {
+    internal::IndexFaces(level);
+    _levels.push_back(std::move(level));
+    _views.clear();  // _levels may have moved
+    for (internal::PolarLevel const& l : _levels)
+        _views.emplace_back(&l);
+}
+
+int PolarRefiner::GetNumVerticesTotal() const {
+    int n = 0;
+    for (internal::PolarLevel const& l : _levels)
+        n += l.numVertices;
+    return n;
+}
+
+int PolarRefiner::GetNumFacesTotal() const {
+    int n = 0;
+    for (internal::PolarLevel const& l : _levels)
+        n += l.GetNumFaces();
+    return n;
+}
+
+int PolarRefiner::GetNumFVarValuesTotal(int channel) const {
+    if (channel < 0 || channel >= GetNumFVarChannels())
+        throw Error("PolarRefiner::GetNumFVarValuesTotal: no face-varying channel " +
+                    std::to_string(channel));
+    int n = 0;
+    for (internal::PolarLevel const& l : _levels)
+        n += l.fvar[channel].numValues;
+    return n;
 }
 
 }  // namespace far_polar

@@ -25,7 +25,7 @@ PolarBufferLayout::PolarBufferLayout(PolarRefiner const& refiner, int level) {
     FAR_POLAR_CHECK(level <= refiner.GetMaxLevel(), "PolarBufferLayout: refine first");
     int offset = 0;
     for (int m = 0; m <= level; ++m) {
-        PolarLevel const& L = refiner.GetLevel(m);
+        internal::PolarLevel const& L = refiner.GetLevelData(m);
         levelOffset.push_back(offset);
         numVertices.push_back(L.numVertices);
         numMoments.push_back(L.GetNumMoments());
@@ -51,8 +51,8 @@ struct OperatorSource {
 OperatorSource vertexSource(PolarRefiner const& refiner, int level) {
     OperatorSource src;
     for (int m = 0; m <= level; ++m) {
-        src.numPoints.push_back(refiner.GetLevel(m).numVertices);
-        src.numMoments.push_back(refiner.GetLevel(m).GetNumMoments());
+        src.numPoints.push_back(refiner.GetLevelData(m).numVertices);
+        src.numMoments.push_back(refiner.GetLevelData(m).GetNumMoments());
         if (m < level)
             src.ops.push_back(&refiner.GetLevelOperator(m));
     }
@@ -68,7 +68,7 @@ OperatorSource faceVaryingSource(PolarRefiner const& refiner, int channel, int l
                         std::to_string(refiner.GetNumFVarChannels()) + ")");
     OperatorSource src;
     for (int m = 0; m <= level; ++m) {
-        PolarFVarLevel const& f = refiner.GetLevel(m).fvar[channel];
+        internal::PolarFVarLevel const& f = refiner.GetLevelData(m).fvar[channel];
         src.numPoints.push_back(f.numValues);
         src.numMoments.push_back(f.GetNumMoments());
         if (m < level)
@@ -82,7 +82,7 @@ OperatorSource faceVaryingSource(PolarRefiner const& refiner, int channel, int l
 std::unique_ptr<OperatorSource> varyingSource(PolarRefiner const& refiner, int level) {
     std::unique_ptr<OperatorSource> src(new OperatorSource());
     for (int m = 0; m <= level; ++m) {
-        src->numPoints.push_back(refiner.GetLevel(m).numVertices);
+        src->numPoints.push_back(refiner.GetLevelData(m).numVertices);
         src->numMoments.push_back(0);
         if (m < level)
             src->ops.push_back(&refiner.GetVaryingLevelOperator(m));
@@ -371,7 +371,7 @@ template <typename REAL>
 std::unique_ptr<typename PolarStencilTableFactoryReal<REAL>::LimitTable const>
 PolarStencilTableFactoryReal<REAL>::CreatePoleLimitTable(PolarRefiner const& refiner) {
     // Rows over S_0 (pole + moments), then flattened onto the control vertices.
-    PolarLevel const& L0 = refiner.GetLevel(0);
+    internal::PolarLevel const& L0 = refiner.GetLevelData(0);
     int np = (int)L0.poles.size();
     std::array<std::vector<double>, 6> d;  // value, du, dv, duu, duv, dvv per entry
     SparseRows pattern;

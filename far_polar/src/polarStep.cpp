@@ -72,8 +72,8 @@ struct CarriedConfigs {
 
 /// The configurations of the next level (valence 2n, fan faces filled in by
 /// splitFanQuads()), and the polar rows and fan-corner quads they imply.
-CarriedConfigs carryConfigurations(PolarLevel const& cur, Far::TopologyLevel const& L0,
-                                   Far::TopologyLevel const& L1, PolarLevel& next) {
+CarriedConfigs carryConfigurations(internal::PolarLevel const& cur, Far::TopologyLevel const& L0,
+                                   Far::TopologyLevel const& L1, internal::PolarLevel& next) {
     CarriedConfigs out;
     out.polarRow.assign(L1.GetNumVertices(), PolarRow{-1, -1, -1});
     out.splitQuadOf.assign(L1.GetNumFaces(), -1);
@@ -169,7 +169,7 @@ SparseRows assembleRows(int numColumns, int momentBase, std::vector<PolarConfig>
     return op;
 }
 
-SparseRows assembleOperator(PolarLevel const& cur, RowRecorder const& rec,
+SparseRows assembleOperator(internal::PolarLevel const& cur, RowRecorder const& rec,
                             std::vector<PolarRow> const& polarRow, bool uniform2Link) {
     return assembleRows(cur.GetExtendedSize(), cur.numVertices, cur.poles, rec, polarRow,
                         uniform2Link);
@@ -178,7 +178,7 @@ SparseRows assembleOperator(PolarLevel const& cur, RowRecorder const& rec,
 /// Far's faces of level 1 as the next level's faces, with every fan-corner
 /// quad (pole, E_h, F_h, E_h+1) split into (pole, E_h, F_h) and (pole, F_h, E_h+1).
 void splitFanQuads(Far::TopologyLevel const& L1, std::vector<int> const& splitQuadOf,
-                   PolarLevel& next) {
+                   internal::PolarLevel& next) {
     int nf1 = L1.GetNumFaces();
     size_t split = 0;  // each fan-corner quad becomes two triangles
     for (int c : splitQuadOf)
@@ -194,7 +194,7 @@ void splitFanQuads(Far::TopologyLevel const& L1, std::vector<int> const& splitQu
         for (size_t j = 0; j < nc.link1.size(); ++j)
             linkPos[nc.link1[j]] = (int)j;
     int numChannels = (int)next.fvar.size();
-    for (PolarFVarLevel& ch : next.fvar)
+    for (internal::PolarFVarLevel& ch : next.fvar)
         ch.valueIndices.reserve(4 * (size_t)nf1 + 2 * split);
     for (int f = 0; f < nf1; ++f) {
         auto fv = L1.GetFaceVertices(f);
@@ -249,7 +249,7 @@ void splitFanQuads(Far::TopologyLevel const& L1, std::vector<int> const& splitQu
 /// at each end vertex over its incident edges). Reading it from Far's refined
 /// level instead would need Far's full topology there, which costs 20 times
 /// the refinement itself.
-void carryTags(Far::TopologyLevel const& L0, Sdc::Options const& sdc, PolarLevel& next) {
+void carryTags(Far::TopologyLevel const& L0, Sdc::Options const& sdc, internal::PolarLevel& next) {
     Sdc::Crease creasing(sdc);
     std::vector<float> incident;
     for (int e = 0; e < L0.GetNumEdges(); ++e) {
@@ -336,9 +336,9 @@ void collectValues(Far::TopologyLevel const& L, int c, Far::ConstIndexArray face
 /// Values outside the fan keep Far's rows (boundary rules at every seam).
 /// Marks those child values in \p polarRow (kind kSeamFanRow) with their rows
 /// in \p linear, which assembleRows() emits in place of Far's.
-void seamFanRows(PolarLevel const& cur, PolarFVarLevel const& fc, Far::TopologyLevel const& L0,
+void seamFanRows(internal::PolarLevel const& cur, internal::PolarFVarLevel const& fc, Far::TopologyLevel const& L0,
                  Far::TopologyLevel const& L1, Sdc::Options const& sdc, int c,
-                 PolarLevel const& next, std::vector<PolarRow>& polarRow,
+                 internal::PolarLevel const& next, std::vector<PolarRow>& polarRow,
                  std::vector<LinearRow>& linear) {
     if (sdc.GetFVarLinearInterpolation() == Sdc::Options::FVAR_LINEAR_ALL)
         return;
@@ -395,16 +395,16 @@ void seamFanRows(PolarLevel const& cur, PolarFVarLevel const& fc, Far::TopologyL
 /// (their child values found in the children of the fan triangles), and the
 /// next level's value counts and configurations (the value indices of the
 /// faces are filled in by splitFanQuads()).
-void stepFaceVarying(PolarLevel const& cur, Far::TopologyRefiner const& refiner, int level,
-                     bool uniform2Link, PolarLevel& next, std::vector<SparseRows>& ops) {
+void stepFaceVarying(internal::PolarLevel const& cur, Far::TopologyRefiner const& refiner, int level,
+                     bool uniform2Link, internal::PolarLevel& next, std::vector<SparseRows>& ops) {
     Far::TopologyLevel const& L0 = refiner.GetLevel(level - 1);
     Far::TopologyLevel const& L1 = refiner.GetLevel(level);
     Far::PrimvarRefinerReal<double> primvar(refiner);
     next.fvar.resize(cur.fvar.size());
     ops.clear();
     for (int c = 0; c < (int)cur.fvar.size(); ++c) {
-        PolarFVarLevel const& fc = cur.fvar[c];
-        PolarFVarLevel& fn = next.fvar[c];
+        internal::PolarFVarLevel const& fc = cur.fvar[c];
+        internal::PolarFVarLevel& fn = next.fvar[c];
         FAR_POLAR_CHECK(L0.GetNumFVarValues(c) == fc.numValues,
                         "Far changed the face-varying value count");
         fn.numValues = L1.GetNumFVarValues(c);
@@ -451,10 +451,10 @@ void stepFaceVarying(PolarLevel const& cur, Far::TopologyRefiner const& refiner,
 
 }  // namespace
 
-void FindFVarConfigs(Far::TopologyLevel const& L, Sdc::Options const& sdc, PolarLevel& level) {
+void FindFVarConfigs(Far::TopologyLevel const& L, Sdc::Options const& sdc, internal::PolarLevel& level) {
     bool linearAll = sdc.GetFVarLinearInterpolation() == Sdc::Options::FVAR_LINEAR_ALL;
     for (int c = 0; c < (int)level.fvar.size(); ++c) {
-        PolarFVarLevel& ch = level.fvar[c];
+        internal::PolarFVarLevel& ch = level.fvar[c];
         ch.poleConfig.assign(level.poles.size(), -1);
         ch.configs.clear();
         if (linearAll)
@@ -485,7 +485,7 @@ void FindFVarConfigs(Far::TopologyLevel const& L, Sdc::Options const& sdc, Polar
     }
 }
 
-StepResult StepLevel(PolarLevel const& cur, std::unique_ptr<Far::TopologyRefiner> refiner,
+StepResult StepLevel(internal::PolarLevel const& cur, std::unique_ptr<Far::TopologyRefiner> refiner,
                      StepOptions const& options) {
     FAR_POLAR_CHECK(refiner && refiner->GetMaxLevel() == 0, "StepLevel: an unrefined refiner");
     Far::TopologyRefiner::UniformOptions uo(1);
@@ -510,7 +510,7 @@ StepResult StepLevel(PolarLevel const& cur, std::unique_ptr<Far::TopologyRefiner
     return result;
 }
 
-StepResult StepFarLevel(PolarLevel const& cur, Far::TopologyRefiner const& refiner, int m,
+StepResult StepFarLevel(internal::PolarLevel const& cur, Far::TopologyRefiner const& refiner, int m,
                         StepOptions const& options) {
     FAR_POLAR_CHECK(cur.poles.empty() && refiner.GetMaxLevel() > m,
                     "StepFarLevel: a level without configurations, refined past it");
@@ -532,7 +532,7 @@ StepResult StepFarLevel(PolarLevel const& cur, Far::TopologyRefiner const& refin
     return result;
 }
 
-StepResult StepLevel(PolarLevel const& cur, Sdc::Options const& sdc, std::string const& name,
+StepResult StepLevel(internal::PolarLevel const& cur, Sdc::Options const& sdc, std::string const& name,
                      StepOptions const& options) {
     return StepLevel(cur, CreateFarRefiner(cur, sdc, name), options);
 }

@@ -40,7 +40,7 @@ struct StepOptions {
 /// configurations, the operator S_m -> S_m+1, and Far's refiner (refined once)
 /// that produced the Catmull-Clark rows.
 struct StepResult {
-    PolarLevel next;
+    internal::PolarLevel next;
     SparseRows op;
     std::vector<SparseRows> fvarOps;  ///< per face-varying channel, extended value spaces
     SparseRows varyingOp;             ///< with StepOptions::varying: level m -> m+1 vertices
@@ -53,7 +53,7 @@ struct StepResult {
 /// at the pole and every vertex of links 1-2 (Far's
 /// DoesVertexFVarTopologyMatch: one value, refined as vertex data), unless
 /// the options interpolate face-varying data linearly everywhere.
-void FindFVarConfigs(Far::TopologyLevel const& L, Sdc::Options const& sdc, PolarLevel& level);
+void FindFVarConfigs(Far::TopologyLevel const& L, Sdc::Options const& sdc, internal::PolarLevel& level);
 
 /// Refines \p cur once. \p refiner is Far's refiner over \p cur, not yet
 /// refined (CreateFarRefiner()); it is refined here and returned in the result.
@@ -61,7 +61,7 @@ void FindFVarConfigs(Far::TopologyLevel const& L, Sdc::Options const& sdc, Polar
 /// into StepResult::next (derived from the parent, see polarStep.cpp); with
 /// StepOptions::fullTopology Far's refined level keeps its full topology, so
 /// that limit masks can be taken there.
-StepResult StepLevel(PolarLevel const& cur, std::unique_ptr<Far::TopologyRefiner> refiner,
+StepResult StepLevel(internal::PolarLevel const& cur, std::unique_ptr<Far::TopologyRefiner> refiner,
                      StepOptions const& options);
 
 /// One step of a level without configurations, read from Far's own
@@ -69,11 +69,11 @@ StepResult StepLevel(PolarLevel const& cur, std::unique_ptr<Far::TopologyRefiner
 /// \p cur): Far's level m+1 as it is, where a refiner rebuilt from \p cur's
 /// face list could differ (Far keeps two child edges between the same two
 /// vertices, e.g. under a face that repeats a vertex; a rebuild merges them).
-StepResult StepFarLevel(PolarLevel const& cur, Far::TopologyRefiner const& refiner, int m,
+StepResult StepFarLevel(internal::PolarLevel const& cur, Far::TopologyRefiner const& refiner, int m,
                         StepOptions const& options);
 
 /// StepLevel() on a refiner built for \p cur.
-StepResult StepLevel(PolarLevel const& cur, Sdc::Options const& sdc, std::string const& name,
+StepResult StepLevel(internal::PolarLevel const& cur, Sdc::Options const& sdc, std::string const& name,
                      StepOptions const& options);
 
 }  // namespace internal

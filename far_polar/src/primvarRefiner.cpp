@@ -14,7 +14,7 @@ namespace far_polar {
 
 std::vector<double> RefineExtended(PolarRefiner const& refiner, std::vector<double> const& control,
                                    int level) {
-    PolarLevel const& base = refiner.GetLevel(0);
+    internal::PolarLevel const& base = refiner.GetLevelData(0);
     FAR_POLAR_CHECK(control.size() == 3 * (size_t)base.numVertices,
                     "RefinePositions: expected 3 coordinates per control vertex");
     FAR_POLAR_CHECK(level >= 0 && level <= refiner.GetMaxLevel(),
@@ -34,7 +34,7 @@ std::vector<double> RefineExtended(PolarRefiner const& refiner, std::vector<doub
 std::vector<double> RefinePositions(PolarRefiner const& refiner, std::vector<double> const& control,
                                     int level) {
     std::vector<double> ext = RefineExtended(refiner, control, level);
-    ext.resize(3 * (size_t)refiner.GetLevel(level).numVertices);
+    ext.resize(3 * (size_t)refiner.GetLevelData(level).numVertices);
     return ext;
 }
 
@@ -45,7 +45,7 @@ std::vector<double> RefineFaceVaryingExtended(PolarRefiner const& refiner, int c
                     "RefineFaceVarying: refine to the level first");
     FVarChannel const& ch = refiner.GetControlMesh().fvarChannels[channel];
     int w = ch.width;
-    std::vector<double> cur(w * (size_t)refiner.GetLevel(0).fvar[channel].GetExtendedSize());
+    std::vector<double> cur(w * (size_t)refiner.GetLevelData(0).fvar[channel].GetExtendedSize());
     std::copy(ch.values.begin(), ch.values.end(), cur.begin());
     refiner.GetFVarFourierOperator(channel).Apply(ch.values.data(), cur.data() + ch.values.size(),
                                                   w);
@@ -61,13 +61,13 @@ std::vector<double> RefineFaceVaryingExtended(PolarRefiner const& refiner, int c
 std::vector<double> RefineFaceVarying(PolarRefiner const& refiner, int channel, int level) {
     std::vector<double> ext = RefineFaceVaryingExtended(refiner, channel, level);
     ext.resize((size_t)refiner.GetControlMesh().fvarChannels[channel].width *
-               refiner.GetLevel(level).fvar[channel].numValues);
+               refiner.GetLevelData(level).fvar[channel].numValues);
     return ext;
 }
 
 std::vector<double> RefineVarying(PolarRefiner const& refiner, std::vector<double> const& control,
                                   int width, int level) {
-    FAR_POLAR_CHECK(width >= 1 && control.size() == (size_t)width * refiner.GetLevel(0).numVertices,
+    FAR_POLAR_CHECK(width >= 1 && control.size() == (size_t)width * refiner.GetLevelData(0).numVertices,
                     "RefineVarying: expected width values per control vertex");
     FAR_POLAR_CHECK(level >= 0 && level <= refiner.GetMaxLevel(),
                     "RefineVarying: refine to the level first");

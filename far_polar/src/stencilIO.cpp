@@ -709,7 +709,7 @@ StencilFileReal<REAL> CreateStencilFile(PolarRefiner const& refiner, int level,
     StencilFileReal<REAL> file;
     static_cast<PolarStencilChainReal<REAL>&>(file) =
         PolarStencilTableFactoryReal<REAL>::Create(refiner, chainOptions);
-    PolarLevel const& LL = refiner.GetLevel(level);
+    internal::PolarLevel const& LL = refiner.GetLevelData(level);
     // The visible faces (hole faces left out, GetVisibleFaces()) with their pole flags.
     GetVisibleFaces(LL, file.faceSizes, file.faceVertices);
     for (int f = 0; f < LL.GetNumFaces(); ++f)

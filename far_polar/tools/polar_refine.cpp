@@ -272,7 +272,7 @@ void computeMesh(ToolOptions const& o, PolarRefiner const& refiner, ControlMesh 
     std::vector<int>& faceSizes = out.faceSizes;
     std::vector<int>& faceVertices = out.faceVertices;
     int level = (int)o.level;
-    PolarLevel const& LL = refiner.GetLevel(level);
+    internal::PolarLevel const& LL = refiner.GetLevelData(level);
     GetVisibleFaces(LL, faceSizes, faceVertices);  // hole faces left out
     if (!o.tessellate && refiner.GetNumFVarChannels() > 0) {
         FVarChannel const& source = mesh.fvarChannels[0];
@@ -321,7 +321,7 @@ void writeStencilFile(ToolOptions const& o, PolarRefiner const& refiner) {
 std::string reportJson(ToolOptions const& o, PolarRefiner const& refiner, ControlMesh const& mesh) {
     std::vector<PoleJet> jets = ComputePoleJets(refiner, mesh.positions);
     std::string s = "{\"poles\":[";
-    PolarLevel const& L0 = refiner.GetLevel(0);
+    internal::PolarLevel const& L0 = refiner.GetLevelData(0);
     for (size_t p = 0; p < jets.size(); ++p) {
         PoleJet const& j = jets[p];
         if (p)
@@ -342,7 +342,7 @@ std::string reportJson(ToolOptions const& o, PolarRefiner const& refiner, Contro
         s +=
             "{\"vertex\":" + std::to_string(c.vertex) + ",\"reason\":" + jsonString(c.reason) + "}";
     }
-    PolarLevel const& L = refiner.GetLevel((int)o.level);
+    internal::PolarLevel const& L = refiner.GetLevelData((int)o.level);
     std::vector<int> visibleSizes, visibleVertices;  // hole faces left out
     GetVisibleFaces(L, visibleSizes, visibleVertices);
     s += "],\"level\":" + std::to_string(o.level) +
@@ -361,7 +361,7 @@ std::string reportJson(ToolOptions const& o, PolarRefiner const& refiner, Contro
              ",\"interpolation\":" +
              jsonString(fvarName(mesh.sdcOptions.GetFVarLinearInterpolation())) + ",\"values\":[";
         for (int m = 0; m <= (int)o.level; ++m)
-            s += (m ? "," : "") + std::to_string(refiner.GetLevel(m).fvar[c].numValues);
+            s += (m ? "," : "") + std::to_string(refiner.GetLevelData(m).fvar[c].numValues);
         s += "],\"continuousPoles\":[";
         std::vector<int> const& config = L0.fvar[c].poleConfig;
         bool firstPole = true;

@@ -167,7 +167,7 @@ std::vector<std::string> HudLines(ViewerState const& state, Scene const& scene, 
                 Surface const& s = scene.GetSurface(i);
                 if (!s.HasUVs())
                     continue;
-                PolarLevel const& base = s.GetRefiner().GetLevel(0);
+                internal::PolarLevel const& base = s.GetRefiner().GetLevelData(0);
                 int continuous = base.fvar.empty() ? 0 : (int)base.fvar[0].configs.size();
                 std::string rule = base.poles.empty()
                                        ? std::string("Far's face-varying rules")

@@ -126,7 +126,7 @@ void Scene::rebuild(ViewerState const& state) {
     }
     // Poles to frame, from the C2PS refiner's detection at level 0.
     _poles.clear();
-    PolarLevel const& base = all[0]->GetRefiner().GetLevel(0);
+    internal::PolarLevel const& base = all[0]->GetRefiner().GetLevelData(0);
     for (PolarConfig const& pc : base.poles) {
         auto P = [&](int v) { return Vec3f{_base[3 * v], _base[3 * v + 1], _base[3 * v + 2]}; };
         Vec3f q = P(pc.pole), n{0, 0, 0};

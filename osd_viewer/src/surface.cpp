@@ -29,7 +29,7 @@ Surface::Surface(ControlMesh const& mesh, PolarRefiner::Scheme scheme, int level
     _refiner = std::make_unique<PolarRefiner>(mesh, options);
     _refiner->RefineUniform(level);
     _numControl = mesh.numVertices;
-    PolarLevel const& last = _refiner->GetLevel(level);
+    internal::PolarLevel const& last = _refiner->GetLevelData(level);
     _numVertices = last.numVertices;
     _numFaces = last.GetNumFaces();
 
@@ -85,7 +85,7 @@ void Surface::buildUVs(ControlMesh const& mesh) {
     _uvMs = MsSince(t0);
 
     // One corner per distinct (vertex, value) of the visible faces.
-    PolarLevel const& last = _refiner->GetLevel(_level);
+    internal::PolarLevel const& last = _refiner->GetLevelData(_level);
     std::vector<int> faceSizes, faceVertices, faceValues;
     GetVisibleFaces(last, faceSizes, faceVertices);
     GetVisibleFaceValues(last, 0, faceValues);
@@ -114,7 +114,7 @@ Surface::~Surface() = default;
 
 void Surface::buildTopology() {
     std::vector<int> faceSizes, faceVertices;  // hole faces left out
-    GetVisibleFaces(_refiner->GetLevel(_level), faceSizes, faceVertices);
+    GetVisibleFaces(_refiner->GetLevelData(_level), faceSizes, faceVertices);
     std::vector<std::pair<uint32_t, uint32_t>> edges;
     int at = 0;
     for (size_t f = 0; f < faceSizes.size(); ++f) {

@@ -88,7 +88,7 @@ public:
 
     SurfaceValues const& GetValues() const { return _values; }
     PolarRefiner const& GetRefiner() const { return *_refiner; }
-    int GetLevel() const { return _level; }
+    int GetLevelData() const { return _level; }
     int GetNumControlVertices() const { return _numControl; }
     int GetNumVertices() const { return _numVertices; }
     int GetNumFaces() const { return _numFaces; }
@@ -112,7 +112,7 @@ public:
 
     /// Whether the UV corners were built (withUVs and a channel 0).
     bool HasUVs() const { return !_cornerVertex.empty(); }
-    /// Level-L values of channel 0 (PolarLevel::fvar[0].numValues).
+    /// Level-L values of channel 0 (internal::PolarLevel::fvar[0].numValues).
     int GetNumUVValues() const { return _numUVValues; }
     /// The drawn corners: the level-L vertex of each (its position, normal, curvature).
     std::vector<uint32_t> const& GetCornerVertices() const { return _cornerVertex; }

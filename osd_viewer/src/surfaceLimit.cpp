@@ -50,7 +50,7 @@ void Surface::buildLimitSamples() {
     PolarPatchMap map(*_patches);
     int const Nq = _rate + (_rate & 1), Ns = std::max(1, Nq / 2);
     std::vector<int> rate;
-    for (int s : _refiner->GetLevel(0).faceSizes) {
+    for (int s : _refiner->GetLevelData(0).faceSizes) {
         if (s == 4)
             rate.push_back(Nq);
         else

@@ -151,7 +151,7 @@ TEST(LimitSurface, SamplesEqualTheDoublePatchEvaluationAndThePoleJet) {
         double const size = diagonal(mesh);
         // Walk the ptex faces in the order the surface lays out its grids.
         std::vector<int> rates;
-        for (int s : limit->GetRefiner().GetLevel(0).faceSizes)
+        for (int s : limit->GetRefiner().GetLevelData(0).faceSizes)
             rates.insert(rates.end(), s == 4 ? 1 : s, s == 4 ? rate : rate / 2);
         int at = 0;
         double worst = 0;

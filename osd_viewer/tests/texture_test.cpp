@@ -265,7 +265,7 @@ TEST(TextureUVs, C2psCornersAreFarsAwayFromTheSeamPolesAndKeepEverySeamAtThem) {
         EXPECT_LT(d, 2e-6);
         std::printf("[ info     ] c2ps level %d: %d corners with |y| < 0.3, max |uv - Far| %.2e\n",
                     level, checked, d);
-        PolarLevel const& L = s.GetRefiner().GetLevel(level);
+        internal::PolarLevel const& L = s.GetRefiner().GetLevelData(level);
         for (PolarConfig const& pc : L.poles) {
             EXPECT_EQ(pc.GetValence(), 16 << level);
             EXPECT_EQ(countCornersAt(s, pc.pole), 16) << "one UV per control fan triangle";

@@ -5,7 +5,11 @@
 #define FAR_POLAR_POLAR_REFINER_H
 
 #include "far_polar/controlMesh.h"
+#include "far_polar/error.h"
+#include "far_polar/internal/polarLevel.h"
+#include "far_polar/polarConfig.h"
 #include "far_polar/sparseRows.h"
+#include "far_polar/topologyLevel.h"
 
 #include <opensubdiv/version.h>
 
@@ -30,79 +34,13 @@ struct RefinerAccess;
 struct StepResult;
 }  // namespace internal
 
-/// \brief One polar configuration at one level: the pole, its fan and two links.
-///
-/// link1[h] and link1[h+1] are the rim of fan triangle fanFaces[h], wound
-/// (pole, link1[h], link1[h+1]); link2[h] is the radial neighbour of link1[h].
-struct PolarConfig {
-    int pole = -1;              ///< the polar vertex q_00
-    std::vector<int> link1;     ///< q_{1h}, h = 0..n-1
-    std::vector<int> link2;     ///< q_{2h}
-    std::vector<int> fanFaces;  ///< triangle (pole, link1[h], link1[h+1])
-    /// \brief The valence n (size of the 1-link).
-    int GetValence() const { return (int)link1.size(); }
-};
-
 /// \brief A vertex examined by polar detection, with the verdict.
 struct PoleCandidate {
     int vertex = -1;        ///< control vertex index
     int valence = 0;        ///< number of incident faces
     bool accepted = false;  ///< whether it became a polar configuration
-    int poleIndex = -1;     ///< index into PolarLevel::poles when accepted
+    int poleIndex = -1;     ///< index into internal::PolarLevel::poles when accepted
     std::string reason;     ///< why it was rejected (empty when accepted)
-};
-
-/// \brief One face-varying channel of one refinement level.
-///
-/// Values are numbered as Far numbers a refined level's face-varying values;
-/// the extended space appends five moment rows per configuration in which the
-/// channel is continuous (configs), refined there by the C^2PS rules as the
-/// positions are. At the other poles (a seam at the pole or on links 1-2) and
-/// everywhere else the channel is refined by Far's face-varying rules.
-struct PolarFVarLevel {
-    int numValues = 0;              ///< values of the level
-    std::vector<int> valueIndices;  ///< one per face-vertex, parallel to PolarLevel::faceVertices
-    /// Per pole of PolarLevel::poles: its index into configs when the channel
-    /// has one value at every vertex of links 0-2 there, else -1.
-    std::vector<int> poleConfig;
-    /// The continuous poles' configurations in value indices (pole, link1,
-    /// link2 hold value indices; fanFaces are the vertex configuration's).
-    std::vector<PolarConfig> configs;
-
-    /// \brief Moment rows of this channel (five per continuous pole).
-    int GetNumMoments() const { return 5 * (int)configs.size(); }
-    /// \brief The channel's extended space: values, then the moment rows.
-    int GetExtendedSize() const { return numValues + GetNumMoments(); }
-    /// \brief Index of moment k of configs[i] in the extended space.
-    int GetMomentIndex(int i, int k) const { return numValues + 5 * i + k; }
-};
-
-/// \brief The topology of one refinement level.
-struct PolarLevel {
-    int numVertices = 0;                ///< vertices of the level
-    std::vector<int> faceSizes;         ///< vertices per face
-    std::vector<int> faceVertices;      ///< face vertex indices, concatenated
-    std::vector<uint8_t> poleTriangle;  ///< 1 for a face of a polar fan
-    /// 1 for a hole face (Far's TopologyLevel::IsFaceHole: a control hole, a
-    /// child of one, or a face at the boundary with VTX_BOUNDARY_NONE). Hole
-    /// faces stay in the face lists (their vertices refine as Far refines
-    /// them) but are left out of what is shown or exported (GetVisibleFaces()).
-    std::vector<uint8_t> faceHole;
-    std::vector<PolarConfig> poles;      ///< configurations, valence n * 2^m
-    std::vector<int> creaseVertexPairs;  ///< sharp edges carried to the next level
-    std::vector<float> creaseSharpness;  ///< sharpness of each edge of creaseVertexPairs
-    std::vector<int> cornerVertices;     ///< sharp vertices carried to the next level
-    std::vector<float> cornerSharpness;  ///< sharpness of each vertex of cornerVertices
-    std::vector<PolarFVarLevel> fvar;    ///< face-varying channels (ControlMesh::fvarChannels)
-
-    /// \brief Number of faces (entries of faceSizes).
-    int GetNumFaces() const { return (int)faceSizes.size(); }
-    /// \brief Auxiliary moment rows of this level (five per pole, see Moment).
-    int GetNumMoments() const { return 5 * (int)poles.size(); }
-    /// \brief The level's extended space: vertices, then the moment rows.
-    int GetExtendedSize() const { return numVertices + GetNumMoments(); }
-    /// \brief Index of moment k of pole p in the extended space.
-    int GetMomentIndex(int p, int k) const { return numVertices + 5 * p + k; }
 };
 
 /// \brief Estimated size of a uniform refinement, computed before any of it is
@@ -142,9 +80,9 @@ struct PolarRefinerOptions {
 /// of every fan corner is split along the diagonal (new pole, face point) and
 /// the configuration is carried, not re-detected.
 ///
-/// Index spaces: level m has GetLevel(m).numVertices vertices, numbered as
+/// Index spaces: level m has GetLevelData(m).numVertices vertices, numbered as
 /// Far numbers the child vertices of level m-1. Its extended space appends the
-/// five moment rows of each pole (PolarLevel::GetMomentIndex()).
+/// five moment rows of each pole (internal::PolarLevel::GetMomentIndex()).
 class PolarRefiner {
 public:
     using Scheme = SubdivisionScheme;     ///< which rules refine the poles
@@ -177,8 +115,27 @@ public:
     /// \brief The control mesh (a copy, named "mesh" when it had no name).
     ControlMesh const& GetControlMesh() const { return _mesh; }
 
-    /// \brief Level m, 0 <= m <= GetMaxLevel().
-    PolarLevel const& GetLevel(int m) const { return _levels.at(m); }
+    /// \brief Level \p m, read as Far::TopologyRefiner::GetLevel() is read.
+    /// @param m 0 <= m <= GetMaxLevel()
+    /// \note Throws far_polar::Error when \p m is out of range.
+    TopologyLevel const& GetLevel(int m) const { return _views[checkLevel(m)]; }
+
+    /// \brief Number of levels refined, the control mesh included
+    /// (GetMaxLevel() + 1), as Far::TopologyRefiner::GetNumLevels().
+    int GetNumLevels() const { return (int)_levels.size(); }
+    /// \brief Vertices of all levels, as Far::TopologyRefiner::GetNumVerticesTotal().
+    int GetNumVerticesTotal() const;
+    /// \brief Faces of all levels, as Far::TopologyRefiner::GetNumFacesTotal().
+    int GetNumFacesTotal() const;
+    /// \brief Values of channel \p channel over all levels, as
+    /// Far::TopologyRefiner::GetNumFVarValuesTotal().
+    /// \note Throws far_polar::Error when the channel does not exist.
+    int GetNumFVarValuesTotal(int channel = 0) const;
+
+    /// \brief (Internal) The data behind level \p m: the arrays far_polar's
+    /// own front ends read in bulk. Clients use GetLevel().
+    /// \note Throws far_polar::Error when \p m is out of range.
+    internal::PolarLevel const& GetLevelData(int m) const { return _levels[checkLevel(m)]; }
 
     /// \brief Every vertex examined by detection, accepted or rejected.
     std::vector<PoleCandidate> const& GetCandidates() const { return _candidates; }
@@ -187,7 +144,7 @@ public:
     int GetNumPoles() const { return (int)_levels[0].poles.size(); }
 
     /// \brief Control vertices -> level-0 moments (5 * GetNumPoles() rows,
-    /// GetLevel(0).numVertices columns).
+    /// GetLevelData(0).numVertices columns).
     SparseRows const& GetFourierOperator() const { return _fourier; }
 
     /// \brief Level m's extended space -> level m+1's extended space, m < GetMaxLevel().
@@ -197,7 +154,7 @@ public:
     int GetNumFVarChannels() const { return (int)_mesh.fvarChannels.size(); }
 
     /// \brief Channel \p channel's control values -> its level-0 moments (5
-    /// rows per pole where the channel is continuous, PolarFVarLevel::configs).
+    /// rows per pole where the channel is continuous, internal::PolarFVarLevel::configs).
     SparseRows const& GetFVarFourierOperator(int channel) const { return _fvarFourier.at(channel); }
 
     /// \brief Channel \p channel: level m's extended value space -> level
@@ -214,6 +171,13 @@ public:
 
 private:
     friend struct internal::RefinerAccess;
+    int checkLevel(int m) const {
+        if (m < 0 || m >= (int)_levels.size())
+            throw Error("PolarRefiner: level " + std::to_string(m) + " is not refined (levels 0.." +
+                        std::to_string((int)_levels.size() - 1) + ")");
+        return m;
+    }
+    void appendLevel(internal::PolarLevel level);
     void buildBaseLevel();
     void detectPoles();
     void refineOneLevel();
@@ -221,7 +185,8 @@ private:
 
     ControlMesh _mesh;
     Options _options;
-    std::vector<PolarLevel> _levels;
+    std::vector<internal::PolarLevel> _levels;
+    std::vector<TopologyLevel> _views;  // one per level, pointing into _levels
     std::vector<SparseRows> _operators;
     SparseRows _fourier;
     std::vector<SparseRows> _fvarFourier;                 // per channel
@@ -240,12 +205,13 @@ private:
 
 /// \brief The faces of \p level that are not holes, in the level's order:
 /// what WriteObj, the viewer and the stencil files show and export.
-void GetVisibleFaces(PolarLevel const& level, std::vector<int>& faceSizes,
+void GetVisibleFaces(internal::PolarLevel const& level, std::vector<int>& faceSizes,
                      std::vector<int>& faceVertices);
 
 /// \brief Channel \p channel's value indices of the faces GetVisibleFaces()
 /// returns, parallel to its faceVertices.
-void GetVisibleFaceValues(PolarLevel const& level, int channel, std::vector<int>& valueIndices);
+void GetVisibleFaceValues(internal::PolarLevel const& level, int channel,
+                          std::vector<int>& valueIndices);
 
 /// \brief One line naming the control mesh's non-manifold features (edges in
 /// more than two faces, vertices whose faces form more than one fan, as Far

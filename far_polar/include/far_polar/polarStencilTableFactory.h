@@ -142,7 +142,7 @@ public:
         /// INTERPOLATE_VERTEX (positions: C^2PS at the poles), INTERPOLATE_VARYING
         /// (Far's linear weights; PolarRefiner::Options::varying) or
         /// INTERPOLATE_FACE_VARYING (channel fvarChannel's values, numbered as
-        /// PolarFVarLevel numbers them; its moments where it is continuous at a pole).
+        /// internal::PolarFVarLevel numbers them; its moments where it is continuous at a pole).
         Mode interpolationMode = Mode::INTERPOLATE_VERTEX;
         int fvarChannel = 0;                  ///< the face-varying channel
         int level = -1;                       ///< output level L; -1: the refiner's max level

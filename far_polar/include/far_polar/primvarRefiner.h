@@ -20,13 +20,13 @@ std::vector<double> RefineExtended(PolarRefiner const& refiner, std::vector<doub
                                    int level);
 
 /// \brief Channel \p channel's level-L values (ControlMesh::FVarChannel::width
-/// components each; PolarLevel::fvar[channel] holds their face topology),
+/// components each; internal::PolarLevel::fvar[channel] holds their face topology),
 /// refined from the control mesh's values through the channel's operators in
 /// double precision.
 std::vector<double> RefineFaceVarying(PolarRefiner const& refiner, int channel, int level);
 
 /// \brief RefineFaceVarying() with the channel's level-L moments appended
-/// (five per continuous pole, PolarFVarLevel::GetMomentIndex()): with
+/// (five per continuous pole, internal::PolarFVarLevel::GetMomentIndex()): with
 /// PoleJet::DerivativeRow() they give the channel's limit at those poles.
 std::vector<double> RefineFaceVaryingExtended(PolarRefiner const& refiner, int channel, int level);
 

@@ -48,7 +48,7 @@ using StencilStageReal = PolarStencilStageReal<REAL>;
 /// The chain's control points are the channel's control values (buffer
 /// elements [0, numControlVertices), width components each); its output,
 /// elements [outputOffset, outputOffset + numOutputVertices), are the level-L
-/// values, numbered as PolarLevel::fvar[channel] numbers them.
+/// values, numbered as internal::PolarLevel::fvar[channel] numbers them.
 template <typename REAL>
 struct StencilFVarChannelReal : PolarStencilChainReal<REAL> {
     int width = 2;  ///< components per value (2 for texture coordinates)
