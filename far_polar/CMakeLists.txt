@@ -26,3 +26,9 @@ target_link_libraries(polar_refine PRIVATE far_polar far_polar_warnings)
 if(EXISTS "${PROJECT_SOURCE_DIR}/cmake/install.cmake")
     include("${PROJECT_SOURCE_DIR}/cmake/install.cmake")
 endif()
+
+# PUBLIC_HEADER flattens paths: the internal/ headers that public ones include
+# keep their folder.
+install(DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}/include/far_polar/internal"
+        DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/far_polar" COMPONENT far_polar
+        FILES_MATCHING PATTERN "*.h")

@@ -137,7 +137,10 @@ void validateFVarChannel(ControlMesh const& mesh, size_t c, std::string const& n
     std::string what = "face-varying channel " + std::to_string(c) + " ('" + ch.name + "')";
     if (ch.width < 1 || ch.width > 16)
         throw Error(name, 0, what + ": width " + std::to_string(ch.width) + " is outside 1..16");
-    if (ch.numValues < 0 || ch.values.size() != (size_t)ch.width * (size_t)ch.numValues)
+    // No values at all: a topology-only channel (PolarRefinerFactory::Create
+    // from a Far::TopologyDescriptor); the values come with each call then.
+    if (ch.numValues < 0 ||
+        (!ch.values.empty() && ch.values.size() != (size_t)ch.width * (size_t)ch.numValues))
         throw Error(name, 0,
                     what + ": " + std::to_string(ch.values.size()) + " components, expected " +
                         std::to_string(ch.width) + " per value (" + std::to_string(ch.numValues) +
@@ -168,7 +171,9 @@ void ValidateControlMesh(ControlMesh const& mesh) {
         throw Error(name, 0, "mesh has no vertices");
     if (mesh.faceSizes.empty())
         throw Error(name, 0, "mesh has no faces");
-    if (mesh.positions.size() != 3 * (size_t)mesh.numVertices)
+    // No positions at all: a topology-only mesh (refinement and tables need
+    // none; the positions come with each evaluation then).
+    if (!mesh.positions.empty() && mesh.positions.size() != 3 * (size_t)mesh.numVertices)
         throw Error(name, 0,
                     "positions has " + std::to_string(mesh.positions.size()) +
                         " values, expected 3 per vertex (" +

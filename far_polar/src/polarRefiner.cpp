@@ -238,6 +238,18 @@ void PolarRefiner::keepStep(internal::StepResult& result) {
     appendLevel(std::move(result.next));
 }
 
+void PolarRefiner::RefineUniform(Far::TopologyRefiner::UniformOptions const& options) {
+    if (options.orderVerticesFromFacesFirst)
+        throw Error(
+            "PolarRefiner::RefineUniform: orderVerticesFromFacesFirst is not supported "
+            "(far_polar numbers the vertices of a level in Far's default order)");
+    RefineUniform((int)options.refinementLevel);
+}
+
+Far::TopologyRefiner const& PolarRefiner::GetBaseFarRefiner() const {
+    return internal::RefinerAccess::BaseRefiner(*this);
+}
+
 void PolarRefiner::appendLevel(internal::PolarLevel level) {
     internal::IndexFaces(level);
     _levels.push_back(std::move(level));

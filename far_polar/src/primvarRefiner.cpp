@@ -44,6 +44,9 @@ std::vector<double> RefineFaceVaryingExtended(PolarRefiner const& refiner, int c
     FAR_POLAR_CHECK(level >= 0 && level <= refiner.GetMaxLevel(),
                     "RefineFaceVarying: refine to the level first");
     FVarChannel const& ch = refiner.GetControlMesh().fvarChannels[channel];
+    if (ch.values.empty() && ch.numValues > 0)
+        throw Error("RefineFaceVarying: channel " + std::to_string(channel) +
+                    " has no values (a topology-only mesh): PrimvarRefinerReal takes them");
     int w = ch.width;
     std::vector<double> cur(w * (size_t)refiner.GetLevelData(0).fvar[channel].GetExtendedSize());
     std::copy(ch.values.begin(), ch.values.end(), cur.begin());
@@ -67,8 +70,9 @@ std::vector<double> RefineFaceVarying(PolarRefiner const& refiner, int channel, 
 
 std::vector<double> RefineVarying(PolarRefiner const& refiner, std::vector<double> const& control,
                                   int width, int level) {
-    FAR_POLAR_CHECK(width >= 1 && control.size() == (size_t)width * refiner.GetLevelData(0).numVertices,
-                    "RefineVarying: expected width values per control vertex");
+    FAR_POLAR_CHECK(
+        width >= 1 && control.size() == (size_t)width * refiner.GetLevelData(0).numVertices,
+        "RefineVarying: expected width values per control vertex");
     FAR_POLAR_CHECK(level >= 0 && level <= refiner.GetMaxLevel(),
                     "RefineVarying: refine to the level first");
     std::vector<double> cur(control);

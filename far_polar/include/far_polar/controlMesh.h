@@ -4,6 +4,8 @@
 #ifndef FAR_POLAR_CONTROL_MESH_H
 #define FAR_POLAR_CONTROL_MESH_H
 
+#include "far_polar/error.h"
+
 #include <opensubdiv/sdc/options.h>
 
 #include <string>
@@ -24,8 +26,10 @@ struct FVarChannel {
     int numValues = 0;              ///< distinct values of the channel
     int width = 2;                  ///< components per value (2 for u, v)
     std::vector<int> valueIndices;  ///< one per face-vertex, in [0, numValues)
-    std::vector<double> values;     ///< width * numValues components
-    std::string name = "uv";        ///< used in messages and exports
+    /// width * numValues components, or none: a topology-only channel whose
+    /// values each refinement call is handed (PrimvarRefinerReal).
+    std::vector<double> values;
+    std::string name = "uv";  ///< used in messages and exports
 };
 
 /// \brief A control mesh in the layout of Far::TopologyDescriptor, plus positions.
@@ -47,7 +51,10 @@ struct ControlMesh {
     /// they and their children are left out of every face list shown or
     /// exported, while their vertices refine as Far refines them.
     std::vector<int> holeFaces;
-    std::vector<double> positions;  ///< 3 * numVertices coordinates (x, y, z)
+    /// 3 * numVertices coordinates (x, y, z), or none: refinement, detection
+    /// and tables are topological; a topology-only mesh (built from a
+    /// Far::TopologyDescriptor) has its points handed to each evaluation.
+    std::vector<double> positions;
     /// Face-varying channels (OBJ `vt` with `f v/vt` fills channel 0).
     std::vector<FVarChannel> fvarChannels;
     std::string name;  ///< used in messages (the file path when read)

@@ -5,6 +5,7 @@
 #define FAR_POLAR_OBJ_IO_H
 
 #include "far_polar/controlMesh.h"
+#include "far_polar/error.h"
 
 #include <string>
 #include <vector>

@@ -4,6 +4,7 @@
 #ifndef FAR_POLAR_POLAR_PATCH_TABLE_FACTORY_H
 #define FAR_POLAR_POLAR_PATCH_TABLE_FACTORY_H
 
+#include "far_polar/error.h"
 #include "far_polar/polarPatchTable.h"
 #include "far_polar/polarRefiner.h"
 

@@ -11,6 +11,7 @@
 #include "far_polar/sparseRows.h"
 #include "far_polar/topologyLevel.h"
 
+#include <opensubdiv/far/topologyRefiner.h>
 #include <opensubdiv/version.h>
 
 #include <cstddef>
@@ -18,14 +19,6 @@
 #include <memory>
 #include <string>
 #include <vector>
-
-namespace OpenSubdiv {
-namespace OPENSUBDIV_VERSION {
-namespace Far {
-class TopologyRefiner;
-}
-}  // namespace OPENSUBDIV_VERSION
-}  // namespace OpenSubdiv
 
 namespace far_polar {
 
@@ -108,6 +101,22 @@ public:
     ///       estimate exceeds Options::maxBytes; nothing is allocated then.
     void RefineUniform(int level);
 
+    /// \brief RefineUniform(options.refinementLevel), as Far's
+    /// TopologyRefiner::RefineUniform(UniformOptions).
+    /// @param options refinementLevel is the level; fullTopologyInLastLevel
+    ///        changes nothing (every level keeps its full topology)
+    /// \note Throws far_polar::Error as RefineUniform(int), and when
+    ///       orderVerticesFromFacesFirst is set: far_polar numbers vertices
+    ///       in Far's default order only.
+    void RefineUniform(OpenSubdiv::Far::TopologyRefiner::UniformOptions const& options);
+
+    /// \brief The control mesh's Far refiner, as Far built it: level 0 is the
+    /// control mesh (Far::PtexIndices, Bfr::RefinerSurfaceFactory and other
+    /// level-0 utilities take it). After RefineUniform() it also holds
+    /// Far's level 1, which far_polar uses internally.
+    /// \note The reference stays valid while the PolarRefiner lives.
+    OpenSubdiv::Far::TopologyRefiner const& GetBaseFarRefiner() const;
+
     /// \brief The highest level refined so far (0 before RefineUniform()).
     int GetMaxLevel() const { return (int)_levels.size() - 1; }
     /// \brief The options the refiner was built with.
@@ -148,19 +157,21 @@ public:
     SparseRows const& GetFourierOperator() const { return _fourier; }
 
     /// \brief Level m's extended space -> level m+1's extended space, m < GetMaxLevel().
-    SparseRows const& GetLevelOperator(int m) const { return _operators.at(m); }
+    SparseRows const& GetLevelOperator(int m) const { return at(_operators, m, "level operator"); }
 
     /// \brief Number of face-varying channels (those of the control mesh).
     int GetNumFVarChannels() const { return (int)_mesh.fvarChannels.size(); }
 
     /// \brief Channel \p channel's control values -> its level-0 moments (5
     /// rows per pole where the channel is continuous, internal::PolarFVarLevel::configs).
-    SparseRows const& GetFVarFourierOperator(int channel) const { return _fvarFourier.at(channel); }
+    SparseRows const& GetFVarFourierOperator(int channel) const {
+        return at(_fvarFourier, channel, "face-varying channel");
+    }
 
     /// \brief Channel \p channel: level m's extended value space -> level
     /// m+1's (values, then moments), m < GetMaxLevel().
     SparseRows const& GetFVarLevelOperator(int channel, int m) const {
-        return _fvarOperators.at(channel).at(m);
+        return at(at(_fvarOperators, channel, "face-varying channel"), m, "level operator");
     }
 
     /// \brief Far's varying (linear) weights, level-m vertices -> level-m+1
@@ -178,6 +189,13 @@ private:
         return m;
     }
     void appendLevel(internal::PolarLevel level);
+    template <class T>
+    static T const& at(std::vector<T> const& v, int i, char const* what) {
+        if (i < 0 || i >= (int)v.size())
+            throw Error("PolarRefiner: no " + std::string(what) + " " + std::to_string(i) + " (" +
+                        std::to_string(v.size()) + " available)");
+        return v[i];
+    }
     void buildBaseLevel();
     void detectPoles();
     void refineOneLevel();

@@ -4,6 +4,7 @@
 #ifndef FAR_POLAR_STENCIL_IO_H
 #define FAR_POLAR_STENCIL_IO_H
 
+#include "far_polar/error.h"
 #include "far_polar/polarRefiner.h"
 #include "far_polar/polarStencilTableFactory.h"
 

@@ -11,6 +11,7 @@
 
 #include "far_polar/polarConfig.h"
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -76,7 +77,7 @@ struct PolarLevel {
 inline void IndexFaces(PolarLevel& level) {
     level.faceOffsets.resize(level.faceSizes.size() + 1);
     int sum = 0;
-    for (size_t f = 0; f < level.faceSizes.size(); ++f) {
+    for (std::size_t f = 0; f < level.faceSizes.size(); ++f) {
         level.faceOffsets[f] = sum;
         sum += level.faceSizes[f];
     }

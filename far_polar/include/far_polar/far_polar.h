@@ -1,0 +1,27 @@
+//
+// far_polar -- Bi-3 C^2 polar subdivision on OpenSubdiv Far.
+//
+// The whole public API in one include (tests/publicHeaders_test checks that
+// every public header is listed here).
+//
+#ifndef FAR_POLAR_FAR_POLAR_H
+#define FAR_POLAR_FAR_POLAR_H
+
+#include "far_polar/controlMesh.h"
+#include "far_polar/error.h"
+#include "far_polar/objIO.h"
+#include "far_polar/polarConfig.h"
+#include "far_polar/polarLimit.h"
+#include "far_polar/polarPatchMap.h"
+#include "far_polar/polarPatchTable.h"
+#include "far_polar/polarPatchTableFactory.h"
+#include "far_polar/polarRefiner.h"
+#include "far_polar/polarRefinerFactory.h"
+#include "far_polar/polarScheme.h"
+#include "far_polar/polarStencilTableFactory.h"
+#include "far_polar/primvarRefiner.h"
+#include "far_polar/sparseRows.h"
+#include "far_polar/stencilIO.h"
+#include "far_polar/topologyLevel.h"
+
+#endif  // FAR_POLAR_FAR_POLAR_H
