@@ -22,13 +22,13 @@ if(FAR_POLAR_BUILD_TESTS)
     add_test(NAME tutorial_1_3_export
              COMMAND tutorial_1_3_export "${PROJECT_SOURCE_DIR}/data/catmark_bishop.obj"
                      "${CMAKE_CURRENT_BINARY_DIR}/tutorial_1_3.fps")
-    # The README's "Using the library" code block is the readme-snippet region
+    # docs/using-the-library.md's code block is the readme-snippet region
     # of tutorial_1_1_polar_cap.cpp, which the test above compiles and runs.
     find_package(Python3 COMPONENTS Interpreter)
     if(Python3_Interpreter_FOUND)
         add_test(NAME tutorial_readme_snippet
                  COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/checkReadmeSnippet.py"
-                         "${PROJECT_SOURCE_DIR}/README.md"
+                         "${PROJECT_SOURCE_DIR}/docs/using-the-library.md"
                          "${CMAKE_CURRENT_SOURCE_DIR}/tutorial_1_1_polar_cap.cpp")
     endif()
 endif()

@@ -1,19 +1,19 @@
 #!/usr/bin/env python3
-"""Checks that README.md's "Using the library" code block is the
+"""Checks that docs/using-the-library.md's code block is the
 readme-snippet region of tutorials/tutorial_1_1_polar_cap.cpp.
 
-    checkReadmeSnippet.py README.md tutorials/tutorial_1_1_polar_cap.cpp [--update]
+    checkReadmeSnippet.py docs/using-the-library.md tutorials/tutorial_1_1_polar_cap.cpp [--update]
 
 The region is the lines strictly between `// [readme-snippet]` and
-`// [/readme-snippet]`, with their common indentation removed. The README
-block is the first ```cpp fence after the line `## Using the library`.
-Exit status 1 (with a diff) when they differ; --update rewrites the README
+`// [/readme-snippet]`, with their common indentation removed. The doc
+block is the first ```cpp fence after the line `# Using the library`.
+Exit status 1 (with a diff) when they differ; --update rewrites the doc
 block from the tutorial instead.
 """
 import difflib
 import sys
 
-SECTION = "## Using the library"
+SECTION = "# Using the library"
 BEGIN, END = "// [readme-snippet]", "// [/readme-snippet]"
 
 
