@@ -8,7 +8,10 @@
 #define FAR_POLAR_FAR_POLAR_H
 
 #include "far_polar/controlMesh.h"
+#include "far_polar/curvature.h"
 #include "far_polar/error.h"
+#include "far_polar/levelOperators.h"
+#include "far_polar/limitRows.h"
 #include "far_polar/objIO.h"
 #include "far_polar/polarConfig.h"
 #include "far_polar/polarLimit.h"
@@ -19,6 +22,7 @@
 #include "far_polar/polarRefinerFactory.h"
 #include "far_polar/polarScheme.h"
 #include "far_polar/polarStencilTableFactory.h"
+#include "far_polar/poleJet.h"
 #include "far_polar/primvarRefiner.h"
 #include "far_polar/sparseRows.h"
 #include "far_polar/stencilIO.h"

@@ -5,6 +5,7 @@
 #define FAR_POLAR_POLAR_STENCIL_TABLE_FACTORY_H
 
 #include "far_polar/error.h"
+#include "far_polar/levelOperators.h"
 #include "far_polar/polarLimit.h"
 #include "far_polar/polarRefiner.h"
 #include "far_polar/sparseRows.h"
@@ -164,13 +165,6 @@ public:
 };
 
 using PolarStencilTableFactory = PolarStencilTableFactoryReal<float>;
-
-/// \brief The composed operator S_0 -> S_L (level-L vertices and moments) in
-/// double precision; the composed table is its first numVertices rows.
-SparseRows ComposeLevels(PolarRefiner const& refiner, int level, double dropTolerance = 0.0);
-
-/// \brief Control vertices -> S_0: identity rows, then the Fourier rows.
-SparseRows ExtendedControlOperator(PolarRefiner const& refiner);
 
 }  // namespace far_polar
 
