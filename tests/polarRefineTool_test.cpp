@@ -18,6 +18,7 @@
 #include <fstream>
 #include <regex>
 #include <sstream>
+#include <thread>
 
 using namespace far_polar;
 
@@ -268,7 +269,7 @@ TEST(PolarRefineToolUVs, FVarInterpolationFlagOverridesTheFile) {
         ToolRun r = RunTool(in + " --level 2 --report --fvar-interpolation " + names[mode] +
                             " --out " + out);
         ASSERT_EQ(r.status, 0) << r.err;
-        EXPECT_NE(r.out.find(std::string("\"interpolation\":\"") + names[mode] + "\""),
+        EXPECT_NE(r.out.find(std::string("\"fvarInterpolation\":\"") + names[mode] + "\""),
                   std::string::npos)
             << r.out;
         LevelUVs uv = ExpectedUVs(in, 2, mode);
@@ -279,10 +280,11 @@ TEST(PolarRefineToolUVs, FVarInterpolationFlagOverridesTheFile) {
     EXPECT_GT(test::MaxAbsDiff(byMode[1], byMode[5]), 1e-3);
     EXPECT_GT(test::MaxAbsDiff(byMode[0], byMode[4]), 1e-3);
     ToolRun file = RunTool(in + " --level 2 --report --out " + out);
-    EXPECT_NE(file.out.find("\"interpolation\":\"corners-only\""), std::string::npos) << file.out;
+    EXPECT_NE(file.out.find("\"fvarInterpolation\":\"corners-only\""), std::string::npos)
+        << file.out;
     EXPECT_EQ(ReadObj(out).fvarChannels.at(0).values, byMode[1]);
     ToolRun dflt = RunTool(untagged + " --level 2 --report --out " + out);
-    EXPECT_NE(dflt.out.find("\"interpolation\":\"all\""), std::string::npos) << dflt.out;
+    EXPECT_NE(dflt.out.find("\"fvarInterpolation\":\"all\""), std::string::npos) << dflt.out;
     EXPECT_EQ(ReadObj(out).fvarChannels.at(0).values, byMode[5]);
     for (std::string const& p : {in, untagged, out})
         std::remove(p.c_str());
@@ -318,7 +320,7 @@ TEST(PolarRefineToolUVs, ReportListsChannelsAndContinuousPoles) {
     };
     ToolRun r = RunTool(dome + " --level 2 --report");
     ASSERT_EQ(r.status, 0) << r.err;
-    EXPECT_NE(r.out.find("\"fvarChannels\":[{\"name\":\"uv\",\"width\":2,\"interpolation\":"
+    EXPECT_NE(r.out.find("\"fvarChannels\":[{\"name\":\"uv\",\"width\":2,\"fvarInterpolation\":"
                          "\"corners-only\",\"values\":[" +
                          values(dome, 2) + "],\"continuousPoles\":[0]}]}"),
               std::string::npos)
@@ -351,4 +353,57 @@ TEST(PolarRefineToolUVs, TessellateWarnsThatItWritesNoVt) {
     EXPECT_NE(text.find("\nvn "), std::string::npos);
     for (std::string const& p : {in, out})
         std::remove(p.c_str());
+}
+
+// The polar_refine binary is RunPolarRefine() behind a ten-line main(): the
+// same exit status, stdout and stderr, for a run that succeeds, one that is
+// refused on its command line, one whose input is bad, and --help.
+TEST(PolarRefineTool, BinaryIsRunPolarRefine) {
+    std::string pole = test::ShapePath("catmark_pole8.obj");
+    std::string bad = std::string(FAR_POLAR_SOURCE_DIR) + "/tests/data/bad/index_past_end.obj";
+    for (std::string const& args : {pole + " --level 2 --report", pole + " --level 1 --scheme loop",
+                                    bad + " --level 1", std::string("--help")}) {
+        SCOPED_TRACE(args);
+        ToolRun inProcess = RunTool(args), binary = test::RunToolProcess(args);
+        EXPECT_EQ(inProcess.status, binary.status);
+        EXPECT_EQ(inProcess.out, binary.out);
+        EXPECT_EQ(inProcess.err, binary.err);
+    }
+    EXPECT_EQ(RunTool(pole + " --level 1 --scheme loop").status, 2);
+    EXPECT_EQ(RunTool("--help").status, 0);
+    EXPECT_EQ(RunTool("--help").out.rfind("usage: polar_refine IN.obj", 0), 0u);
+}
+
+// RunPolarRefine() keeps no state between calls: a refused call leaves the
+// next one as it would be alone, and calls on several threads at once (each
+// writing its own file) print and write what one call alone does.
+TEST(PolarRefineTool, RunPolarRefineCallsAreIndependent) {
+    std::string in = test::ShapePath("catmark_pole8.obj");
+    std::string alone = Tmp("alone.obj");
+    ToolRun first = RunTool(in + " --level 2 --report --out " + alone);
+    ASSERT_EQ(first.status, 0) << first.err;
+    std::string expected = ReadText(alone);
+    EXPECT_EQ(RunTool(in + " --level 99").status, 2);
+    ToolRun again = RunTool(in + " --level 2 --report --out " + alone);
+    EXPECT_EQ(again.out, first.out);
+    EXPECT_EQ(ReadText(alone), expected);
+    int const n = 4;
+    std::vector<ToolRun> runs(n);
+    std::vector<std::thread> threads;
+    for (int t = 0; t < n; ++t)
+        threads.emplace_back([&, t] {
+            runs[t] = RunTool(in + " --level 2 --report --out " +
+                              Tmp("thread" + std::to_string(t) + ".obj"));
+        });
+    for (std::thread& t : threads)
+        t.join();
+    for (int t = 0; t < n; ++t) {
+        EXPECT_EQ(runs[t].status, 0) << runs[t].err;
+        EXPECT_EQ(runs[t].out, first.out);
+        EXPECT_EQ(runs[t].err, "");
+        std::string path = Tmp("thread" + std::to_string(t) + ".obj");
+        EXPECT_EQ(ReadText(path), expected);
+        std::remove(path.c_str());
+    }
+    std::remove(alone.c_str());
 }

@@ -1,10 +1,13 @@
 //
-// far_polar tests -- running build/bin/polar_refine from a test: exit status,
-// stdout and stderr (stderr through a file per process and call, since ctest
-// runs the tests in parallel).
+// far_polar tests -- running polar_refine from a test: exit status, stdout and
+// stderr. RunTool calls far_polar::RunPolarRefine() in process (the tool's
+// main() is that call); RunToolProcess runs build/bin/polar_refine (stderr
+// through a file per process and call, since ctest runs the tests in parallel).
 //
 #ifndef FAR_POLAR_TESTS_TOOL_RUN_H
 #define FAR_POLAR_TESTS_TOOL_RUN_H
+
+#include "far_polar/polarRefineTool.h"
 
 #include <gtest/gtest.h>
 
@@ -16,6 +19,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace far_polar {
 namespace test {
@@ -25,8 +29,28 @@ struct ToolRun {
     std::string out, err;
 };
 
-/// Runs `polar_refine ARGS` (a shell word list) and collects what it printed.
+/// The words of \p args (split at spaces; the tests' paths have none).
+inline std::vector<std::string> SplitWords(std::string const& args) {
+    std::vector<std::string> words;
+    std::istringstream in(args);
+    for (std::string w; in >> w;)
+        words.push_back(w);
+    return words;
+}
+
+/// Runs `polar_refine ARGS` (a space-separated word list) in process:
+/// far_polar::RunPolarRefine() and what it printed.
 inline ToolRun RunTool(std::string const& args) {
+    std::ostringstream out, err;
+    ToolRun r;
+    r.status = RunPolarRefine(SplitWords(args), out, err);
+    r.out = out.str();
+    r.err = err.str();
+    return r;
+}
+
+/// Runs build/bin/polar_refine ARGS (a shell word list) as a process.
+inline ToolRun RunToolProcess(std::string const& args) {
     static int calls = 0;
     std::string errPath = testing::TempDir() + "/polar_refine." + std::to_string(getpid()) + "." +
                           std::to_string(calls++) + ".err";
