@@ -29,12 +29,9 @@ target_compile_options(stencil_fuzz PRIVATE -fsanitize=fuzzer)
 target_link_options(stencil_fuzz PRIVATE -fsanitize=fuzzer)
 target_link_libraries(stencil_fuzz PRIVATE far_polar far_polar_warnings)
 
-# cli_fuzz: polar_refine's command line in process (cliFuzzTarget.h): the
-# tool's source compiled in with main() renamed and exit() made an exception.
-add_executable(cli_fuzz cli_fuzz.cpp ${PROJECT_SOURCE_DIR}/far_polar/tools/polar_refine.cpp)
-set_source_files_properties(${PROJECT_SOURCE_DIR}/far_polar/tools/polar_refine.cpp
-    TARGET_DIRECTORY cli_fuzz PROPERTIES
-    COMPILE_OPTIONS "-include;${CMAKE_CURRENT_SOURCE_DIR}/cliExit.h;-Dmain=polar_refine_main")
+# cli_fuzz: polar_refine's command line in process (cliFuzzTarget.h):
+# far_polar::RunPolarRefine(), what the tool's main() calls.
+add_executable(cli_fuzz cli_fuzz.cpp)
 target_compile_options(cli_fuzz PRIVATE -fsanitize=fuzzer)
 target_link_options(cli_fuzz PRIVATE -fsanitize=fuzzer)
 target_link_libraries(cli_fuzz PRIVATE far_polar far_polar_warnings)

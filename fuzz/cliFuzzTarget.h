@@ -1,8 +1,7 @@
 //
 // far_polar fuzzing -- the polar_refine command line, in process: the fuzz
-// input is split into arguments and an OBJ, and polar_refine's own main()
-// (compiled into the target as polar_refine_main, its exit() an exception:
-// cliExit.h) runs on them.
+// input is split into arguments and an OBJ, and far_polar::RunPolarRefine()
+// (what polar_refine's main() calls) runs on them.
 //
 // Input: arguments separated by '\n', then a NUL byte, then the OBJ text (a
 // small cap is used when there is no NUL). Paths are never the fuzzer's: a
@@ -12,15 +11,14 @@
 //
 // The contract checked: exit status 0, or 2 with exactly one line on stderr
 // and no file left in the output directory; anything else (another status,
-// an exception out of main, a crash or sanitizer report) is a finding.
+// an exception out of RunPolarRefine, a crash or sanitizer report) is a finding.
 //
 #ifndef FAR_POLAR_CLI_FUZZ_TARGET_H
 #define FAR_POLAR_CLI_FUZZ_TARGET_H
 
-#include "cliExitType.h"
+#include "far_polar/polarRefineTool.h"
 
 #include <dirent.h>
-#include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -30,10 +28,9 @@
 #include <cstdlib>
 #include <cstring>
 #include <exception>
+#include <sstream>
 #include <string>
 #include <vector>
-
-int polar_refine_main(int argc, char** argv);
 
 namespace far_polar_cli_fuzz {
 
@@ -71,18 +68,6 @@ inline std::vector<std::string> OutEntries() {
 inline void ClearOut() {
     for (std::string const& n : OutEntries())
         std::remove((WorkDir() + "/out/" + n).c_str());
-}
-
-inline std::string ReadAll(std::string const& path) {
-    std::string s;
-    if (std::FILE* f = std::fopen(path.c_str(), "rb")) {
-        char buf[4096];
-        size_t n;
-        while ((n = std::fread(buf, 1, sizeof buf, f)) > 0)
-            s.append(buf, n);
-        std::fclose(f);
-    }
-    return s;
 }
 
 /// The command line of an input (without argv[0]), paths replaced.
@@ -133,44 +118,20 @@ inline int RunOne(uint8_t const* data, size_t size) {
         std::fwrite(obj.data(), 1, obj.size(), f);
         std::fclose(f);
     }
-    std::vector<std::string> args = Arguments(text, objPath);
-    args.insert(args.begin(), "polar_refine");
-    std::vector<char*> argv;
-    for (std::string& a : args)
-        argv.push_back(&a[0]);
-    argv.push_back(nullptr);
-
-    // stdout and stderr of the call into files
-    std::string const errPath = WorkDir() + "/stderr", outPath = WorkDir() + "/stdout";
-    std::fflush(stdout);
-    std::fflush(stderr);
-    int savedOut = dup(1), savedErr = dup(2);
-    int fo = open(outPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
-    int fe = open(errPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
-    dup2(fo, 1);
-    dup2(fe, 2);
-    close(fo);
-    close(fe);
+    std::vector<std::string> const args = Arguments(text, objPath);
+    std::ostringstream out, errStream;
     int status = -1;
     std::string escaped;
     try {
-        status = polar_refine_main((int)args.size(), argv.data());
-    } catch (Exit const& e) {
-        status = e.code;
+        status = far_polar::RunPolarRefine(args, out, errStream);
     } catch (std::exception const& e) {
         escaped = e.what();
     } catch (...) {
         escaped = "unknown exception";
     }
-    std::fflush(stdout);
-    std::fflush(stderr);
-    dup2(savedOut, 1);
-    dup2(savedErr, 2);
-    close(savedOut);
-    close(savedErr);
-    std::string err = ReadAll(errPath);
+    std::string const err = errStream.str();
     if (!escaped.empty())
-        Finding("exception out of polar_refine's main:", escaped);
+        Finding("exception out of RunPolarRefine:", escaped);
     if (status != 0 && status != 2)
         Finding("exit status", std::to_string(status) + "; stderr: " + err.substr(0, 500));
     if (status == 2) {
