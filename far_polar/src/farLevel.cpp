@@ -3,24 +3,77 @@
 //
 #include "farLevel.h"
 
+#include "far_polar/farErrors.h"
+
 #include <opensubdiv/far/error.h>
 
+#include <atomic>
+#include <cstdio>
 #include <string>
 
 namespace far_polar {
-namespace internal {
 
 namespace {
 
-// Far reports why it rejects a topology through its error callback (printed
-// on stderr by default); while a refiner is built the message is kept here
-// and becomes the far_polar::Error.
-thread_local std::string* g_farMessage = nullptr;
+namespace Far = OpenSubdiv::Far;
 
-void keepFarMessage(Far::ErrorType, char const* message) {
-    if (g_farMessage && g_farMessage->empty() && message)
-        *g_farMessage = message;
+// Far reports why it rejects a topology through its one process-wide error
+// callback. FarErrorHandler() is put there once, at static initialization
+// (before main(), before any thread of the host), and never replaced by
+// far_polar: while a far_polar Far call is in flight on a thread, that
+// thread's message is kept (thread_local) and becomes the far_polar::Error;
+// every other message goes to the host's callback (SetFarErrorCallback()).
+thread_local std::string* t_farMessage = nullptr;
+std::atomic<FarErrorCallback> g_hostCallback{nullptr};
+
+// Far's names of its error types, as Far (3.5) prints them without a callback.
+char const* farErrorName(Far::ErrorType type) {
+    static char const* const names[] = {"No Error", "Fatal Error", "Coding Error (internal)",
+                                        "Coding Error", "Error"};
+    return (unsigned)type < 5 ? names[(unsigned)type] : "Error";
 }
+
+[[maybe_unused]] bool const g_handlerInstalled = [] {
+    Far::SetErrorCallback(FarErrorHandler);
+    return true;
+}();
+
+}  // namespace
+
+void SetFarErrorCallback(FarErrorCallback callback) {
+    g_hostCallback.store(callback);
+}
+
+FarErrorCallback GetFarErrorCallback() {
+    return g_hostCallback.load();
+}
+
+void FarErrorHandler(Far::ErrorType type, char const* message) {
+    if (std::string* kept = t_farMessage) {
+        if (kept->empty() && message)
+            *kept = message;
+        return;
+    }
+    if (FarErrorCallback host = g_hostCallback.load()) {
+        host(type, message);
+    } else if (message) {  // as Far prints without a callback
+        std::printf("%s: %s\n", farErrorName(type), message);
+    } else {
+        std::printf("%s\n", farErrorName(type));
+    }
+}
+
+namespace internal {
+
+FarErrorCapture::FarErrorCapture() : _previous(t_farMessage) {
+    t_farMessage = &_message;
+}
+
+FarErrorCapture::~FarErrorCapture() {
+    t_farMessage = _previous;
+}
+
+namespace {
 
 // Far's own message, shortened to its reason: "Failure in
 // TopologyRefinerFactory<>::Create() -- REASON".
@@ -64,12 +117,13 @@ std::unique_ptr<Far::TopologyRefiner> CreateFarRefiner(internal::PolarLevel cons
     using Factory = Far::TopologyRefinerFactory<Far::TopologyDescriptor>;
     Factory::Options options(Sdc::SCHEME_CATMARK, sdc);
     options.validateFullTopology = false;
+    std::unique_ptr<Far::TopologyRefiner> refiner;
     std::string message;
-    g_farMessage = &message;
-    Far::SetErrorCallback(keepFarMessage);
-    std::unique_ptr<Far::TopologyRefiner> refiner(Factory::Create(desc, options));
-    Far::SetErrorCallback(nullptr);
-    g_farMessage = nullptr;
+    {
+        FarErrorCapture capture;  // Far's reason, on this thread only
+        refiner.reset(Factory::Create(desc, options));
+        message = capture.GetMessage();
+    }
     if (!refiner)
         throw Error(name, 0,
                     "OpenSubdiv Far rejected the mesh topology" +
@@ -97,7 +151,8 @@ void GetVisibleFaces(internal::PolarLevel const& level, std::vector<int>& faceSi
     }
 }
 
-void GetVisibleFaceValues(internal::PolarLevel const& level, int channel, std::vector<int>& valueIndices) {
+void GetVisibleFaceValues(internal::PolarLevel const& level, int channel,
+                          std::vector<int>& valueIndices) {
     FAR_POLAR_CHECK(channel >= 0 && channel < (int)level.fvar.size(),
                     "GetVisibleFaceValues: no such face-varying channel");
     std::vector<int> const& all = level.fvar[channel].valueIndices;

@@ -17,6 +17,7 @@
 #include <opensubdiv/far/topologyRefinerFactory.h>
 
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace far_polar {
@@ -25,7 +26,25 @@ namespace internal {
 namespace Far = OpenSubdiv::Far;
 namespace Sdc = OpenSubdiv::Sdc;
 
-/// A Catmull-Clark refiner over one level's faces and sharpness.
+/// While alive, the Far errors of this thread are kept here instead of going
+/// to the host (far_polar/farErrors.h); the first one is GetMessage().
+/// Scopes nest (the inner one keeps the messages of its own calls).
+class FarErrorCapture {
+public:
+    FarErrorCapture();
+    ~FarErrorCapture();
+    FarErrorCapture(FarErrorCapture const&) = delete;
+    FarErrorCapture& operator=(FarErrorCapture const&) = delete;
+    /// Far's first message since the scope began (empty: none).
+    std::string const& GetMessage() const { return _message; }
+
+private:
+    std::string _message;
+    std::string* _previous;
+};
+
+/// A Catmull-Clark refiner over one level's faces and sharpness; Far's
+/// reason for a rejection (FarErrorCapture) is in the far_polar::Error.
 std::unique_ptr<Far::TopologyRefiner> CreateFarRefiner(internal::PolarLevel const& level,
                                                        Sdc::Options const& sdc,
                                                        std::string const& name);
