@@ -8,6 +8,10 @@
 //   r.positions(3), r.faces(3), r.stencils(3), r.limit(3), r.poles(), r.rejected()
 //   r.refine_uvs(3), r.stencils(3, interpolation="face-varying")   # UVs (OBJ vt)
 //
+// Option names and defaults are the library's (far_polar/names.h: the names
+// polar_refine and osd_viewer take), and report() is far_polar/report.h's
+// PolarReport, the object polar_refine --report prints, as a dict.
+//
 // The binding is thin: every number comes from the library (RefinePositions,
 // RefineFaceVarying, the stencil factory, CreateLimitRows + EvaluateLimits,
 // ComputePoleJets).
@@ -17,11 +21,13 @@
 //
 #include "far_polar/controlMesh.h"
 #include "far_polar/error.h"
+#include "far_polar/names.h"
 #include "far_polar/objIO.h"
 #include "far_polar/polarLimit.h"
 #include "far_polar/polarRefiner.h"
 #include "far_polar/polarStencilTableFactory.h"
 #include "far_polar/primvarRefiner.h"
+#include "far_polar/report.h"
 
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
@@ -41,57 +47,39 @@ using Sdc = OpenSubdiv::Sdc::Options;
 namespace {
 
 // ---------------------------------------------------------------------------
-// Option names (strings in Python, enums in Sdc).
+// Option names: far_polar/names.h; here only the deprecated spellings.
 
-template <typename E>
-struct Named {
-    char const* name;
-    E value;
-};
-
-Named<Sdc::VtxBoundaryInterpolation> const kBoundary[] = {
-    {"none", Sdc::VTX_BOUNDARY_NONE},
-    {"edge-only", Sdc::VTX_BOUNDARY_EDGE_ONLY},
-    {"edge-and-corner", Sdc::VTX_BOUNDARY_EDGE_AND_CORNER},
-};
-Named<Sdc::FVarLinearInterpolation> const kFVar[] = {
-    {"none", Sdc::FVAR_LINEAR_NONE},
-    {"corners-only", Sdc::FVAR_LINEAR_CORNERS_ONLY},
-    {"corners-plus1", Sdc::FVAR_LINEAR_CORNERS_PLUS1},
-    {"corners-plus2", Sdc::FVAR_LINEAR_CORNERS_PLUS2},
-    {"boundaries", Sdc::FVAR_LINEAR_BOUNDARIES},
-    {"all", Sdc::FVAR_LINEAR_ALL},
-};
-Named<Sdc::CreasingMethod> const kCreasing[] = {
-    {"uniform", Sdc::CREASE_UNIFORM},
-    {"chaikin", Sdc::CREASE_CHAIKIN},
-};
-Named<Sdc::TriangleSubdivision> const kTriangle[] = {
-    {"catmark", Sdc::TRI_SUB_CATMARK},
-    {"smooth", Sdc::TRI_SUB_SMOOTH},
-};
-Named<SubdivisionScheme> const kScheme[] = {
-    {"c2ps", SubdivisionScheme::C2PS},
-    {"catmark", SubdivisionScheme::Catmark},
-};
-
-template <typename E, size_t N>
-E FromName(Named<E> const (&table)[N], std::string const& s, char const* what) {
-    std::string choices;
-    for (auto const& t : table) {
-        if (s == t.name)
-            return t.value;
-        choices += (choices.empty() ? "" : ", ") + std::string(t.name);
-    }
-    throw Error("unknown " + std::string(what) + " '" + s + "' (" + choices + ")");
+/// Warns (DeprecationWarning) that \p old is spelled \p now.
+void WarnDeprecated(std::string const& old, std::string const& now) {
+    std::string msg = old + " is deprecated: use " + now;
+    if (PyErr_WarnEx(PyExc_DeprecationWarning, msg.c_str(), 2) != 0)
+        throw py::error_already_set();  // warnings turned into errors
 }
 
-template <typename E, size_t N>
-std::string ToName(Named<E> const (&table)[N], E value) {
-    for (auto const& t : table)
-        if (t.value == value)
-            return t.name;
-    return "?";
+/// The Mesh's face-varying interpolation from fvar_interpolation= and the
+/// deprecated fvar_linear= (None when not given).
+SdcOptions::FVarLinearInterpolation FVarFromKeywords(std::string const& fvarInterpolation,
+                                                     py::object const& fvarLinear) {
+    if (fvarLinear.is_none())
+        return ParseOrThrow<SdcOptions::FVarLinearInterpolation>(fvarInterpolation,
+                                                                 "fvar_interpolation");
+    WarnDeprecated("Mesh(fvar_linear=...)", "fvar_interpolation=...");
+    std::string old = py::cast<std::string>(fvarLinear);
+    auto mode = ParseOrThrow<SdcOptions::FVarLinearInterpolation>(old, "fvar_linear");
+    if (fvarInterpolation != ToString(FrontEndDefaults::FVarInterpolation()) &&
+        fvarInterpolation != old)
+        throw Error("fvar_linear='" + old + "' and fvar_interpolation='" + fvarInterpolation +
+                    "' disagree (fvar_linear is the deprecated spelling of fvar_interpolation)");
+    return mode;
+}
+
+/// A stencil layout name; "per_level", the former spelling of "per-level", warns.
+StencilLayout LayoutFromName(std::string const& layout) {
+    if (layout == "per_level") {
+        WarnDeprecated("layout='per_level'", "layout='per-level'");
+        return StencilLayout::PerLevel;
+    }
+    return ParseOrThrow<StencilLayout>(layout, "stencil layout");
 }
 
 // ---------------------------------------------------------------------------
@@ -260,8 +248,8 @@ void AddUVChannels(ControlMesh& c, py::handle uvs, py::handle uvIndices, py::han
 PyMesh MakeMesh(py::handle points, py::handle faceSizes, py::handle faceVertices,
                 py::handle creases, py::handle corners, py::handle holes, py::handle uvs,
                 py::handle uvIndices, py::handle uvNames, std::string const& boundary,
-                std::string const& fvarLinear, std::string const& creasing,
-                std::string const& triangles, std::string const& name) {
+                std::string const& fvarInterpolation, std::string const& creasing,
+                std::string const& triangles, std::string const& name, py::object fvarLinear) {
     PyMesh m;
     ControlMesh& c = m.mesh;
     c.positions = ToPoints(points, "points");
@@ -286,10 +274,12 @@ PyMesh MakeMesh(py::handle points, py::handle faceSizes, py::handle faceVertices
     if (!holes.is_none())
         c.holeFaces = ToIntVector(holes, "holes");
     AddUVChannels(c, uvs, uvIndices, uvNames);
-    c.sdcOptions.SetVtxBoundaryInterpolation(FromName(kBoundary, boundary, "boundary"));
-    c.sdcOptions.SetFVarLinearInterpolation(FromName(kFVar, fvarLinear, "fvar_linear"));
-    c.sdcOptions.SetCreasingMethod(FromName(kCreasing, creasing, "creasing"));
-    c.sdcOptions.SetTriangleSubdivision(FromName(kTriangle, triangles, "triangle_subdivision"));
+    c.sdcOptions.SetVtxBoundaryInterpolation(
+        ParseOrThrow<SdcOptions::VtxBoundaryInterpolation>(boundary, "boundary"));
+    c.sdcOptions.SetFVarLinearInterpolation(FVarFromKeywords(fvarInterpolation, fvarLinear));
+    c.sdcOptions.SetCreasingMethod(ParseOrThrow<SdcOptions::CreasingMethod>(creasing, "creasing"));
+    c.sdcOptions.SetTriangleSubdivision(
+        ParseOrThrow<SdcOptions::TriangleSubdivision>(triangles, "triangle_subdivision"));
     c.name = name;
     ValidateControlMesh(c);
     return m;
@@ -363,30 +353,27 @@ py::object ToCsr(OpenSubdiv::Far::StencilTableReal<double> const& t) {
 // E = [I; Fourier] so that the matrices multiply without buffer offsets.
 //   "flattened": [S]                S: control -> level L
 //   "composed":  [E, C]             C: S_0 = [control | moments] -> level L
-//   "per_level": [E, T_0..T_{L-1}]  T_m: S_m -> S_{m+1} (vertices, then moments)
+//   "per-level": [E, T_0..T_{L-1}]  T_m: S_m -> S_{m+1} (vertices, then moments)
 // Names of the chains' data (Far::StencilTableFactory::Mode).
 using StencilMode = OpenSubdiv::Far::StencilTableFactoryReal<double>::Mode;
-Named<StencilMode> const kInterpolation[] = {
-    {"vertex", StencilMode::INTERPOLATE_VERTEX},
-    {"varying", StencilMode::INTERPOLATE_VARYING},
-    {"face-varying", StencilMode::INTERPOLATE_FACE_VARYING},
-};
+StencilMode StencilModeFromName(std::string const& s) {
+    if (s == "vertex")
+        return StencilMode::INTERPOLATE_VERTEX;
+    if (s == "varying")
+        return StencilMode::INTERPOLATE_VARYING;
+    if (s == "face-varying")
+        return StencilMode::INTERPOLATE_FACE_VARYING;
+    throw Error("unknown interpolation '" + s + "' (vertex, varying or face-varying)");
+}
 
-py::list StencilMatrices(PolarRefiner const& refiner, int level, std::string const& layout,
+py::list StencilMatrices(PolarRefiner const& refiner, int level, StencilLayout layout,
                          double dropTolerance, std::string const& interpolation, int channel) {
     using Factory = PolarStencilTableFactoryReal<double>;
     Factory::Options o;
     o.level = level;
     o.dropTolerance = dropTolerance;
-    if (layout == "flattened")
-        o.layout = StencilLayout::Flattened;
-    else if (layout == "composed")
-        o.layout = StencilLayout::Composed;
-    else if (layout == "per_level")
-        o.layout = StencilLayout::PerLevel;
-    else
-        throw Error("unknown stencil layout '" + layout + "' (flattened, composed, per_level)");
-    o.interpolationMode = FromName(kInterpolation, interpolation, "interpolation");
+    o.layout = layout;
+    o.interpolationMode = StencilModeFromName(interpolation);
     o.fvarChannel = channel;
     if (o.interpolationMode == StencilMode::INTERPOLATE_VARYING && !refiner.GetOptions().varying)
         throw Error("stencils: interpolation='varying' needs Refiner(..., varying=True)");
@@ -420,37 +407,70 @@ py::list StencilMatrices(PolarRefiner const& refiner, int level, std::string con
     return out;
 }
 
-py::dict PoleDict(PolarConfig const& cfg, PoleJet const& j) {
+py::dict PoleDict(PolarReport::Pole const& pole) {
     py::dict d;
-    d["vertex"] = cfg.pole;
-    d["valence"] = cfg.GetValence();
-    d["limit"] = Vec3List(j.limit);
-    d["normal"] = Vec3List(j.normal);
-    d["gaussian"] = NumberOrNone(j.gaussian);
-    d["mean"] = NumberOrNone(j.mean);
+    d["vertex"] = pole.vertex;
+    d["valence"] = pole.valence;
+    d["limit"] = Vec3List(pole.limit);
+    d["normal"] = Vec3List(pole.normal);
+    d["gaussian"] = NumberOrNone(pole.gaussian);
+    d["mean"] = NumberOrNone(pole.mean);
     return d;
 }
 
-py::list Poles(PyRefiner const& self, py::object points) {
-    std::vector<PoleJet> jets = ComputePoleJets(self.r(), self.Control(points));
-    internal::PolarLevel const& L0 = self.r().GetLevelData(0);
+py::list PoleList(PolarReport const& report) {
     py::list out;
-    for (size_t p = 0; p < jets.size(); ++p)
-        out.append(PoleDict(L0.poles[p], jets[p]));
+    for (PolarReport::Pole const& p : report.poles)
+        out.append(PoleDict(p));
     return out;
 }
 
-py::list Rejected(PyRefiner const& self) {
+py::list RejectedList(PolarReport const& report) {
     py::list out;
-    for (PoleCandidate const& c : self.r().GetCandidates()) {
-        if (c.accepted)
-            continue;
+    for (PolarReport::Rejection const& c : report.rejected) {
         py::dict d;
         d["vertex"] = c.vertex;
         d["reason"] = c.reason;
         out.append(d);
     }
     return out;
+}
+
+py::list IntList(std::vector<int> const& v) {
+    py::list l;
+    for (int x : v)
+        l.append(x);
+    return l;
+}
+
+/// ToJson(report) as a dict: the same keys, None for JSON's null.
+py::dict ReportDict(PolarReport const& report) {
+    py::dict d;
+    d["poles"] = PoleList(report);
+    d["rejected"] = RejectedList(report);
+    d["level"] = report.level;
+    d["vertices"] = report.vertices;
+    d["faces"] = report.faces;
+    py::list channels;
+    for (PolarReport::FVarChannel const& c : report.fvarChannels) {
+        py::dict ch;
+        ch["name"] = c.name;
+        ch["width"] = c.width;
+        ch["fvarInterpolation"] = ToString(c.fvarInterpolation);
+        ch["values"] = IntList(c.values);
+        ch["continuousPoles"] = IntList(c.continuousPoles);
+        channels.append(ch);
+    }
+    d["fvarChannels"] = channels;
+    return d;
+}
+
+py::list Poles(PyRefiner const& self, py::object points) {
+    return PoleList(CreatePolarReport(self.r(), 0, self.Control(points)));
+}
+
+py::list Rejected(PyRefiner const& self) {
+    return RejectedList(CreatePolarReport(self.r(), 0));
 }
 
 }  // namespace
@@ -467,15 +487,19 @@ void bindMesh(py::module_& m) {
              py::arg("face_vertices"), py::kw_only(), py::arg("creases") = py::none(),
              py::arg("corners") = py::none(), py::arg("holes") = py::none(),
              py::arg("uvs") = py::none(), py::arg("uv_indices") = py::none(),
-             py::arg("uv_names") = py::none(), py::arg("boundary") = "edge-only",
-             py::arg("fvar_linear") = "all", py::arg("creasing") = "uniform",
-             py::arg("triangle_subdivision") = "catmark", py::arg("name") = "<mesh>",
+             py::arg("uv_names") = py::none(),
+             py::arg("boundary") = ToString(FrontEndDefaults::Boundary()),
+             py::arg("fvar_interpolation") = ToString(FrontEndDefaults::FVarInterpolation()),
+             py::arg("creasing") = ToString(FrontEndDefaults::Creasing()),
+             py::arg("triangle_subdivision") = ToString(FrontEndDefaults::TriangleSubdivision()),
+             py::arg("name") = "<mesh>", py::arg("fvar_linear") = py::none(),
              "Mesh(points, face_sizes, face_vertices, *, creases=(edge_pairs, sharpness),\n"
              "     corners=(vertices, sharpness), holes=faces,\n"
              "     uvs=values (N, 2), uv_indices=one per face-vertex, uv_names=None,\n"
              "     boundary='edge-only'|'edge-and-corner'|'none',\n"
-             "     fvar_linear='all'|'none'|'corners-only'|'corners-plus1'|'corners-plus2'|\n"
-             "                 'boundaries', creasing='uniform'|'chaikin',\n"
+             "     fvar_interpolation='all'|'none'|'corners-only'|'corners-plus1'|\n"
+             "                        'corners-plus2'|'boundaries',\n"
+             "     creasing='uniform'|'chaikin',\n"
              "     triangle_subdivision='catmark'|'smooth', name='<mesh>')\n"
              "Faces wind counter-clockwise seen from outside; indices 0-based.\n"
              "Sharpness may be one number for all.\n"
@@ -485,8 +509,11 @@ void bindMesh(py::module_& m) {
              "  continuous there, different indices make a seam); without uv_indices\n"
              "  uvs has one row per vertex. A list of such arrays (and of index arrays)\n"
              "  gives several channels; uv_names names them ('uv' by default).\n"
-             "fvar_linear: Sdc's face-varying linear interpolation (Far's default\n"
-             "  'all': UVs interpolated linearly; 'none': smooth everywhere).")
+             "fvar_interpolation: Sdc's face-varying linear interpolation, as\n"
+             "  polar_refine --fvar-interpolation (Far's default 'all': UVs interpolated\n"
+             "  linearly; 'none': smooth everywhere). fvar_linear= is its former,\n"
+             "  deprecated spelling (DeprecationWarning).\n"
+             "The defaults are the library's (those of a file without tags).")
         .def_property_readonly("points", [](PyMesh const& s) { return Points(s.mesh.positions); })
         .def_property_readonly("holes",
                                [](PyMesh const& s) { return Array1<int32_t>(s.mesh.holeFaces); })
@@ -510,23 +537,25 @@ void bindMesh(py::module_& m) {
                                })
         .def_property_readonly("boundary",
                                [](PyMesh const& s) {
-                                   return ToName(kBoundary,
-                                                 s.mesh.sdcOptions.GetVtxBoundaryInterpolation());
+                                   return ToString(s.mesh.sdcOptions.GetVtxBoundaryInterpolation());
                                })
-        .def_property_readonly("fvar_linear",
+        .def_property_readonly("fvar_interpolation",
                                [](PyMesh const& s) {
-                                   return ToName(kFVar,
-                                                 s.mesh.sdcOptions.GetFVarLinearInterpolation());
+                                   return ToString(s.mesh.sdcOptions.GetFVarLinearInterpolation());
                                })
-        .def_property_readonly("creasing",
-                               [](PyMesh const& s) {
-                                   return ToName(kCreasing, s.mesh.sdcOptions.GetCreasingMethod());
-                               })
-        .def_property_readonly("triangle_subdivision",
-                               [](PyMesh const& s) {
-                                   return ToName(kTriangle,
-                                                 s.mesh.sdcOptions.GetTriangleSubdivision());
-                               })
+        .def_property_readonly(
+            "fvar_linear",
+            [](PyMesh const& s) {
+                WarnDeprecated("Mesh.fvar_linear", "Mesh.fvar_interpolation");
+                return ToString(s.mesh.sdcOptions.GetFVarLinearInterpolation());
+            },
+            "Deprecated spelling of fvar_interpolation (DeprecationWarning).")
+        .def_property_readonly(
+            "creasing",
+            [](PyMesh const& s) { return ToString(s.mesh.sdcOptions.GetCreasingMethod()); })
+        .def_property_readonly(
+            "triangle_subdivision",
+            [](PyMesh const& s) { return ToString(s.mesh.sdcOptions.GetTriangleSubdivision()); })
         .def_property_readonly("num_uv_channels",
                                [](PyMesh const& s) { return (int)s.mesh.fvarChannels.size(); })
         .def_property_readonly("uv_names",
@@ -589,14 +618,15 @@ void bindRefinerCore(py::class_<PyRefiner>& cls) {
     cls.def(py::init([](PyMesh const& mesh, std::string const& scheme, bool uniformFirstStep,
                         int minValence, int64_t maxBytes, bool varying) {
                 PolarRefiner::Options o;
-                o.scheme = FromName(kScheme, scheme, "scheme");
+                o.scheme = ParseOrThrow<SubdivisionScheme>(scheme, "scheme");
                 o.uniformFirstStep = uniformFirstStep;
                 o.minValence = minValence;
                 o.maxBytes = maxBytes;
                 o.varying = varying;
                 return PyRefiner{std::make_shared<PolarRefiner>(mesh.mesh, o)};
             }),
-            py::arg("mesh"), py::kw_only(), py::arg("scheme") = "c2ps",
+            py::arg("mesh"), py::kw_only(),
+            py::arg("scheme") = ToString(FrontEndDefaults::Scheme()),
             py::arg("uniform_first_step") = true, py::arg("min_valence") = 3,
             py::arg("max_bytes") = PolarRefiner::Options().maxBytes, py::arg("varying") = false,
             "Refiner(mesh, *, scheme='c2ps'|'catmark', uniform_first_step=True,\n"
@@ -610,7 +640,7 @@ void bindRefinerCore(py::class_<PyRefiner>& cls) {
         .def_property_readonly("max_level", [](PyRefiner const& s) { return s.r().GetMaxLevel(); })
         .def_property_readonly("num_poles", [](PyRefiner const& s) { return s.r().GetNumPoles(); })
         .def_property_readonly(
-            "scheme", [](PyRefiner const& s) { return ToName(kScheme, s.r().GetOptions().scheme); })
+            "scheme", [](PyRefiner const& s) { return ToString(s.r().GetOptions().scheme); })
         .def_property_readonly(
             "uniform_first_step",
             [](PyRefiner const& s) { return s.r().GetOptions().uniformFirstStep; })
@@ -698,20 +728,23 @@ void bindRefinerResults(py::class_<PyRefiner>& cls) {
             "stencils",
             [](PyRefiner const& s, py::object level, std::string const& layout,
                double dropTolerance, std::string const& interpolation, int channel) -> py::object {
-                py::list mats = StencilMatrices(s.r(), s.Level(level), layout, dropTolerance,
+                StencilLayout chain = LayoutFromName(layout);
+                py::list mats = StencilMatrices(s.r(), s.Level(level), chain, dropTolerance,
                                                 interpolation, channel);
-                if (layout == "flattened")
+                if (chain == StencilLayout::Flattened)
                     return mats[0];
                 return std::move(mats);
             },
-            py::arg("level") = py::none(), py::arg("layout") = "flattened",
+            py::arg("level") = py::none(), py::arg("layout") = ToString(FrontEndDefaults::Layout()),
             py::arg("drop_tolerance") = 0.0, py::kw_only(), py::arg("interpolation") = "vertex",
             py::arg("channel") = 0,
             "Stencils of level L as scipy.sparse.csr_matrix in double precision.\n"
-            "layout='flattened': one matrix S (V_L x V_0), P_L = S @ P0.\n"
-            "layout='composed':  [E, C], E = [I; F] (|S_0| x V_0: the control points,\n"
-            "  then five 1-link moments per pole), C (V_L x |S_0|); P_L = C @ (E @ P0).\n"
-            "layout='per_level': [E, T_0, ..., T_{L-1}], T_m (|S_{m+1}| x |S_m|) maps\n"
+            "layout='composed' (the default, as polar_refine --stencils and the C++\n"
+            "  factory): [E, C], E = [I; F] (|S_0| x V_0: the control points, then five\n"
+            "  1-link moments per pole), C (V_L x |S_0|); P_L = C @ (E @ P0).\n"
+            "layout='flattened': one matrix S (V_L x V_0), P_L = S @ P0 (dense rows at\n"
+            "  the poles: O(valence) weights each).\n"
+            "layout='per-level': [E, T_0, ..., T_{L-1}], T_m (|S_{m+1}| x |S_m|) maps\n"
             "  level m's vertices and moments to level m+1's;\n"
             "  P_L = (T_{L-1} @ ... @ T_0 @ E @ P0)[:V_L].\n"
             "drop_tolerance: composed tables drop weights with |w| <= it.\n"
@@ -719,7 +752,8 @@ void bindRefinerResults(py::class_<PyRefiner>& cls) {
             "  Refiner(..., varying=True)) or 'face-varying': UV channel `channel`'s\n"
             "  values, numbered as refine_uvs() numbers them (V_0, V_L: the channel's\n"
             "  control and level-L values; moments only at poles where it is continuous):\n"
-            "  refine_uvs(L)[0] = S @ mesh.uvs()[0].")
+            "  refine_uvs(L)[0] = S @ mesh.uvs()[0] (S: the flattened matrix).\n"
+            "'per_level' is the former, deprecated spelling of 'per-level'.")
         .def(
             "refine_uvs",
             [](PyRefiner const& s, py::object level, int channel, bool holes) {
@@ -741,9 +775,9 @@ void bindRefinerResults(py::class_<PyRefiner>& cls) {
             py::arg("level") = py::none(), py::arg("channel") = 0, py::arg("holes") = false,
             "Level-L UVs of a channel: (values (N_L, 2) float64, uv_indices int32), one\n"
             "index per face-vertex of faces(level, holes) (hole faces left out unless\n"
-            "holes=True). Far's face-varying rules (the mesh's fvar_linear) on the\n"
+            "holes=True). Far's face-varying rules (the mesh's fvar_interpolation) on the\n"
             "level's topology, and where the channel is continuous at a pole and\n"
-            "fvar_linear is not 'all', the C2PS rules on the UVs as on the positions.")
+            "fvar_interpolation is not 'all', the C2PS rules on the UVs as on the positions.")
         .def(
             "refine_varying",
             [](PyRefiner const& s, py::handle data, py::object level) {
@@ -779,9 +813,9 @@ void bindRefinerResults(py::class_<PyRefiner>& cls) {
             py::arg("channel") = 0,
             "Per pole (order of poles()): True where the C2PS rules refine the UV\n"
             "channel there (it is continuous over links 0-2 as Far's face-varying\n"
-            "topology sees it, and fvar_linear is not 'all'); False where Far's\n"
+            "topology sees it, and fvar_interpolation is not 'all'); False where Far's\n"
             "face-varying rules do (a seam at the pole or on links 1-2, links made\n"
-            "linear by the mode, or fvar_linear='all').")
+            "linear by the mode, or fvar_interpolation='all').")
         .def(
             "limit",
             [](PyRefiner const& s, py::object level, py::object points) {
@@ -837,43 +871,12 @@ void bindRefinerResults(py::class_<PyRefiner>& cls) {
         .def(
             "report",
             [](PyRefiner const& s, py::object level) {
-                int l = s.Level(level);
-                py::dict d;
-                d["poles"] = Poles(s, py::none());
-                d["rejected"] = Rejected(s);
-                d["level"] = l;
-                d["vertices"] = s.r().GetLevelData(l).numVertices;
-                std::vector<int> sizes, verts;  // visible faces, as polar_refine --report
-                GetVisibleFaces(s.r().GetLevelData(l), sizes, verts);
-                d["faces"] = (int)sizes.size();
-                // As polar_refine --report: channels, values per level, continuous poles.
-                char const* fvarNames[] = {"none",          "corners-only", "corners-plus1",
-                                           "corners-plus2", "boundaries",   "all"};
-                ControlMesh const& cm = s.r().GetControlMesh();
-                internal::PolarLevel const& L0 = s.r().GetLevelData(0);
-                py::list channels;
-                for (int c = 0; c < s.r().GetNumFVarChannels(); ++c) {
-                    py::dict ch;
-                    ch["name"] = cm.fvarChannels[c].name;
-                    ch["width"] = cm.fvarChannels[c].width;
-                    ch["interpolation"] = fvarNames[cm.sdcOptions.GetFVarLinearInterpolation()];
-                    py::list values, poles;
-                    for (int m = 0; m <= l; ++m)
-                        values.append(s.r().GetLevelData(m).fvar[c].numValues);
-                    for (size_t p = 0; p < L0.poles.size(); ++p)
-                        if (p < L0.fvar[c].poleConfig.size() && L0.fvar[c].poleConfig[p] >= 0)
-                            poles.append(L0.poles[p].pole);
-                    ch["values"] = values;
-                    ch["continuousPoles"] = poles;
-                    channels.append(ch);
-                }
-                d["fvarChannels"] = channels;
-                return d;
+                return ReportDict(CreatePolarReport(s.r(), s.Level(level)));
             },
             py::arg("level") = py::none(),
             "The whole polar_refine --report object for level L as a dict.")
         .def("__repr__", [](PyRefiner const& s) {
-            return "<far_polar.Refiner " + ToName(kScheme, s.r().GetOptions().scheme) + ": " +
+            return "<far_polar.Refiner " + std::string(ToString(s.r().GetOptions().scheme)) + ": " +
                    std::to_string(s.r().GetNumPoles()) + " poles, refined to level " +
                    std::to_string(s.r().GetMaxLevel()) + ">";
         });

@@ -149,7 +149,7 @@ def test_every_stencil_layout_reproduces_positions(path, level, flags):
     V = r.num_vertices(level)
     scale = np.abs(want).max()
 
-    S = r.stencils(level)  # flattened is the default
+    S = r.stencils(level, layout="flattened")
     assert isinstance(S, scipy.sparse.csr_matrix) and S.dtype == np.float64
     assert S.shape == (V, len(P0))
     assert np.abs(S @ P0 - want).max() <= 1e-13 * scale
@@ -161,7 +161,7 @@ def test_every_stencil_layout_reproduces_positions(path, level, flags):
     assert np.array_equal((E @ P0)[: len(P0)], P0)  # E starts with the identity
     assert np.abs(C @ (E @ P0) - want).max() <= 1e-13 * scale
 
-    chain = r.stencils(level, layout="per_level")
+    chain = r.stencils(level, layout="per-level")
     assert len(chain) == level + 1
     # The per-level chain is the arithmetic positions() does: equal exactly.
     assert np.array_equal(chain_apply(chain, P0)[:V], want)
@@ -169,7 +169,7 @@ def test_every_stencil_layout_reproduces_positions(path, level, flags):
     for m in range(level):
         assert chain[m + 1].shape[0] == r.num_vertices(m + 1) + nm
     # A lower level from the same refiner.
-    assert np.array_equal(chain_apply(r.stencils(1, layout="per_level"), P0)[: r.num_vertices(1)],
+    assert np.array_equal(chain_apply(r.stencils(1, layout="per-level"), P0)[: r.num_vertices(1)],
                           r.positions(1))
 
 
@@ -177,10 +177,10 @@ def test_per_level_tables_weights_per_row_stay_small_at_valence_64():
     """Polar rows of the per-level tables are a handful of weights on the pole and
     the moments; only the flattened table is dense there."""
     r = refiner(data("catmark_pole64.obj"), 3)
-    chain = r.stencils(3, layout="per_level")
+    chain = r.stencils(3, layout="per-level")
     for T in chain[1:]:
         assert np.diff(T.indptr).max() <= 16
-    S = r.stencils(3)
+    S = r.stencils(3, layout="flattened")
     assert np.diff(S.indptr).max() >= 64
 
 
@@ -190,7 +190,7 @@ def test_other_control_points_refine_linearly():
     # Doubling is exact in floating point, so the refinement doubles exactly.
     assert np.array_equal(r.positions(2, points=2.0 * P0), 2.0 * r.positions(2))
     Q = P0 + np.array([1.0, -2.0, 0.5])
-    S = r.stencils(2)
+    S = r.stencils(2, layout="flattened")
     assert np.abs(r.positions(2, points=Q) - S @ Q).max() < 1e-13
     with pytest.raises(ValueError, match="expected 182 control points"):
         r.positions(2, points=P0[:-1])
@@ -365,3 +365,68 @@ def test_pole_faces_are_the_fans_of_valence_n_times_2_to_the_level(name):
     assert mask.sum() == sum(p["valence"] for p in r.poles()) * 2 ** 3
     e = r.estimate(3)  # computed from the base level alone
     assert e["faces"] == r.num_faces(3) and e["vertices"] >= r.num_vertices(3)
+
+
+# --- One spelling, one set of defaults (far_polar/names.h) -----------------
+
+def test_defaults_are_the_library_s_and_polar_refine_s(tmp_path):
+    """Mesh() without options is a file without tags (read_obj, polar_refine);
+    stencils() is the composed chain, as polar_refine --stencils writes it."""
+    g = fp.read_obj(data("globe.obj"))
+    m = fp.Mesh(g.points, g.face_sizes, g.face_vertices)
+    for key in ("boundary", "fvar_interpolation", "creasing", "triangle_subdivision"):
+        assert getattr(m, key) == getattr(g, key), key
+    assert (m.boundary, m.fvar_interpolation) == ("edge-only", "all")
+    r = fp.Refiner(m)
+    assert r.scheme == "c2ps"
+    r.refine(2)
+    default = r.stencils(2)
+    composed = r.stencils(2, layout="composed")
+    assert len(default) == 2
+    for a, b in zip(default, composed):
+        assert (a != b).nnz == 0
+    # the report of a UV mesh without a tag names the mode polar_refine uses
+    obj = tmp_path / "uv.obj"
+    obj.write_text("".join("v %r %r %r\n" % tuple(p) for p in g.points) +
+                   "".join("vt %r %r\n" % (p[0], p[2]) for p in g.points) +
+                   "".join("f " + " ".join("%d/%d" % (v + 1, v + 1) for v in f) + "\n"
+                           for f in np.split(g.face_vertices, np.cumsum(g.face_sizes)[:-1])))
+    tool = json.loads(run_tool(obj, 1, "--report").stdout)
+    assert tool["fvarChannels"][0]["fvarInterpolation"] == "all"
+    ru = fp.Refiner(fp.read_obj(str(obj)))
+    ru.refine(1)
+    assert ru.report(1) == tool
+
+
+def test_former_spellings_warn_and_mean_the_same():
+    g = fp.read_obj(data("globe.obj"))
+    args = (g.points, g.face_sizes, g.face_vertices)
+    uv = dict(uvs=g.points[:, [0, 2]])
+    with pytest.warns(DeprecationWarning, match="fvar_linear.*fvar_interpolation"):
+        old = fp.Mesh(*args, fvar_linear="corners-only", **uv)
+    assert old.fvar_interpolation == "corners-only"
+    with pytest.warns(DeprecationWarning, match="Mesh.fvar_interpolation"):
+        assert old.fvar_linear == "corners-only"
+    with pytest.warns(DeprecationWarning):
+        same = fp.Mesh(*args, fvar_linear="none", fvar_interpolation="none", **uv)
+    assert same.fvar_interpolation == "none"
+    with pytest.warns(DeprecationWarning), pytest.raises(ValueError, match="disagree"):
+        fp.Mesh(*args, fvar_linear="none", fvar_interpolation="boundaries", **uv)
+    with pytest.warns(DeprecationWarning), pytest.raises(ValueError,
+                                                         match="unknown fvar_linear 'smooth'"):
+        fp.Mesh(*args, fvar_linear="smooth", **uv)
+    with pytest.raises(ValueError, match=r"unknown fvar_interpolation 'smooth' \(none, "
+                                         r"corners-only, corners-plus1, corners-plus2, "
+                                         r"boundaries or all\)"):
+        fp.Mesh(*args, fvar_interpolation="smooth", **uv)
+    r = fp.Refiner(fp.Mesh(*args))
+    r.refine(2)
+    new = r.stencils(2, layout="per-level")
+    with pytest.warns(DeprecationWarning, match="per-level"):
+        former = r.stencils(2, layout="per_level")
+    assert len(former) == len(new) == 3
+    for a, b in zip(former, new):
+        assert (a != b).nnz == 0
+    with pytest.raises(ValueError, match=r"unknown stencil layout 'dense' \(composed, "
+                                         r"flattened or per-level\)"):
+        r.stencils(2, layout="dense")

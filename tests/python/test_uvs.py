@@ -4,17 +4,17 @@ Checked against things computed without the module's face-varying code:
   - the OBJ's vt / f v/vt parsed here (Mesh.uvs of read_obj);
   - a channel without seams whose values are two coordinates of the points is
     refined as the points are (every rule is affine and Far refines such a
-    channel with the vertex rules when fvar_linear is not 'all'; the C2PS rules
+    channel with the vertex rules when fvar_interpolation is not 'all'; the C2PS rules
     act on its own moments at the poles): refined UVs = those coordinates of
     the refined positions;
-  - a channel split by a seam refines, with fvar_linear='none', each chart as
+  - a channel split by a seam refines, with fvar_interpolation='none', each chart as
     that chart cut out as its own open mesh (edge-only boundary) refines its
     points;
   - seams are kept: the seam edges of level L are the 2^L halves of the
     control seam edges, values on a seam of constant u keep that u exactly,
     corner values of 'corners-only' stay where they are;
   - the face-varying stencils of every layout reproduce refine_uvs, and
-    fvar_linear='all' equals Far's varying (linear) stencils.
+    fvar_interpolation='all' equals Far's varying (linear) stencils.
 Run by ctest (python.pytest) with PYTHONPATH=build/python.
 """
 import pathlib
@@ -55,10 +55,10 @@ def refined(mesh, level, **kw):
     return r
 
 
-def with_uvs(mesh, uvs, uv_indices=None, fvar_linear="none"):
+def with_uvs(mesh, uvs, uv_indices=None, fvar_interpolation="none"):
     return fp.Mesh(mesh.points, mesh.face_sizes, mesh.face_vertices, creases=mesh.creases,
                    corners=mesh.corners, holes=mesh.holes, boundary=mesh.boundary,
-                   uvs=uvs, uv_indices=uv_indices, fvar_linear=fvar_linear, name=mesh.name)
+                   uvs=uvs, uv_indices=uv_indices, fvar_interpolation=fvar_interpolation, name=mesh.name)
 
 
 def match(A, B):
@@ -103,16 +103,16 @@ def test_read_obj_gives_the_files_vt_as_uv_channel_0(name):
     assert values.dtype == np.float64 and values.shape == vt.shape
     assert np.array_equal(values, vt) and np.array_equal(indices, idx)
     assert len(indices) == len(m.face_vertices)
-    assert m.fvar_linear == "all"  # Far's default when the file has no tag
+    assert m.fvar_interpolation == "all"  # Far's default when the file has no tag
 
 
 def test_mesh_keeps_the_uvs_it_was_given():
     m = fp.read_obj(str(SHAPES / "catmark_fvar_bound1.obj"))
     values, indices = m.uvs()
-    m2 = with_uvs(m, values, indices, fvar_linear="corners-plus2")
+    m2 = with_uvs(m, values, indices, fvar_interpolation="corners-plus2")
     v2, i2 = m2.uvs()
     assert np.array_equal(v2, values) and np.array_equal(i2, indices)
-    assert m2.fvar_linear == "corners-plus2"
+    assert m2.fvar_interpolation == "corners-plus2"
     # Python lists work as well; one value per vertex needs no indices.
     m3 = with_uvs(m, values.tolist(), indices.tolist())
     assert np.array_equal(m3.uvs()[0], values)
@@ -124,16 +124,16 @@ def test_mesh_keeps_the_uvs_it_was_given():
         # K = 0 none, 1 corners-only, 2 corners-plus1, 3 corners-plus2, 4 boundaries, 5 all.
         tagged = fp.read_obj_string(text + "t facevaryinginterpolateboundary 1/0/0 %d\n" % k,
                                     "tagged")
-        assert tagged.fvar_linear == mode
+        assert tagged.fvar_interpolation == mode
 
 
 def test_several_channels_refine_each_as_alone():
     g = fp.read_obj(data("globe.obj"))
     P = g.points
     both = fp.Mesh(P, g.face_sizes, g.face_vertices, uvs=[P[:, [0, 2]], P[:, :2]],
-                   uv_names=["top", "side"], fvar_linear="none")
+                   uv_names=["top", "side"], fvar_interpolation="none")
     assert both.num_uv_channels == 2 and both.uv_names == ["top", "side"]
-    alone = fp.Mesh(P, g.face_sizes, g.face_vertices, uvs=P[:, :2], fvar_linear="none")
+    alone = fp.Mesh(P, g.face_sizes, g.face_vertices, uvs=P[:, :2], fvar_interpolation="none")
     a, b = refined(both, 2), refined(alone, 2)
     for x, y in zip(a.refine_uvs(2, channel=1), b.refine_uvs(2)):
         assert np.array_equal(x, y)
@@ -160,7 +160,7 @@ SEAMLESS_CASES = [(n, a, mode) for mode in MODES[:5] for n, a in SEAMLESS
 def test_seamless_uvs_equal_the_refined_positions_coordinates(name, axes, mode):
     m = fp.read_obj(data(name))
     assert (name in CLOSED) == (not boundary_edges(m.face_sizes, m.face_vertices))
-    mesh = with_uvs(m, m.points[:, axes], fvar_linear=mode)
+    mesh = with_uvs(m, m.points[:, axes], fvar_interpolation=mode)
     level = 2 if name == "catmark_pole64.obj" else 3
     r = refined(mesh, level)
     assert r.num_poles > 0 and r.uv_pole_continuous().all()
@@ -193,7 +193,7 @@ def test_boundaries_mode_keeps_the_mesh_boundary_linear():
     A, B = xz[ctrl[:, 0]], xz[ctrl[:, 1]]
     far = {}
     for mode in ("boundaries", "none"):
-        r = refined(with_uvs(m, xz, fvar_linear=mode), 3)
+        r = refined(with_uvs(m, xz, fvar_interpolation=mode), 3)
         values, idx = r.refine_uvs(3)
         fs, fv = r.faces(3)
         edges = np.array(boundary_edges(fs, fv))
@@ -207,7 +207,7 @@ def test_boundaries_mode_keeps_the_mesh_boundary_linear():
 @pytest.mark.parametrize("name,axes", SEAMLESS[:2], ids=[n for n, _ in SEAMLESS[:2]])
 def test_linear_uvs_differ_from_the_positions_near_the_poles(name, axes):
     m = fp.read_obj(data(name))
-    r = refined(with_uvs(m, m.points[:, axes], fvar_linear="all"), 2)
+    r = refined(with_uvs(m, m.points[:, axes], fvar_interpolation="all"), 2)
     values, uvi = r.refine_uvs(2)
     fs, fv = r.faces(2)
     assert np.abs(values[uvi] - r.positions(2)[fv][:, axes]).max() > 1e-2
@@ -244,7 +244,7 @@ def equator_charts(offset=5.0):
 @pytest.mark.parametrize("level", [1, 2, 3])
 def test_each_chart_refines_as_its_own_open_mesh_with_mode_none(level):
     g, uvs, uvi, charts = equator_charts()
-    r = refined(with_uvs(g, uvs, uvi, fvar_linear="none"), level)
+    r = refined(with_uvs(g, uvs, uvi, fvar_interpolation="none"), level)
     assert r.num_poles == 2 and r.uv_pole_continuous().all()  # the seam is far from them
     values, _ = r.refine_uvs(level)
     for k, chart in enumerate(charts):
@@ -259,7 +259,7 @@ def test_each_chart_refines_as_its_own_open_mesh_with_mode_none(level):
 def test_the_equator_seam_is_kept_in_every_mode(mode):
     g, uvs, uvi, _ = equator_charts()
     level = 3
-    r = refined(with_uvs(g, uvs, uvi, fvar_linear=mode), level)
+    r = refined(with_uvs(g, uvs, uvi, fvar_interpolation=mode), level)
     values, idx = r.refine_uvs(level)
     fs, fv = r.faces(level)
     P = r.positions(level)
@@ -317,7 +317,7 @@ def uv_sphere(segments=16, rings=8):
 @pytest.mark.parametrize("mode", MODES)
 def test_uv_sphere_seam_keeps_u_0_and_1_and_values_stay_in_the_unit_square(mode):
     P, fs, fv, uvs, uvi = uv_sphere()
-    mesh = fp.Mesh(P, fs, fv, uvs=uvs, uv_indices=uvi, fvar_linear=mode)
+    mesh = fp.Mesh(P, fs, fv, uvs=uvs, uv_indices=uvi, fvar_interpolation=mode)
     level = 3
     r = refined(mesh, level)
     assert r.num_poles == 2
@@ -365,7 +365,7 @@ def test_corners_only_keeps_the_fvar_corners_and_none_moves_them(name):
     level = 2
     moved = {}
     for mode in ("corners-only", "none"):
-        r = refined(with_uvs(m, uvs, uvi, fvar_linear=mode), level)
+        r = refined(with_uvs(m, uvs, uvi, fvar_interpolation=mode), level)
         assert r.num_poles == 0
         values, idx = r.refine_uvs(level)
         fs, fv = r.faces(level)
@@ -392,47 +392,47 @@ def chain_apply(mats, x):
 def test_face_varying_stencils_of_every_layout_reproduce_refine_uvs(case):
     if case == "globe-continuous":
         g = fp.read_obj(data("globe.obj"))
-        mesh = with_uvs(g, g.points[:, [0, 2]], fvar_linear="boundaries")
+        mesh = with_uvs(g, g.points[:, [0, 2]], fvar_interpolation="boundaries")
     elif case == "globe-equator":
         g, uvs, uvi, _ = equator_charts()
-        mesh = with_uvs(g, uvs, uvi, fvar_linear="none")
+        mesh = with_uvs(g, uvs, uvi, fvar_interpolation="none")
     elif case == "uv-sphere":
         P, fs, fv, uvs, uvi = uv_sphere()
-        mesh = fp.Mesh(P, fs, fv, uvs=uvs, uv_indices=uvi, fvar_linear="corners-plus1")
+        mesh = fp.Mesh(P, fs, fv, uvs=uvs, uv_indices=uvi, fvar_interpolation="corners-plus1")
     else:
         m = fp.read_obj(str(SHAPES / "catmark_fvar_bound1.obj"))
-        mesh = with_uvs(m, *m.uvs(), fvar_linear="corners-only")
+        mesh = with_uvs(m, *m.uvs(), fvar_interpolation="corners-only")
     level = 3
     r = refined(mesh, level)
     U0 = mesh.uvs()[0]
     want, _ = r.refine_uvs(level)
     nm = 5 * int(r.uv_pole_continuous().sum())
-    S = r.stencils(level, interpolation="face-varying")
+    S = r.stencils(level, layout="flattened", interpolation="face-varying")
     assert isinstance(S, scipy.sparse.csr_matrix) and S.shape == (len(want), len(U0))
     assert np.abs(S @ U0 - want).max() <= 1e-13
     assert np.allclose(np.asarray(S.sum(axis=1)).ravel(), 1.0, rtol=0, atol=1e-12)
     E, C = r.stencils(level, layout="composed", interpolation="face-varying")
     assert E.shape == (len(U0) + nm, len(U0)) and C.shape == (len(want), len(U0) + nm)
     assert np.abs(C @ (E @ U0) - want).max() <= 1e-13
-    chain = r.stencils(level, layout="per_level", interpolation="face-varying", channel=0)
+    chain = r.stencils(level, layout="per-level", interpolation="face-varying", channel=0)
     assert len(chain) == level + 1
     assert np.array_equal(chain_apply(chain, U0)[: len(want)], want)
 
 
 def test_linear_uvs_equal_far_varying_interpolation():
-    """fvar_linear='all' is Far's linear face-varying rule: on a seamless channel
+    """fvar_interpolation='all' is Far's linear face-varying rule: on a seamless channel
     it equals Far's varying (linear) refinement of the same data."""
     g = fp.read_obj(data("globe.obj"))
     xz = g.points[:, [0, 2]]
-    r = refined(with_uvs(g, xz, fvar_linear="all"), 3, varying=True)
+    r = refined(with_uvs(g, xz, fvar_interpolation="all"), 3, varying=True)
     values, idx = r.refine_uvs(3)
     _, fv = r.faces(3)
-    S = r.stencils(3, interpolation="varying")
+    S = r.stencils(3, layout="flattened", interpolation="varying")
     assert S.shape == (r.num_vertices(3), g.num_vertices)
     assert np.abs(values[idx] - (S @ xz)[fv]).max() <= 1e-14
     # Linear rows: weights in [0, 1] that sum to 1.
     assert S.data.min() >= 0 and np.allclose(np.asarray(S.sum(axis=1)).ravel(), 1.0)
-    for layout in ("composed", "per_level"):
+    for layout in ("composed", "per-level"):
         mats = r.stencils(3, layout=layout, interpolation="varying")
         assert np.abs(chain_apply(mats, xz)[: r.num_vertices(3)] - S @ xz).max() <= 1e-14
     # refine_varying: the same rows applied level by level, any width.
@@ -480,8 +480,8 @@ def test_bad_uvs_raise_value_error_naming_the_problem():
         mk(uvs=uvs, uv_indices=uvi, uv_names=["a", "b"])
     with pytest.raises(ValueError, match=r"uvs\[1\]: expected an array of shape \(N, 2\)"):
         mk(uvs=[uvs, uvs[:, :1]], uv_indices=[uvi, uvi])
-    with pytest.raises(ValueError, match="unknown fvar_linear 'smooth'"):
-        mk(uvs=uvs, uv_indices=uvi, fvar_linear="smooth")
+    with pytest.raises(ValueError, match="unknown fvar_interpolation 'smooth'"):
+        mk(uvs=uvs, uv_indices=uvi, fvar_interpolation="smooth")
     with pytest.raises(ValueError, match="UV channel 0 does not exist"):
         fp.Mesh(P, fs, fv).uvs()
     r = refined(mk(uvs=uvs, uv_indices=uvi), 1)
@@ -503,7 +503,7 @@ def test_bad_uvs_raise_value_error_naming_the_problem():
 ])
 def test_uv_pole_continuous_says_which_rules_refine_the_pole(name, axes, mode, want):
     m = fp.read_obj(data(name))
-    r = refined(with_uvs(m, m.points[:, axes], fvar_linear=mode), 2)
+    r = refined(with_uvs(m, m.points[:, axes], fvar_interpolation=mode), 2)
     cont = r.uv_pole_continuous()
     assert cont.dtype == bool and len(cont) == r.num_poles and np.all(cont == want)
     # The channel's moments: five per pole where C2PS refines it.
