@@ -914,6 +914,23 @@ PYBIND11_MODULE(far_polar, m) {
     m.attr("LIMIT_BICUBIC") = (int)LimitKind::Bicubic;
     m.attr("LIMIT_CATMARK") = (int)LimitKind::Catmark;
     m.attr("MAX_LEVEL") = PolarRefiner::kMaxLevel;
+    // The option names and defaults (far_polar/names.h), for front ends such
+    // as the Blender add-on: the keywords' values, in the enums' order.
+    py::dict names, defaults;
+    names["scheme"] = GetNames<SubdivisionScheme>();
+    names["stencil_layout"] = GetNames<StencilLayout>();
+    names["fvar_interpolation"] = GetNames<SdcOptions::FVarLinearInterpolation>();
+    names["boundary"] = GetNames<SdcOptions::VtxBoundaryInterpolation>();
+    names["creasing"] = GetNames<SdcOptions::CreasingMethod>();
+    names["triangle_subdivision"] = GetNames<SdcOptions::TriangleSubdivision>();
+    defaults["scheme"] = ToString(FrontEndDefaults::Scheme());
+    defaults["stencil_layout"] = ToString(FrontEndDefaults::Layout());
+    defaults["fvar_interpolation"] = ToString(FrontEndDefaults::FVarInterpolation());
+    defaults["boundary"] = ToString(FrontEndDefaults::Boundary());
+    defaults["creasing"] = ToString(FrontEndDefaults::Creasing());
+    defaults["triangle_subdivision"] = ToString(FrontEndDefaults::TriangleSubdivision());
+    m.attr("NAMES") = names;
+    m.attr("DEFAULTS") = defaults;
 
     bindMesh(m);
     bindReaders(m);

@@ -42,7 +42,8 @@ BOUNDARY = {"ALL": "edge-only", "PRESERVE_CORNERS": "edge-and-corner"}
 # Blender's UV Smooth -> Sdc face-varying linear interpolation, as Blender's
 # subdiv.cc (BKE_subdiv_fvar_interpolation_from_uv_smooth) and Cycles map it:
 # "None" keeps UVs linear (FVAR_LINEAR_ALL), "All" smooths everything
-# (FVAR_LINEAR_NONE). Values are the far_polar module's fvar_linear names.
+# (FVAR_LINEAR_NONE). Values are the far_polar module's fvar_interpolation names
+# (far_polar.NAMES["fvar_interpolation"], polar_refine --fvar-interpolation's).
 UV_SMOOTH = {
     "NONE": "all",
     "PRESERVE_CORNERS": "corners-only",
@@ -167,10 +168,11 @@ def weld_uvs(loop_uv, fv, limit=UV_CONNECT_LIMIT):
 
 
 def mesh_to_far_polar(fp, me, boundary="edge-only", use_creases=True, name="<mesh>",
-                      fvar_linear="boundaries", uv_maps="ALL"):
+                      fvar_interpolation="boundaries", uv_maps="ALL"):
     """A far_polar Mesh of a bpy mesh: positions, faces (loop order), creases,
     and the UV maps (uv_maps 'ALL', 'ACTIVE' or 'NONE') as UV channels named
-    after them; fvar_linear is the module's name of the UV smoothing."""
+    after them; fvar_interpolation is the module's name of the UV smoothing
+    (Blender's default UV Smooth, PRESERVE_BOUNDARIES, is "boundaries")."""
     nv, nl = len(me.vertices), len(me.loops)
     co = np.empty(3 * nv, np.float32)
     me.vertices.foreach_get("co", co)
@@ -207,7 +209,7 @@ def mesh_to_far_polar(fp, me, boundary="edge-only", use_creases=True, name="<mes
             if len(selv):
                 kw["corners"] = (selv, crease_to_sharpness(vc[selv].astype(float)))
     return fp.Mesh(co.astype(np.float64).reshape(-1, 3), sizes, fv, boundary=boundary,
-                   fvar_linear=fvar_linear, name=name, **kw)
+                   fvar_interpolation=fvar_interpolation, name=name, **kw)
 
 
 def arrays_to_mesh(name, points, face_sizes, face_vertices, normals=None, uvs=(), active_uv=None):

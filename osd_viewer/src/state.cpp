@@ -3,6 +3,8 @@
 //
 #include "state.h"
 
+#include "far_polar/names.h"
+
 #include <algorithm>
 
 namespace far_polar {
@@ -13,10 +15,10 @@ constexpr char const* kSchemeNames[] = {"c2ps", "catmark", "split"};
 constexpr char const* kDisplayNames[] = {"cage", "wire",  "shaded", "gauss",
                                          "mean", "lines", "limit",  "texture"};
 constexpr char const* kLimitColorNames[] = {"gauss", "mean", "shaded"};
-// In Sdc::Options::FVarLinearInterpolation's order (FVAR_LINEAR_NONE .. FVAR_LINEAR_ALL).
-constexpr char const* kFVarNames[] = {"none",          "corners-only", "corners-plus1",
-                                      "corners-plus2", "boundaries",   "all"};
-static_assert(sizeof(kFVarNames) / sizeof(kFVarNames[0]) == kNumFVarModes, "six Sdc modes");
+// The face-varying modes are named by far_polar/names.h (polar_refine's
+// --fvar-interpolation names); Sdc's enum holds kNumFVarModes of them.
+using FVarMode = SdcOptions::FVarLinearInterpolation;
+static_assert(int(SdcOptions::FVAR_LINEAR_ALL) + 1 == kNumFVarModes, "six Sdc modes");
 }  // namespace
 
 char const* ToString(SchemeMode s) {
@@ -69,16 +71,15 @@ bool ParseLimitDraw(std::string const& s, LimitDraw* out) {
 }
 
 char const* FVarInterpolationName(int mode) {
-    return mode >= 0 && mode < kNumFVarModes ? kFVarNames[mode] : "?";
+    return mode >= 0 && mode < kNumFVarModes ? far_polar::ToString(FVarMode(mode)) : "?";
 }
 
 bool ParseFVarInterpolation(std::string const& s, int* out) {
-    for (int i = 0; i < kNumFVarModes; ++i)
-        if (s == kFVarNames[i]) {
-            *out = i;
-            return true;
-        }
-    return false;
+    FVarMode mode;
+    if (!far_polar::Parse(s, &mode))
+        return false;
+    *out = int(mode);
+    return true;
 }
 
 int LimitTessellationRate(int level) {

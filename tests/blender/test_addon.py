@@ -561,7 +561,7 @@ for level in (1, 2, 3):
         both = all((uv[lv == v, 0] == 0.0).any() and (uv[lv == v, 0] == 1.0).any() for v in verts)
         check(both, tag + ": every seam vertex has its u = 0 and its u = 1 loops")
         # The add-on's UVs are the module's refine_uvs of the same mesh (float32 storage).
-        fm = mod.mesh_to_far_polar(fp, src.data, fvar_linear=mod.UV_SMOOTH[bl_mode])
+        fm = mod.mesh_to_far_polar(fp, src.data, fvar_interpolation=mod.UV_SMOOTH[bl_mode])
         r = fp.Refiner(fm)
         r.refine(level)
         values, idx = r.refine_uvs(level)

@@ -430,3 +430,24 @@ def test_former_spellings_warn_and_mean_the_same():
     with pytest.raises(ValueError, match=r"unknown stencil layout 'dense' \(composed, "
                                          r"flattened or per-level\)"):
         r.stencils(2, layout="dense")
+
+
+def test_names_and_defaults_are_exposed_for_front_ends():
+    assert fp.NAMES["fvar_interpolation"] == ["none", "corners-only", "corners-plus1",
+                                              "corners-plus2", "boundaries", "all"]
+    assert fp.NAMES["stencil_layout"] == ["composed", "flattened", "per-level"]
+    assert fp.NAMES["scheme"] == ["c2ps", "catmark"]
+    g = fp.read_obj(data("globe.obj"))  # no tags: the defaults
+    for key in ("boundary", "fvar_interpolation", "creasing", "triangle_subdivision"):
+        assert fp.DEFAULTS[key] == getattr(g, key) and fp.DEFAULTS[key] in fp.NAMES[key]
+    assert fp.DEFAULTS["scheme"] == "c2ps" and fp.DEFAULTS["stencil_layout"] == "composed"
+    # Every name the Blender add-on maps Blender's options to is the module's
+    # (its dict literals, read without importing bpy).
+    import ast
+    source = (ROOT / "blender" / "far_polar_addon" / "__init__.py").read_text()
+    tables = {}
+    for table in ("BOUNDARY", "UV_SMOOTH"):
+        start = source.index(table + " = {") + len(table) + 3
+        tables[table] = ast.literal_eval(source[start: source.index("}", start) + 1])
+    assert set(tables["BOUNDARY"].values()) <= set(fp.NAMES["boundary"])
+    assert set(tables["UV_SMOOTH"].values()) == set(fp.NAMES["fvar_interpolation"])
