@@ -1,0 +1,177 @@
+//
+// far_polar -- Bi-3 C^2 polar subdivision on OpenSubdiv Far.
+//
+#ifndef FAR_POLAR_POLAR_SURFACE_FACTORY_H
+#define FAR_POLAR_POLAR_SURFACE_FACTORY_H
+
+#include "far_polar/polarRefiner.h"
+#include "far_polar/surface.h"
+
+#include <opensubdiv/bfr/refinerSurfaceFactory.h>
+
+#include <memory>
+
+namespace far_polar {
+
+namespace internal {
+struct PolarSurfaceShared;
+}  // namespace internal
+
+/// \brief Options of PolarSurfaceFactory: Bfr::SurfaceFactory::Options' own
+/// (same names and defaults), plus the polar depth of the C^2PS faces.
+class PolarSurfaceFactoryOptions {
+public:
+    /// \brief Bfr's face-varying channel id type.
+    using FVarID = Bfr::SurfaceFactory::FVarID;
+
+    /// \brief The channel InitFaceVaryingSurface(face, surface) uses.
+    PolarSurfaceFactoryOptions& SetDefaultFVarID(FVarID id) {
+        _bfr.SetDefaultFVarID(id);
+        return *this;
+    }
+    /// \brief The default face-varying channel (-1 unset, as Bfr).
+    FVarID GetDefaultFVarID() const { return _bfr.GetDefaultFVarID(); }
+    /// \brief Bfr's topology cache for the non-polar faces (default on).
+    PolarSurfaceFactoryOptions& EnableCaching(bool on) {
+        _bfr.EnableCaching(on);
+        return *this;
+    }
+    /// \brief Whether Bfr's cache is on.
+    bool IsCachingEnabled() const { return _bfr.IsCachingEnabled(); }
+    /// \brief Bfr's approximation level at smooth irregular features (default 2);
+    /// also the isolation level of Far's patches on the 1-2 quads of poles
+    /// whose 2-link is irregular (at least 1).
+    PolarSurfaceFactoryOptions& SetApproxLevelSmooth(int level) {
+        _bfr.SetApproxLevelSmooth(level);
+        return *this;
+    }
+    /// \brief Bfr's approximation level at smooth irregular features.
+    int GetApproxLevelSmooth() const { return _bfr.GetApproxLevelSmooth(); }
+    /// \brief Bfr's approximation level at sharp features (default 6).
+    PolarSurfaceFactoryOptions& SetApproxLevelSharp(int level) {
+        _bfr.SetApproxLevelSharp(level);
+        return *this;
+    }
+    /// \brief Bfr's approximation level at sharp features.
+    int GetApproxLevelSharp() const { return _bfr.GetApproxLevelSharp(); }
+    /// \brief Polar depth D of the C^2PS faces (PolarPatchTableOptions::polarDepth;
+    /// default 6: ring patches of levels 1..D, the end cap inside radius 2 2^-D).
+    PolarSurfaceFactoryOptions& SetPolarDepth(int depth) {
+        _polarDepth = depth;
+        return *this;
+    }
+    /// \brief The polar depth.
+    int GetPolarDepth() const { return _polarDepth; }
+
+    /// \brief (Internal) the options given to Bfr's factory.
+    Bfr::SurfaceFactory::Options const& GetBfrOptions() const { return _bfr; }
+
+private:
+    Bfr::SurfaceFactory::Options _bfr;
+    int _polarDepth = 6;
+};
+
+/// \brief Makes the limit surface of any face of a PolarRefiner's control
+/// mesh as a far_polar::Surface<REAL>, with the interface of
+/// Bfr::RefinerSurfaceFactory<> (constructed on the refiner, Init*Surface,
+/// InitSurfaces, Create*Surface).
+///
+/// Faces outside links 0-2 of every pole are Bfr's (a Bfr::RefinerSurfaceFactory
+/// on the control mesh's Far refiner: identical to Bfr); the faces of links 0-2
+/// are the C^2PS limit (see Surface). The refiner need not be refined. A mesh
+/// without an accepted pole, or refined with SubdivisionScheme::Catmark, is Bfr
+/// everywhere.
+///
+/// Vertex surfaces everywhere; varying surfaces as Far's linear rule (Bfr's
+/// varying surfaces, which C^2PS does not change); face-varying surfaces are
+/// Bfr's on the faces away from the poles, and not made (Init returns false)
+/// on the polar faces.
+///
+/// \note The refiner must outlive the factory; surfaces do not refer to the
+///       factory once made. Throws far_polar::Error where PolarPatchTableFactory
+///       does (options out of range).
+class PolarSurfaceFactory {
+public:
+    /// \brief The options (nested, as Bfr's).
+    using Options = PolarSurfaceFactoryOptions;
+    /// \brief Face index type.
+    using Index = int;
+    /// \brief Face-varying channel id (the channel's index).
+    using FVarID = Bfr::SurfaceFactory::FVarID;
+
+    /// \brief A factory for the faces of \p refiner's control mesh.
+    explicit PolarSurfaceFactory(PolarRefiner const& refiner, Options const& options = Options());
+    ~PolarSurfaceFactory();
+    PolarSurfaceFactory(PolarSurfaceFactory const&) = delete;
+    PolarSurfaceFactory& operator=(PolarSurfaceFactory const&) = delete;
+
+    /// \brief The refiner.
+    PolarRefiner const& GetRefiner() const { return _refiner; }
+    /// \brief Number of faces of the control mesh.
+    int GetNumFaces() const;
+    /// \brief Whether face \p face has a limit surface (false for holes).
+    bool FaceHasLimitSurface(Index face) const;
+    /// \brief Bfr's parameterization of face \p face under Catmark.
+    Bfr::Parameterization GetFaceParameterization(Index face) const;
+    /// \brief Whether face \p face lies in links 0-2 of a pole (C^2PS surface).
+    bool IsFacePolar(Index face) const;
+
+    /// \brief Initializes \p surface with the vertex surface of \p face.
+    template <typename REAL>
+    bool InitVertexSurface(Index face, Surface<REAL>* surface) const;
+    /// \brief Initializes \p surface with the varying surface of \p face.
+    template <typename REAL>
+    bool InitVaryingSurface(Index face, Surface<REAL>* surface) const;
+    /// \brief The face-varying surface of the default channel (Options).
+    template <typename REAL>
+    bool InitFaceVaryingSurface(Index face, Surface<REAL>* surface) const {
+        return InitFaceVaryingSurface(face, surface, _options.GetDefaultFVarID());
+    }
+    /// \brief The face-varying surface of channel \p fvarID.
+    template <typename REAL>
+    bool InitFaceVaryingSurface(Index face, Surface<REAL>* surface, FVarID fvarID) const;
+    /// \brief Several surfaces of one face at once (as Bfr::SurfaceFactory).
+    template <typename REAL>
+    bool InitSurfaces(Index face, Surface<REAL>* vtxSurface, Surface<REAL>* fvarSurfaces,
+                      FVarID const fvarIDs[] = nullptr, int fvarCount = 0,
+                      Surface<REAL>* varSurface = nullptr) const;
+
+    /// \brief A new vertex surface (the caller deletes it), or null.
+    template <typename REAL = float>
+    Surface<REAL>* CreateVertexSurface(Index face) const {
+        return create<REAL>(face, 0, 0);
+    }
+    /// \brief A new varying surface (the caller deletes it), or null.
+    template <typename REAL = float>
+    Surface<REAL>* CreateVaryingSurface(Index face) const {
+        return create<REAL>(face, 1, 0);
+    }
+    /// \brief A new face-varying surface of the default channel, or null.
+    template <typename REAL = float>
+    Surface<REAL>* CreateFaceVaryingSurface(Index face) const {
+        return create<REAL>(face, 2, _options.GetDefaultFVarID());
+    }
+    /// \brief A new face-varying surface of channel \p id, or null.
+    template <typename REAL = float>
+    Surface<REAL>* CreateFaceVaryingSurface(Index face, FVarID id) const {
+        return create<REAL>(face, 2, id);
+    }
+
+    /// \brief Bfr's factory on the control mesh's Far refiner (the non-polar faces).
+    Bfr::RefinerSurfaceFactory<> const& GetBfrFactory() const { return *_bfr; }
+
+private:
+    template <typename REAL>
+    Surface<REAL>* create(Index face, int kind, FVarID id) const;
+    template <typename REAL>
+    bool initPolar(Index face, Surface<REAL>* surface) const;
+
+    PolarRefiner const& _refiner;
+    Options _options;
+    std::unique_ptr<Bfr::RefinerSurfaceFactory<>> _bfr;
+    std::shared_ptr<internal::PolarSurfaceShared const> _shared;  // null: no polar face
+};
+
+}  // namespace far_polar
+
+#endif  // FAR_POLAR_POLAR_SURFACE_FACTORY_H

@@ -1,0 +1,598 @@
+//
+// far_polar -- Bi-3 C^2 polar subdivision on OpenSubdiv Far.
+//
+// Surface<REAL> and PolarSurfaceFactory: Bfr's surfaces away from the poles,
+// the C^2PS limit of PolarPatchTable in Bfr's parameterization on the faces of
+// links 0-2.
+//
+#include "far_polar/polarSurfaceFactory.h"
+
+#include "farLevel.h"
+#include "far_polar/error.h"
+#include "far_polar/polarPatchMap.h"
+#include "far_polar/polarPatchTableFactory.h"
+
+#include <opensubdiv/far/ptexIndices.h>
+#include <opensubdiv/far/topologyRefiner.h>
+
+#include <algorithm>
+#include <cmath>
+#include <unordered_map>
+
+namespace far_polar {
+
+namespace Far = OpenSubdiv::Far;
+
+namespace internal {
+
+/// What every polar surface of one factory shares: the patch table of the
+/// control mesh, its map, and the patches of every ptex face.
+struct PolarSurfaceShared {
+    std::unique_ptr<PolarPatchTable const> table;
+    std::unique_ptr<PolarPatchMap> map;
+    std::vector<std::vector<int>> ptexPatches;  // per ptex face, global patch indices
+    std::vector<int> firstPtex;                 // per control face
+};
+
+/// The C^2PS surface of one polar face: its control points, the patch points
+/// computed from them (moments, then ring / cap / Far local points, each a
+/// row over earlier patch points), and each patch's points in that space.
+struct PolarFaceSurface {
+    std::shared_ptr<PolarSurfaceShared const> shared;
+    Bfr::Parameterization param;
+    int firstPtex = 0;
+    std::vector<int> cvs;  // mesh indices of the control points
+    int numPatchPoints = 0;
+    std::vector<int> rowOffsets{0}, rowCols;  // computed points nc.. in order
+    std::vector<double> rowWeights;
+    std::vector<int> patchIds;    // sorted global patch indices
+    std::vector<int> patchFirst;  // into localIdx, patchIds.size() + 1 entries
+    std::vector<int> localIdx;    // patch points of each patch
+
+    int const* PatchPoints(int patch) const {
+        auto it = std::lower_bound(patchIds.begin(), patchIds.end(), patch);
+        FAR_POLAR_CHECK(it != patchIds.end() && *it == patch,
+                        "polar surface: patch not its face's");
+        return localIdx.data() + patchFirst[it - patchIds.begin()];
+    }
+};
+
+}  // namespace internal
+
+namespace {
+
+using internal::PolarFaceSurface;
+
+// d(s, t)/d(u, v) and its second derivatives in a pole corner, (u, v) the
+// corner's normalized ptex coordinates, m the cell's level (see PolarPatchMap).
+struct CornerJet {
+    double su, sv, tu, tv, tuu, tuv, tvv;
+};
+
+CornerJet cornerJet(double u, double v, int m) {
+    double c = std::ldexp(1.0, m - 1);  // 2^(m-1)
+    if (u >= v)                         // s = c u - k, t = 2c (h + v / (2u)) - j
+        return {c, 0.0, -c * v / (u * u), c / u, 2.0 * c * v / (u * u * u), -c / (u * u), 0.0};
+    // s = c v - k, t = 2c (h + 1 - u / (2v)) - j
+    return {0.0, c, -c / v, c * u / (v * v), 0.0, c / (v * v), -2.0 * c * u / (v * v * v)};
+}
+
+// Basis weights at ptex (u, v) of a pole corner, derivatives with respect to
+// (u, v) (normalized sub-face coordinates).
+int cornerBasis(PolarFaceSurface const& F, int ptex, double u, double v, int nd, double w[6][40],
+                int idx[40]) {
+    PolarPatchTable const& T = *F.shared->table;
+    PolarPatchMap const& M = *F.shared->map;
+    PolarPatchTable::PatchHandle h;
+    double s, t;
+    double b[6][20];
+    if (u <= 0.0 && v <= 0.0) {
+        // The pole: P there, one-sided derivatives along the corner's two edges
+        // (tau = h along v = 0, tau = h + 1 along u = 0), each from its own patch.
+        int n = 0;
+        for (int e = 0; e < 2; ++e) {
+            FAR_POLAR_CHECK(M.FindPatch(ptex, e ? 0.0 : 1e-12, e ? 1e-12 : 0.0, &h, &s, &t),
+                            "no patch at a pole");
+            int ne = T.EvaluateBasis(h, 0.0, t, b[0], b[1], b[2], b[3], b[4], b[5]);
+            double c = std::ldexp(1.0, T.GetPatchLevel(h.patchIndex) - 1);
+            int const* pi = F.PatchPoints(h.patchIndex);
+            for (int k = 0; k < ne; ++k, ++n) {
+                idx[n] = pi[k];
+                for (int d = 0; d < 6; ++d)
+                    w[d][n] = 0.0;
+                w[0][n] = e ? 0.0 : b[0][k];
+                w[1 + e][n] = c * b[1][k];
+                w[e ? 5 : 3][n] = c * c * b[3][k];
+            }
+        }
+        return n;
+    }
+    FAR_POLAR_CHECK(M.FindPatch(ptex, u, v, &h, &s, &t), "no patch in a pole corner");
+    int n = T.EvaluateBasis(h, s, t, b[0], b[1], b[2], b[3], b[4], b[5]);
+    std::copy_n(F.PatchPoints(h.patchIndex), n, idx);
+    CornerJet J = cornerJet(u, v, T.GetPatchLevel(h.patchIndex));
+    for (int k = 0; k < n; ++k) {
+        double Ps = b[1][k], Pt = b[2][k], Pss = b[3][k], Pst = b[4][k], Ptt = b[5][k];
+        w[0][k] = b[0][k];
+        if (nd == 1)
+            continue;
+        w[1][k] = Ps * J.su + Pt * J.tu;
+        w[2][k] = Ps * J.sv + Pt * J.tv;
+        if (nd < 6)
+            continue;
+        // s is linear in (u, v): its second derivatives vanish.
+        w[3][k] = Pss * J.su * J.su + 2.0 * Pst * J.su * J.tu + Ptt * J.tu * J.tu + Pt * J.tuu;
+        w[4][k] =
+            Pss * J.su * J.sv + Pst * (J.su * J.tv + J.sv * J.tu) + Ptt * J.tu * J.tv + Pt * J.tuv;
+        w[5][k] = Pss * J.sv * J.sv + 2.0 * Pst * J.sv * J.tv + Ptt * J.tv * J.tv + Pt * J.tvv;
+    }
+    return n;
+}
+
+// Basis weights at Bfr's (u, v) of the face, derivatives with respect to it.
+int polarBasis(PolarFaceSurface const& F, double const uv[2], int nd, double w[6][40],
+               int idx[40]) {
+    int ptex = F.firstPtex;
+    double st[2] = {uv[0], uv[1]};
+    double f = 1.0;  // d(normalized sub-face coordinate) / d(Bfr coordinate)
+    if (F.param.HasSubFaces()) {
+        ptex += F.param.ConvertCoordToNormalizedSubFace(uv, st);
+        f = 2.0;
+    }
+    PolarPatchTable const& T = *F.shared->table;
+    double u = std::min(std::max(st[0], 0.0), 1.0), v = std::min(std::max(st[1], 0.0), 1.0);
+    int n;
+    if (T.GetPtexRegions()[ptex].kind == 2) {
+        n = cornerBasis(F, ptex, u, v, nd, w, idx);
+        for (int k = 0; k < n; ++k)
+            for (int d = 1; d < nd; ++d)
+                w[d][k] *= d < 3 ? f : f * f;
+        return n;
+    }
+    // Elsewhere (s, t) is the ptex (u, v), derivatives scaled as Far's: 2^depth,
+    // twice the normalized coordinate on a sub-face, i.e. Bfr's tile coordinate.
+    PolarPatchTable::PatchHandle h;
+    double s, t;
+    FAR_POLAR_CHECK(F.shared->map->FindPatch(ptex, u, v, &h, &s, &t), "no patch on a polar face");
+    n = nd == 1   ? T.EvaluateBasis(h, s, t, w[0])
+        : nd == 3 ? T.EvaluateBasis(h, s, t, w[0], w[1], w[2])
+                  : T.EvaluateBasis(h, s, t, w[0], w[1], w[2], w[3], w[4], w[5]);
+    std::copy_n(F.PatchPoints(h.patchIndex), n, idx);
+    return n;
+}
+
+}  // namespace
+
+//------------------------------------------------------------------------------
+// Surface<REAL>
+
+template <typename REAL>
+void Surface<REAL>::Clear() {
+    _bfr.Clear();
+    _polar.reset();
+}
+
+template <typename REAL>
+Bfr::Parameterization Surface<REAL>::GetParameterization() const {
+    return _polar ? _polar->param : _bfr.GetParameterization();
+}
+
+template <typename REAL>
+int Surface<REAL>::GetNumControlPoints() const {
+    return _polar ? (int)_polar->cvs.size() : _bfr.GetNumControlPoints();
+}
+
+template <typename REAL>
+int const* Surface<REAL>::controlIndices() const {
+    return _polar->cvs.data();
+}
+
+template <typename REAL>
+int Surface<REAL>::GetControlPointIndices(Index meshPointIndices[]) const {
+    if (!_polar)
+        return _bfr.GetControlPointIndices(meshPointIndices);
+    std::copy(_polar->cvs.begin(), _polar->cvs.end(), meshPointIndices);
+    return (int)_polar->cvs.size();
+}
+
+template <typename REAL>
+void Surface<REAL>::BoundControlPoints(REAL const cp[], PointDescriptor const& desc, REAL lo[],
+                                       REAL hi[]) const {
+    if (!_polar) {
+        _bfr.BoundControlPoints(cp, desc, lo, hi);
+        return;
+    }
+    int n = GetNumControlPoints();
+    for (int c = 0; c < desc.size; ++c)
+        lo[c] = hi[c] = cp[c];
+    for (int i = 1; i < n; ++i)
+        for (int c = 0; c < desc.size; ++c) {
+            REAL x = cp[(size_t)i * desc.stride + c];
+            lo[c] = std::min(lo[c], x);
+            hi[c] = std::max(hi[c], x);
+        }
+}
+
+template <typename REAL>
+void Surface<REAL>::BoundControlPointsFromMesh(REAL const mp[], PointDescriptor const& desc,
+                                               REAL lo[], REAL hi[]) const {
+    if (!_polar) {
+        _bfr.BoundControlPointsFromMesh(mp, desc, lo, hi);
+        return;
+    }
+    std::vector<REAL> cp((size_t)GetNumControlPoints() * desc.size);
+    GatherControlPoints(mp, desc, cp.data(), PointDescriptor(desc.size));
+    BoundControlPoints(cp.data(), PointDescriptor(desc.size), lo, hi);
+}
+
+template <typename REAL>
+int Surface<REAL>::GetNumPatchPoints() const {
+    return _polar ? _polar->numPatchPoints : _bfr.GetNumPatchPoints();
+}
+
+template <typename REAL>
+void Surface<REAL>::ComputePatchPoints(REAL pp[], PointDescriptor const& desc) const {
+    if (!_polar) {
+        _bfr.ComputePatchPoints(pp, desc);
+        return;
+    }
+    PolarFaceSurface const& F = *_polar;
+    int nc = (int)F.cvs.size();
+    std::vector<double> acc(desc.size);
+    for (int r = 0; r + nc < F.numPatchPoints; ++r) {
+        std::fill(acc.begin(), acc.end(), 0.0);
+        for (int e = F.rowOffsets[r]; e < F.rowOffsets[r + 1]; ++e) {
+            REAL const* x = pp + (size_t)F.rowCols[e] * desc.stride;
+            double wt = F.rowWeights[e];
+            for (int c = 0; c < desc.size; ++c)
+                acc[c] += wt * x[c];
+        }
+        REAL* y = pp + (size_t)(nc + r) * desc.stride;
+        for (int c = 0; c < desc.size; ++c)
+            y[c] = (REAL)acc[c];
+    }
+}
+
+template <typename REAL>
+void Surface<REAL>::evaluate(REAL const uv[2], REAL const pp[], PointDescriptor const& desc, int nd,
+                             REAL* out[6]) const {
+    double w[6][40];
+    int idx[40];
+    double duv[2] = {(double)uv[0], (double)uv[1]};
+    int n = polarBasis(*_polar, duv, nd, w, idx);
+    for (int d = 0; d < nd; ++d) {
+        if (!out[d])
+            continue;
+        for (int c = 0; c < desc.size; ++c) {
+            double a = 0.0;
+            for (int k = 0; k < n; ++k)
+                a += w[d][k] * pp[(size_t)idx[k] * desc.stride + c];
+            out[d][c] = (REAL)a;
+        }
+    }
+}
+
+template <typename REAL>
+void Surface<REAL>::Evaluate(REAL const uv[2], REAL const pp[], PointDescriptor const& desc,
+                             REAL P[]) const {
+    if (!_polar)
+        return _bfr.Evaluate(uv, pp, desc, P);
+    REAL* out[6] = {P, nullptr, nullptr, nullptr, nullptr, nullptr};
+    evaluate(uv, pp, desc, 1, out);
+}
+
+template <typename REAL>
+void Surface<REAL>::Evaluate(REAL const uv[2], REAL const pp[], PointDescriptor const& desc,
+                             REAL P[], REAL Du[], REAL Dv[]) const {
+    if (!_polar)
+        return _bfr.Evaluate(uv, pp, desc, P, Du, Dv);
+    REAL* out[6] = {P, Du, Dv, nullptr, nullptr, nullptr};
+    evaluate(uv, pp, desc, 3, out);
+}
+
+template <typename REAL>
+void Surface<REAL>::Evaluate(REAL const uv[2], REAL const pp[], PointDescriptor const& desc,
+                             REAL P[], REAL Du[], REAL Dv[], REAL Duu[], REAL Duv[],
+                             REAL Dvv[]) const {
+    if (!_polar)
+        return _bfr.Evaluate(uv, pp, desc, P, Du, Dv, Duu, Duv, Dvv);
+    REAL* out[6] = {P, Du, Dv, Duu, Duv, Dvv};
+    evaluate(uv, pp, desc, 6, out);
+}
+
+template <typename REAL>
+int Surface<REAL>::evaluateStencil(REAL const uv[2], int nd, REAL* out[6]) const {
+    PolarFaceSurface const& F = *_polar;
+    double w[6][40];
+    int idx[40];
+    double duv[2] = {(double)uv[0], (double)uv[1]};
+    int n = polarBasis(F, duv, nd, w, idx);
+    int nc = (int)F.cvs.size();
+    std::vector<double> acc((size_t)F.numPatchPoints);
+    for (int d = 0; d < nd; ++d) {
+        std::fill(acc.begin(), acc.end(), 0.0);
+        for (int k = 0; k < n; ++k)
+            acc[idx[k]] += w[d][k];
+        // Back through the computed points, last first (rows read earlier points).
+        for (int r = F.numPatchPoints - nc - 1; r >= 0; --r) {
+            double W = acc[nc + r];
+            if (W == 0.0)
+                continue;
+            for (int e = F.rowOffsets[r]; e < F.rowOffsets[r + 1]; ++e)
+                acc[F.rowCols[e]] += W * F.rowWeights[e];
+        }
+        for (int i = 0; i < nc; ++i)
+            out[d][i] = (REAL)acc[i];
+    }
+    return nc;
+}
+
+template <typename REAL>
+int Surface<REAL>::EvaluateStencil(REAL const uv[2], REAL sP[]) const {
+    if (!_polar)
+        return _bfr.EvaluateStencil(uv, sP);
+    REAL* out[6] = {sP, nullptr, nullptr, nullptr, nullptr, nullptr};
+    return evaluateStencil(uv, 1, out);
+}
+
+template <typename REAL>
+int Surface<REAL>::EvaluateStencil(REAL const uv[2], REAL sP[], REAL sDu[], REAL sDv[]) const {
+    if (!_polar)
+        return _bfr.EvaluateStencil(uv, sP, sDu, sDv);
+    REAL* out[6] = {sP, sDu, sDv, nullptr, nullptr, nullptr};
+    return evaluateStencil(uv, 3, out);
+}
+
+template <typename REAL>
+int Surface<REAL>::EvaluateStencil(REAL const uv[2], REAL sP[], REAL sDu[], REAL sDv[], REAL sDuu[],
+                                   REAL sDuv[], REAL sDvv[]) const {
+    if (!_polar)
+        return _bfr.EvaluateStencil(uv, sP, sDu, sDv, sDuu, sDuv, sDvv);
+    REAL* out[6] = {sP, sDu, sDv, sDuu, sDuv, sDvv};
+    return evaluateStencil(uv, 6, out);
+}
+
+template <typename REAL>
+void Surface<REAL>::ApplyStencil(REAL const stencil[], REAL const cp[], PointDescriptor const& desc,
+                                 REAL result[]) const {
+    if (!_polar)
+        return _bfr.ApplyStencil(stencil, cp, desc, result);
+    int n = GetNumControlPoints();
+    for (int c = 0; c < desc.size; ++c) {
+        double a = 0.0;
+        for (int i = 0; i < n; ++i)
+            a += stencil[i] * cp[(size_t)i * desc.stride + c];
+        result[c] = (REAL)a;
+    }
+}
+
+template <typename REAL>
+void Surface<REAL>::ApplyStencilFromMesh(REAL const stencil[], REAL const mp[],
+                                         PointDescriptor const& desc, REAL result[]) const {
+    if (!_polar)
+        return _bfr.ApplyStencilFromMesh(stencil, mp, desc, result);
+    int n = GetNumControlPoints();
+    int const* idx = controlIndices();
+    for (int c = 0; c < desc.size; ++c) {
+        double a = 0.0;
+        for (int i = 0; i < n; ++i)
+            a += stencil[i] * mp[(size_t)idx[i] * desc.stride + c];
+        result[c] = (REAL)a;
+    }
+}
+
+template class Surface<float>;
+template class Surface<double>;
+
+//------------------------------------------------------------------------------
+// PolarSurfaceFactory
+
+namespace {
+
+std::shared_ptr<internal::PolarSurfaceShared> makeShared(PolarRefiner const& refiner,
+                                                         PolarSurfaceFactoryOptions const& o) {
+    Far::TopologyRefiner const& far = internal::RefinerAccess::BaseRefiner(refiner);
+    auto S = std::make_shared<internal::PolarSurfaceShared>();
+    PolarPatchTableOptions to;
+    to.polarDepth = o.GetPolarDepth();
+    to.isolationLevel = std::max(1, o.GetApproxLevelSmooth());
+    S->table = PolarPatchTableFactory::Create(refiner, to);
+    S->map.reset(new PolarPatchMap(*S->table));
+    Far::PtexIndices ptex(far);
+    int nf = far.GetLevel(0).GetNumFaces();
+    S->firstPtex.resize(nf);
+    for (int f = 0; f < nf; ++f)
+        S->firstPtex[f] = ptex.GetFaceId(f);
+    PolarPatchTable const& T = *S->table;
+    S->ptexPatches.resize(T.GetNumPtexFaces());
+    auto const& regions = T.GetPtexRegions();
+    for (int p = 0; p < T.GetNumPatches(); ++p) {
+        int face = T.GetPatchParams()[p].GetFaceId();
+        if (regions[face].kind != 0)
+            S->ptexPatches[face].push_back(p);
+    }
+    return S;
+}
+
+// Rows over control slots (columns < V0) and moment slots (V0 <= column).
+void buildFace(internal::PolarSurfaceShared const& S, int faceSize, PolarFaceSurface* F) {
+    PolarPatchTable const& T = *S.table;
+    int V0 = T.GetNumControlVertices(), M = T.GetNumMoments();
+    SparseRows const& moments = T.GetMomentStencils();
+    SparseRows const& local = T.GetLocalPointStencils();
+    int nptex = faceSize == 4 ? 1 : faceSize;
+    for (int k = 0; k < nptex; ++k)
+        for (int p : S.ptexPatches[F->firstPtex + k])
+            F->patchIds.push_back(p);
+    std::sort(F->patchIds.begin(), F->patchIds.end());
+    // The points the patches read, and what those read.
+    std::vector<int> cvs, moms, locs;
+    auto usePoint = [&](int g) {
+        if (g < V0)
+            cvs.push_back(g);
+        else if (g < V0 + M)
+            moms.push_back(g - V0);
+        else
+            locs.push_back(g - V0 - M);
+    };
+    std::vector<int> pts;
+    for (int p : F->patchIds) {
+        int count = 0;
+        int const* cv = T.GetPatchVertices(T.GetPatchHandle(p), &count);
+        pts.insert(pts.end(), cv, cv + count);
+    }
+    for (int g : pts)
+        usePoint(g);
+    auto uniq = [](std::vector<int>& x) {
+        std::sort(x.begin(), x.end());
+        x.erase(std::unique(x.begin(), x.end()), x.end());
+    };
+    uniq(locs);
+    for (int l : locs)
+        for (int e = local.offsets[l]; e < local.offsets[l + 1]; ++e)
+            usePoint(local.indices[e]);
+    uniq(moms);
+    for (int m : moms)
+        for (int e = moments.offsets[m]; e < moments.offsets[m + 1]; ++e)
+            cvs.push_back(moments.indices[e]);
+    uniq(cvs);
+    // Slots: [cvs | moments | locals].
+    std::unordered_map<int, int> slot;  // global point -> patch point
+    int nc = (int)cvs.size(), nm = (int)moms.size();
+    for (int i = 0; i < nc; ++i)
+        slot[cvs[i]] = i;
+    for (int i = 0; i < nm; ++i)
+        slot[V0 + moms[i]] = nc + i;
+    for (int i = 0; i < (int)locs.size(); ++i)
+        slot[V0 + M + locs[i]] = nc + nm + i;
+    auto addRow = [&](SparseRows const& R, int r) {
+        for (int e = R.offsets[r]; e < R.offsets[r + 1]; ++e) {
+            F->rowCols.push_back(slot.at(R.indices[e]));
+            F->rowWeights.push_back(R.weights[e]);
+        }
+        F->rowOffsets.push_back((int)F->rowCols.size());
+    };
+    for (int m : moms)
+        addRow(moments, m);
+    for (int l : locs)
+        addRow(local, l);
+    F->cvs = std::move(cvs);
+    F->numPatchPoints = nc + nm + (int)locs.size();
+    F->patchFirst.push_back(0);
+    for (int p : F->patchIds) {
+        int count = 0;
+        int const* cv = T.GetPatchVertices(T.GetPatchHandle(p), &count);
+        for (int k = 0; k < count; ++k)
+            F->localIdx.push_back(slot.at(cv[k]));
+        F->patchFirst.push_back((int)F->localIdx.size());
+    }
+}
+
+}  // namespace
+
+PolarSurfaceFactory::PolarSurfaceFactory(PolarRefiner const& refiner, Options const& options)
+    : _refiner(refiner), _options(options) {
+    Far::TopologyRefiner const& far = internal::RefinerAccess::BaseRefiner(refiner);
+    _bfr.reset(new Bfr::RefinerSurfaceFactory<>(far, options.GetBfrOptions()));
+    if (refiner.GetNumPoles() > 0 && refiner.GetOptions().scheme == SubdivisionScheme::C2PS)
+        _shared = makeShared(refiner, options);
+}
+
+PolarSurfaceFactory::~PolarSurfaceFactory() = default;
+
+int PolarSurfaceFactory::GetNumFaces() const {
+    return _bfr->GetNumFaces();
+}
+
+bool PolarSurfaceFactory::FaceHasLimitSurface(Index face) const {
+    return _bfr->FaceHasLimitSurface(face);
+}
+
+Bfr::Parameterization PolarSurfaceFactory::GetFaceParameterization(Index face) const {
+    return _bfr->GetFaceParameterization(face);
+}
+
+bool PolarSurfaceFactory::IsFacePolar(Index face) const {
+    if (!_shared || face < 0 || face >= (int)_shared->firstPtex.size())
+        return false;
+    return _shared->table->GetPtexRegions()[_shared->firstPtex[face]].kind != 0;
+}
+
+template <typename REAL>
+bool PolarSurfaceFactory::initPolar(Index face, Surface<REAL>* surface) const {
+    auto F = std::make_shared<PolarFaceSurface>();
+    F->shared = _shared;
+    F->param = _bfr->GetFaceParameterization(face);
+    F->firstPtex = _shared->firstPtex[face];
+    buildFace(*_shared, F->param.GetFaceSize(), F.get());
+    surface->_bfr.Clear();
+    surface->_polar = std::move(F);
+    return true;
+}
+
+template <typename REAL>
+bool PolarSurfaceFactory::InitVertexSurface(Index face, Surface<REAL>* surface) const {
+    surface->Clear();
+    if (IsFacePolar(face))
+        return FaceHasLimitSurface(face) && initPolar(face, surface);
+    return _bfr->InitVertexSurface(face, &surface->_bfr);
+}
+
+template <typename REAL>
+bool PolarSurfaceFactory::InitVaryingSurface(Index face, Surface<REAL>* surface) const {
+    surface->Clear();  // Far's linear rule everywhere: Bfr's varying surface
+    return _bfr->InitVaryingSurface(face, &surface->_bfr);
+}
+
+template <typename REAL>
+bool PolarSurfaceFactory::InitFaceVaryingSurface(Index face, Surface<REAL>* surface,
+                                                 FVarID fvarID) const {
+    surface->Clear();
+    if (IsFacePolar(face))
+        return false;  // not done: C^2PS face-varying surfaces at the poles
+    return _bfr->InitFaceVaryingSurface(face, &surface->_bfr, fvarID);
+}
+
+template <typename REAL>
+bool PolarSurfaceFactory::InitSurfaces(Index face, Surface<REAL>* vtx, Surface<REAL>* fvar,
+                                       FVarID const fvarIDs[], int fvarCount,
+                                       Surface<REAL>* var) const {
+    bool ok = true;
+    if (vtx)
+        ok = InitVertexSurface(face, vtx) && ok;
+    if (var)
+        ok = InitVaryingSurface(face, var) && ok;
+    if (fvar) {
+        bool dflt = !fvarIDs && fvarCount == 0;
+        int count = dflt ? 1 : fvarCount;
+        for (int i = 0; i < count; ++i)
+            ok = InitFaceVaryingSurface(face, &fvar[i],
+                                        dflt ? _options.GetDefaultFVarID() : fvarIDs[i]) &&
+                 ok;
+    }
+    return ok;
+}
+
+template <typename REAL>
+Surface<REAL>* PolarSurfaceFactory::create(Index face, int kind, FVarID id) const {
+    std::unique_ptr<Surface<REAL>> s(new Surface<REAL>());
+    bool ok = kind == 0   ? InitVertexSurface(face, s.get())
+              : kind == 1 ? InitVaryingSurface(face, s.get())
+                          : InitFaceVaryingSurface(face, s.get(), id);
+    return ok ? s.release() : nullptr;
+}
+
+#define FAR_POLAR_INSTANTIATE(REAL)                                                             \
+    template bool PolarSurfaceFactory::InitVertexSurface(Index, Surface<REAL>*) const;          \
+    template bool PolarSurfaceFactory::InitVaryingSurface(Index, Surface<REAL>*) const;         \
+    template bool PolarSurfaceFactory::InitFaceVaryingSurface(Index, Surface<REAL>*, FVarID)    \
+        const;                                                                                  \
+    template bool PolarSurfaceFactory::InitSurfaces(Index, Surface<REAL>*, Surface<REAL>*,      \
+                                                    FVarID const[], int, Surface<REAL>*) const; \
+    template Surface<REAL>* PolarSurfaceFactory::create(Index, int, FVarID) const;
+
+FAR_POLAR_INSTANTIATE(float)
+FAR_POLAR_INSTANTIATE(double)
+#undef FAR_POLAR_INSTANTIATE
+
+}  // namespace far_polar

@@ -1,0 +1,455 @@
+//
+// far_polar tests -- PolarSurfaceFactory and Surface<REAL> (Bfr's interface):
+// identical to Bfr on the faces away from the poles, the C^2PS limit in Bfr's
+// parameterization on the polar faces (against the vertex limits of
+// CreateLimitRows, finite differences of its own positions and derivatives,
+// the pole's closed form, continuity with Bfr's neighbours), stencils against
+// evaluation, and Bfr::Tessellation on the surfaces.
+//
+#include "farReference.h"
+#include "far_polar/objIO.h"
+#include "far_polar/polarLimit.h"
+#include "far_polar/polarPatchMap.h"
+#include "far_polar/polarPatchTableFactory.h"
+#include "far_polar/polarRefiner.h"
+#include "far_polar/polarSurfaceFactory.h"
+#include "far_polar/primvarRefiner.h"
+#include "testUtils.h"
+
+#include <opensubdiv/bfr/refinerSurfaceFactory.h>
+#include <opensubdiv/bfr/tessellation.h>
+#include <opensubdiv/far/ptexIndices.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <memory>
+#include <random>
+#include <set>
+#include <vector>
+
+namespace far_polar {
+namespace {
+
+namespace Far = OpenSubdiv::Far;
+using Vec = std::array<double, 3>;
+
+double Size(ControlMesh const& m) {
+    double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
+    for (int v = 0; v < m.numVertices; ++v)
+        for (int c = 0; c < 3; ++c) {
+            lo[c] = std::min(lo[c], m.positions[3 * v + c]);
+            hi[c] = std::max(hi[c], m.positions[3 * v + c]);
+        }
+    return std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
+                     (hi[2] - lo[2]) * (hi[2] - lo[2]));
+}
+
+double Norm(double const* a) {
+    return std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
+}
+
+double Dist(double const* a, double const* b) {
+    double d[3] = {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
+    return Norm(d);
+}
+
+// A face's surface with its patch points, evaluated in double.
+struct Evaluated {
+    Surface<double> s;
+    std::vector<double> pp;
+    void Prepare(std::vector<double> const& mesh) {
+        pp.resize(3 * (size_t)s.GetNumPatchPoints());
+        s.PreparePatchPoints(mesh.data(), 3, pp.data(), 3);
+    }
+    void Eval(double u, double v, double* P, double* D = nullptr) const {
+        double uv[2] = {u, v};
+        if (!D)
+            s.Evaluate(uv, pp.data(), 3, P);
+        else
+            s.Evaluate(uv, pp.data(), 3, P, D, D + 3, D + 6, D + 9, D + 12);
+    }
+};
+
+// A random point of a face in its parameterization: (sub-face, normalized
+// coordinates) kept inside [lo, 1 - lo]^2, off the pole corner's diagonal.
+struct Sample {
+    double uv[2];
+    int sub;
+};
+
+Sample RandomSample(Bfr::Parameterization const& param, std::mt19937& rng, double lo) {
+    std::uniform_real_distribution<double> U(lo, 1.0 - lo);
+    Sample S;
+    double st[2];
+    do {
+        st[0] = U(rng), st[1] = U(rng);
+    } while (std::fabs(st[0] - st[1]) < 0.02);
+    S.sub = 0;
+    if (param.HasSubFaces()) {
+        S.sub = std::uniform_int_distribution<int>(0, param.GetFaceSize() - 1)(rng);
+        param.ConvertNormalizedSubFaceToCoord(S.sub, st, S.uv);
+    } else {
+        S.uv[0] = st[0], S.uv[1] = st[1];
+    }
+    return S;
+}
+
+TEST(PolarSurface, FacesAwayFromPolesEqualBfrExactly) {
+    for (char const* name : {"globe.obj", "catmark_bishop.obj", "finger_tips.obj"}) {
+        SCOPED_TRACE(name);
+        ControlMesh mesh = ReadObj(test::DataPath(name));
+        PolarRefiner refiner(mesh);
+        PolarSurfaceFactory factory(refiner);
+        auto far = test::FarRefiner(mesh, 0);
+        Bfr::RefinerSurfaceFactory<> bfr(*far);
+        std::mt19937 rng(7);
+        int faces = 0;
+        double worst = 0.0;
+        for (int f = 0; f < factory.GetNumFaces(); ++f) {
+            if (factory.IsFacePolar(f))
+                continue;
+            Evaluated a;
+            Bfr::Surface<double> b;
+            ASSERT_EQ(factory.InitVertexSurface(f, &a.s), bfr.InitVertexSurface(f, &b));
+            if (!b.IsValid())
+                continue;
+            ++faces;
+            a.Prepare(mesh.positions);
+            std::vector<double> bp(3 * (size_t)b.GetNumPatchPoints());
+            b.PreparePatchPoints(mesh.positions.data(), 3, bp.data(), 3);
+            ASSERT_EQ(a.s.GetNumControlPoints(), b.GetNumControlPoints());
+            for (int i = 0; i < 4; ++i) {
+                Sample S = RandomSample(b.GetParameterization(), rng, 0.0);
+                double D[15], E[15], P[3], Q[3];
+                a.Eval(S.uv[0], S.uv[1], P, D);
+                b.Evaluate(S.uv, bp.data(), 3, Q, E, E + 3, E + 6, E + 9, E + 12);
+                for (int c = 0; c < 3; ++c)
+                    worst = std::max(worst, std::fabs(P[c] - Q[c]));
+                for (int c = 0; c < 15; ++c)
+                    worst = std::max(worst, std::fabs(D[c] - E[c]));
+            }
+        }
+        EXPECT_GT(faces, 0);
+        EXPECT_EQ(worst, 0.0);
+    }
+}
+
+// Ptex (face, u, v) -> (control face, Bfr uv).
+struct PtexToBfr {
+    std::vector<int> face, sub;
+    explicit PtexToBfr(PolarSurfaceFactory const& f) {
+        for (int i = 0; i < f.GetNumFaces(); ++i) {
+            int n = f.GetFaceParameterization(i).GetFaceSize();
+            for (int k = 0; k < (n == 4 ? 1 : n); ++k)
+                face.push_back(i), sub.push_back(n == 4 ? -1 : k);
+        }
+    }
+    void Convert(PolarSurfaceFactory const& f, PtexLocation const& L, int* fc, double uv[2]) const {
+        *fc = face[L.face];
+        double st[2] = {L.u, L.v};
+        if (sub[L.face] < 0)
+            uv[0] = st[0], uv[1] = st[1];
+        else
+            f.GetFaceParameterization(*fc).ConvertNormalizedSubFaceToCoord(sub[L.face], st, uv);
+    }
+};
+
+TEST(PolarSurface, PolarFacesEqualVertexLimitsAtLevel3) {
+    for (char const* name : {"globe.obj", "catmark_bishop.obj", "catmark_pole64.obj"}) {
+        SCOPED_TRACE(name);
+        ControlMesh mesh = ReadObj(test::DataPath(name));
+        PolarRefiner refiner(mesh);
+        int L = 3;
+        refiner.RefineUniform(L);
+        // Far's patches on the 1-2 quads of a pole with an irregular 2-link
+        // (the bishop) isolate to level 4: the level-3 vertices then lie on
+        // regular patches, off the Gregory end caps at the irregular vertex.
+        PolarSurfaceFactory factory(refiner,
+                                    PolarSurfaceFactory::Options().SetApproxLevelSmooth(4));
+        auto table = PolarPatchTableFactory::Create(refiner);
+        std::vector<PtexLocation> loc = ComputeVertexLocations(refiner, *table, L);
+        VertexLimits lim =
+            EvaluateLimits(CreateLimitRows(refiner, L), RefineExtended(refiner, mesh.positions, L));
+        PtexToBfr conv(factory);
+        std::vector<Evaluated> surf(factory.GetNumFaces());
+        std::vector<char> ready(surf.size(), 0);
+        double worst = 0.0;
+        int count = 0;
+        for (size_t v = 0; v < loc.size(); ++v) {
+            int f;
+            double uv[2];
+            conv.Convert(factory, loc[v], &f, uv);
+            if (!factory.IsFacePolar(f) || lim.kind[v] == LimitKind::Catmark)
+                continue;  // Catmull-Clark limit masks: Bfr's, tested above
+            if (!ready[f]) {
+                ASSERT_TRUE(factory.InitVertexSurface(f, &surf[f].s));
+                surf[f].Prepare(mesh.positions);
+                ready[f] = 1;
+            }
+            double P[3];
+            surf[f].Eval(uv[0], uv[1], P);
+            worst = std::max(worst, Dist(P, &lim.position[3 * v]));
+            ++count;
+        }
+        EXPECT_GT(count, 100);
+        EXPECT_LE(worst, 1e-12 * Size(mesh));
+        std::printf("%s: %d level-%d vertices on polar faces, max |P - limit| = %.2e of the size\n",
+                    name, count, L, worst / Size(mesh));
+    }
+}
+
+// Central differences of P -> (Du, Dv) and of (Du, Dv) -> (Duu, Duv, Dvv) at
+// random points of every polar face, pole corners included.
+TEST(PolarSurface, DerivativesMatchFiniteDifferencesOnEveryPolarFace) {
+    for (char const* name : {"globe.obj", "catmark_bishop.obj", "catmark_pole64.obj"}) {
+        SCOPED_TRACE(name);
+        ControlMesh mesh = ReadObj(test::DataPath(name));
+        PolarRefiner refiner(mesh);
+        PolarSurfaceFactory factory(refiner);
+        auto table = PolarPatchTableFactory::Create(refiner);
+        Far::PtexIndices ptex(*test::FarRefiner(mesh, 0));
+        std::vector<int> ptexOf(factory.GetNumFaces());
+        for (int f = 0; f < factory.GetNumFaces(); ++f)
+            ptexOf[f] = ptex.GetFaceId(f);
+        std::mt19937 rng(11);
+        double worst1 = 0.0, worst2 = 0.0;
+        int faces = 0;
+        for (int f = 0; f < factory.GetNumFaces(); ++f) {
+            // Polar faces but for the 1-2 quads of a pole with an irregular
+            // 2-link: those are Far's patches over C^2PS level-1 points, with
+            // Far's end caps at the irregular vertex (not C^2 there; Bfr's own
+            // faces of the bishop differ from their finite differences by 1e-2).
+            if (!factory.IsFacePolar(f) || table->GetPtexRegions()[ptexOf[f]].kind == 3)
+                continue;
+            ++faces;
+            Evaluated a;
+            ASSERT_TRUE(factory.InitVertexSurface(f, &a.s));
+            ASSERT_TRUE(a.s.IsPolar());
+            a.Prepare(mesh.positions);
+            for (int i = 0; i < 6; ++i) {
+                // Some points close to the face's corners (the pole's among them).
+                Sample S = RandomSample(a.s.GetParameterization(), rng, i < 2 ? 0.01 : 0.03);
+                // Five-point central differences (error O(h^4)); h well inside
+                // the sub-face, away from its edges and the corner's diagonal.
+                double h = 1e-4;
+                double P[3], D[15];
+                a.Eval(S.uv[0], S.uv[1], P, D);
+                for (int dir = 0; dir < 2; ++dir) {
+                    double fd[3] = {0, 0, 0}, fdd[6] = {0, 0, 0, 0, 0, 0};
+                    double const c5[4] = {1.0, -8.0, 8.0, -1.0}, o5[4] = {-2, -1, 1, 2};
+                    for (int q = 0; q < 4; ++q) {
+                        double Pq[3], Dq[15];
+                        a.Eval(S.uv[0] + (dir == 0 ? o5[q] * h : 0.0),
+                               S.uv[1] + (dir == 1 ? o5[q] * h : 0.0), Pq, Dq);
+                        for (int c = 0; c < 3; ++c) {
+                            fd[c] += c5[q] * Pq[c] / (12 * h);
+                            // d/du of (Du, Dv) = (Duu, Duv); d/dv of it = (Duv, Dvv)
+                            fdd[c] += c5[q] * Dq[c] / (12 * h);
+                            fdd[3 + c] += c5[q] * Dq[3 + c] / (12 * h);
+                        }
+                    }
+                    double const* d1 = D + 3 * dir;
+                    double const* d2a = D + (dir == 0 ? 6 : 9);
+                    double const* d2b = D + (dir == 0 ? 9 : 12);
+                    double s1 = Norm(D) + Norm(D + 3);
+                    double s2 = Norm(D + 6) + Norm(D + 9) + Norm(D + 12) + s1;
+                    worst1 = std::max(worst1, Dist(fd, d1) / s1);
+                    worst2 = std::max(worst2, std::max(Dist(fdd, d2a), Dist(fdd + 3, d2b)) / s2);
+                }
+            }
+        }
+        EXPECT_GT(faces, 0);
+        EXPECT_LE(worst1, 1e-6);
+        EXPECT_LE(worst2, 1e-6);
+        std::printf("%s: %d polar faces, finite differences: first %.2e, second %.2e (relative)\n",
+                    name, faces, worst1, worst2);
+    }
+}
+
+TEST(PolarSurface, PoleIsClosedFormLimitPointAndNormal) {
+    for (char const* name : {"globe.obj", "catmark_bishop.obj", "catmark_pole64.obj"}) {
+        SCOPED_TRACE(name);
+        ControlMesh mesh = ReadObj(test::DataPath(name));
+        PolarRefiner refiner(mesh);
+        PolarSurfaceFactory factory(refiner);
+        std::vector<PoleJet> jets = ComputePoleJets(refiner, mesh.positions);
+        auto const& L0 = refiner.GetLevelData(0);
+        double worstP = 0.0, worstN = 0.0;
+        int corners = 0;
+        size_t o = 0;
+        for (int f = 0; f < L0.GetNumFaces(); o += L0.faceSizes[f], ++f) {
+            for (int p = 0; p < (int)L0.poles.size(); ++p)
+                for (int k = 0; k < L0.faceSizes[f]; ++k) {
+                    if (L0.faceVertices[o + k] != L0.poles[p].pole)
+                        continue;
+                    Evaluated a;
+                    ASSERT_TRUE(factory.InitVertexSurface(f, &a.s));
+                    ASSERT_TRUE(a.s.IsPolar());
+                    a.Prepare(mesh.positions);
+                    double uv[2], P[3], D[15];
+                    a.s.GetParameterization().GetVertexCoord(k, uv);
+                    a.Eval(uv[0], uv[1], P, D);
+                    double n[3] = {D[1] * D[5] - D[2] * D[4], D[2] * D[3] - D[0] * D[5],
+                                   D[0] * D[4] - D[1] * D[3]};
+                    double len = Norm(n);
+                    ASSERT_GT(len, 0.0);
+                    double dot = 0.0;
+                    for (int c = 0; c < 3; ++c)
+                        dot += n[c] / len * jets[p].normal[c];
+                    worstP = std::max(worstP, Dist(P, jets[p].limit.data()));
+                    worstN = std::max(worstN, 1.0 - dot);
+                    ++corners;
+                }
+        }
+        EXPECT_GT(corners, 0);
+        EXPECT_LE(worstP, 1e-14 * Size(mesh));
+        EXPECT_LE(worstN, 1e-10);
+    }
+}
+
+// Along every edge between a polar face and a face of Bfr's, both sides agree.
+TEST(PolarSurface, PolarFacesJoinBfrFacesAcrossTheirEdges) {
+    for (char const* name : {"globe.obj", "catmark_bishop.obj"}) {
+        SCOPED_TRACE(name);
+        ControlMesh mesh = ReadObj(test::DataPath(name));
+        PolarRefiner refiner(mesh);
+        PolarSurfaceFactory factory(refiner);
+        auto const& L0 = refiner.GetLevelData(0);
+        std::vector<size_t> first(L0.GetNumFaces() + 1, 0);
+        for (int f = 0; f < L0.GetNumFaces(); ++f)
+            first[f + 1] = first[f] + L0.faceSizes[f];
+        // edge (a, b) -> (face, edge index)
+        std::map<std::pair<int, int>, std::pair<int, int>> edges;
+        for (int f = 0; f < L0.GetNumFaces(); ++f)
+            for (int k = 0; k < L0.faceSizes[f]; ++k)
+                edges[{L0.faceVertices[first[f] + k],
+                       L0.faceVertices[first[f] + (k + 1) % L0.faceSizes[f]]}] = {f, k};
+        double worst = 0.0;
+        int shared = 0;
+        for (auto const& e : edges) {
+            auto it = edges.find({e.first.second, e.first.first});
+            if (it == edges.end())
+                continue;
+            int f = e.second.first, g = it->second.first;
+            if (!factory.IsFacePolar(f) || factory.IsFacePolar(g))
+                continue;
+            Evaluated a, b;
+            ASSERT_TRUE(factory.InitVertexSurface(f, &a.s));
+            ASSERT_TRUE(factory.InitVertexSurface(g, &b.s));
+            a.Prepare(mesh.positions);
+            b.Prepare(mesh.positions);
+            for (double t : {0.0, 0.3, 0.5, 0.8, 1.0}) {
+                double ua[2], ub[2], P[3], Q[3];
+                a.s.GetParameterization().GetEdgeCoord(e.second.second, t, ua);
+                b.s.GetParameterization().GetEdgeCoord(it->second.second, 1.0 - t, ub);
+                a.Eval(ua[0], ua[1], P);
+                b.Eval(ub[0], ub[1], Q);
+                worst = std::max(worst, Dist(P, Q));
+            }
+            ++shared;
+        }
+        EXPECT_GT(shared, 0);
+        EXPECT_LE(worst, 1e-13 * Size(mesh));
+    }
+}
+
+TEST(PolarSurface, StencilsReproduceEvaluation) {
+    ControlMesh mesh = ReadObj(test::DataPath("catmark_bishop.obj"));
+    PolarRefiner refiner(mesh);
+    PolarSurfaceFactory factory(refiner);
+    std::mt19937 rng(3);
+    double worst = 0.0;
+    for (int f = 0; f < factory.GetNumFaces(); f += 3) {
+        Evaluated a;
+        if (!factory.InitVertexSurface(f, &a.s))
+            continue;
+        a.Prepare(mesh.positions);
+        int n = a.s.GetNumControlPoints();
+        std::vector<double> w(6 * (size_t)n);
+        Sample S = RandomSample(a.s.GetParameterization(), rng, 0.02);
+        double D[18];
+        a.Eval(S.uv[0], S.uv[1], D, D + 3);
+        ASSERT_EQ(
+            a.s.EvaluateStencil(S.uv, &w[0], &w[n], &w[2 * n], &w[3 * n], &w[4 * n], &w[5 * n]), n);
+        for (int d = 0; d < 6; ++d) {
+            double X[3];
+            a.s.ApplyStencilFromMesh(&w[d * (size_t)n], mesh.positions.data(), 3, X);
+            worst = std::max(worst, Dist(X, D + 3 * d) / (Norm(D + 3 * d) + Size(mesh)));
+        }
+    }
+    EXPECT_LE(worst, 1e-11);
+}
+
+TEST(PolarSurface, FloatSurfacesFollowDouble) {
+    ControlMesh mesh = ReadObj(test::DataPath("globe.obj"));
+    PolarRefiner refiner(mesh);
+    PolarSurfaceFactory factory(refiner);
+    std::vector<float> pf(mesh.positions.begin(), mesh.positions.end());
+    double worst = 0.0;
+    for (int f = 0; f < factory.GetNumFaces(); ++f) {
+        std::unique_ptr<Surface<float>> s(factory.CreateVertexSurface<float>(f));
+        ASSERT_TRUE(s);
+        Evaluated a;
+        factory.InitVertexSurface(f, &a.s);
+        a.Prepare(mesh.positions);
+        std::vector<float> pp(3 * (size_t)s->GetNumPatchPoints());
+        s->PreparePatchPoints(pf.data(), 3, pp.data(), 3);
+        float uv[2] = {0.3f, 0.2f}, P[3];
+        s->Evaluate(uv, pp.data(), 3, P);
+        double Q[3], Pd[3] = {P[0], P[1], P[2]};
+        a.Eval(0.3f, 0.2f, Q);
+        worst = std::max(worst, Dist(Pd, Q));
+    }
+    EXPECT_LE(worst, 1e-5 * Size(mesh));
+}
+
+TEST(PolarSurface, BfrTessellationOfEveryFaceIsWatertight) {
+    ControlMesh mesh = ReadObj(test::DataPath("globe.obj"));
+    PolarRefiner refiner(mesh);
+    PolarSurfaceFactory factory(refiner);
+    // Every face tessellated at rate 4 (Bfr::Tessellation on our
+    // parameterizations); shared boundary points of neighbouring faces must
+    // coincide, so welding by position leaves a closed surface: V - E + F = 2.
+    std::map<std::array<long long, 3>, int> weld;
+    std::set<std::pair<int, int>> edgeSet;
+    long long numFacets = 0;
+    double cell = 1e-9 * Size(mesh);
+    for (int f = 0; f < factory.GetNumFaces(); ++f) {
+        Evaluated a;
+        ASSERT_TRUE(factory.InitVertexSurface(f, &a.s));
+        a.Prepare(mesh.positions);
+        Bfr::Tessellation tess(a.s.GetParameterization(), 4);
+        std::vector<double> uv(2 * (size_t)tess.GetNumCoords());
+        tess.GetCoords(uv.data());
+        std::vector<int> ids(tess.GetNumCoords());
+        for (int i = 0; i < tess.GetNumCoords(); ++i) {
+            double P[3];
+            a.Eval(uv[2 * i], uv[2 * i + 1], P);
+            std::array<long long, 3> key;
+            for (int c = 0; c < 3; ++c)
+                key[c] = std::llround(P[c] / cell);
+            auto it = weld.emplace(key, (int)weld.size()).first;
+            ids[i] = it->second;
+        }
+        int fs = tess.GetFacetSize();
+        std::vector<int> facets((size_t)fs * tess.GetNumFacets());
+        tess.GetFacets(facets.data());
+        for (int q = 0; q < tess.GetNumFacets(); ++q) {
+            int const* fv = &facets[(size_t)q * fs];
+            int m = (fs == 4 && fv[3] < 0) ? 3 : fs;
+            ++numFacets;
+            for (int k = 0; k < m; ++k) {
+                int x = ids[fv[k]], y = ids[fv[(k + 1) % m]];
+                edgeSet.insert({std::min(x, y), std::max(x, y)});
+            }
+        }
+    }
+    long long chi = (long long)weld.size() - (long long)edgeSet.size() + numFacets;
+    EXPECT_EQ(chi, 2);
+}
+
+}  // namespace
+}  // namespace far_polar
