@@ -8,7 +8,9 @@ endif()
 set(FAR_POLAR_TUTORIALS
     tutorial_1_1_polar_cap
     tutorial_1_2_osd_evaluate
-    tutorial_1_3_export)
+    tutorial_1_3_export
+    tutorial_2_1_evaluate_surfaces
+    tutorial_2_2_ptex_limits)
 foreach(_name ${FAR_POLAR_TUTORIALS})
     add_executable(${_name} ${_name}.cpp)
     target_link_libraries(${_name} PRIVATE far_polar far_polar_warnings)
@@ -22,6 +24,12 @@ if(FAR_POLAR_BUILD_TESTS)
     add_test(NAME tutorial_1_3_export
              COMMAND tutorial_1_3_export "${PROJECT_SOURCE_DIR}/data/catmark_bishop.obj"
                      "${CMAKE_CURRENT_BINARY_DIR}/tutorial_1_3.fps")
+    add_test(NAME tutorial_2_1_evaluate_surfaces
+             COMMAND tutorial_2_1_evaluate_surfaces "${PROJECT_SOURCE_DIR}/data/globe.obj")
+    add_test(NAME tutorial_2_1_evaluate_surfaces_bishop
+             COMMAND tutorial_2_1_evaluate_surfaces "${PROJECT_SOURCE_DIR}/data/catmark_bishop.obj")
+    add_test(NAME tutorial_2_2_ptex_limits
+             COMMAND tutorial_2_2_ptex_limits "${PROJECT_SOURCE_DIR}/data/globe.obj")
     # The README's "Using the library" code block is the readme-snippet region
     # of tutorial_1_1_polar_cap.cpp, which the test above compiles and runs.
     find_package(Python3 COMPONENTS Interpreter)
