@@ -35,3 +35,13 @@ if(FAR_POLAR_BUILD_TESTS)
              COMMAND polar_bench --smoke --benchmark_min_time=0)
     set_tests_properties(polar_bench_smoke PROPERTIES TIMEOUT 300 LABELS bench)
 endif()
+
+# surface_bench: PolarSurfaceFactory + Surface against Bfr on the same meshes.
+add_executable(surface_bench surface_bench.cpp benchMeshes.cpp benchMeshes.h)
+target_link_libraries(surface_bench PRIVATE far_polar benchmark::benchmark far_polar_warnings)
+target_compile_definitions(surface_bench PRIVATE
+    FAR_POLAR_SHAPES_DIR="${PROJECT_SOURCE_DIR}/tests/data/opensubdiv-shapes")
+if(FAR_POLAR_BUILD_TESTS)
+    add_test(NAME surface_bench_smoke COMMAND surface_bench --smoke --benchmark_min_time=0)
+    set_tests_properties(surface_bench_smoke PROPERTIES TIMEOUT 300 LABELS bench)
+endif()

@@ -17,7 +17,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <unordered_map>
+#include <mutex>
 
 namespace far_polar {
 
@@ -30,8 +30,14 @@ namespace internal {
 struct PolarSurfaceShared {
     std::unique_ptr<PolarPatchTable const> table;
     std::unique_ptr<PolarPatchMap> map;
-    std::vector<std::vector<int>> ptexPatches;  // per ptex face, global patch indices
-    std::vector<int> firstPtex;                 // per control face
+    std::vector<std::vector<int>> ptexPatches;    // per ptex face, global patch indices
+    std::vector<int> firstPtex;                   // per control face
+    std::vector<int> patchFirstIndex, patchSize;  // per patch, into the index buffer
+    bool caching = true;
+    // Built faces (Options::EnableCaching): their surfaces depend on the
+    // topology and the table only, so every Init of a face shares one.
+    mutable std::mutex mutex;
+    mutable std::vector<std::shared_ptr<PolarFaceSurface const>> cache;  // per control face
 };
 
 /// The C^2PS surface of one polar face: its control points, the patch points
@@ -254,19 +260,37 @@ void Surface<REAL>::ComputePatchPoints(REAL pp[], PointDescriptor const& desc) c
 }
 
 template <typename REAL>
-void Surface<REAL>::evaluate(REAL const uv[2], REAL const pp[], PointDescriptor const& desc, int nd,
-                             REAL* out[6]) const {
+void Surface<REAL>::evaluate(REAL const uv[2], REAL const pp[], PointDescriptor const& pointDesc,
+                             int nd, REAL* out[6]) const {
     double w[6][40];
     int idx[40];
     double duv[2] = {(double)uv[0], (double)uv[1]};
     int n = polarBasis(*_polar, duv, nd, w, idx);
+    int size = pointDesc.size;
+    if (size == 3) {  // the common case: each point read once for all derivatives
+        double acc[6][3] = {};
+        for (int k = 0; k < n; ++k) {
+            REAL const* x = pp + (size_t)idx[k] * pointDesc.stride;
+            double x0 = x[0], x1 = x[1], x2 = x[2];
+            for (int d = 0; d < nd; ++d) {
+                acc[d][0] += w[d][k] * x0;
+                acc[d][1] += w[d][k] * x1;
+                acc[d][2] += w[d][k] * x2;
+            }
+        }
+        for (int d = 0; d < nd; ++d)
+            if (out[d])
+                for (int c = 0; c < 3; ++c)
+                    out[d][c] = (REAL)acc[d][c];
+        return;
+    }
     for (int d = 0; d < nd; ++d) {
         if (!out[d])
             continue;
-        for (int c = 0; c < desc.size; ++c) {
+        for (int c = 0; c < size; ++c) {
             double a = 0.0;
             for (int k = 0; k < n; ++k)
-                a += w[d][k] * pp[(size_t)idx[k] * desc.stride + c];
+                a += w[d][k] * pp[(size_t)idx[k] * pointDesc.stride + c];
             out[d][c] = (REAL)a;
         }
     }
@@ -401,11 +425,20 @@ std::shared_ptr<internal::PolarSurfaceShared> makeShared(PolarRefiner const& ref
     Far::PtexIndices ptex(far);
     int nf = far.GetLevel(0).GetNumFaces();
     S->firstPtex.resize(nf);
+    S->caching = o.IsCachingEnabled();
+    S->cache.resize(nf);
     for (int f = 0; f < nf; ++f)
         S->firstPtex[f] = ptex.GetFaceId(f);
     PolarPatchTable const& T = *S->table;
     S->ptexPatches.resize(T.GetNumPtexFaces());
     auto const& regions = T.GetPtexRegions();
+    S->patchFirstIndex.resize(T.GetNumPatches());
+    S->patchSize.resize(T.GetNumPatches());
+    for (Osd::PatchArray const& A : T.GetPatchArrays())
+        for (int i = 0; i < A.numPatches; ++i) {
+            S->patchFirstIndex[A.primitiveIdBase + i] = A.indexBase + A.stride * i;
+            S->patchSize[A.primitiveIdBase + i] = A.desc.GetNumControlVertices();
+        }
     for (int p = 0; p < T.GetNumPatches(); ++p) {
         int face = T.GetPatchParams()[p].GetFaceId();
         if (regions[face].kind != 0)
@@ -414,7 +447,8 @@ std::shared_ptr<internal::PolarSurfaceShared> makeShared(PolarRefiner const& ref
     return S;
 }
 
-// Rows over control slots (columns < V0) and moment slots (V0 <= column).
+// The face's points: [control points | moments | local points] of the table's
+// point space that its patches read, with the rows of the computed ones.
 void buildFace(internal::PolarSurfaceShared const& S, int faceSize, PolarFaceSurface* F) {
     PolarPatchTable const& T = *S.table;
     int V0 = T.GetNumControlVertices(), M = T.GetNumMoments();
@@ -425,67 +459,60 @@ void buildFace(internal::PolarSurfaceShared const& S, int faceSize, PolarFaceSur
         for (int p : S.ptexPatches[F->firstPtex + k])
             F->patchIds.push_back(p);
     std::sort(F->patchIds.begin(), F->patchIds.end());
-    // The points the patches read, and what those read.
+    // slot[g]: -1 unseen, then the patch point of table point g.
+    thread_local std::vector<int> slot;
+    if ((int)slot.size() < T.GetNumPoints())
+        slot.assign(T.GetNumPoints(), -1);
     std::vector<int> cvs, moms, locs;
-    auto usePoint = [&](int g) {
-        if (g < V0)
-            cvs.push_back(g);
-        else if (g < V0 + M)
-            moms.push_back(g - V0);
-        else
-            locs.push_back(g - V0 - M);
+    auto use = [&](int g) {
+        if (slot[g] >= 0)
+            return;
+        slot[g] = 0;
+        (g < V0 ? cvs : g < V0 + M ? moms : locs).push_back(g);
     };
-    std::vector<int> pts;
-    for (int p : F->patchIds) {
-        int count = 0;
-        int const* cv = T.GetPatchVertices(T.GetPatchHandle(p), &count);
-        pts.insert(pts.end(), cv, cv + count);
-    }
-    for (int g : pts)
-        usePoint(g);
-    auto uniq = [](std::vector<int>& x) {
-        std::sort(x.begin(), x.end());
-        x.erase(std::unique(x.begin(), x.end()), x.end());
-    };
-    uniq(locs);
-    for (int l : locs)
+    int const* idx = T.GetPatchIndexBuffer();
+    for (int p : F->patchIds)
+        for (int k = S.patchFirstIndex[p]; k < S.patchFirstIndex[p] + S.patchSize[p]; ++k)
+            use(idx[k]);
+    for (int g : locs) {
+        int l = g - V0 - M;
         for (int e = local.offsets[l]; e < local.offsets[l + 1]; ++e)
-            usePoint(local.indices[e]);
-    uniq(moms);
-    for (int m : moms)
+            use(local.indices[e]);
+    }
+    for (int g : moms) {
+        int m = g - V0;
         for (int e = moments.offsets[m]; e < moments.offsets[m + 1]; ++e)
-            cvs.push_back(moments.indices[e]);
-    uniq(cvs);
-    // Slots: [cvs | moments | locals].
-    std::unordered_map<int, int> slot;  // global point -> patch point
+            use(moments.indices[e]);
+    }
     int nc = (int)cvs.size(), nm = (int)moms.size();
     for (int i = 0; i < nc; ++i)
         slot[cvs[i]] = i;
     for (int i = 0; i < nm; ++i)
-        slot[V0 + moms[i]] = nc + i;
+        slot[moms[i]] = nc + i;
     for (int i = 0; i < (int)locs.size(); ++i)
-        slot[V0 + M + locs[i]] = nc + nm + i;
+        slot[locs[i]] = nc + nm + i;
     auto addRow = [&](SparseRows const& R, int r) {
         for (int e = R.offsets[r]; e < R.offsets[r + 1]; ++e) {
-            F->rowCols.push_back(slot.at(R.indices[e]));
+            F->rowCols.push_back(slot[R.indices[e]]);
             F->rowWeights.push_back(R.weights[e]);
         }
         F->rowOffsets.push_back((int)F->rowCols.size());
     };
-    for (int m : moms)
-        addRow(moments, m);
-    for (int l : locs)
-        addRow(local, l);
-    F->cvs = std::move(cvs);
-    F->numPatchPoints = nc + nm + (int)locs.size();
+    for (int g : moms)
+        addRow(moments, g - V0);
+    for (int g : locs)
+        addRow(local, g - V0 - M);
     F->patchFirst.push_back(0);
     for (int p : F->patchIds) {
-        int count = 0;
-        int const* cv = T.GetPatchVertices(T.GetPatchHandle(p), &count);
-        for (int k = 0; k < count; ++k)
-            F->localIdx.push_back(slot.at(cv[k]));
+        for (int k = S.patchFirstIndex[p]; k < S.patchFirstIndex[p] + S.patchSize[p]; ++k)
+            F->localIdx.push_back(slot[idx[k]]);
         F->patchFirst.push_back((int)F->localIdx.size());
     }
+    for (auto const* list : {&cvs, &moms, &locs})
+        for (int g : *list)
+            slot[g] = -1;
+    F->numPatchPoints = nc + nm + (int)locs.size();
+    F->cvs = std::move(cvs);
 }
 
 }  // namespace
@@ -498,7 +525,14 @@ PolarSurfaceFactory::PolarSurfaceFactory(PolarRefiner const& refiner, Options co
         _shared = makeShared(refiner, options);
 }
 
-PolarSurfaceFactory::~PolarSurfaceFactory() = default;
+PolarSurfaceFactory::~PolarSurfaceFactory() {
+    // The cached faces refer to the shared state: drop them (surfaces made
+    // from them keep what they use).
+    if (_shared) {
+        std::lock_guard<std::mutex> lock(_shared->mutex);
+        _shared->cache.clear();
+    }
+}
 
 int PolarSurfaceFactory::GetNumFaces() const {
     return _bfr->GetNumFaces();
@@ -520,12 +554,24 @@ bool PolarSurfaceFactory::IsFacePolar(Index face) const {
 
 template <typename REAL>
 bool PolarSurfaceFactory::initPolar(Index face, Surface<REAL>* surface) const {
+    internal::PolarSurfaceShared const& S = *_shared;
+    if (S.caching) {
+        std::lock_guard<std::mutex> lock(S.mutex);
+        if (S.cache[face]) {
+            surface->_polar = S.cache[face];
+            return true;
+        }
+    }
     auto F = std::make_shared<PolarFaceSurface>();
     F->shared = _shared;
     F->param = _bfr->GetFaceParameterization(face);
-    F->firstPtex = _shared->firstPtex[face];
-    buildFace(*_shared, F->param.GetFaceSize(), F.get());
-    surface->_bfr.Clear();
+    F->firstPtex = S.firstPtex[face];
+    buildFace(S, F->param.GetFaceSize(), F.get());
+    if (S.caching) {
+        std::lock_guard<std::mutex> lock(S.mutex);
+        if (!S.cache[face])
+            S.cache[face] = F;
+    }
     surface->_polar = std::move(F);
     return true;
 }
