@@ -14,11 +14,15 @@
 #include "far_polar/polarRefiner.h"
 #include "far_polar/polarSurfaceFactory.h"
 #include "far_polar/primvarRefiner.h"
+#include "far_polar/ptexLimitEvaluator.h"
 #include "testUtils.h"
 
 #include <opensubdiv/bfr/refinerSurfaceFactory.h>
 #include <opensubdiv/bfr/tessellation.h>
+#include <opensubdiv/far/patchMap.h>
+#include <opensubdiv/far/patchTableFactory.h>
 #include <opensubdiv/far/ptexIndices.h>
+#include <opensubdiv/far/stencilTableFactory.h>
 
 #include <gtest/gtest.h>
 
@@ -449,6 +453,125 @@ TEST(PolarSurface, BfrTessellationOfEveryFaceIsWatertight) {
     }
     long long chi = (long long)weld.size() - (long long)edgeSet.size() + numFacets;
     EXPECT_EQ(chi, 2);
+}
+
+// Far's idiom (far_tutorial_5_1): Far::PatchMap::FindPatch at ptex (face, u,
+// v), EvaluateBasis at the same (u, v), weights on Far's refined and local
+// points. On the faces away from the poles whose surface is one regular patch
+// the evaluator gives the same numbers; on the sub-faces of the non-polar
+// triangles (irregular: Bfr's and Far's approximations differ) the tangents
+// agree in size on the whole (a factor-2 convention error would not).
+TEST(PtexLimitEvaluator, EqualsFarPatchTableIdiomAwayFromPoles) {
+    ControlMesh mesh = ReadObj(test::DataPath("catmark_bishop.obj"));
+    PolarRefiner refiner(mesh);
+    PolarSurfaceFactory factory(refiner);
+    PtexLimitEvaluator eval(factory, mesh.positions);
+    auto far = test::FarRefiner(mesh, 0);
+    Far::PatchTableFactory::Options po(6);
+    po.SetEndCapType(Far::PatchTableFactory::Options::ENDCAP_GREGORY_BASIS);
+    po.SetPatchPrecision<double>();
+    far->RefineAdaptive(po.GetRefineAdaptiveOptions());
+    std::unique_ptr<Far::PatchTable> patches(Far::PatchTableFactory::Create(*far, po));
+    using STF = Far::StencilTableFactoryReal<double>;
+    STF::Options so;
+    so.generateIntermediateLevels = true;
+    std::unique_ptr<Far::StencilTableReal<double> const> st(STF::Create(*far, so));
+    if (auto const* lp = patches->GetLocalPointStencilTable<double>())
+        st.reset(STF::AppendLocalPointStencilTable(*far, st.get(), lp));
+    std::vector<double> pts(mesh.positions);
+    pts.resize(3 * ((size_t)mesh.numVertices + st->GetNumStencils()));
+    for (int i = 0; i < st->GetNumStencils(); ++i) {
+        auto s = st->GetStencil(i);
+        for (int k = 0; k < s.GetSize(); ++k)
+            for (int c = 0; c < 3; ++c)
+                pts[3 * ((size_t)mesh.numVertices + i) + c] +=
+                    s.GetWeights()[k] * mesh.positions[3 * (size_t)s.GetVertexIndices()[k] + c];
+    }
+    Far::PatchMap map(*patches);
+    std::mt19937 rng(17);
+    std::uniform_real_distribution<double> U(0.0, 1.0);
+    double worstRegular = 0.0, ours = 0.0, theirs = 0.0;
+    int regular = 0, sub = 0;
+    for (int p = 0; p < eval.GetNumPtexFaces(); ++p) {
+        PtexLocation L{p, U(rng), U(rng)};
+        double uv[2];
+        int f = eval.PtexToFaceCoord(L, uv);
+        if (factory.IsFacePolar(f))
+            continue;
+        Surface<double> s;
+        ASSERT_TRUE(factory.InitVertexSurface(f, &s));
+        double P[3], Du[3], Dv[3], Q[9] = {};
+        ASSERT_TRUE(eval.Evaluate(L, P, Du, Dv));
+        auto const* h = map.FindPatch(p, L.u, L.v);
+        ASSERT_TRUE(h);
+        double w[3][20];
+        patches->EvaluateBasis<double>(*h, L.u, L.v, w[0], w[1], w[2]);
+        auto cvs = patches->GetPatchVertices(*h);
+        for (int k = 0; k < cvs.size(); ++k)
+            for (int d = 0; d < 3; ++d)
+                for (int c = 0; c < 3; ++c)
+                    Q[3 * d + c] += w[d][k] * pts[3 * (size_t)cvs[k] + c];
+        if (s.IsRegular()) {
+            ++regular;
+            double D[9] = {P[0], P[1], P[2], Du[0], Du[1], Du[2], Dv[0], Dv[1], Dv[2]};
+            for (int d = 0; d < 3; ++d)
+                worstRegular =
+                    std::max(worstRegular, Dist(D + 3 * d, Q + 3 * d) / (Norm(Q + 3 * d) + 1e-300));
+        } else if (mesh.faceSizes[f] != 4) {
+            ++sub;
+            ours += Norm(Du) + Norm(Dv);
+            theirs += Norm(Q + 3) + Norm(Q + 6);
+        }
+    }
+    EXPECT_GT(regular, 100);
+    EXPECT_GT(sub, 10);
+    EXPECT_LE(worstRegular, 1e-12);
+    EXPECT_NEAR(ours / theirs, 1.0, 0.05);  // 2 or 0.5 with the wrong sub-face scale
+    std::printf("regular: %d, max rel. diff %.2e; sub-faces: %d, sum |D| ours / Far's = %.4f\n",
+                regular, worstRegular, sub, ours / theirs);
+}
+
+// The unit globe of the issue: at every polar ptex face, pole corners
+// included, the derivatives are the ptex ones by central differences (times 2
+// on the sub-faces of the triangles, Far's convention).
+TEST(PtexLimitEvaluator, PoleCornersGivePtexDerivatives) {
+    ControlMesh mesh = ReadObj(test::DataPath("globe.obj"));
+    PolarRefiner refiner(mesh);
+    PolarSurfaceFactory factory(refiner);
+    PtexLimitEvaluator eval(factory, mesh.positions);
+    auto table = PolarPatchTableFactory::Create(refiner);
+    std::mt19937 rng(23);
+    std::uniform_real_distribution<double> U(0.01, 0.99);
+    double worst = 0.0, h = 1e-6;
+    int corners = 0;
+    for (int p = 0; p < eval.GetNumPtexFaces(); ++p) {
+        double uv[2];
+        int f = eval.PtexToFaceCoord(PtexLocation{p, 0, 0}, uv);
+        if (!factory.IsFacePolar(f))
+            continue;
+        corners += table->GetPtexRegions()[p].kind == 2;
+        double factor = mesh.faceSizes[f] == 4 ? 1.0 : 2.0;
+        for (int i = 0; i < 8; ++i) {
+            double u, v;
+            do {
+                u = U(rng), v = U(rng);
+            } while (std::fabs(u - v) < 0.01);
+            double P[3], Du[3], Dv[3], A[3], B[3];
+            ASSERT_TRUE(eval.Evaluate({p, u, v}, P, Du, Dv));
+            for (int dir = 0; dir < 2; ++dir) {
+                eval.Evaluate({p, u + (dir ? 0 : h), v + (dir ? h : 0)}, A);
+                eval.Evaluate({p, u - (dir ? 0 : h), v - (dir ? h : 0)}, B);
+                double fd[3];
+                for (int c = 0; c < 3; ++c)
+                    fd[c] = factor * (A[c] - B[c]) / (2 * h);
+                double const* D = dir ? Dv : Du;
+                worst = std::max(worst, Dist(fd, D) / Norm(D));
+            }
+        }
+    }
+    EXPECT_EQ(corners, 40);
+    EXPECT_LE(worst, 1e-6);
+    std::printf("globe: ptex derivatives vs central differences %.2e (relative)\n", worst);
 }
 
 }  // namespace
