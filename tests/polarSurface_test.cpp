@@ -311,6 +311,8 @@ TEST(PolarSurface, PoleIsClosedFormLimitPointAndNormal) {
         EXPECT_GT(corners, 0);
         EXPECT_LE(worstP, 1e-14 * Size(mesh));
         EXPECT_LE(worstN, 1e-10);
+        std::printf("%s: %d pole corners, |P - eq. 32| %.2e of the size, 1 - n.normal %.2e\n", name,
+                    corners, worstP / Size(mesh), worstN);
     }
 }
 
@@ -357,6 +359,8 @@ TEST(PolarSurface, PolarFacesJoinBfrFacesAcrossTheirEdges) {
         }
         EXPECT_GT(shared, 0);
         EXPECT_LE(worst, 1e-13 * Size(mesh));
+        std::printf("%s: %d polar/Bfr edges, max gap %.2e of the size\n", name, shared,
+                    worst / Size(mesh));
     }
 }
 
@@ -385,6 +389,7 @@ TEST(PolarSurface, StencilsReproduceEvaluation) {
         }
     }
     EXPECT_LE(worst, 1e-11);
+    std::printf("stencils vs evaluation: %.2e (relative)\n", worst);
 }
 
 TEST(PolarSurface, FloatSurfacesFollowDouble) {
