@@ -9,7 +9,8 @@
 //                                   (face, u, v), surfaces made beforehand;
 //                                   ns_per_point
 //
-// Meshes: generated globes of valence 16, 64, 256 (about 2048 faces), the
+// Meshes: generated globes of valence 16, 64, 256 (about 2048 faces; also at
+// polar depth 3, suffix _D3, Bfr's rows being the same mesh again), the
 // same valence-16 globe with SubdivisionScheme::Catmark (no polar face: the
 // wrapper's overhead alone), and catmark_bishop (FAR_POLAR_SHAPES_DIR).
 //
@@ -56,7 +57,12 @@ struct Case {
     std::string name;
     ControlMesh mesh;
     PolarRefiner::Options options;
+    int depth = 6;  // PolarSurfaceFactory's polar depth
 };
+
+PolarSurfaceFactory::Options factoryOptions(Case const* c) {
+    return PolarSurfaceFactory::Options().SetPolarDepth(c->depth);
+}
 
 // The same random (face, u, v) for both: u, v in the face's parameterization.
 struct Point {
@@ -104,14 +110,14 @@ void perItem(benchmark::State& state, int n, char const* counter) {
 
 void InitC2ps(benchmark::State& state, Case const* c, bool withFactory) {
     PolarRefiner refiner(c->mesh, c->options);
-    std::unique_ptr<PolarSurfaceFactory> once(withFactory ? nullptr
-                                                          : new PolarSurfaceFactory(refiner));
+    std::unique_ptr<PolarSurfaceFactory> once(
+        withFactory ? nullptr : new PolarSurfaceFactory(refiner, factoryOptions(c)));
     std::vector<Surface<double>> s;
     std::vector<std::vector<double>> pp;
     int nf = c->mesh.GetNumFaces();
     for (auto _ : state) {
-        std::unique_ptr<PolarSurfaceFactory> f(withFactory ? new PolarSurfaceFactory(refiner)
-                                                           : nullptr);
+        std::unique_ptr<PolarSurfaceFactory> f(
+            withFactory ? new PolarSurfaceFactory(refiner, factoryOptions(c)) : nullptr);
         initAll(withFactory ? *f : *once, nf, c->mesh.positions, &s, &pp);
         benchmark::DoNotOptimize(pp.data());
     }
@@ -152,7 +158,7 @@ void runEval(benchmark::State& state, std::vector<SurfaceT> const& s,
 
 void EvalC2ps(benchmark::State& state, Case const* c) {
     PolarRefiner refiner(c->mesh, c->options);
-    PolarSurfaceFactory f(refiner);
+    PolarSurfaceFactory f(refiner, factoryOptions(c));
     std::vector<Surface<double>> s;
     std::vector<std::vector<double>> pp;
     initAll(f, c->mesh.GetNumFaces(), c->mesh.positions, &s, &pp);
@@ -180,6 +186,11 @@ int main(int argc, char** argv) {
     for (int n : valences) {
         g_cases.push_back(std::make_unique<Case>(
             Case{"globe" + std::to_string(n), bench::MakeGlobe(n, smoke ? 512 : 2048), {}}));
+        if (!smoke) {  // polar depth 3: end cap inside radius 1/4 (error ~1e-6 of the size)
+            g_cases.push_back(std::make_unique<Case>(*g_cases.back()));
+            g_cases.back()->name += "_D3";
+            g_cases.back()->depth = 3;
+        }
     }
     if (!smoke) {
         auto cat = std::make_unique<Case>(Case{"globe16_catmark", bench::MakeGlobe(16, 2048), {}});

@@ -51,15 +51,21 @@ struct PolarFaceSurface {
     int numPatchPoints = 0;
     std::vector<int> rowOffsets{0}, rowCols;  // computed points nc.. in order
     std::vector<double> rowWeights;
-    std::vector<int> patchIds;    // sorted global patch indices
-    std::vector<int> patchFirst;  // into localIdx, patchIds.size() + 1 entries
-    std::vector<int> localIdx;    // patch points of each patch
+    std::vector<int> patchIds;  // sorted global patch indices
+    // Runs of consecutive patches of one size: first patch, size, first entry
+    // of localIdx (what Evaluate searches, a handful of entries per face).
+    struct Run {
+        int patch, size, first;
+    };
+    std::vector<Run> runs;
+    std::vector<int> localIdx;  // patch points of each patch
 
     int const* PatchPoints(int patch) const {
-        auto it = std::lower_bound(patchIds.begin(), patchIds.end(), patch);
-        FAR_POLAR_CHECK(it != patchIds.end() && *it == patch,
-                        "polar surface: patch not its face's");
-        return localIdx.data() + patchFirst[it - patchIds.begin()];
+        auto it = std::upper_bound(runs.begin(), runs.end(), patch,
+                                   [](int p, Run const& r) { return p < r.patch; });
+        FAR_POLAR_CHECK(it != runs.begin(), "polar surface: patch not its face's");
+        --it;
+        return localIdx.data() + it->first + (size_t)(patch - it->patch) * it->size;
     }
 };
 
@@ -86,7 +92,7 @@ CornerJet cornerJet(double u, double v, int m) {
 // Basis weights at ptex (u, v) of a pole corner, derivatives with respect to
 // (u, v) (normalized sub-face coordinates).
 int cornerBasis(PolarFaceSurface const& F, int ptex, double u, double v, int nd, double w[6][40],
-                int idx[40]) {
+                int idx[40], int const** idxp) {
     PolarPatchTable const& T = *F.shared->table;
     PolarPatchMap const& M = *F.shared->map;
     PolarPatchTable::PatchHandle h;
@@ -111,11 +117,12 @@ int cornerBasis(PolarFaceSurface const& F, int ptex, double u, double v, int nd,
                 w[e ? 5 : 3][n] = c * c * b[3][k];
             }
         }
+        *idxp = idx;
         return n;
     }
     FAR_POLAR_CHECK(M.FindPatch(ptex, u, v, &h, &s, &t), "no patch in a pole corner");
     int n = T.EvaluateBasis(h, s, t, b[0], b[1], b[2], b[3], b[4], b[5]);
-    std::copy_n(F.PatchPoints(h.patchIndex), n, idx);
+    *idxp = F.PatchPoints(h.patchIndex);
     CornerJet J = cornerJet(u, v, T.GetPatchLevel(h.patchIndex));
     for (int k = 0; k < n; ++k) {
         double Ps = b[1][k], Pt = b[2][k], Pss = b[3][k], Pst = b[4][k], Ptt = b[5][k];
@@ -136,8 +143,8 @@ int cornerBasis(PolarFaceSurface const& F, int ptex, double u, double v, int nd,
 }
 
 // Basis weights at Bfr's (u, v) of the face, derivatives with respect to it.
-int polarBasis(PolarFaceSurface const& F, double const uv[2], int nd, double w[6][40],
-               int idx[40]) {
+int polarBasis(PolarFaceSurface const& F, double const uv[2], int nd, double w[6][40], int idx[40],
+               int const** idxp) {
     int ptex = F.firstPtex;
     double st[2] = {uv[0], uv[1]};
     double f = 1.0;  // d(normalized sub-face coordinate) / d(Bfr coordinate)
@@ -149,7 +156,7 @@ int polarBasis(PolarFaceSurface const& F, double const uv[2], int nd, double w[6
     double u = std::min(std::max(st[0], 0.0), 1.0), v = std::min(std::max(st[1], 0.0), 1.0);
     int n;
     if (T.GetPtexRegions()[ptex].kind == 2) {
-        n = cornerBasis(F, ptex, u, v, nd, w, idx);
+        n = cornerBasis(F, ptex, u, v, nd, w, idx, idxp);
         for (int k = 0; k < n; ++k)
             for (int d = 1; d < nd; ++d)
                 w[d][k] *= d < 3 ? f : f * f;
@@ -163,7 +170,7 @@ int polarBasis(PolarFaceSurface const& F, double const uv[2], int nd, double w[6
     n = nd == 1   ? T.EvaluateBasis(h, s, t, w[0])
         : nd == 3 ? T.EvaluateBasis(h, s, t, w[0], w[1], w[2])
                   : T.EvaluateBasis(h, s, t, w[0], w[1], w[2], w[3], w[4], w[5]);
-    std::copy_n(F.PatchPoints(h.patchIndex), n, idx);
+    *idxp = F.PatchPoints(h.patchIndex);
     return n;
 }
 
@@ -263,9 +270,10 @@ template <typename REAL>
 void Surface<REAL>::evaluate(REAL const uv[2], REAL const pp[], PointDescriptor const& pointDesc,
                              int nd, REAL* out[6]) const {
     double w[6][40];
-    int idx[40];
+    int buf[40];
     double duv[2] = {(double)uv[0], (double)uv[1]};
-    int n = polarBasis(*_polar, duv, nd, w, idx);
+    int const* idx = nullptr;
+    int n = polarBasis(*_polar, duv, nd, w, buf, &idx);
     int size = pointDesc.size;
     if (size == 3) {  // the common case: each point read once for all derivatives
         double acc[6][3] = {};
@@ -328,9 +336,10 @@ template <typename REAL>
 int Surface<REAL>::evaluateStencil(REAL const uv[2], int nd, REAL* out[6]) const {
     PolarFaceSurface const& F = *_polar;
     double w[6][40];
-    int idx[40];
+    int buf[40];
     double duv[2] = {(double)uv[0], (double)uv[1]};
-    int n = polarBasis(F, duv, nd, w, idx);
+    int const* idx = nullptr;
+    int n = polarBasis(F, duv, nd, w, buf, &idx);
     int nc = (int)F.cvs.size();
     std::vector<double> acc((size_t)F.numPatchPoints);
     for (int d = 0; d < nd; ++d) {
@@ -502,11 +511,15 @@ void buildFace(internal::PolarSurfaceShared const& S, int faceSize, PolarFaceSur
         addRow(moments, g - V0);
     for (int g : locs)
         addRow(local, g - V0 - M);
-    F->patchFirst.push_back(0);
-    for (int p : F->patchIds) {
+    for (size_t i = 0; i < F->patchIds.size(); ++i) {
+        int p = F->patchIds[i];
+        auto& runs = F->runs;
+        int first = (int)F->localIdx.size();
+        int count = (int)(runs.empty() ? 0 : (first - runs.back().first) / runs.back().size);
+        if (runs.empty() || runs.back().size != S.patchSize[p] || runs.back().patch + count != p)
+            runs.push_back({p, S.patchSize[p], first});
         for (int k = S.patchFirstIndex[p]; k < S.patchFirstIndex[p] + S.patchSize[p]; ++k)
             F->localIdx.push_back(slot[idx[k]]);
-        F->patchFirst.push_back((int)F->localIdx.size());
     }
     for (auto const* list : {&cvs, &moms, &locs})
         for (int g : *list)
