@@ -47,8 +47,11 @@ public:
     /// \brief Integer type of mesh point indices.
     typedef int Index;
 
+    /// \brief An invalid surface (a factory initializes it).
     Surface() = default;
+    /// \brief Surfaces are values (as Bfr's); a polar one shares its face's data.
     Surface(Surface const&) = default;
+    /// \brief Assignment, as Bfr's.
     Surface& operator=(Surface const&) = default;
     ~Surface() = default;
 
