@@ -30,13 +30,13 @@ if(FAR_POLAR_BUILD_TESTS)
              COMMAND tutorial_2_1_evaluate_surfaces "${PROJECT_SOURCE_DIR}/data/catmark_bishop.obj")
     add_test(NAME tutorial_2_2_ptex_limits
              COMMAND tutorial_2_2_ptex_limits "${PROJECT_SOURCE_DIR}/data/globe.obj")
-    # The README's "Using the library" code block is the readme-snippet region
+    # docs/using-the-library.md's code block is the readme-snippet region
     # of tutorial_1_1_polar_cap.cpp, which the test above compiles and runs.
     find_package(Python3 COMPONENTS Interpreter)
     if(Python3_Interpreter_FOUND)
         add_test(NAME tutorial_readme_snippet
                  COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/checkReadmeSnippet.py"
-                         "${PROJECT_SOURCE_DIR}/README.md"
+                         "${PROJECT_SOURCE_DIR}/docs/using-the-library.md"
                          "${CMAKE_CURRENT_SOURCE_DIR}/tutorial_1_1_polar_cap.cpp")
     endif()
 endif()
