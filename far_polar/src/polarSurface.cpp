@@ -7,7 +7,6 @@
 //
 #include "far_polar/polarSurfaceFactory.h"
 
-#include "farLevel.h"
 #include "far_polar/error.h"
 #include "far_polar/polarPatchMap.h"
 #include "far_polar/polarPatchTableFactory.h"
@@ -424,7 +423,7 @@ namespace {
 
 std::shared_ptr<internal::PolarSurfaceShared> makeShared(PolarRefiner const& refiner,
                                                          PolarSurfaceFactoryOptions const& o) {
-    Far::TopologyRefiner const& far = internal::RefinerAccess::BaseRefiner(refiner);
+    Far::TopologyRefiner const& far = refiner.GetBaseFarRefiner();
     auto S = std::make_shared<internal::PolarSurfaceShared>();
     PolarPatchTableOptions to;
     to.polarDepth = o.GetPolarDepth();
@@ -532,7 +531,7 @@ void buildFace(internal::PolarSurfaceShared const& S, int faceSize, PolarFaceSur
 
 PolarSurfaceFactory::PolarSurfaceFactory(PolarRefiner const& refiner, Options const& options)
     : _refiner(refiner), _options(options) {
-    Far::TopologyRefiner const& far = internal::RefinerAccess::BaseRefiner(refiner);
+    Far::TopologyRefiner const& far = refiner.GetBaseFarRefiner();
     _bfr.reset(new Bfr::RefinerSurfaceFactory<>(far, options.GetBfrOptions()));
     if (refiner.GetNumPoles() > 0 && refiner.GetOptions().scheme == SubdivisionScheme::C2PS)
         _shared = makeShared(refiner, options);

@@ -9,6 +9,7 @@
 
 #include "far_polar/controlMesh.h"
 #include "far_polar/error.h"
+#include "far_polar/limitStencilTableFactory.h"
 #include "far_polar/objIO.h"
 #include "far_polar/polarConfig.h"
 #include "far_polar/polarLimit.h"
@@ -19,9 +20,12 @@
 #include "far_polar/polarRefinerFactory.h"
 #include "far_polar/polarScheme.h"
 #include "far_polar/polarStencilTableFactory.h"
+#include "far_polar/polarSurfaceFactory.h"
 #include "far_polar/primvarRefiner.h"
+#include "far_polar/ptexLimitEvaluator.h"
 #include "far_polar/sparseRows.h"
 #include "far_polar/stencilIO.h"
+#include "far_polar/surface.h"
 #include "far_polar/topologyLevel.h"
 
 #endif  // FAR_POLAR_FAR_POLAR_H
