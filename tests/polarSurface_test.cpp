@@ -579,5 +579,82 @@ TEST(PtexLimitEvaluator, PoleCornersGivePtexDerivatives) {
     std::printf("globe: ptex derivatives vs central differences %.2e (relative)\n", worst);
 }
 
+// Surfaces are values: they outlive their factory, and the same with the
+// face cache off.
+TEST(PolarSurface, SurfacesOutliveTheFactoryAndIgnoreTheCache) {
+    ControlMesh mesh = ReadObj(test::DataPath("globe.obj"));
+    PolarRefiner refiner(mesh);
+    std::vector<Evaluated> kept(8);
+    std::vector<double> before;
+    {
+        PolarSurfaceFactory factory(refiner);
+        PolarSurfaceFactory uncached(refiner, PolarSurfaceFactory::Options().EnableCaching(false));
+        EXPECT_FALSE(uncached.GetOptions().IsCachingEnabled());
+        for (int i = 0; i < 8; ++i) {
+            int f = i * 25;
+            ASSERT_TRUE(factory.InitVertexSurface(f, &kept[i].s));
+            Evaluated u;
+            ASSERT_TRUE(uncached.InitVertexSurface(f, &u.s));
+            kept[i].Prepare(mesh.positions);
+            u.Prepare(mesh.positions);
+            double P[3], D[15], Q[3], E[15];
+            kept[i].Eval(0.3, 0.1, P, D);
+            u.Eval(0.3, 0.1, Q, E);
+            for (int c = 0; c < 3; ++c)
+                EXPECT_EQ(P[c], Q[c]);
+            before.insert(before.end(), P, P + 3);
+        }
+    }
+    for (int i = 0; i < 8; ++i) {
+        double P[3];
+        kept[i].Eval(0.3, 0.1, P);
+        for (int c = 0; c < 3; ++c)
+            EXPECT_EQ(P[c], before[3 * i + c]);
+    }
+}
+
+// InitSurfaces on a mesh with UVs: vertex and varying surfaces everywhere
+// (varying = Bfr's linear rule), face-varying ones Bfr's away from the poles
+// and refused (false, invalid surface) on the polar faces.
+TEST(PolarSurface, VaryingAndFaceVaryingSurfaces) {
+    ControlMesh mesh = ReadObj(test::DataPath("globe_uv.obj"));
+    ASSERT_FALSE(mesh.fvarChannels.empty());
+    PolarRefiner refiner(mesh);
+    PolarSurfaceFactory factory(refiner, PolarSurfaceFactory::Options().SetDefaultFVarID(0));
+    auto far = test::FarRefiner(mesh, 0, true);
+    Bfr::RefinerSurfaceFactory<> bfr(*far, Bfr::SurfaceFactory::Options().SetDefaultFVarID(0));
+    int polar = 0, other = 0;
+    for (int f = 0; f < factory.GetNumFaces(); ++f) {
+        Surface<double> vtx, fvar, var;
+        bool ok = factory.InitSurfaces(f, &vtx, &fvar, nullptr, 0, &var);
+        EXPECT_TRUE(vtx.IsValid());
+        EXPECT_TRUE(var.IsValid());
+        Bfr::Surface<double> bvar, bfvar;
+        ASSERT_TRUE(bfr.InitVaryingSurface(f, &bvar));
+        EXPECT_EQ(var.GetNumControlPoints(), bvar.GetNumControlPoints());
+        if (factory.IsFacePolar(f)) {
+            ++polar;
+            EXPECT_FALSE(ok);
+            EXPECT_FALSE(fvar.IsValid());
+            continue;
+        }
+        ++other;
+        EXPECT_TRUE(ok);
+        ASSERT_TRUE(bfr.InitFaceVaryingSurface(f, &bfvar));
+        std::vector<double> const& uvs = mesh.fvarChannels[0].values;
+        std::vector<double> a(2 * (size_t)fvar.GetNumPatchPoints()),
+            b(2 * (size_t)bfvar.GetNumPatchPoints());
+        fvar.PreparePatchPoints(uvs.data(), 2, a.data(), 2);
+        bfvar.PreparePatchPoints(uvs.data(), 2, b.data(), 2);
+        double uv[2] = {0.4, 0.7}, x[2], y[2];
+        fvar.Evaluate(uv, a.data(), 2, x);
+        bfvar.Evaluate(uv, b.data(), 2, y);
+        EXPECT_EQ(x[0], y[0]);
+        EXPECT_EQ(x[1], y[1]);
+    }
+    EXPECT_GT(polar, 0);
+    EXPECT_GT(other, 0);
+}
+
 }  // namespace
 }  // namespace far_polar

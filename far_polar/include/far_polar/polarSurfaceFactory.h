@@ -107,6 +107,8 @@ public:
 
     /// \brief The refiner.
     PolarRefiner const& GetRefiner() const { return _refiner; }
+    /// \brief The options it was made with.
+    Options const& GetOptions() const { return _options; }
     /// \brief Number of faces of the control mesh.
     int GetNumFaces() const;
     /// \brief Whether face \p face has a limit surface (false for holes).
