@@ -13,6 +13,7 @@
 #include "far_polar/farErrors.h"
 #include "far_polar/levelOperators.h"
 #include "far_polar/limitRows.h"
+#include "far_polar/limitStencilTableFactory.h"
 #include "far_polar/names.h"
 #include "far_polar/objIO.h"
 #include "far_polar/polarConfig.h"
@@ -25,11 +26,14 @@
 #include "far_polar/polarRefinerFactory.h"
 #include "far_polar/polarScheme.h"
 #include "far_polar/polarStencilTableFactory.h"
+#include "far_polar/polarSurfaceFactory.h"
 #include "far_polar/poleJet.h"
 #include "far_polar/primvarRefiner.h"
+#include "far_polar/ptexLimitEvaluator.h"
 #include "far_polar/report.h"
 #include "far_polar/sparseRows.h"
 #include "far_polar/stencilIO.h"
+#include "far_polar/surface.h"
 #include "far_polar/topologyLevel.h"
 
 #endif  // FAR_POLAR_FAR_POLAR_H
