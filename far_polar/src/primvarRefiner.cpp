@@ -1,84 +1,185 @@
 //
 // far_polar -- Bi-3 C^2 polar subdivision on OpenSubdiv Far.
 //
-// Primvar refinement in double through the refiner's operators (moved here
-// from polarRefiner.cpp).
+// The rows behind PrimvarRefinerReal (primvarRefiner.h): the refiner's level
+// operators, whose polar rows read the five moments of each pole's previous
+// 1-link, and the moments as Fourier rows over that 1-link. The level-m
+// moments of the chain (PolarScheme::RefinedMoment) equal the Fourier moments
+// of the level-m 1-link for every valence n >= 3 (the refined 1-link of rule
+// (2) has exactly those moments when 2n > 4), so they are formed from the
+// level-m values the caller passes.
 //
 #include "far_polar/primvarRefiner.h"
 
-#include "far_polar/error.h"
+#include "farLevel.h"
+#include "far_polar/polarLimit.h"
+#include "far_polar/polarScheme.h"
 
-#include <algorithm>
+#include <string>
+#include <utility>
 
 namespace far_polar {
+namespace internal {
 
-std::vector<double> RefineExtended(PolarRefiner const& refiner, std::vector<double> const& control,
-                                   int level) {
-    internal::PolarLevel const& base = refiner.GetLevelData(0);
-    FAR_POLAR_CHECK(control.size() == 3 * (size_t)base.numVertices,
-                    "RefinePositions: expected 3 coordinates per control vertex");
-    FAR_POLAR_CHECK(level >= 0 && level <= refiner.GetMaxLevel(),
-                    "RefinePositions: refine to the level first");
-    std::vector<double> cur(3 * (size_t)base.GetExtendedSize());
-    std::copy(control.begin(), control.end(), cur.begin());
-    refiner.GetFourierOperator().Apply(control.data(), cur.data() + control.size());
-    for (int m = 0; m < level; ++m) {
-        SparseRows const& op = refiner.GetLevelOperator(m);
-        std::vector<double> nxt(3 * (size_t)op.GetNumRows());
-        op.Apply(cur.data(), nxt.data());
-        cur.swap(nxt);
+SparseRows MomentRows(int numPoints, std::vector<PolarConfig> const& configs) {
+    SparseRows M;
+    M.numColumns = numPoints;
+    for (PolarConfig const& c : configs) {
+        int n = c.GetValence();
+        for (int k = 0; k < kNumMoments; ++k) {
+            for (int h = 0; h < n; ++h)
+                M.Add(c.link1[h], PolarScheme::MomentWeight(Moment(k), n, h));
+            M.EndRow();
+        }
     }
-    return cur;
+    return M;
 }
 
-std::vector<double> RefinePositions(PolarRefiner const& refiner, std::vector<double> const& control,
-                                    int level) {
-    std::vector<double> ext = RefineExtended(refiner, control, level);
-    ext.resize(3 * (size_t)refiner.GetLevelData(level).numVertices);
-    return ext;
-}
-
-std::vector<double> RefineFaceVaryingExtended(PolarRefiner const& refiner, int channel, int level) {
-    FAR_POLAR_CHECK(channel >= 0 && channel < refiner.GetNumFVarChannels(),
-                    "RefineFaceVarying: no such face-varying channel");
-    FAR_POLAR_CHECK(level >= 0 && level <= refiner.GetMaxLevel(),
-                    "RefineFaceVarying: refine to the level first");
-    FVarChannel const& ch = refiner.GetControlMesh().fvarChannels[channel];
-    int w = ch.width;
-    std::vector<double> cur(w * (size_t)refiner.GetLevelData(0).fvar[channel].GetExtendedSize());
-    std::copy(ch.values.begin(), ch.values.end(), cur.begin());
-    refiner.GetFVarFourierOperator(channel).Apply(ch.values.data(), cur.data() + ch.values.size(),
-                                                  w);
-    for (int m = 0; m < level; ++m) {
-        SparseRows const& op = refiner.GetFVarLevelOperator(channel, m);
-        std::vector<double> nxt(w * (size_t)op.GetNumRows());
-        op.Apply(cur.data(), nxt.data(), w);
-        cur.swap(nxt);
+SparseRows ExpandMoments(SparseRows const& rows, int numRows, SparseRows const& moments,
+                         std::vector<double> const* weights) {
+    int np = moments.numColumns;
+    // [identity on the points | moments] as rows over the points.
+    SparseRows E;
+    E.numColumns = np;
+    E.offsets.reserve(np + moments.GetNumRows() + 1);
+    for (int v = 0; v < np; ++v) {
+        E.Add(v, 1.0);
+        E.EndRow();
     }
-    return cur;
-}
-
-std::vector<double> RefineFaceVarying(PolarRefiner const& refiner, int channel, int level) {
-    std::vector<double> ext = RefineFaceVaryingExtended(refiner, channel, level);
-    ext.resize((size_t)refiner.GetControlMesh().fvarChannels[channel].width *
-               refiner.GetLevelData(level).fvar[channel].numValues);
-    return ext;
-}
-
-std::vector<double> RefineVarying(PolarRefiner const& refiner, std::vector<double> const& control,
-                                  int width, int level) {
-    FAR_POLAR_CHECK(width >= 1 && control.size() == (size_t)width * refiner.GetLevelData(0).numVertices,
-                    "RefineVarying: expected width values per control vertex");
-    FAR_POLAR_CHECK(level >= 0 && level <= refiner.GetMaxLevel(),
-                    "RefineVarying: refine to the level first");
-    std::vector<double> cur(control);
-    for (int m = 0; m < level; ++m) {
-        SparseRows const& op = refiner.GetVaryingLevelOperator(m);
-        std::vector<double> nxt(width * (size_t)op.GetNumRows());
-        op.Apply(cur.data(), nxt.data(), width);
-        cur.swap(nxt);
+    for (int r = 0; r < moments.GetNumRows(); ++r) {
+        for (int k = moments.offsets[r]; k < moments.offsets[r + 1]; ++k)
+            E.Add(moments.indices[k], moments.weights[k]);
+        E.EndRow();
     }
-    return cur;
+    SparseRows A;
+    A.numColumns = rows.numColumns;
+    A.offsets.assign(rows.offsets.begin(), rows.offsets.begin() + numRows + 1);
+    A.indices.assign(rows.indices.begin(), rows.indices.begin() + A.offsets.back());
+    std::vector<double> const& w = weights ? *weights : rows.weights;
+    A.weights.assign(w.begin(), w.begin() + A.offsets.back());
+    return Compose(A, E, -1.0);
 }
 
+namespace {
+
+void checkInterpolationLevel(PolarRefiner const& refiner, int level) {
+    if (level < 1 || level > refiner.GetMaxLevel())
+        throw Error(refiner.GetControlMesh().name, 0,
+                    "PrimvarRefiner: level " + std::to_string(level) +
+                        " cannot be interpolated (refined levels 1.." +
+                        std::to_string(refiner.GetMaxLevel()) + ")");
+}
+
+void checkChannel(PolarRefiner const& refiner, int channel) {
+    if (channel < 0 || channel >= refiner.GetNumFVarChannels())
+        throw Error(refiner.GetControlMesh().name, 0,
+                    "PrimvarRefiner: face-varying channel " + std::to_string(channel) +
+                        " does not exist (the mesh has " +
+                        std::to_string(refiner.GetNumFVarChannels()) + ")");
+}
+
+// Records the rows Far's PrimvarRefiner writes (each row: Clear, then its
+// AddWithWeight calls on source elements).
+struct RowsRecorder {
+    std::vector<std::vector<std::pair<int, double>>> rows;
+    struct Src {
+        int index;
+    };
+    struct SrcArray {
+        Src operator[](int i) const { return Src{i}; }
+    };
+    struct Row {
+        std::vector<std::pair<int, double>>* r;
+        void Clear() { r->clear(); }
+        void AddWithWeight(Src const& s, double w) { r->emplace_back(s.index, w); }
+    };
+    struct RowArray {
+        RowsRecorder* rec;
+        Row operator[](int i) { return Row{&rec->rows[i]}; }
+    };
+};
+
+// Channel \p channel's limit rows at level L over its extended space: Far's
+// LimitFaceVarying on level L's topology, the pole values of the continuous
+// configurations by eq. (32) on the pole value and the channel's moments.
+SparseRows faceVaryingLimitRows(PolarRefiner const& refiner, int channel, int L) {
+    PolarLevel const& lev = refiner.GetLevelData(L);
+    PolarFVarLevel const& fv = lev.fvar[channel];
+    ControlMesh const& mesh = refiner.GetControlMesh();
+    std::unique_ptr<Far::TopologyRefiner> far = CreateFarRefiner(lev, mesh.sdcOptions, mesh.name);
+    RowsRecorder rec;
+    rec.rows.resize(fv.numValues);
+    RowsRecorder::RowArray dst{&rec};
+    Far::PrimvarRefinerReal<double>(*far).LimitFaceVarying(RowsRecorder::SrcArray{}, dst, channel);
+    FourierRow jet = PoleJet::DerivativeRow(0);
+    for (size_t i = 0; i < fv.configs.size(); ++i) {
+        auto& row = rec.rows[fv.configs[i].pole];
+        row.assign(1, {fv.configs[i].pole, jet.pole});
+        for (int k = 0; k < kNumMoments; ++k)
+            row.emplace_back(fv.GetMomentIndex((int)i, k), jet.moment[k]);
+    }
+    SparseRows S;
+    S.numColumns = fv.GetExtendedSize();
+    for (auto const& row : rec.rows) {
+        for (auto const& e : row)
+            S.Add(e.first, e.second);
+        S.EndRow();
+    }
+    // Far may name a column twice in a row: merge through the identity.
+    SparseRows I;
+    I.numColumns = S.numColumns;
+    for (int c = 0; c < S.numColumns; ++c) {
+        I.Add(c, 1.0);
+        I.EndRow();
+    }
+    return Compose(S, I, -1.0);
+}
+
+}  // namespace
+
+PrimvarRows InterpolationRows(PolarRefiner const& refiner, int level, int kind, int channel) {
+    checkInterpolationLevel(refiner, level);
+    PolarLevel const& from = refiner.GetLevelData(level - 1);
+    PolarLevel const& to = refiner.GetLevelData(level);
+    PrimvarRows r;
+    if (kind == 0) {
+        r.shared = &refiner.GetLevelOperator(level - 1);
+        r.numRows = to.numVertices;
+        r.numPoints = from.numVertices;
+        r.moments = MomentRows(r.numPoints, from.poles);
+    } else if (kind == 1) {
+        r.shared = &refiner.GetVaryingLevelOperator(level - 1);
+        r.numRows = to.numVertices;
+        r.numPoints = from.numVertices;
+    } else {
+        checkChannel(refiner, channel);
+        r.shared = &refiner.GetFVarLevelOperator(channel, level - 1);
+        r.numRows = to.fvar[channel].numValues;
+        r.numPoints = from.fvar[channel].numValues;
+        r.moments = MomentRows(r.numPoints, from.fvar[channel].configs);
+    }
+    return r;
+}
+
+PrimvarRows LimitRowsOfLastLevel(PolarRefiner const& refiner, int channel) {
+    int L = refiner.GetMaxLevel();
+    PolarLevel const& lev = refiner.GetLevelData(L);
+    PrimvarRows r;
+    if (channel < 0) {
+        LimitRows lr = CreateLimitRows(refiner, L);
+        r.owned = std::move(lr.position);
+        r.tan1 = std::move(lr.du);
+        r.tan2 = std::move(lr.dv);
+        r.numRows = r.numPoints = lev.numVertices;
+        r.moments = MomentRows(r.numPoints, lev.poles);
+        return r;
+    }
+    checkChannel(refiner, channel);
+    r.owned = faceVaryingLimitRows(refiner, channel, L);
+    r.numRows = r.numPoints = lev.fvar[channel].numValues;
+    r.moments = MomentRows(r.numPoints, lev.fvar[channel].configs);
+    return r;
+}
+
+}  // namespace internal
 }  // namespace far_polar

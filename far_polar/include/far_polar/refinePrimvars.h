@@ -1,0 +1,44 @@
+//
+// far_polar -- Bi-3 C^2 polar subdivision on OpenSubdiv Far.
+//
+// Whole-array refinement in double: control values in, one level's values
+// out (the per-level interface with Far's signatures is PrimvarRefinerReal,
+// primvarRefiner.h, which includes this header).
+//
+#ifndef FAR_POLAR_REFINE_PRIMVARS_H
+#define FAR_POLAR_REFINE_PRIMVARS_H
+
+#include "far_polar/polarRefiner.h"
+
+#include <vector>
+
+namespace far_polar {
+
+/// \brief Level-L positions (3 doubles per vertex) from control positions,
+/// through the per-level operators in double precision.
+std::vector<double> RefinePositions(PolarRefiner const& refiner, std::vector<double> const& control,
+                                    int level);
+
+/// \brief The extended level-L values (vertices then moments), as RefinePositions().
+std::vector<double> RefineExtended(PolarRefiner const& refiner, std::vector<double> const& control,
+                                   int level);
+
+/// \brief Channel \p channel's level-L values (ControlMesh::FVarChannel::width
+/// components each; internal::PolarLevel::fvar[channel] holds their face topology),
+/// refined from the control mesh's values through the channel's operators in
+/// double precision.
+std::vector<double> RefineFaceVarying(PolarRefiner const& refiner, int channel, int level);
+
+/// \brief RefineFaceVarying() with the channel's level-L moments appended
+/// (five per continuous pole, internal::PolarFVarLevel::GetMomentIndex()): with
+/// PoleJet::DerivativeRow() they give the channel's limit at those poles.
+std::vector<double> RefineFaceVaryingExtended(PolarRefiner const& refiner, int channel, int level);
+
+/// \brief Varying data (\p width components per vertex) refined to level L by
+/// Far's varying (linear) weights; needs PolarRefiner::Options::varying.
+std::vector<double> RefineVarying(PolarRefiner const& refiner, std::vector<double> const& control,
+                                  int width, int level);
+
+}  // namespace far_polar
+
+#endif  // FAR_POLAR_REFINE_PRIMVARS_H
