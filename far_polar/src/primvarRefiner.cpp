@@ -36,8 +36,10 @@ SparseRows MomentRows(int numPoints, std::vector<PolarConfig> const& configs) {
 }
 
 SparseRows ExpandMoments(SparseRows const& rows, int numRows, SparseRows const& moments,
-                         std::vector<double> const* weights) {
-    int np = moments.numColumns;
+                         std::vector<double> const* weights, double dropTolerance) {
+    int np = rows.numColumns - moments.GetNumRows();
+    FAR_POLAR_CHECK(moments.GetNumRows() == 0 || moments.numColumns == np,
+                    "ExpandMoments: the moments are not over the rows' points");
     // [identity on the points | moments] as rows over the points.
     SparseRows E;
     E.numColumns = np;
@@ -57,7 +59,7 @@ SparseRows ExpandMoments(SparseRows const& rows, int numRows, SparseRows const& 
     A.indices.assign(rows.indices.begin(), rows.indices.begin() + A.offsets.back());
     std::vector<double> const& w = weights ? *weights : rows.weights;
     A.weights.assign(w.begin(), w.begin() + A.offsets.back());
-    return Compose(A, E, -1.0);
+    return Compose(A, E, dropTolerance);
 }
 
 namespace {
@@ -118,21 +120,23 @@ SparseRows faceVaryingLimitRows(PolarRefiner const& refiner, int channel, int L)
         for (int k = 0; k < kNumMoments; ++k)
             row.emplace_back(fv.GetMomentIndex((int)i, k), jet.moment[k]);
     }
+    // Far may name a column twice in a row: merged in arrival order.
     SparseRows S;
     S.numColumns = fv.GetExtendedSize();
+    std::vector<int> slot(S.numColumns, -1);
     for (auto const& row : rec.rows) {
-        for (auto const& e : row)
-            S.Add(e.first, e.second);
+        int first = (int)S.indices.size();
+        for (auto const& e : row) {
+            if (slot[e.first] >= first) {
+                S.weights[slot[e.first]] += e.second;
+            } else {
+                slot[e.first] = (int)S.indices.size();
+                S.Add(e.first, e.second);
+            }
+        }
         S.EndRow();
     }
-    // Far may name a column twice in a row: merge through the identity.
-    SparseRows I;
-    I.numColumns = S.numColumns;
-    for (int c = 0; c < S.numColumns; ++c) {
-        I.Add(c, 1.0);
-        I.EndRow();
-    }
-    return Compose(S, I, -1.0);
+    return S;
 }
 
 }  // namespace
@@ -151,6 +155,7 @@ PrimvarRows InterpolationRows(PolarRefiner const& refiner, int level, int kind, 
         r.shared = &refiner.GetVaryingLevelOperator(level - 1);
         r.numRows = to.numVertices;
         r.numPoints = from.numVertices;
+        r.moments.numColumns = r.numPoints;
     } else {
         checkChannel(refiner, channel);
         r.shared = &refiner.GetFVarLevelOperator(channel, level - 1);

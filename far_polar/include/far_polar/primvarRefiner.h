@@ -46,10 +46,11 @@ SparseRows MomentRows(int numPoints, std::vector<PolarConfig> const& configs);
 
 /// \brief The first \p numRows rows of \p rows (with \p weights instead of
 /// rows.weights when given) with every moment column replaced by its Fourier
-/// row: an operator over the points alone, each row's columns distinct
-/// (explicit zeros kept, so that rows with other weights share the sparsity).
+/// row: an operator over the points alone, each row's columns distinct.
+/// Weights with |w| <= \p dropTolerance are dropped (the default -1 keeps
+/// explicit zeros, so that rows with other weights share the sparsity).
 SparseRows ExpandMoments(SparseRows const& rows, int numRows, SparseRows const& moments,
-                         std::vector<double> const* weights = nullptr);
+                         std::vector<double> const* weights = nullptr, double dropTolerance = -1.0);
 
 /// \brief Rows of PrimvarRefinerReal::Interpolate*(): level-1 -> level
 /// (\p kind 0 vertex, 1 varying, 2 face-varying channel \p channel).
