@@ -8,7 +8,11 @@ endif()
 set(FAR_POLAR_TUTORIALS
     tutorial_1_1_polar_cap
     tutorial_1_2_osd_evaluate
-    tutorial_1_3_export)
+    tutorial_1_3_export
+    far_tutorial_1_1_polar
+    far_tutorial_2_2_polar
+    far_tutorial_4_1_polar
+    osd_tutorial_0_polar)
 foreach(_name ${FAR_POLAR_TUTORIALS})
     add_executable(${_name} ${_name}.cpp)
     target_link_libraries(${_name} PRIVATE far_polar far_polar_warnings)
@@ -22,6 +26,13 @@ if(FAR_POLAR_BUILD_TESTS)
     add_test(NAME tutorial_1_3_export
              COMMAND tutorial_1_3_export "${PROJECT_SOURCE_DIR}/data/catmark_bishop.obj"
                      "${CMAKE_CURRENT_BINARY_DIR}/tutorial_1_3.fps")
+    # Ports of OpenSubdiv's far_tutorial_1_1, far_tutorial_2_2,
+    # far_tutorial_4_1 and osd_tutorial_0 to a mesh with poles; each checks
+    # its buffers against RefinePositions / RefineFaceVarying.
+    foreach(_port far_tutorial_1_1_polar far_tutorial_2_2_polar far_tutorial_4_1_polar
+                  osd_tutorial_0_polar)
+        add_test(NAME ${_port} COMMAND ${_port})
+    endforeach()
     # The README's "Using the library" code block is the readme-snippet region
     # of tutorial_1_1_polar_cap.cpp, which the test above compiles and runs.
     find_package(Python3 COMPONENTS Interpreter)
