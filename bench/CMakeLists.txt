@@ -35,3 +35,9 @@ if(FAR_POLAR_BUILD_TESTS)
              COMMAND polar_bench --smoke --benchmark_min_time=0)
     set_tests_properties(polar_bench_smoke PROPERTIES TIMEOUT 300 LABELS bench)
 endif()
+
+# primvar_bench: far_polar's PrimvarRefiner and StencilTableFactory (Far's
+# interfaces) against Far's own, same meshes, same run.
+add_executable(primvar_bench primvar_bench.cpp)
+target_link_libraries(primvar_bench PRIVATE far_polar benchmark::benchmark far_polar_warnings)
+target_compile_definitions(primvar_bench PRIVATE FAR_POLAR_DATA_DIR="${PROJECT_SOURCE_DIR}/data")

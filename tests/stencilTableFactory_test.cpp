@@ -32,7 +32,7 @@ namespace Far = OpenSubdiv::Far;
 
 template <class A, class B>
 void expectSameTable(A const& ours, B const& far, double tol, std::string const& what,
-                     int farFirst = 0) {
+                     int farFirst = 0, bool ordered = false) {
     ASSERT_EQ(ours.GetNumControlVertices(), far.GetNumControlVertices()) << what;
     ASSERT_EQ(ours.GetNumStencils(), far.GetNumStencils() - farFirst) << what;
     ASSERT_EQ((int)ours.GetOffsets().size(), ours.GetNumStencils()) << what;
@@ -48,12 +48,13 @@ void expectSameTable(A const& ours, B const& far, double tol, std::string const&
         // Entries in index order: Far's order within a stencil follows its
         // own topology traversal (e.g. a crease vertex's edges), ours the
         // level rebuilt from faces; the sums are the same.
-        auto entries = [](auto const& t, int st) {
+        auto entries = [ordered](auto const& t, int st) {
             std::vector<std::pair<int, double>> e;
             int o = t.GetOffsets()[st];
             for (int k = 0; k < t.GetSizes()[st]; ++k)
                 e.emplace_back(t.GetControlIndices()[o + k], (double)t.GetWeights()[o + k]);
-            std::sort(e.begin(), e.end());
+            if (!ordered)
+                std::sort(e.begin(), e.end());
             return e;
         };
         auto a = entries(ours, s), b = entries(far, fs);
@@ -70,7 +71,7 @@ void expectSameTable(A const& ours, B const& far, double tol, std::string const&
 }
 
 template <typename REAL>
-void compareWithFar(ControlMesh const& m, int refined, double tol) {
+void compareWithFar(ControlMesh const& m, int refined, double tol, bool ordered) {
     using Ours = StencilTableFactoryReal<REAL>;
     using FarF = Far::StencilTableFactoryReal<REAL>;
     PolarRefiner::Options po;
@@ -110,19 +111,22 @@ void compareWithFar(ControlMesh const& m, int refined, double tol) {
                         int skip = 0;
                         if (!gi && !fa && L > 0)
                             skip = theirs->GetNumStencils() - ours->GetNumStencils();
-                        expectSameTable(*ours, *theirs, tol, what, skip);
+                        expectSameTable(*ours, *theirs, tol, what, skip, ordered);
                     }
 }
 
+// Entry order within a stencil is Far's too, except at creases from level 2
+// on (there Far orders a crease vertex's entries by its own edge traversal):
+// creased shapes are compared as (index, weight) sets.
 TEST(StencilTableFactory, WithoutPolesEveryOptionGivesFarsTableInFloat) {
-    for (char const* name :
-         {"catmark_cube_creases0.obj", "catmark_fvar_bound0.obj", "catmark_chaikin1.obj"})
-        compareWithFar<float>(LoadShape(name), 3, 1e-6);
+    compareWithFar<float>(LoadShape("catmark_fvar_bound0.obj"), 3, 1e-6, /*ordered=*/true);
+    for (char const* name : {"catmark_cube_creases0.obj", "catmark_chaikin1.obj"})
+        compareWithFar<float>(LoadShape(name), 3, 1e-6, /*ordered=*/false);
 }
 
 TEST(StencilTableFactory, WithoutPolesEveryOptionGivesFarsTableInDouble) {
-    for (char const* name : {"catmark_cube_creases0.obj", "catmark_fvar_bound1.obj"})
-        compareWithFar<double>(LoadShape(name), 3, 1e-14);
+    compareWithFar<double>(LoadShape("catmark_fvar_bound1.obj"), 3, 1e-14, /*ordered=*/true);
+    compareWithFar<double>(LoadShape("catmark_cube_creases0.obj"), 3, 1e-14, /*ordered=*/false);
 }
 
 /// Level-by-level values of a table with intermediate levels (factorized:
@@ -212,7 +216,7 @@ TEST(StencilTableFactory, LastLevelOnlyWithControlVertsIsTheFlattenedChainAfterI
     F::Options o;
     o.generateIntermediateLevels = false;
     std::unique_ptr<F::Table const> t(F::Create(r, o));
-    expectSameTable(*t, *chain.stages[0].table, 0.0, "flattened");
+    expectSameTable(*t, *chain.stages[0].table, 0.0, "flattened", 0, /*ordered=*/true);
     o.generateControlVerts = true;
     o.maxLevel = 2;
     std::unique_ptr<F::Table const> g(F::Create(r, o));
