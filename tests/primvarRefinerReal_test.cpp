@@ -11,11 +11,14 @@
 #include "farReference.h"
 #include "far_polar/polarLimit.h"
 #include "testUtils.h"
+#include "toolRun.h"
 #include "uvMeshes.h"
 
 #include <opensubdiv/far/primvarRefiner.h>
 
 #include <gtest/gtest.h>
+
+#include <unistd.h>
 
 #include <algorithm>
 #include <array>
@@ -372,6 +375,43 @@ TEST(PrimvarRefinerReal, LimitFaceVaryingWithoutPolesIsFars) {
     ASSERT_EQ(fr->GetLevel(2).GetNumFVarValues(0), (int)last.size());
     Far::PrimvarRefinerReal<double>(*fr).LimitFaceVarying(last, far, 0);
     EXPECT_LE(MaxAbsDiff(toFlat<2>(ours), toFlat<2>(far)), 1e-12);
+}
+
+// What polar_refine writes (--out: %.17g, so exact in double; with
+// --limit-positions the limit positions) is what the Far-style calls give.
+TEST(PrimvarRefinerReal, InterpolateAndLimitEqualPolarRefineOutAndLimitPositions) {
+    std::string in = DataPath("globe_uv.obj");
+    std::string out = testing::TempDir() + "/primvar_out." + std::to_string(getpid()) + ".obj";
+    int L = 3;
+    PolarRefiner r(ReadObj(in));
+    ASSERT_GT(r.GetNumPoles(), 0);
+    r.RefineUniform(L);
+    PrimvarRefinerReal<double> pr(r);
+    ControlMesh const& m = r.GetControlMesh();
+    auto pos = toVals<Val<double, 3>, 3>(m.positions);
+    auto uv = toVals<Val<double, 2>, 2>(m.fvarChannels[0].values);
+    for (int l = 1; l <= L; ++l) {
+        std::vector<Val<double, 3>> p(r.GetLevel(l).GetNumVertices());
+        std::vector<Val<double, 2>> t(r.GetLevel(l).GetNumFVarValues(0));
+        pr.Interpolate(l, pos, p);
+        pr.InterpolateFaceVarying(l, uv, t);
+        pos.swap(p);
+        uv.swap(t);
+    }
+    double s = scaleOf(m.positions);
+    ToolRun run = RunTool(in + " --level 3 --out " + out);
+    ASSERT_EQ(run.status, 0) << run.err;
+    ControlMesh written = ReadObj(out);
+    EXPECT_LE(MaxAbsDiff(written.positions, toFlat<3>(pos)), 1e-12 * s);
+    ASSERT_EQ(written.fvarChannels.size(), 1u);
+    EXPECT_LE(MaxAbsDiff(written.fvarChannels[0].values, toFlat<2>(uv)), 1e-12);
+
+    run = RunTool(in + " --level 3 --limit-positions --out " + out);
+    ASSERT_EQ(run.status, 0) << run.err;
+    std::vector<Val<double, 3>> lim(pos.size());
+    pr.Limit(pos, lim);
+    EXPECT_LE(MaxAbsDiff(ReadObj(out).positions, toFlat<3>(lim)), 1e-12 * s);
+    std::remove(out.c_str());
 }
 
 TEST(PrimvarRefinerReal, BadLevelsChannelsAndMissingVaryingThrow) {

@@ -1,0 +1,1 @@
+add_dependencies(primvarRefinerReal_test polar_refine)
