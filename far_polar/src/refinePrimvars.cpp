@@ -9,6 +9,7 @@
 #include "far_polar/error.h"
 
 #include <algorithm>
+#include <string>
 
 namespace far_polar {
 
@@ -44,6 +45,9 @@ std::vector<double> RefineFaceVaryingExtended(PolarRefiner const& refiner, int c
     FAR_POLAR_CHECK(level >= 0 && level <= refiner.GetMaxLevel(),
                     "RefineFaceVarying: refine to the level first");
     FVarChannel const& ch = refiner.GetControlMesh().fvarChannels[channel];
+    if (ch.values.empty() && ch.numValues > 0)
+        throw Error("RefineFaceVarying: channel " + std::to_string(channel) +
+                    " has no values (a topology-only mesh): PrimvarRefinerReal takes them");
     int w = ch.width;
     std::vector<double> cur(w * (size_t)refiner.GetLevelData(0).fvar[channel].GetExtendedSize());
     std::copy(ch.values.begin(), ch.values.end(), cur.begin());

@@ -60,6 +60,15 @@ PrimvarRows InterpolationRows(PolarRefiner const& refiner, int level, int kind, 
 /// the tangents) or face-varying channel \p channel's values.
 PrimvarRows LimitRowsOfLastLevel(PolarRefiner const& refiner, int channel);
 
+/// \brief std::void_t (C++17), for the C++14 clients the headers support.
+template <class...>
+struct MakeVoid {
+    using type = void;  ///< always void
+};
+/// \brief void for any well-formed list of types.
+template <class... T>
+using VoidT = typename MakeVoid<T...>::type;
+
 /// \brief True when a U buffer's elements can hold a moment: dst[i] is an
 /// lvalue of a default-constructible type E with E::AddWithWeight(E const&, R).
 template <class U, class R, class = void>
@@ -67,10 +76,9 @@ struct HoldsMoments : std::false_type {};
 template <class U, class R>
 struct HoldsMoments<
     U, R,
-    std::void_t<
-        decltype(std::declval<U&>()[0]),
-        decltype(std::declval<std::decay_t<decltype(std::declval<U&>()[0])>&>().AddWithWeight(
-            std::declval<std::decay_t<decltype(std::declval<U&>()[0])> const&>(), R()))>>
+    VoidT<decltype(std::declval<U&>()[0]),
+          decltype(std::declval<std::decay_t<decltype(std::declval<U&>()[0])>&>().AddWithWeight(
+              std::declval<std::decay_t<decltype(std::declval<U&>()[0])> const&>(), R()))>>
     : std::integral_constant<
           bool,
           std::is_lvalue_reference<decltype(std::declval<U&>()[0])>::value &&
