@@ -9,22 +9,26 @@
 // level into one buffer with a PrimvarRefiner, print the last level as OBJ --
 // on a globe with two valence-6 poles. The Vertex struct, the buffer and the
 // Interpolate() loop are Far's, letter for letter; what changes is the type
-// of the refiner and of the primvar refiner:
+// of the refiner, its factory and the primvar refiner:
 //
-//   Far::TopologyRefiner         -> far_polar::PolarRefiner
-//   Far::PrimvarRefiner          -> far_polar::PrimvarRefiner
-//   Far::TopologyDescriptor      -> far_polar::ControlMesh (it also carries
-//                                   the positions, which it validates)
+//   Far::TopologyRefiner                   -> far_polar::PolarRefiner
+//   Far::TopologyRefinerFactory<Descriptor> -> far_polar::PolarRefinerFactory
+//   Far::PrimvarRefiner                    -> far_polar::PrimvarRefiner
+//   Far::TopologyLevel                     -> far_polar::TopologyLevel
 //
-// and the last level has triangles (the polar fans) besides quads. The
+// (the factory returns a std::unique_ptr: release() gives Far's raw pointer
+// for Far's 'delete refiner'), errors are far_polar::Error exceptions rather
+// than a null refiner, and the last level has triangles (the polar fans)
+// besides quads, so Far's assert on quads goes. The
 // program then checks its buffer against far_polar::RefinePositions() (the
 // same refinement in double through whole arrays) and exits 1 when they
 // differ by more than float rounding.
 //
-#include <far_polar/controlMesh.h>
 #include <far_polar/error.h>
-#include <far_polar/polarRefiner.h>
+#include <far_polar/polarRefinerFactory.h>
 #include <far_polar/primvarRefiner.h>
+
+#include <opensubdiv/far/topologyDescriptor.h>
 
 #include <cmath>
 #include <cstdio>
@@ -32,6 +36,8 @@
 #include <vector>
 
 #include "globeGeometry.h"
+
+using namespace OpenSubdiv;
 
 //------------------------------------------------------------------------------
 // Vertex container implementation (as Far's tutorial's).
@@ -63,21 +69,31 @@ private:
 
 //------------------------------------------------------------------------------
 int main(int, char**) {
-    // Populate a control mesh with our raw data (Far: a TopologyDescriptor)
-    far_polar::ControlMesh desc;
-    desc.name = "globe";
+    // Populate a topology descriptor with our raw data
+    typedef Far::TopologyDescriptor Descriptor;
+
+    Sdc::SchemeType type = OpenSubdiv::Sdc::SCHEME_CATMARK;
+
+    Sdc::Options options;
+    options.SetVtxBoundaryInterpolation(Sdc::Options::VTX_BOUNDARY_EDGE_ONLY);
+
+    Descriptor desc;
     desc.numVertices = g_nverts;
-    desc.faceSizes.assign(g_vertsperface, g_vertsperface + g_nfaces);
-    desc.faceVertices.assign(g_vertIndices, g_vertIndices + sizeof(g_vertIndices) / sizeof(int));
-    desc.positions.assign(&g_verts[0][0], &g_verts[0][0] + 3 * g_nverts);
-    desc.sdcOptions.SetVtxBoundaryInterpolation(OpenSubdiv::Sdc::Options::VTX_BOUNDARY_EDGE_ONLY);
+    desc.numFaces = g_nfaces;
+    desc.numVertsPerFace = g_vertsperface;
+    desc.vertIndicesPerFace = g_vertIndices;
 
     int maxlevel = 2;
     bool failed = false;
     try {
-        // Instantiate a PolarRefiner (detects the poles) and refine uniformly
-        far_polar::PolarRefiner* refiner = new far_polar::PolarRefiner(desc);
-        refiner->RefineUniform(maxlevel);
+        // Instantiate a far_polar::PolarRefiner from the descriptor (detects the poles)
+        far_polar::PolarRefiner* refiner =
+            far_polar::PolarRefinerFactory::Create(
+                desc, far_polar::PolarRefinerFactory::Options(type, options))
+                .release();
+
+        // Uniformly refine the topology up to 'maxlevel'
+        refiner->RefineUniform(Far::TopologyRefiner::UniformOptions(maxlevel));
 
         // Allocate a buffer for vertex primvar data: all levels' vertices
         std::vector<Vertex> vbuffer(refiner->GetNumVerticesTotal());
@@ -114,7 +130,7 @@ int main(int, char**) {
             for (int face = 0; face < nfaces; ++face) {
                 if (refLastLevel.IsFaceHole(face))
                     continue;
-                OpenSubdiv::Far::ConstIndexArray fverts = refLastLevel.GetFaceVertices(face);
+                Far::ConstIndexArray fverts = refLastLevel.GetFaceVertices(face);
                 printf("f ");
                 for (int vert = 0; vert < fverts.size(); ++vert)
                     printf("%d ", fverts[vert] + 1);  // OBJ uses 1-based arrays...
@@ -122,8 +138,8 @@ int main(int, char**) {
             }
 
             // Check against the whole-array refinement in double
-            std::vector<double> ref =
-                far_polar::RefinePositions(*refiner, desc.positions, maxlevel);
+            std::vector<double> control(&g_verts[0][0], &g_verts[0][0] + 3 * g_nverts);
+            std::vector<double> ref = far_polar::RefinePositions(*refiner, control, maxlevel);
             double err = 0.0;
             for (int vert = 0; vert < nverts; ++vert)
                 for (int c = 0; c < 3; ++c)

@@ -9,33 +9,42 @@
 // colour per face-vertex), print the last level as OBJ with the uvs as 'vt'
 // -- on a globe with two valence-6 poles. The containers (Vertex,
 // FVarVertexUV, FVarVertexColor), the buffers and the interpolation loop are
-// Far's; the type changes are:
+// Far's, and so is the descriptor with its two face-varying channels; the
+// type changes are:
 //
-//   Far::TopologyRefiner         -> far_polar::PolarRefiner
-//   Far::PrimvarRefiner          -> far_polar::PrimvarRefiner
-//   Far::TopologyDescriptor      -> far_polar::ControlMesh, whose
-//     ::FVarChannel                 far_polar::FVarChannel also holds the
-//                                   values (width components each)
+//   Far::TopologyRefiner                   -> far_polar::PolarRefiner
+//   Far::TopologyRefinerFactory<Descriptor> -> far_polar::PolarRefinerFactory
+//   Far::PrimvarRefiner                    -> far_polar::PrimvarRefiner
+//   Far::TopologyLevel                     -> far_polar::TopologyLevel
 //
-// fullTopologyInLastLevel has no counterpart (every level is complete). The
+// (the factory returns a std::unique_ptr: release() gives Far's raw pointer),
+// errors are far_polar::Error exceptions, fullTopologyInLastLevel changes
+// nothing (every level is complete) and the faces include triangles. The
 // uv channel has a seam through each pole (one value per fan triangle, as
 // Blender's UV sphere), so its fans are refined linearly; the colour channel
 // has one value per vertex, continuous over both poles, so the C^2PS rules
 // refine it as they refine the positions. The program checks all three
-// buffers against far_polar::RefinePositions() and RefineFaceVarying() (double,
-// whole arrays) and exits 1 when they differ by more than float rounding.
+// buffers against double-precision references -- RefinePositions() for the
+// positions, far_polar::StencilTableFactoryReal<double> face-varying tables
+// for the two channels -- and exits 1 when they differ by more than float
+// rounding.
 //
-#include <far_polar/controlMesh.h>
 #include <far_polar/error.h>
-#include <far_polar/polarRefiner.h>
+#include <far_polar/polarRefinerFactory.h>
 #include <far_polar/primvarRefiner.h>
+#include <far_polar/stencilTableFactory.h>
+
+#include <opensubdiv/far/topologyDescriptor.h>
 
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <memory>
 #include <vector>
 
 #include "globeGeometry.h"
+
+using namespace OpenSubdiv;
 
 //------------------------------------------------------------------------------
 // Vertex container implementation (as Far's tutorial's).
@@ -96,13 +105,35 @@ struct FVarVertexColor {
     float r, g, b, a;
 };
 
-// Colours: one per vertex, red in the north fading to blue in the south.
+// 'face-varying' colours: one per vertex (the channel's value indices are the
+// vertex indices), red in the north fading to blue in the south.
 static void GlobeColor(int vert, float rgba[4]) {
     float t = 0.5f * (1.0f - g_verts[vert][2] / 0.9f);
     rgba[0] = 1.0f - t;
     rgba[1] = 0.2f;
     rgba[2] = t;
     rgba[3] = 1.0f;
+}
+
+// Channel \p channel's last-level values from its control values through a
+// double-precision face-varying stencil table (the reference of the check).
+static std::vector<double> ReferenceFVar(far_polar::PolarRefiner const& refiner, int channel,
+                                         std::vector<double> const& control, int width) {
+    using Factory = far_polar::StencilTableFactoryReal<double>;
+    Factory::Options options;
+    options.interpolationMode = Factory::INTERPOLATE_FACE_VARYING;
+    options.fvarChannel = channel;
+    options.generateIntermediateLevels = false;
+    std::unique_ptr<Factory::Table const> table(Factory::Create(refiner, options));
+    std::vector<double> out((size_t)width * table->GetNumStencils(), 0.0);
+    for (int s = 0; s < table->GetNumStencils(); ++s) {
+        int o = table->GetOffsets()[s];
+        for (int k = 0; k < table->GetSizes()[s]; ++k)
+            for (int c = 0; c < width; ++c)
+                out[width * s + c] += table->GetWeights()[o + k] *
+                                      control[width * table->GetControlIndices()[o + k] + c];
+    }
+    return out;
 }
 
 static double MaxDiff(float const* x, int stride, int n, std::vector<double> const& ref) {
@@ -116,44 +147,49 @@ static double MaxDiff(float const* x, int stride, int n, std::vector<double> con
 int main(int, char**) {
     int maxlevel = 3;
 
-    far_polar::ControlMesh desc;  // Far: a TopologyDescriptor
-    desc.name = "globe";
-    desc.sdcOptions.SetVtxBoundaryInterpolation(OpenSubdiv::Sdc::Options::VTX_BOUNDARY_EDGE_ONLY);
-    desc.sdcOptions.SetFVarLinearInterpolation(OpenSubdiv::Sdc::Options::FVAR_LINEAR_NONE);
+    typedef Far::TopologyDescriptor Descriptor;
 
-    // Populate the control mesh with our raw data
-    int nfacevertices = (int)(sizeof(g_vertIndices) / sizeof(int));
+    Sdc::SchemeType type = OpenSubdiv::Sdc::SCHEME_CATMARK;
+
+    Sdc::Options options;
+    options.SetVtxBoundaryInterpolation(Sdc::Options::VTX_BOUNDARY_EDGE_ONLY);
+    options.SetFVarLinearInterpolation(Sdc::Options::FVAR_LINEAR_NONE);
+
+    // Populate a topology descriptor with our raw data
+    Descriptor desc;
     desc.numVertices = g_nverts;
-    desc.faceSizes.assign(g_vertsperface, g_vertsperface + g_nfaces);
-    desc.faceVertices.assign(g_vertIndices, g_vertIndices + nfacevertices);
-    desc.positions.assign(&g_verts[0][0], &g_verts[0][0] + 3 * g_nverts);
+    desc.numFaces = g_nfaces;
+    desc.numVertsPerFace = g_vertsperface;
+    desc.vertIndicesPerFace = g_vertIndices;
 
     int channelUV = 0;
     int channelColor = 1;
 
-    // Create the face-varying channels (Far's FVarChannel, plus the values)
-    desc.fvarChannels.resize(2);
-    far_polar::FVarChannel& uvs = desc.fvarChannels[channelUV];
-    uvs.numValues = g_nuvs;
-    uvs.width = 2;
-    uvs.valueIndices.assign(g_uvIndices, g_uvIndices + nfacevertices);
-    uvs.values.assign(&g_uvs[0][0], &g_uvs[0][0] + 2 * g_nuvs);
-    far_polar::FVarChannel& colors = desc.fvarChannels[channelColor];
-    colors.name = "color";
-    colors.numValues = g_nverts;
-    colors.width = 4;
-    colors.valueIndices = desc.faceVertices;
-    for (int i = 0; i < g_nverts; ++i) {
-        float c[4];
-        GlobeColor(i, c);
-        colors.values.insert(colors.values.end(), c, c + 4);
-    }
+    // Create a face-varying channel descriptor
+    Descriptor::FVarChannel channels[2];
+    channels[channelUV].numValues = g_nuvs;
+    channels[channelUV].valueIndices = g_uvIndices;
+    channels[channelColor].numValues = g_nverts;  // one colour per vertex
+    channels[channelColor].valueIndices = g_vertIndices;
+
+    // Add the channel topology to the main descriptor
+    desc.numFVarChannels = 2;
+    desc.fvarChannels = channels;
 
     bool failed = false;
     try {
-        // Instantiate a PolarRefiner and refine uniformly up to 'maxlevel'
-        far_polar::PolarRefiner* refiner = new far_polar::PolarRefiner(desc);
-        refiner->RefineUniform(maxlevel);
+        // Instantiate a far_polar::PolarRefiner from the descriptor
+        far_polar::PolarRefiner* refiner =
+            far_polar::PolarRefinerFactory::Create(
+                desc, far_polar::PolarRefinerFactory::Options(type, options))
+                .release();
+
+        // Uniformly refine the topology up to 'maxlevel'
+        {
+            Far::TopologyRefiner::UniformOptions refineOptions(maxlevel);
+            refineOptions.fullTopologyInLastLevel = true;
+            refiner->RefineUniform(refineOptions);
+        }
 
         // Allocate and initialize the 'vertex' primvar data
         std::vector<Vertex> vbuffer(refiner->GetNumVerticesTotal());
@@ -231,9 +267,8 @@ int main(int, char**) {
             for (int face = 0; face < nfaces; ++face) {
                 if (refLastLevel.IsFaceHole(face))
                     continue;
-                OpenSubdiv::Far::ConstIndexArray fverts = refLastLevel.GetFaceVertices(face);
-                OpenSubdiv::Far::ConstIndexArray fuvs =
-                    refLastLevel.GetFaceFVarValues(face, channelUV);
+                Far::ConstIndexArray fverts = refLastLevel.GetFaceVertices(face);
+                Far::ConstIndexArray fuvs = refLastLevel.GetFaceFVarValues(face, channelUV);
                 printf("f ");
                 for (int vert = 0; vert < fverts.size(); ++vert) {
                     // OBJ uses 1-based arrays...
@@ -242,17 +277,25 @@ int main(int, char**) {
                 printf("\n");
             }
 
-            // Check the three buffers against the whole-array refinement in double
+            // Check the three buffers against double-precision references
+            std::vector<double> control(&g_verts[0][0], &g_verts[0][0] + 3 * g_nverts);
+            std::vector<double> uvControl(&g_uvs[0][0], &g_uvs[0][0] + 2 * g_nuvs);
+            std::vector<double> colorControl;
+            for (int i = 0; i < g_nverts; ++i) {
+                float c[4];
+                GlobeColor(i, c);
+                colorControl.insert(colorControl.end(), c, c + 4);
+            }
             double ep = MaxDiff(verts[firstOfLastVerts].GetPosition(), 3, nverts,
-                                far_polar::RefinePositions(*refiner, desc.positions, maxlevel));
+                                far_polar::RefinePositions(*refiner, control, maxlevel));
             double eu = MaxDiff(&fvVertsUV[firstOfLastUvs].u, 2, nuvs,
-                                far_polar::RefineFaceVarying(*refiner, channelUV, maxlevel));
+                                ReferenceFVar(*refiner, channelUV, uvControl, 2));
             double ec = MaxDiff(&fvVertsColor[firstOfLastColors].r, 4, ncolors,
-                                far_polar::RefineFaceVarying(*refiner, channelColor, maxlevel));
+                                ReferenceFVar(*refiner, channelColor, colorControl, 4));
             bool ok = ep <= 1e-5 && eu <= 1e-5 && ec <= 1e-5;
             fprintf(stderr,
                     "%d poles, level %d: %d vertices, %d uvs, %d colors; max difference from "
-                    "RefinePositions/RefineFaceVarying: %.3g %.3g %.3g: %s\n",
+                    "the double references: %.3g %.3g %.3g: %s\n",
                     refiner->GetNumPoles(), maxlevel, nverts, nuvs, ncolors, ep, eu, ec,
                     ok ? "ok" : "WRONG");
             failed = !ok || refiner->GetNumPoles() != 2;

@@ -12,21 +12,23 @@
 // returns a plain Far::StencilTable that the caller deletes; the type changes
 // are:
 //
-//   Far::TopologyRefiner         -> far_polar::PolarRefiner
-//   Far::StencilTableFactory     -> far_polar::StencilTableFactory
-//   Far::TopologyDescriptor      -> far_polar::ControlMesh
+//   Far::TopologyRefiner                   -> far_polar::PolarRefiner
+//   Far::TopologyRefinerFactory<Descriptor> -> far_polar::PolarRefinerFactory
+//   Far::StencilTableFactory               -> far_polar::StencilTableFactory
 //
+// (the refiner factory returns a std::unique_ptr: release() gives Far's raw
+// pointer), and errors are far_polar::Error exceptions.
 // The program prints Far's tutorial's MEL particle script, then checks the
 // refined vertices against far_polar::RefinePositions() (double) and exits 1
 // when they differ by more than float rounding.
 //
-#include <far_polar/controlMesh.h>
 #include <far_polar/error.h>
-#include <far_polar/polarRefiner.h>
+#include <far_polar/polarRefinerFactory.h>
 #include <far_polar/primvarRefiner.h>
 #include <far_polar/stencilTableFactory.h>
 
 #include <opensubdiv/far/stencilTable.h>
+#include <opensubdiv/far/topologyDescriptor.h>
 
 #include <cmath>
 #include <cstdio>
@@ -34,6 +36,8 @@
 #include <vector>
 
 #include "globeGeometry.h"
+
+using namespace OpenSubdiv;
 
 //------------------------------------------------------------------------------
 // Vertex container implementation (as Far's tutorial's).
@@ -57,20 +61,28 @@ private:
     float _position[3];
 };
 
-static far_polar::ControlMesh createControlMesh() {
-    far_polar::ControlMesh desc;  // Far: a TopologyDescriptor
-    desc.name = "globe";
-    desc.sdcOptions.SetVtxBoundaryInterpolation(OpenSubdiv::Sdc::Options::VTX_BOUNDARY_EDGE_ONLY);
-    desc.numVertices = g_nverts;
-    desc.faceSizes.assign(g_vertsperface, g_vertsperface + g_nfaces);
-    desc.faceVertices.assign(g_vertIndices, g_vertIndices + sizeof(g_vertIndices) / sizeof(int));
-    desc.positions.assign(&g_verts[0][0], &g_verts[0][0] + 3 * g_nverts);
-    return desc;
-}
-
-// Instantiate a PolarRefiner from the raw data (see far_tutorial_1_1_polar).
 static far_polar::PolarRefiner* createTopologyRefiner() {
-    return new far_polar::PolarRefiner(createControlMesh());
+    // Populate a topology descriptor with our raw data
+    typedef Far::TopologyDescriptor Descriptor;
+
+    Sdc::SchemeType type = OpenSubdiv::Sdc::SCHEME_CATMARK;
+
+    Sdc::Options options;
+    options.SetVtxBoundaryInterpolation(Sdc::Options::VTX_BOUNDARY_EDGE_ONLY);
+
+    Descriptor desc;
+    desc.numVertices = g_nverts;
+    desc.numFaces = g_nfaces;
+    desc.numVertsPerFace = g_vertsperface;
+    desc.vertIndicesPerFace = g_vertIndices;
+
+    // Instantiate a far_polar::PolarRefiner from the descriptor (Far's
+    // factory returns a raw pointer; ours a std::unique_ptr)
+    far_polar::PolarRefiner* refiner =
+        far_polar::PolarRefinerFactory::Create(
+            desc, far_polar::PolarRefinerFactory::Options(type, options))
+            .release();
+    return refiner;
 }
 
 //------------------------------------------------------------------------------
@@ -81,7 +93,7 @@ int main(int, char**) {
 
         // Uniformly refine the topology up to 'maxlevel'.
         int maxlevel = 3;
-        refiner->RefineUniform(maxlevel);
+        refiner->RefineUniform(Far::TopologyRefiner::UniformOptions(maxlevel));
 
         // Use the stencil table factory to create a discrete stencil table
         // note: we only want stencils for the highest refinement level.
@@ -89,7 +101,7 @@ int main(int, char**) {
         options.generateIntermediateLevels = false;
         options.generateOffsets = true;
 
-        OpenSubdiv::Far::StencilTable const* stencilTable =
+        Far::StencilTable const* stencilTable =
             far_polar::StencilTableFactory::Create(*refiner, options);
 
         // Allocate vertex primvar buffer (1 stencil for each vertex)
@@ -120,8 +132,8 @@ int main(int, char**) {
         }
 
         // Check against the whole-array refinement in double.
-        std::vector<double> ref =
-            far_polar::RefinePositions(*refiner, refiner->GetControlMesh().positions, maxlevel);
+        std::vector<double> ref = far_polar::RefinePositions(
+            *refiner, std::vector<double>(&g_verts[0][0], &g_verts[0][0] + 3 * g_nverts), maxlevel);
         double err = ref.size() == 3 * vertexBuffer.size() ? 0.0 : INFINITY;
         for (size_t i = 0; i < vertexBuffer.size() && 3 * i < ref.size(); ++i)
             for (int c = 0; c < 3; ++c)

@@ -11,21 +11,23 @@
 // part is Far's tutorial's, unchanged: far_polar::StencilTableFactory returns
 // a plain Far::StencilTable. The type changes are:
 //
-//   Far::TopologyRefiner         -> far_polar::PolarRefiner
-//   Far::StencilTableFactory     -> far_polar::StencilTableFactory
-//   Far::TopologyDescriptor      -> far_polar::ControlMesh
+//   Far::TopologyRefiner                   -> far_polar::PolarRefiner
+//   Far::TopologyRefinerFactory<Descriptor> -> far_polar::PolarRefinerFactory
+//   Far::StencilTableFactory               -> far_polar::StencilTableFactory
 //
+// (the refiner factory returns a std::unique_ptr: release() gives Far's raw
+// pointer), and errors are far_polar::Error exceptions.
 // The table owns its data, so the refiner may go before the table is used,
 // as in Far's tutorial. The program prints the MEL particle script, checks
 // the refined vertices against far_polar::RefinePositions() (double) and
 // exits 1 when they differ by more than float rounding.
 //
-#include <far_polar/controlMesh.h>
 #include <far_polar/error.h>
-#include <far_polar/polarRefiner.h>
+#include <far_polar/polarRefinerFactory.h>
 #include <far_polar/primvarRefiner.h>
 #include <far_polar/stencilTableFactory.h>
 
+#include <opensubdiv/far/topologyDescriptor.h>
 #include <opensubdiv/osd/cpuEvaluator.h>
 #include <opensubdiv/osd/cpuVertexBuffer.h>
 
@@ -38,21 +40,30 @@
 
 using namespace OpenSubdiv;
 
-static far_polar::ControlMesh createControlMesh() {
-    far_polar::ControlMesh desc;  // Far: a TopologyDescriptor
-    desc.name = "globe";
-    desc.sdcOptions.SetVtxBoundaryInterpolation(Sdc::Options::VTX_BOUNDARY_EDGE_ONLY);
-    desc.numVertices = g_nverts;
-    desc.faceSizes.assign(g_vertsperface, g_vertsperface + g_nfaces);
-    desc.faceVertices.assign(g_vertIndices, g_vertIndices + sizeof(g_vertIndices) / sizeof(int));
-    desc.positions.assign(&g_verts[0][0], &g_verts[0][0] + 3 * g_nverts);
-    return desc;
-}
-
 static far_polar::PolarRefiner const* createTopologyRefiner(int maxlevel) {
-    // Instantiate a PolarRefiner from the raw data and refine it uniformly
-    far_polar::PolarRefiner* refiner = new far_polar::PolarRefiner(createControlMesh());
-    refiner->RefineUniform(maxlevel);
+    // Populate a topology descriptor with our raw data
+    typedef Far::TopologyDescriptor Descriptor;
+
+    Sdc::SchemeType type = OpenSubdiv::Sdc::SCHEME_CATMARK;
+
+    Sdc::Options options;
+    options.SetVtxBoundaryInterpolation(Sdc::Options::VTX_BOUNDARY_EDGE_ONLY);
+
+    Descriptor desc;
+    desc.numVertices = g_nverts;
+    desc.numFaces = g_nfaces;
+    desc.numVertsPerFace = g_vertsperface;
+    desc.vertIndicesPerFace = g_vertIndices;
+
+    // Instantiate a far_polar::PolarRefiner from the descriptor (Far's
+    // factory returns a raw pointer; ours a std::unique_ptr)
+    far_polar::PolarRefiner* refiner =
+        far_polar::PolarRefinerFactory::Create(
+            desc, far_polar::PolarRefinerFactory::Options(type, options))
+            .release();
+
+    // Uniformly refine the topology up to 'maxlevel'
+    refiner->RefineUniform(Far::TopologyRefiner::UniformOptions(maxlevel));
     return refiner;
 }
 
@@ -77,8 +88,9 @@ int main(int, char**) {
 
             nCoarseVerts = refiner->GetLevel(0).GetNumVertices();
             nRefinedVerts = stencilTable->GetNumStencils();
-            reference =
-                far_polar::RefinePositions(*refiner, refiner->GetControlMesh().positions, maxlevel);
+            reference = far_polar::RefinePositions(
+                *refiner, std::vector<double>(&g_verts[0][0], &g_verts[0][0] + 3 * g_nverts),
+                maxlevel);
 
             // We are done with the refiner
             delete refiner;

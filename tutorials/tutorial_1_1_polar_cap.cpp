@@ -105,7 +105,8 @@ int main() {
 
     std::printf("%s: %d vertices, %d faces, %d pole(s)\n", mesh.name.c_str(), mesh.numVertices,
                 mesh.GetNumFaces(), refiner.GetNumPoles());
-    if (refiner.GetNumPoles() != 1 || chain.numOutputVertices != refiner.GetLevelData(4).numVertices) {
+    if (refiner.GetNumPoles() != 1 ||
+        chain.numOutputVertices != refiner.GetLevelData(4).numVertices) {
         std::printf("WRONG: expected one pole and %d level-4 vertices\n",
                     refiner.GetLevelData(4).numVertices);
         return 1;
