@@ -10,11 +10,13 @@
 
 #include "farReference.h"
 #include "far_polar/polarLimit.h"
+#include "far_polar/polarRefinerFactory.h"
 #include "testUtils.h"
 #include "toolRun.h"
 #include "uvMeshes.h"
 
 #include <opensubdiv/far/primvarRefiner.h>
+#include <opensubdiv/far/topologyDescriptor.h>
 
 #include <gtest/gtest.h>
 
@@ -23,6 +25,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <memory>
 #include <type_traits>
 #include <vector>
 
@@ -412,6 +415,42 @@ TEST(PrimvarRefinerReal, InterpolateAndLimitEqualPolarRefineOutAndLimitPositions
     pr.Limit(pos, lim);
     EXPECT_LE(MaxAbsDiff(ReadObj(out).positions, toFlat<3>(lim)), 1e-12 * s);
     std::remove(out.c_str());
+}
+
+// A refiner built from Far's descriptor holds no points: the caller's buffers
+// carry them, and the results are those of a refiner built with them.
+TEST(PrimvarRefinerReal, TopologyOnlyRefinerFromADescriptorRefinesTheCallersBuffers) {
+    ControlMesh m = ReadObj(DataPath("globe_uv.obj"));
+    Far::TopologyDescriptor d;
+    d.numVertices = m.numVertices;
+    d.numFaces = m.GetNumFaces();
+    d.numVertsPerFace = m.faceSizes.data();
+    d.vertIndicesPerFace = m.faceVertices.data();
+    Far::TopologyDescriptor::FVarChannel ch;
+    ch.numValues = m.fvarChannels[0].numValues;
+    ch.valueIndices = m.fvarChannels[0].valueIndices.data();
+    d.numFVarChannels = 1;
+    d.fvarChannels = &ch;
+    std::unique_ptr<PolarRefiner> r = PolarRefinerFactory::Create(
+        d, PolarRefinerFactory::Options(OpenSubdiv::Sdc::SCHEME_CATMARK, m.sdcOptions));
+    ASSERT_GT(r->GetNumPoles(), 0);
+    r->RefineUniform(2);
+    PolarRefiner withPoints(m);
+    withPoints.RefineUniform(2);
+    PrimvarRefinerReal<double> pr(*r);
+    auto pos = toVals<Val<double, 3>, 3>(m.positions);
+    auto uv = toVals<Val<double, 2>, 2>(m.fvarChannels[0].values);
+    for (int l = 1; l <= 2; ++l) {
+        std::vector<Val<double, 3>> p(r->GetLevel(l).GetNumVertices());
+        std::vector<Val<double, 2>> t(r->GetLevel(l).GetNumFVarValues(0));
+        pr.Interpolate(l, pos, p);
+        pr.InterpolateFaceVarying(l, uv, t);
+        pos.swap(p);
+        uv.swap(t);
+    }
+    EXPECT_LE(MaxAbsDiff(toFlat<3>(pos), RefinePositions(withPoints, m.positions, 2)),
+              1e-12 * scaleOf(m.positions));
+    EXPECT_LE(MaxAbsDiff(toFlat<2>(uv), RefineFaceVarying(withPoints, 0, 2)), 1e-12);
 }
 
 TEST(PrimvarRefinerReal, BadLevelsChannelsAndMissingVaryingThrow) {
