@@ -35,17 +35,6 @@ SparseRows identity(int n) {
     return I;
 }
 
-void append(SparseRows const& rows, std::vector<int>& sizes, std::vector<int>& offsets,
-            std::vector<int>& indices, std::vector<double>& weights) {
-    int base = (int)indices.size();
-    for (int r = 0; r < rows.GetNumRows(); ++r) {
-        offsets.push_back(base + rows.offsets[r]);
-        sizes.push_back(rows.GetRowSize(r));
-    }
-    indices.insert(indices.end(), rows.indices.begin(), rows.indices.end());
-    weights.insert(weights.end(), rows.weights.begin(), rows.weights.end());
-}
-
 /// Stencils of levels 1..L (only L unless \p all) in Far's layout.
 std::vector<SparseRows> levelStencils(PolarRefiner const& refiner, int L, int kind, int channel,
                                       bool factorize, bool all) {
@@ -68,6 +57,41 @@ std::vector<SparseRows> levelStencils(PolarRefiner const& refiner, int L, int ki
             out.push_back(internal::ExpandMoments(W, r.numRows, first.moments, nullptr, 0.0));
     }
     return out;
+}
+
+/// The parts, one after the other, as one Far table. Built in place: the
+/// arrays are allocated once (a large fresh allocation costs its page faults)
+/// and a single part's indices are moved in.
+template <typename REAL>
+typename StencilTableFactoryReal<REAL>::Table const* assemble(int numControl,
+                                                              std::vector<SparseRows>& parts) {
+    size_t numRows = 0, numWeights = 0;
+    for (SparseRows const& p : parts) {
+        numRows += (size_t)p.GetNumRows();
+        numWeights += p.weights.size();
+    }
+    std::vector<int> sizes, offsets, indices;
+    std::vector<REAL> weights;
+    sizes.reserve(numRows);
+    offsets.reserve(numRows);
+    weights.reserve(numWeights);
+    if (parts.size() == 1)
+        indices = std::move(parts[0].indices);
+    else
+        indices.reserve(numWeights);
+    int base = 0;
+    for (SparseRows const& p : parts) {
+        for (int r = 0; r < p.GetNumRows(); ++r) {
+            offsets.push_back(base + p.offsets[r]);
+            sizes.push_back(p.GetRowSize(r));
+        }
+        base += (int)p.weights.size();
+        if (parts.size() > 1)
+            indices.insert(indices.end(), p.indices.begin(), p.indices.end());
+        weights.insert(weights.end(), p.weights.begin(), p.weights.end());
+    }
+    return new internal::OwnedStencilTable<REAL>(numControl, std::move(sizes), std::move(offsets),
+                                                 std::move(indices), std::move(weights));
 }
 
 int numControlPoints(PolarRefiner const& refiner, int kind, int channel) {
@@ -106,18 +130,15 @@ typename StencilTableFactoryReal<REAL>::Table const* StencilTableFactoryReal<REA
     int channel = (int)options.fvarChannel;
     int numControl = numControlPoints(refiner, kind, channel);
     int L = std::min((int)options.maxLevel, refiner.GetMaxLevel());
-    std::vector<int> sizes, offsets, indices;
-    std::vector<double> weights;
+    std::vector<SparseRows> parts;
     if (options.generateControlVerts)
-        append(identity(numControl), sizes, offsets, indices, weights);
+        parts.push_back(identity(numControl));
     if (L > 0)
-        for (SparseRows const& rows :
+        for (SparseRows& rows :
              levelStencils(refiner, L, kind, channel, options.factorizeIntermediateLevels,
                            options.generateIntermediateLevels))
-            append(rows, sizes, offsets, indices, weights);
-    return new internal::OwnedStencilTable<REAL>(numControl, std::move(sizes), std::move(offsets),
-                                                 std::move(indices),
-                                                 internal::ToReal<REAL>(weights));
+            parts.push_back(std::move(rows));
+    return assemble<REAL>(numControl, parts);
 }
 
 template class StencilTableFactoryReal<float>;
