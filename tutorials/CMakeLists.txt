@@ -28,18 +28,18 @@ if(FAR_POLAR_BUILD_TESTS)
                      "${CMAKE_CURRENT_BINARY_DIR}/tutorial_1_3.fps")
     # Ports of OpenSubdiv's far_tutorial_1_1, far_tutorial_2_2,
     # far_tutorial_4_1 and osd_tutorial_0 to a mesh with poles; each checks
-    # its buffers against RefinePositions / RefineFaceVarying.
+    # its buffers against double-precision references.
     foreach(_port far_tutorial_1_1_polar far_tutorial_2_2_polar far_tutorial_4_1_polar
                   osd_tutorial_0_polar)
         add_test(NAME ${_port} COMMAND ${_port})
     endforeach()
-    # The README's "Using the library" code block is the readme-snippet region
+    # docs/using-the-library.md's code block is the readme-snippet region
     # of tutorial_1_1_polar_cap.cpp, which the test above compiles and runs.
     find_package(Python3 COMPONENTS Interpreter)
     if(Python3_Interpreter_FOUND)
         add_test(NAME tutorial_readme_snippet
                  COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/checkReadmeSnippet.py"
-                         "${PROJECT_SOURCE_DIR}/README.md"
+                         "${PROJECT_SOURCE_DIR}/docs/using-the-library.md"
                          "${CMAKE_CURRENT_SOURCE_DIR}/tutorial_1_1_polar_cap.cpp")
     endif()
 endif()
