@@ -143,6 +143,34 @@ static double MaxDiff(float const* x, int stride, int n, std::vector<double> con
     return err;
 }
 
+// The last level's positions, uvs and colours against the double references:
+// RefinePositions() and the channels' face-varying stencil tables.
+static bool CheckLastLevel(far_polar::PolarRefiner const& refiner, int maxlevel,
+                           float const* positions, float const* uvs, float const* colors) {
+    far_polar::TopologyLevel const& last = refiner.GetLevel(maxlevel);
+    int nverts = last.GetNumVertices(), nuvs = last.GetNumFVarValues(0),
+        ncolors = last.GetNumFVarValues(1);
+    std::vector<double> control(&g_verts[0][0], &g_verts[0][0] + 3 * g_nverts);
+    std::vector<double> uvControl(&g_uvs[0][0], &g_uvs[0][0] + 2 * g_nuvs);
+    std::vector<double> colorControl;
+    for (int i = 0; i < g_nverts; ++i) {
+        float c[4];
+        GlobeColor(i, c);
+        colorControl.insert(colorControl.end(), c, c + 4);
+    }
+    double ep =
+        MaxDiff(positions, 3, nverts, far_polar::RefinePositions(refiner, control, maxlevel));
+    double eu = MaxDiff(uvs, 2, nuvs, ReferenceFVar(refiner, 0, uvControl, 2));
+    double ec = MaxDiff(colors, 4, ncolors, ReferenceFVar(refiner, 1, colorControl, 4));
+    bool ok = ep <= 1e-5 && eu <= 1e-5 && ec <= 1e-5;
+    fprintf(stderr,
+            "%d poles, level %d: %d vertices, %d uvs, %d colors; max difference from the "
+            "double references: %.3g %.3g %.3g: %s\n",
+            refiner.GetNumPoles(), maxlevel, nverts, nuvs, ncolors, ep, eu, ec,
+            ok ? "ok" : "WRONG");
+    return ok;
+}
+
 //------------------------------------------------------------------------------
 int main(int, char**) {
     int maxlevel = 3;
@@ -278,26 +306,9 @@ int main(int, char**) {
             }
 
             // Check the three buffers against double-precision references
-            std::vector<double> control(&g_verts[0][0], &g_verts[0][0] + 3 * g_nverts);
-            std::vector<double> uvControl(&g_uvs[0][0], &g_uvs[0][0] + 2 * g_nuvs);
-            std::vector<double> colorControl;
-            for (int i = 0; i < g_nverts; ++i) {
-                float c[4];
-                GlobeColor(i, c);
-                colorControl.insert(colorControl.end(), c, c + 4);
-            }
-            double ep = MaxDiff(verts[firstOfLastVerts].GetPosition(), 3, nverts,
-                                far_polar::RefinePositions(*refiner, control, maxlevel));
-            double eu = MaxDiff(&fvVertsUV[firstOfLastUvs].u, 2, nuvs,
-                                ReferenceFVar(*refiner, channelUV, uvControl, 2));
-            double ec = MaxDiff(&fvVertsColor[firstOfLastColors].r, 4, ncolors,
-                                ReferenceFVar(*refiner, channelColor, colorControl, 4));
-            bool ok = ep <= 1e-5 && eu <= 1e-5 && ec <= 1e-5;
-            fprintf(stderr,
-                    "%d poles, level %d: %d vertices, %d uvs, %d colors; max difference from "
-                    "the double references: %.3g %.3g %.3g: %s\n",
-                    refiner->GetNumPoles(), maxlevel, nverts, nuvs, ncolors, ep, eu, ec,
-                    ok ? "ok" : "WRONG");
+            bool ok =
+                CheckLastLevel(*refiner, maxlevel, verts[firstOfLastVerts].GetPosition(),
+                               &fvVertsUV[firstOfLastUvs].u, &fvVertsColor[firstOfLastColors].r);
             failed = !ok || refiner->GetNumPoles() != 2;
         }
         delete refiner;
