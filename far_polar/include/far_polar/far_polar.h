@@ -30,9 +30,11 @@
 #include "far_polar/poleJet.h"
 #include "far_polar/primvarRefiner.h"
 #include "far_polar/ptexLimitEvaluator.h"
+#include "far_polar/refinePrimvars.h"
 #include "far_polar/report.h"
 #include "far_polar/sparseRows.h"
 #include "far_polar/stencilIO.h"
+#include "far_polar/stencilTableFactory.h"
 #include "far_polar/surface.h"
 #include "far_polar/topologyLevel.h"
 
