@@ -8,6 +8,7 @@
 #include "far_polar/polarSurfaceFactory.h"
 
 #include "far_polar/error.h"
+#include "far_polar/internal/polarLevel.h"
 #include "far_polar/polarPatchMap.h"
 #include "far_polar/polarPatchTableFactory.h"
 
@@ -24,19 +25,34 @@ namespace Far = OpenSubdiv::Far;
 
 namespace internal {
 
-/// What every polar surface of one factory shares: the patch table of the
-/// control mesh, its map, and the patches of every ptex face.
-struct PolarSurfaceShared {
+/// The patch table of the control mesh, its map, and the patches of every
+/// ptex face: built on the first polar face's Init (not by the constructor).
+struct PolarTableData {
     std::unique_ptr<PolarPatchTable const> table;
     std::unique_ptr<PolarPatchMap> map;
     std::vector<std::vector<int>> ptexPatches;    // per ptex face, global patch indices
-    std::vector<int> firstPtex;                   // per control face
     std::vector<int> patchFirstIndex, patchSize;  // per patch, into the index buffer
+};
+
+/// What every polar surface of one factory shares: which faces are polar
+/// (from the topology), the table data (lazily), the cache of built faces.
+struct PolarSurfaceShared {
+    PolarRefiner const* refiner = nullptr;  // only read while building the table
+    PolarPatchTableOptions tableOptions;
+    std::vector<int> firstPtex;       // per control face
+    std::vector<uint8_t> polarFace;   // per control face: fan triangle or 1-2 quad
+    mutable std::once_flag built;
+    mutable std::unique_ptr<PolarTableData const> data;
     bool caching = true;
     // Built faces (Options::EnableCaching): their surfaces depend on the
     // topology and the table only, so every Init of a face shares one.
     mutable std::mutex mutex;
     mutable std::vector<std::shared_ptr<PolarFaceSurface const>> cache;  // per control face
+
+    /// The table data, built by the first caller (thread-safe).
+    PolarTableData const& Data() const;
+    PolarPatchTable const& Table() const { return *data->table; }  // once built
+    PolarPatchMap const& Map() const { return *data->map; }        // once built
 };
 
 /// The C^2PS surface of one polar face: its control points, the patch points
@@ -92,8 +108,8 @@ CornerJet cornerJet(double u, double v, int m) {
 // (u, v) (normalized sub-face coordinates).
 int cornerBasis(PolarFaceSurface const& F, int ptex, double u, double v, int nd, double w[6][40],
                 int idx[40], int const** idxp) {
-    PolarPatchTable const& T = *F.shared->table;
-    PolarPatchMap const& M = *F.shared->map;
+    PolarPatchTable const& T = F.shared->Table();
+    PolarPatchMap const& M = F.shared->Map();
     PolarPatchTable::PatchHandle h;
     double s, t;
     double b[6][20];
@@ -151,7 +167,7 @@ int polarBasis(PolarFaceSurface const& F, double const uv[2], int nd, double w[6
         ptex += F.param.ConvertCoordToNormalizedSubFace(uv, st);
         f = 2.0;
     }
-    PolarPatchTable const& T = *F.shared->table;
+    PolarPatchTable const& T = F.shared->Table();
     double u = std::min(std::max(st[0], 0.0), 1.0), v = std::min(std::max(st[1], 0.0), 1.0);
     int n;
     if (T.GetPtexRegions()[ptex].kind == 2) {
@@ -165,7 +181,7 @@ int polarBasis(PolarFaceSurface const& F, double const uv[2], int nd, double w[6
     // twice the normalized coordinate on a sub-face, i.e. Bfr's tile coordinate.
     PolarPatchTable::PatchHandle h;
     double s, t;
-    FAR_POLAR_CHECK(F.shared->map->FindPatch(ptex, u, v, &h, &s, &t), "no patch on a polar face");
+    FAR_POLAR_CHECK(F.shared->Map().FindPatch(ptex, u, v, &h, &s, &t), "no patch on a polar face");
     n = nd == 1   ? T.EvaluateBasis(h, s, t, w[0])
         : nd == 3 ? T.EvaluateBasis(h, s, t, w[0], w[1], w[2])
                   : T.EvaluateBasis(h, s, t, w[0], w[1], w[2], w[3], w[4], w[5]);
@@ -250,6 +266,21 @@ void Surface<REAL>::ComputePatchPoints(REAL pp[], PointDescriptor const& desc) c
     }
     PolarFaceSurface const& F = *_polar;
     int nc = (int)F.cvs.size();
+    if (desc.size == 3) {  // the common case: no buffer, three accumulators
+        for (int r = 0; r + nc < F.numPatchPoints; ++r) {
+            double a0 = 0.0, a1 = 0.0, a2 = 0.0;
+            for (int e = F.rowOffsets[r]; e < F.rowOffsets[r + 1]; ++e) {
+                REAL const* x = pp + (size_t)F.rowCols[e] * desc.stride;
+                double wt = F.rowWeights[e];
+                a0 += wt * x[0];
+                a1 += wt * x[1];
+                a2 += wt * x[2];
+            }
+            REAL* y = pp + (size_t)(nc + r) * desc.stride;
+            y[0] = (REAL)a0, y[1] = (REAL)a1, y[2] = (REAL)a2;
+        }
+        return;
+    }
     std::vector<double> acc(desc.size);
     for (int r = 0; r + nc < F.numPatchPoints; ++r) {
         std::fill(acc.begin(), acc.end(), 0.0);
@@ -421,15 +452,72 @@ template class Surface<double>;
 
 namespace {
 
+// The table of the whole control mesh. Far's patches in it serve no surface
+// (non-polar faces are Bfr's) except the 1-2 quads of a pole whose 2-link is
+// irregular: without such a pole Far's part is built at isolation level 0
+// (the factory refuses 0 when one exists: then the options' level).
+std::unique_ptr<PolarPatchTable const> createTable(PolarRefiner const& refiner,
+                                                   PolarPatchTableOptions to) {
+    if (to.isolationLevel > 0) {
+        PolarPatchTableOptions lean = to;
+        lean.isolationLevel = 0;
+        try {
+            return PolarPatchTableFactory::Create(refiner, lean);
+        } catch (Error const&) {
+            // an irregular 2-link: its 1-2 quads need Far's patches
+        }
+    }
+    return PolarPatchTableFactory::Create(refiner, to);
+}
+
+std::unique_ptr<internal::PolarTableData const> buildData(internal::PolarSurfaceShared const& S) {
+    std::unique_ptr<internal::PolarTableData> D(new internal::PolarTableData);
+    D->table = createTable(*S.refiner, S.tableOptions);
+    D->map.reset(new PolarPatchMap(*D->table));
+    PolarPatchTable const& T = *D->table;
+    D->ptexPatches.resize(T.GetNumPtexFaces());
+    auto const& regions = T.GetPtexRegions();
+    D->patchFirstIndex.resize(T.GetNumPatches());
+    D->patchSize.resize(T.GetNumPatches());
+    for (Osd::PatchArray const& A : T.GetPatchArrays())
+        for (int i = 0; i < A.numPatches; ++i) {
+            D->patchFirstIndex[A.primitiveIdBase + i] = A.indexBase + A.stride * i;
+            D->patchSize[A.primitiveIdBase + i] = A.desc.GetNumControlVertices();
+        }
+    for (int p = 0; p < T.GetNumPatches(); ++p) {
+        int face = T.GetPatchParams()[p].GetFaceId();
+        if (regions[face].kind != 0)
+            D->ptexPatches[face].push_back(p);
+    }
+    return std::unique_ptr<internal::PolarTableData const>(D.release());
+}
+
+// The polar faces of the control mesh from its topology: each pole's fan
+// triangles and the quads across their rims (the 1-2 quads), as the table's
+// ptex regions of kind != 0.
+std::vector<uint8_t> polarFaces(PolarRefiner const& refiner, Far::TopologyLevel const& L) {
+    std::vector<uint8_t> polar(L.GetNumFaces(), 0);
+    for (PolarConfig const& c : refiner.GetLevelData(0).poles) {
+        int n = c.GetValence();
+        for (int h = 0; h < n; ++h) {
+            polar[c.fanFaces[h]] = 1;
+            int e = L.FindEdge(c.link1[h], c.link1[(h + 1) % n]);
+            if (e < 0)
+                continue;
+            for (int f : L.GetEdgeFaces(e))
+                polar[f] = 1;
+        }
+    }
+    return polar;
+}
+
 std::shared_ptr<internal::PolarSurfaceShared> makeShared(PolarRefiner const& refiner,
                                                          PolarSurfaceFactoryOptions const& o) {
     Far::TopologyRefiner const& far = refiner.GetBaseFarRefiner();
     auto S = std::make_shared<internal::PolarSurfaceShared>();
-    PolarPatchTableOptions to;
-    to.polarDepth = o.GetPolarDepth();
-    to.isolationLevel = std::max(1, o.GetApproxLevelSmooth());
-    S->table = PolarPatchTableFactory::Create(refiner, to);
-    S->map.reset(new PolarPatchMap(*S->table));
+    S->refiner = &refiner;
+    S->tableOptions.polarDepth = o.GetPolarDepth();
+    S->tableOptions.isolationLevel = std::max(1, o.GetApproxLevelSmooth());
     Far::PtexIndices ptex(far);
     int nf = far.GetLevel(0).GetNumFaces();
     S->firstPtex.resize(nf);
@@ -437,34 +525,34 @@ std::shared_ptr<internal::PolarSurfaceShared> makeShared(PolarRefiner const& ref
     S->cache.resize(nf);
     for (int f = 0; f < nf; ++f)
         S->firstPtex[f] = ptex.GetFaceId(f);
-    PolarPatchTable const& T = *S->table;
-    S->ptexPatches.resize(T.GetNumPtexFaces());
-    auto const& regions = T.GetPtexRegions();
-    S->patchFirstIndex.resize(T.GetNumPatches());
-    S->patchSize.resize(T.GetNumPatches());
-    for (Osd::PatchArray const& A : T.GetPatchArrays())
-        for (int i = 0; i < A.numPatches; ++i) {
-            S->patchFirstIndex[A.primitiveIdBase + i] = A.indexBase + A.stride * i;
-            S->patchSize[A.primitiveIdBase + i] = A.desc.GetNumControlVertices();
-        }
-    for (int p = 0; p < T.GetNumPatches(); ++p) {
-        int face = T.GetPatchParams()[p].GetFaceId();
-        if (regions[face].kind != 0)
-            S->ptexPatches[face].push_back(p);
-    }
+    S->polarFace = polarFaces(refiner, far.GetLevel(0));
     return S;
 }
+
+}  // namespace
+
+namespace internal {
+
+PolarTableData const& PolarSurfaceShared::Data() const {
+    std::call_once(built, [this] { data = buildData(*this); });
+    return *data;
+}
+
+}  // namespace internal
+
+namespace {
 
 // The face's points: [control points | moments | local points] of the table's
 // point space that its patches read, with the rows of the computed ones.
 void buildFace(internal::PolarSurfaceShared const& S, int faceSize, PolarFaceSurface* F) {
-    PolarPatchTable const& T = *S.table;
+    internal::PolarTableData const& D = S.Data();
+    PolarPatchTable const& T = *D.table;
     int V0 = T.GetNumControlVertices(), M = T.GetNumMoments();
     SparseRows const& moments = T.GetMomentStencils();
     SparseRows const& local = T.GetLocalPointStencils();
     int nptex = faceSize == 4 ? 1 : faceSize;
     for (int k = 0; k < nptex; ++k)
-        for (int p : S.ptexPatches[F->firstPtex + k])
+        for (int p : D.ptexPatches[F->firstPtex + k])
             F->patchIds.push_back(p);
     std::sort(F->patchIds.begin(), F->patchIds.end());
     // slot[g]: -1 unseen, then the patch point of table point g.
@@ -480,7 +568,7 @@ void buildFace(internal::PolarSurfaceShared const& S, int faceSize, PolarFaceSur
     };
     int const* idx = T.GetPatchIndexBuffer();
     for (int p : F->patchIds)
-        for (int k = S.patchFirstIndex[p]; k < S.patchFirstIndex[p] + S.patchSize[p]; ++k)
+        for (int k = D.patchFirstIndex[p]; k < D.patchFirstIndex[p] + D.patchSize[p]; ++k)
             use(idx[k]);
     for (int g : locs) {
         int l = g - V0 - M;
@@ -499,6 +587,17 @@ void buildFace(internal::PolarSurfaceShared const& S, int faceSize, PolarFaceSur
         slot[moms[i]] = nc + i;
     for (int i = 0; i < (int)locs.size(); ++i)
         slot[locs[i]] = nc + nm + i;
+    size_t nw = 0, ni = 0;
+    for (int g : moms)
+        nw += moments.offsets[g - V0 + 1] - moments.offsets[g - V0];
+    for (int g : locs)
+        nw += local.offsets[g - V0 - M + 1] - local.offsets[g - V0 - M];
+    for (int p : F->patchIds)
+        ni += D.patchSize[p];
+    F->rowCols.reserve(nw);
+    F->rowWeights.reserve(nw);
+    F->rowOffsets.reserve(moms.size() + locs.size() + 1);
+    F->localIdx.reserve(ni);
     auto addRow = [&](SparseRows const& R, int r) {
         for (int e = R.offsets[r]; e < R.offsets[r + 1]; ++e) {
             F->rowCols.push_back(slot[R.indices[e]]);
@@ -515,9 +614,9 @@ void buildFace(internal::PolarSurfaceShared const& S, int faceSize, PolarFaceSur
         auto& runs = F->runs;
         int first = (int)F->localIdx.size();
         int count = (int)(runs.empty() ? 0 : (first - runs.back().first) / runs.back().size);
-        if (runs.empty() || runs.back().size != S.patchSize[p] || runs.back().patch + count != p)
-            runs.push_back({p, S.patchSize[p], first});
-        for (int k = S.patchFirstIndex[p]; k < S.patchFirstIndex[p] + S.patchSize[p]; ++k)
+        if (runs.empty() || runs.back().size != D.patchSize[p] || runs.back().patch + count != p)
+            runs.push_back({p, D.patchSize[p], first});
+        for (int k = D.patchFirstIndex[p]; k < D.patchFirstIndex[p] + D.patchSize[p]; ++k)
             F->localIdx.push_back(slot[idx[k]]);
     }
     for (auto const* list : {&cvs, &moms, &locs})
@@ -561,7 +660,7 @@ Bfr::Parameterization PolarSurfaceFactory::GetFaceParameterization(Index face) c
 bool PolarSurfaceFactory::IsFacePolar(Index face) const {
     if (!_shared || face < 0 || face >= (int)_shared->firstPtex.size())
         return false;
-    return _shared->table->GetPtexRegions()[_shared->firstPtex[face]].kind != 0;
+    return _shared->polarFace[face] != 0;
 }
 
 template <typename REAL>
