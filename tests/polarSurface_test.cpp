@@ -316,6 +316,111 @@ TEST(PolarSurface, PoleIsClosedFormLimitPointAndNormal) {
     }
 }
 
+// Duv at the pole (where the corner's parameterization is singular) is its
+// one-sided limit along the corner's edge v = 0: it equals the slope at u = 0
+// of Dv(u, 0) evaluated off the pole, and eq. (32)'s closed form in the
+// face's Bfr coordinates, 4 pi / (2n) (p5 cos 2 theta_h - p4 sin 2 theta_h),
+// up to the end cap's O((2 pi / N)^2). The globe is bent (x += 0.3 y^2,
+// y += 0.3 x^2) so that its poles are not rotationally symmetric (p4, p5 != 0);
+// the bishop's poles are (Duv = 0 there), catmark_pole64's nearly.
+TEST(PolarSurface, PoleDuvIsTheOneSidedLimitAlongTheFirstEdge) {
+    for (char const* name : {"globe.obj", "catmark_bishop.obj", "catmark_pole64.obj"}) {
+        SCOPED_TRACE(name);
+        ControlMesh mesh = ReadObj(test::DataPath(name));
+        if (std::string(name) == "globe.obj")
+            for (int v = 0; v < mesh.numVertices; ++v) {
+                double* x = &mesh.positions[3 * v];
+                double x0 = x[0];
+                x[0] += 0.3 * x[1] * x[1];
+                x[1] += 0.3 * x0 * x0;
+            }
+        PolarRefiner refiner(mesh);
+        PolarSurfaceFactory factory(refiner);
+        std::vector<PoleJet> jets = ComputePoleJets(refiner, mesh.positions);
+        auto const& L0 = refiner.GetLevelData(0);
+        double worstLimit = 0.0, worstJet = 0.0, largest = 0.0;
+        int corners = 0;
+        for (int p = 0; p < (int)L0.poles.size(); ++p) {
+            PolarConfig const& cfg = L0.poles[p];
+            int n = cfg.GetValence();
+            for (int hs = 0; hs < n; ++hs) {
+                int f = cfg.fanFaces[hs];
+                Evaluated a;
+                ASSERT_TRUE(factory.InitVertexSurface(f, &a.s));
+                a.Prepare(mesh.positions);
+                Bfr::Parameterization param = a.s.GetParameterization();
+                int k = 0;
+                while (refiner.GetLevel(0).GetFaceVertices(f)[k] != cfg.pole)
+                    ++k;
+                // Dv(u, 0) = P_t c / u is a quadratic in u on the patch at the
+                // pole (P_t cubic in s = c u, zero at s = 0): its slope at 0 from
+                // three points of normalized u = d, 2d, 3d (inside that patch).
+                double uv[2], P[3], D0[15], Dq[3][15], d = 5e-3;
+                double st0[2] = {0.0, 0.0};
+                param.ConvertNormalizedSubFaceToCoord(k, st0, uv);
+                a.Eval(uv[0], uv[1], P, D0);
+                for (int i = 0; i < 3; ++i) {
+                    double st[2] = {(i + 1) * d, 0.0};
+                    param.ConvertNormalizedSubFaceToCoord(k, st, uv);
+                    a.Eval(uv[0], uv[1], P, Dq[i]);
+                }
+                double theta = 2.0 * M_PI * hs / n;
+                double scale = 0.0;
+                for (int c = 0; c < 3; ++c)
+                    scale = std::max({scale, std::fabs(D0[c]), std::fabs(D0[3 + c])});
+                for (int c = 0; c < 3; ++c) {
+                    // d/du of Bfr's coordinate = 2 d/du of the normalized one
+                    double limit = 2.0 *
+                                   (-5.0 * Dq[0][3 + c] + 8.0 * Dq[1][3 + c] - 3.0 * Dq[2][3 + c]) /
+                                   (2.0 * d);
+                    double jet = 4.0 * M_PI / (2.0 * n) *
+                                 (jets[p].p[5][c] * std::cos(2.0 * theta) -
+                                  jets[p].p[4][c] * std::sin(2.0 * theta));
+                    worstLimit = std::max(worstLimit, std::fabs(D0[9 + c] - limit) / scale);
+                    worstJet = std::max(worstJet, std::fabs(D0[9 + c] - jet) / scale);
+                    largest = std::max(largest, std::fabs(D0[9 + c]) / scale);
+                }
+                ++corners;
+            }
+        }
+        EXPECT_GT(corners, 0);
+        if (std::string(name) == "globe.obj") {
+            EXPECT_GT(largest, 1e-2);  // a Duv that is not zero
+        }
+        EXPECT_LE(worstLimit, 1e-6);
+        EXPECT_LE(worstJet, 1e-4);
+        std::printf(
+            "%s: %d pole corners, Duv vs limit along v = 0 %.2e, vs eq. 32 %.2e "
+            "(of max |Du|, |Dv|; largest |Duv| %.2e)\n",
+            name, corners, worstLimit, worstJet, largest);
+    }
+}
+
+// The factory finds its polar faces from the topology (its patch table is
+// built by the first polar Init): they are the table's ptex regions of kind != 0.
+TEST(PolarSurface, PolarFacesFromTopologyAreTheTablesPolarRegions) {
+    for (char const* name :
+         {"globe.obj", "catmark_bishop.obj", "catmark_pole64.obj", "finger_tips.obj"}) {
+        SCOPED_TRACE(name);
+        ControlMesh mesh = ReadObj(test::DataPath(name));
+        PolarRefiner refiner(mesh);
+        PolarSurfaceFactory factory(refiner);
+        auto table = PolarPatchTableFactory::Create(refiner);
+        Far::PtexIndices ptex(refiner.GetBaseFarRefiner());
+        int polar = 0;
+        for (int f = 0; f < factory.GetNumFaces(); ++f) {
+            bool kind = table->GetPtexRegions()[ptex.GetFaceId(f)].kind != 0;
+            EXPECT_EQ(factory.IsFacePolar(f), kind) << "face " << f;
+            polar += kind;
+        }
+        EXPECT_GT(polar, 0);
+    }
+    ControlMesh mesh = ReadObj(test::DataPath("globe.obj"));
+    PolarRefiner refiner(mesh);
+    EXPECT_THROW(PolarSurfaceFactory(refiner, PolarSurfaceFactory::Options().SetPolarDepth(0)),
+                 Error);
+}
+
 // Along every edge between a polar face and a face of Bfr's, both sides agree.
 TEST(PolarSurface, PolarFacesJoinBfrFacesAcrossTheirEdges) {
     for (char const* name : {"globe.obj", "catmark_bishop.obj"}) {

@@ -18,6 +18,7 @@
 #include <algorithm>
 #include <cmath>
 #include <mutex>
+#include <string>
 
 namespace far_polar {
 
@@ -39,8 +40,8 @@ struct PolarTableData {
 struct PolarSurfaceShared {
     PolarRefiner const* refiner = nullptr;  // only read while building the table
     PolarPatchTableOptions tableOptions;
-    std::vector<int> firstPtex;       // per control face
-    std::vector<uint8_t> polarFace;   // per control face: fan triangle or 1-2 quad
+    std::vector<int> firstPtex;      // per control face
+    std::vector<uint8_t> polarFace;  // per control face: fan triangle or 1-2 quad
     mutable std::once_flag built;
     mutable std::unique_ptr<PolarTableData const> data;
     bool caching = true;
@@ -104,6 +105,24 @@ CornerJet cornerJet(double u, double v, int m) {
     return {0.0, c, -c / v, c * u / (v * v), 0.0, c / (v * v), -2.0 * c * u / (v * v * v)};
 }
 
+// Duv at the pole: the limit of Duv(u, 0) as u -> 0+ along the corner's edge
+// v = 0 (tau = h). With s = c u, t_v = c / u, t_uv = -c / u^2 there,
+// Duv = P_st c^2 / u - P_t c / u^2, and P_t = s P_st(0) + s^2 / 2 P_sst(0) + ...
+// (P_t(0, t) = 0: the patch is the pole along s = 0), so the limit is
+// c^3 / 2 P_sst(0, t). P_st is quadratic in s on the (bi-cubic) patch: its
+// s-derivative at 0 is -3 q(0) + 4 q(1/2) - q(1), exactly.
+// (Eq. (32) in these coordinates: Duv = pi / (2n) (p5 cos 2 theta - p4 sin 2 theta),
+// theta = 2 pi h / n, up to the end cap's O((2 pi / N)^2), N = n 2^D.)
+void poleDuv(PolarPatchTable const& T, PolarPatchTable::PatchHandle const& h, double t, double c,
+             double* w) {
+    double b[3][6][20];
+    int ne = 0;
+    for (int i = 0; i < 3; ++i)
+        ne = T.EvaluateBasis(h, 0.5 * i, t, b[i][0], b[i][1], b[i][2], b[i][3], b[i][4], b[i][5]);
+    for (int k = 0; k < ne; ++k)
+        w[k] = 0.5 * c * c * c * (-3.0 * b[0][4][k] + 4.0 * b[1][4][k] - b[2][4][k]);
+}
+
 // Basis weights at ptex (u, v) of a pole corner, derivatives with respect to
 // (u, v) (normalized sub-face coordinates).
 int cornerBasis(PolarFaceSurface const& F, int ptex, double u, double v, int nd, double w[6][40],
@@ -115,13 +134,15 @@ int cornerBasis(PolarFaceSurface const& F, int ptex, double u, double v, int nd,
     double b[6][20];
     if (u <= 0.0 && v <= 0.0) {
         // The pole: P there, one-sided derivatives along the corner's two edges
-        // (tau = h along v = 0, tau = h + 1 along u = 0), each from its own patch.
+        // (tau = h along v = 0, tau = h + 1 along u = 0), each from its own patch;
+        // Duv is its one-sided limit along v = 0 (see poleDuv).
         int n = 0;
         for (int e = 0; e < 2; ++e) {
             FAR_POLAR_CHECK(M.FindPatch(ptex, e ? 0.0 : 1e-12, e ? 1e-12 : 0.0, &h, &s, &t),
                             "no patch at a pole");
             int ne = T.EvaluateBasis(h, 0.0, t, b[0], b[1], b[2], b[3], b[4], b[5]);
-            double c = std::ldexp(1.0, T.GetPatchLevel(h.patchIndex) - 1);
+            int m = T.GetPatchLevel(h.patchIndex);
+            double c = std::ldexp(1.0, m - 1);
             int const* pi = F.PatchPoints(h.patchIndex);
             for (int k = 0; k < ne; ++k, ++n) {
                 idx[n] = pi[k];
@@ -131,6 +152,8 @@ int cornerBasis(PolarFaceSurface const& F, int ptex, double u, double v, int nd,
                 w[1 + e][n] = c * b[1][k];
                 w[e ? 5 : 3][n] = c * c * b[3][k];
             }
+            if (e == 0 && nd == 6)
+                poleDuv(T, h, t, c, w[4] + n - ne);
         }
         *idxp = idx;
         return n;
@@ -514,6 +537,10 @@ std::vector<uint8_t> polarFaces(PolarRefiner const& refiner, Far::TopologyLevel 
 std::shared_ptr<internal::PolarSurfaceShared> makeShared(PolarRefiner const& refiner,
                                                          PolarSurfaceFactoryOptions const& o) {
     Far::TopologyRefiner const& far = refiner.GetBaseFarRefiner();
+    if (o.GetPolarDepth() < 1 || o.GetPolarDepth() > 16)
+        throw Error(refiner.GetControlMesh().name, 0,
+                    "polar surfaces: polar depth " + std::to_string(o.GetPolarDepth()) +
+                        " is outside 1..16");
     auto S = std::make_shared<internal::PolarSurfaceShared>();
     S->refiner = &refiner;
     S->tableOptions.polarDepth = o.GetPolarDepth();

@@ -87,9 +87,14 @@ private:
 /// Bfr's on the faces away from the poles, and not made (Init returns false)
 /// on the polar faces.
 ///
+/// The polar faces' data (the control mesh's PolarPatchTable, its map) is
+/// built by the first Init of a polar face, not by the constructor: a factory
+/// used only away from the poles costs what Bfr's does.
+///
 /// \note The refiner must outlive the factory; surfaces do not refer to the
-///       factory once made. Throws far_polar::Error where PolarPatchTableFactory
-///       does (options out of range).
+///       factory once made. Throws far_polar::Error for a polar depth outside
+///       1..16 (constructor), and where PolarPatchTableFactory does (a pole
+///       too large for the depth) at the first polar face's Init.
 class PolarSurfaceFactory {
 public:
     /// \brief The options (nested, as Bfr's).

@@ -38,7 +38,13 @@ struct PolarFaceSurface;
 ///       pole: there Evaluate gives the limit point, Du and Dv as the one-sided
 ///       derivatives along the corner's two edges (their cross product has the
 ///       direction of the pole's normal, eq. 32), Duu and Dvv one-sided along
-///       the same edges, and Duv = 0.
+///       the same edges, and Duv as its one-sided limit along the edge v = 0
+///       (u -> 0+, the edge of Du and Duu): eq. (32)'s
+///       pi/(2n) (p5 cos 2 theta - p4 sin 2 theta) in the normalized corner
+///       coordinates, theta the edge's polar angle, n the valence (up to the
+///       end cap's O((2 pi/N)^2), N = n 2^D). Inside the corner Duv grows as
+///       1/r towards the pole (the map to polar coordinates is not C^2 there);
+///       along the edge u = 0 its limit is -pi/(2n) (p5 cos 2 theta' - p4 sin 2 theta').
 template <typename REAL>
 class Surface {
 public:
