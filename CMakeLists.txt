@@ -10,12 +10,8 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
     set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-option(FAR_POLAR_BUILD_TESTS "Build the GoogleTest suite" ON)
-option(FAR_POLAR_BUILD_VIEWER "Build osd_viewer (GLFW + OSMesa)" ON)
-option(FAR_POLAR_BUILD_BENCH "Build polar_bench (Google Benchmark)" ON)
 option(FAR_POLAR_BUILD_EXAMPLES "Build examples/ (OpenSubdiv-only consumers)" ON)
 option(FAR_POLAR_BUILD_TUTORIALS "Build tutorials/ (small programs, each a ctest test)" ON)
-option(FAR_POLAR_BUILD_PYTHON "Build the Python module far_polar (pybind11) and its tests" ON)
 option(FAR_POLAR_BUILD_FUZZ "Build the libFuzzer target (needs clang)" OFF)
 set(FAR_POLAR_SANITIZE "" CACHE STRING "Sanitizers, e.g. address,undefined")
 
@@ -34,10 +30,17 @@ endif()
 add_library(far_polar_warnings INTERFACE)
 target_compile_options(far_polar_warnings INTERFACE -Wall -Wextra)
 
+# The library needs OpenSubdiv only. Every other dependency belongs to a
+# component (FAR_POLAR_BUILD_TESTS, _VIEWER, _BENCH, _PYTHON, _BLENDER_TESTS,
+# _OPENMESH: AUTO, ON or OFF; see cmake/farPolarComponents.cmake).
 find_package(OpenSubdiv REQUIRED)
-find_package(OpenMesh REQUIRED)
+include(farPolarComponents)
+far_polar_report_components()
 
 add_subdirectory(far_polar)
+if(FAR_POLAR_BUILD_OPENMESH)
+    add_subdirectory(far_polar/openmesh)
+endif()
 
 if(FAR_POLAR_BUILD_TESTS)
     enable_testing()

@@ -14,8 +14,23 @@ target_include_directories(far_polar PUBLIC
 target_link_libraries(far_polar
     PUBLIC OpenSubdiv::osdCPU
     PRIVATE $<BUILD_INTERFACE:far_polar_warnings>)
-# The library needs OpenSubdiv only (the OBJ reader no longer assembles
-# through OpenMesh, which stays the benchmark's peer in bench/).
+# The public headers need C++14 (std::conditional_t); the library itself is
+# built as C++17 (CMAKE_CXX_STANDARD). Consumers of the installed package get
+# the requirement from far_polarTargets.cmake.
+target_compile_features(far_polar PUBLIC cxx_std_14)
+# The library needs OpenSubdiv only. With FAR_POLAR_BUILD_OPENMESH,
+# ReadMeshFile() (src/meshFile.cpp) also reads OFF/PLY/STL/OM through
+# OpenMesh::IO, with far_polar/openmesh/include's conversions (private: no
+# OpenMesh header in far_polar/include).
+if(FAR_POLAR_BUILD_OPENMESH)
+    target_compile_definitions(far_polar PRIVATE FAR_POLAR_HAVE_OPENMESH=1)
+    target_include_directories(far_polar PRIVATE
+        $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/openmesh/include>)
+    target_link_libraries(far_polar PRIVATE OpenMeshCore)
+    # GCC 12's -Wmaybe-uninitialized inside OpenMesh's property containers
+    # (OpenMesh/Core/Utils/Property.hh pushes default-constructed VectorT).
+    set_source_files_properties(src/meshFile.cpp PROPERTIES COMPILE_OPTIONS "-Wno-maybe-uninitialized")
+endif()
 set_target_properties(far_polar PROPERTIES
     VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
     PUBLIC_HEADER "${FAR_POLAR_PUBLIC_HEADERS}")

@@ -17,6 +17,7 @@
 //
 #include "far_polar/controlMesh.h"
 #include "far_polar/error.h"
+#include "far_polar/meshFile.h"
 #include "far_polar/objIO.h"
 #include "far_polar/polarLimit.h"
 #include "far_polar/polarRefiner.h"
@@ -582,6 +583,17 @@ void bindReaders(py::module_& m) {
             return pm;
         },
         py::arg("text"), py::arg("name") = "<string>", "As read_obj, from OBJ text in memory.");
+    m.def(
+        "read_mesh",
+        [](std::string const& path) {
+            PyMesh pm;
+            pm.mesh = ReadMeshFile(path, &pm.warnings);
+            return pm;
+        },
+        py::arg("path"),
+        "Reads a mesh file by its extension: .obj as read_obj; .off, .ply, .stl, .om\n"
+        "through OpenMesh::IO when built with OpenMesh (mesh_file_extensions()).");
+    m.def("mesh_file_extensions", &GetMeshFileExtensions, "Extensions read_mesh reads.");
 }
 
 /// Refiner: construction, refinement and counts.

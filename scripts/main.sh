@@ -20,7 +20,7 @@ bash scripts/setup-deps.sh  # installs only missing Debian packages (apt-get upd
 JOBS="${JOBS:-2}"
 LEVEL="${LEVEL:-4}"
 SIZE="${SIZE:-1280x640}"
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DFAR_POLAR_REQUIRE_ALL=ON
 cmake --build build -j"$JOBS"
 
 # Camera per mesh: the defaults look from 40 degrees above the y-up horizon.

@@ -9,7 +9,7 @@ start=$(date +%s)
 scripts/setup-deps.sh
 
 jobs=$(nproc 2>/dev/null || echo 2)
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DFAR_POLAR_REQUIRE_ALL=ON
 cmake --build build -j"$jobs"
 
 set +e

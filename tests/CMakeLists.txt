@@ -1,12 +1,24 @@
 # GoogleTest suite: every tests/<module>_test.cpp is one executable, its tests
 # discovered by ctest. A tests/<module>_test.cmake beside it, if present, is
-# included after the target exists (extra dependencies, properties).
+# included after the target exists (extra dependencies, properties). Tests of
+# an optional component are left out with it (FAR_POLAR_TESTS_OF_<component>).
 find_package(GTest REQUIRED)
 include(GoogleTest)
+
+set(FAR_POLAR_TESTS_OF_FAR_POLAR_BUILD_OPENMESH openmesh_test)
 
 file(GLOB FAR_POLAR_TEST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp")
 foreach(_src ${FAR_POLAR_TEST_SOURCES})
     get_filename_component(_name ${_src} NAME_WE)
+    set(_skip FALSE)
+    foreach(_component FAR_POLAR_BUILD_OPENMESH)
+        if(NOT ${_component} AND _name IN_LIST FAR_POLAR_TESTS_OF_${_component})
+            set(_skip TRUE)
+        endif()
+    endforeach()
+    if(_skip)
+        continue()
+    endif()
     add_executable(${_name} ${_src})
     target_link_libraries(${_name} PRIVATE far_polar GTest::gtest_main far_polar_warnings)
     target_include_directories(${_name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

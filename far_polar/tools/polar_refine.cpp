@@ -13,6 +13,7 @@
 // Stencil files are described in docs/stencil-format.md.
 //
 #include "far_polar/error.h"
+#include "far_polar/meshFile.h"
 #include "far_polar/objIO.h"
 #include "far_polar/polarLimit.h"
 #include "far_polar/polarPatchMap.h"
@@ -379,7 +380,7 @@ std::string reportJson(ToolOptions const& o, PolarRefiner const& refiner, Contro
 /// Reads, refines, computes everything, then writes: an error leaves no output file.
 void run(ToolOptions const& o) {
     std::vector<std::string> warnings;
-    ControlMesh mesh = ReadObj(o.in, &warnings);
+    ControlMesh mesh = ReadMeshFile(o.in, &warnings);  // .obj; .off/.ply/.stl/.om with OpenMesh
     if (o.fvarInterpolation >= 0)  // overrides t facevaryinginterpolateboundary
         mesh.sdcOptions.SetFVarLinearInterpolation(FVarInterpolation(o.fvarInterpolation));
     for (std::string const& w : warnings)

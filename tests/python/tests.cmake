@@ -22,21 +22,15 @@ add_test(NAME python.installed_module_imports
         -P "${CMAKE_CURRENT_LIST_DIR}/installed_module.cmake")
 set_tests_properties(python.installed_module_imports PROPERTIES LABELS python TIMEOUT 120)
 
-# The Blender add-on, headless. A missing blender is a failing test, not a skip.
-find_program(FAR_POLAR_BLENDER blender)
-if(FAR_POLAR_BLENDER)
+# The Blender add-on, headless (FAR_POLAR_BUILD_BLENDER_TESTS: ON when blender
+# is found; scripts/test.sh requires it, FAR_POLAR_REQUIRE_ALL).
+if(FAR_POLAR_BUILD_BLENDER_TESTS)
     add_test(NAME blender.addon
         COMMAND ${FAR_POLAR_BLENDER} --background --factory-startup --python-exit-code 1
             --python "${PROJECT_SOURCE_DIR}/tests/blender/test_addon.py"
             -- --module-path "${PROJECT_BINARY_DIR}/python"
                --polar-refine "$<TARGET_FILE:polar_refine>"
         WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
-else()
-    add_test(NAME blender.addon
-        COMMAND ${CMAKE_COMMAND} -E echo
-            "blender.addon: no blender executable found at configure time; install Debian's blender (scripts/deps-python.txt, scripts/setup-deps.sh) and re-run cmake")
-    # `cmake -E echo` succeeds; make the test fail on its own output.
-    set_tests_properties(blender.addon PROPERTIES FAIL_REGULAR_EXPRESSION "no blender executable")
+    set_tests_properties(blender.addon PROPERTIES LABELS blender TIMEOUT 240
+        ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
 endif()
-set_tests_properties(blender.addon PROPERTIES LABELS blender TIMEOUT 240
-    ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
