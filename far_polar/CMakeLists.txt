@@ -23,13 +23,14 @@ target_compile_features(far_polar PUBLIC cxx_std_14)
 # OpenMesh::IO, with far_polar/openmesh/include's conversions (private: no
 # OpenMesh header in far_polar/include).
 if(FAR_POLAR_BUILD_OPENMESH)
-    target_compile_definitions(far_polar PRIVATE FAR_POLAR_HAVE_OPENMESH=1)
-    target_include_directories(far_polar PRIVATE
-        $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/openmesh/include>)
     target_link_libraries(far_polar PRIVATE OpenMeshCore)
-    # GCC 12's -Wmaybe-uninitialized inside OpenMesh's property containers
-    # (OpenMesh/Core/Utils/Property.hh pushes default-constructed VectorT).
-    set_source_files_properties(src/meshFile.cpp PROPERTIES COMPILE_OPTIONS "-Wno-maybe-uninitialized")
+    # Only meshFile.cpp sees OpenMesh. GCC 12's -Wmaybe-uninitialized inside
+    # OpenMesh's property containers (Property.hh pushes default-constructed
+    # VectorT) is OpenMesh's.
+    set_source_files_properties(src/meshFile.cpp PROPERTIES
+        COMPILE_DEFINITIONS FAR_POLAR_HAVE_OPENMESH=1
+        INCLUDE_DIRECTORIES "${CMAKE_CURRENT_SOURCE_DIR}/openmesh/include"
+        COMPILE_OPTIONS "-Wno-maybe-uninitialized")
 endif()
 set_target_properties(far_polar PROPERTIES
     VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}

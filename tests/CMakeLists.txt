@@ -32,3 +32,13 @@ foreach(_src ${FAR_POLAR_TEST_SOURCES})
     gtest_discover_tests(${_name} WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}"
                          DISCOVERY_TIMEOUT 60)
 endforeach()
+
+# The library alone (no optional package found) still configures, with the
+# core tests (tests/libraryAlone.cmake; configure only).
+add_test(NAME Components.LibraryAloneConfigures
+    COMMAND ${CMAKE_COMMAND} -DCMAKE_COMMAND=${CMAKE_COMMAND}
+        -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+        -DBINARY_DIR=${CMAKE_CURRENT_BINARY_DIR}/library_alone
+        -DGENERATOR=${CMAKE_GENERATOR}
+        -P ${CMAKE_CURRENT_SOURCE_DIR}/libraryAlone.cmake)
+set_tests_properties(Components.LibraryAloneConfigures PROPERTIES TIMEOUT 120)

@@ -9,4 +9,5 @@ endif()
 target_compile_definitions(install_test PRIVATE
     FAR_POLAR_CMAKE_COMMAND="${CMAKE_COMMAND}"
     FAR_POLAR_CXX_COMPILER="${CMAKE_CXX_COMPILER}"
-    FAR_POLAR_SANITIZE_FLAGS="${_install_test_sanitize}")
+    FAR_POLAR_SANITIZE_FLAGS="${_install_test_sanitize}"
+    FAR_POLAR_WITH_OPENMESH=$<BOOL:${FAR_POLAR_BUILD_OPENMESH}>)

@@ -15,6 +15,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace far_polar {
 namespace {
@@ -48,10 +49,19 @@ TEST(InstallPackage, FindPackageBuildsAndRunsAnOutOfTreeProject) {
                        log))
         << ReadText(log);
     for (char const* f : {"include/far_polar/stencilIO.h", "include/far_polar/polarRefiner.h",
+                          "include/far_polar/internal/polarLevel.h",
                           "lib/cmake/far_polar/far_polarConfig.cmake",
                           "lib/cmake/far_polar/far_polarConfigVersion.cmake",
                           "lib/cmake/far_polar/FindOpenSubdiv.cmake", "bin/polar_refine"})
         EXPECT_EQ(0, access((prefix + "/" + f).c_str(), F_OK)) << f;
+
+    // The package declares the C++ standard its headers need (install_project
+    // asks for C++11 and compiles them as C++14 through it).
+    std::string const targets = ReadText(prefix + "/lib/cmake/far_polar/far_polarTargets.cmake");
+    EXPECT_NE(targets.find("INTERFACE_COMPILE_FEATURES \"cxx_std_14\""), std::string::npos);
+    bool const withOpenMesh = FAR_POLAR_WITH_OPENMESH;
+    EXPECT_EQ(withOpenMesh, access((prefix + "/include/far_polar/openmesh.h").c_str(), F_OK) == 0);
+    EXPECT_EQ(withOpenMesh, targets.find("far_polar::openmesh") != std::string::npos);
 
     std::string const flags = FAR_POLAR_SANITIZE_FLAGS;
     std::string const sanitize = flags.empty() ? std::string()
@@ -84,6 +94,21 @@ TEST(InstallPackage, FindPackageBuildsAndRunsAnOutOfTreeProject) {
     EXPECT_EQ(faces, r.GetLevelData(2).GetNumFaces());
     EXPECT_EQ(poles, r.GetNumPoles());
     EXPECT_LT(maxdiff, 1e-12);
+
+    // far_polar::openmesh from the prefix: PolarSubdividerT on an OpenMesh mesh.
+    if (withOpenMesh) {
+        ASSERT_EQ(0, Shell(Quote(build + "/app_openmesh") + " " + Quote(shape) + " 2", log))
+            << ReadText(log);
+        std::vector<int> sizes, faceVertices;
+        GetVisibleFaces(r.GetLevelData(2), sizes, faceVertices);
+        out = ReadText(log);
+        ASSERT_EQ(3, std::sscanf(out.c_str(), "vertices %d faces %d poles %d", &vertices, &faces,
+                                 &poles))
+            << out;
+        EXPECT_EQ(vertices, r.GetLevelData(2).numVertices);
+        EXPECT_EQ(faces, (int)sizes.size());
+        EXPECT_EQ(poles, r.GetNumPoles());
+    }
 
     // The installed tool runs from the prefix.
     EXPECT_EQ(0, Shell(Quote(prefix + "/bin/polar_refine") + " --help", log)) << ReadText(log);

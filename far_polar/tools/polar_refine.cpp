@@ -380,7 +380,8 @@ std::string reportJson(ToolOptions const& o, PolarRefiner const& refiner, Contro
 /// Reads, refines, computes everything, then writes: an error leaves no output file.
 void run(ToolOptions const& o) {
     std::vector<std::string> warnings;
-    ControlMesh mesh = ReadMeshFile(o.in, &warnings);  // .obj; .off/.ply/.stl/.om with OpenMesh
+    // .obj by ReadObj; .off/.ply/.stl/.om through OpenMesh when built with it
+    ControlMesh mesh = ReadMeshFile(o.in, &warnings);
     if (o.fvarInterpolation >= 0)  // overrides t facevaryinginterpolateboundary
         mesh.sdcOptions.SetFVarLinearInterpolation(FVarInterpolation(o.fvarInterpolation));
     for (std::string const& w : warnings)

@@ -452,7 +452,9 @@ void ToOpenMesh(ControlMesh const& control, MeshT& mesh) {
 template <typename MeshT, typename RealType = double>
 class PolarSubdividerT : public OpenMesh::Subdivider::Uniform::SubdividerT<MeshT, RealType> {
 public:
+    /// \brief OpenMesh's uniform subdivider base.
     using parent_t = OpenMesh::Subdivider::Uniform::SubdividerT<MeshT, RealType>;
+    /// \brief The mesh type.
     using mesh_t = MeshT;
 
     /// \brief A subdivider to attach() to a mesh.
@@ -474,8 +476,11 @@ public:
     int GetNumPoles() const { return _numPoles; }
 
 protected:
+    /// \brief Nothing to prepare: every call converts the mesh anew.
     bool prepare(MeshT&) override { return true; }
+    /// \brief Nothing to clean up: no property is added.
     bool cleanup(MeshT&) override { return true; }
+    /// \brief Replaces \p mesh by its level \p n (see the class comment).
     bool subdivide(MeshT& mesh, size_t n, bool const updatePoints = true) override {
         if (!updatePoints)
             return false;
