@@ -64,16 +64,23 @@ struct OpenMeshOptions {
 namespace internal {
 
 /// Routes OpenMesh's omerr() and omlog() into strings while alive, instead of
-/// std::cerr / std::clog, so that OpenMesh's messages become far_polar's.
+/// std::cerr / std::clog, so that OpenMesh's messages become far_polar's. The
+/// streams' buffers are swapped (std::ostream::rdbuf), not their multiplex
+/// targets: OpenMesh's mostream::disconnect() does not free its target.
 class OpenMeshMessages {
 public:
     OpenMeshMessages() {
-        _errDetached = ::omerr().disconnect(std::cerr);
-        _logDetached = ::omlog().disconnect(std::clog);
-        ::omerr().connect(_err);
-        ::omlog().connect(_log);
+        ::omerr().flush();
+        ::omlog().flush();
+        _errBuf = ::omerr().rdbuf(_err.rdbuf());
+        _logBuf = ::omlog().rdbuf(_log.rdbuf());
     }
-    ~OpenMeshMessages() { release(); }
+    ~OpenMeshMessages() {
+        ::omerr().flush();
+        ::omlog().flush();
+        ::omerr().rdbuf(_errBuf);
+        ::omlog().rdbuf(_logBuf);
+    }
     OpenMeshMessages(OpenMeshMessages const&) = delete;
     OpenMeshMessages& operator=(OpenMeshMessages const&) = delete;
     /// The error lines OpenMesh printed so far.
@@ -88,18 +95,9 @@ public:
     }
 
 private:
-    void release() {
-        ::omerr().flush();
-        ::omlog().flush();
-        ::omerr().disconnect(_err);
-        ::omlog().disconnect(_log);
-        if (_errDetached)
-            ::omerr().connect(std::cerr);
-        if (_logDetached)
-            ::omlog().connect(std::clog);
-    }
     std::ostringstream _err, _log;
-    bool _errDetached = false, _logDetached = false;
+    std::streambuf* _errBuf = nullptr;
+    std::streambuf* _logBuf = nullptr;
 };
 
 /// Throws when \p mesh has deleted elements (their indices would be gaps).
