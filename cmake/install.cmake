@@ -2,9 +2,9 @@
 #
 #   cmake --install BUILD [--prefix PREFIX]
 #
-# installs the library, the public headers (include/far_polar/*.h and
-# internal/*.h; with OpenMesh also openmesh.h and far_polar::openmesh, see
-# far_polar/openmesh/CMakeLists.txt), polar_refine,
+# installs the library, the public headers (include/far_polar/*.h; internal/
+# from far_polar/CMakeLists.txt; with OpenMesh also openmesh.h and
+# far_polar::openmesh, see far_polar/openmesh/CMakeLists.txt), polar_refine,
 # far_polarConfig.cmake + far_polarConfigVersion.cmake + far_polarTargets.cmake
 # and the FindOpenSubdiv.cmake module the config needs (Debian's
 # OpenSubdivConfig.cmake is broken) under lib/cmake/far_polar. Everything is in
@@ -25,11 +25,6 @@ install(TARGETS far_polar polar_refine
     ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}" COMPONENT far_polar
     PUBLIC_HEADER DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/far_polar" COMPONENT far_polar
     INCLUDES DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}")
-
-# The public headers include far_polar/internal/ (polarLevel.h): installed too.
-install(DIRECTORY "${PROJECT_SOURCE_DIR}/far_polar/include/far_polar/internal"
-    DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/far_polar" COMPONENT far_polar
-    FILES_MATCHING PATTERN "*.h")
 
 install(EXPORT far_polarTargets
     NAMESPACE far_polar::
