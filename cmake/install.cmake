@@ -2,7 +2,9 @@
 #
 #   cmake --install BUILD [--prefix PREFIX]
 #
-# installs the library, the public headers (include/far_polar/*.h), polar_refine,
+# installs the library, the public headers (include/far_polar/*.h; internal/
+# from far_polar/CMakeLists.txt; with OpenMesh also openmesh.h and
+# far_polar::openmesh, see far_polar/openmesh/CMakeLists.txt), polar_refine,
 # far_polarConfig.cmake + far_polarConfigVersion.cmake + far_polarTargets.cmake
 # and the FindOpenSubdiv.cmake module the config needs (Debian's
 # OpenSubdivConfig.cmake is broken) under lib/cmake/far_polar. Everything is in

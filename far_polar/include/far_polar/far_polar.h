@@ -14,6 +14,7 @@
 #include "far_polar/levelOperators.h"
 #include "far_polar/limitRows.h"
 #include "far_polar/limitStencilTableFactory.h"
+#include "far_polar/meshFile.h"
 #include "far_polar/names.h"
 #include "far_polar/objIO.h"
 #include "far_polar/polarConfig.h"
