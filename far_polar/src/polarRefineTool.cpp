@@ -60,9 +60,9 @@ char const* const kUsage =
     "                    [--report] [--max-memory MIB]\n"
     "                    [--stencils OUT.fps [--per-level | --flatten] [--limit]\n"
     "                     [--precision float|double]]\n"
-  IN.obj                    the control mesh: OBJ (any Far topology), or .off, .ply,
-                            .stl, .om through OpenMesh (manifold meshes only) when
-                            far_polar is built with it
+    "  IN.obj                    the control mesh: OBJ (any Far topology), or .off,\n"
+    "                            .ply, .stl, .om through OpenMesh (manifold meshes\n"
+    "                            only) when far_polar is built with it\n"
     "  --level L                 refinement level, 0..%d\n"
     "  --scheme c2ps|catmark     C^2 polar subdivision at poles (default) or plain\n"
     "                            OpenSubdiv Catmull-Clark everywhere\n"

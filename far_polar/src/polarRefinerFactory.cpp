@@ -94,8 +94,8 @@ void copyFVar(Far::TopologyDescriptor const& d, ControlMesh& m) {
     }
 }
 
-// Far's own factory with validateFullTopology set: Far's verdict on the mesh
-// (Far names the problem through its error callback).
+// Far's own factory with validateFullTopology set: Far's verdict on the mesh,
+// with Far's message.
 void validateWithFar(ControlMesh const& mesh) {
     Far::TopologyDescriptor d;
     d.numVertices = mesh.numVertices;
@@ -105,9 +105,13 @@ void validateWithFar(ControlMesh const& mesh) {
     using Factory = Far::TopologyRefinerFactory<Far::TopologyDescriptor>;
     Factory::Options o(Sdc::SCHEME_CATMARK, mesh.sdcOptions);
     o.validateFullTopology = true;
+    internal::FarErrorCapture capture;  // Far's reason, on this thread only
     std::unique_ptr<Far::TopologyRefiner> far(Factory::Create(d, o));
     if (!far)
-        throw Error(mesh.name, 0, "Far's full topology validation failed");
+        throw Error(mesh.name, 0,
+                    "Far's full topology validation failed" +
+                        (capture.GetMessage().empty() ? std::string()
+                                                      : ": " + capture.GetMessage()));
 }
 
 void copyLevel0Tags(Far::TopologyLevel const& L, ControlMesh& m) {
