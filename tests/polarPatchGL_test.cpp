@@ -33,6 +33,8 @@
 #include <string>
 #include <vector>
 
+namespace Osd = OpenSubdiv::Osd;
+
 namespace far_polar {
 namespace {
 

@@ -7,6 +7,7 @@
 //
 #include "farReference.h"
 #include "far_polar/error.h"
+#include "far_polar/internal/polarPatchData.h"
 #include "far_polar/objIO.h"
 #include "far_polar/polarLimit.h"
 #include "far_polar/polarPatchMap.h"
@@ -30,6 +31,20 @@
 #include <cstdio>
 #include <map>
 #include <random>
+
+namespace Osd = OpenSubdiv::Osd;
+
+namespace far_polar {
+namespace test {
+// The table's ptex regions and pole patches (internal: what PolarPatchMap reads).
+std::vector<internal::PtexRegion> const& PtexRegions(PolarPatchTable const& T) {
+    return internal::PolarPatchTableAccess::GetPtexRegions(T);
+}
+std::vector<internal::PolePatches> const& PolePatches(PolarPatchTable const& T) {
+    return internal::PolarPatchTableAccess::GetPolePatches(T);
+}
+}  // namespace test
+}  // namespace far_polar
 
 namespace far_polar {
 namespace {
@@ -241,7 +256,7 @@ double capError(PolarRefiner const& refiner, PolarPatchTable const& T, int p, do
     ControlMesh const& mesh = refiner.GetControlMesh();
     PolarPatchMap map(T);
     std::vector<double> pts = T.ComputePoints(mesh.positions);
-    int D = T.GetPolarDepth(), n = T.GetPolePatches()[p].valence;
+    int D = T.GetPolarDepth(), n = test::PolePatches(T)[p].valence;
     std::mt19937 rng(seed);
     std::uniform_real_distribution<double> U(0.0, 1.0);
     double worst = 0.0;
@@ -270,7 +285,7 @@ TEST(PolarEndCap, ErrorBelow1e6OfTheMeshSizeOnTheMeshesOfData) {
         for (int p = 0; p < refiner.GetNumPoles(); ++p) {
             double e = capError(refiner, *T, p, diagonal(mesh), 7 + p);
             std::printf("end cap, %s pole %d (valence %d), D = %d: max error / size %.3e\n", name,
-                        p, T->GetPolePatches()[p].valence, T->GetPolarDepth(), e);
+                        p, test::PolePatches(*T)[p].valence, T->GetPolarDepth(), e);
             EXPECT_LT(e, 1e-6) << name << " pole " << p;
         }
     }
@@ -296,7 +311,7 @@ TEST(PolarEndCap, ErrorAgainstDeepRefinementAndThePoleJet) {
         // cap's quadratic jet at r = 0 from radial derivatives along the rays
         // theta = 0, pi/4, pi/2 (x_u, x_v from Ds, x_uu, x_uv, x_vv from Dss).
         PoleJet jet = ComputePoleJets(refiner, mesh.positions)[0];
-        auto const& pp = T->GetPolePatches()[0];
+        auto const& pp = test::PolePatches(*T)[0];
         int N = n << D;
         auto atPole = [&](double theta, Vec3* Ds, Vec3* Dss, Vec3* Dst) {
             double y = theta / (2 * M_PI) * N;
@@ -352,7 +367,7 @@ TEST(PolarEndCap, ErrorAgainstDeepRefinementAndThePoleJet) {
 // the documented parametrization (affine regions: solve O + u A + v B; pole
 // corners: r = max(u, v) / 2, tau = h + v / 2u or h + 1 - u / 2v).
 PtexLocation inverseIn(PolarPatchTable const& T, int F, double r, double tau) {
-    auto const& R = T.GetPtexRegions()[F];
+    auto const& R = test::PtexRegions(T)[F];
     PtexLocation L;
     L.face = F;
     if (R.kind != 2) {  // affine: ring/cap cells (1) and Far's 1-2 quads (3)
@@ -399,8 +414,8 @@ void MeasureContinuity(ControlMesh const& mesh, Continuity* out,
         PolarPatchMap map(*T);
         std::vector<double> pts = T->ComputePoints(mesh.positions);
         double size = diagonal(mesh);
-        auto const& regions = T->GetPtexRegions();
-        for (auto const& pp : T->GetPolePatches())
+        auto const& regions = test::PtexRegions(*T);
+        for (auto const& pp : test::PolePatches(*T))
             C.seamEdges += pp.farQuads ? 3 * pp.valence : 0;
         double& posErr = C.posErr;
         int& edges = C.edges;
@@ -441,7 +456,7 @@ void MeasureContinuity(ControlMesh const& mesh, Continuity* out,
                     ASSERT_TRUE(PtexToPolar(*T, F, u, v, &pp, &r, &tau));
                     PtexToPolar(*T, F, ui, vi, &pp, &ri, &ti);
                     double ro = 2 * r - ri, to = 2 * tau - ti;
-                    int n = T->GetPolePatches()[p].valence;
+                    int n = test::PolePatches(*T)[p].valence;
                     if (ro > 2.0 || ro < 0.0)
                         continue;  // the Far side (below) or across the pole
                     to = std::fmod(to + n, (double)n);
@@ -461,7 +476,7 @@ void MeasureContinuity(ControlMesh const& mesh, Continuity* out,
         // 2. Ring levels meeting inside the pole corners (r = 4 2^-m) and the
         // end cap meeting the last ring (r = 2 2^-D), through patch handles.
         int D = T->GetPolarDepth();
-        for (auto const& pp : T->GetPolePatches())
+        for (auto const& pp : test::PolePatches(*T))
             for (int m = std::max(3, pp.firstLevel); m <= D; ++m) {
                 int N = pp.valence << m;
                 for (int j = 0; j < N; j += std::max(1, N / 37))
@@ -509,7 +524,7 @@ void MeasureContinuity(ControlMesh const& mesh, Continuity* out,
                     auto fv = FL.GetFaceVertices(f);
                     // Beyond an irregular 2-link (Far's patches on both sides)
                     // a non-quad may follow: the bishop's triangle at vertex 111.
-                    if (fv.size() != 4 && T->GetPolePatches()[p].farQuads)
+                    if (fv.size() != 4 && test::PolePatches(*T)[p].farQuads)
                         continue;
                     ASSERT_EQ(fv.size(), 4);
                     static const double corner[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
@@ -521,7 +536,7 @@ void MeasureContinuity(ControlMesh const& mesh, Continuity* out,
                         double ug = corner[ka][0] + phi * (corner[kb][0] - corner[ka][0]);
                         double vg = corner[ka][1] + phi * (corner[kb][1] - corner[ka][1]);
                         PtexLocation L =
-                            inverseIn(*T, T->GetPolePatches()[p].quadPtex[h], 2.0, h + phi);
+                            inverseIn(*T, test::PolePatches(*T)[p].quadPtex[h], 2.0, h + phi);
                         compareAt(L.face, L.u, L.v, G, ug, vg, true);
                     }
                     ++C.farEdges;
@@ -619,7 +634,7 @@ TEST(PolarPatchTable, FarPartEqualsFarsPatchTable) {
             double worst = 0.0, worstD = 0.0;
             int samples = 0;
             for (int F = 0; F < T->GetNumPtexFaces(); ++F) {
-                if (T->GetPtexRegions()[F].kind != 0)
+                if (test::PtexRegions(*T)[F].kind != 0)
                     continue;
                 for (int i = 0; i < 4; ++i, ++samples) {
                     double u = U(rng), v = U(rng);
@@ -666,7 +681,7 @@ TEST(PolarPatchTable, IsolationLevel10GivesTheSamePtexRegions) {
     ASSERT_EQ(T4->GetNumPtexFaces(), T10->GetNumPtexFaces());
     PolarPatchMap map(*T10);
     for (int F = 0; F < T10->GetNumPtexFaces(); ++F) {
-        auto const &a = T4->GetPtexRegions()[F], &b = T10->GetPtexRegions()[F];
+        auto const &a = test::PtexRegions(*T4)[F], &b = test::PtexRegions(*T10)[F];
         EXPECT_EQ(a.kind, b.kind) << F;
         EXPECT_EQ(a.pole, b.pole) << F;
         EXPECT_EQ(a.sector, b.sector) << F;
@@ -780,7 +795,7 @@ namespace {
 
 int NumIrregularPoles(PolarPatchTable const& T) {
     int k = 0;
-    for (auto const& pp : T.GetPolePatches())
+    for (auto const& pp : test::PolePatches(T))
         k += pp.farQuads;
     return k;
 }
@@ -796,7 +811,7 @@ TEST(IrregularPoles, EveryPtexFaceIsCoveredAndTheQuadsAreFarsPatchesOnLevel0Ptex
         EXPECT_EQ(NumIrregularPoles(*T), 1) << mesh.name;
         int found = 0, quadSamples = 0;
         for (int F = 0; F < T->GetNumPtexFaces(); ++F) {
-            int kind = T->GetPtexRegions()[F].kind;
+            int kind = test::PtexRegions(*T)[F].kind;
             for (int i = 0; i <= 8; ++i)
                 for (int l = 0; l <= 8; ++l) {
                     Handle h;
@@ -824,7 +839,7 @@ TEST(IrregularPoles, EveryPtexFaceIsCoveredAndTheQuadsAreFarsPatchesOnLevel0Ptex
                 }
         }
         int n = 0;
-        for (auto const& pp : T->GetPolePatches())
+        for (auto const& pp : test::PolePatches(*T))
             if (pp.farQuads)
                 n = pp.valence;
         std::printf("%s: %d ptex faces, %d samples found, %d on the %d Far-covered 1-2 quads\n",
@@ -866,7 +881,7 @@ void MeasureAroundThePole(PolarRefiner const& refiner, PolarPatchTable const& T,
         Far::PtexIndices ptex(*far);
         Far::TopologyLevel const& FL = far->GetLevel(0);
         for (int p = 0; p < refiner.GetNumPoles(); ++p) {
-            if (!T.GetPolePatches()[p].farQuads)
+            if (!test::PolePatches(T)[p].farQuads)
                 continue;
             for (int q : refiner.GetLevelData(0).poles[p].link2)
                 for (int f : FL.GetVertexFaces(q)) {
@@ -881,8 +896,8 @@ void MeasureAroundThePole(PolarRefiner const& refiner, PolarPatchTable const& T,
     std::vector<PtexLocation> loc = ComputeVertexLocations(refiner, T, L);
     AroundThePole& A = *out;
     for (size_t v = 0; v < loc.size(); ++v) {
-        auto const& R = T.GetPtexRegions()[loc[v].face];
-        bool ours = R.kind != 0 && T.GetPolePatches()[R.pole].farQuads;
+        auto const& R = test::PtexRegions(T)[loc[v].face];
+        bool ours = R.kind != 0 && test::PolePatches(T)[R.pole].farQuads;
         if (!ours && !near[loc[v].face])
             continue;
         Handle h;
@@ -1005,7 +1020,7 @@ TEST(IrregularPoles, OnlyFarsEndCapsChangeWithTheIsolationLevel) {
     double regular = 0.0, cap = 0.0, capN = 0.0;
     int nRegular = 0, nCap = 0;
     for (int F = 0; F < T->GetNumPtexFaces(); ++F) {
-        if (T->GetPtexRegions()[F].kind != 3)
+        if (test::PtexRegions(*T)[F].kind != 3)
             continue;
         for (int i = 0; i < 400; ++i) {
             double u = U(rng), v = U(rng);
@@ -1128,7 +1143,7 @@ TEST(PolarPatchMap, PtexJacobianGivesPtexDerivativesAgainstFiniteDifferences) {
         int nGregory = 0;
         int count[4] = {0, 0, 0, 0};
         for (int F = 0; F < T->GetNumPtexFaces(); ++F) {
-            int kind = T->GetPtexRegions()[F].kind;
+            int kind = test::PtexRegions(*T)[F].kind;
             for (int i = 0; i < 8; ++i) {
                 double u = U(rng), v = U(rng);
                 if (kind == 2 && std::fabs(u - v) < 4 * h)

@@ -8,6 +8,7 @@
 #include "far_polar/polarPatchMap.h"
 
 #include "far_polar/error.h"
+#include "far_polar/internal/polarPatchData.h"
 #include "far_polar/polarLimit.h"
 #include "far_polar/primvarRefiner.h"
 
@@ -19,6 +20,8 @@
 namespace far_polar {
 
 namespace Far = OpenSubdiv::Far;
+namespace Osd = OpenSubdiv::Osd;
+using internal::PolarPatchTableAccess;
 
 PolarPatchMap::PolarPatchMap(PolarPatchTable const& table) : _table(table) {
     if (table.GetFarPatchTable())
@@ -29,10 +32,10 @@ PolarPatchMap::~PolarPatchMap() = default;
 
 bool PtexToPolar(PolarPatchTable const& table, int ptexFace, double u, double v, int* pole,
                  double* r, double* tau) {
-    auto const& regions = table.GetPtexRegions();
+    auto const& regions = PolarPatchTableAccess::GetPtexRegions(table);
     if (ptexFace < 0 || ptexFace >= (int)regions.size() || regions[ptexFace].kind == 0)
         return false;
-    PolarPatchTable::PtexRegion const& R = regions[ptexFace];
+    internal::PtexRegion const& R = regions[ptexFace];
     *pole = R.pole;
     if (R.kind != 2) {  // affine (kind 1, and kind 3: Far's patches on a 1-2 quad)
         *r = R.O[0] + u * R.A[0] + v * R.B[0];
@@ -48,13 +51,13 @@ bool PtexToPolar(PolarPatchTable const& table, int ptexFace, double u, double v,
 }
 
 PtexLocation PolarToPtex(PolarPatchTable const& table, int pole, double r, double tau) {
-    PolarPatchTable::PolePatches const& pp = table.GetPolePatches().at(pole);
+    internal::PolePatches const& pp = PolarPatchTableAccess::GetPolePatches(table).at(pole);
     int n = pp.valence;
     int h = std::min(std::max((int)std::floor(tau), 0), n - 1);
     double phi = tau - h;
     PtexLocation L;
     auto affine = [&](int ptex) {
-        PolarPatchTable::PtexRegion const& R = table.GetPtexRegions()[ptex];
+        internal::PtexRegion const& R = PolarPatchTableAccess::GetPtexRegions(table)[ptex];
         double X[2] = {r - R.O[0], tau - R.O[1]};
         double aa = R.A[0] * R.A[0] + R.A[1] * R.A[1];
         L.face = ptex;
@@ -82,12 +85,12 @@ PtexLocation PolarToPtex(PolarPatchTable const& table, int pole, double r, doubl
 
 bool PolarPatchMap::FindPatch(int ptexFace, double u, double v,
                               PolarPatchTable::PatchHandle* handle, double* s, double* t) const {
-    auto const& regions = _table.GetPtexRegions();
+    auto const& regions = PolarPatchTableAccess::GetPtexRegions(_table);
     if (ptexFace < 0 || ptexFace >= (int)regions.size())
         return false;
     u = std::min(std::max(u, 0.0), 1.0);
     v = std::min(std::max(v, 0.0), 1.0);
-    PolarPatchTable::PtexRegion const& R = regions[ptexFace];
+    internal::PtexRegion const& R = regions[ptexFace];
     if (R.kind == 0 || R.kind == 3) {
         if (!_farMap)
             return false;
@@ -102,7 +105,7 @@ bool PolarPatchMap::FindPatch(int ptexFace, double u, double v,
     int pole;
     double r, tau;
     PtexToPolar(_table, ptexFace, u, v, &pole, &r, &tau);
-    PolarPatchTable::PolePatches const& pp = _table.GetPolePatches()[pole];
+    internal::PolePatches const& pp = PolarPatchTableAccess::GetPolePatches(_table)[pole];
     int D = _table.GetPolarDepth();
     // The region's radii and angles, and the first level whose cells lie in it.
     double rlo, rhi, tlo, thi;
@@ -151,7 +154,7 @@ Osd::PatchCoord PolarPatchMap::FindPatch(int ptexFace, double u, double v) const
 
 bool PtexJacobian(PolarPatchMap const& map, PolarPatchTable const& table, int ptexFace, double u,
                   double v, double J[4]) {
-    auto const& regions = table.GetPtexRegions();
+    auto const& regions = PolarPatchTableAccess::GetPtexRegions(table);
     if (ptexFace < 0 || ptexFace >= (int)regions.size())
         return false;
     u = std::min(std::max(u, 0.0), 1.0);
@@ -230,7 +233,7 @@ std::vector<PtexLocation> ComputeVertexLocations(PolarRefiner const& refiner,
     // Level 0.
     std::vector<FaceLoc> faces(L0.GetNumFaces());
     std::vector<int> polarOf(L0.GetNumFaces(), -1), sectorOf(L0.GetNumFaces(), -1);
-    auto const& regions = table.GetPtexRegions();
+    auto const& regions = PolarPatchTableAccess::GetPtexRegions(table);
     {
         int ptex = 0;
         size_t o = 0;

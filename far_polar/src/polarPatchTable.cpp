@@ -8,6 +8,7 @@
 
 #include "farTables.h"
 #include "far_polar/error.h"
+#include "far_polar/internal/polarPatchData.h"
 #include "polarRings.h"
 
 #include <algorithm>
@@ -16,6 +17,10 @@
 namespace far_polar {
 
 namespace Far = OpenSubdiv::Far;
+namespace Osd = OpenSubdiv::Osd;
+
+PolarPatchTable::PolarPatchTable() = default;
+PolarPatchTable::~PolarPatchTable() = default;
 
 PolarPatchTable::PatchHandle PolarPatchTable::GetPatchHandle(int patch) const {
     FAR_POLAR_CHECK(patch >= 0 && patch < GetNumPatches(), "GetPatchHandle: no such patch");

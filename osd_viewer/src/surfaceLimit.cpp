@@ -5,6 +5,7 @@
 #include "surface.h"
 
 #include <far_polar/error.h>
+#include <far_polar/internal/polarPatchData.h>
 #include <far_polar/polarLimit.h>
 #include <far_polar/polarPatchTableFactory.h>
 
@@ -78,7 +79,8 @@ void Surface::buildLimitSamples() {
                 // at r = 1/16). Where a tangent vanishes (the pole, in a pole
                 // corner's own (s, t)) normal and curvature come from ptex
                 // (1e-4, 1e-4) of the corner (curvature is continuous there).
-                int const kind = _patches->GetPtexRegions()[face].kind;
+                int const kind =
+                    internal::PolarPatchTableAccess::GetPtexRegions(*_patches)[face].kind;
                 if (kind != 0) {
                     if (kind == 2 && u == 0.0 && v == 0.0)
                         map.FindPatch(face, 1e-4, 1e-4, &h, &s, &t);

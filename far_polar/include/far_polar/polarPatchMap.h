@@ -48,7 +48,7 @@ public:
 
     /// \brief The patch at (u, v) of ptex face \p ptexFace, u, v in [0, 1],
     /// with the coordinates Osd's evaluators take.
-    Osd::PatchCoord FindPatch(int ptexFace, double u, double v) const;
+    OpenSubdiv::Osd::PatchCoord FindPatch(int ptexFace, double u, double v) const;
 
     /// \brief The same in double: the handle and the patch coordinates (s, t).
     /// Returns false when the ptex face is out of range.

@@ -17,7 +17,12 @@
 
 namespace far_polar {
 
-namespace Osd = OpenSubdiv::Osd;
+namespace internal {
+struct PtexRegion;
+struct PolePatches;
+struct PolarPatchTableAccess;
+class PolarPatchTableBuilder;
+}  // namespace internal
 
 /// \brief Where a patch of a PolarPatchTable comes from.
 enum class PolarPatchKind : uint8_t {
@@ -60,18 +65,18 @@ public:
     // Osd's patch table interface (Osd::CpuEvaluator::EvalPatches):
 
     /// \brief The patch arrays (Far's, then one REGULAR array of polar patches).
-    Osd::PatchArray const* GetPatchArrayBuffer() const { return _arrays.data(); }
+    OpenSubdiv::Osd::PatchArray const* GetPatchArrayBuffer() const { return _arrays.data(); }
     /// \brief Control point indices of all patches, into the point space.
     int const* GetPatchIndexBuffer() const { return _indices.data(); }
     /// \brief One Osd::PatchParam per patch (ptex face id, sub-square, depth, bits).
-    Osd::PatchParam const* GetPatchParamBuffer() const { return _params.data(); }
+    OpenSubdiv::Osd::PatchParam const* GetPatchParamBuffer() const { return _params.data(); }
 
     /// \brief The patch arrays as a vector (what Osd::GLPatchTable::GetPatchArrays() gives).
-    std::vector<Osd::PatchArray> const& GetPatchArrays() const { return _arrays; }
+    std::vector<OpenSubdiv::Osd::PatchArray> const& GetPatchArrays() const { return _arrays; }
     /// \brief The index buffer as a vector.
     std::vector<int> const& GetPatchIndices() const { return _indices; }
     /// \brief The patch params as a vector.
-    std::vector<Osd::PatchParam> const& GetPatchParams() const { return _params; }
+    std::vector<OpenSubdiv::Osd::PatchParam> const& GetPatchParams() const { return _params; }
 
     /// \brief Number of patches, all arrays.
     int GetNumPatches() const { return (int)_params.size(); }
@@ -134,13 +139,13 @@ public:
     OpenSubdiv::Far::PatchTable const* GetFarPatchTable() const { return _far.get(); }
 
 private:
-    friend class PolarPatchTableFactory;
-    friend class PolarPatchMap;
+    friend class internal::PolarPatchTableBuilder;
+    friend struct internal::PolarPatchTableAccess;
     PolarPatchTable();
 
-    std::vector<Osd::PatchArray> _arrays;
+    std::vector<OpenSubdiv::Osd::PatchArray> _arrays;
     std::vector<int> _indices;
-    std::vector<Osd::PatchParam> _params;
+    std::vector<OpenSubdiv::Osd::PatchParam> _params;
     std::vector<PolarPatchKind> _kind;
     std::vector<int> _level;
     int _numFarArrays = 0;
@@ -152,43 +157,8 @@ private:
     SparseRows _moments, _local;
     std::unique_ptr<OpenSubdiv::Far::PatchTable> _far;
 
-public:
-    /// \brief (Internal) how a ptex face is covered, for PolarPatchMap.
-    struct PtexRegion {
-        /// 0 Far's patches; 1 polar affine (ring/cap cells); 2 pole corner; 3
-        /// polar affine but covered by Far's patches (the 1-2 quad of a pole
-        /// whose 2-link is irregular: Far's patches over C^2PS level-1 points)
-        int kind = 0;
-        int pole = -1;         ///< configuration index
-        int sector = 0;        ///< fan triangle h of the pole
-        double O[2] = {0, 0};  ///< (r, tau) = O + u A + v B: the origin
-        double A[2] = {0, 0};  ///< the image of the ptex u axis
-        double B[2] = {0, 0};  ///< the image of the ptex v axis
-    };
-    /// \brief (Internal) polar patches of one pole: first patch of level m
-    /// (index m, m = 1..D) and the first band stored at that level.
-    struct PolePatches {
-        int valence = 0;  ///< n, the pole's valence at level 0
-        /// The 2-link is irregular: the 1-2 quads are Far's patches (PtexRegion
-        /// kind 3) and the polar patches start at level 2 (at level 1 only the
-        /// end cap of polar depth 1, radii [0, 1])
-        bool farQuads = false;
-        /// The first level with polar patches: 1, or 2 where farQuads and D > 1
-        int firstLevel = 1;
-        std::vector<int> firstPatch;  ///< per level, -1 below firstLevel
-        std::vector<int> firstBand;   ///< 2 below D, 0 at D
-        std::vector<int> cornerPtex;  ///< ptex id of the pole corner of fan triangle h
-        std::vector<int> quadPtex;    ///< ptex id of the 1-2 quad h
-        std::vector<int> linkPtex;    ///< ptex ids of the link corners: 2h at q_1h, 2h+1 at q_1,h+1
-    };
-    /// \brief (Internal) one PtexRegion per ptex face.
-    std::vector<PtexRegion> const& GetPtexRegions() const { return _regions; }
-    /// \brief (Internal) the polar patches of every pole.
-    std::vector<PolePatches> const& GetPolePatches() const { return _poles; }
-
-private:
-    std::vector<PtexRegion> _regions;
-    std::vector<PolePatches> _poles;
+    std::vector<internal::PtexRegion> _regions;  // one per ptex face
+    std::vector<internal::PolePatches> _poles;   // one per pole
 };
 
 /// \brief The polar rings of pole \p pole refined to \p level by C^2PS alone,

@@ -1,0 +1,783 @@
+//
+// far_polar -- Bi-3 C^2 polar subdivision on OpenSubdiv Far.
+//
+// The steps of PolarPatchTableFactory::Create: Far's patches outside links
+// 0-2 of every pole, the C^2PS ring patches of levels 1..D there, and the
+// polar end cap (see polarPatchTableFactory.h for the construction).
+//
+#include "polarPatchTableBuilder.h"
+
+#include "farLevel.h"
+#include "far_polar/error.h"
+#include "far_polar/polarLimit.h"
+#include "far_polar/polarScheme.h"
+#include "polarRings.h"
+#include "polarRows.h"
+
+#include <opensubdiv/far/primvarRefiner.h>
+#include <opensubdiv/far/stencilTableFactory.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <string>
+
+namespace far_polar {
+namespace internal {
+
+namespace Far = OpenSubdiv::Far;
+namespace Osd = OpenSubdiv::Osd;
+
+namespace {
+
+std::string str(int i) {
+    return std::to_string(i);
+}
+
+int otherEnd(Far::TopologyLevel const& L, int e, int v) {
+    auto ev = L.GetEdgeVertices(e);
+    return ev[0] == v ? ev[1] : ev[0];
+}
+
+int findQuad(Far::TopologyLevel const& L, int a, int b, int c, int d) {
+    int e = L.FindEdge(a, b);
+    if (e < 0)
+        return -1;
+    for (int f : L.GetEdgeFaces(e)) {
+        auto fv = L.GetFaceVertices(f);
+        if (fv.size() != 4)
+            continue;
+        int found = 0;
+        for (int x : fv)
+            found += x == a || x == b || x == c || x == d;
+        if (found == 4)
+            return f;
+    }
+    return -1;
+}
+
+// Why 2-link vertex h of R is not regular (interior, smooth, 4-valent with
+// four quads, one outward edge, which sets R->link3[h]); empty when it is.
+std::string irregular2LinkVertex(Far::TopologyLevel const& L, PoleRings* R, int h) {
+    int n = (int)R->link2.size();
+    int q = R->link2[h];
+    if (L.IsVertexBoundary(q) || L.IsVertexNonManifold(q))
+        return "2-link vertex " + str(q) + " is on a boundary";
+    auto edges = L.GetVertexEdges(q);
+    auto faces = L.GetVertexFaces(q);
+    if (edges.size() != 4 || faces.size() != 4)
+        return "2-link vertex " + str(q) + " has valence " + str(edges.size()) + " (4 needed)";
+    for (int f : faces)
+        if (L.GetFaceVertices(f).size() != 4)
+            return "2-link vertex " + str(q) + " touches a face that is not a quad";
+    if (L.GetVertexSharpness(q) > 0.0f)
+        return "2-link vertex " + str(q) + " has a corner tag";
+    int prev = R->link2[(h + n - 1) % n], next = R->link2[(h + 1) % n];
+    for (int e : edges) {
+        if (L.GetEdgeSharpness(e) > 0.0f)
+            return "an edge at 2-link vertex " + str(q) + " has a crease tag";
+        int o = otherEnd(L, e, q);
+        if (o != R->link1[h] && o != prev && o != next)
+            R->link3[h] = o;
+    }
+    if (R->link3[h] < 0)
+        return "2-link vertex " + str(q) + " has no outward edge";
+    return std::string();
+}
+
+// Why the 2-link of R is not regular (a vertex that is not, or the 3-link not
+// a loop of n distinct vertices joined by quads); empty when it is. Sets link3.
+std::string irregular2Link(Far::TopologyLevel const& L, PoleRings* R) {
+    int n = (int)R->link2.size();
+    for (int h = 0; h < n; ++h) {
+        std::string why = irregular2LinkVertex(L, R, h);
+        if (!why.empty())
+            return why;
+    }
+    std::vector<int> s(R->link3);
+    std::sort(s.begin(), s.end());
+    if (std::adjacent_find(s.begin(), s.end()) != s.end())
+        return "the 3-link visits a vertex twice";
+    for (int h = 0; h < n; ++h)
+        if (findQuad(L, R->link2[h], R->link2[(h + 1) % n], R->link3[(h + 1) % n], R->link3[h]) < 0)
+            return "no quad between links 2 and 3 at column " + str(h);
+    return std::string();
+}
+
+// The rings of one pole. The quads between links 1 and 2 always exist (polar
+// detection); *irregular is set to why the 2-link is not regular, empty when
+// it is. Only a regular 2-link gets the C^2PS rings of level 1 (they read
+// link 3); an irregular one has link3 all -1.
+PoleRings extractRings(Far::TopologyLevel const& L, PolarConfig const& cfg, std::string const& name,
+                       std::string* irregular) {
+    int n = cfg.GetValence();
+    PoleRings R;
+    R.link1 = cfg.link1;
+    R.link2 = cfg.link2;
+    R.fan = cfg.fanFaces;
+    R.link3.assign(n, -1);
+    R.quad12.assign(n, -1);
+    for (int h = 0; h < n; ++h) {
+        R.quad12[h] =
+            findQuad(L, R.link1[h], R.link1[(h + 1) % n], R.link2[(h + 1) % n], R.link2[h]);
+        if (R.quad12[h] < 0)
+            throw Error(name, 0,
+                        "polar patches: pole " + str(cfg.pole) + " (valence " + str(n) +
+                            "): no quad between links 1 and 2 at column " + str(h));
+    }
+    *irregular = irregular2Link(L, &R);
+    if (!irregular->empty())
+        R.link3.assign(n, -1);
+    return R;
+}
+
+// Row accumulation over a common column space (dense scratch, sparse output).
+struct RowBuilder {
+    std::vector<double> acc;
+    std::vector<int> mark, cols;
+    int gen = 0;
+    explicit RowBuilder(int numColumns) : acc(numColumns, 0.0), mark(numColumns, -1) {}
+    void begin() {
+        ++gen;
+        cols.clear();
+    }
+    void add(int c, double w) {
+        if (mark[c] != gen) {
+            mark[c] = gen;
+            acc[c] = 0.0;
+            cols.push_back(c);
+        }
+        acc[c] += w;
+    }
+    void addRow(SparseRows const& S, int r, double w) {
+        if (w == 0.0)
+            return;
+        for (int k = S.offsets[r]; k < S.offsets[r + 1]; ++k)
+            add(S.indices[k], w * S.weights[k]);
+    }
+    void end(SparseRows& out) {
+        for (int c : cols)
+            if (acc[c] != 0.0)
+                out.Add(c, acc[c]);
+        out.EndRow();
+    }
+};
+
+void appendRows(SparseRows& dst, SparseRows const& src, int first, int count) {
+    for (int r = first; r < first + count; ++r) {
+        for (int k = src.offsets[r]; k < src.offsets[r + 1]; ++k)
+            dst.Add(src.indices[k], src.weights[k]);
+        dst.EndRow();
+    }
+}
+
+// A level-1 vertex that follows the C^2PS rules (pole < 0: Far's rule).
+struct PolarRef {
+    int pole = -1;
+    PolarRowKind kind = PolarRowKind::Pole;
+    int j = 0;
+};
+
+// Which level-1 vertices of Far's refiner are C^2PS vertices of an irregular
+// pole: its new pole, 1-link (edge children of the spokes, face children of
+// the fan triangles) and 2-link (vertex children of the 1-link, edge children
+// of the rims).
+std::vector<PolarRef> markPolarChildren(Far::TopologyRefiner const& far, PolarLevel const& L0,
+                                        std::vector<PoleRings> const& rings,
+                                        std::vector<uint8_t> const& irregular) {
+    Far::TopologyLevel const& FL = far.GetLevel(0);
+    std::vector<PolarRef> polar(far.GetLevel(1).GetNumVertices());
+    for (int p = 0; p < (int)rings.size(); ++p) {
+        if (!irregular[p])
+            continue;
+        for (int f : rings[p].quad12)
+            FAR_POLAR_CHECK(FL.GetFaceChildVertex(f) >= 0,
+                            "Far did not refine a 1-2 quad of an irregular pole");
+        PolarConfig const& cfg = L0.poles[p];
+        int n = cfg.GetValence();
+        auto mark = [&](int child, PolarRowKind kind, int j) {
+            if (child < 0)  // not refined (sparse): nothing reads it
+                return;
+            polar[child].pole = p;
+            polar[child].kind = kind;
+            polar[child].j = j;
+        };
+        mark(FL.GetVertexChildVertex(cfg.pole), PolarRowKind::Pole, 0);
+        for (int h = 0; h < n; ++h) {
+            int a = cfg.link1[h], b = cfg.link1[(h + 1) % n];
+            mark(FL.GetEdgeChildVertex(FL.FindEdge(cfg.pole, a)), PolarRowKind::Link1, 2 * h);
+            mark(FL.GetFaceChildVertex(cfg.fanFaces[h]), PolarRowKind::Link1, 2 * h + 1);
+            mark(FL.GetVertexChildVertex(a), PolarRowKind::Link2, 2 * h);
+            mark(FL.GetEdgeChildVertex(FL.FindEdge(a, b)), PolarRowKind::Link2, 2 * h + 1);
+        }
+    }
+    return polar;
+}
+
+// Far's rows of refined level `level` over level - 1 (level 1: over
+// [control | moments], the C^2PS vertices by rules (1)-(3)).
+SparseRows farLevelRows(Far::PrimvarRefinerReal<double> const& primvar,
+                        Far::TopologyRefiner const& far, int level, PolarLevel const& L0,
+                        std::vector<PolarRef> const& polar, int V0, int M, bool uniformFirst) {
+    int numParent = far.GetLevel(level - 1).GetNumVertices();
+    int numChild = far.GetLevel(level).GetNumVertices();
+    RowRecorder rec(numChild, numParent, 16 * (size_t)numChild);
+    RowRecorder::SrcArray src;
+    auto dst = rec.Rows();
+    primvar.Interpolate(level, src, dst);
+    rec.Finish();
+    SparseRows cur;
+    cur.numColumns = level == 1 ? V0 + M : numParent;
+    RowBuilder rb(cur.numColumns);
+    for (int r = 0; r < numChild; ++r) {
+        if (level == 1 && polar[r].pole >= 0) {
+            PolarRef const& pr = polar[r];
+            rb.begin();
+            AddPolarRow([&rb](int c, double w) { rb.add(c, w); }, L0.poles[pr.pole],
+                        V0 + 5 * pr.pole, pr.kind, pr.j, uniformFirst);
+            rb.end(cur);
+            continue;
+        }
+        FAR_POLAR_CHECK(rec.Has(r), "Far refined a vertex without a row");
+        for (int k = 0; k < rec.Size(r); ++k)
+            cur.Add(rec.Indices(r)[k], rec.Weights(r)[k]);
+        cur.EndRow();
+    }
+    return cur;
+}
+
+// Far's local (end-cap) points over [control | moments], appended to `out`
+// (Far's refined points over [control | moments]). Local point stencils index
+// all levels of the refiner, level 0 first.
+void appendFarLocalRows(Far::PatchTable const& table, int V0, int M, SparseRows& out) {
+    Far::StencilTableReal<double> const* local = table.GetLocalPointStencilTable<double>();
+    if (!local || local->GetNumStencils() == 0)
+        return;
+    int refined = out.GetNumRows();
+    RowBuilder rb(V0 + M);
+    for (int i = 0; i < local->GetNumStencils(); ++i) {
+        auto st = local->GetStencil(i);
+        rb.begin();
+        for (int k = 0; k < st.GetSize(); ++k) {
+            int idx = st.GetVertexIndices()[k];
+            double w = st.GetWeights()[k];
+            FAR_POLAR_CHECK(idx >= 0 && idx < V0 + refined,
+                            "Far's local point refers past its refined points");
+            if (idx < V0)
+                rb.add(idx, w);
+            else
+                rb.addRow(out, idx - V0, w);
+        }
+        rb.end(out);
+    }
+}
+
+// Far's refined and local points over [control | moments] when some pole is
+// irregular: Far's rows level by level (each over the level before), with the
+// level-1 rows of the C^2PS vertices of every irregular pole replaced by rules
+// (1)-(3) over [control | moments], composed level by level, then Far's local
+// (end-cap) points on top. Every refined or end-cap point that reads a
+// level-1 C^2PS vertex then sees the C^2PS value; the others are Far's
+// Catmull-Clark points, which C^2PS does not change.
+SparseRows c2psFarRows(Far::TopologyRefiner const& far, Far::PatchTable const& table,
+                       PolarLevel const& L0, std::vector<PoleRings> const& rings,
+                       std::vector<uint8_t> const& irregular, int V0, int M, bool uniformFirst) {
+    SparseRows out;
+    out.numColumns = V0 + M;
+    // Far refines the 1-2 quads at least once (their corners touch the fan
+    // triangles, which Far's adaptive refinement isolates), so their patches
+    // are over level-1 points.
+    FAR_POLAR_CHECK(far.GetMaxLevel() >= 1,
+                    "Far did not refine the 1-2 quads of an irregular pole");
+    std::vector<PolarRef> polar = markPolarChildren(far, L0, rings, irregular);
+    Far::PrimvarRefinerReal<double> primvar(far);
+    SparseRows prev;  // the previous level over [control | moments]
+    for (int level = 1; level <= far.GetMaxLevel(); ++level) {
+        SparseRows cur = farLevelRows(primvar, far, level, L0, polar, V0, M, uniformFirst);
+        if (level > 1)
+            cur = Compose(cur, prev);
+        appendRows(out, cur, 0, cur.GetNumRows());
+        prev = std::move(cur);
+    }
+    appendFarLocalRows(table, V0, M, out);
+    return out;
+}
+
+// Far's refined points (all levels) and local points over the control
+// vertices, as Far's stencil tables give them.
+SparseRows farStencilRowsOf(Far::TopologyRefiner const& far, Far::PatchTable const& table, int V0) {
+    Far::StencilTableFactoryReal<double>::Options so;
+    so.generateControlVerts = false;
+    so.generateIntermediateLevels = true;
+    so.generateOffsets = true;
+    std::unique_ptr<Far::StencilTableReal<double> const> st;
+    if (far.GetMaxLevel() > 0)
+        st.reset(Far::StencilTableFactoryReal<double>::Create(far, so));
+    Far::StencilTableReal<double> const* local = table.GetLocalPointStencilTable<double>();
+    if (local && local->GetNumStencils() > 0) {
+        if (st)
+            st.reset(Far::StencilTableFactoryReal<double>::AppendLocalPointStencilTable(
+                far, st.get(), local));
+        else
+            st.reset(new Far::StencilTableReal<double>(*local));
+    }
+    SparseRows rows;
+    rows.numColumns = V0;
+    if (!st)
+        return rows;
+    for (int r = 0; r < st->GetNumStencils(); ++r) {
+        auto s = st->GetStencil(r);
+        for (int k = 0; k < s.GetSize(); ++k)
+            rows.Add(s.GetVertexIndices()[k], s.GetWeights()[k]);
+        rows.EndRow();
+    }
+    return rows;
+}
+
+Osd::PatchParam makeParam(int ptex, int u, int v, int depth, bool nonquad) {
+    Osd::PatchParam p;
+    p.Set(ptex, (short)u, (short)v, (unsigned short)depth, nonquad, 0, 0, true);
+    p.sharpness = 0.0f;
+    return p;
+}
+
+}  // namespace
+
+PolarPatchTableBuilder::PolarPatchTableBuilder(PolarRefiner const& refiner, Options const& options)
+    : _refiner(refiner),
+      _options(options),
+      _mesh(refiner.GetControlMesh()),
+      _L0(refiner.GetLevelData(0)),
+      _D(options.polarDepth),
+      _V0(_L0.numVertices),
+      _P((int)_L0.poles.size()),
+      _M(5 * _P),
+      _T(new PolarPatchTable()) {}
+
+PolarPatchTableBuilder::~PolarPatchTableBuilder() = default;
+
+void PolarPatchTableBuilder::CheckOptions() const {
+    if (_D < 1 || _D > 16)
+        throw Error(_mesh.name, 0, "polar patches: polar depth " + str(_D) + " is outside 1..16");
+    if (_options.isolationLevel < 0 || _options.isolationLevel > 10)
+        throw Error(
+            _mesh.name, 0,
+            "polar patches: isolation level " + str(_options.isolationLevel) + " is outside 0..10");
+    for (PolarConfig const& c : _L0.poles) {
+        int64_t cells = int64_t(c.GetValence()) << _D;
+        if (cells > (int64_t(1) << 24))
+            throw Error(_mesh.name, 0,
+                        "polar patches: pole " + str(c.pole) + " at depth " + str(_D) + " needs " +
+                            std::to_string(cells) + " columns (above 2^24)");
+    }
+}
+
+void PolarPatchTableBuilder::checkIsolation(int p, std::string const& why) const {
+    if (why.empty() || _options.isolationLevel >= 1)
+        return;
+    PolarConfig const& c = _L0.poles[p];
+    throw Error(_mesh.name, 0,
+                "polar patches: pole " + str(c.pole) + " (valence " + str(c.GetValence()) +
+                    "): " + why +
+                    "; its 1-2 quads need Far's patches at isolation level 1 or more "
+                    "(isolation level 0 given)");
+}
+
+void PolarPatchTableBuilder::FindPoleRings() {
+    _T->_numControl = _V0;
+    _T->_depth = _D;
+    _T->_moments = _refiner.GetFourierOperator();
+    _far = CreateFarRefiner(_L0, _mesh.sdcOptions, _mesh.name);
+    Far::TopologyLevel const& FL = _far->GetLevel(0);
+    _polarFace.assign(_L0.GetNumFaces(), 0);
+    _irregular.assign(_P, 0);
+    for (int p = 0; p < _P; ++p) {
+        std::string why;
+        _rings.push_back(extractRings(FL, _L0.poles[p], _mesh.name, &why));
+        _irregular[p] = !why.empty();
+        _anyIrregular |= _irregular[p] != 0;
+        checkIsolation(p, why);
+        for (int f : _rings.back().fan)
+            _polarFace[f] = 1;
+        if (!_irregular[p])
+            for (int f : _rings.back().quad12)
+                _polarFace[f] = 1;
+    }
+    _ptex.reset(new Far::PtexIndices(*_far));
+    _T->_numPtexFaces = _ptex->GetNumFaces();
+}
+
+Far::PatchTableFactory::Options PolarPatchTableBuilder::farOptions() const {
+    Far::PatchTableFactory::Options po(_options.isolationLevel);
+    po.SetEndCapType(_options.endCap == Options::EndCap::GregoryBasis
+                         ? Far::PatchTableFactory::Options::ENDCAP_GREGORY_BASIS
+                         : Far::PatchTableFactory::Options::ENDCAP_BSPLINE_BASIS);
+    po.SetPatchPrecision<double>();
+    po.generateVaryingTables = false;
+    return po;
+}
+
+void PolarPatchTableBuilder::BuildFarPatches() {
+    _farRows.numColumns = _V0;
+    std::vector<int> selected;
+    for (int f = 0; f < _L0.GetNumFaces(); ++f)
+        if (!_polarFace[f])
+            selected.push_back(f);
+    if (!selected.empty()) {
+        Far::PatchTableFactory::Options po = farOptions();
+        Far::ConstIndexArray sel(selected.data(), (int)selected.size());
+        _far->RefineAdaptive(po.GetRefineAdaptiveOptions(), sel);
+        _T->_far.reset(Far::PatchTableFactory::Create(*_far, po, sel));
+        farStencilRows();
+        copyFarArrays();
+    }
+    _T->_numFarLocal = _farRows.GetNumRows();
+}
+
+void PolarPatchTableBuilder::farStencilRows() {
+    if (!_anyIrregular)
+        _farRows = farStencilRowsOf(*_far, *_T->_far, _V0);
+    else
+        _farRows = c2psFarRows(*_far, *_T->_far, _L0, _rings, _irregular, _V0, _M,
+                               _refiner.GetOptions().uniformFirstStep);
+}
+
+// Far's arrays, its patches and indices (remapped into our point space).
+void PolarPatchTableBuilder::copyFarArrays() {
+    PolarPatchTable& T = *_T;
+    Far::PatchTable const& FT = *T._far;
+    for (int idx : FT.GetPatchControlVerticesTable())
+        T._indices.push_back(idx < _V0 ? idx : idx + _M);
+    int base = 0, ibase = 0;
+    for (int a = 0; a < FT.GetNumPatchArrays(); ++a) {
+        int np = FT.GetNumPatches(a);
+        Far::PatchDescriptor desc = FT.GetPatchArrayDescriptor(a);
+        T._arrays.emplace_back(desc, np, ibase, base);
+        for (int i = 0; i < np; ++i) {
+            Far::PatchParam fp = FT.GetPatchParam(a, i);
+            Osd::PatchParam op;
+            op.field0 = fp.field0;
+            op.field1 = fp.field1;
+            op.sharpness = 0.0f;
+            T._params.push_back(op);
+            T._kind.push_back(PolarPatchKind::Far);
+            T._level.push_back(-1);
+        }
+        base += np;
+        ibase += np * desc.GetNumControlVertices();
+    }
+    T._numFarArrays = FT.GetNumPatchArrays();
+    T._numFarPatches = base;
+}
+
+// Sizes known up front (growing the arrays by doubling copies them and faults
+// twice the pages): ring rows 5 n 2^m per level, cap rows 2 n 2^D, about 11
+// weights each; 4 n 2^D cells of 16 indices.
+void PolarPatchTableBuilder::reservePolarPoints() {
+    PolarPatchTable& T = *_T;
+    size_t points = _farRows.GetNumRows(), weights = _farRows.GetNumWeights(), cells = 0;
+    for (PolarConfig const& c : _L0.poles) {
+        size_t n = c.GetValence();
+        points += 5 * (n << (_D + 1)) + 2 * (n << _D);
+        cells += 2 * (n << (_D + 1)) + 2 * (n << _D);
+    }
+    weights += 12 * (points - _farRows.GetNumRows());
+    T._local.offsets.reserve(points + 1);
+    T._local.indices.reserve(weights);
+    T._local.weights.reserve(weights);
+    T._indices.reserve(T._indices.size() + 16 * cells);
+    T._params.reserve(T._params.size() + cells);
+    T._kind.reserve(T._kind.size() + cells);
+    T._level.reserve(T._level.size() + cells);
+}
+
+void PolarPatchTableBuilder::BuildPolarPoints() {
+    SparseRows& local = _T->_local;
+    local.numColumns = _V0 + _M;
+    reservePolarPoints();
+    appendRows(local, _farRows, 0, _farRows.GetNumRows());
+    _ringBase.assign(_P, std::vector<int>());
+    _capBase.assign(_P, 0);
+    for (int p = 0; p < _P; ++p)
+        appendCapRows(p, appendRingRows(p));
+}
+
+// Level-0 grid of pole p over [control | moments]: pole, moments, links 1-3.
+// An irregular pole has no link 3 (empty rows: rows 1..3 of level 1 read rows
+// 1..2 only, and rows 4..5 of level 1, which read it, are dropped).
+SparseRows PolarPatchTableBuilder::levelZeroGrid(int p) const {
+    PoleRings const& R = _rings[p];
+    int n = (int)R.link1.size();
+    SparseRows lev;
+    lev.numColumns = _V0 + _M;
+    lev.Add(_L0.poles[p].pole, 1.0);
+    lev.EndRow();
+    for (int k = 0; k < kNumMoments; ++k) {
+        lev.Add(_V0 + 5 * p + k, 1.0);
+        lev.EndRow();
+    }
+    for (auto const* link : {&R.link1, &R.link2, &R.link3})
+        for (int h = 0; h < n; ++h) {
+            if ((*link)[h] >= 0)
+                lev.Add((*link)[h], 1.0);
+            lev.EndRow();
+        }
+    return lev;
+}
+
+// The ring rows 1..5 of levels 1..D of pole p (only rows 1..3 of level 1 of an
+// irregular pole, and only for D = 1); returns the level-D grid.
+SparseRows PolarPatchTableBuilder::appendRingRows(int p) {
+    SparseRows& local = _T->_local;
+    int localBase = _V0 + _M;  // point index of local row 0
+    bool uniformFirst = _refiner.GetOptions().uniformFirstStep;
+    SparseRows lev = levelZeroGrid(p);
+    _ringBase[p].assign(_D + 1, -1);
+    int N = _L0.poles[p].GetValence();
+    for (int m = 0; m < _D; ++m) {
+        SparseRows op;
+        op.numColumns = lev.GetNumRows();
+        size_t opRows = 6 + (size_t)kRingRowsOut * 2 * N;
+        op.offsets.reserve(opRows + 1);
+        op.indices.reserve(10 * opRows);
+        op.weights.reserve(10 * opRows);
+        EmitRingStep(N, uniformFirst && m == 0, op);
+        lev = Compose(op, lev);
+        N *= 2;
+        if (_irregular[p] && m == 0) {
+            // Level 1 of an irregular pole: only the end cap of D = 1 reads
+            // it (rows 1..3); the 1-2 quads are Far's.
+            if (_D == 1) {
+                _ringBase[p][1] = localBase + local.GetNumRows();
+                appendRows(local, lev, 6, 3 * N);
+            }
+            continue;
+        }
+        _ringBase[p][m + 1] = localBase + local.GetNumRows();
+        appendRows(local, lev, 6, kRingRowsOut * N);
+    }
+    return lev;
+}
+
+// The end cap's rows -1 and 0 at level D (N = n 2^D) from the level-D grid.
+void PolarPatchTableBuilder::appendCapRows(int p, SparseRows const& lev) {
+    SparseRows& local = _T->_local;
+    int N = _L0.poles[p].GetValence() << _D;
+    RowBuilder rb(_V0 + _M);
+    std::array<FourierRow, 3> jet = {PoleJet::DerivativeRow(0), PoleJet::DerivativeRow(1),
+                                     PoleJet::DerivativeRow(2)};
+    auto addJet = [&](FourierRow const& fr, double w) {
+        rb.addRow(lev, 0, w * fr.pole);
+        for (int k = 0; k < kNumMoments; ++k)
+            rb.addRow(lev, 1 + k, w * fr.moment[k]);
+    };
+    _capBase[p] = _V0 + _M + local.GetNumRows();
+    for (int row = -1; row <= 0; ++row)
+        for (int j = 0; j < N; ++j) {
+            double c = std::cos(2.0 * M_PI * j / N);
+            double s = std::sin(2.0 * M_PI * j / N);
+            rb.begin();
+            int q1 = RingIndex(N, 1, j);
+            if (row == -1) {  // q_1j - 2 T_j
+                rb.addRow(lev, q1, 1.0);
+                addJet(jet[1], -2.0 * c);
+                addJet(jet[2], -2.0 * s);
+            } else {  // (6 p0 - 2 q_1j + 2 T_j) / 4
+                addJet(jet[0], 1.5);
+                rb.addRow(lev, q1, -0.5);
+                addJet(jet[1], 0.5 * c);
+                addJet(jet[2], 0.5 * s);
+            }
+            rb.end(local);
+        }
+}
+
+void PolarPatchTableBuilder::BuildPtexRegions() {
+    _T->_regions.assign(_T->_numPtexFaces, PtexRegion());
+    for (int p = 0; p < _P; ++p) {
+        int n = _L0.poles[p].GetValence();
+        PolePatches pp;
+        pp.valence = n;
+        pp.farQuads = _irregular[p] != 0;
+        pp.firstLevel = _irregular[p] && _D > 1 ? 2 : 1;
+        pp.cornerPtex.resize(n);
+        pp.quadPtex.resize(n);
+        pp.linkPtex.resize(2 * n);
+        for (int h = 0; h < n; ++h) {
+            quadRegion(p, h, pp);
+            fanRegions(p, h, pp);
+        }
+        _T->_poles.push_back(std::move(pp));
+    }
+}
+
+// The 1-2 quad h of pole p: its corners to (r, tau).
+void PolarPatchTableBuilder::quadRegion(int p, int h, PolePatches& pp) {
+    PoleRings const& R = _rings[p];
+    int hn = (h + 1) % pp.valence;
+    int qf = R.quad12[h];
+    auto fv = _far->GetLevel(0).GetFaceVertices(qf);
+    auto polar = [&](int v, double out[2]) {
+        if (v == R.link1[h])
+            out[0] = 1, out[1] = h;
+        else if (v == R.link1[hn])
+            out[0] = 1, out[1] = h + 1;
+        else if (v == R.link2[h])
+            out[0] = 2, out[1] = h;
+        else
+            out[0] = 2, out[1] = h + 1;
+    };
+    double c0[2], c1[2], c3[2];
+    polar(fv[0], c0);
+    polar(fv[1], c1);
+    polar(fv[3], c3);
+    int qp = _ptex->GetFaceId(qf);
+    pp.quadPtex[h] = qp;
+    PtexRegion& RQ = _T->_regions[qp];
+    RQ.kind = _irregular[p] ? 3 : 1;
+    RQ.pole = p;
+    RQ.sector = h;
+    for (int i = 0; i < 2; ++i) {
+        RQ.O[i] = c0[i];
+        RQ.A[i] = c1[i] - c0[i];
+        RQ.B[i] = c3[i] - c0[i];
+    }
+}
+
+// The three ptex faces of fan triangle h of pole p.
+void PolarPatchTableBuilder::fanRegions(int p, int h, PolePatches& pp) {
+    PoleRings const& R = _rings[p];
+    int tf = R.fan[h];
+    auto tv = _far->GetLevel(0).GetFaceVertices(tf);
+    int first = _ptex->GetFaceId(tf);
+    for (int c = 0; c < 3; ++c) {
+        PtexRegion& RG = _T->_regions[first + c];
+        RG.pole = p;
+        RG.sector = h;
+        if (tv[c] == _L0.poles[p].pole) {
+            RG.kind = 2;
+            pp.cornerPtex[h] = first + c;
+        } else if (tv[c] == R.link1[h]) {
+            RG.kind = 1;
+            RG.O[0] = 1, RG.O[1] = h;
+            RG.A[0] = 0, RG.A[1] = 0.5;
+            RG.B[0] = -0.5, RG.B[1] = 0;
+            pp.linkPtex[2 * h] = first + c;
+        } else {
+            RG.kind = 1;
+            RG.O[0] = 1, RG.O[1] = h + 1;
+            RG.A[0] = -0.5, RG.A[1] = 0;
+            RG.B[0] = 0, RG.B[1] = -0.5;
+            pp.linkPtex[2 * h + 1] = first + c;
+        }
+    }
+}
+
+void PolarPatchTableBuilder::BuildPolarPatches() {
+    _firstPolarPatch = (int)_T->_params.size();
+    _firstPolarIndex = (int)_T->_indices.size();
+    for (int p = 0; p < _P; ++p)
+        appendPolePatches(p);
+}
+
+void PolarPatchTableBuilder::appendPolePatches(int p) {
+    PolePatches& pp = _T->_poles[p];
+    pp.firstPatch.assign(_D + 1, -1);
+    pp.firstBand.assign(_D + 1, 2);
+    pp.firstBand[_D] = 0;
+    for (int m = pp.firstLevel; m <= _D; ++m) {
+        int N = pp.valence << m;
+        pp.firstPatch[m] = (int)_T->_params.size();
+        // Level 1 of an irregular pole (D = 1): the end cap only, radii [0, 1].
+        int lastBand = m == 1 && _irregular[p] ? 1 : 3;
+        for (int k = pp.firstBand[m]; k <= lastBand; ++k)
+            for (int j = 0; j < N; ++j)
+                appendPatch(p, m, k, j);
+    }
+}
+
+// The point index of row k (-1..5), column j of pole p's level-m grid.
+int PolarPatchTableBuilder::polarPoint(int p, int m, int k, int j) const {
+    int N = _L0.poles[p].GetValence() << m;
+    int jj = ((j % N) + N) % N;
+    if (k >= 1) {
+        FAR_POLAR_CHECK(k <= 5, "ring row out of range");
+        return _ringBase[p][m] + (k - 1) * N + jj;
+    }
+    FAR_POLAR_CHECK(m == _D && k >= -1, "cap row out of range");
+    return _capBase[p] + (k + 1) * N + jj;
+}
+
+// The patch of cell (band k, column j) of level m of pole p: radii
+// [k, k+1] 2^-m, angles [j, j+1] 2^-m, in the ptex face that holds it.
+void PolarPatchTableBuilder::appendPatch(int p, int m, int k, int j) {
+    PolePatches const& pp = _T->_poles[p];
+    double delta = std::ldexp(1.0, -m);
+    int h = j >> m;
+    double r0 = k * delta, t0 = j * delta;
+    int region;
+    if (r0 >= 1.0)
+        region = pp.quadPtex[h];
+    else if (r0 >= 0.5)
+        region = pp.linkPtex[2 * h + ((t0 - h) < 0.5 ? 0 : 1)];
+    else
+        region = pp.cornerPtex[h];
+    if (_T->_regions[region].kind == 2) {
+        int cp[16];
+        for (int i = 0; i < 4; ++i)
+            for (int l = 0; l < 4; ++l)
+                cp[4 * i + l] = polarPoint(p, m, k - 1 + l, j - 1 + i);
+        _T->_params.push_back(makeParam(region, 0, 0, 0, false));
+        _T->_indices.insert(_T->_indices.end(), cp, cp + 16);
+    } else {
+        affinePatch(p, m, k, j, region);
+    }
+    _T->_kind.push_back(m == _D && k < 2 ? PolarPatchKind::Cap : PolarPatchKind::Ring);
+    _T->_level.push_back(m);
+}
+
+// A cell in an affine ptex region: its sub-square of the ptex face (depth m)
+// and its control points in the order of the ptex axes.
+void PolarPatchTableBuilder::affinePatch(int p, int m, int k, int j, int region) {
+    PtexRegion const& RG = _T->_regions[region];
+    double delta = std::ldexp(1.0, -m);
+    double r0 = k * delta, t0 = j * delta;
+    double sR = std::fabs(RG.A[0]) + std::fabs(RG.A[1]);
+    double f = delta / sR;
+    double aa = sR * sR;
+    double umin = 1e30, vmin = 1e30;
+    for (int a = 0; a <= 1; ++a)
+        for (int b = 0; b <= 1; ++b) {
+            double X[2] = {r0 + a * delta - RG.O[0], t0 + b * delta - RG.O[1]};
+            umin = std::min(umin, (X[0] * RG.A[0] + X[1] * RG.A[1]) / aa);
+            vmin = std::min(vmin, (X[0] * RG.B[0] + X[1] * RG.B[1]) / aa);
+        }
+    int u0 = (int)std::lround(umin / f), v0 = (int)std::lround(vmin / f);
+    double X0[2] = {RG.O[0] + u0 * f * RG.A[0] + v0 * f * RG.B[0],
+                    RG.O[1] + u0 * f * RG.A[1] + v0 * f * RG.B[1]};
+    double scale = std::ldexp(1.0, m);
+    int row0 = (int)std::lround(X0[0] * scale);
+    int col0 = (int)std::lround(X0[1] * scale);
+    int Ar = (int)std::lround(RG.A[0] / sR), At = (int)std::lround(RG.A[1] / sR);
+    int Br = (int)std::lround(RG.B[0] / sR), Bt = (int)std::lround(RG.B[1] / sR);
+    int cp[16];
+    for (int i = 0; i < 4; ++i)
+        for (int l = 0; l < 4; ++l)
+            cp[4 * i + l] = polarPoint(p, m, row0 + (l - 1) * Ar + (i - 1) * Br,
+                                       col0 + (l - 1) * At + (i - 1) * Bt);
+    bool nonquad = sR < 0.75;
+    _T->_params.push_back(makeParam(region, u0, v0, m, nonquad));
+    _T->_indices.insert(_T->_indices.end(), cp, cp + 16);
+}
+
+std::unique_ptr<PolarPatchTable const> PolarPatchTableBuilder::Finish() {
+    PolarPatchTable& T = *_T;
+    int numPolar = (int)T._params.size() - _firstPolarPatch;
+    if (numPolar > 0)
+        T._arrays.emplace_back(Far::PatchDescriptor(Far::PatchDescriptor::REGULAR), numPolar,
+                               _firstPolarIndex, _firstPolarPatch);
+    return std::unique_ptr<PolarPatchTable const>(_T.release());
+}
+
+}  // namespace internal
+}  // namespace far_polar

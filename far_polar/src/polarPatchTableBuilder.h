@@ -1,0 +1,92 @@
+//
+// far_polar -- Bi-3 C^2 polar subdivision on OpenSubdiv Far.
+//
+// (Internal) The steps of PolarPatchTableFactory::Create (see
+// polarPatchTableFactory.h for the construction): options, the rings of every
+// pole, Far's adaptive patches on the other faces and their points over
+// [control | moments], the polar ring and cap points, the ptex regions, and
+// the polar patches. Create runs them in this order.
+//
+#ifndef FAR_POLAR_SRC_POLAR_PATCH_TABLE_BUILDER_H
+#define FAR_POLAR_SRC_POLAR_PATCH_TABLE_BUILDER_H
+
+#include "far_polar/internal/polarPatchData.h"
+#include "far_polar/polarPatchTableFactory.h"
+
+#include <opensubdiv/far/patchTableFactory.h>
+#include <opensubdiv/far/ptexIndices.h>
+#include <opensubdiv/far/topologyRefiner.h>
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+namespace far_polar {
+namespace internal {
+
+/// Level-0 rows of one pole: links 1, 2, 3 and the faces between them.
+struct PoleRings {
+    std::vector<int> link1, link2, link3;
+    std::vector<int> fan, quad12;  // fan triangle h, quad (q1h, q1h+1, q2h+1, q2h)
+};
+
+class PolarPatchTableBuilder {
+public:
+    using Options = PolarPatchTableOptions;
+
+    PolarPatchTableBuilder(PolarRefiner const& refiner, Options const& options);
+    ~PolarPatchTableBuilder();
+
+    /// Throws far_polar::Error for options out of range.
+    void CheckOptions() const;
+    /// The rings of every pole, which poles are irregular, the polar faces.
+    void FindPoleRings();
+    /// Far's adaptive patches on the other faces, their points, their arrays.
+    void BuildFarPatches();
+    /// The local points: Far's, then the rings and cap rows of every pole.
+    void BuildPolarPoints();
+    /// The ptex regions of every pole's faces (PtexRegion, PolePatches).
+    void BuildPtexRegions();
+    /// The polar patches: one REGULAR array after Far's.
+    void BuildPolarPatches();
+    /// The table (the builder is spent).
+    std::unique_ptr<PolarPatchTable const> Finish();
+
+private:
+    void checkIsolation(int p, std::string const& why) const;
+    OpenSubdiv::Far::PatchTableFactory::Options farOptions() const;
+    void farStencilRows();
+    void copyFarArrays();
+    void reservePolarPoints();
+    SparseRows levelZeroGrid(int p) const;
+    SparseRows appendRingRows(int p);
+    void appendCapRows(int p, SparseRows const& lev);
+    void quadRegion(int p, int h, PolePatches& pp);
+    void fanRegions(int p, int h, PolePatches& pp);
+    void appendPolePatches(int p);
+    int polarPoint(int p, int m, int k, int j) const;
+    void appendPatch(int p, int m, int k, int j);
+    void affinePatch(int p, int m, int k, int j, int region);
+
+    PolarRefiner const& _refiner;
+    Options _options;
+    ControlMesh const& _mesh;
+    PolarLevel const& _L0;
+    int _D = 0, _V0 = 0, _P = 0, _M = 0;
+    std::unique_ptr<PolarPatchTable> _T;
+    std::unique_ptr<OpenSubdiv::Far::TopologyRefiner> _far;
+    std::unique_ptr<OpenSubdiv::Far::PtexIndices> _ptex;
+    std::vector<PoleRings> _rings;
+    std::vector<uint8_t> _polarFace;  // per control face: a fan triangle or regular 1-2 quad
+    std::vector<uint8_t> _irregular;  // per pole: the 2-link is not regular
+    bool _anyIrregular = false;
+    SparseRows _farRows;                      // Far's points over [control | moments]
+    std::vector<std::vector<int>> _ringBase;  // per pole per level: point index of row 1
+    std::vector<int> _capBase;                // per pole: point index of cap row -1
+    int _firstPolarPatch = 0, _firstPolarIndex = 0;
+};
+
+}  // namespace internal
+}  // namespace far_polar
+
+#endif  // FAR_POLAR_SRC_POLAR_PATCH_TABLE_BUILDER_H
