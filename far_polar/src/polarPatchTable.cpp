@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 namespace far_polar {
 
@@ -131,6 +132,83 @@ std::vector<double> PolarPatchTable::ComputePoints(std::vector<double> const& co
     _moments.Apply(control.data(), pts.data() + 3 * (size_t)_numControl);
     _local.Apply(pts.data(), pts.data() + 3 * ((size_t)_numControl + GetNumMoments()));
     return pts;
+}
+
+PolarPatchTable::FVarChannel const& PolarPatchTable::fvar(int channel) const {
+    if (channel < 0 || channel >= (int)_fvar.size())
+        throw Error("PolarPatchTable: no face-varying channel " + std::to_string(channel) + " (" +
+                    std::to_string(_fvar.size()) +
+                    " with patches; PolarPatchTableOptions::generateFVarTables)");
+    return _fvar[channel];
+}
+
+Far::PatchParam PolarPatchTable::GetPatchFVarPatchParam(PatchHandle const& h, int channel) const {
+    FVarChannel const& F = fvar(channel);
+    FAR_POLAR_CHECK(h.patchIndex >= 0 && h.patchIndex < (int)F.params.size(),
+                    "GetPatchFVarPatchParam: no such patch");
+    Far::PatchParam p;
+    p.field0 = F.params[h.patchIndex].field0;
+    p.field1 = F.params[h.patchIndex].field1;
+    return p;
+}
+
+Far::ConstIndexArray PolarPatchTable::GetPatchFVarValues(PatchHandle const& h, int channel) const {
+    FVarChannel const& F = fvar(channel);
+    Osd::PatchArray const& A = F.arrays.at(h.arrayIndex);
+    int count = GetPatchFVarPatchParam(h, channel).IsRegular() ? A.regDesc.GetNumControlVertices()
+                                                               : A.desc.GetNumControlVertices();
+    return Far::ConstIndexArray(
+        F.indices.data() + A.indexBase + A.stride * (h.patchIndex - A.primitiveIdBase), count);
+}
+
+std::vector<double> PolarPatchTable::ComputeFVarPoints(std::vector<double> const& control,
+                                                       int channel) const {
+    FVarChannel const& F = fvar(channel);
+    size_t w = F.width;
+    if (control.size() != w * (size_t)F.numControl)
+        throw Error("ComputeFVarPoints: expected " + std::to_string(w * F.numControl) +
+                    " doubles (" + std::to_string(F.numControl) + " values of width " +
+                    std::to_string(w) + "), got " + std::to_string(control.size()));
+    std::vector<double> pts(w * (size_t)GetNumFVarPoints(channel));
+    std::copy(control.begin(), control.end(), pts.begin());
+    F.moments.Apply(control.data(), pts.data() + w * (size_t)F.numControl, (int)w);
+    F.local.Apply(pts.data(), pts.data() + w * ((size_t)F.numControl + F.moments.GetNumRows()),
+                  (int)w);
+    return pts;
+}
+
+int PolarPatchTable::EvaluateBasisFaceVarying(PatchHandle const& h, double s, double t, double wP[],
+                                              double wDs[], double wDt[], double wDss[],
+                                              double wDst[], double wDtt[], int channel) const {
+    Far::ConstIndexArray cv = GetPatchFVarValues(h, channel);
+    if (h.patchIndex < _numFarPatches) {
+        _far->EvaluateBasisFaceVarying<double>(h, s, t, wP, wDs, wDt, wDss, wDst, wDtt, channel);
+        return cv.size();
+    }
+    // The polar patches' face-varying params are the vertex patches'.
+    return EvaluateBasis(h, s, t, wP, wDs, wDt, wDss, wDst, wDtt);
+}
+
+void PolarPatchTable::EvaluateFaceVarying(PatchHandle const& h, double s, double t,
+                                          std::vector<double> const& points, int channel, double* P,
+                                          double* Ds, double* Dt) const {
+    double w[3][20];
+    int n = EvaluateBasisFaceVarying(h, s, t, w[0], w[1], w[2], nullptr, nullptr, nullptr, channel);
+    Far::ConstIndexArray cv = GetPatchFVarValues(h, channel);
+    FAR_POLAR_CHECK(cv.size() == n, "EvaluateFaceVarying: basis size differs from the patch's");
+    size_t width = fvar(channel).width;
+    FAR_POLAR_CHECK(points.size() == width * (size_t)GetNumFVarPoints(channel),
+                    "EvaluateFaceVarying: expected GetNumFVarPoints() values (ComputeFVarPoints)");
+    double* out[3] = {P, Ds, Dt};
+    for (int d = 0; d < 3; ++d) {
+        if (!out[d])
+            continue;
+        for (size_t c = 0; c < width; ++c)
+            out[d][c] = 0.0;
+        for (int k = 0; k < n; ++k)
+            for (size_t c = 0; c < width; ++c)
+                out[d][c] += w[d][k] * points[width * (size_t)cv[k] + c];
+    }
 }
 
 namespace {

@@ -414,6 +414,11 @@ Far::PatchTableFactory::Options PolarPatchTableBuilder::farOptions() const {
                          : Far::PatchTableFactory::Options::ENDCAP_BSPLINE_BASIS);
     po.SetPatchPrecision<double>();
     po.generateVaryingTables = false;
+    if (_options.generateFVarTables) {
+        po.generateFVarTables = true;
+        po.generateFVarLegacyLinearPatches = false;
+        po.SetFVarPatchPrecision<double>();
+    }
     return po;
 }
 
@@ -498,8 +503,31 @@ void PolarPatchTableBuilder::BuildPolarPoints() {
     appendRows(local, _farRows, 0, _farRows.GetNumRows());
     _ringBase.assign(_P, std::vector<int>());
     _capBase.assign(_P, 0);
-    for (int p = 0; p < _P; ++p)
-        appendCapRows(p, appendRingRows(p));
+    for (int p = 0; p < _P; ++p) {
+        SparseRows lev = appendRingRows(p, levelZeroGrid(p), local, _V0 + _M, _ringBase[p]);
+        _capBase[p] = appendCapRows(p, lev, local, _V0 + _M);
+    }
+}
+
+// A level-0 ring grid: the pole, five moments, links 1-3 (entries -1 give
+// empty rows), over numColumns columns.
+static SparseRows ringGrid(int pole, int momentBase, std::vector<int> const* const links[3],
+                           int numColumns) {
+    SparseRows lev;
+    lev.numColumns = numColumns;
+    lev.Add(pole, 1.0);
+    lev.EndRow();
+    for (int k = 0; k < kNumMoments; ++k) {
+        lev.Add(momentBase + k, 1.0);
+        lev.EndRow();
+    }
+    for (int l = 0; l < 3; ++l)
+        for (int x : *links[l]) {
+            if (x >= 0)
+                lev.Add(x, 1.0);
+            lev.EndRow();
+        }
+    return lev;
 }
 
 // Level-0 grid of pole p over [control | moments]: pole, moments, links 1-3.
@@ -507,32 +535,18 @@ void PolarPatchTableBuilder::BuildPolarPoints() {
 // 1..2 only, and rows 4..5 of level 1, which read it, are dropped).
 SparseRows PolarPatchTableBuilder::levelZeroGrid(int p) const {
     PoleRings const& R = _rings[p];
-    int n = (int)R.link1.size();
-    SparseRows lev;
-    lev.numColumns = _V0 + _M;
-    lev.Add(_L0.poles[p].pole, 1.0);
-    lev.EndRow();
-    for (int k = 0; k < kNumMoments; ++k) {
-        lev.Add(_V0 + 5 * p + k, 1.0);
-        lev.EndRow();
-    }
-    for (auto const* link : {&R.link1, &R.link2, &R.link3})
-        for (int h = 0; h < n; ++h) {
-            if ((*link)[h] >= 0)
-                lev.Add((*link)[h], 1.0);
-            lev.EndRow();
-        }
-    return lev;
+    std::vector<int> const* const links[3] = {&R.link1, &R.link2, &R.link3};
+    return ringGrid(_L0.poles[p].pole, _V0 + 5 * p, links, _V0 + _M);
 }
 
-// The ring rows 1..5 of levels 1..D of pole p (only rows 1..3 of level 1 of an
-// irregular pole, and only for D = 1); returns the level-D grid.
-SparseRows PolarPatchTableBuilder::appendRingRows(int p) {
-    SparseRows& local = _T->_local;
-    int localBase = _V0 + _M;  // point index of local row 0
+// The ring rows 1..5 of levels 1..D of pole p from its level-0 grid \p lev
+// (only rows 1..3 of level 1 of an irregular pole, and only for D = 1),
+// appended to \p local (point index of its row 0: \p localBase), their point
+// indices in \p ringBase (per level, row 1); returns the level-D grid.
+SparseRows PolarPatchTableBuilder::appendRingRows(int p, SparseRows lev, SparseRows& local,
+                                                  int localBase, std::vector<int>& ringBase) const {
     bool uniformFirst = _refiner.GetOptions().uniformFirstStep;
-    SparseRows lev = levelZeroGrid(p);
-    _ringBase[p].assign(_D + 1, -1);
+    ringBase.assign(_D + 1, -1);
     int N = _L0.poles[p].GetValence();
     for (int m = 0; m < _D; ++m) {
         SparseRows op;
@@ -548,22 +562,23 @@ SparseRows PolarPatchTableBuilder::appendRingRows(int p) {
             // Level 1 of an irregular pole: only the end cap of D = 1 reads
             // it (rows 1..3); the 1-2 quads are Far's.
             if (_D == 1) {
-                _ringBase[p][1] = localBase + local.GetNumRows();
+                ringBase[1] = localBase + local.GetNumRows();
                 appendRows(local, lev, 6, 3 * N);
             }
             continue;
         }
-        _ringBase[p][m + 1] = localBase + local.GetNumRows();
+        ringBase[m + 1] = localBase + local.GetNumRows();
         appendRows(local, lev, 6, kRingRowsOut * N);
     }
     return lev;
 }
 
-// The end cap's rows -1 and 0 at level D (N = n 2^D) from the level-D grid.
-void PolarPatchTableBuilder::appendCapRows(int p, SparseRows const& lev) {
-    SparseRows& local = _T->_local;
+// The end cap's rows -1 and 0 at level D (N = n 2^D) from the level-D grid,
+// appended to \p local; returns the point index of the first.
+int PolarPatchTableBuilder::appendCapRows(int p, SparseRows const& lev, SparseRows& local,
+                                          int localBase) const {
     int N = _L0.poles[p].GetValence() << _D;
-    RowBuilder rb(_V0 + _M);
+    RowBuilder rb(local.numColumns);
     std::array<FourierRow, 3> jet = {PoleJet::DerivativeRow(0), PoleJet::DerivativeRow(1),
                                      PoleJet::DerivativeRow(2)};
     auto addJet = [&](FourierRow const& fr, double w) {
@@ -571,7 +586,7 @@ void PolarPatchTableBuilder::appendCapRows(int p, SparseRows const& lev) {
         for (int k = 0; k < kNumMoments; ++k)
             rb.addRow(lev, 1 + k, w * fr.moment[k]);
     };
-    _capBase[p] = _V0 + _M + local.GetNumRows();
+    int capBase = localBase + local.GetNumRows();
     for (int row = -1; row <= 0; ++row)
         for (int j = 0; j < N; ++j) {
             double c = std::cos(2.0 * M_PI * j / N);
@@ -590,6 +605,7 @@ void PolarPatchTableBuilder::appendCapRows(int p, SparseRows const& lev) {
             }
             rb.end(local);
         }
+    return capBase;
 }
 
 void PolarPatchTableBuilder::BuildPtexRegions() {
@@ -696,16 +712,22 @@ void PolarPatchTableBuilder::appendPolePatches(int p) {
     }
 }
 
-// The point index of row k (-1..5), column j of pole p's level-m grid.
-int PolarPatchTableBuilder::polarPoint(int p, int m, int k, int j) const {
-    int N = _L0.poles[p].GetValence() << m;
+// The point index of row k (-1..5), column j of a level-m grid of valence
+// n 2^m whose ring rows start at ringBase[m] and cap rows at capBase.
+static int gridPoint(int n, int D, std::vector<int> const& ringBase, int capBase, int m, int k,
+                     int j) {
+    int N = n << m;
     int jj = ((j % N) + N) % N;
     if (k >= 1) {
         FAR_POLAR_CHECK(k <= 5, "ring row out of range");
-        return _ringBase[p][m] + (k - 1) * N + jj;
+        return ringBase[m] + (k - 1) * N + jj;
     }
-    FAR_POLAR_CHECK(m == _D && k >= -1, "cap row out of range");
-    return _capBase[p] + (k + 1) * N + jj;
+    FAR_POLAR_CHECK(m == D && k >= -1, "cap row out of range");
+    return capBase + (k + 1) * N + jj;
+}
+
+int PolarPatchTableBuilder::polarPoint(int p, int m, int k, int j) const {
+    return gridPoint(_L0.poles[p].GetValence(), _D, _ringBase[p], _capBase[p], m, k, j);
 }
 
 // The patch of cell (band k, column j) of level m of pole p: radii
@@ -723,12 +745,16 @@ void PolarPatchTableBuilder::appendPatch(int p, int m, int k, int j) {
     else
         region = pp.cornerPtex[h];
     if (_T->_regions[region].kind == 2) {
-        int cp[16];
+        int cp[16], grid[16][2];
         for (int i = 0; i < 4; ++i)
-            for (int l = 0; l < 4; ++l)
+            for (int l = 0; l < 4; ++l) {
+                grid[4 * i + l][0] = k - 1 + l;
+                grid[4 * i + l][1] = j - 1 + i;
                 cp[4 * i + l] = polarPoint(p, m, k - 1 + l, j - 1 + i);
+            }
         _T->_params.push_back(makeParam(region, 0, 0, 0, false));
         _T->_indices.insert(_T->_indices.end(), cp, cp + 16);
+        keepCell(p, m, k, j, grid);
     } else {
         affinePatch(p, m, k, j, region);
     }
@@ -760,14 +786,220 @@ void PolarPatchTableBuilder::affinePatch(int p, int m, int k, int j, int region)
     int col0 = (int)std::lround(X0[1] * scale);
     int Ar = (int)std::lround(RG.A[0] / sR), At = (int)std::lround(RG.A[1] / sR);
     int Br = (int)std::lround(RG.B[0] / sR), Bt = (int)std::lround(RG.B[1] / sR);
-    int cp[16];
+    int cp[16], grid[16][2];
     for (int i = 0; i < 4; ++i)
-        for (int l = 0; l < 4; ++l)
-            cp[4 * i + l] = polarPoint(p, m, row0 + (l - 1) * Ar + (i - 1) * Br,
-                                       col0 + (l - 1) * At + (i - 1) * Bt);
+        for (int l = 0; l < 4; ++l) {
+            grid[4 * i + l][0] = row0 + (l - 1) * Ar + (i - 1) * Br;
+            grid[4 * i + l][1] = col0 + (l - 1) * At + (i - 1) * Bt;
+            cp[4 * i + l] = polarPoint(p, m, grid[4 * i + l][0], grid[4 * i + l][1]);
+        }
     bool nonquad = sR < 0.75;
     _T->_params.push_back(makeParam(region, u0, v0, m, nonquad));
     _T->_indices.insert(_T->_indices.end(), cp, cp + 16);
+    keepCell(p, m, k, j, grid);
+}
+
+void PolarPatchTableBuilder::keepCell(int p, int m, int k, int j, int const cp[16][2]) {
+    if (!_options.generateFVarTables)
+        return;
+    PolarCell cell;
+    cell.p = p, cell.m = m, cell.k = k, cell.j = j;
+    std::copy(&cp[0][0], &cp[0][0] + 32, &cell.cp[0][0]);
+    _cells.push_back(cell);
+}
+
+// --- Face-varying patches.
+
+void PolarPatchTableBuilder::BuildFVarPatches() {
+    if (!_options.generateFVarTables)
+        return;
+    FAR_POLAR_CHECK(_cells.size() == _T->_params.size() - (size_t)_firstPolarPatch,
+                    "a polar patch without its cell");
+    _T->_fvar.resize(_mesh.fvarChannels.size());
+    for (int c = 0; c < (int)_T->_fvar.size(); ++c) {
+        PolarPatchTable::FVarChannel& F = _T->_fvar[c];
+        F.numControl = _L0.fvar[c].numValues;
+        F.width = _mesh.fvarChannels[c].width;
+        F.moments = _refiner.GetFVarFourierOperator(c);
+        F.local.numColumns = F.numControl + F.moments.GetNumRows();
+        copyFarFVar(c, F);
+        appendFVarPolarPoints(c, F);
+        appendFVarPolarPatches(c, F);
+    }
+}
+
+// Far's face-varying values of channel c (refined levels, then local points)
+// over the control values, as Far's stencil tables give them.
+static SparseRows farFVarRowsOf(Far::TopologyRefiner const& far, Far::PatchTable const& table,
+                                int c, int numColumns) {
+    using Factory = Far::StencilTableFactoryReal<double>;
+    Factory::Options so;
+    so.interpolationMode = Factory::INTERPOLATE_FACE_VARYING;
+    so.fvarChannel = (unsigned)c;
+    so.generateControlVerts = false;
+    so.generateIntermediateLevels = true;
+    so.generateOffsets = true;
+    std::unique_ptr<Far::StencilTableReal<double> const> st;
+    if (far.GetMaxLevel() > 0)
+        st.reset(Factory::Create(far, so));
+    Far::StencilTableReal<double> const* local =
+        table.GetLocalPointFaceVaryingStencilTable<double>(c);
+    if (local && local->GetNumStencils() > 0) {
+        if (st)
+            st.reset(Factory::AppendLocalPointStencilTableFaceVarying(far, st.get(), local, c));
+        else
+            st.reset(new Far::StencilTableReal<double>(*local));
+    }
+    SparseRows rows;
+    rows.numColumns = numColumns;
+    for (int r = 0; st && r < st->GetNumStencils(); ++r) {
+        auto s = st->GetStencil(r);
+        for (int k = 0; k < s.GetSize(); ++k)
+            rows.Add(s.GetVertexIndices()[k], s.GetWeights()[k]);
+        rows.EndRow();
+    }
+    return rows;
+}
+
+// Far's face-varying patches of channel c: its rows, arrays, values (remapped
+// past the channel's moments) and params.
+void PolarPatchTableBuilder::copyFarFVar(int c, PolarPatchTable::FVarChannel& F) {
+    Far::PatchTable const* FT = _T->_far.get();
+    if (!FT)
+        return;
+    FAR_POLAR_CHECK(FT->GetNumFVarChannels() == (int)_T->_fvar.size(),
+                    "Far made face-varying patches for another number of channels");
+    SparseRows rows = farFVarRowsOf(*_far, *FT, c, F.local.numColumns);
+    appendRows(F.local, rows, 0, rows.GetNumRows());
+    F.numFarLocal = rows.GetNumRows();
+    int M = F.moments.GetNumRows(), base = 0;
+    for (int a = 0; a < FT->GetNumPatchArrays(); ++a) {
+        int np = FT->GetNumPatches(a);
+        F.arrays.emplace_back(FT->GetFVarPatchDescriptorRegular(c),
+                              FT->GetFVarPatchDescriptorIrregular(c), np, (int)F.indices.size(),
+                              base);
+        for (int idx : FT->GetPatchArrayFVarValues(a, c))
+            F.indices.push_back(idx < F.numControl ? idx : idx + M);
+        Far::ConstPatchParamArray fp = FT->GetPatchArrayFVarPatchParams(a, c);
+        for (int i = 0; i < np; ++i) {
+            Osd::PatchParam op;
+            op.field0 = fp[i].field0;
+            op.field1 = fp[i].field1;
+            op.sharpness = 0.0f;
+            F.params.push_back(op);
+        }
+        base += np;
+    }
+}
+
+// The level-0 value grid of pole p where channel c is continuous: the pole's
+// value, its five moments, the values of links 1-3 (link 3 read from the
+// 2-3 quads, whose link-2 edges are continuous; none at an irregular pole).
+SparseRows PolarPatchTableBuilder::fvarGrid(int c, int p,
+                                            PolarPatchTable::FVarChannel const& F) const {
+    PolarFVarLevel const& ch = _L0.fvar[c];
+    PolarConfig const& vc = ch.configs[ch.poleConfig[p]];
+    PoleRings const& R = _rings[p];
+    int n = (int)R.link1.size();
+    Far::TopologyLevel const& FL = _far->GetLevel(0);
+    std::vector<int> link3(n, -1);
+    for (int h = 0; h < n && !_irregular[p]; ++h) {
+        int f = findQuad(FL, R.link2[h], R.link2[(h + 1) % n], R.link3[(h + 1) % n], R.link3[h]);
+        auto fv = FL.GetFaceVertices(f);
+        auto fval = FL.GetFaceFVarValues(f, c);
+        for (int k = 0; k < fv.size(); ++k)
+            if (fv[k] == R.link3[h])
+                link3[h] = fval[k];
+    }
+    std::vector<int> const* const links[3] = {&vc.link1, &vc.link2, &link3};
+    return ringGrid(vc.pole, F.numControl + 5 * ch.poleConfig[p], links, F.local.numColumns);
+}
+
+// The C^2PS ring and cap values of channel c at every pole where it is
+// continuous (the same rows as the positions', on the channel's values).
+void PolarPatchTableBuilder::appendFVarPolarPoints(int c, PolarPatchTable::FVarChannel& F) {
+    PolarFVarLevel const& ch = _L0.fvar[c];
+    int localBase = F.numControl + F.moments.GetNumRows();
+    F.polarPole.assign(_P, 0);
+    _fvarRingBase.assign(_P, std::vector<int>());
+    _fvarCapBase.assign(_P, 0);
+    for (int p = 0; p < _P; ++p) {
+        if (p >= (int)ch.poleConfig.size() || ch.poleConfig[p] < 0)
+            continue;
+        F.polarPole[p] = 1;
+        SparseRows lev = appendRingRows(p, fvarGrid(c, p, F), F.local, localBase, _fvarRingBase[p]);
+        _fvarCapBase[p] = appendCapRows(p, lev, F.local, localBase);
+    }
+}
+
+// The polar patches of channel c: one REGULAR array, the vertex patches'
+// params; C^2PS values at continuous poles, the linear fan rule elsewhere.
+void PolarPatchTableBuilder::appendFVarPolarPatches(int c, PolarPatchTable::FVarChannel& F) {
+    int numPolar = (int)_cells.size();
+    F.params.insert(F.params.end(), _T->_params.begin() + _firstPolarPatch, _T->_params.end());
+    if (numPolar == 0)
+        return;
+    F.arrays.emplace_back(Far::PatchDescriptor(Far::PatchDescriptor::REGULAR), numPolar,
+                          (int)F.indices.size(), _firstPolarPatch);
+    for (PolarCell const& cell : _cells) {
+        if (!F.polarPole[cell.p]) {
+            appendLinearFanPoints(c, cell, F);
+            continue;
+        }
+        int n = _L0.poles[cell.p].GetValence();
+        for (int i = 0; i < 16; ++i)
+            F.indices.push_back(gridPoint(n, _D, _fvarRingBase[cell.p], _fvarCapBase[cell.p],
+                                          cell.m, cell.cp[i][0], cell.cp[i][1]));
+    }
+}
+
+// The value of channel c at vertex v of face f.
+static int faceValue(Far::TopologyLevel const& L, int f, int v, int c) {
+    auto fv = L.GetFaceVertices(f);
+    auto fval = L.GetFaceFVarValues(f, c);
+    for (int k = 0; k < fv.size(); ++k)
+        if (fv[k] == v)
+            return fval[k];
+    FAR_POLAR_CHECK(false, "a face without the vertex");
+    return -1;
+}
+
+// The 16 control values of a cell at a seam pole: the bilinear function in
+// (r, phi) of its fan triangle (r < 1: P (1 - r) + A r (1 - phi) + B r phi, the
+// limit of the linear fan rule) or of its 1-2 quad (r >= 1), sampled at the
+// cell's control points (uniform cubic B-splines reproduce it exactly).
+void PolarPatchTableBuilder::appendLinearFanPoints(int c, PolarCell const& cell,
+                                                   PolarPatchTable::FVarChannel& F) {
+    PoleRings const& R = _rings[cell.p];
+    int n = (int)R.link1.size(), h = cell.j >> cell.m, hn = (h + 1) % n;
+    double delta = std::ldexp(1.0, -cell.m);
+    bool fan = cell.k * delta < 1.0;
+    Far::TopologyLevel const& FL = _far->GetLevel(0);
+    int f = fan ? R.fan[h] : R.quad12[h];
+    int v[4] = {fan ? _L0.poles[cell.p].pole : R.link2[h], R.link1[h], R.link1[hn],
+                fan ? -1 : R.link2[hn]};
+    int val[4];
+    for (int i = 0; i < 4; ++i)
+        val[i] = v[i] < 0 ? -1 : faceValue(FL, f, v[i], c);
+    int localBase = F.numControl + F.moments.GetNumRows();
+    for (int i = 0; i < 16; ++i) {
+        double r = cell.cp[i][0] * delta, phi = cell.cp[i][1] * delta - h;
+        double w[4];
+        if (fan) {  // P, A, B
+            w[0] = 1.0 - r, w[1] = r * (1.0 - phi), w[2] = r * phi, w[3] = 0.0;
+        } else {  // link2[h], link1[h], link1[h+1], link2[h+1]
+            double rho = r - 1.0;
+            w[0] = rho * (1.0 - phi), w[1] = (1.0 - rho) * (1.0 - phi), w[2] = (1.0 - rho) * phi;
+            w[3] = rho * phi;
+        }
+        F.indices.push_back(localBase + F.local.GetNumRows());
+        RowBuilder rb(F.local.numColumns);
+        rb.begin();
+        for (int q = 0; q < 4; ++q)
+            if (val[q] >= 0 && w[q] != 0.0)
+                rb.add(val[q], w[q]);
+        rb.end(F.local);
+    }
 }
 
 std::unique_ptr<PolarPatchTable const> PolarPatchTableBuilder::Finish() {

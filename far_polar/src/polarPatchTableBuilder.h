@@ -30,6 +30,13 @@ struct PoleRings {
     std::vector<int> fan, quad12;  // fan triangle h, quad (q1h, q1h+1, q2h+1, q2h)
 };
 
+/// A polar patch's cell: pole p, level m, band k, column j, and the (row,
+/// column) of the level-m grid (rows -1..5) of each of its 16 control points.
+struct PolarCell {
+    int p = 0, m = 0, k = 0, j = 0;
+    int cp[16][2];
+};
+
 class PolarPatchTableBuilder {
 public:
     using Options = PolarPatchTableOptions;
@@ -49,6 +56,8 @@ public:
     void BuildPtexRegions();
     /// The polar patches: one REGULAR array after Far's.
     void BuildPolarPatches();
+    /// The face-varying patches of every channel (Options::generateFVarTables).
+    void BuildFVarPatches();
     /// The table (the builder is spent).
     std::unique_ptr<PolarPatchTable const> Finish();
 
@@ -59,14 +68,21 @@ private:
     void copyFarArrays();
     void reservePolarPoints();
     SparseRows levelZeroGrid(int p) const;
-    SparseRows appendRingRows(int p);
-    void appendCapRows(int p, SparseRows const& lev);
+    SparseRows appendRingRows(int p, SparseRows lev, SparseRows& local, int localBase,
+                              std::vector<int>& ringBase) const;
+    int appendCapRows(int p, SparseRows const& lev, SparseRows& local, int localBase) const;
     void quadRegion(int p, int h, PolePatches& pp);
     void fanRegions(int p, int h, PolePatches& pp);
     void appendPolePatches(int p);
     int polarPoint(int p, int m, int k, int j) const;
     void appendPatch(int p, int m, int k, int j);
     void affinePatch(int p, int m, int k, int j, int region);
+    void keepCell(int p, int m, int k, int j, int const cp[16][2]);
+    void copyFarFVar(int c, PolarPatchTable::FVarChannel& F);
+    SparseRows fvarGrid(int c, int p, PolarPatchTable::FVarChannel const& F) const;
+    void appendFVarPolarPoints(int c, PolarPatchTable::FVarChannel& F);
+    void appendFVarPolarPatches(int c, PolarPatchTable::FVarChannel& F);
+    void appendLinearFanPoints(int c, PolarCell const& cell, PolarPatchTable::FVarChannel& F);
 
     PolarRefiner const& _refiner;
     Options _options;
@@ -84,6 +100,10 @@ private:
     std::vector<std::vector<int>> _ringBase;  // per pole per level: point index of row 1
     std::vector<int> _capBase;                // per pole: point index of cap row -1
     int _firstPolarPatch = 0, _firstPolarIndex = 0;
+    std::vector<PolarCell> _cells;  // per polar patch, kept for face-varying patches
+    // Per face-varying channel being built: per pole its ring and cap bases.
+    std::vector<std::vector<int>> _fvarRingBase;
+    std::vector<int> _fvarCapBase;
 };
 
 }  // namespace internal

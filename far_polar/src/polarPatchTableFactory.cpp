@@ -21,6 +21,7 @@ std::unique_ptr<PolarPatchTable const> PolarPatchTableFactory::Create(PolarRefin
     builder.BuildPolarPoints();
     builder.BuildPtexRegions();
     builder.BuildPolarPatches();
+    builder.BuildFVarPatches();
     return builder.Finish();
 }
 

@@ -138,6 +138,107 @@ public:
     /// \brief Far's own table for the Catmull-Clark part (null when Far made no patches).
     OpenSubdiv::Far::PatchTable const* GetFarPatchTable() const { return _far.get(); }
 
+    /// \name Face-varying patches
+    /// Made with PolarPatchTableOptions::generateFVarTables, one set per
+    /// face-varying channel of the control mesh, as Far::PatchTable has them:
+    /// per channel one patch array per vertex patch array (same patch counts,
+    /// the same handles), value indices and one PatchParam per patch, in the
+    /// buffers Osd::CpuPatchTable gives Osd::CpuEvaluator::EvalPatchesFaceVarying
+    /// (so face-varying data is evaluated at the same Osd::PatchCoord as the
+    /// positions). Channel c's value space, GetNumFVarPoints(c) values of
+    /// GetFVarValueWidth(c) doubles: the control values, five moments per pole
+    /// where the channel is continuous (GetFVarMomentStencils()), then its
+    /// local points (GetFVarLocalPointStencils(), over [values | moments]):
+    /// Far's refined and end-cap values, then the polar ones. On Far's faces
+    /// the patches are Far's face-varying patches (non-legacy: they follow the
+    /// channel's Sdc FVarLinearInterpolation); on the polar faces of a pole
+    /// where the channel is continuous (IsFVarChannelPolar) the C^2PS ring and
+    /// cap patches of the channel's values and moments, as the positions'; at
+    /// a seam pole (and in mode FVAR_LINEAR_ALL) REGULAR patches of the limit
+    /// of the linear fan rule: on fan triangle h with values (P, A, B) at
+    /// (pole, q_1h, q_1,h+1), P (1 - r) + A r (1 - phi) + B r phi (r in [0, 1],
+    /// phi = tau - h), on the 1-2 quad h the bilinear function of its four
+    /// values in (r, phi).
+    /// \note The accessors taking a channel throw far_polar::Error when the
+    ///       channel does not exist.
+    ///@{
+
+    /// \brief Number of face-varying channels with patches (0 unless generateFVarTables).
+    int GetNumFVarChannels() const { return (int)_fvar.size(); }
+    /// \brief Channel \p channel's patch arrays (one per vertex patch array).
+    OpenSubdiv::Osd::PatchArray const* GetFVarPatchArrayBuffer(int channel = 0) const {
+        return fvar(channel).arrays.data();
+    }
+    /// \brief Channel \p channel's value indices of all patches, into its value space.
+    int const* GetFVarPatchIndexBuffer(int channel = 0) const {
+        return fvar(channel).indices.data();
+    }
+    /// \brief Channel \p channel's PatchParam of every patch (Osd::PatchParam).
+    OpenSubdiv::Osd::PatchParam const* GetFVarPatchParamBuffer(int channel = 0) const {
+        return fvar(channel).params.data();
+    }
+    /// \brief The patch arrays as a vector (Osd::GLPatchTable::GetFVarPatchArrays()).
+    std::vector<OpenSubdiv::Osd::PatchArray> const& GetFVarPatchArrays(int channel = 0) const {
+        return fvar(channel).arrays;
+    }
+    /// \brief The value indices as a vector.
+    std::vector<int> const& GetFVarPatchIndices(int channel = 0) const {
+        return fvar(channel).indices;
+    }
+    /// \brief The face-varying patch params as a vector.
+    std::vector<OpenSubdiv::Osd::PatchParam> const& GetFVarPatchParams(int channel = 0) const {
+        return fvar(channel).params;
+    }
+    /// \brief The value indices of patch \p h (as many as its basis has).
+    OpenSubdiv::Far::ConstIndexArray GetPatchFVarValues(PatchHandle const& h,
+                                                        int channel = 0) const;
+    /// \brief The face-varying PatchParam of patch \p h.
+    OpenSubdiv::Far::PatchParam GetPatchFVarPatchParam(PatchHandle const& h, int channel = 0) const;
+    /// \brief Doubles per value of channel \p channel (ControlMesh's FVarChannel::width).
+    int GetFVarValueWidth(int channel = 0) const { return fvar(channel).width; }
+    /// \brief Control values of the channel (at the start of its value space).
+    int GetNumFVarControlValues(int channel = 0) const { return fvar(channel).numControl; }
+    /// \brief The channel's moments (five per pole where it is continuous).
+    int GetNumFVarMoments(int channel = 0) const { return fvar(channel).moments.GetNumRows(); }
+    /// \brief The channel's local points (Far's, then the polar ones).
+    int GetNumFVarLocalPoints(int channel = 0) const { return fvar(channel).local.GetNumRows(); }
+    /// \brief How many of the channel's local points Far made (they come first).
+    int GetNumFVarFarLocalPoints(int channel = 0) const { return fvar(channel).numFarLocal; }
+    /// \brief The size of the channel's value space.
+    int GetNumFVarPoints(int channel = 0) const {
+        return GetNumFVarControlValues(channel) + GetNumFVarMoments(channel) +
+               GetNumFVarLocalPoints(channel);
+    }
+    /// \brief Control values -> the channel's moments.
+    SparseRows const& GetFVarMomentStencils(int channel = 0) const { return fvar(channel).moments; }
+    /// \brief [values | moments] -> the channel's local points.
+    SparseRows const& GetFVarLocalPointStencils(int channel = 0) const {
+        return fvar(channel).local;
+    }
+    /// \brief Whether the channel's patches at pole \p pole are C^2PS's
+    /// (the channel is continuous there), not the linear fan rule's.
+    bool IsFVarChannelPolar(int pole, int channel = 0) const {
+        return fvar(channel).polarPole.at(pole) != 0;
+    }
+    /// \brief All GetNumFVarPoints() values of the channel from its control
+    /// values (GetFVarValueWidth() doubles each).
+    std::vector<double> ComputeFVarPoints(std::vector<double> const& controlValues,
+                                          int channel = 0) const;
+    /// \brief Basis weights of channel \p channel's patch \p h at (s, t), as
+    /// Far::PatchTable::EvaluateBasisFaceVarying (the same (s, t) as
+    /// EvaluateBasis()); returns the number of values.
+    int EvaluateBasisFaceVarying(PatchHandle const& h, double s, double t, double wP[],
+                                 double wDs[] = nullptr, double wDt[] = nullptr,
+                                 double wDss[] = nullptr, double wDst[] = nullptr,
+                                 double wDtt[] = nullptr, int channel = 0) const;
+    /// \brief Channel \p channel's value and first derivatives at (s, t) of
+    /// patch \p h from \p points (ComputeFVarPoints()); each output is
+    /// GetFVarValueWidth() doubles or null.
+    void EvaluateFaceVarying(PatchHandle const& h, double s, double t,
+                             std::vector<double> const& points, int channel, double* P,
+                             double* Ds = nullptr, double* Dt = nullptr) const;
+    ///@}
+
 private:
     friend class internal::PolarPatchTableBuilder;
     friend struct internal::PolarPatchTableAccess;
@@ -156,6 +257,20 @@ private:
     int _depth = 0;
     SparseRows _moments, _local;
     std::unique_ptr<OpenSubdiv::Far::PatchTable> _far;
+
+    // One face-varying channel's patches and value space.
+    struct FVarChannel {
+        std::vector<OpenSubdiv::Osd::PatchArray> arrays;
+        std::vector<int> indices;
+        std::vector<OpenSubdiv::Osd::PatchParam> params;
+        std::vector<uint8_t> polarPole;  // per pole: C^2PS patches (continuous)
+        int numControl = 0;
+        int width = 2;
+        int numFarLocal = 0;
+        SparseRows moments, local;
+    };
+    FVarChannel const& fvar(int channel) const;
+    std::vector<FVarChannel> _fvar;
 
     std::vector<internal::PtexRegion> _regions;  // one per ptex face
     std::vector<internal::PolePatches> _poles;   // one per pole

@@ -25,6 +25,13 @@ struct PolarPatchTableOptions {
     /// radius 2 2^-D. The default keeps the end cap's measured error below
     /// 1e-6 of the mesh size on the meshes of data/ (see NOTES-patches.md).
     int polarDepth = 6;
+    /// Also build face-varying patches of every channel of the control mesh
+    /// (PolarPatchTable::GetNumFVarChannels(), as Far::PatchTableFactory's
+    /// option of this name). Far's part is made with its non-legacy
+    /// face-varying patches (generateFVarLegacyLinearPatches off: they follow
+    /// each channel's interpolation mode), and Far then isolates face-varying
+    /// features too, so its vertex patches can be finer than without.
+    bool generateFVarTables = false;
 };
 
 /// \brief Builds the patch table of a PolarRefiner's limit surface.
