@@ -8,6 +8,7 @@
 //
 #include "farReference.h"
 #include "far_polar/error.h"
+#include "far_polar/fvarTessellation.h"
 #include "far_polar/internal/polarPatchData.h"
 #include "far_polar/polarPatchMap.h"
 #include "far_polar/polarPatchTableFactory.h"
@@ -27,7 +28,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <memory>
+#include <set>
 #include <vector>
 
 namespace far_polar {
@@ -403,6 +406,50 @@ TEST(FVarPatches, OffByDefaultAndChannelsChecked) {
         EXPECT_GE(i, 0);
         EXPECT_LT(i, T->GetNumFVarPoints(0));
     }
+}
+
+TEST(FVarPatches, TessellationUVsFollowTheLimitQuadsAndKeepSeams) {
+    // Dome (continuous pole): the UV of every quad corner is the (x, y) of
+    // its limit position.
+    ControlMesh m = test::UvDome(6, 4, 0.03);
+    m.sdcOptions.SetFVarLinearInterpolation(Sdc::Options::FVAR_LINEAR_CORNERS_ONLY);
+    PolarRefiner r(m);
+    auto T = FVarTable(r);
+    LimitTessellation tess = TessellateLimit(r, *T, T->ComputePoints(m.positions), 4);
+    LimitTessellationFVar uv =
+        TessellateLimitFaceVarying(r, *T, T->ComputeFVarPoints(m.fvarChannels[0].values, 0), 0, 4);
+    ASSERT_EQ(uv.quadValues.size(), tess.quads.size());
+    double err = 0;
+    for (size_t i = 0; i < tess.quads.size(); ++i)
+        for (int c = 0; c < 2; ++c)
+            err = std::max(err, std::fabs(uv.values[2 * (size_t)uv.quadValues[i] + c] -
+                                          tess.positions[3 * (size_t)tess.quads[i] + c]));
+    EXPECT_LT(err, 1e-12);
+    // Welded as the positions are where the channel is continuous.
+    EXPECT_EQ(uv.values.size() / 2, tess.positions.size() / 3);
+
+    // UV sphere: more values than positions (the seams), and no quad corner
+    // shares its value with a corner of another position across a spoke seam
+    // of the north pole: the pole itself has one value per fan triangle.
+    ControlMesh s = JitteredUvSphere(8, 6, Sdc::Options::FVAR_LINEAR_CORNERS_ONLY);
+    PolarRefiner rs(s);
+    auto Ts = FVarTable(rs);
+    LimitTessellation ts = TessellateLimit(rs, *Ts, Ts->ComputePoints(s.positions), 4);
+    LimitTessellationFVar us = TessellateLimitFaceVarying(
+        rs, *Ts, Ts->ComputeFVarPoints(s.fvarChannels[0].values, 0), 0, 4);
+    ASSERT_EQ(us.quadValues.size(), ts.quads.size());
+    std::map<int, std::set<int>> valuesAt;  // position vertex -> its values
+    for (size_t i = 0; i < ts.quads.size(); ++i)
+        valuesAt[ts.quads[i]].insert(us.quadValues[i]);
+    size_t most = 0;
+    for (auto const& [v, vals] : valuesAt)
+        most = std::max(most, vals.size());
+    EXPECT_EQ(most, 8u);  // the poles: one value per fan triangle
+    EXPECT_GT(us.values.size() / 2, ts.positions.size() / 3);
+    std::printf(
+        "tessellation 4: dome |UV - (x, y)| %.2e; UV sphere %zu values on %zu "
+        "positions, %zu at a pole\n",
+        err, us.values.size() / 2, ts.positions.size() / 3, most);
 }
 
 }  // namespace
