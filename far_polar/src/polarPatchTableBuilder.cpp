@@ -824,6 +824,7 @@ void PolarPatchTableBuilder::BuildFVarPatches() {
         F.local.numColumns = F.numControl + F.moments.GetNumRows();
         copyFarFVar(c, F);
         appendFVarPolarPoints(c, F);
+        _fanPoints.clear();
         appendFVarPolarPatches(c, F);
     }
 }
@@ -967,7 +968,8 @@ static int faceValue(Far::TopologyLevel const& L, int f, int v, int c) {
 // The 16 control values of a cell at a seam pole: the bilinear function in
 // (r, phi) of its fan triangle (r < 1: P (1 - r) + A r (1 - phi) + B r phi, the
 // limit of the linear fan rule) or of its 1-2 quad (r >= 1), sampled at the
-// cell's control points (uniform cubic B-splines reproduce it exactly).
+// cell's control points (uniform cubic B-splines reproduce it exactly). The
+// cells of one sector and side share their samples.
 void PolarPatchTableBuilder::appendLinearFanPoints(int c, PolarCell const& cell,
                                                    PolarPatchTable::FVarChannel& F) {
     PoleRings const& R = _rings[cell.p];
@@ -983,6 +985,16 @@ void PolarPatchTableBuilder::appendLinearFanPoints(int c, PolarCell const& cell,
         val[i] = v[i] < 0 ? -1 : faceValue(FL, f, v[i], c);
     int localBase = F.numControl + F.moments.GetNumRows();
     for (int i = 0; i < 16; ++i) {
+        // (pole, level, side, sector, row, column) -> the sample's point
+        uint64_t key = (((((uint64_t)cell.p * 32 + cell.m) * 2 + fan) * (uint64_t)n + h) * 8 +
+                        (cell.cp[i][0] + 1)) *
+                           (uint64_t(1) << 26) +
+                       (uint64_t)(cell.cp[i][1] + 2);
+        auto found = _fanPoints.find(key);
+        if (found != _fanPoints.end()) {
+            F.indices.push_back(found->second);
+            continue;
+        }
         double r = cell.cp[i][0] * delta, phi = cell.cp[i][1] * delta - h;
         double w[4];
         if (fan) {  // P, A, B
@@ -992,13 +1004,22 @@ void PolarPatchTableBuilder::appendLinearFanPoints(int c, PolarCell const& cell,
             w[0] = rho * (1.0 - phi), w[1] = (1.0 - rho) * (1.0 - phi), w[2] = (1.0 - rho) * phi;
             w[3] = rho * phi;
         }
-        F.indices.push_back(localBase + F.local.GetNumRows());
-        RowBuilder rb(F.local.numColumns);
-        rb.begin();
-        for (int q = 0; q < 4; ++q)
-            if (val[q] >= 0 && w[q] != 0.0)
-                rb.add(val[q], w[q]);
-        rb.end(F.local);
+        int point = localBase + F.local.GetNumRows();
+        _fanPoints[key] = point;
+        F.indices.push_back(point);
+        for (int q = 0; q < 4; ++q) {
+            double sum = 0.0;
+            bool first = true;
+            for (int e = 0; e < 4; ++e) {
+                if (val[e] == val[q] && w[e] != 0.0 && val[e] >= 0) {
+                    first &= e >= q;
+                    sum += w[e];
+                }
+            }
+            if (first && sum != 0.0)  // each value once, its weights summed
+                F.local.Add(val[q], sum);
+        }
+        F.local.EndRow();
     }
 }
 

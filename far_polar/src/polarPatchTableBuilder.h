@@ -19,6 +19,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <unordered_map>
 #include <vector>
 
 namespace far_polar {
@@ -104,6 +105,7 @@ private:
     // Per face-varying channel being built: per pole its ring and cap bases.
     std::vector<std::vector<int>> _fvarRingBase;
     std::vector<int> _fvarCapBase;
+    std::unordered_map<uint64_t, int> _fanPoints;  // seam-pole samples of the channel
 };
 
 }  // namespace internal
