@@ -13,6 +13,7 @@
 #include "far_polar/polarPatchMap.h"
 #include "far_polar/polarPatchTableFactory.h"
 #include "far_polar/polarRefiner.h"
+#include "far_polar/primvarRefiner.h"
 #include "testUtils.h"
 #include "uvMeshes.h"
 
@@ -271,6 +272,10 @@ void UvAt(PolarPatchTable const& T, PolarPatchMap const& map, std::vector<double
     T.EvaluateFaceVarying(h, s, t, uvs, 0, out);
 }
 
+// At a seam pole the fan triangles are refined by the linear rule (polarStep's
+// seam fans: face child (2 P + A + B) / 4), whose limit is this bilinear
+// function; mode FVAR_LINEAR_ALL (Far's face child (P + A + B) / 3) is checked
+// against the refiner below. Both keep the seams.
 TEST(FVarPatches, SeamPoleIsTheLinearFanRuleWithItsSeamsKept) {
     int const n = 8;
     for (auto mode : {Sdc::Options::FVAR_LINEAR_CORNERS_ONLY, Sdc::Options::FVAR_LINEAR_ALL}) {
@@ -301,7 +306,7 @@ TEST(FVarPatches, SeamPoleIsTheLinearFanRuleWithItsSeamsKept) {
                 for (double phi : {0.02, 0.4, 0.75, 0.98}) {
                     double got[2];
                     UvAt(*T, map, uvs, rr, h + phi, got);
-                    for (int c = 0; c < 2; ++c) {
+                    for (int c = 0; c < 2 && mode != Sdc::Options::FVAR_LINEAR_ALL; ++c) {
                         double want = (1 - rr) * value(f, cfg.pole, c) +
                                       rr * (1 - phi) * value(f, cfg.link1[h], c) +
                                       rr * phi * value(f, cfg.link1[hn], c);
@@ -450,6 +455,75 @@ TEST(FVarPatches, TessellationUVsFollowTheLimitQuadsAndKeepSeams) {
         "tessellation 4: dome |UV - (x, y)| %.2e; UV sphere %zu values on %zu "
         "positions, %zu at a pole\n",
         err, us.values.size() / 2, ts.positions.size() / 3, most);
+}
+
+// In mode FVAR_LINEAR_ALL the refinement is linear (interpolating): the
+// refined values are limit values, so the patches must reproduce the
+// refiner's values at every level-3 vertex with one value, pole regions
+// included (the nested fans of Far's linear rule on the C^2PS split).
+TEST(FVarPatches, InModeAllThePatchesInterpolateTheRefinedUVs) {
+    int const L = 3;
+    for (int shape = 0; shape < 3; ++shape) {
+        ControlMesh m = shape == 0   ? JitteredUvSphere(8, 6, Sdc::Options::FVAR_LINEAR_ALL)
+                        : shape == 1 ? test::UvDome(7, 5, 0.03)
+                                     : ReadObj(test::DataPath("cylinder_uv.obj"));
+        m.sdcOptions.SetFVarLinearInterpolation(Sdc::Options::FVAR_LINEAR_ALL);
+        PolarRefiner r(m);
+        r.RefineUniform(L);
+        auto T = FVarTable(r);
+        std::vector<double> uvs = T->ComputeFVarPoints(m.fvarChannels[0].values, 0);
+        std::vector<double> refined = RefineFaceVarying(r, 0, L);
+        internal::PolarLevel const& LL = r.GetLevelData(L);
+        std::vector<int> valueOf(LL.numVertices, -1);
+        std::vector<uint8_t> several(LL.numVertices, 0);
+        for (size_t k = 0; k < LL.faceVertices.size(); ++k) {
+            int v = LL.faceVertices[k], x = LL.fvar[0].valueIndices[k];
+            if (valueOf[v] >= 0 && valueOf[v] != x)
+                several[v] = 1;
+            valueOf[v] = x;
+        }
+        std::vector<PtexLocation> loc = ComputeVertexLocations(r, *T, L);
+        PolarPatchMap map(*T);
+        auto const& regions = internal::PolarPatchTableAccess::GetPtexRegions(*T);
+        double errPolar = 0, errFar = 0;
+        int polarSamples = 0;
+        Coords coords;
+        std::vector<double> doubles;
+        for (int v = 0; v < LL.numVertices; ++v) {
+            if (several[v] || valueOf[v] < 0)
+                continue;
+            Handle h;
+            double s, t, got[2];
+            ASSERT_TRUE(map.FindPatch(loc[v].face, loc[v].u, loc[v].v, &h, &s, &t));
+            T->EvaluateFaceVarying(h, s, t, uvs, 0, got);
+            double e = std::max(std::fabs(got[0] - refined[2 * (size_t)valueOf[v]]),
+                                std::fabs(got[1] - refined[2 * (size_t)valueOf[v] + 1]));
+            bool polar = regions[loc[v].face].kind != 0;
+            (polar ? errPolar : errFar) = std::max(polar ? errPolar : errFar, e);
+            polarSamples += polar;
+            coords.c.push_back(Osd::PatchCoord(h, (float)s, (float)t));
+            doubles.insert(doubles.end(), got, got + 2);
+        }
+        // Osd::CpuEvaluator on the same table (REGULAR and QUADS patches in
+        // the polar array, chosen by the face-varying params).
+        auto src = FloatBuffer(uvs, 2);
+        int N = (int)coords.c.size();
+        std::unique_ptr<Osd::CpuVertexBuffer> dst(Osd::CpuVertexBuffer::Create(2, N));
+        Osd::BufferDescriptor d2(0, 2, 2);
+        ASSERT_TRUE(Osd::CpuEvaluator::EvalPatchesFaceVarying(src.get(), d2, dst.get(), d2, N,
+                                                              &coords, T.get(), 0));
+        double errOsd = 0;
+        for (int i = 0; i < 2 * N; ++i)
+            errOsd = std::max(errOsd, std::fabs(dst->BindCpuBuffer()[i] - doubles[i]));
+        EXPECT_LT(errOsd, 1e-5);
+        EXPECT_GT(polarSamples, 50);
+        EXPECT_LT(errPolar, 1e-12) << m.name;
+        EXPECT_LT(errFar, 1e-12) << m.name;
+        std::printf(
+            "%s mode all: patches at the level-%d vertices against the refined UVs: "
+            "polar %.2e (%d vertices), Far %.2e; Osd (float) %.1e\n",
+            m.name.c_str(), L, errPolar, polarSamples, errFar, errOsd);
+    }
 }
 
 }  // namespace

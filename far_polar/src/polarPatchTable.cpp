@@ -185,8 +185,30 @@ int PolarPatchTable::EvaluateBasisFaceVarying(PatchHandle const& h, double s, do
         _far->EvaluateBasisFaceVarying<double>(h, s, t, wP, wDs, wDt, wDss, wDst, wDtt, channel);
         return cv.size();
     }
-    // The polar patches' face-varying params are the vertex patches'.
-    return EvaluateBasis(h, s, t, wP, wDs, wDt, wDss, wDst, wDtt);
+    if (GetPatchFVarPatchParam(h, channel).IsRegular())  // the vertex patch's param and basis
+        return EvaluateBasis(h, s, t, wP, wDs, wDt, wDss, wDst, wDtt);
+    // A QUADS patch (the linear fan rule's cells): bilinear, as Far's.
+    Far::PatchParam param = GetPatchFVarPatchParam(h, channel);
+    double u = s, v = t;
+    param.Normalize(u, v);
+    double scale = double(1 << param.GetDepth());
+    double B[4] = {(1 - u) * (1 - v), u * (1 - v), u * v, (1 - u) * v};
+    double Du[4] = {-(1 - v), 1 - v, v, -v}, Dv[4] = {-(1 - u), -u, u, 1 - u};
+    double Duv[4] = {1, -1, 1, -1};
+    for (int k = 0; k < 4; ++k) {
+        wP[k] = B[k];
+        if (wDs)
+            wDs[k] = scale * Du[k];
+        if (wDt)
+            wDt[k] = scale * Dv[k];
+        if (wDss)
+            wDss[k] = 0.0;
+        if (wDst)
+            wDst[k] = scale * scale * Duv[k];
+        if (wDtt)
+            wDtt[k] = 0.0;
+    }
+    return 4;
 }
 
 void PolarPatchTable::EvaluateFaceVarying(PatchHandle const& h, double s, double t,

@@ -20,6 +20,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <map>
 #include <string>
 
 namespace far_polar {
@@ -810,6 +811,8 @@ void PolarPatchTableBuilder::keepCell(int p, int m, int k, int j, int const cp[1
 
 // --- Face-varying patches.
 
+static std::vector<std::vector<std::array<double, 3>>> fanLinks(int D, bool linearAll);
+
 void PolarPatchTableBuilder::BuildFVarPatches() {
     if (!_options.generateFVarTables)
         return;
@@ -825,6 +828,8 @@ void PolarPatchTableBuilder::BuildFVarPatches() {
         copyFarFVar(c, F);
         appendFVarPolarPoints(c, F);
         _fanPoints.clear();
+        _fanLinks = fanLinks(_D, _mesh.sdcOptions.GetFVarLinearInterpolation() ==
+                                     OpenSubdiv::Sdc::Options::FVAR_LINEAR_ALL);
         appendFVarPolarPatches(c, F);
     }
 }
@@ -933,20 +938,27 @@ void PolarPatchTableBuilder::appendFVarPolarPoints(int c, PolarPatchTable::FVarC
     }
 }
 
-// The polar patches of channel c: one REGULAR array, the vertex patches'
-// params; C^2PS values at continuous poles, the linear fan rule elsewhere.
+// The polar patches of channel c: one array, REGULAR patches with the vertex
+// patches' params where the channel's poles are C^2PS's, QUADS (bilinear,
+// the param's regular bit cleared) for the linear fan rule's cells.
 void PolarPatchTableBuilder::appendFVarPolarPatches(int c, PolarPatchTable::FVarChannel& F) {
     int numPolar = (int)_cells.size();
-    F.params.insert(F.params.end(), _T->_params.begin() + _firstPolarPatch, _T->_params.end());
     if (numPolar == 0)
         return;
-    F.arrays.emplace_back(Far::PatchDescriptor(Far::PatchDescriptor::REGULAR), numPolar,
+    F.arrays.emplace_back(Far::PatchDescriptor(Far::PatchDescriptor::REGULAR),
+                          Far::PatchDescriptor(Far::PatchDescriptor::QUADS), numPolar,
                           (int)F.indices.size(), _firstPolarPatch);
-    for (PolarCell const& cell : _cells) {
+    for (int k = 0; k < numPolar; ++k) {
+        PolarCell const& cell = _cells[k];
+        Osd::PatchParam param = _T->_params[_firstPolarPatch + k];
         if (!F.polarPole[cell.p]) {
             appendLinearFanPoints(c, cell, F);
+            param.Set(param.GetFaceId(), param.GetU(), param.GetV(), param.GetDepth(),
+                      param.NonQuadRoot(), param.GetBoundary(), param.GetTransition(), false);
+            F.params.push_back(param);
             continue;
         }
+        F.params.push_back(param);
         int n = _L0.poles[cell.p].GetValence();
         for (int i = 0; i < 16; ++i)
             F.indices.push_back(gridPoint(n, _D, _fvarRingBase[cell.p], _fvarCapBase[cell.p],
@@ -965,62 +977,137 @@ static int faceValue(Far::TopologyLevel const& L, int f, int v, int c) {
     return -1;
 }
 
-// The 16 control values of a cell at a seam pole: the bilinear function in
-// (r, phi) of its fan triangle (r < 1: P (1 - r) + A r (1 - phi) + B r phi, the
-// limit of the linear fan rule) or of its 1-2 quad (r >= 1), sampled at the
-// cell's control points (uniform cubic B-splines reproduce it exactly). The
-// cells of one sector and side share their samples.
-void PolarPatchTableBuilder::appendLinearFanPoints(int c, PolarCell const& cell,
-                                                   PolarPatchTable::FVarChannel& F) {
+// The linear fan rule's 1-link of level l in one sector as weights on the
+// sector's (P, A, B): L_0 = (A, B); L_l[2i] = (P + L_{l-1}[i]) / 2 (spoke and
+// edge children); L_l[2i+1] the face child of (P, L_{l-1}[i], L_{l-1}[i+1]):
+// Far's linear rule (P + X + Y) / 3 in mode FVAR_LINEAR_ALL, the seam fans'
+// (2 P + X + Y) / 4 otherwise (polarStep.cpp's seamFanRows).
+static std::vector<std::vector<std::array<double, 3>>> fanLinks(int D, bool linearAll) {
+    std::vector<std::vector<std::array<double, 3>>> L(D + 1);
+    L[0] = {{0.0, 1.0, 0.0}, {0.0, 0.0, 1.0}};
+    for (int l = 1; l <= D; ++l) {
+        std::vector<std::array<double, 3>> const& prev = L[l - 1];
+        std::vector<std::array<double, 3>>& cur = L[l];
+        cur.resize(2 * (prev.size() - 1) + 1);
+        for (size_t i = 0; i < prev.size(); ++i) {
+            cur[2 * i] = {0.5 + 0.5 * prev[i][0], 0.5 * prev[i][1], 0.5 * prev[i][2]};
+            if (i + 1 == prev.size())
+                break;
+            double wp = linearAll ? 1.0 / 3.0 : 0.5, wx = linearAll ? 1.0 / 3.0 : 0.25;
+            for (int c = 0; c < 3; ++c)
+                cur[2 * i + 1][c] = wx * (prev[i][c] + prev[i + 1][c]);
+            cur[2 * i + 1][0] += wp;
+        }
+    }
+    return L;
+}
+
+// The corners of the face a seam-pole cell lies in, in the linear fan rule's
+// limit (bilinear on every face of the ring between the 1- and 2-links of
+// level l, those faces refined linearly): inner corners (i, i+1) at radius
+// 2^-l, outer at 2^-(l-1), as rows over the channel's values; the fan's
+// innermost triangles (the cap's band 0) use the pole value inside.
+struct FanFace {
+    int l = 0, i = 0;
+    bool innerPole = false;
+    std::vector<std::pair<int, double>> corner[4];  // inner i, inner i+1, outer i, outer i+1
+};
+
+void PolarPatchTableBuilder::fanFace(int c, PolarCell const& cell, FanFace& F) const {
     PoleRings const& R = _rings[cell.p];
     int n = (int)R.link1.size(), h = cell.j >> cell.m, hn = (h + 1) % n;
-    double delta = std::ldexp(1.0, -cell.m);
-    bool fan = cell.k * delta < 1.0;
+    F.l = cell.k >= 2 ? cell.m - 1 : cell.m;
+    F.innerPole = cell.k == 0;
+    double width = std::ldexp(1.0, -F.l), tau0 = std::ldexp((double)cell.j, -cell.m) - h;
+    F.i = std::min((int)std::floor(tau0 / width + 1e-9), (1 << F.l) - 1);
     Far::TopologyLevel const& FL = _far->GetLevel(0);
-    int f = fan ? R.fan[h] : R.quad12[h];
-    int v[4] = {fan ? _L0.poles[cell.p].pole : R.link2[h], R.link1[h], R.link1[hn],
-                fan ? -1 : R.link2[hn]};
-    int val[4];
-    for (int i = 0; i < 4; ++i)
-        val[i] = v[i] < 0 ? -1 : faceValue(FL, f, v[i], c);
-    int localBase = F.numControl + F.moments.GetNumRows();
-    for (int i = 0; i < 16; ++i) {
-        // (pole, level, side, sector, row, column) -> the sample's point
-        uint64_t key = (((((uint64_t)cell.p * 32 + cell.m) * 2 + fan) * (uint64_t)n + h) * 8 +
-                        (cell.cp[i][0] + 1)) *
-                           (uint64_t(1) << 26) +
-                       (uint64_t)(cell.cp[i][1] + 2);
-        auto found = _fanPoints.find(key);
-        if (found != _fanPoints.end()) {
-            F.indices.push_back(found->second);
-            continue;
-        }
-        double r = cell.cp[i][0] * delta, phi = cell.cp[i][1] * delta - h;
-        double w[4];
-        if (fan) {  // P, A, B
-            w[0] = 1.0 - r, w[1] = r * (1.0 - phi), w[2] = r * phi, w[3] = 0.0;
-        } else {  // link2[h], link1[h], link1[h+1], link2[h+1]
-            double rho = r - 1.0;
-            w[0] = rho * (1.0 - phi), w[1] = (1.0 - rho) * (1.0 - phi), w[2] = (1.0 - rho) * phi;
-            w[3] = rho * phi;
-        }
-        int point = localBase + F.local.GetNumRows();
-        _fanPoints[key] = point;
-        F.indices.push_back(point);
-        for (int q = 0; q < 4; ++q) {
-            double sum = 0.0;
-            bool first = true;
-            for (int e = 0; e < 4; ++e) {
-                if (val[e] == val[q] && w[e] != 0.0 && val[e] >= 0) {
-                    first &= e >= q;
-                    sum += w[e];
-                }
-            }
-            if (first && sum != 0.0)  // each value once, its weights summed
-                F.local.Add(val[q], sum);
-        }
-        F.local.EndRow();
+    for (auto& k : F.corner)
+        k.clear();
+    if (F.l == 0 && !F.innerPole) {  // the 1-2 quad with its own values
+        int q = R.quad12[h];
+        F.corner[0] = {{faceValue(FL, q, R.link1[h], c), 1.0}};
+        F.corner[1] = {{faceValue(FL, q, R.link1[hn], c), 1.0}};
+        F.corner[2] = {{faceValue(FL, q, R.link2[h], c), 1.0}};
+        F.corner[3] = {{faceValue(FL, q, R.link2[hn], c), 1.0}};
+        return;
     }
+    int t = R.fan[h];
+    int PAB[3] = {faceValue(FL, t, _L0.poles[cell.p].pole, c), faceValue(FL, t, R.link1[h], c),
+                  faceValue(FL, t, R.link1[hn], c)};
+    auto row = [&](std::array<double, 3> const& w) {
+        std::vector<std::pair<int, double>> out;
+        for (int e = 0; e < 3; ++e)
+            if (w[e] != 0.0)
+                out.push_back({PAB[e], w[e]});
+        return out;
+    };
+    auto const& L = _fanLinks;
+    if (F.innerPole) {  // (P, L_D[i], L_D[i+1]) with P inside
+        F.corner[0] = F.corner[1] = {{PAB[0], 1.0}};
+        F.corner[2] = row(L[F.l][F.i]);
+        F.corner[3] = row(L[F.l][F.i + 1]);
+        return;
+    }
+    F.corner[0] = row(L[F.l][F.i]);
+    F.corner[1] = row(L[F.l][F.i + 1]);
+    // The outer corners: level l-1's 1-link refined linearly.
+    auto outer = [&](int x) {
+        std::array<double, 3> w = L[F.l - 1][x / 2];
+        if (x % 2)
+            for (int e = 0; e < 3; ++e)
+                w[e] = 0.5 * (w[e] + L[F.l - 1][x / 2 + 1][e]);
+        return row(w);
+    };
+    F.corner[2] = outer(F.i);
+    F.corner[3] = outer(F.i + 1);
+}
+
+// The 4 corner values of a cell at a seam pole (or in mode FVAR_LINEAR_ALL),
+// a QUADS patch: the bilinear function of its face (fanFace) at the cell's
+// corners (control points 5, 6, 10, 9 of its REGULAR layout: (s, t) = (0, 0),
+// (1, 0), (1, 1), (0, 1)), padded to the array's stride of 16. The limit is
+// continuous inside a sector's fan and inside its 1-2 quad, so a corner is
+// shared by every cell of the same (sector, side) at the same (r, tau).
+void PolarPatchTableBuilder::appendLinearFanPoints(int c, PolarCell const& cell,
+                                                   PolarPatchTable::FVarChannel& F) {
+    FanFace face;
+    fanFace(c, cell, face);
+    int n = _L0.poles[cell.p].GetValence(), h = cell.j >> cell.m;
+    double delta = std::ldexp(1.0, -cell.m), width = std::ldexp(1.0, -face.l);
+    double r0 = face.innerPole ? 0.0 : width;  // the inner corners' radius
+    bool fan = !(face.l == 0 && !face.innerPole);
+    int localBase = F.numControl + F.moments.GetNumRows();
+    int first = -1;
+    for (int corner : {5, 6, 10, 9}) {
+        int row = cell.cp[corner][0], col = cell.cp[corner][1];
+        // (pole, sector, side) and (r, tau - h) in units of 2^-D
+        std::array<uint64_t, 2> key = {((uint64_t)cell.p * (uint64_t)n + h) * 2 + fan,
+                                       ((uint64_t)row << (_D - cell.m) << 32) +
+                                           ((uint64_t)(col - (h << cell.m)) << (_D - cell.m))};
+        auto found = _fanPoints.find(key);
+        int point;
+        if (found != _fanPoints.end()) {
+            point = found->second;
+        } else {
+            double rho = (row * delta - r0) / width;
+            double phi = (col * delta - h) / width - face.i;
+            double w[4] = {(1 - rho) * (1 - phi), (1 - rho) * phi, rho * (1 - phi), rho * phi};
+            std::map<int, double> acc;
+            for (int q = 0; q < 4; ++q)
+                for (auto const& [value, weight] : face.corner[q])
+                    acc[value] += w[q] * weight;
+            point = localBase + F.local.GetNumRows();
+            _fanPoints[key] = point;
+            for (auto const& [value, weight] : acc)
+                if (weight != 0.0)
+                    F.local.Add(value, weight);
+            F.local.EndRow();
+        }
+        F.indices.push_back(point);
+        if (first < 0)
+            first = point;
+    }
+    F.indices.insert(F.indices.end(), 12, first);
 }
 
 std::unique_ptr<PolarPatchTable const> PolarPatchTableBuilder::Finish() {

@@ -17,6 +17,7 @@
 #include <opensubdiv/far/ptexIndices.h>
 #include <opensubdiv/far/topologyRefiner.h>
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <unordered_map>
@@ -37,6 +38,8 @@ struct PolarCell {
     int p = 0, m = 0, k = 0, j = 0;
     int cp[16][2];
 };
+
+struct FanFace;
 
 class PolarPatchTableBuilder {
 public:
@@ -84,6 +87,7 @@ private:
     void appendFVarPolarPoints(int c, PolarPatchTable::FVarChannel& F);
     void appendFVarPolarPatches(int c, PolarPatchTable::FVarChannel& F);
     void appendLinearFanPoints(int c, PolarCell const& cell, PolarPatchTable::FVarChannel& F);
+    void fanFace(int c, PolarCell const& cell, FanFace& F) const;
 
     PolarRefiner const& _refiner;
     Options _options;
@@ -105,7 +109,14 @@ private:
     // Per face-varying channel being built: per pole its ring and cap bases.
     std::vector<std::vector<int>> _fvarRingBase;
     std::vector<int> _fvarCapBase;
-    std::unordered_map<uint64_t, int> _fanPoints;  // seam-pole samples of the channel
+    struct KeyHash {
+        size_t operator()(std::array<uint64_t, 2> const& k) const {
+            return std::hash<uint64_t>()(k[0] * 0x9E3779B97F4A7C15ull ^ k[1]);
+        }
+    };
+    // Seam-pole samples of the channel being built: (face, row, column) -> point.
+    std::unordered_map<std::array<uint64_t, 2>, int, KeyHash> _fanPoints;
+    std::vector<std::vector<std::array<double, 3>>> _fanLinks;  // fanLinks(), per level
 };
 
 }  // namespace internal
