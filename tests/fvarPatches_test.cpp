@@ -463,10 +463,12 @@ TEST(FVarPatches, TessellationUVsFollowTheLimitQuadsAndKeepSeams) {
 // included (the nested fans of Far's linear rule on the C^2PS split).
 TEST(FVarPatches, InModeAllThePatchesInterpolateTheRefinedUVs) {
     int const L = 3;
-    for (int shape = 0; shape < 3; ++shape) {
+    for (int shape = 0; shape < 4; ++shape) {
+        // (the bishop: three seam poles, one with an irregular 2-link)
         ControlMesh m = shape == 0   ? JitteredUvSphere(8, 6, Sdc::Options::FVAR_LINEAR_ALL)
                         : shape == 1 ? test::UvDome(7, 5, 0.03)
-                                     : ReadObj(test::DataPath("cylinder_uv.obj"));
+                        : shape == 2 ? ReadObj(test::DataPath("cylinder_uv.obj"))
+                                     : test::LoadShape("catmark_bishop.obj");
         m.sdcOptions.SetFVarLinearInterpolation(Sdc::Options::FVAR_LINEAR_ALL);
         PolarRefiner r(m);
         r.RefineUniform(L);
