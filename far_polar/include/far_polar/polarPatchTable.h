@@ -153,12 +153,19 @@ public:
     /// the patches are Far's face-varying patches (non-legacy: they follow the
     /// channel's Sdc FVarLinearInterpolation); on the polar faces of a pole
     /// where the channel is continuous (IsFVarChannelPolar) the C^2PS ring and
-    /// cap patches of the channel's values and moments, as the positions'; at
-    /// a seam pole (and in mode FVAR_LINEAR_ALL) REGULAR patches of the limit
-    /// of the linear fan rule: on fan triangle h with values (P, A, B) at
-    /// (pole, q_1h, q_1,h+1), P (1 - r) + A r (1 - phi) + B r phi (r in [0, 1],
-    /// phi = tau - h), on the 1-2 quad h the bilinear function of its four
-    /// values in (r, phi).
+    /// cap patches of the channel's values and moments, as the positions'
+    /// (REGULAR, the vertex patches' params); at a seam pole, and at every pole
+    /// in mode FVAR_LINEAR_ALL, the limit of the refiner's linear fan rule:
+    /// each fan triangle's own values refined linearly in the C^2PS split (face
+    /// child (P + X + Y) / 3 in mode FVAR_LINEAR_ALL as Far's linear rule,
+    /// (2 P + X + Y) / 4 at a seam fan), the faces between every level's 1- and
+    /// 2-links bilinear, the 1-2 quads bilinear in their own values: QUADS
+    /// patches in the same array (PatchParam regular bit cleared; Osd picks
+    /// the array's irregular descriptor for them), seams kept. In mode
+    /// FVAR_LINEAR_ALL this is the refiner's limit exactly (inside radius
+    /// 2^-D the end cap's band 0 is bilinear in the level-D fan); at a seam
+    /// pole in a smooth mode the fan's values are exact but the 1-2 quads are
+    /// bilinear where Far's smooth rules act (see NOTES-patches.md).
     /// \note The accessors taking a channel throw far_polar::Error when the
     ///       channel does not exist.
     ///@{
