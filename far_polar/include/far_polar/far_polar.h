@@ -9,6 +9,7 @@
 
 #include "far_polar/controlMesh.h"
 #include "far_polar/error.h"
+#include "far_polar/fvarTessellation.h"
 #include "far_polar/objIO.h"
 #include "far_polar/polarConfig.h"
 #include "far_polar/polarLimit.h"
