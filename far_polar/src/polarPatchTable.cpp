@@ -268,6 +268,45 @@ PolarPatchTable::CreateLocalPointStencilTable<float>() const;
 template std::unique_ptr<Far::StencilTableReal<double> const>
 PolarPatchTable::CreateLocalPointStencilTable<double>() const;
 
+namespace {
+
+// Link 3 of pole configuration cfg: the outward neighbour of every 2-link
+// vertex (the vertex of its quads away from the 1-link), -1 where there is
+// none; below level 2 (rows 4, 5 of level 1 read it) an error unless each
+// 2-link vertex has 4 neighbours.
+std::vector<int> findLink3(internal::PolarLevel const& L0, PolarConfig const& cfg, int level) {
+    int n = cfg.GetValence();
+    std::vector<int> link3(n, -1);
+    std::vector<std::vector<int>> adj(L0.numVertices);
+    size_t o = 0;
+    for (int f = 0; f < L0.GetNumFaces(); ++f) {
+        int s = L0.faceSizes[f];
+        for (int k = 0; k < s; ++k) {
+            int a = L0.faceVertices[o + k], b = L0.faceVertices[o + (k + 1) % s];
+            adj[a].push_back(b);
+            adj[b].push_back(a);
+        }
+        o += s;
+    }
+    for (int h = 0; h < n; ++h) {
+        int q = cfg.link2[h];
+        std::vector<int> nb(adj[q]);
+        std::sort(nb.begin(), nb.end());
+        nb.erase(std::unique(nb.begin(), nb.end()), nb.end());
+        for (int x : nb)
+            if (x != cfg.link1[h] && x != cfg.link2[(h + 1) % n] && x != cfg.link2[(h + n - 1) % n])
+                link3[h] = x;
+        // Levels 2 and up read links 0-2 only (rows 1..3 of level 1); levels
+        // 0 and 1 need one outward neighbour of every 2-link vertex.
+        if (level <= 1 && (link3[h] < 0 || nb.size() != 4))
+            throw Error("RefinePolarRings: 2-link vertex " + std::to_string(q) + " has " +
+                        std::to_string(nb.size()) + " neighbours (4 needed below level 2)");
+    }
+    return link3;
+}
+
+}  // namespace
+
 std::vector<double> RefinePolarRings(PolarRefiner const& refiner,
                                      std::vector<double> const& control, int pole, int level) {
     internal::PolarLevel const& L0 = refiner.GetLevelData(0);
@@ -281,36 +320,7 @@ std::vector<double> RefinePolarRings(PolarRefiner const& refiner,
     int n = cfg.GetValence();
     std::vector<double> moments(3 * (size_t)refiner.GetFourierOperator().GetNumRows());
     refiner.GetFourierOperator().Apply(control.data(), moments.data());
-    // link 3: the vertex of the 2-link's quads (q2h, q2h+1, x, y) away from the 1-link.
-    std::vector<int> link3(n, -1);
-    {
-        std::vector<std::vector<int>> adj(L0.numVertices);
-        size_t o = 0;
-        for (int f = 0; f < L0.GetNumFaces(); ++f) {
-            int s = L0.faceSizes[f];
-            for (int k = 0; k < s; ++k) {
-                int a = L0.faceVertices[o + k], b = L0.faceVertices[o + (k + 1) % s];
-                adj[a].push_back(b);
-                adj[b].push_back(a);
-            }
-            o += s;
-        }
-        for (int h = 0; h < n; ++h) {
-            int q = cfg.link2[h];
-            std::vector<int> nb(adj[q]);
-            std::sort(nb.begin(), nb.end());
-            nb.erase(std::unique(nb.begin(), nb.end()), nb.end());
-            for (int x : nb)
-                if (x != cfg.link1[h] && x != cfg.link2[(h + 1) % n] &&
-                    x != cfg.link2[(h + n - 1) % n])
-                    link3[h] = x;
-            // Levels 2 and up read links 0-2 only (rows 1..3 of level 1); levels
-            // 0 and 1 need one outward neighbour of every 2-link vertex.
-            if (level <= 1 && (link3[h] < 0 || nb.size() != 4))
-                throw Error("RefinePolarRings: 2-link vertex " + std::to_string(q) + " has " +
-                            std::to_string(nb.size()) + " neighbours (4 needed below level 2)");
-        }
-    }
+    std::vector<int> link3 = findLink3(L0, cfg, level);
     std::vector<double> cur(3 * (size_t)internal::RingSize(n, 3));
     auto put = [&](int i, double const* x) {
         for (int c = 0; c < 3; ++c)
