@@ -528,5 +528,52 @@ TEST(FVarPatches, InModeAllThePatchesInterpolateTheRefinedUVs) {
     }
 }
 
+// A continuous channel at a pole whose 2-link is irregular (catmark_pole64's
+// pole: its 1-2 quads are Far's patches over C^2PS level-1 points): UVs = (x,
+// y) of the control points, so the limit UVs are the (x, y) of the limit
+// surface there too, Far's quads included.
+TEST(FVarPatches, IrregularPoleContinuousUVsAreTheLimitXY) {
+    ControlMesh m = test::LoadShape("catmark_pole64.obj");
+    FVarChannel uv;
+    uv.numValues = m.numVertices;
+    uv.valueIndices = m.faceVertices;
+    for (int v = 0; v < m.numVertices; ++v)
+        uv.values.insert(uv.values.end(), {m.positions[3 * v], m.positions[3 * v + 1]});
+    m.fvarChannels = {uv};
+    m.sdcOptions.SetFVarLinearInterpolation(Sdc::Options::FVAR_LINEAR_CORNERS_ONLY);
+    PolarRefiner r(m);
+    ASSERT_GE(r.GetNumPoles(), 1);
+    auto T = FVarTable(r);
+    auto const& poles = internal::PolarPatchTableAccess::GetPolePatches(*T);
+    auto const& regions = internal::PolarPatchTableAccess::GetPtexRegions(*T);
+    ASSERT_TRUE(poles[0].farQuads);
+    ASSERT_TRUE(T->IsFVarChannelPolar(0, 0));
+    PolarPatchMap map(*T);
+    std::vector<double> pts = T->ComputePoints(m.positions);
+    std::vector<double> uvs = T->ComputeFVarPoints(m.fvarChannels[0].values, 0);
+    double err[4] = {0, 0, 0, 0};
+    for (int F = 0; F < T->GetNumPtexFaces(); ++F) {
+        if (regions[F].kind == 0)
+            continue;
+        for (double u : kUV)
+            for (double v : kUV) {
+                Handle h;
+                double s, t, P[3], UV[2];
+                ASSERT_TRUE(map.FindPatch(F, u, v, &h, &s, &t));
+                T->Evaluate(h, s, t, pts, P);
+                T->EvaluateFaceVarying(h, s, t, uvs, 0, UV);
+                double& e = err[regions[F].kind];
+                e = std::max({e, std::fabs(UV[0] - P[0]), std::fabs(UV[1] - P[1])});
+            }
+    }
+    EXPECT_LT(err[1], 1e-12);
+    EXPECT_LT(err[2], 1e-12);
+    EXPECT_LT(err[3], 1e-12);
+    std::printf(
+        "catmark_pole64 (irregular 2-link), UVs = (x, y): |UV - (x, y)| polar cells "
+        "%.2e / %.2e, Far's 1-2 quads %.2e\n",
+        err[1], err[2], err[3]);
+}
+
 }  // namespace
 }  // namespace far_polar

@@ -216,16 +216,23 @@ std::vector<PolarRef> markPolarChildren(Far::TopologyRefiner const& far, PolarLe
 }
 
 // Far's rows of refined level `level` over level - 1 (level 1: over
-// [control | moments], the C^2PS vertices by rules (1)-(3)).
+// [control | moments], the C^2PS vertices by rules (1)-(3) of configuration
+// polar[r].pole of \p configs, its moments at V0 + 5 polar[r].pole); of the
+// face-varying values of channel \p fvar when it is >= 0.
 SparseRows farLevelRows(Far::PrimvarRefinerReal<double> const& primvar,
-                        Far::TopologyRefiner const& far, int level, PolarLevel const& L0,
-                        std::vector<PolarRef> const& polar, int V0, int M, bool uniformFirst) {
-    int numParent = far.GetLevel(level - 1).GetNumVertices();
-    int numChild = far.GetLevel(level).GetNumVertices();
+                        Far::TopologyRefiner const& far, int level,
+                        std::vector<PolarConfig> const& configs, std::vector<PolarRef> const& polar,
+                        int V0, int M, bool uniformFirst, int fvar) {
+    Far::TopologyLevel const &P = far.GetLevel(level - 1), &C = far.GetLevel(level);
+    int numParent = fvar < 0 ? P.GetNumVertices() : P.GetNumFVarValues(fvar);
+    int numChild = fvar < 0 ? C.GetNumVertices() : C.GetNumFVarValues(fvar);
     RowRecorder rec(numChild, numParent, 16 * (size_t)numChild);
     RowRecorder::SrcArray src;
     auto dst = rec.Rows();
-    primvar.Interpolate(level, src, dst);
+    if (fvar < 0)
+        primvar.Interpolate(level, src, dst);
+    else
+        primvar.InterpolateFaceVarying(level, src, dst, fvar);
     rec.Finish();
     SparseRows cur;
     cur.numColumns = level == 1 ? V0 + M : numParent;
@@ -234,7 +241,7 @@ SparseRows farLevelRows(Far::PrimvarRefinerReal<double> const& primvar,
         if (level == 1 && polar[r].pole >= 0) {
             PolarRef const& pr = polar[r];
             rb.begin();
-            AddPolarRow([&rb](int c, double w) { rb.add(c, w); }, L0.poles[pr.pole],
+            AddPolarRow([&rb](int c, double w) { rb.add(c, w); }, configs[pr.pole],
                         V0 + 5 * pr.pole, pr.kind, pr.j, uniformFirst);
             rb.end(cur);
             continue;
@@ -250,8 +257,8 @@ SparseRows farLevelRows(Far::PrimvarRefinerReal<double> const& primvar,
 // Far's local (end-cap) points over [control | moments], appended to `out`
 // (Far's refined points over [control | moments]). Local point stencils index
 // all levels of the refiner, level 0 first.
-void appendFarLocalRows(Far::PatchTable const& table, int V0, int M, SparseRows& out) {
-    Far::StencilTableReal<double> const* local = table.GetLocalPointStencilTable<double>();
+void appendFarLocalRows(Far::StencilTableReal<double> const* local, int V0, int M,
+                        SparseRows& out) {
     if (!local || local->GetNumStencils() == 0)
         return;
     int refined = out.GetNumRows();
@@ -273,35 +280,47 @@ void appendFarLocalRows(Far::PatchTable const& table, int V0, int M, SparseRows&
     }
 }
 
+// Far's refined points, level by level (each over the level before), with the
+// level-1 rows marked in \p polar replaced by rules (1)-(3) over [control |
+// moments], composed level by level, then Far's local points \p local on top
+// (vertex data, or channel \p fvar's values when it is >= 0).
+SparseRows c2psFarLevels(Far::TopologyRefiner const& far,
+                         Far::StencilTableReal<double> const* local,
+                         std::vector<PolarConfig> const& configs,
+                         std::vector<PolarRef> const& polar, int V0, int M, bool uniformFirst,
+                         int fvar) {
+    SparseRows out;
+    out.numColumns = V0 + M;
+    Far::PrimvarRefinerReal<double> primvar(far);
+    SparseRows prev;  // the previous level over [control | moments]
+    for (int level = 1; level <= far.GetMaxLevel(); ++level) {
+        SparseRows cur =
+            farLevelRows(primvar, far, level, configs, polar, V0, M, uniformFirst, fvar);
+        if (level > 1)
+            cur = Compose(cur, prev);
+        appendRows(out, cur, 0, cur.GetNumRows());
+        prev = std::move(cur);
+    }
+    appendFarLocalRows(local, V0, M, out);
+    return out;
+}
+
 // Far's refined and local points over [control | moments] when some pole is
-// irregular: Far's rows level by level (each over the level before), with the
-// level-1 rows of the C^2PS vertices of every irregular pole replaced by rules
-// (1)-(3) over [control | moments], composed level by level, then Far's local
-// (end-cap) points on top. Every refined or end-cap point that reads a
-// level-1 C^2PS vertex then sees the C^2PS value; the others are Far's
-// Catmull-Clark points, which C^2PS does not change.
+// irregular: c2psFarLevels with the level-1 C^2PS vertices of every irregular
+// pole. Every refined or end-cap point that reads a level-1 C^2PS vertex then
+// sees the C^2PS value; the others are Far's Catmull-Clark points, which
+// C^2PS does not change.
 SparseRows c2psFarRows(Far::TopologyRefiner const& far, Far::PatchTable const& table,
                        PolarLevel const& L0, std::vector<PoleRings> const& rings,
                        std::vector<uint8_t> const& irregular, int V0, int M, bool uniformFirst) {
-    SparseRows out;
-    out.numColumns = V0 + M;
     // Far refines the 1-2 quads at least once (their corners touch the fan
     // triangles, which Far's adaptive refinement isolates), so their patches
     // are over level-1 points.
     FAR_POLAR_CHECK(far.GetMaxLevel() >= 1,
                     "Far did not refine the 1-2 quads of an irregular pole");
     std::vector<PolarRef> polar = markPolarChildren(far, L0, rings, irregular);
-    Far::PrimvarRefinerReal<double> primvar(far);
-    SparseRows prev;  // the previous level over [control | moments]
-    for (int level = 1; level <= far.GetMaxLevel(); ++level) {
-        SparseRows cur = farLevelRows(primvar, far, level, L0, polar, V0, M, uniformFirst);
-        if (level > 1)
-            cur = Compose(cur, prev);
-        appendRows(out, cur, 0, cur.GetNumRows());
-        prev = std::move(cur);
-    }
-    appendFarLocalRows(table, V0, M, out);
-    return out;
+    return c2psFarLevels(far, table.GetLocalPointStencilTable<double>(), L0.poles, polar, V0, M,
+                         uniformFirst, -1);
 }
 
 // Far's refined points (all levels) and local points over the control
@@ -875,7 +894,9 @@ void PolarPatchTableBuilder::copyFarFVar(int c, PolarPatchTable::FVarChannel& F)
         return;
     FAR_POLAR_CHECK(FT->GetNumFVarChannels() == (int)_T->_fvar.size(),
                     "Far made face-varying patches for another number of channels");
-    SparseRows rows = farFVarRowsOf(*_far, *FT, c, F.local.numColumns);
+    SparseRows rows = _anyIrregular ? c2psFarFVarRows(c, F) : SparseRows();
+    if (rows.GetNumRows() == 0)
+        rows = farFVarRowsOf(*_far, *FT, c, F.local.numColumns);
     appendRows(F.local, rows, 0, rows.GetNumRows());
     F.numFarLocal = rows.GetNumRows();
     int M = F.moments.GetNumRows(), base = 0;
@@ -896,6 +917,41 @@ void PolarPatchTableBuilder::copyFarFVar(int c, PolarPatchTable::FVarChannel& F)
         }
         base += np;
     }
+}
+
+// Far's values of channel c over [values | moments] where the channel is
+// continuous at a pole with an irregular 2-link (its 1-2 quads are Far's
+// patches): the level-1 values of that pole's C^2PS vertices by rules
+// (1)-(3) on the channel's configuration, as c2psFarRows does for the
+// positions. Empty (no rows) where no such pole exists.
+SparseRows PolarPatchTableBuilder::c2psFarFVarRows(int c,
+                                                   PolarPatchTable::FVarChannel const& F) const {
+    PolarFVarLevel const& ch = _L0.fvar[c];
+    std::vector<uint8_t> mask(_P, 0);
+    bool any = false;
+    for (int p = 0; p < _P; ++p) {
+        mask[p] = _irregular[p] && p < (int)ch.poleConfig.size() && ch.poleConfig[p] >= 0;
+        any |= mask[p] != 0;
+    }
+    if (!any)
+        return SparseRows();
+    std::vector<PolarRef> byVertex = markPolarChildren(*_far, _L0, _rings, mask);
+    Far::TopologyLevel const& L1 = _far->GetLevel(1);
+    std::vector<PolarRef> byValue(L1.GetNumFVarValues(c));
+    for (int f = 0; f < L1.GetNumFaces(); ++f) {
+        auto fv = L1.GetFaceVertices(f);
+        auto fval = L1.GetFaceFVarValues(f, c);
+        for (int k = 0; k < fv.size(); ++k) {
+            PolarRef r = byVertex[fv[k]];
+            if (r.pole < 0)
+                continue;
+            r.pole = ch.poleConfig[r.pole];  // the channel's configuration
+            byValue[fval[k]] = r;
+        }
+    }
+    return c2psFarLevels(*_far, _T->_far->GetLocalPointFaceVaryingStencilTable<double>(c),
+                         ch.configs, byValue, F.numControl, F.moments.GetNumRows(),
+                         _refiner.GetOptions().uniformFirstStep, c);
 }
 
 // The level-0 value grid of pole p where channel c is continuous: the pole's

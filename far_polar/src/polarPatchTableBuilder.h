@@ -83,6 +83,7 @@ private:
     void affinePatch(int p, int m, int k, int j, int region);
     void keepCell(int p, int m, int k, int j, int const cp[16][2]);
     void copyFarFVar(int c, PolarPatchTable::FVarChannel& F);
+    SparseRows c2psFarFVarRows(int c, PolarPatchTable::FVarChannel const& F) const;
     SparseRows fvarGrid(int c, int p, PolarPatchTable::FVarChannel const& F) const;
     void appendFVarPolarPoints(int c, PolarPatchTable::FVarChannel& F);
     void appendFVarPolarPatches(int c, PolarPatchTable::FVarChannel& F);
