@@ -11,6 +11,7 @@
 #include "far_polar/curvature.h"
 #include "far_polar/error.h"
 #include "far_polar/farErrors.h"
+#include "far_polar/fvarTessellation.h"
 #include "far_polar/levelOperators.h"
 #include "far_polar/limitRows.h"
 #include "far_polar/limitStencilTableFactory.h"
