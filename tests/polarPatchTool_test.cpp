@@ -5,6 +5,8 @@
 // (exit 2, one line, no file).
 //
 #include "far_polar/polarLimit.h"
+#include "far_polar/limitTessellation.h"
+#include "far_polar/patchSampling.h"
 #include "far_polar/polarPatchMap.h"
 #include "far_polar/polarPatchTableFactory.h"
 #include "far_polar/polarRefiner.h"

@@ -5,6 +5,8 @@
 // pole regions, ptex locations of refined vertices, and the welded limit
 // tessellation.
 //
+#include "far_polar/limitTessellation.h"
+#include "far_polar/patchSampling.h"
 #include "far_polar/polarPatchMap.h"
 
 #include "far_polar/error.h"

@@ -20,6 +20,8 @@
 #include "far_polar/meshFile.h"
 #include "far_polar/objIO.h"
 #include "far_polar/polarLimit.h"
+#include "far_polar/limitTessellation.h"
+#include "far_polar/patchSampling.h"
 #include "far_polar/polarPatchMap.h"
 #include "far_polar/polarPatchTableFactory.h"
 #include "far_polar/polarRefiner.h"

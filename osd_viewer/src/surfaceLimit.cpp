@@ -6,6 +6,8 @@
 
 #include <far_polar/error.h>
 #include <far_polar/internal/polarPatchData.h>
+#include <far_polar/limitTessellation.h>
+#include <far_polar/patchSampling.h>
 #include <far_polar/polarLimit.h>
 #include <far_polar/polarPatchTableFactory.h>
 

@@ -9,6 +9,8 @@
 
 #include <far_polar/error.h>
 #include <far_polar/objIO.h>
+#include <far_polar/limitTessellation.h>
+#include <far_polar/patchSampling.h>
 #include <far_polar/polarLimit.h>
 #include <far_polar/polarPatchMap.h>
 

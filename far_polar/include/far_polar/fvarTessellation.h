@@ -4,6 +4,8 @@
 #ifndef FAR_POLAR_FVAR_TESSELLATION_H
 #define FAR_POLAR_FVAR_TESSELLATION_H
 
+#include "far_polar/limitTessellation.h"
+#include "far_polar/patchSampling.h"
 #include "far_polar/polarPatchMap.h"
 #include "far_polar/polarPatchTable.h"
 #include "far_polar/polarRefiner.h"

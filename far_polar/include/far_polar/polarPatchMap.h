@@ -6,6 +6,7 @@
 
 #include "far_polar/polarPatchTable.h"
 #include "far_polar/polarRefiner.h"
+#include "far_polar/ptexLocation.h"
 
 #include <opensubdiv/far/patchMap.h>
 
@@ -13,13 +14,6 @@
 #include <vector>
 
 namespace far_polar {
-
-/// \brief A point of the control mesh's ptex parametrization.
-struct PtexLocation {
-    int face = -1;   ///< ptex id (Far::PtexIndices of the control mesh)
-    double u = 0.0;  ///< ptex u in [0, 1]
-    double v = 0.0;  ///< ptex v in [0, 1]
-};
 
 /// \brief Finds the patch of a PolarPatchTable at a ptex location, as
 /// Far::PatchMap does for a Far::PatchTable.
@@ -94,36 +88,6 @@ PtexLocation PolarToPtex(PolarPatchTable const& table, int pole, double r, doubl
 /// 0), where the angular coordinate is singular.
 bool PtexJacobian(PolarPatchMap const& map, PolarPatchTable const& table, int ptexFace, double u,
                   double v, double J[4]);
-
-/// \brief Position and unit normal at a ptex location (at the pole, where the
-/// angular tangent vanishes, the limit of Ds x Dt / r there: Ds x Dst).
-void SamplePositionNormal(PolarPatchTable const& table, PolarPatchMap const& map,
-                          std::vector<double> const& points, int ptexFace, double u, double v,
-                          double* position, double* normal);
-
-/// \brief Limit positions and unit normals (3 doubles per vertex) of the
-/// level-L vertices, evaluated through \p table at their ptex locations
-/// (ComputeVertexLocations): polar_refine --limit-from patches.
-void EvaluateVertexLimitsFromPatches(PolarRefiner const& refiner, PolarPatchTable const& table,
-                                     int level, std::vector<double> const& controlPositions,
-                                     std::vector<double>* positions, std::vector<double>* normals);
-
-/// \brief The limit surface sampled on an N x N grid of every ptex face and
-/// welded (shared edges and corners evaluated once), with unit normals.
-struct LimitTessellation {
-    std::vector<double> positions;  ///< 3 per vertex
-    std::vector<double> normals;    ///< 3 per vertex, unit
-    std::vector<int> quads;         ///< 4 vertex indices per quad, counter-clockwise
-};
-
-/// \brief Tessellates the limit surface of \p table (points from
-/// PolarPatchTable::ComputePoints): N x N segments on every quad's ptex face
-/// and (N/2) x (N/2) on each sub-face of a non-quad (N rounded up to even), so
-/// that the samples of every shared edge coincide; vertices on shared edges
-/// are evaluated from both sides and welded (they agree to rounding). Hole
-/// faces (no patches, as in Far) are left out.
-LimitTessellation TessellateLimit(PolarRefiner const& refiner, PolarPatchTable const& table,
-                                  std::vector<double> const& points, int N);
 
 }  // namespace far_polar
 
