@@ -7,6 +7,7 @@
 // evaluation, and Bfr::Tessellation on the surfaces.
 //
 #include "farReference.h"
+#include "far_polar/internal/polarPatchData.h"
 #include "far_polar/objIO.h"
 #include "far_polar/polarLimit.h"
 #include "far_polar/polarPatchMap.h"
@@ -226,7 +227,7 @@ TEST(PolarSurface, DerivativesMatchFiniteDifferencesOnEveryPolarFace) {
             // 2-link: those are Far's patches over C^2PS level-1 points, with
             // Far's end caps at the irregular vertex (not C^2 there; Bfr's own
             // faces of the bishop differ from their finite differences by 1e-2).
-            if (!factory.IsFacePolar(f) || table->GetPtexRegions()[ptexOf[f]].kind == 3)
+            if (!factory.IsFacePolar(f) || far_polar::internal::PolarPatchTableAccess::GetPtexRegions(*table)[ptexOf[f]].kind == 3)
                 continue;
             ++faces;
             Evaluated a;
@@ -554,7 +555,7 @@ TEST(PtexLimitEvaluator, PoleCornersGivePtexDerivatives) {
         int f = eval.PtexToFaceCoord(PtexLocation{p, 0, 0}, uv);
         if (!factory.IsFacePolar(f))
             continue;
-        corners += table->GetPtexRegions()[p].kind == 2;
+        corners += far_polar::internal::PolarPatchTableAccess::GetPtexRegions(*table)[p].kind == 2;
         double factor = mesh.faceSizes[f] == 4 ? 1.0 : 2.0;
         for (int i = 0; i < 8; ++i) {
             double u, v;

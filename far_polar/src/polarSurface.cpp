@@ -8,6 +8,7 @@
 #include "far_polar/polarSurfaceFactory.h"
 
 #include "far_polar/error.h"
+#include "far_polar/internal/polarPatchData.h"
 #include "far_polar/polarPatchMap.h"
 #include "far_polar/polarPatchTableFactory.h"
 
@@ -154,7 +155,7 @@ int polarBasis(PolarFaceSurface const& F, double const uv[2], int nd, double w[6
     PolarPatchTable const& T = *F.shared->table;
     double u = std::min(std::max(st[0], 0.0), 1.0), v = std::min(std::max(st[1], 0.0), 1.0);
     int n;
-    if (T.GetPtexRegions()[ptex].kind == 2) {
+    if (internal::PolarPatchTableAccess::GetPtexRegions(T)[ptex].kind == 2) {
         n = cornerBasis(F, ptex, u, v, nd, w, idx, idxp);
         for (int k = 0; k < n; ++k)
             for (int d = 1; d < nd; ++d)
@@ -439,10 +440,10 @@ std::shared_ptr<internal::PolarSurfaceShared> makeShared(PolarRefiner const& ref
         S->firstPtex[f] = ptex.GetFaceId(f);
     PolarPatchTable const& T = *S->table;
     S->ptexPatches.resize(T.GetNumPtexFaces());
-    auto const& regions = T.GetPtexRegions();
+    auto const& regions = internal::PolarPatchTableAccess::GetPtexRegions(T);
     S->patchFirstIndex.resize(T.GetNumPatches());
     S->patchSize.resize(T.GetNumPatches());
-    for (Osd::PatchArray const& A : T.GetPatchArrays())
+    for (OpenSubdiv::Osd::PatchArray const& A : T.GetPatchArrays())
         for (int i = 0; i < A.numPatches; ++i) {
             S->patchFirstIndex[A.primitiveIdBase + i] = A.indexBase + A.stride * i;
             S->patchSize[A.primitiveIdBase + i] = A.desc.GetNumControlVertices();
@@ -561,7 +562,7 @@ Bfr::Parameterization PolarSurfaceFactory::GetFaceParameterization(Index face) c
 bool PolarSurfaceFactory::IsFacePolar(Index face) const {
     if (!_shared || face < 0 || face >= (int)_shared->firstPtex.size())
         return false;
-    return _shared->table->GetPtexRegions()[_shared->firstPtex[face]].kind != 0;
+    return internal::PolarPatchTableAccess::GetPtexRegions(*_shared->table)[_shared->firstPtex[face]].kind != 0;
 }
 
 template <typename REAL>
