@@ -142,19 +142,22 @@ std::vector<std::string> HudLines(ViewerState const& state, Scene const& scene, 
     }
     if (limit && scene.GetNumSurfaces() > 0) {
         double N = scene.GetSurface(0).GetTessellationRate();
-        if (state.limitDraw == LimitDraw::Glsl && gl.HasTessellation())
+        bool const glsl = state.limitDraw == LimitDraw::Glsl;
+        if (glsl && gl.HasTessellation() && !t.glslLimitRefused)
             lines.push_back(
                 format("GLSL tessellation shaders (Osd patch basis, float), "
                        "%.0fx%.0f per ptex face",
                        N, N));
         else
-            lines.push_back(
-                format(state.limitDraw == LimitDraw::Glsl
-                           ? "CPU tessellation %.0fx%.0f per ptex face (no tessellation "
-                             "shaders in this context)"
-                           : "CPU tessellation %.0fx%.0f per ptex face (Osd::CpuEvaluator::"
-                             "EvalPatches; polar patches' derivatives in double)",
-                       N, N));
+            lines.push_back(format(glsl && !gl.HasTessellation()
+                                       ? "CPU tessellation %.0fx%.0f per ptex face (no "
+                                         "tessellation shaders in this context)"
+                                       : "CPU tessellation %.0fx%.0f per ptex face (Osd::"
+                                         "CpuEvaluator::EvalPatches; polar patches' "
+                                         "derivatives in double)",
+                                   N, N));
+        if (state.limitDraw == LimitDraw::Glsl && !t.limitDrawNote.empty())
+            lines.push_back(t.limitDrawNote);
     }
     if (state.display == DisplayMode::Texture) {
         if (!scene.HasUVs()) {

@@ -45,6 +45,10 @@ struct HudTimings {
     double cpuEvalMs = 0;   ///< Osd::CpuEvaluator, refinement + limit stencils
     double gpuEvalMs = -1;  ///< Osd::GLComputeEvaluator, refinement (< 0: not used)
     double fps = 0;         ///< 0 offscreen
+    double buildMs = 0;     ///< the last rebuild: refiners, tables, first evaluation
+    /// The GLSL limit draw: how it was split, or which GL limit ruled it out.
+    std::string limitDrawNote;
+    bool glslLimitRefused = false;  ///< a GL limit ruled the GLSL limit draw out
 };
 
 /// \brief Viewports of the shown surfaces (pixels, origin bottom left as GL).

@@ -6,11 +6,14 @@
 #include "osdGlCompute.h"
 #include "scene.h"
 
+#include <opensubdiv/far/patchDescriptor.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <exception>
+#include <string>
 #include <utility>
 
 namespace far_polar {
@@ -79,6 +82,10 @@ void MeshBuffers::release() {
 
 void MeshBuffers::uploadTopology(Scene const& scene) {
     release();
+    _limitNote.clear();
+    _limitRefused = false;
+    _limitDrawCount = 0;
+    _limitVertices = 0;
     for (int i = 0; i < scene.GetNumSurfaces(); ++i) {
         Surface const& surf = scene.GetSurface(i);
         auto b = std::make_unique<SurfaceBuffers>();
@@ -116,50 +123,8 @@ void MeshBuffers::uploadTopology(Scene const& scene) {
             attrib(2, b->cornerCurvature, 3);
             attrib(3, b->cornerUVs, 2);
         }
-        if (surf.IsLimit() && gl.HasTessellation()) {
-            // The patch table as Osd::GLPatchTable holds it: the index and
-            // patch-param arrays as texture buffers (bytes unchanged), and
-            // the point space, re-uploaded with the values.
-            PolarPatchTable const& T = *surf.GetPatchTable();
-            auto texture = [](unsigned buffer, GLenum format) {
-                unsigned t = 0;
-                gl.GenTextures(1, &t);
-                gl.BindTexture(GL_TEXTURE_BUFFER, t);
-                gl.TexBuffer(GL_TEXTURE_BUFFER, format, buffer);
-                return t;
-            };
-            b->limitIndices = makeBuffer(GL_TEXTURE_BUFFER, T.GetPatchIndices().size() * 4,
-                                         T.GetPatchIndices().data());
-            b->limitParams =
-                makeBuffer(GL_TEXTURE_BUFFER, T.GetPatchParams().size() * sizeof(Osd::PatchParam),
-                           T.GetPatchParams().data());
-            b->limitPoints = makeBuffer(GL_TEXTURE_BUFFER, size_t(T.GetNumPoints()) * 24, nullptr);
-            // Tessellation level per patch: the rate of its ptex face (N on a
-            // quad's, N/2 on a sub-face of a non-quad) over the patch's
-            // extent in it: 2^depth (Far's depth counts the sub-face as one
-            // level); a pole-corner patch of level m (depth 0, its own (s, t))
-            // spans 2^(1-m) of its corner's ptex square.
-            std::vector<float> levels(T.GetNumPatches());
-            int const N = surf.GetTessellationRate();
-            for (int k = 0; k < T.GetNumPatches(); ++k) {
-                Osd::PatchParam const& pp = T.GetPatchParams()[k];
-                int depth = pp.GetDepth();
-                float level = 0;
-                if (T.GetPatchKind(k) != PolarPatchKind::Far && depth == 0)
-                    level = std::ldexp(float(N), -T.GetPatchLevel(k));  // a pole corner's
-                else if (pp.NonQuadRoot())
-                    level = std::ldexp(float(N) / 2.0f, 1 - depth);  // a sub-face's N/2
-                else
-                    level = std::ldexp(float(N), -depth);
-                levels[k] = std::max(1.0f, level);
-            }
-            b->limitLevels = makeBuffer(GL_TEXTURE_BUFFER, levels.size() * 4, levels.data());
-            b->limitLevelsTex = texture(b->limitLevels, GL_R32F);
-            b->limitIndicesTex = texture(b->limitIndices, GL_R32I);
-            b->limitParamsTex = texture(b->limitParams, GL_RGB32I);
-            b->limitPointsTex = texture(b->limitPoints, GL_RGB32F);
-            gl.BindTexture(GL_TEXTURE_BUFFER, 0);
-        }
+        if (surf.IsLimit() && gl.HasTessellation())
+            uploadPatchTable(surf, b.get());
         _surfaces.push_back(std::move(b));
     }
     auto const& cage = scene.GetCageEdges();
@@ -171,7 +136,146 @@ void MeshBuffers::uploadTopology(Scene const& scene) {
     _cagePositions = makeBuffer(GL_ARRAY_BUFFER, size_t(_numCageVertices) * 12, nullptr);
     attrib(0, _cagePositions, 3);
     gl.BindVertexArray(0);
+    if (_limitDrawCount > 0 && !_limitRefused) {
+        char buf[200];
+        std::snprintf(buf, sizeof buf,
+                      "GLSL: %d draws of <= %d tessellated vertices each (%lld in all)",
+                      _limitDrawCount, kMaxTessVerticesPerDraw, _limitVertices);
+        _limitNote = buf;
+    }
     CheckGl("MeshBuffers::uploadTopology");
+}
+
+int TessellatedVertices(float level) {
+    int const n = int(std::ceil(level)) + 1;
+    return (n * n + 3) / 4 * 4;
+}
+
+std::vector<int> SplitByTessellatedVertices(std::vector<float> const& levels, int budget) {
+    std::vector<int> runs;
+    int count = 0, vertices = 0;
+    for (float level : levels) {
+        int const v = TessellatedVertices(level);
+        if (count > 0 && vertices + v > budget) {
+            runs.push_back(count);
+            count = 0, vertices = 0;
+        }
+        ++count, vertices += v;
+    }
+    if (count > 0)
+        runs.push_back(count);
+    return runs;
+}
+
+namespace {
+
+// Tessellation level per patch: the rate of its ptex face (N on a quad's,
+// N/2 on a sub-face of a non-quad) over the patch's extent in it: 2^depth
+// (Far's depth counts the sub-face as one level); a pole-corner patch of
+// level m (depth 0, its own (s, t)) spans 2^(1-m) of its corner's ptex square.
+std::vector<float> patchLevels(PolarPatchTable const& T, int N) {
+    std::vector<float> levels(T.GetNumPatches());
+    for (int k = 0; k < T.GetNumPatches(); ++k) {
+        Osd::PatchParam const& pp = T.GetPatchParams()[k];
+        int depth = pp.GetDepth();
+        float level = 0;
+        if (T.GetPatchKind(k) != PolarPatchKind::Far && depth == 0)
+            level = std::ldexp(float(N), -T.GetPatchLevel(k));  // a pole corner's
+        else if (pp.NonQuadRoot())
+            level = std::ldexp(float(N) / 2.0f, 1 - depth);  // a sub-face's N/2
+        else
+            level = std::ldexp(float(N), -depth);
+        levels[k] = std::max(1.0f, level);
+    }
+    return levels;
+}
+
+// Which of this context's limits the patch table exceeds ("" when none).
+std::string exceededLimit(PolarPatchTable const& T, float maxLevel) {
+    int maxTexels = 0, maxTess = 0;
+    gl.GetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &maxTexels);
+    gl.GetIntegerv(GL_MAX_TESS_GEN_LEVEL, &maxTess);
+    char buf[200];
+    struct Need {
+        char const* what;
+        long long texels;
+    };
+    for (Need n : {Need{"point texels", 2LL * T.GetNumPoints()},
+                   Need{"patch indices", (long long)T.GetPatchIndices().size()},
+                   Need{"patch params", (long long)T.GetNumPatches()}})
+        if (n.texels > maxTexels) {
+            std::snprintf(buf, sizeof buf, "%lld %s > GL_MAX_TEXTURE_BUFFER_SIZE %d", n.texels,
+                          n.what, maxTexels);
+            return buf;
+        }
+    if (maxLevel > float(maxTess)) {
+        std::snprintf(buf, sizeof buf, "tessellation level %.0f > GL_MAX_TESS_GEN_LEVEL %d",
+                      maxLevel, maxTess);
+        return buf;
+    }
+    return "";
+}
+
+}  // namespace
+
+// The patch table as Osd::GLPatchTable holds it: the index and patch-param
+// arrays as texture buffers (bytes unchanged), the point space (re-uploaded
+// with the values) and each patch's tessellation level; the draws split so
+// that none makes more than kMaxTessVerticesPerDraw vertices. Where the table
+// exceeds one of the context's limits no textures are made: the CPU
+// tessellation is drawn and the HUD says why.
+void MeshBuffers::uploadPatchTable(Surface const& surf, SurfaceBuffers* b) {
+    PolarPatchTable const& T = *surf.GetPatchTable();
+    std::vector<float> levels = patchLevels(T, surf.GetTessellationRate());
+    float const maxLevel = levels.empty() ? 0.0f : *std::max_element(levels.begin(), levels.end());
+    std::string const refused = exceededLimit(T, maxLevel);
+    if (!refused.empty()) {
+        _limitRefused = true;
+        _limitNote = "GLSL limit draw off (" + refused + "): CPU tessellation drawn";
+        std::fprintf(stderr, "osd_viewer: %s\n", _limitNote.c_str());
+        return;
+    }
+    auto texture = [](unsigned buffer, GLenum format) {
+        unsigned t = 0;
+        gl.GenTextures(1, &t);
+        gl.BindTexture(GL_TEXTURE_BUFFER, t);
+        gl.TexBuffer(GL_TEXTURE_BUFFER, format, buffer);
+        return t;
+    };
+    b->limitIndices =
+        makeBuffer(GL_TEXTURE_BUFFER, T.GetPatchIndices().size() * 4, T.GetPatchIndices().data());
+    b->limitParams =
+        makeBuffer(GL_TEXTURE_BUFFER, T.GetPatchParams().size() * sizeof(Osd::PatchParam),
+                   T.GetPatchParams().data());
+    b->limitPoints = makeBuffer(GL_TEXTURE_BUFFER, size_t(T.GetNumPoints()) * 24, nullptr);
+    b->limitLevels = makeBuffer(GL_TEXTURE_BUFFER, levels.size() * 4, levels.data());
+    b->limitLevelsTex = texture(b->limitLevels, GL_R32F);
+    b->limitIndicesTex = texture(b->limitIndices, GL_R32I);
+    b->limitParamsTex = texture(b->limitParams, GL_RGB32I);
+    b->limitPointsTex = texture(b->limitPoints, GL_RGB32F);
+    gl.BindTexture(GL_TEXTURE_BUFFER, 0);
+
+    long long vertices = 0;
+    using Descriptor = OpenSubdiv::Far::PatchDescriptor;
+    for (Osd::PatchArray const& a : T.GetPatchArrays()) {
+        Descriptor::Type const type = a.GetDescriptor().GetType();
+        if (type != Descriptor::REGULAR && type != Descriptor::GREGORY_BASIS)
+            continue;  // (the factory makes no other kinds)
+        int const base = a.GetPrimitiveIdBase();
+        std::vector<float> arrayLevels(levels.begin() + base,
+                                       levels.begin() + base + a.GetNumPatches());
+        int first = 0;
+        for (int count : SplitByTessellatedVertices(arrayLevels, kMaxTessVerticesPerDraw)) {
+            b->limitDraws.push_back({int(type), a.GetStride(),
+                                     a.GetIndexBase() + first * a.GetStride(), base + first,
+                                     count});
+            first += count;
+        }
+        for (float l : arrayLevels)
+            vertices += TessellatedVertices(l);
+    }
+    _limitDrawCount += (int)b->limitDraws.size();
+    _limitVertices += vertices;
 }
 
 void MeshBuffers::uploadValues(Scene const& scene, ViewerState& state) {

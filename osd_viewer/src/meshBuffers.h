@@ -21,7 +21,35 @@ namespace far_polar {
 namespace viewer {
 
 class Scene;
+class Surface;
 class OsdGlCompute;
+
+/// \brief One glDrawArrays(GL_PATCHES) of the GLSL limit draw: \p count
+/// patches of one patch array from its patch \p first.
+struct PatchDraw {
+    int type = 0;             ///< Far::PatchDescriptor::Type of the array
+    int stride = 0;           ///< control points per patch
+    int indexBase = 0;        ///< the first patch's first index
+    int primitiveIdBase = 0;  ///< the first patch's index in the table
+    int count = 0;            ///< patches drawn
+};
+
+/// \brief The most tessellated vertices one GLSL limit draw may make. Mesa's
+/// draw module (llvmpipe, softpipe) numbers the tessellation evaluation
+/// output of one draw with 16-bit indices (draw_tess.c: uint16_t elts), so a
+/// draw of more than 65,536 domain points wraps them onto other patches'
+/// vertices: the sheets across a 64 x 32 UV sphere. Half of that keeps a margin.
+constexpr int kMaxTessVerticesPerDraw = 32768;
+
+/// \brief Domain points of a quad patch tessellated at \p level (equal
+/// spacing, all levels equal), rounded up to 4 as Mesa stores them.
+int TessellatedVertices(float level);
+
+/// \brief Splits \p levels (one tessellation level per patch) of the patch
+/// array [\p first, \p first + levels.size()) into runs of at most \p budget
+/// tessellated vertices (a patch alone over the budget is a run of its own);
+/// returns the runs' patch counts.
+std::vector<int> SplitByTessellatedVertices(std::vector<float> const& levels, int budget);
 
 /// \brief The GL objects of one surface.
 struct SurfaceBuffers {
@@ -39,7 +67,8 @@ struct SurfaceBuffers {
     // Limit surfaces, GLSL patch drawing: the patch table as texture buffers.
     unsigned limitPoints = 0, limitIndices = 0, limitParams = 0, limitLevels = 0;  ///< buffers
     unsigned limitPointsTex = 0, limitIndicesTex = 0, limitParamsTex = 0,
-             limitLevelsTex = 0;  ///< their textures
+             limitLevelsTex = 0;        ///< their textures
+    std::vector<PatchDraw> limitDraws;  ///< the draws of the GLSL path (empty: CPU path)
     SurfaceBuffers();
     ~SurfaceBuffers();
 };
@@ -66,11 +95,17 @@ public:
     double GetGpuEvalMs() const { return _gpuMs; }
     /// Why the GL compute evaluator is not available ("" when it is).
     std::string const& GetGpuNote() const { return _gpuNote; }
+    /// How the GLSL limit draw was split into draws, or which GL limit made it
+    /// fall back to the CPU tessellation ("" outside the limit display).
+    std::string const& GetLimitDrawNote() const { return _limitNote; }
+    /// Whether a GL limit of this context ruled the GLSL limit draw out.
+    bool IsGlslLimitRefused() const { return _limitRefused; }
 
 private:
     void release();
     void uploadTopology(Scene const& scene);
     void uploadValues(Scene const& scene, ViewerState& state);
+    void uploadPatchTable(Surface const& surf, SurfaceBuffers* b);
 
     bool _osdGL;
     std::vector<std::unique_ptr<SurfaceBuffers>> _surfaces;
@@ -80,6 +115,10 @@ private:
     EvaluatorKind _evaluator = EvaluatorKind::Cpu;
     double _gpuMs = -1;
     std::string _gpuNote;
+    std::string _limitNote;
+    bool _limitRefused = false;
+    int _limitDrawCount = 0;       // GLSL limit draws of all surfaces
+    long long _limitVertices = 0;  // their tessellated vertices
 };
 
 }  // namespace viewer

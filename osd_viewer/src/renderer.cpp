@@ -9,7 +9,6 @@
 #include "scene.h"
 #include "shaderSources.h"  // generated from osd_viewer/shaders/ by CMake
 
-#include <opensubdiv/far/patchDescriptor.h>
 #include <opensubdiv/osd/glslPatchShaderSource.h>
 
 #include <algorithm>
@@ -249,7 +248,10 @@ void Renderer::Draw(ViewerState const& state, Scene const& scene, MeshBuffers co
     gl.Viewport(0, 0, width, height);
 
     Overlay overlay(uiScale);
-    BuildHud(&overlay, state, scene, timings, width, height, buffers.GetGpuNote());
+    HudTimings t = timings;
+    t.limitDrawNote = buffers.GetLimitDrawNote();
+    t.glslLimitRefused = buffers.IsGlslLimitRefused();
+    BuildHud(&overlay, state, scene, t, width, height, buffers.GetGpuNote());
     drawOverlay(overlay, width, height);
     CheckGl("Renderer::Draw");
 }
@@ -264,7 +266,6 @@ bool Renderer::UsesGlslPatches(ViewerState const& state, Scene const& scene,
 void Renderer::drawPatches(ViewerState const& state, Surface const& surface,
                            SurfaceBuffers const& b, Mat4 const& view, Mat4 const& proj, int mode,
                            float scale) {
-    using Descriptor = OpenSubdiv::Far::PatchDescriptor;
     unsigned const p = _limitProgram;
     gl.UseProgram(p);
     gl.UniformMatrix4fv(loc(p, "modelView"), 1, GL_FALSE, view.data());
@@ -284,20 +285,15 @@ void Renderer::drawPatches(ViewerState const& state, Surface const& surface,
     }
     gl.BindVertexArray(_patchVao);
     gl.PatchParameteri(GL_PATCH_VERTICES, 1);
-    for (OpenSubdiv::Osd::PatchArray const& a : surface.GetPatchTable()->GetPatchArrays()) {
-        Descriptor::Type type = a.GetDescriptor().GetType();
-        if (type != Descriptor::REGULAR && type != Descriptor::GREGORY_BASIS)
-            continue;  // (the factory makes no other kinds)
-        gl.Uniform1i(loc(p, "patchType"), int(type));
-        gl.Uniform1i(loc(p, "stride"), a.GetStride());
-        // In chunks: llvmpipe drops the patches past some count in one draw
-        // (the last pole of finger_tips.obj went missing in one 9120-patch draw).
-        int const chunk = 1024;
-        for (int first = 0; first < a.GetNumPatches(); first += chunk) {
-            gl.Uniform1i(loc(p, "indexBase"), a.GetIndexBase() + first * a.GetStride());
-            gl.Uniform1i(loc(p, "primitiveIdBase"), a.GetPrimitiveIdBase() + first);
-            gl.DrawArrays(GL_PATCHES, 0, std::min(chunk, a.GetNumPatches() - first));
-        }
+    // The draws MeshBuffers planned: runs of one patch array of at most
+    // kMaxTessVerticesPerDraw tessellated vertices (Mesa's draw module wraps
+    // its 16-bit indices past 65,536 in one draw).
+    for (PatchDraw const& d : b.limitDraws) {
+        gl.Uniform1i(loc(p, "patchType"), d.type);
+        gl.Uniform1i(loc(p, "stride"), d.stride);
+        gl.Uniform1i(loc(p, "indexBase"), d.indexBase);
+        gl.Uniform1i(loc(p, "primitiveIdBase"), d.primitiveIdBase);
+        gl.DrawArrays(GL_PATCHES, 0, d.count);
     }
     for (int k = 0; k < 4; ++k) {
         gl.ActiveTexture(GL_TEXTURE1 + k);

@@ -2,6 +2,7 @@
 // osd_viewer tests: the limit display (--display limit), the patch table's
 // surface tessellated on the CPU through Osd::CpuEvaluator::EvalPatches.
 //
+#include "meshBuffers.h"
 #include "pngImage.h"
 #include "scene.h"
 #include "surface.h"
@@ -324,6 +325,74 @@ TEST(LimitDisplay, GlslPatchShadersDrawWhatTheCpuTessellationDraws) {
         "(Catmull-Clark half: %zu)\n",
         differ, n, other);
     EXPECT_LT(differ, n / 1000);
+}
+
+// The draws of the GLSL path: runs of at most the budget of tessellated
+// vertices (Mesa wraps its 16-bit indices past 65,536 in one draw), every
+// patch in exactly one run, a patch over the budget alone.
+TEST(LimitDisplay, GlslDrawsSplitByTessellatedVertices) {
+    EXPECT_EQ(TessellatedVertices(16.0f), 292);  // 17 x 17 domain points, rounded up to 4
+    EXPECT_EQ(TessellatedVertices(1.0f), 4);
+    EXPECT_EQ(TessellatedVertices(64.0f), 65 * 65 + 3);
+    std::vector<float> levels;
+    for (int k = 0; k < 5000; ++k)
+        levels.push_back(float(1 << (k % 5)));  // 1, 2, 4, 8, 16
+    levels.push_back(200.0f);                   // one patch over the budget
+    int const budget = 4096;
+    std::vector<int> runs = SplitByTessellatedVertices(levels, budget);
+    size_t at = 0;
+    for (int count : runs) {
+        ASSERT_GT(count, 0);
+        int vertices = 0;
+        for (int k = 0; k < count; ++k)
+            vertices += TessellatedVertices(levels[at + k]);
+        if (count > 1) {
+            EXPECT_LE(vertices, budget);
+        }
+        if (at + count < levels.size()) {  // a run ends where the next patch would overflow
+            EXPECT_GT(vertices + TessellatedVertices(levels[at + count]), budget);
+        }
+        at += count;
+    }
+    EXPECT_EQ(at, levels.size());
+    EXPECT_EQ(runs.back(), 1);
+    EXPECT_LE(kMaxTessVerticesPerDraw, 65536);
+}
+
+// A mesh of a real asset's size: Blender's 64 x 32 UV sphere at level 4
+// (C2PS: 50,432 patches, 16 x 16 per ptex face). In 1024-patch draws the
+// GLSL path tore it apart (8130 of 19,200 pixels off the CPU tessellation's:
+// a draw's 299,008 tessellated vertices wrapped Mesa's 16-bit indices); split
+// by tessellated vertices both paths agree pixel by pixel.
+TEST(LimitDisplay, GlslAndCpuDrawsAgreeOnA64x32UvSphereAtLevel4) {
+    std::string dir = TempDir("limit_sphere64");
+    std::string const obj = dir + "/uvsphere64x32.obj";
+    WriteUvSphere(obj, 64, 32);
+    std::string const common =
+        " --width 160 --height 120 --supersample 1 --level 4 --no-hud "
+        "--scheme c2ps --display limit --limit-color shaded " +
+        obj;
+    ASSERT_EQ(RunViewer("--offscreen " + dir + "/cpu.png --limit-draw cpu" + common), 0);
+    ASSERT_EQ(
+        RunViewer("--offscreen " + dir + "/glsl.png --limit-draw glsl" + common, dir + "/err.txt"),
+        0);
+    std::ifstream err(dir + "/err.txt");
+    std::string line;
+    EXPECT_FALSE(std::getline(err, line)) << "the GLSL path should run here: " << line;
+    Image a = ReadPng(dir + "/cpu.png"), b = ReadPng(dir + "/glsl.png");
+    ASSERT_EQ(a.rgba.size(), b.rgba.size());
+    size_t differ = 0, lit = 0, n = a.rgba.size() / 4;
+    for (size_t i = 0; i < a.rgba.size(); i += 4) {
+        int d = 0;
+        for (int c = 0; c < 3; ++c)
+            d = std::max(d, std::abs(int(a.rgba[i + c]) - b.rgba[i + c]));
+        differ += d > 24;
+        lit += a.rgba[i] > 100;
+    }
+    std::printf("uvsphere64x32 level 4: %zu of %zu pixels differ by more than 24 (%zu lit)\n",
+                differ, n, lit);
+    EXPECT_GT(lit, n / 4);
+    EXPECT_LT(differ, n / 1000) << "the GLSL limit draw should match the CPU tessellation";
 }
 
 // Switching to the bishop in a window keeps the limit display (its patch
