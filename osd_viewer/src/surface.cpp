@@ -136,6 +136,89 @@ void Surface::buildTopology() {
         _edges.insert(_edges.end(), {e.first, e.second});
 }
 
+// The derivatives of the level-L vertices near each pole, again: the chain
+// evaluated on the control points minus the level-L pole's position (so the
+// level-m rings have coordinates of their own size and float keeps their
+// digits), the limit stencils of those vertices summed in double. Near: within
+// the pole's control 2-link radius of the level-L pole.
+void Surface::refinePoleRegions(float const* control, std::vector<int>* slot,
+                                std::vector<std::array<double, 15>>* derivs) {
+    auto t0 = std::chrono::steady_clock::now();
+    _numPoleRegionVertices = 0;
+    slot->assign(_numVertices, -1);
+    derivs->clear();
+    internal::PolarLevel const& base = _refiner->GetLevelData(0);
+    internal::PolarLevel const& last = _refiner->GetLevelData(_level);
+    if (last.poles.empty() || last.poles.size() != base.poles.size()) {
+        _poleMs = MsSince(t0);
+        return;
+    }
+    float const* P = _chain->BindCpuBuffer() + 3 * _levelOffset;
+    auto const& L = *_stencils.limit;
+    if (!_local)
+        _local.reset(Osd::CpuVertexBuffer::Create(3, _chainSize));
+    std::vector<float> shifted(3 * size_t(_numControl));
+    std::vector<int> owner(_numVertices, -1);  // the pole a vertex is re-evaluated about
+    std::vector<double> best(_numVertices, 0.0);
+    for (size_t j = 0; j < last.poles.size(); ++j) {
+        PolarConfig const& pc = base.poles[j];
+        double radius2 = 0;
+        for (int v : pc.link2) {
+            double d2 = 0;
+            for (int c = 0; c < 3; ++c) {
+                double e = double(control[3 * v + c]) - control[3 * pc.pole + c];
+                d2 += e * e;
+            }
+            radius2 = std::max(radius2, d2);
+        }
+        int const pole = last.poles[j].pole;
+        for (int i = 0; i < _numVertices; ++i) {
+            double d2 = 0;
+            for (int c = 0; c < 3; ++c) {
+                double e = double(P[3 * i + c]) - P[3 * pole + c];
+                d2 += e * e;
+            }
+            if (d2 < radius2 && (owner[i] < 0 || d2 < best[i]))
+                owner[i] = int(j), best[i] = d2;
+        }
+    }
+    for (size_t j = 0; j < last.poles.size(); ++j) {
+        int const pole = last.poles[j].pole;
+        double const origin[3] = {P[3 * pole], P[3 * pole + 1], P[3 * pole + 2]};
+        if (std::find(owner.begin(), owner.end(), int(j)) == owner.end())
+            continue;
+        for (int v = 0; v < _numControl; ++v)
+            for (int c = 0; c < 3; ++c)
+                shifted[3 * v + c] = float(double(control[3 * v + c]) - origin[c]);
+        _local->UpdateData(shifted.data(), 0, _numControl);
+        for (EvalStep const& st : _steps) {
+            Osd::BufferDescriptor src(3 * st.srcOffset, 3, 3), dst(3 * st.dstOffset, 3, 3);
+            Osd::CpuEvaluator::EvalStencils(_local.get(), src, _local.get(), dst, st.table);
+        }
+        float const* X = _local->BindCpuBuffer() + 3 * _levelOffset;
+        float const* W[5] = {L.GetDuWeights().data(), L.GetDvWeights().data(),
+                             L.GetDuuWeights().data(), L.GetDuvWeights().data(),
+                             L.GetDvvWeights().data()};
+        for (int i = 0; i < _numVertices; ++i) {
+            if (owner[i] != int(j))
+                continue;
+            (*slot)[i] = (int)derivs->size();
+            derivs->emplace_back();
+            double* o = derivs->back().data();
+            std::fill(o, o + 15, 0.0);
+            int const first = L.GetOffsets()[i], size = L.GetSizes()[i];
+            for (int e = first; e < first + size; ++e) {
+                float const* x = X + 3 * L.GetControlIndices()[e];
+                for (int k = 0; k < 5; ++k)
+                    for (int c = 0; c < 3; ++c)
+                        o[3 * k + c] += double(W[k][e]) * double(x[c]);
+            }
+            ++_numPoleRegionVertices;
+        }
+    }
+    _poleMs = MsSince(t0);
+}
+
 void Surface::Evaluate(float const* control) {
     if (IsLimit()) {
         evaluateLimit(control);
@@ -165,12 +248,22 @@ void Surface::Evaluate(float const* control) {
     float const* d[5];
     for (int k = 0; k < 5; ++k)
         d[k] = _limit[k + 1]->BindCpuBuffer();
+    std::vector<int> slot;  // the vertex's derivatives about its pole, or -1
+    std::vector<std::array<double, 15>> near;
+    refinePoleRegions(control, &slot, &near);
     bool missingNormals = false;
     for (int i = 0; i < n; ++i) {
         std::array<double, 3> du, dv, duu, duv, dvv, nrm{0, 0, 0};
         for (int c = 0; c < 3; ++c) {
             du[c] = d[0][3 * i + c], dv[c] = d[1][3 * i + c], duu[c] = d[2][3 * i + c];
             duv[c] = d[3][3 * i + c], dvv[c] = d[4][3 * i + c];
+        }
+        if (slot[i] >= 0) {
+            double const* o = near[slot[i]].data();
+            for (int c = 0; c < 3; ++c) {
+                du[c] = o[c], dv[c] = o[3 + c], duu[c] = o[6 + c];
+                duv[c] = o[9 + c], dvv[c] = o[12 + c];
+            }
         }
         double K = 0, H = 0;
         bool ok = CurvatureFromDerivatives(du, dv, duu, duv, dvv, &K, &H, &nrm);

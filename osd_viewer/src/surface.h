@@ -39,6 +39,7 @@
 #include <opensubdiv/far/stencilTable.h>
 #include <opensubdiv/osd/cpuVertexBuffer.h>
 
+#include <array>
 #include <chrono>
 #include <cstdint>
 #include <memory>
@@ -84,6 +85,14 @@ public:
     ~Surface();
 
     /// \brief Evaluates everything from \p control (3 floats per control vertex).
+    ///
+    /// Near a C2PS pole the level-L rings are tiny (2^-L of the control
+    /// rings), so second derivatives of positions of size 1 in float are
+    /// rounding noise there. The derivatives of the level-L vertices within
+    /// the pole's control 2-link radius are therefore taken from a second
+    /// evaluation of the same chain about the level-L pole (control points
+    /// minus its position: coordinates of the rings' own size), the limit
+    /// stencils summed in double; the drawn positions are the plain chain's.
     void Evaluate(float const* control);
 
     SurfaceValues const& GetValues() const { return _values; }
@@ -132,6 +141,10 @@ public:
     double GetRefineMs() const { return _refineMs; }
     double GetLimitMs() const { return _limitMs; }
     double GetBuildMs() const { return _buildMs; }  ///< refiner + tables
+    /// Level-L vertices whose derivatives the last Evaluate() took from the
+    /// chain evaluated about their pole (see Evaluate()), and its milliseconds.
+    int GetNumPoleRegionVertices() const { return _numPoleRegionVertices; }
+    double GetPoleRegionMs() const { return _poleMs; }
 
 private:
     struct LimitTag {};
@@ -140,6 +153,8 @@ private:
     void buildUVs(ControlMesh const& mesh);
     void buildLimitSamples();
     void evaluateLimit(float const* control);
+    void refinePoleRegions(float const* control, std::vector<int>* slot,
+                           std::vector<std::array<double, 15>>* derivs);
 
     int _level = 0;
     int _numControl = 0, _numVertices = 0, _numFaces = 0;
@@ -149,6 +164,9 @@ private:
     int _chainSize = 0, _levelOffset = 0, _extendedSize = 0;
     std::unique_ptr<OpenSubdiv::Osd::CpuVertexBuffer> _chain;
     std::unique_ptr<OpenSubdiv::Osd::CpuVertexBuffer> _limit[6];  // P, du, dv, duu, duv, dvv
+    std::unique_ptr<OpenSubdiv::Osd::CpuVertexBuffer> _local;     // the chain about a pole
+    int _numPoleRegionVertices = 0;  // last Evaluate(): vertices re-evaluated about a pole
+    double _poleMs = 0;              // and its milliseconds
     std::vector<uint32_t> _triangles, _edges;
     SurfaceValues _values;
     double _refineMs = 0, _limitMs = 0, _buildMs = 0;
