@@ -51,6 +51,7 @@ void drawFrame(ViewerState& s, Scene& scene, MeshBuffers& buffers, Renderer& ren
         frameCamera(s, scene, width, height, zoom);
     buffers.Update(scene, s);
     timings.cpuEvalMs = scene.GetEvalMs();
+    timings.buildMs = scene.GetBuildMs();
     timings.gpuEvalMs = buffers.GetGpuEvalMs();
     renderer.Draw(s, scene, buffers, timings, width, height, uiScale);
 }

@@ -187,6 +187,9 @@ std::vector<std::string> HudLines(ViewerState const& state, Scene const& scene, 
     lines.push_back(format(limit ? "Osd::CpuEvaluator %.2f ms (points + patches)"
                                  : "Osd::CpuEvaluator %.2f ms (refine + limit)",
                            t.cpuEvalMs));
+    if (t.buildMs > 0)
+        lines.push_back(
+            format("built in %.2f s (refiners, tables, first evaluation)", t.buildMs / 1000.0));
     if (t.gpuEvalMs >= 0)
         lines.push_back(format("Osd::GLComputeEvaluator %.2f ms (refine)", t.gpuEvalMs));
     else if (!gpuNote.empty())

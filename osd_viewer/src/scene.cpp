@@ -8,6 +8,7 @@
 #include <far_polar/objIO.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -63,15 +64,42 @@ void Scene::load(std::string const& path) {
         _cageEdges.insert(_cageEdges.end(), {e.first, e.second});
 }
 
+long long Scene::EstimateFaces(ControlMesh const& mesh, int level) {
+    long long faces = 0;
+    for (int n : mesh.faceSizes)
+        faces += level == 0 ? 1 : (long long)std::max(n, 4) << (2 * level - 2);
+    return faces;
+}
+
 std::unique_ptr<Surface> Scene::makeSurface(ViewerState const& state, PolarRefiner::Scheme scheme,
                                             bool shown) {
-    if (state.display == DisplayMode::Limit)
-        return Surface::CreateLimit(_mesh, scheme, LimitTessellationRate(state.level));
-    return std::make_unique<Surface>(_mesh, scheme, state.level,
-                                     shown && state.display == DisplayMode::Texture);
+    // Big builds take seconds (a 64 x 32 UV sphere at level 4: ~10 s a
+    // scheme): say so on the terminal rather than freeze silently.
+    bool const limit = state.display == DisplayMode::Limit;
+    int const rate = LimitTessellationRate(state.level);
+    long long const size =
+        limit ? EstimateFaces(_mesh, 0) * rate * rate : EstimateFaces(_mesh, state.level);
+    bool const report = size >= kReportBuildFaces;
+    auto t0 = std::chrono::steady_clock::now();
+    char const* name = scheme == PolarRefiner::Scheme::C2PS ? "C2PS" : "Catmull-Clark";
+    if (report) {
+        std::fprintf(stderr, "osd_viewer: %s: building %s %s level %d (~%lld %s)...\n",
+                     _name.c_str(), name, limit ? "limit surface" : "surface", state.level, size,
+                     limit ? "grid quads" : "faces");
+        std::fflush(stderr);
+    }
+    std::unique_ptr<Surface> s =
+        limit ? Surface::CreateLimit(_mesh, scheme, rate)
+              : std::make_unique<Surface>(_mesh, scheme, state.level,
+                                          shown && state.display == DisplayMode::Texture);
+    if (report)
+        std::fprintf(stderr, "osd_viewer: %s %s built in %.1f s\n", name,
+                     limit ? "limit surface" : "surface", MsSince(t0) / 1000.0);
+    return s;
 }
 
 void Scene::rebuild(ViewerState const& state) {
+    auto t0 = std::chrono::steady_clock::now();
     _limitShown = state.display == DisplayMode::Limit;
     _textureShown = state.display == DisplayMode::Texture;
     // The UVs' face-varying interpolation (positions do not depend on it).
@@ -151,6 +179,7 @@ void Scene::rebuild(ViewerState const& state) {
     _gaussScale = ChooseScale(gauss, valid);
     _meanScale = ChooseScale(mean, valid);
     ++_topologyVersion;
+    _buildMs = MsSince(t0);
 }
 
 void Scene::animate(int frame) {

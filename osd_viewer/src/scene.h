@@ -62,6 +62,15 @@ public:
     int GetPositionsVersion() const { return _positionsVersion; }
     /// Milliseconds of the last Osd CPU evaluation (all surfaces, refine + limit).
     double GetEvalMs() const { return _evalMs; }
+    /// Milliseconds of the last rebuild: every surface's refiner and tables
+    /// (the colour scale's hidden one too) and their first evaluation.
+    double GetBuildMs() const { return _buildMs; }
+
+    /// \brief Faces of \p mesh uniformly refined to \p level (quads and
+    /// triangles 4^L, an n-gon n 4^(L-1)): what a rebuild costs, before it is made.
+    static long long EstimateFaces(ControlMesh const& mesh, int level);
+    /// Builds of at least this many faces (or limit grid quads) report on stderr.
+    static constexpr long long kReportBuildFaces = 200000;
 
 private:
     void load(std::string const& path);
@@ -80,7 +89,7 @@ private:
     std::vector<PoleView> _poles;
     float _gaussScale = 1, _meanScale = 1;
     int _topologyVersion = 0, _positionsVersion = 0;
-    double _evalMs = 0;
+    double _evalMs = 0, _buildMs = 0;
     bool _wasAnimated = false;
     bool _limitShown = false;    // the surfaces are limit (patch table) surfaces
     bool _textureShown = false;  // the surfaces carry UV corners

@@ -376,9 +376,16 @@ TEST(LimitDisplay, GlslAndCpuDrawsAgreeOnA64x32UvSphereAtLevel4) {
     ASSERT_EQ(
         RunViewer("--offscreen " + dir + "/glsl.png --limit-draw glsl" + common, dir + "/err.txt"),
         0);
+    // stderr has the build's progress lines only (no fallback to the CPU tessellation).
     std::ifstream err(dir + "/err.txt");
-    std::string line;
-    EXPECT_FALSE(std::getline(err, line)) << "the GLSL path should run here: " << line;
+    int progress = 0;
+    for (std::string line; std::getline(err, line);) {
+        EXPECT_NE(line.find("osd_viewer: "), std::string::npos) << line;
+        EXPECT_EQ(line.find("GLSL limit draw off"), std::string::npos) << line;
+        EXPECT_EQ(line.find("no tessellation shaders"), std::string::npos) << line;
+        progress += line.find("building C2PS limit surface level 4") != std::string::npos;
+    }
+    EXPECT_EQ(progress, 1) << "a build of this size says so on stderr";
     Image a = ReadPng(dir + "/cpu.png"), b = ReadPng(dir + "/glsl.png");
     ASSERT_EQ(a.rgba.size(), b.rgba.size());
     size_t differ = 0, lit = 0, n = a.rgba.size() / 4;
