@@ -136,6 +136,39 @@ void Surface::buildTopology() {
         _edges.insert(_edges.end(), {e.first, e.second});
 }
 
+namespace {
+
+double distance2(float const* a, float const* b) {
+    double d2 = 0;
+    for (int c = 0; c < 3; ++c)
+        d2 += (double(a[c]) - b[c]) * (double(a[c]) - b[c]);
+    return d2;
+}
+
+// The pole each level-L vertex \p P is re-evaluated about (-1: none): the
+// nearest level-L pole of \p last within its control 2-link radius (from
+// \p control and \p base, the configurations at level 0).
+std::vector<int> poleOwners(internal::PolarLevel const& base, internal::PolarLevel const& last,
+                            float const* control, float const* P, int numVertices) {
+    std::vector<int> owner(numVertices, -1);
+    std::vector<double> best(numVertices, 0.0);
+    for (size_t j = 0; j < last.poles.size(); ++j) {
+        PolarConfig const& pc = base.poles[j];
+        double radius2 = 0;
+        for (int v : pc.link2)
+            radius2 = std::max(radius2, distance2(control + 3 * v, control + 3 * pc.pole));
+        float const* pole = P + 3 * last.poles[j].pole;
+        for (int i = 0; i < numVertices; ++i) {
+            double const d2 = distance2(P + 3 * i, pole);
+            if (d2 < radius2 && (owner[i] < 0 || d2 < best[i]))
+                owner[i] = int(j), best[i] = d2;
+        }
+    }
+    return owner;
+}
+
+}  // namespace
+
 // The derivatives of the level-L vertices near each pole, again: the chain
 // evaluated on the control points minus the level-L pole's position (so the
 // level-m rings have coordinates of their own size and float keeps their
@@ -149,58 +182,33 @@ void Surface::refinePoleRegions(float const* control, std::vector<int>* slot,
     derivs->clear();
     internal::PolarLevel const& base = _refiner->GetLevelData(0);
     internal::PolarLevel const& last = _refiner->GetLevelData(_level);
-    if (last.poles.empty() || last.poles.size() != base.poles.size()) {
-        _poleMs = MsSince(t0);
-        return;
-    }
     float const* P = _chain->BindCpuBuffer() + 3 * _levelOffset;
+    std::vector<int> owner;
+    if (!last.poles.empty() && last.poles.size() == base.poles.size())
+        owner = poleOwners(base, last, control, P, _numVertices);
     auto const& L = *_stencils.limit;
-    if (!_local)
-        _local.reset(Osd::CpuVertexBuffer::Create(3, _chainSize));
+    float const* W[5] = {L.GetDuWeights().data(), L.GetDvWeights().data(), L.GetDuuWeights().data(),
+                         L.GetDuvWeights().data(), L.GetDvvWeights().data()};
     std::vector<float> shifted(3 * size_t(_numControl));
-    std::vector<int> owner(_numVertices, -1);  // the pole a vertex is re-evaluated about
-    std::vector<double> best(_numVertices, 0.0);
-    for (size_t j = 0; j < last.poles.size(); ++j) {
-        PolarConfig const& pc = base.poles[j];
-        double radius2 = 0;
-        for (int v : pc.link2) {
-            double d2 = 0;
-            for (int c = 0; c < 3; ++c) {
-                double e = double(control[3 * v + c]) - control[3 * pc.pole + c];
-                d2 += e * e;
-            }
-            radius2 = std::max(radius2, d2);
-        }
-        int const pole = last.poles[j].pole;
-        for (int i = 0; i < _numVertices; ++i) {
-            double d2 = 0;
-            for (int c = 0; c < 3; ++c) {
-                double e = double(P[3 * i + c]) - P[3 * pole + c];
-                d2 += e * e;
-            }
-            if (d2 < radius2 && (owner[i] < 0 || d2 < best[i]))
-                owner[i] = int(j), best[i] = d2;
-        }
-    }
-    for (size_t j = 0; j < last.poles.size(); ++j) {
-        int const pole = last.poles[j].pole;
-        double const origin[3] = {P[3 * pole], P[3 * pole + 1], P[3 * pole + 2]};
-        if (std::find(owner.begin(), owner.end(), int(j)) == owner.end())
+    for (int j = 0; j < (int)last.poles.size(); ++j) {
+        if (std::find(owner.begin(), owner.end(), j) == owner.end())
             continue;
+        // The chain about the level-L pole: control points minus its position.
+        float const* origin = P + 3 * last.poles[j].pole;
         for (int v = 0; v < _numControl; ++v)
             for (int c = 0; c < 3; ++c)
                 shifted[3 * v + c] = float(double(control[3 * v + c]) - origin[c]);
+        if (!_local)
+            _local.reset(Osd::CpuVertexBuffer::Create(3, _chainSize));
         _local->UpdateData(shifted.data(), 0, _numControl);
         for (EvalStep const& st : _steps) {
             Osd::BufferDescriptor src(3 * st.srcOffset, 3, 3), dst(3 * st.dstOffset, 3, 3);
             Osd::CpuEvaluator::EvalStencils(_local.get(), src, _local.get(), dst, st.table);
         }
         float const* X = _local->BindCpuBuffer() + 3 * _levelOffset;
-        float const* W[5] = {L.GetDuWeights().data(), L.GetDvWeights().data(),
-                             L.GetDuuWeights().data(), L.GetDuvWeights().data(),
-                             L.GetDvvWeights().data()};
+        // The limit stencils of the pole's vertices, summed in double.
         for (int i = 0; i < _numVertices; ++i) {
-            if (owner[i] != int(j))
+            if (owner[i] != j)
                 continue;
             (*slot)[i] = (int)derivs->size();
             derivs->emplace_back();
