@@ -97,6 +97,15 @@ void RunWindow(AppOptions o) {
         if (w <= 0 || h <= 0)
             continue;  // minimised
         float uiScale = float(w) / float(std::max(backend->GetWindowWidth(), 1));
+        std::string const pending = scene.PendingBuild(s);
+        if (!pending.empty() && buffers.GetNumSurfaces() == scene.GetNumSurfaces()) {
+            // A big rebuild blocks for seconds: show the last frame saying so
+            // first (the terminal gets the per-scheme lines of Scene).
+            HudTimings t = timings;
+            t.status = pending;
+            renderer.Draw(s, scene, buffers, t, w, h, uiScale);
+            backend->Present();
+        }
         drawFrame(s, scene, buffers, renderer, timings, w, h, uiScale, o.zoom);
         bool last = o.frames > 0 && s.frame + 1 >= o.frames;
         if (last && !o.screenshot.empty())

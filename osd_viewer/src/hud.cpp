@@ -247,6 +247,11 @@ void BuildHud(Overlay* o, ViewerState const& state, Scene const& scene, HudTimin
             title += ";  grey: no curvature (Catmull-Clark extraordinary)";
         o->AddText(0.5f * (width - cw * title.size()), y0 - lh, title, kWhite);
     }
+    if (!t.status.empty()) {
+        float const w = cw * t.status.size(), x = 0.5f * (width - w), y = 0.5f * (height - lh);
+        o->AddRect(x - pad, y - pad, x + w + pad, y + lh + pad, kPanel);
+        o->AddText(x, y, t.status, kYellow);
+    }
     if (state.showHelp) {
         auto const& keys = KeyHelp();
         float w = 0;

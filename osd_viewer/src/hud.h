@@ -49,6 +49,9 @@ struct HudTimings {
     /// The GLSL limit draw: how it was split, or which GL limit ruled it out.
     std::string limitDrawNote;
     bool glslLimitRefused = false;  ///< a GL limit ruled the GLSL limit draw out
+    /// A line shown in the middle of the frame (with or without the HUD):
+    /// the window's "building ..." frame before a big rebuild.
+    std::string status;
 };
 
 /// \brief Viewports of the shown surfaces (pixels, origin bottom left as GL).

@@ -71,6 +71,24 @@ long long Scene::EstimateFaces(ControlMesh const& mesh, int level) {
     return faces;
 }
 
+std::string Scene::PendingBuild(ViewerState const& state) const {
+    bool const limit = state.display == DisplayMode::Limit;
+    bool const rebuild = state.levelDirty || limit != _limitShown ||
+                         (state.display == DisplayMode::Texture) != _textureShown;
+    if (state.meshDirty || !rebuild || _mesh.numVertices == 0)
+        return "";  // (a new mesh: its size is known once it is read)
+    int const rate = LimitTessellationRate(state.level);
+    long long const size =
+        limit ? EstimateFaces(_mesh, 0) * rate * rate : EstimateFaces(_mesh, state.level);
+    if (size < kReportBuildFaces)
+        return "";
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "building %s level %d (~%lld %s a scheme)...",
+                  limit ? "the limit surfaces" : "the surfaces", state.level, size,
+                  limit ? "grid quads" : "faces");
+    return buf;
+}
+
 std::unique_ptr<Surface> Scene::makeSurface(ViewerState const& state, PolarRefiner::Scheme scheme,
                                             bool shown) {
     // Big builds take seconds (a 64 x 32 UV sphere at level 4: ~10 s a

@@ -69,6 +69,10 @@ public:
     /// \brief Faces of \p mesh uniformly refined to \p level (quads and
     /// triangles 4^L, an n-gon n 4^(L-1)): what a rebuild costs, before it is made.
     static long long EstimateFaces(ControlMesh const& mesh, int level);
+    /// \brief What the next Update() will build when that is big (at least
+    /// kReportBuildFaces faces or limit grid quads, the current mesh at the
+    /// state's level), as a line for the window to show first; "" otherwise.
+    std::string PendingBuild(ViewerState const& state) const;
     /// Builds of at least this many faces (or limit grid quads) report on stderr.
     static constexpr long long kReportBuildFaces = 200000;
 

@@ -3,6 +3,7 @@
 // lines) at the poles, against far_polar's double-precision limits.
 //
 #include "surface.h"
+#include "scene.h"
 #include "testUtil.h"
 
 #include <far_polar/polarLimit.h>
@@ -87,4 +88,31 @@ TEST(PoleCurvature, PoleRegionAsEvenAsTheRingAroundItAtLevels4To6) {
         EXPECT_LT(errK[0], 0.03) << "level " << level << ": K ~ 1.1 here";
         EXPECT_LT(errH[0], 0.03) << "level " << level << ": H ~ 1.05 here";
     }
+}
+
+// The window's "building ..." frame: a rebuild of the current mesh that makes
+// at least Scene::kReportBuildFaces faces (or limit grid quads) is named
+// before it starts; small ones and frames without a rebuild are not.
+TEST(BuildProgress, PendingBuildNamesBigRebuildsOnly) {
+    ViewerState state;
+    state.meshPaths = {DataMesh("globe.obj")};
+    state.level = 1;
+    Scene scene;
+    scene.Update(state);
+    EXPECT_EQ(scene.PendingBuild(state), "") << "nothing to rebuild";
+    long long const faces6 = Scene::EstimateFaces(scene.GetMesh(), 6);
+    ASSERT_GE(faces6, Scene::kReportBuildFaces) << "globe.obj at level 6 is big";
+    EXPECT_EQ(Scene::EstimateFaces(scene.GetMesh(), 0),
+              (long long)scene.GetMesh().faceSizes.size());
+    state.level = 2;
+    state.levelDirty = true;
+    EXPECT_EQ(scene.PendingBuild(state), "") << "level 2 is small";
+    state.level = 6;
+    std::string const line = scene.PendingBuild(state);
+    EXPECT_NE(line.find("building the surfaces level 6 (~" + std::to_string(faces6) + " faces"),
+              std::string::npos)
+        << line;
+    state.level = 1;
+    state.display = DisplayMode::Limit;  // into the limit display: a rebuild, 4 x 4 grids
+    EXPECT_EQ(scene.PendingBuild(state), "");
 }
