@@ -9,6 +9,7 @@
 
 #include "far_polar/error.h"
 #include "far_polar/internal/polarLevel.h"
+#include "far_polar/internal/polarPatchData.h"
 #include "far_polar/polarPatchMap.h"
 #include "far_polar/polarPatchTableFactory.h"
 
@@ -193,7 +194,7 @@ int polarBasis(PolarFaceSurface const& F, double const uv[2], int nd, double w[6
     PolarPatchTable const& T = F.shared->Table();
     double u = std::min(std::max(st[0], 0.0), 1.0), v = std::min(std::max(st[1], 0.0), 1.0);
     int n;
-    if (T.GetPtexRegions()[ptex].kind == 2) {
+    if (internal::PolarPatchTableAccess::GetPtexRegions(T)[ptex].kind == 2) {
         n = cornerBasis(F, ptex, u, v, nd, w, idx, idxp);
         for (int k = 0; k < n; ++k)
             for (int d = 1; d < nd; ++d)
@@ -499,10 +500,10 @@ std::unique_ptr<internal::PolarTableData const> buildData(internal::PolarSurface
     D->map.reset(new PolarPatchMap(*D->table));
     PolarPatchTable const& T = *D->table;
     D->ptexPatches.resize(T.GetNumPtexFaces());
-    auto const& regions = T.GetPtexRegions();
+    auto const& regions = internal::PolarPatchTableAccess::GetPtexRegions(T);
     D->patchFirstIndex.resize(T.GetNumPatches());
     D->patchSize.resize(T.GetNumPatches());
-    for (Osd::PatchArray const& A : T.GetPatchArrays())
+    for (OpenSubdiv::Osd::PatchArray const& A : T.GetPatchArrays())
         for (int i = 0; i < A.numPatches; ++i) {
             D->patchFirstIndex[A.primitiveIdBase + i] = A.indexBase + A.stride * i;
             D->patchSize[A.primitiveIdBase + i] = A.desc.GetNumControlVertices();
