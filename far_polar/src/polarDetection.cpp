@@ -213,6 +213,13 @@ bool allTriangles(Far::TopologyLevel const& L, int v) {
 
 }  // namespace
 
+std::string ExamineFan(Far::TopologyLevel const& L, int v, int minValence, PolarConfig& cfg) {
+    std::string reason = examinePole(L, v, minValence);
+    if (reason.empty())
+        reason = orderFan(L, v, cfg);
+    return reason;
+}
+
 std::string DescribeNonManifold(Far::TopologyLevel const& L) {
     int edges = 0, vertices = 0;
     for (int e = 0; e < L.GetNumEdges(); ++e)

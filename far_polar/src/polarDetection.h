@@ -29,6 +29,13 @@ struct DetectionResult {
 /// reported but no configuration is kept.
 DetectionResult DetectPoles(Far::TopologyLevel const& L, int minValence, bool keepConfigurations);
 
+/// The checks of the pole and its fan alone (interior, valence, no corner
+/// or hole, the fan closes, the 1-link is simple, no crease on a fan edge):
+/// fills \p cfg's pole, link1 and fanFaces and returns "" when they pass,
+/// else the reason. What fails after them (the 1-link, the 2-link, an
+/// overlap) a new link between the pole and its 1-link can fix.
+std::string ExamineFan(Far::TopologyLevel const& L, int v, int minValence, PolarConfig& cfg);
+
 /// The non-manifold edges and vertices of \p L in one line (empty when none).
 std::string DescribeNonManifold(Far::TopologyLevel const& L);
 

@@ -381,7 +381,12 @@ VertexLimits EvaluateLimits(LimitRows const& rows, std::vector<double> const& ex
 }
 
 std::vector<PoleJet> ComputePoleJets(PolarRefiner const& refiner,
-                                     std::vector<double> const& controlPositions) {
+                                     std::vector<double> const& control) {
+    // With a pole preparation, the original control points through its operator first.
+    std::vector<double> prepared;
+    if (refiner.GetPreparation())
+        prepared = PrepareControlPoints(refiner, control, 3);
+    std::vector<double> const& controlPositions = refiner.GetPreparation() ? prepared : control;
     internal::PolarLevel const& L0 = refiner.GetLevelData(0);
     FAR_POLAR_CHECK(controlPositions.size() == 3 * (size_t)L0.numVertices,
                     "ComputePoleJets: expected 3 coordinates per control vertex");

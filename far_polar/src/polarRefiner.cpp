@@ -28,6 +28,11 @@ PolarRefiner::PolarRefiner(ControlMesh const& mesh, Options options)
     ValidateControlMesh(_mesh);
     if (_options.minValence < 3)
         throw Error("PolarRefiner: Options::minValence must be at least 3");
+    if (_options.preparePoles) {
+        PolePreparationOptions prep = _options.preparation;
+        prep.minValence = _options.minValence;
+        _preparation = std::make_shared<PreparedCage const>(PreparePoles(_mesh, prep));
+    }
     buildBaseLevel();
     detectPoles();
 }
@@ -35,19 +40,21 @@ PolarRefiner::PolarRefiner(ControlMesh const& mesh, Options options)
 PolarRefiner::~PolarRefiner() = default;
 
 void PolarRefiner::buildBaseLevel() {
+    // Level 0 is the control mesh, or the prepared cage (Options::preparePoles).
+    ControlMesh const& base = _preparation ? _preparation->mesh : _mesh;
     internal::PolarLevel level;
-    level.numVertices = _mesh.numVertices;
-    level.faceSizes = _mesh.faceSizes;
-    level.faceVertices = _mesh.faceVertices;
+    level.numVertices = base.numVertices;
+    level.faceSizes = base.faceSizes;
+    level.faceVertices = base.faceVertices;
     level.poleTriangle.assign(level.faceSizes.size(), 0);
     level.faceHole.assign(level.faceSizes.size(), 0);
-    for (int f : _mesh.holeFaces)
+    for (int f : base.holeFaces)
         level.faceHole[f] = 1;
-    level.creaseVertexPairs = _mesh.creaseVertexPairs;
-    level.creaseSharpness = _mesh.creaseSharpness;
-    level.cornerVertices = _mesh.cornerVertices;
-    level.cornerSharpness = _mesh.cornerSharpness;
-    for (FVarChannel const& ch : _mesh.fvarChannels) {
+    level.creaseVertexPairs = base.creaseVertexPairs;
+    level.creaseSharpness = base.creaseSharpness;
+    level.cornerVertices = base.cornerVertices;
+    level.cornerSharpness = base.cornerSharpness;
+    for (FVarChannel const& ch : base.fvarChannels) {
         internal::PolarFVarLevel fl;
         fl.numValues = ch.numValues;
         fl.valueIndices = ch.valueIndices;

@@ -45,7 +45,10 @@ struct OperatorSource {
     SparseRows const* fourier = nullptr;
     std::vector<SparseRows const*> ops;  // level m -> m+1, m < L
     SparseRows noFourier;                // varying data: no moments
+    // Pole preparation: original control points -> level-0 points (null without one).
+    SparseRows const* prep = nullptr;
     int Extended(int m) const { return numPoints[m] + numMoments[m]; }
+    int NumControl() const { return prep ? prep->numColumns : numPoints[0]; }
 };
 
 OperatorSource vertexSource(PolarRefiner const& refiner, int level) {
@@ -57,6 +60,8 @@ OperatorSource vertexSource(PolarRefiner const& refiner, int level) {
             src.ops.push_back(&refiner.GetLevelOperator(m));
     }
     src.fourier = &refiner.GetFourierOperator();
+    if (PreparedCage const* p = refiner.GetPreparation())
+        src.prep = &p->vertexOperator;
     return src;
 }
 
@@ -75,6 +80,8 @@ OperatorSource faceVaryingSource(PolarRefiner const& refiner, int channel, int l
             src.ops.push_back(&refiner.GetFVarLevelOperator(channel, m));
     }
     src.fourier = &refiner.GetFVarFourierOperator(channel);
+    if (PreparedCage const* p = refiner.GetPreparation())
+        src.prep = &p->fvarOperators[channel];
     return src;
 }
 
@@ -90,6 +97,8 @@ std::unique_ptr<OperatorSource> varyingSource(PolarRefiner const& refiner, int l
     src->noFourier.numColumns = src->numPoints[0];
     src->noFourier.offsets.assign(1, 0);
     src->fourier = &src->noFourier;
+    if (PreparedCage const* p = refiner.GetPreparation())
+        src->prep = &p->vertexOperator;
     return src;
 }
 
@@ -108,6 +117,9 @@ SparseRows extendedControl(OperatorSource const& src) {
             E.Add(F.indices[k], F.weights[k]);
         E.EndRow();
     }
+    // With a pole preparation: from the original control points.
+    if (src.prep)
+        E = Compose(E, *src.prep);
     return E;
 }
 
@@ -229,9 +241,9 @@ SparseRows buildStages(OperatorSource const& src, StencilLayout layout, int leve
             break;
         case StencilLayout::Flattened:
             appendStage(chain, internal::TableFromRows<REAL>(composedRows(src, level, true, drop)),
-                        0, V0);
-            chain.outputOffset = V0;
-            chain.bufferSize = V0 + VL;
+                        0, src.NumControl());
+            chain.outputOffset = src.NumControl();
+            chain.bufferSize = src.NumControl() + VL;
             chain.limitSrcOffset = 0;
             if (limit)
                 toLimitSource =
@@ -255,6 +267,26 @@ SparseRows buildStages(OperatorSource const& src, StencilLayout layout, int leve
                         std::to_string((unsigned)layout));
     }
     return toLimitSource;
+}
+
+/// A pole preparation in front of a Composed or PerLevel chain of the
+/// prepared cage: the original control points first, then the chain as it
+/// was, shifted behind them, with the preparation operator as its first stage.
+template <typename REAL>
+void prependPreparation(SparseRows const& prep, PolarStencilChainReal<REAL>& chain) {
+    int shift = prep.numColumns;
+    for (auto& s : chain.stages) {
+        s.srcOffset += shift;
+        s.dstOffset += shift;
+    }
+    PolarStencilStageReal<REAL> first;
+    first.table = internal::TableFromRows<REAL>(prep);
+    first.srcOffset = 0;
+    first.dstOffset = shift;
+    chain.stages.insert(chain.stages.begin(), std::move(first));
+    chain.outputOffset += shift;
+    chain.limitSrcOffset += shift;
+    chain.bufferSize += shift;
 }
 
 /// Limit stencils of the level-L vertices over the range \p toLimitSource maps to S_L.
@@ -320,10 +352,12 @@ typename PolarStencilTableFactoryReal<REAL>::Chain PolarStencilTableFactoryReal<
     if (options.limitStencils && options.interpolationMode != Options::Mode::INTERPOLATE_VERTEX)
         throw Error(refiner.GetControlMesh().name, 0,
                     "PolarStencilTableFactory: limit stencils are made for vertex data only");
-    chain.numControlVertices = src->numPoints[0];
+    chain.numControlVertices = src->NumControl();
     chain.numOutputVertices = src->numPoints[level];
     SparseRows toLimitSource = buildStages(*src, options.layout, level, options.dropTolerance,
                                            options.limitStencils, chain);
+    if (src->prep && options.layout != StencilLayout::Flattened)
+        prependPreparation(*src->prep, chain);
     if (options.limitStencils)
         chain.limit = limitTable<REAL>(refiner, level, toLimitSource,
                                        options.limitSecondDerivatives, &chain.limitKind);

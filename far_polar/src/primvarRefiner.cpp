@@ -12,7 +12,8 @@
 
 namespace far_polar {
 
-std::vector<double> RefineExtended(PolarRefiner const& refiner, std::vector<double> const& control,
+namespace {
+std::vector<double> refineExtended(PolarRefiner const& refiner, std::vector<double> const& control,
                                    int level) {
     internal::PolarLevel const& base = refiner.GetLevelData(0);
     FAR_POLAR_CHECK(control.size() == 3 * (size_t)base.numVertices,
@@ -30,6 +31,15 @@ std::vector<double> RefineExtended(PolarRefiner const& refiner, std::vector<doub
     }
     return cur;
 }
+}  // namespace
+
+std::vector<double> RefineExtended(PolarRefiner const& refiner, std::vector<double> const& control,
+                                   int level) {
+    // With a pole preparation, the original control points through its operator first.
+    if (refiner.GetPreparation())
+        return refineExtended(refiner, PrepareControlPoints(refiner, control, 3), level);
+    return refineExtended(refiner, control, level);
+}
 
 std::vector<double> RefinePositions(PolarRefiner const& refiner, std::vector<double> const& control,
                                     int level) {
@@ -43,7 +53,9 @@ std::vector<double> RefineFaceVaryingExtended(PolarRefiner const& refiner, int c
                     "RefineFaceVarying: no such face-varying channel");
     FAR_POLAR_CHECK(level >= 0 && level <= refiner.GetMaxLevel(),
                     "RefineFaceVarying: refine to the level first");
-    FVarChannel const& ch = refiner.GetControlMesh().fvarChannels[channel];
+    // With a pole preparation, the prepared cage's values (its operator applied).
+    PreparedCage const* prep = refiner.GetPreparation();
+    FVarChannel const& ch = (prep ? prep->mesh : refiner.GetControlMesh()).fvarChannels[channel];
     int w = ch.width;
     std::vector<double> cur(w * (size_t)refiner.GetLevelData(0).fvar[channel].GetExtendedSize());
     std::copy(ch.values.begin(), ch.values.end(), cur.begin());
@@ -65,8 +77,12 @@ std::vector<double> RefineFaceVarying(PolarRefiner const& refiner, int channel, 
     return ext;
 }
 
-std::vector<double> RefineVarying(PolarRefiner const& refiner, std::vector<double> const& control,
+std::vector<double> RefineVarying(PolarRefiner const& refiner, std::vector<double> const& control0,
                                   int width, int level) {
+    std::vector<double> prepared;
+    if (refiner.GetPreparation())
+        prepared = PrepareControlPoints(refiner, control0, width);
+    std::vector<double> const& control = refiner.GetPreparation() ? prepared : control0;
     FAR_POLAR_CHECK(width >= 1 && control.size() == (size_t)width * refiner.GetLevelData(0).numVertices,
                     "RefineVarying: expected width values per control vertex");
     FAR_POLAR_CHECK(level >= 0 && level <= refiner.GetMaxLevel(),

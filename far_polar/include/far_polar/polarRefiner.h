@@ -8,6 +8,7 @@
 #include "far_polar/error.h"
 #include "far_polar/internal/polarLevel.h"
 #include "far_polar/polarConfig.h"
+#include "far_polar/polePreparation.h"
 #include "far_polar/sparseRows.h"
 #include "far_polar/topologyLevel.h"
 
@@ -67,6 +68,13 @@ struct PolarRefinerOptions {
     /// Also record Far's varying (linear) weights of every level
     /// (GetVaryingLevelOperator(), INTERPOLATE_VARYING stencil tables).
     bool varying = false;
+    /// Prepare the poles first (PreparePoles(), issue 19): level 0 is the
+    /// prepared cage, and every entry point that takes control points still
+    /// takes the original ones (GetPreparation()). Off: nothing changes.
+    bool preparePoles = false;
+    /// What preparePoles examines and where it puts new points (its
+    /// minValence is taken from this struct's minValence).
+    PolePreparationOptions preparation;
 };
 
 /// \brief The C^2PS refiner stage: detects polar configurations and refines
@@ -137,6 +145,15 @@ public:
     /// \note Throws far_polar::Error when \p m is out of range.
     internal::PolarLevel const& GetLevelData(int m) const { return _levels[checkLevel(m)]; }
 
+    /// \brief The pole preparation (Options::preparePoles): the prepared cage,
+    /// the operator from the control points to its points, the spots; null
+    /// without it.
+    PreparedCage const* GetPreparation() const { return _preparation.get(); }
+
+    /// \brief Number of control points the entry points take: those of
+    /// GetControlMesh() (with a preparation, fewer than level 0's vertices).
+    int GetNumControlVertices() const { return _mesh.numVertices; }
+
     /// \brief Every vertex examined by detection, accepted or rejected.
     std::vector<PoleCandidate> const& GetCandidates() const { return _candidates; }
 
@@ -185,6 +202,7 @@ private:
 
     ControlMesh _mesh;
     Options _options;
+    std::shared_ptr<PreparedCage const> _preparation;  // Options::preparePoles
     std::vector<internal::PolarLevel> _levels;
     std::vector<TopologyLevel> _views;  // one per level, pointing into _levels
     std::vector<SparseRows> _operators;
