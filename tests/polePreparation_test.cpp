@@ -548,6 +548,78 @@ TEST(PolePreparation, WithoutTheOptionNothingChanges) {
     EXPECT_EQ(p.vertexOperator.GetNumRows(), cap.numVertices);
 }
 
+/// The surface moves by little: per prepared pole, the Hausdorff distance
+/// between the prepared C^2PS surface and the unprepared Catmull-Clark one.
+TEST(PolePreparation, ShapeChangeIsSmallAndReported) {
+    for (Case const& c : Cases()) {
+        std::vector<double> d = MeasurePreparationShapeChange(c.mesh, PolePreparationOptions(), 3);
+        PreparedCage p = PreparePoles(c.mesh);
+        ASSERT_EQ(d.size(), p.spots.size());
+        std::printf("%-28s", c.name);
+        for (size_t s = 0; s < d.size(); ++s) {
+            std::printf(" %s %.4f", PoleSpotKindName(p.spots[s].kind), d[s]);
+            EXPECT_GT(d[s], 0.0);   // an edit that changes nothing would need no preparation
+            EXPECT_LT(d[s], 0.07);  // 7 % of the diagonal at most on these one-row cages
+        }
+        std::printf("\n");
+    }
+}
+
+/// The poked centre is placed so that the C^2PS pole's limit is Far's
+/// Catmull-Clark limit at the n-gon's face point (PrimvarRefiner::Limit one step later).
+TEST(PolePreparation, PokedPoleLimitIsCatmullClarksFacePointLimit) {
+    for (bool ringed : {false, true}) {
+        ControlMesh m = ringed ? Cone(12, Cap::Ngon) : Cylinder(12, Cap::Ngon);
+        PolarRefiner prep(m, Prepared());
+        std::vector<PoleJet> jets = ComputePoleJets(prep, m.positions);
+        // Far: one step, then the limit of the face point of the base n-gon (last face).
+        Far::TopologyDescriptor d;
+        d.numVertices = m.numVertices;
+        d.numFaces = m.GetNumFaces();
+        d.numVertsPerFace = m.faceSizes.data();
+        d.vertIndicesPerFace = m.faceVertices.data();
+        using Factory = Far::TopologyRefinerFactory<Far::TopologyDescriptor>;
+        std::unique_ptr<Far::TopologyRefiner> r(
+            Factory::Create(d, Factory::Options(OpenSubdiv::Sdc::SCHEME_CATMARK, m.sdcOptions)));
+        Far::TopologyRefiner::UniformOptions uo(1);
+        uo.fullTopologyInLastLevel = true;
+        r->RefineUniform(uo);
+        struct P3 {
+            double x[3];
+            void Clear() { x[0] = x[1] = x[2] = 0; }
+            void AddWithWeight(P3 const& s, double w) {
+                for (int i = 0; i < 3; ++i)
+                    x[i] += w * s.x[i];
+            }
+        };
+        std::vector<P3> l0(m.numVertices), l1(r->GetLevel(1).GetNumVertices()), lim(l1.size());
+        for (int v = 0; v < m.numVertices; ++v)
+            for (int i = 0; i < 3; ++i)
+                l0[v].x[i] = m.positions[3 * v + i];
+        Far::PrimvarRefinerReal<double> pr(*r);
+        pr.Interpolate(1, l0, l1);
+        pr.Limit(l1, lim);
+        int f = m.GetNumFaces() - 1;
+        P3 const& want = lim[r->GetLevel(0).GetFaceChildVertex(f)];
+        // The poked pole is the last spot's (n-gon faces come in face order).
+        std::vector<PoleSpot> spots = ReportPoleSpots(prep);
+        int pole = -1;
+        for (PoleSpot const& s : spots)
+            if (s.kind == PoleSpotKind::NgonCap && s.face == f)
+                pole = s.preparedPole;
+        ASSERT_GE(pole, 0);
+        bool found = false;
+        for (int c = 0; c < prep.GetNumPoles(); ++c)
+            if (prep.GetLevelData(0).poles[c].pole == pole) {
+                found = true;
+                for (int i = 0; i < 3; ++i)
+                    EXPECT_NEAR(jets[c].limit[i], want.x[i], 1e-12)
+                        << (ringed ? "cone" : "cylinder");
+            }
+        EXPECT_TRUE(found);
+    }
+}
+
 TEST(PolePreparation, BadOptionsThrow) {
     PolePreparationOptions o;
     o.ringPosition = 1.0;

@@ -10,6 +10,9 @@
 
 #include "farLevel.h"
 #include "far_polar/error.h"
+#include "far_polar/polarLimit.h"
+#include "far_polar/polarScheme.h"
+#include "far_polar/primvarRefiner.h"
 #include "polarDetection.h"
 
 #include <algorithm>
@@ -250,7 +253,7 @@ void splitQuads(Cage& c, Far::TopologyLevel const& L, int v) {
 /// the pole: fan triangle (p, q_h, q_h+1) becomes (p, r_h, r_h+1) and the quad
 /// (r_h, q_h, q_h+1, r_h+1). Face-varying values: one new value per spoke and
 /// value pair (pole, q_h) of a face, so seams along spokes stay seams.
-void insertLink(Cage& c, PolarConfig const& cfg, double t) {
+std::vector<int> insertLink(Cage& c, PolarConfig const& cfg, double t) {
     int n = cfg.GetValence(), p = cfg.pole;
     std::vector<int> r(n);
     for (int h = 0; h < n; ++h)
@@ -277,6 +280,28 @@ void insertLink(Cage& c, PolarConfig const& cfg, double t) {
         }
         c.replaceFace(f, {{p, r[h], r[h1]}, {r[h], cfg.link1[h], cfg.link1[h1], r[h1]}}, values);
     }
+    return r;
+}
+
+/// Catmull-Clark's limit at the face point of each face of \p mesh, as rows
+/// over its vertices (Far's limit masks one step later, composed with the step).
+std::vector<Row> catmarkFaceLimits(ControlMesh const& mesh, std::vector<int> const& faces) {
+    PolarRefiner::Options o;
+    o.scheme = SubdivisionScheme::Catmark;
+    ControlMesh plain = mesh;
+    plain.fvarChannels.clear();
+    PolarRefiner cc(plain, o);
+    cc.RefineUniform(1);
+    SparseRows lim = Compose(CreateLimitRows(cc, 1).position, cc.GetLevelOperator(0));
+    std::vector<Row> out;
+    for (int f : faces) {
+        int v = mesh.numVertices + f;  // Far numbers face points after the vertex points
+        Row r;
+        for (int k = lim.offsets[v]; k < lim.offsets[v + 1]; ++k)
+            r.push_back({lim.indices[k], lim.weights[k]});
+        out.push_back(std::move(r));
+    }
+    return out;
 }
 
 struct Preparer {
@@ -286,6 +311,8 @@ struct Preparer {
     std::vector<PoleSpot> spots;
     std::map<int, size_t> spotOfPole;     // prepared pole vertex -> spot
     std::vector<PoleCandidate> original;  // detection on the control mesh
+    // Per pole given a new link: the link's vertices and the old 1-link.
+    std::map<int, std::vector<std::pair<std::vector<int>, std::vector<int>>>> links;
 
     Preparer(ControlMesh const& m, PolePreparationOptions const& o)
         : mesh(m), opt(o), cage(makeCage(m)) {}
@@ -293,6 +320,7 @@ struct Preparer {
     void ngonCaps(Far::TopologyLevel const& L);
     void quadPoles(Far::TopologyLevel const& L);
     bool ringPass();
+    void matchCentres();
     void finish();
 };
 
@@ -410,11 +438,69 @@ bool Preparer::ringPass() {
         if (busy)
             continue;
         used.insert(cfg.fanFaces.begin(), cfg.fanFaces.end());
-        insertLink(cage, cfg, opt.ringPosition);
+        links[v].push_back({insertLink(cage, cfg, opt.ringPosition), cfg.link1});
         spots[spotOfPole[v]].edits.push_back("new link");
         changed = true;
     }
     return changed;
+}
+
+/// Moves each poked centre (and its new link, if any) so that the C^2PS limit
+/// at the pole equals Catmull-Clark's limit at the n-gon's face point: with
+/// 1-link l_h = a c + b_h (a = 1 - t after a new link, else 0), the pole's
+/// limit p0 = w c + sum_h w_h l_h (PoleJet::EigenRow(0)) is affine in c.
+void Preparer::matchCentres() {
+    std::vector<int> faces;
+    std::vector<size_t> which;
+    for (size_t i = 0; i < spots.size(); ++i)
+        if (spots[i].kind == PoleSpotKind::NgonCap && spots[i].preparedPole >= 0 &&
+            links[spots[i].preparedPole].size() <= 1)
+            faces.push_back(spots[i].face), which.push_back(i);
+    if (faces.empty())
+        return;
+    std::vector<Row> target = catmarkFaceLimits(mesh, faces);
+    ControlMesh m = toMesh(cage);
+    auto far = farTopology(m);
+    internal::DetectionResult det = internal::DetectPoles(far->GetLevel(0), opt.minValence, true);
+    std::map<int, PolarConfig const*> cfgOf;
+    for (PolarConfig const& c : det.poles)
+        cfgOf[c.pole] = &c;
+    FourierRow p0 = PoleJet::EigenRow(0);
+    double t = opt.ringPosition;
+    for (size_t i = 0; i < which.size(); ++i) {
+        int c = spots[which[i]].preparedPole;
+        if (!cfgOf.count(c))
+            continue;
+        PolarConfig const& cfg = *cfgOf[c];
+        auto const& lk = links[c];
+        bool ringed = !lk.empty();
+        int n = cfg.GetValence();
+        // The 1-link's rows without the centre: b_h = t q_h (new link) or l_h.
+        std::vector<std::pair<Row const*, double>> terms{{&target[i], 1.0}};
+        double W = 0.0;
+        for (int h = 0; h < n; ++h) {
+            double w = 0.0;
+            for (int k = 0; k < kNumMoments; ++k)
+                w += p0.moment[k] * PolarScheme::MomentWeight(Moment(k), n, h);
+            W += w;
+            int outer =
+                ringed
+                    ? lk[0].second[std::find(lk[0].first.begin(), lk[0].first.end(), cfg.link1[h]) -
+                                   lk[0].first.begin()]
+                    : cfg.link1[h];
+            terms.push_back({&cage.vrows[outer], -w * (ringed ? t : 1.0)});
+        }
+        double a = p0.pole + (ringed ? (1.0 - t) * W : 0.0);
+        if (std::fabs(a) < 1e-6)
+            continue;
+        for (auto& term : terms)
+            term.second /= a;
+        cage.vrows[c] = blend(terms);
+        if (ringed)
+            for (size_t h = 0; h < lk[0].first.size(); ++h)
+                cage.vrows[lk[0].first[h]] =
+                    blend({{&cage.vrows[c], 1.0 - t}, {&cage.vrows[lk[0].second[h]], t}});
+    }
 }
 
 void Preparer::finish() {
@@ -470,6 +556,8 @@ PreparedCage runPreparation(ControlMesh const& mesh, PolePreparationOptions cons
         for (int pass = 0; pass < opt.maxRingPasses; ++pass)
             if (!P.ringPass())
                 break;
+        if (opt.matchPoleLimits)
+            P.matchCentres();
     }
     P.finish();
     PreparedCage out;

@@ -30,8 +30,14 @@ struct PolePreparationOptions {
     /// sets it from its own options).
     int minValence = 3;
     /// A new link is put at this fraction of each spoke, from the pole
-    /// (0 < ringPosition < 1).
-    double ringPosition = 0.5;
+    /// (0 < ringPosition < 1). A third keeps the surface nearest the
+    /// unprepared Catmull-Clark surface over the primitives measured (a link
+    /// near the pole leaves the old faces' shape; one near the rim sharpens it).
+    double ringPosition = 1.0 / 3.0;
+    /// Place each poked centre so that the C^2PS limit at the new pole is
+    /// Catmull-Clark's limit at the n-gon's face point (off: the face's
+    /// centroid, which is Catmull-Clark's face point itself).
+    bool matchPoleLimits = true;
     /// Ring insertions are repeated (a ring can make a neighbouring
     /// configuration acceptable) at most this many passes.
     int maxRingPasses = 4;
@@ -123,6 +129,21 @@ std::vector<double> PrepareControlPoints(PolarRefiner const& refiner,
 /// preparation, what it did (PreparedCage::spots); without one, what it
 /// would do (FindPoleSpots() with the refiner's minValence).
 std::vector<PoleSpot> ReportPoleSpots(PolarRefiner const& refiner);
+
+/// \brief How far a pole preparation moves the surface: per spot of
+/// PreparePoles(\p mesh, \p options) that became polar, the Hausdorff distance
+/// between the prepared cage's C^2PS surface and \p mesh's own Catmull-Clark
+/// surface near that spot, relative to the bounding-box diagonal of \p mesh.
+///
+/// Both surfaces are taken at uniform level \p level (the level-L points
+/// against the other's level-L faces, split into triangles, both ways); each
+/// point counts for the nearest prepared pole. The level-L points lie within
+/// O(4^-L) of their limits, so the figure is the limit figure to about that.
+/// Entries are parallel to PreparedCage::spots (-1 for a spot that is not polar).
+/// \note Throws far_polar::Error for an invalid mesh or options.
+std::vector<double> MeasurePreparationShapeChange(
+    ControlMesh const& mesh, PolePreparationOptions const& options = PolePreparationOptions(),
+    int level = 4);
 
 /// \brief The name of \p kind ("ngon", "quad pole", "fan").
 char const* PoleSpotKindName(PoleSpotKind kind);
