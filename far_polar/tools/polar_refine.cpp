@@ -45,7 +45,7 @@ void usage(FILE* to) {
         "                    [--no-uniform-first-step] [--fvar-interpolation MODE]\n"
         "                    [--out OUT.obj [--limit-positions\n"
         "                    [--limit-from patches|stencils]] [--tessellate N]]\n"
-        "                    [--report] [--max-memory MIB]\n"
+        "                    [--report] [--max-memory MIB] [--prepare-poles]\n"
         "                    [--stencils OUT.fps [--per-level | --flatten] [--limit]\n"
         "                     [--precision float|double]]\n"
         "  --level L                 refinement level, 0..%d\n"
@@ -63,6 +63,10 @@ void usage(FILE* to) {
         "                            input has them\n"
         "  --report                  print a JSON report of poles and rejected candidates\n"
         "  --max-memory MIB          refuse refinements estimated above MIB (default 2048)\n"
+        "  --prepare-poles           make pole-like spots polar first by local, exact edits\n"
+        "                            (poke n-gon caps, split quad poles, a new link where a\n"
+        "                            fan's 1-link is irregular, creased or shared); inputs stay\n"
+        "                            the control points; --out at level 0 writes that cage\n"
         "  --limit-positions         with --out: move the level-L vertices to the limit\n"
         "                            surface and write their normals as vn\n"
         "  --limit-from patches|stencils  with --limit-positions: evaluate the limit through\n"
@@ -209,6 +213,8 @@ bool parseArgument(int argc, char** argv, int& i, ToolOptions& o) {
             fail("unknown --limit-from '" + o.limitFrom + "' (patches or stencils)");
     } else if (a == "--report") {
         o.report = true;
+    } else if (a == "--prepare-poles") {
+        o.refiner.preparePoles = true;
     } else if (a == "--max-memory") {
         o.maxMiB = parseLong(value("--max-memory"), "memory limit");
         if (o.maxMiB <= 0)
@@ -285,7 +291,7 @@ void computeMesh(ToolOptions const& o, PolarRefiner const& refiner, ControlMesh 
     }
     if (o.tessellate) {
         auto table = PolarPatchTableFactory::Create(refiner);
-        LimitTessellation t = TessellateLimit(refiner, *table, table->ComputePoints(mesh.positions),
+        LimitTessellation t = TessellateLimit(refiner, *table, table->ComputePoints(PrepareControlPoints(refiner, mesh.positions)),
                                               (int)o.tessellate);
         pos = std::move(t.positions);
         normals = std::move(t.normals);
@@ -293,7 +299,9 @@ void computeMesh(ToolOptions const& o, PolarRefiner const& refiner, ControlMesh 
         faceVertices = std::move(t.quads);
     } else if (o.limitPositions && o.limitFrom == "patches") {
         auto table = PolarPatchTableFactory::Create(refiner);
-        EvaluateVertexLimitsFromPatches(refiner, *table, level, mesh.positions, &pos, &normals);
+        EvaluateVertexLimitsFromPatches(refiner, *table, level,
+                                        PrepareControlPoints(refiner, mesh.positions), &pos,
+                                        &normals);
     } else if (o.limitPositions) {
         VertexLimits lim = EvaluateLimits(CreateLimitRows(refiner, level),
                                           RefineExtended(refiner, mesh.positions, level));
@@ -315,6 +323,29 @@ void writeStencilFile(ToolOptions const& o, PolarRefiner const& refiner) {
         WriteStencils(o.stencils, CreateStencilFile<double>(refiner, (int)o.level, so));
     else
         WriteStencils(o.stencils, CreateStencilFile<float>(refiner, (int)o.level, so));
+}
+
+/// The report's pole-like spots (issue 19), only when there are any:
+/// ,"spots":[{"kind","face","vertex","valence","reason","remedy","edits",
+/// "polar","remaining"}] ("polar": true where --prepare-poles made it polar).
+std::string spotsJson(PolarRefiner const& refiner) {
+    std::vector<PoleSpot> spots = ReportPoleSpots(refiner);
+    if (spots.empty())
+        return std::string();
+    std::string s = ",\"spots\":[";
+    for (size_t i = 0; i < spots.size(); ++i) {
+        PoleSpot const& p = spots[i];
+        std::string edits;
+        for (size_t e = 0; e < p.edits.size(); ++e)
+            edits += (e ? "," : "") + jsonString(p.edits[e]);
+        s += std::string(i ? "," : "") + "{\"kind\":" + jsonString(PoleSpotKindName(p.kind)) +
+             ",\"face\":" + std::to_string(p.face) + ",\"vertex\":" + std::to_string(p.vertex) +
+             ",\"valence\":" + std::to_string(p.valence) + ",\"reason\":" + jsonString(p.reason) +
+             ",\"remedy\":" + jsonString(p.remedy) + ",\"edits\":[" + edits +
+             "],\"polar\":" + (p.polar ? "true" : "false") +
+             ",\"remaining\":" + jsonString(p.remaining) + "}";
+    }
+    return s + "]";
 }
 
 /// The --report object: poles with their closed-form limits, rejected candidates, counts.
@@ -342,10 +373,11 @@ std::string reportJson(ToolOptions const& o, PolarRefiner const& refiner, Contro
         s +=
             "{\"vertex\":" + std::to_string(c.vertex) + ",\"reason\":" + jsonString(c.reason) + "}";
     }
+    s += "]" + spotsJson(refiner);
     internal::PolarLevel const& L = refiner.GetLevelData((int)o.level);
     std::vector<int> visibleSizes, visibleVertices;  // hole faces left out
     GetVisibleFaces(L, visibleSizes, visibleVertices);
-    s += "],\"level\":" + std::to_string(o.level) +
+    s += ",\"level\":" + std::to_string(o.level) +
          ",\"vertices\":" + std::to_string(L.numVertices) +
          ",\"faces\":" + std::to_string(visibleSizes.size());
     // Face-varying channels: values per level 0..L, and the poles (their
