@@ -620,6 +620,33 @@ TEST(PolePreparation, PokedPoleLimitIsCatmullClarksFacePointLimit) {
     }
 }
 
+/// A spot whose edits would not make it polar is left as it was (a trial
+/// with its edits, then one without): on OpenSubdiv's shapes with quad poles
+/// next to each other, n-gons on boundaries and next to other n-gons.
+TEST(PolePreparation, SpotsThatStayRejectedAreLeftUnedited) {
+    for (char const* name : {"catmark_toroidal_tet.obj", "catmark_car.obj",
+                             "catmark_val2_interior.obj", "catmark_nonquads.obj"}) {
+        SCOPED_TRACE(name);
+        ControlMesh m = test::LoadShape(name);
+        PreparedCage p = PreparePoles(m);
+        int polar = 0;
+        for (PoleSpot const& s : p.spots) {
+            polar += s.polar;
+            if (!s.polar) {
+                EXPECT_TRUE(s.edits.empty()) << s.remaining;
+                EXPECT_EQ(s.remedy.rfind("no local edit: ", 0), 0u) << s.remedy;
+            }
+        }
+        EXPECT_FALSE(p.spots.empty());
+        if (polar == 0) {
+            EXPECT_EQ(p.mesh.faceVertices, m.faceVertices);
+            EXPECT_EQ(p.mesh.numVertices, m.numVertices);
+        }
+        PolarRefiner r(m, Prepared());
+        EXPECT_EQ(r.GetNumPoles(), polar);
+    }
+}
+
 TEST(PolePreparation, BadOptionsThrow) {
     PolePreparationOptions o;
     o.ringPosition = 1.0;

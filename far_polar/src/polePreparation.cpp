@@ -313,6 +313,9 @@ struct Preparer {
     std::vector<PoleCandidate> original;  // detection on the control mesh
     // Per pole given a new link: the link's vertices and the old 1-link.
     std::map<int, std::vector<std::pair<std::vector<int>, std::vector<int>>>> links;
+    // Spots an earlier trial edited without making them polar: left as they
+    // are, with that trial's reason (n-gon faces, and quad-pole and fan vertices).
+    std::map<int, std::string> skipFace, skipVertex;
 
     Preparer(ControlMesh const& m, PolePreparationOptions const& o)
         : mesh(m), opt(o), cage(makeCage(m)) {}
@@ -338,6 +341,8 @@ void Preparer::ngonCaps(Far::TopologyLevel const& L) {
         std::vector<int> rim(fv.begin(), fv.end());
         std::string why =
             hasDuplicates(rim) ? "the face visits a vertex twice" : capLike(L, rim, {f});
+        if (why.empty() && skipFace.count(f))
+            why = skipFace[f];
         if (!why.empty()) {
             s.remedy = "no local edit: " + why;
             s.remaining = s.remedy;
@@ -366,7 +371,9 @@ void Preparer::quadPoles(Far::TopologyLevel const& L) {
         s.reason =
             "valence " + str(n) + " surrounded by quads: an extraordinary vertex of Catmull-Clark";
         std::string why;
-        if (L.GetVertexSharpness(v) > 0.0f)
+        if (skipVertex.count(v))
+            why = skipVertex[v];
+        if (why.empty() && L.GetVertexSharpness(v) > 0.0f)
             why = "corner tag on the pole";
         for (int e : L.GetVertexEdges(v))
             if (why.empty() && L.GetEdgeSharpness(e) > 0.0f)
@@ -415,6 +422,20 @@ bool Preparer::ringPass() {
         bool known = spotOfPole.count(v) > 0;
         if (!capLike(L, cfg.link1, own).empty())
             continue;  // not pole-like (a vertex of a triangle mesh)
+        if (!known && skipVertex.count(v)) {
+            PoleSpot s;
+            s.kind = PoleSpotKind::TriangleFan;
+            s.vertex = v;
+            s.valence = cfg.GetValence();
+            s.reason = cand.reason;
+            s.remedy = "no local edit: " + skipVertex[v];
+            s.remaining = s.remedy;
+            spotOfPole[v] = spots.size();
+            spots.push_back(std::move(s));
+            continue;
+        }
+        if (known && spots[spotOfPole[v]].preparedPole < 0)
+            continue;
         if (!known) {
             if (v >= mesh.numVertices)
                 continue;  // a vertex added by an earlier link
@@ -538,6 +559,8 @@ void Preparer::finish() {
     }
 }
 
+PreparedCage assemble(ControlMesh const& mesh, Preparer& P);
+
 PreparedCage runPreparation(ControlMesh const& mesh, PolePreparationOptions const& opt) {
     ValidateControlMesh(mesh);
     if (opt.minNgonSize < 4 || opt.minQuadPoleValence < 3 || opt.minValence < 3)
@@ -546,11 +569,18 @@ PreparedCage runPreparation(ControlMesh const& mesh, PolePreparationOptions cons
                     "minValence at least 3");
     if (!(opt.ringPosition > 0.0 && opt.ringPosition < 1.0))
         throw Error(mesh.name, 0, "pole preparation: ringPosition must lie in (0, 1)");
-    Preparer P(mesh, opt);
-    {
-        auto far = farTopology(mesh);
-        Far::TopologyLevel const& L = far->GetLevel(0);
-        P.original = internal::DetectPoles(L, opt.minValence, false).candidates;
+    auto far = farTopology(mesh);
+    Far::TopologyLevel const& L = far->GetLevel(0);
+    std::vector<PoleCandidate> original =
+        internal::DetectPoles(L, opt.minValence, false).candidates;
+    // Trials: a spot edited without becoming polar is left unedited in the
+    // next trial (its edits would change the surface for nothing).
+    std::map<int, std::string> skipFace, skipVertex;
+    for (int trial = 0;; ++trial) {
+        Preparer P(mesh, opt);
+        P.original = original;
+        P.skipFace = skipFace;
+        P.skipVertex = skipVertex;
         P.ngonCaps(L);
         P.quadPoles(L);
         for (int pass = 0; pass < opt.maxRingPasses; ++pass)
@@ -558,8 +588,22 @@ PreparedCage runPreparation(ControlMesh const& mesh, PolePreparationOptions cons
                 break;
         if (opt.matchPoleLimits)
             P.matchCentres();
+        P.finish();
+        bool again = false;
+        for (PoleSpot const& s : P.spots)
+            if (!s.edits.empty() && !s.polar) {
+                std::string why = "edited, it stays rejected: " + s.remaining;
+                if (s.kind == PoleSpotKind::NgonCap)
+                    again |= skipFace.emplace(s.face, why).second;
+                else
+                    again |= skipVertex.emplace(s.vertex, why).second;
+            }
+        if (!again || trial >= 8)
+            return assemble(mesh, P);
     }
-    P.finish();
+}
+
+PreparedCage assemble(ControlMesh const& mesh, Preparer& P) {
     PreparedCage out;
     out.mesh = toMesh(P.cage);
     out.vertexOperator = toOperator(P.cage.vrows, mesh.numVertices);

@@ -291,17 +291,17 @@ void computeMesh(ToolOptions const& o, PolarRefiner const& refiner, ControlMesh 
     }
     if (o.tessellate) {
         auto table = PolarPatchTableFactory::Create(refiner);
-        LimitTessellation t = TessellateLimit(refiner, *table, table->ComputePoints(PrepareControlPoints(refiner, mesh.positions)),
-                                              (int)o.tessellate);
+        LimitTessellation t = TessellateLimit(
+            refiner, *table, table->ComputePoints(PrepareControlPoints(refiner, mesh.positions)),
+            (int)o.tessellate);
         pos = std::move(t.positions);
         normals = std::move(t.normals);
         faceSizes.assign(t.quads.size() / 4, 4);
         faceVertices = std::move(t.quads);
     } else if (o.limitPositions && o.limitFrom == "patches") {
         auto table = PolarPatchTableFactory::Create(refiner);
-        EvaluateVertexLimitsFromPatches(refiner, *table, level,
-                                        PrepareControlPoints(refiner, mesh.positions), &pos,
-                                        &normals);
+        EvaluateVertexLimitsFromPatches(
+            refiner, *table, level, PrepareControlPoints(refiner, mesh.positions), &pos, &normals);
     } else if (o.limitPositions) {
         VertexLimits lim = EvaluateLimits(CreateLimitRows(refiner, level),
                                           RefineExtended(refiner, mesh.positions, level));
