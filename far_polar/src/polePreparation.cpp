@@ -134,8 +134,10 @@ ControlMesh toMesh(Cage const& c) {
     m.cornerSharpness = src.cornerSharpness;
     m.sdcOptions = src.sdcOptions;
     m.name = src.name;
-    m.positions.assign(3 * (size_t)m.numVertices, 0.0);
-    toOperator(c.vrows, src.numVertices).Apply(src.positions.data(), m.positions.data(), 3);
+    if (!src.positions.empty()) {  // else a topology-only mesh
+        m.positions.assign(3 * (size_t)m.numVertices, 0.0);
+        toOperator(c.vrows, src.numVertices).Apply(src.positions.data(), m.positions.data(), 3);
+    }
     for (size_t ch = 0; ch < c.fv.size(); ++ch) {
         FVarChannel const& sc = src.fvarChannels[ch];
         FVarChannel nc;
@@ -144,8 +146,11 @@ ControlMesh toMesh(Cage const& c) {
         nc.numValues = (int)c.fvrows[ch].size();
         for (auto const& vals : c.fv[ch])
             nc.valueIndices.insert(nc.valueIndices.end(), vals.begin(), vals.end());
-        nc.values.assign((size_t)nc.width * nc.numValues, 0.0);
-        toOperator(c.fvrows[ch], sc.numValues).Apply(sc.values.data(), nc.values.data(), sc.width);
+        if (!sc.values.empty()) {  // else a topology-only channel
+            nc.values.assign((size_t)nc.width * nc.numValues, 0.0);
+            toOperator(c.fvrows[ch], sc.numValues)
+                .Apply(sc.values.data(), nc.values.data(), sc.width);
+        }
         m.fvarChannels.push_back(std::move(nc));
     }
     return m;

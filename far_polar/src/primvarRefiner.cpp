@@ -56,6 +56,9 @@ std::vector<double> RefineFaceVaryingExtended(PolarRefiner const& refiner, int c
     // With a pole preparation, the prepared cage's values (its operator applied).
     PreparedCage const* prep = refiner.GetPreparation();
     FVarChannel const& ch = (prep ? prep->mesh : refiner.GetControlMesh()).fvarChannels[channel];
+    if (ch.values.empty() && ch.numValues > 0)
+        throw Error("RefineFaceVarying: channel " + std::to_string(channel) +
+                    " has no values (a topology-only mesh): PrimvarRefinerReal takes them");
     int w = ch.width;
     std::vector<double> cur(w * (size_t)refiner.GetLevelData(0).fvar[channel].GetExtendedSize());
     std::copy(ch.values.begin(), ch.values.end(), cur.begin());
@@ -83,8 +86,9 @@ std::vector<double> RefineVarying(PolarRefiner const& refiner, std::vector<doubl
     if (refiner.GetPreparation())
         prepared = PrepareControlPoints(refiner, control0, width);
     std::vector<double> const& control = refiner.GetPreparation() ? prepared : control0;
-    FAR_POLAR_CHECK(width >= 1 && control.size() == (size_t)width * refiner.GetLevelData(0).numVertices,
-                    "RefineVarying: expected width values per control vertex");
+    FAR_POLAR_CHECK(
+        width >= 1 && control.size() == (size_t)width * refiner.GetLevelData(0).numVertices,
+        "RefineVarying: expected width values per control vertex");
     FAR_POLAR_CHECK(level >= 0 && level <= refiner.GetMaxLevel(),
                     "RefineVarying: refine to the level first");
     std::vector<double> cur(control);
