@@ -19,6 +19,7 @@
 #include "far_polar/polarRefinerFactory.h"
 #include "far_polar/polarScheme.h"
 #include "far_polar/polarStencilTableFactory.h"
+#include "far_polar/polePreparation.h"
 #include "far_polar/primvarRefiner.h"
 #include "far_polar/sparseRows.h"
 #include "far_polar/stencilIO.h"
