@@ -319,7 +319,7 @@ struct PyRefiner {
             return r().GetControlMesh().positions;
         std::vector<double> p = ToPoints(points, "points");
         if (p.size() != r().GetControlMesh().positions.size())
-            throw Error("points: expected " + std::to_string(r().GetLevelData(0).numVertices) +
+            throw Error("points: expected " + std::to_string(r().GetNumControlVertices()) +
                         " control points, got " + std::to_string(p.size() / 3));
         return p;
     }
@@ -405,13 +405,27 @@ py::list StencilMatrices(PolarRefiner const& refiner, int level, std::string con
         int n0 = chain.numControlVertices;
         py::object E = sp.attr("identity")(n0, py::arg("dtype") = py::dtype::of<double>(),
                                            py::arg("format") = "csr");
+        // With a pole preparation the first stage takes the control points to
+        // the prepared level-0 points (P), and the Fourier stage reads those.
+        int fourierSrc = 0, prepared = 0;
+        if (refiner.GetPreparation()) {
+            E = ToCsr(*chain.stages.at(0).table);
+            fourierSrc = n0;
+            prepared = chain.stages.at(0).table->GetNumStencils();
+            k = 1;
+        }
         // The chain leaves out an empty Fourier stage (no moments).
         if (fourierRows > 0) {
-            Factory::Chain::Stage const& f = chain.stages.at(0);
-            if (f.srcOffset != 0 || f.dstOffset != n0 || f.table->GetNumStencils() != fourierRows)
+            Factory::Chain::Stage const& f = chain.stages.at(k);
+            int fourierDst = fourierSrc + (prepared ? prepared : n0);
+            if (f.srcOffset != fourierSrc || f.dstOffset != fourierDst ||
+                f.table->GetNumStencils() != fourierRows)
                 throw Error("stencils: unexpected first stage of the chain");
-            E = sp.attr("vstack")(py::make_tuple(E, ToCsr(*f.table)), py::arg("format") = "csr");
-            k = 1;
+            py::object F = ToCsr(*f.table);
+            if (prepared)
+                F = F.attr("dot")(E);
+            E = sp.attr("vstack")(py::make_tuple(E, F), py::arg("format") = "csr");
+            k += 1;
         }
         out.append(E);
     }
@@ -587,20 +601,25 @@ void bindReaders(py::module_& m) {
 /// Refiner: construction, refinement and counts.
 void bindRefinerCore(py::class_<PyRefiner>& cls) {
     cls.def(py::init([](PyMesh const& mesh, std::string const& scheme, bool uniformFirstStep,
-                        int minValence, int64_t maxBytes, bool varying) {
+                        int minValence, int64_t maxBytes, bool varying, bool preparePoles) {
                 PolarRefiner::Options o;
                 o.scheme = FromName(kScheme, scheme, "scheme");
                 o.uniformFirstStep = uniformFirstStep;
                 o.minValence = minValence;
                 o.maxBytes = maxBytes;
                 o.varying = varying;
+                o.preparePoles = preparePoles;
                 return PyRefiner{std::make_shared<PolarRefiner>(mesh.mesh, o)};
             }),
             py::arg("mesh"), py::kw_only(), py::arg("scheme") = "c2ps",
             py::arg("uniform_first_step") = true, py::arg("min_valence") = 3,
             py::arg("max_bytes") = PolarRefiner::Options().maxBytes, py::arg("varying") = false,
+            py::arg("prepare_poles") = false,
             "Refiner(mesh, *, scheme='c2ps'|'catmark', uniform_first_step=True,\n"
-            "        min_valence=3, max_bytes=2 GiB, varying=False)\n"
+            "        min_valence=3, max_bytes=2 GiB, varying=False, prepare_poles=False)\n"
+            "prepare_poles=True makes pole-like spots polar first (polar_refine\n"
+            "--prepare-poles: n-gon caps poked, quad poles split, new links); every\n"
+            "method still takes the original control points (spots() lists the edits).\n"
             "varying=True also records Far's varying (linear) weights of every level\n"
             "(stencils(interpolation='varying')).")
         .def(
@@ -751,7 +770,7 @@ void bindRefinerResults(py::class_<PyRefiner>& cls) {
                 if (!s.r().GetOptions().varying)
                     throw Error("refine_varying: needs Refiner(..., varying=True)");
                 DoubleArray a = DoubleArray::ensure(data);
-                int nv = s.r().GetLevelData(0).numVertices;
+                int nv = s.r().GetNumControlVertices();
                 if (!a || a.ndim() != 2 || a.shape(0) != nv || a.shape(1) < 1)
                     throw Error("refine_varying: expected an array of shape (" +
                                 std::to_string(nv) + ", K), one row per control vertex");
@@ -831,6 +850,29 @@ void bindRefinerResults(py::class_<PyRefiner>& cls) {
             "Every vertex polar detection examined: dicts with vertex, valence, accepted\n"
             "and reason (empty when accepted). With scheme='catmark' detection still runs\n"
             "but poles() is empty: every vertex is refined by Catmull-Clark.")
+        .def(
+            "spots",
+            [](PyRefiner const& s) {
+                py::list out;
+                for (PoleSpot const& p : ReportPoleSpots(s.r())) {
+                    py::dict d;
+                    d["kind"] = PoleSpotKindName(p.kind);
+                    d["face"] = p.face;
+                    d["vertex"] = p.vertex;
+                    d["valence"] = p.valence;
+                    d["reason"] = p.reason;
+                    d["remedy"] = p.remedy;
+                    d["edits"] = p.edits;
+                    d["polar"] = p.polar;
+                    d["remaining"] = p.remaining;
+                    out.append(d);
+                }
+                return out;
+            },
+            "Pole-like spots (n-gon caps, quad poles, fans a new link fixes) as\n"
+            "polar_refine --report's \"spots\": dicts with kind, face, vertex, valence,\n"
+            "reason, remedy, edits, polar and remaining; with prepare_poles=True what\n"
+            "the preparation did, else what it would do.")
         .def("rejected", &Rejected,
              "Rejected pole candidates as polar_refine --report lists them: dicts with\n"
              "vertex and reason.")
