@@ -274,7 +274,7 @@ BOUNDARY_ITEMS = [
 
 
 def refine_object(fp, obj, levels, scheme, limit_surface, boundary_smooth="ALL", use_creases=True,
-                  uv_smooth="PRESERVE_BOUNDARIES", uv_maps="ALL"):
+                  uv_smooth="PRESERVE_BOUNDARIES", uv_maps="ALL", prepare_poles=False):
     """Refines obj's base mesh (modifiers ignored) in its local coordinates.
     Returns (refiner, points, face_sizes, face_vertices, normals or None, uvs),
     uvs a list of (UV map name, per-loop UVs of the result (loops, 2)): the UV
@@ -282,7 +282,7 @@ def refine_object(fp, obj, levels, scheme, limit_surface, boundary_smooth="ALL",
     surface)."""
     mesh = mesh_to_far_polar(fp, obj.data, BOUNDARY[boundary_smooth], use_creases, obj.name,
                              UV_SMOOTH[uv_smooth], uv_maps)
-    r = fp.Refiner(mesh, scheme=scheme.lower())
+    r = fp.Refiner(mesh, scheme=scheme.lower(), prepare_poles=prepare_poles)
     r.refine(levels)
     fs, fv = r.faces(levels)
     uvs = []
@@ -314,6 +314,14 @@ def report_lines(r, levels, scheme, uv_names=()):
                          int((~cont).sum())))
     for c in rej[:MAX_REPORTED_REJECTIONS]:
         lines.append("far_polar: vertex %d rejected: %s" % (c["vertex"], c["reason"]))
+    # Pole-like spots (n-gon caps, quad poles, fans a new link fixes): what
+    # "Make poles polar" did, or would do.
+    for p in r.spots()[:MAX_REPORTED_REJECTIONS]:
+        where = "face %d" % p["face"] if p["face"] >= 0 else "vertex %d" % p["vertex"]
+        lines.append("far_polar: %s at %s (%s): %s" % (
+            p["kind"], where, p["reason"],
+            ("made polar: " + ", ".join(p["edits"])) if p["polar"] else
+            (p["remaining"] or p["remedy"] + " (Make poles polar)")))
     if len(rej) > MAX_REPORTED_REJECTIONS:
         lines.append("far_polar: ... and %d more rejected" % (len(rej) - MAX_REPORTED_REJECTIONS))
     return lines
@@ -343,6 +351,11 @@ class OBJECT_OT_far_polar_subdivide(bpy.types.Operator):
                                         "modifier's UV Smooth (OpenSubdiv face-varying rules)")
     uv_maps: EnumProperty(name="UV Maps", items=UV_MAPS_ITEMS, default="ALL",
                           description="Which UV maps the result carries")
+    prepare_poles: BoolProperty(
+        name="Make poles polar", default=False,
+        description="Poke n-gon caps, split quad poles and insert a new link where a pole's "
+                    "1-link is irregular, creased or shared, so that C2PS refines them (the "
+                    "surface moves a few per cent of its size on one-row cages)")
 
     @classmethod
     def poll(cls, context):
@@ -359,7 +372,8 @@ class OBJECT_OT_far_polar_subdivide(bpy.types.Operator):
         try:
             r, P, fs, fv, N, uvs = refine_object(fp, src, self.levels, self.scheme,
                                                  self.limit_surface, self.boundary_smooth,
-                                                 self.use_creases, self.uv_smooth, self.uv_maps)
+                                                 self.use_creases, self.uv_smooth, self.uv_maps,
+                                                 self.prepare_poles)
         except (ValueError, MemoryError) as e:
             self.report({"ERROR"}, "far_polar: %s" % e)
             return {"CANCELLED"}
@@ -415,10 +429,11 @@ class FarPolarSettings(bpy.types.PropertyGroup):
     use_creases: BoolProperty(name="Use Creases", default=True)
     uv_smooth: EnumProperty(name="UV Smooth", items=UV_SMOOTH_ITEMS, default="PRESERVE_BOUNDARIES")
     uv_maps: EnumProperty(name="UV Maps", items=UV_MAPS_ITEMS, default="ALL")
+    prepare_poles: BoolProperty(name="Make poles polar", default=False)
 
 
 PANEL_PROPS = ("levels", "scheme", "limit_surface", "keep_original", "boundary_smooth",
-               "use_creases", "uv_smooth", "uv_maps")
+               "use_creases", "uv_smooth", "uv_maps", "prepare_poles")
 
 
 class VIEW3D_PT_far_polar(bpy.types.Panel):
