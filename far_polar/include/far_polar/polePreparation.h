@@ -95,14 +95,17 @@ struct PreparedCage {
 ///
 /// The edits, in this order: (1) every n-gon cap whose other faces at its
 /// vertices are quads or triangles on its rim is poked into a fan around a
-/// new centre (the average of its vertices, Catmull-Clark's face point);
-/// (2) every quad pole has its quads split along the diagonal through the
-/// pole (no new vertex); (3) every fan (a poked cap, a split quad pole, or a
-/// control fan whose 1-link vertices touch only quads and rim triangles) that
-/// detection rejects because its 1-link is irregular, has no quad ring,
-/// carries a crease or corner, or overlaps another configuration gets a new
-/// link at PolePreparationOptions::ringPosition on each spoke: the old 1-link
-/// becomes the 2-link, where Far's crease and corner rules stay in force.
+/// new centre; (2) every quad pole has its quads split along the diagonal
+/// through the pole (no new vertex); (3) every fan (a poked cap, a split quad
+/// pole, or a control fan whose 1-link vertices touch only quads and rim
+/// triangles) that detection rejects because its 1-link is irregular, has no
+/// quad ring, carries a crease or corner, or overlaps another configuration
+/// gets a new link at PolePreparationOptions::ringPosition on each spoke: the
+/// old 1-link becomes the 2-link, where Far's crease and corner rules stay in
+/// force. With PolePreparationOptions::matchPoleLimits each poked centre is
+/// then placed so that the C^2PS limit at the pole is Catmull-Clark's limit at
+/// the n-gon's face point. A spot whose edits leave it rejected is left
+/// unedited (the preparation runs again without it) and keeps its reason.
 /// Tags, holes and the other faces are kept; face-varying values are edited
 /// face by face (a new value per face island: seams stay seams).
 ///
