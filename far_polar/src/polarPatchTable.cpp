@@ -8,14 +8,20 @@
 
 #include "farTables.h"
 #include "far_polar/error.h"
+#include "far_polar/internal/polarPatchData.h"
 #include "polarRings.h"
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 namespace far_polar {
 
 namespace Far = OpenSubdiv::Far;
+namespace Osd = OpenSubdiv::Osd;
+
+PolarPatchTable::PolarPatchTable() = default;
+PolarPatchTable::~PolarPatchTable() = default;
 
 PolarPatchTable::PatchHandle PolarPatchTable::GetPatchHandle(int patch) const {
     FAR_POLAR_CHECK(patch >= 0 && patch < GetNumPatches(), "GetPatchHandle: no such patch");
@@ -128,6 +134,105 @@ std::vector<double> PolarPatchTable::ComputePoints(std::vector<double> const& co
     return pts;
 }
 
+PolarPatchTable::FVarChannel const& PolarPatchTable::fvar(int channel) const {
+    if (channel < 0 || channel >= (int)_fvar.size())
+        throw Error("PolarPatchTable: no face-varying channel " + std::to_string(channel) + " (" +
+                    std::to_string(_fvar.size()) +
+                    " with patches; PolarPatchTableOptions::generateFVarTables)");
+    return _fvar[channel];
+}
+
+Far::PatchParam PolarPatchTable::GetPatchFVarPatchParam(PatchHandle const& h, int channel) const {
+    FVarChannel const& F = fvar(channel);
+    FAR_POLAR_CHECK(h.patchIndex >= 0 && h.patchIndex < (int)F.params.size(),
+                    "GetPatchFVarPatchParam: no such patch");
+    Far::PatchParam p;
+    p.field0 = F.params[h.patchIndex].field0;
+    p.field1 = F.params[h.patchIndex].field1;
+    return p;
+}
+
+Far::ConstIndexArray PolarPatchTable::GetPatchFVarValues(PatchHandle const& h, int channel) const {
+    FVarChannel const& F = fvar(channel);
+    Osd::PatchArray const& A = F.arrays.at(h.arrayIndex);
+    int count = GetPatchFVarPatchParam(h, channel).IsRegular() ? A.regDesc.GetNumControlVertices()
+                                                               : A.desc.GetNumControlVertices();
+    return Far::ConstIndexArray(
+        F.indices.data() + A.indexBase + A.stride * (h.patchIndex - A.primitiveIdBase), count);
+}
+
+std::vector<double> PolarPatchTable::ComputeFVarPoints(std::vector<double> const& control,
+                                                       int channel) const {
+    FVarChannel const& F = fvar(channel);
+    size_t w = F.width;
+    if (control.size() != w * (size_t)F.numControl)
+        throw Error("ComputeFVarPoints: expected " + std::to_string(w * F.numControl) +
+                    " doubles (" + std::to_string(F.numControl) + " values of width " +
+                    std::to_string(w) + "), got " + std::to_string(control.size()));
+    std::vector<double> pts(w * (size_t)GetNumFVarPoints(channel));
+    std::copy(control.begin(), control.end(), pts.begin());
+    F.moments.Apply(control.data(), pts.data() + w * (size_t)F.numControl, (int)w);
+    F.local.Apply(pts.data(), pts.data() + w * ((size_t)F.numControl + F.moments.GetNumRows()),
+                  (int)w);
+    return pts;
+}
+
+int PolarPatchTable::EvaluateBasisFaceVarying(PatchHandle const& h, double s, double t, double wP[],
+                                              double wDs[], double wDt[], double wDss[],
+                                              double wDst[], double wDtt[], int channel) const {
+    Far::ConstIndexArray cv = GetPatchFVarValues(h, channel);
+    if (h.patchIndex < _numFarPatches) {
+        _far->EvaluateBasisFaceVarying<double>(h, s, t, wP, wDs, wDt, wDss, wDst, wDtt, channel);
+        return cv.size();
+    }
+    if (GetPatchFVarPatchParam(h, channel).IsRegular())  // the vertex patch's param and basis
+        return EvaluateBasis(h, s, t, wP, wDs, wDt, wDss, wDst, wDtt);
+    // A QUADS patch (the linear fan rule's cells): bilinear, as Far's.
+    Far::PatchParam param = GetPatchFVarPatchParam(h, channel);
+    double u = s, v = t;
+    param.Normalize(u, v);
+    double scale = double(1 << param.GetDepth());
+    double B[4] = {(1 - u) * (1 - v), u * (1 - v), u * v, (1 - u) * v};
+    double Du[4] = {-(1 - v), 1 - v, v, -v}, Dv[4] = {-(1 - u), -u, u, 1 - u};
+    double Duv[4] = {1, -1, 1, -1};
+    for (int k = 0; k < 4; ++k) {
+        wP[k] = B[k];
+        if (wDs)
+            wDs[k] = scale * Du[k];
+        if (wDt)
+            wDt[k] = scale * Dv[k];
+        if (wDss)
+            wDss[k] = 0.0;
+        if (wDst)
+            wDst[k] = scale * scale * Duv[k];
+        if (wDtt)
+            wDtt[k] = 0.0;
+    }
+    return 4;
+}
+
+void PolarPatchTable::EvaluateFaceVarying(PatchHandle const& h, double s, double t,
+                                          std::vector<double> const& points, int channel, double* P,
+                                          double* Ds, double* Dt) const {
+    double w[3][20];
+    int n = EvaluateBasisFaceVarying(h, s, t, w[0], w[1], w[2], nullptr, nullptr, nullptr, channel);
+    Far::ConstIndexArray cv = GetPatchFVarValues(h, channel);
+    FAR_POLAR_CHECK(cv.size() == n, "EvaluateFaceVarying: basis size differs from the patch's");
+    size_t width = fvar(channel).width;
+    FAR_POLAR_CHECK(points.size() == width * (size_t)GetNumFVarPoints(channel),
+                    "EvaluateFaceVarying: expected GetNumFVarPoints() values (ComputeFVarPoints)");
+    double* out[3] = {P, Ds, Dt};
+    for (int d = 0; d < 3; ++d) {
+        if (!out[d])
+            continue;
+        for (size_t c = 0; c < width; ++c)
+            out[d][c] = 0.0;
+        for (int k = 0; k < n; ++k)
+            for (size_t c = 0; c < width; ++c)
+                out[d][c] += w[d][k] * points[width * (size_t)cv[k] + c];
+    }
+}
+
 namespace {
 
 template <typename REAL>
@@ -163,6 +268,45 @@ PolarPatchTable::CreateLocalPointStencilTable<float>() const;
 template std::unique_ptr<Far::StencilTableReal<double> const>
 PolarPatchTable::CreateLocalPointStencilTable<double>() const;
 
+namespace {
+
+// Link 3 of pole configuration cfg: the outward neighbour of every 2-link
+// vertex (the vertex of its quads away from the 1-link), -1 where there is
+// none; below level 2 (rows 4, 5 of level 1 read it) an error unless each
+// 2-link vertex has 4 neighbours.
+std::vector<int> findLink3(internal::PolarLevel const& L0, PolarConfig const& cfg, int level) {
+    int n = cfg.GetValence();
+    std::vector<int> link3(n, -1);
+    std::vector<std::vector<int>> adj(L0.numVertices);
+    size_t o = 0;
+    for (int f = 0; f < L0.GetNumFaces(); ++f) {
+        int s = L0.faceSizes[f];
+        for (int k = 0; k < s; ++k) {
+            int a = L0.faceVertices[o + k], b = L0.faceVertices[o + (k + 1) % s];
+            adj[a].push_back(b);
+            adj[b].push_back(a);
+        }
+        o += s;
+    }
+    for (int h = 0; h < n; ++h) {
+        int q = cfg.link2[h];
+        std::vector<int> nb(adj[q]);
+        std::sort(nb.begin(), nb.end());
+        nb.erase(std::unique(nb.begin(), nb.end()), nb.end());
+        for (int x : nb)
+            if (x != cfg.link1[h] && x != cfg.link2[(h + 1) % n] && x != cfg.link2[(h + n - 1) % n])
+                link3[h] = x;
+        // Levels 2 and up read links 0-2 only (rows 1..3 of level 1); levels
+        // 0 and 1 need one outward neighbour of every 2-link vertex.
+        if (level <= 1 && (link3[h] < 0 || nb.size() != 4))
+            throw Error("RefinePolarRings: 2-link vertex " + std::to_string(q) + " has " +
+                        std::to_string(nb.size()) + " neighbours (4 needed below level 2)");
+    }
+    return link3;
+}
+
+}  // namespace
+
 std::vector<double> RefinePolarRings(PolarRefiner const& refiner,
                                      std::vector<double> const& control, int pole, int level) {
     internal::PolarLevel const& L0 = refiner.GetLevelData(0);
@@ -176,36 +320,7 @@ std::vector<double> RefinePolarRings(PolarRefiner const& refiner,
     int n = cfg.GetValence();
     std::vector<double> moments(3 * (size_t)refiner.GetFourierOperator().GetNumRows());
     refiner.GetFourierOperator().Apply(control.data(), moments.data());
-    // link 3: the vertex of the 2-link's quads (q2h, q2h+1, x, y) away from the 1-link.
-    std::vector<int> link3(n, -1);
-    {
-        std::vector<std::vector<int>> adj(L0.numVertices);
-        size_t o = 0;
-        for (int f = 0; f < L0.GetNumFaces(); ++f) {
-            int s = L0.faceSizes[f];
-            for (int k = 0; k < s; ++k) {
-                int a = L0.faceVertices[o + k], b = L0.faceVertices[o + (k + 1) % s];
-                adj[a].push_back(b);
-                adj[b].push_back(a);
-            }
-            o += s;
-        }
-        for (int h = 0; h < n; ++h) {
-            int q = cfg.link2[h];
-            std::vector<int> nb(adj[q]);
-            std::sort(nb.begin(), nb.end());
-            nb.erase(std::unique(nb.begin(), nb.end()), nb.end());
-            for (int x : nb)
-                if (x != cfg.link1[h] && x != cfg.link2[(h + 1) % n] &&
-                    x != cfg.link2[(h + n - 1) % n])
-                    link3[h] = x;
-            // Levels 2 and up read links 0-2 only (rows 1..3 of level 1); levels
-            // 0 and 1 need one outward neighbour of every 2-link vertex.
-            if (level <= 1 && (link3[h] < 0 || nb.size() != 4))
-                throw Error("RefinePolarRings: 2-link vertex " + std::to_string(q) + " has " +
-                            std::to_string(nb.size()) + " neighbours (4 needed below level 2)");
-        }
-    }
+    std::vector<int> link3 = findLink3(L0, cfg, level);
     std::vector<double> cur(3 * (size_t)internal::RingSize(n, 3));
     auto put = [&](int i, double const* x) {
         for (int c = 0; c < 3; ++c)
