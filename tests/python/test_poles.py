@@ -45,7 +45,7 @@ def test_stencils_take_the_original_control_points():
         C = r.stencils(2, "composed")
         assert abs(C[1] @ (C[0] @ P) - pos).max() < 1e-12
         y = None
-        for M in r.stencils(2, "per_level"):
+        for M in r.stencils(2, "per-level"):
             y = M @ (P if y is None else y)
         assert abs(y[: pos.shape[0]] - pos).max() < 1e-12
 
