@@ -43,6 +43,10 @@ Far::LimitStencilTableReal<REAL> const* LimitStencilTableFactoryReal<REAL>::Crea
     }
     FAR_POLAR_CHECK(&factory->GetRefiner() == &refiner,
                     "LimitStencilTableFactory: the surface factory is of another refiner");
+    if (refiner.GetPreparation())  // its rows would be over the prepared cage's points
+        throw Error(refiner.GetControlMesh().name, 0,
+                    "LimitStencilTableFactory: a refiner with prepared poles is not supported "
+                    "(use PolarStencilTableFactory's limit stencils)");
     int mode = options.interpolationMode;
     if (mode == Far::LimitStencilTableFactoryReal<REAL>::INTERPOLATE_FACE_VARYING &&
         (int)options.fvarChannel >= refiner.GetNumFVarChannels())

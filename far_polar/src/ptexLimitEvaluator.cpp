@@ -12,9 +12,12 @@
 namespace far_polar {
 
 PtexLimitEvaluator::PtexLimitEvaluator(PolarSurfaceFactory const& factory,
-                                       std::vector<double> const& control) {
-    FAR_POLAR_CHECK(control.size() == 3 * (size_t)factory.GetRefiner().GetControlMesh().numVertices,
-                    "PtexLimitEvaluator: expected 3 coordinates per control vertex");
+                                       std::vector<double> const& original) {
+    FAR_POLAR_CHECK(
+        original.size() == 3 * (size_t)factory.GetRefiner().GetControlMesh().numVertices,
+        "PtexLimitEvaluator: expected 3 coordinates per control vertex");
+    // The surfaces are level 0's: with a pole preparation, the prepared cage's points.
+    std::vector<double> const control = PrepareControlPoints(factory.GetRefiner(), original);
     int nf = factory.GetNumFaces();
     _surfaces.resize(nf);
     _points.resize(nf);
