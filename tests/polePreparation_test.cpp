@@ -3,10 +3,12 @@
 // short cylinders, cones and creased rims made polar by local, exact edits.
 //
 #include "far_polar/polePreparation.h"
+#include "far_polar/limitStencilTableFactory.h"
 #include "far_polar/polarLimit.h"
 #include "far_polar/polarRefiner.h"
 #include "far_polar/polarStencilTableFactory.h"
 #include "far_polar/primvarRefiner.h"
+#include "far_polar/ptexLimitEvaluator.h"
 #include "testUtils.h"
 
 #include <opensubdiv/far/primvarRefiner.h>
@@ -645,6 +647,34 @@ TEST(PolePreparation, SpotsThatStayRejectedAreLeftUnedited) {
         PolarRefiner r(m, Prepared());
         EXPECT_EQ(r.GetNumPoles(), polar);
     }
+}
+
+/// Bfr-style evaluation over the prepared level 0 takes the original points
+/// (PtexLimitEvaluator); Far-style limit stencil tables refuse a prepared refiner.
+TEST(PolePreparation, PtexLimitEvaluatorTakesOriginalPoints) {
+    ControlMesh m = Cone(12, Cap::Ngon);
+    PolarRefiner prep(m, Prepared());
+    PolarRefiner cage(prep.GetPreparation()->mesh);
+    PolarSurfaceFactory fa(prep), fb(cage);
+    PtexLimitEvaluator a(fa, m.positions), b(fb, prep.GetPreparation()->mesh.positions);
+    ASSERT_EQ(a.GetNumPtexFaces(), b.GetNumPtexFaces());
+    int evaluated = 0;
+    for (int p = 0; p < a.GetNumPtexFaces(); ++p) {
+        PtexLocation L;
+        L.face = p;
+        L.u = 0.3;
+        L.v = 0.6;
+        double x[3], y[3];
+        bool ok = a.Evaluate(L, x);
+        ASSERT_EQ(ok, b.Evaluate(L, y));
+        evaluated += ok;
+        for (int k = 0; ok && k < 3; ++k)
+            EXPECT_NEAR(x[k], y[k], 1e-12);
+    }
+    EXPECT_GT(evaluated, 0);
+    EXPECT_THROW(PtexLimitEvaluator(fa, prep.GetPreparation()->mesh.positions), Error);
+    LimitStencilTableFactoryReal<double>::LocationArrayVec none;
+    EXPECT_THROW(LimitStencilTableFactoryReal<double>::Create(prep, none), Error);
 }
 
 TEST(PolePreparation, BadOptionsThrow) {
