@@ -3,6 +3,8 @@
 //
 #include "farLevel.h"
 
+#include "farTopology.h"
+
 #include <opensubdiv/far/error.h>
 
 #include <string>
@@ -37,6 +39,15 @@ std::string farReason(std::string const& message) {
 std::unique_ptr<Far::TopologyRefiner> CreateFarRefiner(internal::PolarLevel const& level,
                                                        Sdc::Options const& sdc,
                                                        std::string const& name) {
+    // A level derived from its parent's Far level hands Far its full
+    // topology; where that cannot be used (farTopology.h says where), or at
+    // level 0, Far rebuilds it from the face list.
+    if (level.farEdges) {
+        std::unique_ptr<Far::TopologyRefiner> derived =
+            CreateFarRefinerFromEdges(level, sdc, nullptr);
+        if (derived)
+            return derived;
+    }
     Far::TopologyDescriptor desc;
     desc.numVertices = level.numVertices;
     desc.numFaces = level.GetNumFaces();

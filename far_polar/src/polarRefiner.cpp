@@ -194,6 +194,9 @@ void PolarRefiner::refineOneLevel() {
     // edges and corners Far marks sharp itself, again at every rebuilt level.
     step.carryTags = !_mesh.creaseSharpness.empty() || !_mesh.cornerSharpness.empty();
     step.varying = _options.varying;
+    // Each level hands Far its full topology, derived from its parent's Far
+    // level (farTopology.h), instead of a face list for Far to rebuild.
+    step.deriveTopology = true;
     // Without configurations every level is Far's own, read from a
     // multi-level Far refiner (a rebuild from the face list can differ from it
     // on non-manifold input, see StepFarLevel): the control mesh's own refiner

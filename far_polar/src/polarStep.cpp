@@ -7,6 +7,7 @@
 //
 #include "polarStep.h"
 
+#include "farTopology.h"
 #include "far_polar/error.h"
 #include "far_polar/polarScheme.h"
 #include "polarRows.h"
@@ -70,6 +71,19 @@ struct CarriedConfigs {
     std::vector<int> splitQuadOf;    ///< per child face: its configuration if a fan-corner quad
 };
 
+/// The edges of \p pole by their other end vertex (one search per spoke
+/// would cost the square of the valence).
+std::unordered_map<int, int> spokesOf(Far::TopologyLevel const& L, int pole) {
+    std::unordered_map<int, int> spoke;
+    auto edges = L.GetVertexEdges(pole);
+    spoke.reserve(edges.size());
+    for (int e : edges) {
+        auto ev = L.GetEdgeVertices(e);
+        spoke.emplace(ev[0] == pole ? ev[1] : ev[0], e);
+    }
+    return spoke;
+}
+
 /// The configurations of the next level (valence 2n, fan faces filled in by
 /// splitFanQuads()), and the polar rows and fan-corner quads they imply.
 CarriedConfigs carryConfigurations(internal::PolarLevel const& cur, Far::TopologyLevel const& L0,
@@ -85,9 +99,11 @@ CarriedConfigs carryConfigurations(internal::PolarLevel const& cur, Far::Topolog
         nc.pole = L0.GetVertexChildVertex(cfg.pole);
         nc.link1.resize(2 * n);
         nc.link2.resize(2 * n);
+        std::unordered_map<int, int> spoke = spokesOf(L0, cfg.pole);
         for (int h = 0; h < n; ++h) {
             int q = cfg.link1[h], qn = cfg.link1[(h + 1) % n];
-            int radial = L0.FindEdge(cfg.pole, q), rim = L0.FindEdge(q, qn);
+            auto it = spoke.find(q);
+            int radial = it == spoke.end() ? -1 : it->second, rim = L0.FindEdge(q, qn);
             FAR_POLAR_CHECK(radial >= 0 && rim >= 0, "polar configuration lost an edge");
             nc.link1[2 * h] = L0.GetEdgeChildVertex(radial);
             nc.link1[2 * h + 1] = L0.GetFaceChildVertex(cfg.fanFaces[h]);
@@ -176,9 +192,11 @@ SparseRows assembleOperator(internal::PolarLevel const& cur, RowRecorder const& 
 }
 
 /// Far's faces of level 1 as the next level's faces, with every fan-corner
-/// quad (pole, E_h, F_h, E_h+1) split into (pole, E_h, F_h) and (pole, F_h, E_h+1).
+/// quad (pole, E_h, F_h, E_h+1) split into (pole, E_h, F_h) and (pole, F_h, E_h+1);
+/// with \p keys, the key of every face-corner's edge (Far's edge of level 1,
+/// the diagonal of the i-th split quad numbered L1.GetNumEdges() + i).
 void splitFanQuads(Far::TopologyLevel const& L1, std::vector<int> const& splitQuadOf,
-                   internal::PolarLevel& next) {
+                   internal::PolarLevel& next, FarEdgeKeys* keys) {
     int nf1 = L1.GetNumFaces();
     size_t split = 0;  // each fan-corner quad becomes two triangles
     for (int c : splitQuadOf)
@@ -196,12 +214,19 @@ void splitFanQuads(Far::TopologyLevel const& L1, std::vector<int> const& splitQu
     int numChannels = (int)next.fvar.size();
     for (internal::PolarFVarLevel& ch : next.fvar)
         ch.valueIndices.reserve(4 * (size_t)nf1 + 2 * split);
+    int diagonal = L1.GetNumEdges();
+    if (keys)
+        keys->cornerKeys.reserve(4 * (size_t)nf1 + 2 * split);
     for (int f = 0; f < nf1; ++f) {
         auto fv = L1.GetFaceVertices(f);
         if (splitQuadOf[f] < 0) {
             next.faceSizes.push_back(fv.size());
             for (int k = 0; k < fv.size(); ++k)
                 next.faceVertices.push_back(fv[k]);
+            if (keys) {
+                auto fe = L1.GetFaceEdges(f);
+                keys->cornerKeys.insert(keys->cornerKeys.end(), fe.begin(), fe.end());
+            }
             for (int c = 0; c < numChannels; ++c) {
                 auto fval = L1.GetFaceFVarValues(f, c);
                 next.fvar[c].valueIndices.insert(next.fvar[c].valueIndices.end(), fval.begin(),
@@ -220,6 +245,13 @@ void splitFanQuads(Far::TopologyLevel const& L1, std::vector<int> const& splitQu
         int N = (int)nc.link1.size();
         FAR_POLAR_CHECK(ja >= 0 && jF == (ja + 1) % N && jb == (ja + 2) % N,
                         "fan corner quad is not (pole, E_h, F_h, E_h+1)");
+        if (keys) {  // (pole, a, F) and (pole, F, b), the diagonal pole-F between them
+            auto fe = L1.GetFaceEdges(f);
+            keys->cornerKeys.insert(
+                keys->cornerKeys.end(),
+                {fe[k], fe[(k + 1) % 4], diagonal, diagonal, fe[(k + 2) % 4], fe[(k + 3) % 4]});
+            ++diagonal;
+        }
         nc.fanFaces[ja] = next.GetNumFaces();
         next.faceSizes.push_back(3);
         next.faceVertices.insert(next.faceVertices.end(), {nc.pole, a, F});
@@ -241,6 +273,16 @@ void splitFanQuads(Far::TopologyLevel const& L1, std::vector<int> const& splitQu
                                              {fval[k], fval[(k + 2) % 4], fval[(k + 3) % 4]});
         }
     }
+    if (!keys)
+        return;
+    keys->numFarEdges = L1.GetNumEdges();
+    keys->numKeys = diagonal;
+    keys->edgeNonManifold.resize(keys->numFarEdges);
+    for (int e = 0; e < keys->numFarEdges; ++e)
+        keys->edgeNonManifold[e] = (uint8_t)L1.IsEdgeNonManifold(e);
+    keys->vertexNonManifold.resize(next.numVertices);
+    for (int v = 0; v < next.numVertices; ++v)
+        keys->vertexNonManifold[v] = (uint8_t)L1.IsVertexNonManifold(v);
 }
 
 /// Edge and vertex sharpness of the refined level, derived from the parent
@@ -347,6 +389,7 @@ void seamFanRows(internal::PolarLevel const& cur, internal::PolarFVarLevel const
             continue;  // continuous: the C^2PS rules
         PolarConfig const& cfg = cur.poles[q];
         int n = cfg.GetValence(), pole1 = next.poles[q].pole;
+        std::unordered_map<int, int> spoke = spokesOf(L0, cfg.pole);
         for (int h = 0; h < n; ++h) {
             int f = cfg.fanFaces[h], lh = cfg.link1[h], lh1 = cfg.link1[(h + 1) % n];
             auto fv = L0.GetFaceVertices(f);
@@ -361,8 +404,11 @@ void seamFanRows(internal::PolarLevel const& cur, internal::PolarFVarLevel const
                     B = fval[k];
             }
             FAR_POLAR_CHECK(P >= 0 && A >= 0 && B >= 0, "fan triangle without its polar values");
-            int eA = L0.GetEdgeChildVertex(L0.FindEdge(cfg.pole, lh));
-            int eB = L0.GetEdgeChildVertex(L0.FindEdge(cfg.pole, lh1));
+            auto a = spoke.find(lh), b = spoke.find(lh1);
+            FAR_POLAR_CHECK(a != spoke.end() && b != spoke.end(),
+                            "polar configuration lost an edge");
+            int eA = L0.GetEdgeChildVertex(a->second);
+            int eB = L0.GetEdgeChildVertex(b->second);
             int fc1 = L0.GetFaceChildVertex(f);
             for (int g : L0.GetFaceChildFaces(f)) {
                 auto gv = L1.GetFaceVertices(g);
@@ -489,7 +535,7 @@ StepResult StepLevel(internal::PolarLevel const& cur, std::unique_ptr<Far::Topol
                      StepOptions const& options) {
     FAR_POLAR_CHECK(refiner && refiner->GetMaxLevel() == 0, "StepLevel: an unrefined refiner");
     Far::TopologyRefiner::UniformOptions uo(1);
-    uo.fullTopologyInLastLevel = options.fullTopology;
+    uo.fullTopologyInLastLevel = options.fullTopology || options.deriveTopology;
     refiner->RefineUniform(uo);
     Far::TopologyLevel const& L0 = refiner->GetLevel(0);
     Far::TopologyLevel const& L1 = refiner->GetLevel(1);
@@ -503,7 +549,11 @@ StepResult StepLevel(internal::PolarLevel const& cur, std::unique_ptr<Far::Topol
     stepFaceVarying(cur, *refiner, 1, options.uniform2Link, result.next, result.fvarOps);
     if (options.varying)
         result.varyingOp = recordVaryingRows(*refiner, cur.numVertices, 1);
-    splitFanQuads(L1, carried.splitQuadOf, result.next);
+    std::shared_ptr<FarEdgeKeys> keys;
+    if (options.deriveTopology)
+        keys = std::make_shared<FarEdgeKeys>();
+    splitFanQuads(L1, carried.splitQuadOf, result.next, keys.get());
+    result.next.farEdges = std::move(keys);
     if (options.carryTags)
         carryTags(L0, refiner->GetSchemeOptions(), result.next);
     result.refiner = std::move(refiner);
@@ -526,7 +576,7 @@ StepResult StepFarLevel(internal::PolarLevel const& cur, Far::TopologyRefiner co
     stepFaceVarying(cur, refiner, m + 1, options.uniform2Link, result.next, result.fvarOps);
     if (options.varying)
         result.varyingOp = recordVaryingRows(refiner, cur.numVertices, m + 1);
-    splitFanQuads(L1, carried.splitQuadOf, result.next);
+    splitFanQuads(L1, carried.splitQuadOf, result.next, nullptr);
     if (options.carryTags)
         carryTags(L0, refiner.GetSchemeOptions(), result.next);
     return result;

@@ -12,10 +12,13 @@
 #include "far_polar/polarConfig.h"
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 namespace far_polar {
 namespace internal {
+
+struct FarEdgeKeys;  // far_polar/src/farTopology.h
 
 /// \brief One face-varying channel of one refinement level.
 ///
@@ -61,6 +64,11 @@ struct PolarLevel {
     std::vector<int> cornerVertices;     ///< sharp vertices carried to the next level
     std::vector<float> cornerSharpness;  ///< sharpness of each vertex of cornerVertices
     std::vector<PolarFVarLevel> fvar;    ///< face-varying channels (ControlMesh::fvarChannels)
+    /// Far's edges of this level as its parent's refined Far level knows them
+    /// (set by a refinement step; null at level 0 and where a step did not
+    /// derive them): Far's refiner for the level is then given its full
+    /// topology instead of rebuilding it from the face list.
+    std::shared_ptr<FarEdgeKeys const> farEdges;
 
     /// \brief Number of faces (entries of faceSizes).
     int GetNumFaces() const { return (int)faceSizes.size(); }
