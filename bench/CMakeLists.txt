@@ -29,9 +29,18 @@ endif()
 target_compile_definitions(polar_bench PRIVATE
     FAR_POLAR_SHAPES_DIR="${PROJECT_SOURCE_DIR}/../shared/data/opensubdiv-shapes")
 
+# farTopology_bench: the cost per vertex of building the refined levels as the
+# polar valence grows (full Far topology against face-list rebuilds, and Far).
+add_executable(farTopology_bench farTopology_bench.cpp benchMeshes.cpp benchMeshes.h)
+target_link_libraries(farTopology_bench PRIVATE far_polar benchmark::benchmark far_polar_warnings)
+target_include_directories(farTopology_bench PRIVATE "${PROJECT_SOURCE_DIR}/far_polar/src")
+
 if(FAR_POLAR_BUILD_TESTS)
     # One iteration of every case kind on a tiny matrix (level 1, small globes).
     add_test(NAME polar_bench_smoke
              COMMAND polar_bench --smoke --benchmark_min_time=0)
     set_tests_properties(polar_bench_smoke PROPERTIES TIMEOUT 300 LABELS bench)
+    add_test(NAME farTopology_bench_smoke
+             COMMAND farTopology_bench --smoke --benchmark_min_time=0)
+    set_tests_properties(farTopology_bench_smoke PROPERTIES TIMEOUT 120 LABELS bench)
 endif()

@@ -20,6 +20,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 
 namespace {
 
@@ -75,6 +76,36 @@ std::string compareLevels(Far::TopologyLevel const& a, Far::TopologyLevel const&
     return "";
 }
 
+/// A globe: poles at -z (vertex 0) and +z (vertex 1) of valence n, \p rings
+/// latitude rings of quads between two fans.
+ControlMesh globe(int n, int rings) {
+    ControlMesh m;
+    m.positions = {0.0, 0.0, -1.0, 0.0, 0.0, 1.0};
+    for (int i = 1; i <= rings; ++i) {
+        double phi = M_PI * i / (rings + 1) - M_PI / 2;
+        for (int j = 0; j < n; ++j) {
+            double t = 2 * M_PI * j / n;
+            m.positions.insert(m.positions.end(), {std::cos(phi) * std::cos(t),
+                                                   std::cos(phi) * std::sin(t), std::sin(phi)});
+        }
+    }
+    m.numVertices = 2 + rings * n;
+    auto ring = [n](int i, int j) { return 2 + (i - 1) * n + (j % n); };
+    for (int j = 0; j < n; ++j) {
+        m.faceSizes.push_back(3);
+        m.faceVertices.insert(m.faceVertices.end(), {0, ring(1, j + 1), ring(1, j)});
+        for (int i = 1; i < rings; ++i) {
+            m.faceSizes.push_back(4);
+            m.faceVertices.insert(m.faceVertices.end(),
+                                  {ring(i, j), ring(i, j + 1), ring(i + 1, j + 1), ring(i + 1, j)});
+        }
+        m.faceSizes.push_back(3);
+        m.faceVertices.insert(m.faceVertices.end(), {1, ring(rings, j), ring(rings, j + 1)});
+    }
+    m.name = "globe";
+    return m;
+}
+
 /// Levels 1..L of \p mesh: each level's derived Far topology against Far's
 /// own rebuild of its face list.
 void expectDerivedEqualsRebuild(ControlMesh const& mesh, int L) {
@@ -103,8 +134,75 @@ TEST(FarTopology, DerivedLevelsEqualFarsFaceListRebuild) {
 }
 
 TEST(FarTopology, DerivedLevelsEqualFarsFaceListRebuildWithCreasesAndHoles) {
-    // The bishop: creases (sharpness 6) and three valence-24 poles.
+    // The bishop: semi-sharp and sharp creases, three valence-24 poles.
     expectDerivedEqualsRebuild(ReadObj(DataPath("catmark_bishop.obj")), 2);
+    // A globe with two hole faces and a corner between its poles.
+    ControlMesh g = globe(12, 5);
+    g.holeFaces = {2, 15};
+    g.cornerVertices = {20};
+    g.cornerSharpness = {2.5f};
+    g.creaseVertexPairs = {30, 31};
+    g.creaseSharpness = {1.5f};
+    expectDerivedEqualsRebuild(g, 3);
+}
+
+/// \p b's faces (and vertices) appended to \p a's, moved by \p dx.
+ControlMesh append(ControlMesh a, ControlMesh const& b, double dx) {
+    int base = a.numVertices;
+    for (int v = 0; v < b.numVertices; ++v)
+        a.positions.insert(a.positions.end(), {b.positions[3 * v] + dx, b.positions[3 * v + 1],
+                                               b.positions[3 * v + 2]});
+    a.numVertices += b.numVertices;
+    a.faceSizes.insert(a.faceSizes.end(), b.faceSizes.begin(), b.faceSizes.end());
+    for (int v : b.faceVertices)
+        a.faceVertices.push_back(base + v);
+    for (int v : b.creaseVertexPairs)
+        a.creaseVertexPairs.push_back(base + v);
+    a.creaseSharpness.insert(a.creaseSharpness.end(), b.creaseSharpness.begin(),
+                             b.creaseSharpness.end());
+    a.sdcOptions = b.sdcOptions;
+    return a;
+}
+
+/// The points of \p pos with x above \p x0.
+std::vector<double> pointsRightOf(std::vector<double> const& pos, double x0) {
+    std::vector<double> out;
+    for (size_t i = 0; i + 2 < pos.size(); i += 3)
+        if (pos[i] > x0)
+            out.insert(out.end(), pos.begin() + i, pos.begin() + i + 3);
+    return out;
+}
+
+// A globe (two valence-10 poles) beside OpenSubdiv's catmark_nonman_edges,
+// whose faces repeat a vertex (f 41 42 52 52: an edge from vertex 52 to
+// itself). Far keeps the two child edges of such an edge, which join the same
+// two vertices; a level rebuilt from its face list merges them (the vertex
+// counts differ from level 2 on). Away from the poles -- on the second part --
+// every level must be Far's own multi-level refinement.
+TEST(FarTopology, PoleBesideAFaceThatRepeatsAVertexEqualsFarAtLevels1To3) {
+    ControlMesh shape = LoadShape("catmark_nonman_edges.obj");
+    ControlMesh mesh = append(globe(10, 6), shape, 100.0);
+    mesh.name = "globe + catmark_nonman_edges";
+    PolarRefiner ours(mesh);
+    ASSERT_EQ(ours.GetNumPoles(), 2);
+    ours.RefineUniform(3);
+    FarResult far = FarRefine(mesh, 3);
+    ASSERT_TRUE(far.refiner);
+    // Far's refinement of the shape alone, as a check of the selection below.
+    FarResult alone = FarRefine(shape, 3);
+    ASSERT_TRUE(alone.refiner);
+    double scale = 0.0;
+    for (double x : mesh.positions)
+        scale = std::max(scale, std::fabs(x));
+    double const tol = 1e-12 * scale;
+    for (int L = 1; L <= 3; ++L) {
+        std::vector<double> mine = pointsRightOf(RefinePositions(ours, mesh.positions, L), 50.0);
+        std::vector<double> theirs = pointsRightOf(far.positions[L], 50.0);
+        EXPECT_EQ(theirs.size(), alone.positions[L].size()) << "level " << L;
+        EXPECT_EQ(mine.size(), theirs.size()) << "level " << L << ": vertices of the second part";
+        EXPECT_LE(PointSetDistance(mine, theirs), tol) << "level " << L;
+        EXPECT_LE(PointSetDistance(theirs, mine), tol) << "level " << L;
+    }
 }
 
 }  // namespace

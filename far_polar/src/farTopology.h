@@ -37,18 +37,20 @@ namespace internal {
 namespace Far = OpenSubdiv::Far;
 namespace Sdc = OpenSubdiv::Sdc;
 
-/// \brief The edges of a level as the Far level it was derived from knows
-/// them (PolarLevel::farEdges).
+/// \brief The edges of a level as the Far refiner that made it knows them
+/// (PolarLevel::farEdges).
 ///
-/// Per face-corner the key of the edge from that corner to the next one: an
-/// edge of the Far level (keys below numFarEdges) or a new diagonal of a split
-/// fan-corner quad (keys from numFarEdges on). Far's non-manifold tags of
-/// those edges and of the vertices come with them.
+/// Per face-corner the key of the edge from that corner to the next: an edge
+/// of Far's refined level, named from the parent level (half of a parent
+/// edge, or an edge inside a parent face; keys below numFarEdges, see
+/// polarStep.cpp's childEdgeKeys()), or a new diagonal of a split fan-corner
+/// quad (keys from numFarEdges on). Far's non-manifold tags of those edges and
+/// of the vertices come with them.
 struct FarEdgeKeys {
     int numKeys = 0;                         ///< keys in all
-    int numFarEdges = 0;                     ///< keys that are edges of the Far level
+    int numFarEdges = 0;                     ///< keys that may name Far's edges
     std::vector<int> cornerKeys;             ///< parallel to PolarLevel::faceVertices
-    std::vector<uint8_t> edgeNonManifold;    ///< per Far edge: Far's tag
+    std::vector<uint8_t> edgeNonManifold;    ///< per key below numFarEdges: Far's tag
     std::vector<uint8_t> vertexNonManifold;  ///< per vertex: Far's tag
 };
 

@@ -191,12 +191,71 @@ SparseRows assembleOperator(internal::PolarLevel const& cur, RowRecorder const& 
                         uniform2Link);
 }
 
+/// The key (FarEdgeKeys) of the edge of every corner of Far's level 1
+/// (four per child face), from the parent level \p L0 alone -- Far's level 1
+/// need not hold its edges. Child face k of parent face f is (child of
+/// vertex k, child of edge k, child of f, child of edge k-1); its edges are
+/// the halves of edges k and k-1 at vertex k (keys C + 2e + half, C the
+/// parent's face-corners) and the two interior edges of f at its edges k and
+/// k-1 (keys offset(f) + k, offset(f) + k-1). An edge from a vertex to itself
+/// has its halves told apart by the face's orientation (it has one face).
+/// Far's non-manifold tags of level 1 follow from the parent's: a child of a
+/// vertex or half of an edge inherits its tag, interior edges have none.
+void childEdgeKeys(Far::TopologyLevel const& L0, Far::TopologyLevel const& L1,
+                   std::vector<int>& quadKeys, FarEdgeKeys& keys) {
+    int C = L0.GetNumFaceVertices();
+    quadKeys.assign(4 * (size_t)L1.GetNumFaces(), -1);
+    int offset = 0;
+    for (int f = 0; f < L0.GetNumFaces(); ++f) {
+        auto fv = L0.GetFaceVertices(f);
+        auto fe = L0.GetFaceEdges(f);
+        auto kids = L0.GetFaceChildFaces(f);
+        int n = fv.size(), fc = L0.GetFaceChildVertex(f);
+        for (int k = 0; k < n && k < kids.size(); ++k) {
+            int kp = k ? k - 1 : n - 1;
+            auto half = [&](int e, bool leaving) {
+                auto ev = L0.GetEdgeVertices(e);
+                int end = ev[0] == ev[1] ? !leaving : ev[0] != fv[k];
+                return C + 2 * e + end;
+            };
+            int a = L0.GetVertexChildVertex(fv[k]), b = L0.GetEdgeChildVertex(fe[k]);
+            int d = L0.GetEdgeChildVertex(fe[kp]);
+            int ends[4][2] = {{a, b}, {b, fc}, {fc, d}, {d, a}};
+            int key[4] = {half(fe[k], true), offset + k, offset + kp, half(fe[kp], false)};
+            int g = kids[k];
+            auto gv = L1.GetFaceVertices(g);
+            FAR_POLAR_CHECK(gv.size() == 4, "Far's child face is no quad");
+            for (int i = 0; i < 4; ++i) {
+                int u = gv[i], w = gv[(i + 1) % 4];
+                for (int j = 0; j < 4; ++j)
+                    if ((ends[j][0] == u && ends[j][1] == w) ||
+                        (ends[j][0] == w && ends[j][1] == u))
+                        quadKeys[4 * (size_t)g + i] = key[j];
+                FAR_POLAR_CHECK(quadKeys[4 * (size_t)g + i] >= 0,
+                                "Far's child face has an unknown edge");
+            }
+        }
+        offset += n;
+    }
+    keys.numFarEdges = C + 2 * L0.GetNumEdges();
+    keys.edgeNonManifold.assign(keys.numFarEdges, 0);
+    keys.vertexNonManifold.assign(L1.GetNumVertices(), 0);
+    for (int e = 0; e < L0.GetNumEdges(); ++e) {
+        uint8_t t = (uint8_t)L0.IsEdgeNonManifold(e);
+        keys.edgeNonManifold[C + 2 * e] = keys.edgeNonManifold[C + 2 * e + 1] = t;
+        keys.vertexNonManifold[L0.GetEdgeChildVertex(e)] = t;
+    }
+    for (int v = 0; v < L0.GetNumVertices(); ++v)
+        keys.vertexNonManifold[L0.GetVertexChildVertex(v)] = (uint8_t)L0.IsVertexNonManifold(v);
+}
+
 /// Far's faces of level 1 as the next level's faces, with every fan-corner
 /// quad (pole, E_h, F_h, E_h+1) split into (pole, E_h, F_h) and (pole, F_h, E_h+1);
-/// with \p keys, the key of every face-corner's edge (Far's edge of level 1,
-/// the diagonal of the i-th split quad numbered L1.GetNumEdges() + i).
-void splitFanQuads(Far::TopologyLevel const& L1, std::vector<int> const& splitQuadOf,
-                   internal::PolarLevel& next, FarEdgeKeys* keys) {
+/// with \p keys, the key of every face-corner's edge (childEdgeKeys(), the
+/// diagonal of the i-th split quad after them).
+void splitFanQuads(Far::TopologyLevel const& L0, Far::TopologyLevel const& L1,
+                   std::vector<int> const& splitQuadOf, internal::PolarLevel& next,
+                   FarEdgeKeys* keys) {
     int nf1 = L1.GetNumFaces();
     size_t split = 0;  // each fan-corner quad becomes two triangles
     for (int c : splitQuadOf)
@@ -214,19 +273,21 @@ void splitFanQuads(Far::TopologyLevel const& L1, std::vector<int> const& splitQu
     int numChannels = (int)next.fvar.size();
     for (internal::PolarFVarLevel& ch : next.fvar)
         ch.valueIndices.reserve(4 * (size_t)nf1 + 2 * split);
-    int diagonal = L1.GetNumEdges();
-    if (keys)
+    std::vector<int> quadKeys;
+    if (keys) {
+        childEdgeKeys(L0, L1, quadKeys, *keys);
         keys->cornerKeys.reserve(4 * (size_t)nf1 + 2 * split);
+    }
+    int diagonal = keys ? keys->numFarEdges : 0;
     for (int f = 0; f < nf1; ++f) {
         auto fv = L1.GetFaceVertices(f);
         if (splitQuadOf[f] < 0) {
             next.faceSizes.push_back(fv.size());
             for (int k = 0; k < fv.size(); ++k)
                 next.faceVertices.push_back(fv[k]);
-            if (keys) {
-                auto fe = L1.GetFaceEdges(f);
-                keys->cornerKeys.insert(keys->cornerKeys.end(), fe.begin(), fe.end());
-            }
+            if (keys)
+                keys->cornerKeys.insert(keys->cornerKeys.end(), quadKeys.begin() + 4 * (size_t)f,
+                                        quadKeys.begin() + 4 * (size_t)f + 4);
             for (int c = 0; c < numChannels; ++c) {
                 auto fval = L1.GetFaceFVarValues(f, c);
                 next.fvar[c].valueIndices.insert(next.fvar[c].valueIndices.end(), fval.begin(),
@@ -246,7 +307,7 @@ void splitFanQuads(Far::TopologyLevel const& L1, std::vector<int> const& splitQu
         FAR_POLAR_CHECK(ja >= 0 && jF == (ja + 1) % N && jb == (ja + 2) % N,
                         "fan corner quad is not (pole, E_h, F_h, E_h+1)");
         if (keys) {  // (pole, a, F) and (pole, F, b), the diagonal pole-F between them
-            auto fe = L1.GetFaceEdges(f);
+            int const* fe = quadKeys.data() + 4 * (size_t)f;
             keys->cornerKeys.insert(
                 keys->cornerKeys.end(),
                 {fe[k], fe[(k + 1) % 4], diagonal, diagonal, fe[(k + 2) % 4], fe[(k + 3) % 4]});
@@ -273,16 +334,8 @@ void splitFanQuads(Far::TopologyLevel const& L1, std::vector<int> const& splitQu
                                              {fval[k], fval[(k + 2) % 4], fval[(k + 3) % 4]});
         }
     }
-    if (!keys)
-        return;
-    keys->numFarEdges = L1.GetNumEdges();
-    keys->numKeys = diagonal;
-    keys->edgeNonManifold.resize(keys->numFarEdges);
-    for (int e = 0; e < keys->numFarEdges; ++e)
-        keys->edgeNonManifold[e] = (uint8_t)L1.IsEdgeNonManifold(e);
-    keys->vertexNonManifold.resize(next.numVertices);
-    for (int v = 0; v < next.numVertices; ++v)
-        keys->vertexNonManifold[v] = (uint8_t)L1.IsVertexNonManifold(v);
+    if (keys)
+        keys->numKeys = diagonal;
 }
 
 /// Edge and vertex sharpness of the refined level, derived from the parent
@@ -535,7 +588,7 @@ StepResult StepLevel(internal::PolarLevel const& cur, std::unique_ptr<Far::Topol
                      StepOptions const& options) {
     FAR_POLAR_CHECK(refiner && refiner->GetMaxLevel() == 0, "StepLevel: an unrefined refiner");
     Far::TopologyRefiner::UniformOptions uo(1);
-    uo.fullTopologyInLastLevel = options.fullTopology || options.deriveTopology;
+    uo.fullTopologyInLastLevel = options.fullTopology;
     refiner->RefineUniform(uo);
     Far::TopologyLevel const& L0 = refiner->GetLevel(0);
     Far::TopologyLevel const& L1 = refiner->GetLevel(1);
@@ -552,7 +605,7 @@ StepResult StepLevel(internal::PolarLevel const& cur, std::unique_ptr<Far::Topol
     std::shared_ptr<FarEdgeKeys> keys;
     if (options.deriveTopology)
         keys = std::make_shared<FarEdgeKeys>();
-    splitFanQuads(L1, carried.splitQuadOf, result.next, keys.get());
+    splitFanQuads(L0, L1, carried.splitQuadOf, result.next, keys.get());
     result.next.farEdges = std::move(keys);
     if (options.carryTags)
         carryTags(L0, refiner->GetSchemeOptions(), result.next);
@@ -576,7 +629,7 @@ StepResult StepFarLevel(internal::PolarLevel const& cur, Far::TopologyRefiner co
     stepFaceVarying(cur, refiner, m + 1, options.uniform2Link, result.next, result.fvarOps);
     if (options.varying)
         result.varyingOp = recordVaryingRows(refiner, cur.numVertices, m + 1);
-    splitFanQuads(L1, carried.splitQuadOf, result.next, nullptr);
+    splitFanQuads(L0, L1, carried.splitQuadOf, result.next, nullptr);
     if (options.carryTags)
         carryTags(L0, refiner.GetSchemeOptions(), result.next);
     return result;

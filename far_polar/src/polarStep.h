@@ -34,8 +34,8 @@ struct StepOptions {
     bool carryTags = false;     ///< carry edge and vertex sharpness to the next level
     bool fullTopology = false;  ///< keep Far's full topology in the refined level (limit masks)
     bool varying = false;       ///< record Far's varying (linear) rows as well
-    /// Give the refined level Far's edges (PolarLevel::farEdges, from Far's
-    /// refined level with its full topology), so that Far's refiner for it is
+    /// Give the refined level Far's edges (PolarLevel::farEdges, derived from
+    /// the parent level's Far topology), so that Far's refiner for it is
     /// handed its full topology instead of rebuilding it from the faces.
     bool deriveTopology = false;
 };
