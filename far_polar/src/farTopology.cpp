@@ -80,35 +80,12 @@ std::vector<int> offsetsOf(std::vector<int> const& counts) {
     return o;
 }
 
-/// Edge-faces and vertex-faces in face order, vertex-edges in edge order (as
-/// Far appends them), and the non-manifold tags of the first pass.
-void fillRelations(PolarLevel const& level, FarTopology& t, EdgePass const& p) {
-    t.edgeFaceOffsets = offsetsOf(p.edgeFaceCount);
-    t.vertexFaceOffsets = offsetsOf(p.vertexFaceCount);
-    t.vertexEdgeOffsets = offsetsOf(p.vertexEdgeCount);
-    t.edgeFaces.resize(t.edgeFaceOffsets.back());
-    t.vertexFaces.resize(t.vertexFaceOffsets.back());
-    t.vertexEdges.resize(t.vertexEdgeOffsets.back());
-    std::vector<int> ef(t.edgeFaceOffsets.begin(), t.edgeFaceOffsets.end() - 1);
-    std::vector<int> vf(t.vertexFaceOffsets.begin(), t.vertexFaceOffsets.end() - 1);
-    std::vector<int> ve(t.vertexEdgeOffsets.begin(), t.vertexEdgeOffsets.end() - 1);
-    for (int f = 0; f < level.GetNumFaces(); ++f)
-        for (int k = t.faceOffsets[f]; k < t.faceOffsets[f + 1]; ++k) {
-            t.edgeFaces[ef[t.faceEdges[k]]++] = f;
-            t.vertexFaces[vf[level.faceVertices[k]]++] = f;
-        }
-    for (int e = 0; e < t.numEdges; ++e) {
-        t.vertexEdges[ve[t.edgeVertices[2 * e]]++] = e;
-        t.vertexEdges[ve[t.edgeVertices[2 * e + 1]]++] = e;
-    }
-    t.edgeNonManifold.assign(t.numEdges, 0);
-    t.vertexNonManifold.assign(level.numVertices, 0);
-    for (int e : p.nonManifoldEdges) {
-        t.edgeNonManifold[e] = 1;
-        t.vertexNonManifold[t.edgeVertices[2 * e]] = 1;
-        t.vertexNonManifold[t.edgeVertices[2 * e + 1]] = 1;
-    }
-}
+/// Where fillRelations() writes: Far's own arrays, laid out by our offsets.
+struct Relations {
+    int* edgeFaces;
+    int* vertexFaces;
+    int* vertexEdges;
+};
 
 int findIn(int const* a, int n, int value) {
     return (int)(std::find(a, a + n, value) - a);
@@ -117,10 +94,10 @@ int findIn(int const* a, int n, int value) {
 /// Vtr's Level::orderVertexFacesAndEdges on these arrays: the faces and edges
 /// of vertex \p v counter-clockwise, from its first face (interior) or its
 /// leading boundary edge; false where \p v is not locally manifold.
-bool orderVertex(PolarLevel const& level, FarTopology& t, int v, std::vector<int>& fo,
-                 std::vector<int>& eo) {
-    int* vEdges = t.vertexEdges.data() + t.vertexEdgeOffsets[v];
-    int* vFaces = t.vertexFaces.data() + t.vertexFaceOffsets[v];
+bool orderVertex(PolarLevel const& level, FarTopology const& t, Relations const& r, int v,
+                 std::vector<int>& fo, std::vector<int>& eo) {
+    int* vEdges = r.vertexEdges + t.vertexEdgeOffsets[v];
+    int* vFaces = r.vertexFaces + t.vertexFaceOffsets[v];
     int eCount = t.vertexEdgeOffsets[v + 1] - t.vertexEdgeOffsets[v];
     int fCount = t.vertexFaceOffsets[v + 1] - t.vertexFaceOffsets[v];
     if (fCount == 0 || eCount < 2 || eCount - fCount > 1)
@@ -128,6 +105,8 @@ bool orderVertex(PolarLevel const& level, FarTopology& t, int v, std::vector<int
     auto fverts = [&](int f) { return level.faceVertices.data() + t.faceOffsets[f]; };
     auto fedges = [&](int f) { return t.faceEdges.data() + t.faceOffsets[f]; };
     auto fsize = [&](int f) { return level.faceSizes[f]; };
+    auto efaces = [&](int e) { return r.edgeFaces + t.edgeFaceOffsets[e]; };
+    auto nefaces = [&](int e) { return t.edgeFaceOffsets[e + 1] - t.edgeFaceOffsets[e]; };
     int fStart = -1, eStart = -1, fvStart = 0;
     if (eCount == fCount) {
         fStart = vFaces[0];
@@ -136,9 +115,9 @@ bool orderVertex(PolarLevel const& level, FarTopology& t, int v, std::vector<int
     } else {
         for (int i = 0; i < eCount; ++i) {
             int e = vEdges[i];
-            if (t.edgeFaceOffsets[e + 1] - t.edgeFaceOffsets[e] == 1) {
+            if (nefaces(e) == 1) {
                 eStart = e;
-                fStart = t.edgeFaces[t.edgeFaceOffsets[e]];
+                fStart = efaces(e)[0];
                 fvStart = findIn(fverts(fStart), fsize(fStart), v);
                 if (eStart == fedges(fStart)[fvStart])
                     break;
@@ -157,8 +136,8 @@ bool orderVertex(PolarLevel const& level, FarTopology& t, int v, std::vector<int
             return false;
         eo.push_back(eNext);
         if ((int)fo.size() < fCount) {
-            int const* eFaces = t.edgeFaces.data() + t.edgeFaceOffsets[eNext];
-            int ne = t.edgeFaceOffsets[eNext + 1] - t.edgeFaceOffsets[eNext];
+            int const* eFaces = efaces(eNext);
+            int ne = nefaces(eNext);
             if (ne == 0 || (ne == 1 && eFaces[0] == fStart))
                 return false;
             fStart = eFaces[eFaces[0] == fStart];
@@ -176,6 +155,51 @@ bool orderVertex(PolarLevel const& level, FarTopology& t, int v, std::vector<int
     return true;
 }
 
+/// Edge-faces and vertex-faces in face order, vertex-edges in edge order (as
+/// Far appends them), then every manifold vertex ordered (orderVertex(); a
+/// vertex that cannot be is tagged non-manifold, as Far tags it).
+void fillRelations(PolarLevel const& level, FarTopology& t, Relations const& r) {
+    std::vector<int> ef(t.edgeFaceOffsets.begin(), t.edgeFaceOffsets.end() - 1);
+    std::vector<int> vf(t.vertexFaceOffsets.begin(), t.vertexFaceOffsets.end() - 1);
+    std::vector<int> ve(t.vertexEdgeOffsets.begin(), t.vertexEdgeOffsets.end() - 1);
+    for (int f = 0; f < level.GetNumFaces(); ++f)
+        for (int k = t.faceOffsets[f]; k < t.faceOffsets[f + 1]; ++k) {
+            r.edgeFaces[ef[t.faceEdges[k]]++] = f;
+            r.vertexFaces[vf[level.faceVertices[k]]++] = f;
+        }
+    for (int e = 0; e < t.numEdges; ++e) {
+        r.vertexEdges[ve[t.edgeVertices[2 * e]]++] = e;
+        r.vertexEdges[ve[t.edgeVertices[2 * e + 1]]++] = e;
+    }
+    std::vector<int> fo, eo;
+    for (int v = 0; v < level.numVertices; ++v)
+        if (!t.vertexNonManifold[v] && !orderVertex(level, t, r, v, fo, eo))
+            t.vertexNonManifold[v] = 1;
+}
+
+/// The tags of the first pass (non-manifold edges and their end vertices)
+/// and Far's own (a child of a non-manifold edge or vertex is one, as in
+/// Far's multi-level refiner).
+void tagNonManifold(PolarLevel const& level, FarEdgeKeys const& keys, FarTopology& t,
+                    EdgePass const& p) {
+    t.edgeNonManifold.assign(t.numEdges, 0);
+    t.vertexNonManifold.assign(level.numVertices, 0);
+    for (int e : p.nonManifoldEdges) {
+        t.edgeNonManifold[e] = 1;
+        t.vertexNonManifold[t.edgeVertices[2 * e]] = 1;
+        t.vertexNonManifold[t.edgeVertices[2 * e + 1]] = 1;
+    }
+    if (!keys.edgeNonManifold.empty())
+        for (size_t k = 0; k < t.faceEdges.size(); ++k) {
+            int key = keys.cornerKeys[k];
+            if (key < keys.numFarEdges && keys.edgeNonManifold[key])
+                t.edgeNonManifold[t.faceEdges[k]] = 1;
+        }
+    if (!keys.vertexNonManifold.empty())
+        for (int v = 0; v < level.numVertices; ++v)
+            t.vertexNonManifold[v] |= keys.vertexNonManifold[v];
+}
+
 }  // namespace
 
 bool BuildFarTopology(PolarLevel const& level, FarEdgeKeys const& keys, FarTopology& t,
@@ -186,8 +210,9 @@ bool BuildFarTopology(PolarLevel const& level, FarEdgeKeys const& keys, FarTopol
         return false;
     };
     if (keys.cornerKeys.size() != level.faceVertices.size() ||
-        keys.vertexNonManifold.size() != (size_t)level.numVertices ||
-        keys.edgeNonManifold.size() != (size_t)keys.numFarEdges)
+        (!keys.vertexNonManifold.empty() &&
+         keys.vertexNonManifold.size() != (size_t)level.numVertices) ||
+        (!keys.edgeNonManifold.empty() && keys.edgeNonManifold.size() != (size_t)keys.numFarEdges))
         return fail("the edge keys do not match the level's faces");
     for (int k : keys.cornerKeys)
         if (k < 0 || k >= keys.numKeys)
@@ -196,25 +221,16 @@ bool BuildFarTopology(PolarLevel const& level, FarEdgeKeys const& keys, FarTopol
     t.faceOffsets = offsetsOf(level.faceSizes);
     EdgePass pass;
     createEdges(level, keys, t, pass);
-    fillRelations(level, t, pass);
-    // Far's own tags, as its multi-level refiner has them (a child of a
-    // non-manifold edge or vertex is one).
-    for (size_t k = 0; k < t.faceEdges.size(); ++k) {
-        int key = keys.cornerKeys[k];
-        if (key < keys.numFarEdges && keys.edgeNonManifold[key])
-            t.edgeNonManifold[t.faceEdges[k]] = 1;
-    }
-    for (int v = 0; v < level.numVertices; ++v)
-        t.vertexNonManifold[v] |= keys.vertexNonManifold[v];
-    std::vector<int> fo, eo;
+    t.edgeFaceOffsets = offsetsOf(pass.edgeFaceCount);
+    t.vertexFaceOffsets = offsetsOf(pass.vertexFaceCount);
+    t.vertexEdgeOffsets = offsetsOf(pass.vertexEdgeCount);
+    tagNonManifold(level, keys, t, pass);
     int maxSize = 0, maxEdges = 0, maxFaces = 0;
     for (int n : level.faceSizes)
         maxSize = std::max(maxSize, n);
     for (int v = 0; v < level.numVertices; ++v) {
-        if (!t.vertexNonManifold[v] && !orderVertex(level, t, v, fo, eo))
-            t.vertexNonManifold[v] = 1;
-        maxEdges = std::max(maxEdges, t.vertexEdgeOffsets[v + 1] - t.vertexEdgeOffsets[v]);
-        maxFaces = std::max(maxFaces, t.vertexFaceOffsets[v + 1] - t.vertexFaceOffsets[v]);
+        maxEdges = std::max(maxEdges, pass.vertexEdgeCount[v]);
+        maxFaces = std::max(maxFaces, pass.vertexFaceCount[v]);
     }
     if (maxFaces > std::max(maxSize, maxEdges))
         return fail("a vertex is in more faces than Far's maximum valence can be set to");
@@ -226,7 +242,7 @@ bool BuildFarTopology(PolarLevel const& level, FarEdgeKeys const& keys, FarTopol
 /// What the factory specialization reads.
 struct FarTopologyMesh {
     PolarLevel const& level;
-    FarTopology const& topo;
+    FarTopology& topo;  ///< its vertex tags completed while Far is given the relations
     std::string* message;
 };
 
@@ -281,7 +297,7 @@ bool TopologyRefinerFactory<FarTopologyMesh>::resizeComponentTopology(TopologyRe
 template <>
 bool TopologyRefinerFactory<FarTopologyMesh>::assignComponentTopology(TopologyRefiner& r,
                                                                       FarTopologyMesh const& m) {
-    far_polar::internal::FarTopology const& t = m.topo;
+    far_polar::internal::FarTopology& t = m.topo;
     far_polar::internal::PolarLevel const& L = m.level;
     for (int f = 0; f < L.GetNumFaces(); ++f) {
         IndexArray fv = getBaseFaceVertices(r, f), fe = getBaseFaceEdges(r, f);
@@ -291,23 +307,21 @@ bool TopologyRefinerFactory<FarTopologyMesh>::assignComponentTopology(TopologyRe
         }
     }
     for (int e = 0; e < t.numEdges; ++e) {
-        IndexArray ev = getBaseEdgeVertices(r, e), ef = getBaseEdgeFaces(r, e);
+        IndexArray ev = getBaseEdgeVertices(r, e);
         ev[0] = t.edgeVertices[2 * e];
         ev[1] = t.edgeVertices[2 * e + 1];
-        std::copy(t.edgeFaces.begin() + t.edgeFaceOffsets[e],
-                  t.edgeFaces.begin() + t.edgeFaceOffsets[e + 1], ef.begin());
+    }
+    // Straight into Far's arrays (their layout was checked when sized).
+    far_polar::internal::Relations rel{getBaseEdgeFaces(r, 0).begin(),
+                                       getBaseVertexFaces(r, 0).begin(),
+                                       getBaseVertexEdges(r, 0).begin()};
+    far_polar::internal::fillRelations(L, t, rel);
+    for (int e = 0; e < t.numEdges; ++e)
         if (t.edgeNonManifold[e])
             setBaseEdgeNonManifold(r, e, true);
-    }
-    for (int v = 0; v < L.numVertices; ++v) {
-        IndexArray vf = getBaseVertexFaces(r, v), ve = getBaseVertexEdges(r, v);
-        std::copy(t.vertexFaces.begin() + t.vertexFaceOffsets[v],
-                  t.vertexFaces.begin() + t.vertexFaceOffsets[v + 1], vf.begin());
-        std::copy(t.vertexEdges.begin() + t.vertexEdgeOffsets[v],
-                  t.vertexEdges.begin() + t.vertexEdgeOffsets[v + 1], ve.begin());
+    for (int v = 0; v < L.numVertices; ++v)
         if (t.vertexNonManifold[v])
             setBaseVertexNonManifold(r, v, true);
-    }
     // Far's own local indices, as its face-list rebuild assigns them.
     populateBaseLocalIndices(r);
     return true;
@@ -357,7 +371,7 @@ namespace far_polar {
 namespace internal {
 
 std::unique_ptr<Far::TopologyRefiner> CreateFarRefinerFromTopology(PolarLevel const& level,
-                                                                   FarTopology const& topo,
+                                                                   FarTopology& topo,
                                                                    Sdc::Options const& sdc,
                                                                    std::string* why) {
     std::string message;

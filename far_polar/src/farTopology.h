@@ -54,39 +54,42 @@ struct FarEdgeKeys {
     std::vector<uint8_t> vertexNonManifold;  ///< per vertex: Far's tag
 };
 
-/// \brief A level's full topology in Far's layout (base-level relations).
+/// \brief What Far is given for a level besides its faces: the edges of its
+/// face-corners, the end vertices of each edge, the layout of the edge-face,
+/// vertex-face and vertex-edge relations (filled in Far's own arrays when the
+/// refiner is created) and the non-manifold tags.
 struct FarTopology {
     int numEdges = 0;
     std::vector<int> faceOffsets;        ///< per face, plus the total
     std::vector<int> faceEdges;          ///< parallel to PolarLevel::faceVertices
     std::vector<int> edgeVertices;       ///< two per edge
     std::vector<int> edgeFaceOffsets;    ///< per edge, plus the total
-    std::vector<int> edgeFaces;          ///< the faces of each edge
     std::vector<int> vertexFaceOffsets;  ///< per vertex, plus the total
-    std::vector<int> vertexFaces;        ///< the faces of each vertex
     std::vector<int> vertexEdgeOffsets;  ///< per vertex, plus the total
-    std::vector<int> vertexEdges;        ///< the edges of each vertex
     std::vector<uint8_t> edgeNonManifold;
-    std::vector<uint8_t> vertexNonManifold;
+    std::vector<uint8_t> vertexNonManifold;  ///< completed by CreateFarRefinerFromTopology()
 };
 
-/// Builds \p level's full topology as Far's face-list rebuild does (edges
-/// numbered as the faces meet them, edge-faces and vertex-faces in face order,
-/// the faces and edges of a manifold vertex ordered counter-clockwise from its
-/// first face or its leading boundary edge, the same non-manifold tests),
-/// except that two corners share an edge when they share its key, not merely
-/// its end vertices; Far's own non-manifold tags are added. False, with the
-/// reason in \p why, where the keys do not fit the level or Far could not be
-/// given the result (a vertex in more faces than any face has vertices or any
-/// vertex has edges: Far's maximum valence cannot be set from outside).
+/// Builds \p level's topology as Far's face-list rebuild does (edges
+/// numbered as the faces meet them, the same non-manifold tests; the
+/// relations are then filled in face order and the faces and edges of each
+/// manifold vertex ordered counter-clockwise from its first face or its
+/// leading boundary edge, as Vtr's Level::completeTopologyFromFaceVertices
+/// does), except that two corners share an edge when they share its key, not
+/// merely its end vertices; Far's own non-manifold tags are added. False, with
+/// the reason in \p why, where the keys do not fit the level or Far could not
+/// be given the result: a vertex in more faces than any face has vertices or
+/// any vertex has edges (Far's maximum valence cannot be set from outside; a
+/// non-manifold case), or a valence above OpenSubdiv's limit.
 bool BuildFarTopology(PolarLevel const& level, FarEdgeKeys const& keys, FarTopology& out,
                       std::string* why);
 
-/// Far's refiner over \p level with the topology \p topo (BuildFarTopology()),
-/// \p level's sharpness, holes and face-varying channels; unrefined. Null,
-/// with Far's reason in \p why, where Far rejects it.
+/// Far's refiner over \p level with the topology \p topo (BuildFarTopology(),
+/// whose vertex tags are completed here), \p level's sharpness, holes and
+/// face-varying channels; unrefined. Null, with Far's reason in \p why, where
+/// Far rejects it.
 std::unique_ptr<Far::TopologyRefiner> CreateFarRefinerFromTopology(PolarLevel const& level,
-                                                                   FarTopology const& topo,
+                                                                   FarTopology& topo,
                                                                    Sdc::Options const& sdc,
                                                                    std::string* why);
 
