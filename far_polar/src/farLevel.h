@@ -25,7 +25,11 @@ namespace internal {
 namespace Far = OpenSubdiv::Far;
 namespace Sdc = OpenSubdiv::Sdc;
 
-/// A Catmull-Clark refiner over one level's faces and sharpness.
+/// A Catmull-Clark refiner over one level's faces and sharpness: given the
+/// level's full topology where the level carries Far's edges
+/// (PolarLevel::farEdges, farTopology.h), else rebuilt by Far from the face
+/// list (level 0, or where the full topology cannot be given, see
+/// BuildFarTopology()).
 std::unique_ptr<Far::TopologyRefiner> CreateFarRefiner(internal::PolarLevel const& level,
                                                        Sdc::Options const& sdc,
                                                        std::string const& name);

@@ -14,6 +14,7 @@
 
 #include <opensubdiv/sdc/crease.h>
 
+#include <algorithm>
 #include <unordered_map>
 
 namespace far_polar {
@@ -225,14 +226,23 @@ void childEdgeKeys(Far::TopologyLevel const& L0, Far::TopologyLevel const& L1,
             int g = kids[k];
             auto gv = L1.GetFaceVertices(g);
             FAR_POLAR_CHECK(gv.size() == 4, "Far's child face is no quad");
-            for (int i = 0; i < 4; ++i) {
+            int* out = quadKeys.data() + 4 * (size_t)g;
+            // Vtr's QuadRefinement puts the vertex's child at corner k of a
+            // quad's child, at corner 0 of another face's child.
+            int r = n == 4 ? k : 0;
+            if (gv[r] == a && gv[(r + 1) % 4] == b && gv[(r + 2) % 4] == fc &&
+                gv[(r + 3) % 4] == d) {
+                for (int i = 0; i < 4; ++i)
+                    out[(r + i) % 4] = key[i];
+                continue;
+            }
+            for (int i = 0; i < 4; ++i) {  // any other corner order, by end vertices
                 int u = gv[i], w = gv[(i + 1) % 4];
                 for (int j = 0; j < 4; ++j)
                     if ((ends[j][0] == u && ends[j][1] == w) ||
                         (ends[j][0] == w && ends[j][1] == u))
-                        quadKeys[4 * (size_t)g + i] = key[j];
-                FAR_POLAR_CHECK(quadKeys[4 * (size_t)g + i] >= 0,
-                                "Far's child face has an unknown edge");
+                        out[i] = key[j];
+                FAR_POLAR_CHECK(out[i] >= 0, "Far's child face has an unknown edge");
             }
         }
         offset += n;
@@ -247,6 +257,14 @@ void childEdgeKeys(Far::TopologyLevel const& L0, Far::TopologyLevel const& L1,
     }
     for (int v = 0; v < L0.GetNumVertices(); ++v)
         keys.vertexNonManifold[L0.GetVertexChildVertex(v)] = (uint8_t)L0.IsVertexNonManifold(v);
+    // Most levels have no non-manifold feature: keep no tags then.
+    auto none = [](std::vector<uint8_t> const& t) {
+        return std::find(t.begin(), t.end(), 1) == t.end();
+    };
+    if (none(keys.edgeNonManifold) && none(keys.vertexNonManifold)) {
+        keys.edgeNonManifold.clear();
+        keys.vertexNonManifold.clear();
+    }
 }
 
 /// Far's faces of level 1 as the next level's faces, with every fan-corner
