@@ -202,6 +202,8 @@ SparseRows assembleOperator(internal::PolarLevel const& cur, RowRecorder const& 
 /// has its halves told apart by the face's orientation (it has one face).
 /// Far's non-manifold tags of level 1 follow from the parent's: a child of a
 /// vertex or half of an edge inherits its tag, interior edges have none.
+void childTags(Far::TopologyLevel const& L0, Far::TopologyLevel const& L1, FarEdgeKeys& keys);
+
 void childEdgeKeys(Far::TopologyLevel const& L0, Far::TopologyLevel const& L1,
                    std::vector<int>& quadKeys, FarEdgeKeys& keys) {
     int C = L0.GetNumFaceVertices();
@@ -247,6 +249,12 @@ void childEdgeKeys(Far::TopologyLevel const& L0, Far::TopologyLevel const& L1,
         }
         offset += n;
     }
+    childTags(L0, L1, keys);
+}
+
+/// Far's non-manifold tags of level 1 by key and vertex (childEdgeKeys()).
+void childTags(Far::TopologyLevel const& L0, Far::TopologyLevel const& L1, FarEdgeKeys& keys) {
+    int C = L0.GetNumFaceVertices();
     keys.numFarEdges = C + 2 * L0.GetNumEdges();
     keys.edgeNonManifold.assign(keys.numFarEdges, 0);
     keys.vertexNonManifold.assign(L1.GetNumVertices(), 0);
