@@ -8,6 +8,8 @@
 //
 #include "farTopology.h"
 
+#include "farLevel.h"
+
 #include <opensubdiv/far/error.h>
 #include <opensubdiv/far/topologyRefinerFactory.h>
 
@@ -379,7 +381,13 @@ std::unique_ptr<Far::TopologyRefiner> CreateFarRefinerFromTopology(PolarLevel co
     using Factory = Far::TopologyRefinerFactory<FarTopologyMesh>;
     Factory::Options options(Sdc::SCHEME_CATMARK, sdc);
     options.validateFullTopology = false;
-    std::unique_ptr<Far::TopologyRefiner> refiner(Factory::Create(mesh, options));
+    std::unique_ptr<Far::TopologyRefiner> refiner;
+    {
+        FarErrorCapture capture;  // Far's messages, on this thread only
+        refiner.reset(Factory::Create(mesh, options));
+        if (message.empty())
+            message = capture.GetMessage();
+    }
     if (!refiner && why)
         *why = message.empty() ? "Far rejected the level's full topology" : message;
     return refiner;

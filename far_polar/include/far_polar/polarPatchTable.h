@@ -17,7 +17,12 @@
 
 namespace far_polar {
 
-namespace Osd = OpenSubdiv::Osd;
+namespace internal {
+struct PtexRegion;
+struct PolePatches;
+struct PolarPatchTableAccess;
+class PolarPatchTableBuilder;
+}  // namespace internal
 
 /// \brief Where a patch of a PolarPatchTable comes from.
 enum class PolarPatchKind : uint8_t {
@@ -60,18 +65,18 @@ public:
     // Osd's patch table interface (Osd::CpuEvaluator::EvalPatches):
 
     /// \brief The patch arrays (Far's, then one REGULAR array of polar patches).
-    Osd::PatchArray const* GetPatchArrayBuffer() const { return _arrays.data(); }
+    OpenSubdiv::Osd::PatchArray const* GetPatchArrayBuffer() const { return _arrays.data(); }
     /// \brief Control point indices of all patches, into the point space.
     int const* GetPatchIndexBuffer() const { return _indices.data(); }
     /// \brief One Osd::PatchParam per patch (ptex face id, sub-square, depth, bits).
-    Osd::PatchParam const* GetPatchParamBuffer() const { return _params.data(); }
+    OpenSubdiv::Osd::PatchParam const* GetPatchParamBuffer() const { return _params.data(); }
 
     /// \brief The patch arrays as a vector (what Osd::GLPatchTable::GetPatchArrays() gives).
-    std::vector<Osd::PatchArray> const& GetPatchArrays() const { return _arrays; }
+    std::vector<OpenSubdiv::Osd::PatchArray> const& GetPatchArrays() const { return _arrays; }
     /// \brief The index buffer as a vector.
     std::vector<int> const& GetPatchIndices() const { return _indices; }
     /// \brief The patch params as a vector.
-    std::vector<Osd::PatchParam> const& GetPatchParams() const { return _params; }
+    std::vector<OpenSubdiv::Osd::PatchParam> const& GetPatchParams() const { return _params; }
 
     /// \brief Number of patches, all arrays.
     int GetNumPatches() const { return (int)_params.size(); }
@@ -133,14 +138,122 @@ public:
     /// \brief Far's own table for the Catmull-Clark part (null when Far made no patches).
     OpenSubdiv::Far::PatchTable const* GetFarPatchTable() const { return _far.get(); }
 
+    /// \name Face-varying patches
+    /// Made with PolarPatchTableOptions::generateFVarTables, one set per
+    /// face-varying channel of the control mesh, as Far::PatchTable has them:
+    /// per channel one patch array per vertex patch array (same patch counts,
+    /// the same handles), value indices and one PatchParam per patch, in the
+    /// buffers Osd::CpuPatchTable gives Osd::CpuEvaluator::EvalPatchesFaceVarying
+    /// (so face-varying data is evaluated at the same Osd::PatchCoord as the
+    /// positions). Channel c's value space, GetNumFVarPoints(c) values of
+    /// GetFVarValueWidth(c) doubles: the control values, five moments per pole
+    /// where the channel is continuous (GetFVarMomentStencils()), then its
+    /// local points (GetFVarLocalPointStencils(), over [values | moments]):
+    /// Far's refined and end-cap values, then the polar ones. On Far's faces
+    /// the patches are Far's face-varying patches (non-legacy: they follow the
+    /// channel's Sdc FVarLinearInterpolation); on the polar faces of a pole
+    /// where the channel is continuous (IsFVarChannelPolar) the C^2PS ring and
+    /// cap patches of the channel's values and moments, as the positions'
+    /// (REGULAR, the vertex patches' params); at a seam pole, and at every pole
+    /// in mode FVAR_LINEAR_ALL, the limit of the refiner's linear fan rule:
+    /// each fan triangle's own values refined linearly in the C^2PS split (face
+    /// child (P + X + Y) / 3 in mode FVAR_LINEAR_ALL as Far's linear rule,
+    /// (2 P + X + Y) / 4 at a seam fan), the faces between every level's 1- and
+    /// 2-links bilinear, the 1-2 quads bilinear in their own values: QUADS
+    /// patches in the same array (PatchParam regular bit cleared; Osd picks
+    /// the array's irregular descriptor for them), seams kept. In mode
+    /// FVAR_LINEAR_ALL this is the refiner's limit exactly (inside radius
+    /// 2^-D the end cap's band 0 is bilinear in the level-D fan); at a seam
+    /// pole in a smooth mode the fan's values are exact but the 1-2 quads are
+    /// bilinear where Far's smooth rules act (see NOTES-patches.md).
+    /// \note The accessors taking a channel throw far_polar::Error when the
+    ///       channel does not exist.
+    ///@{
+
+    /// \brief Number of face-varying channels with patches (0 unless generateFVarTables).
+    int GetNumFVarChannels() const { return (int)_fvar.size(); }
+    /// \brief Channel \p channel's patch arrays (one per vertex patch array).
+    OpenSubdiv::Osd::PatchArray const* GetFVarPatchArrayBuffer(int channel = 0) const {
+        return fvar(channel).arrays.data();
+    }
+    /// \brief Channel \p channel's value indices of all patches, into its value space.
+    int const* GetFVarPatchIndexBuffer(int channel = 0) const {
+        return fvar(channel).indices.data();
+    }
+    /// \brief Channel \p channel's PatchParam of every patch (Osd::PatchParam).
+    OpenSubdiv::Osd::PatchParam const* GetFVarPatchParamBuffer(int channel = 0) const {
+        return fvar(channel).params.data();
+    }
+    /// \brief The patch arrays as a vector (Osd::GLPatchTable::GetFVarPatchArrays()).
+    std::vector<OpenSubdiv::Osd::PatchArray> const& GetFVarPatchArrays(int channel = 0) const {
+        return fvar(channel).arrays;
+    }
+    /// \brief The value indices as a vector.
+    std::vector<int> const& GetFVarPatchIndices(int channel = 0) const {
+        return fvar(channel).indices;
+    }
+    /// \brief The face-varying patch params as a vector.
+    std::vector<OpenSubdiv::Osd::PatchParam> const& GetFVarPatchParams(int channel = 0) const {
+        return fvar(channel).params;
+    }
+    /// \brief The value indices of patch \p h (as many as its basis has).
+    OpenSubdiv::Far::ConstIndexArray GetPatchFVarValues(PatchHandle const& h,
+                                                        int channel = 0) const;
+    /// \brief The face-varying PatchParam of patch \p h.
+    OpenSubdiv::Far::PatchParam GetPatchFVarPatchParam(PatchHandle const& h, int channel = 0) const;
+    /// \brief Doubles per value of channel \p channel (ControlMesh's FVarChannel::width).
+    int GetFVarValueWidth(int channel = 0) const { return fvar(channel).width; }
+    /// \brief Control values of the channel (at the start of its value space).
+    int GetNumFVarControlValues(int channel = 0) const { return fvar(channel).numControl; }
+    /// \brief The channel's moments (five per pole where it is continuous).
+    int GetNumFVarMoments(int channel = 0) const { return fvar(channel).moments.GetNumRows(); }
+    /// \brief The channel's local points (Far's, then the polar ones).
+    int GetNumFVarLocalPoints(int channel = 0) const { return fvar(channel).local.GetNumRows(); }
+    /// \brief How many of the channel's local points Far made (they come first).
+    int GetNumFVarFarLocalPoints(int channel = 0) const { return fvar(channel).numFarLocal; }
+    /// \brief The size of the channel's value space.
+    int GetNumFVarPoints(int channel = 0) const {
+        return GetNumFVarControlValues(channel) + GetNumFVarMoments(channel) +
+               GetNumFVarLocalPoints(channel);
+    }
+    /// \brief Control values -> the channel's moments.
+    SparseRows const& GetFVarMomentStencils(int channel = 0) const { return fvar(channel).moments; }
+    /// \brief [values | moments] -> the channel's local points.
+    SparseRows const& GetFVarLocalPointStencils(int channel = 0) const {
+        return fvar(channel).local;
+    }
+    /// \brief Whether the channel's patches at pole \p pole are C^2PS's
+    /// (the channel is continuous there), not the linear fan rule's.
+    bool IsFVarChannelPolar(int pole, int channel = 0) const {
+        return fvar(channel).polarPole.at(pole) != 0;
+    }
+    /// \brief All GetNumFVarPoints() values of the channel from its control
+    /// values (GetFVarValueWidth() doubles each).
+    std::vector<double> ComputeFVarPoints(std::vector<double> const& controlValues,
+                                          int channel = 0) const;
+    /// \brief Basis weights of channel \p channel's patch \p h at (s, t), as
+    /// Far::PatchTable::EvaluateBasisFaceVarying (the same (s, t) as
+    /// EvaluateBasis()); returns the number of values.
+    int EvaluateBasisFaceVarying(PatchHandle const& h, double s, double t, double wP[],
+                                 double wDs[] = nullptr, double wDt[] = nullptr,
+                                 double wDss[] = nullptr, double wDst[] = nullptr,
+                                 double wDtt[] = nullptr, int channel = 0) const;
+    /// \brief Channel \p channel's value and first derivatives at (s, t) of
+    /// patch \p h from \p points (ComputeFVarPoints()); each output is
+    /// GetFVarValueWidth() doubles or null.
+    void EvaluateFaceVarying(PatchHandle const& h, double s, double t,
+                             std::vector<double> const& points, int channel, double* P,
+                             double* Ds = nullptr, double* Dt = nullptr) const;
+    ///@}
+
 private:
-    friend class PolarPatchTableFactory;
-    friend class PolarPatchMap;
+    friend class internal::PolarPatchTableBuilder;
+    friend struct internal::PolarPatchTableAccess;
     PolarPatchTable();
 
-    std::vector<Osd::PatchArray> _arrays;
+    std::vector<OpenSubdiv::Osd::PatchArray> _arrays;
     std::vector<int> _indices;
-    std::vector<Osd::PatchParam> _params;
+    std::vector<OpenSubdiv::Osd::PatchParam> _params;
     std::vector<PolarPatchKind> _kind;
     std::vector<int> _level;
     int _numFarArrays = 0;
@@ -152,43 +265,22 @@ private:
     SparseRows _moments, _local;
     std::unique_ptr<OpenSubdiv::Far::PatchTable> _far;
 
-public:
-    /// \brief (Internal) how a ptex face is covered, for PolarPatchMap.
-    struct PtexRegion {
-        /// 0 Far's patches; 1 polar affine (ring/cap cells); 2 pole corner; 3
-        /// polar affine but covered by Far's patches (the 1-2 quad of a pole
-        /// whose 2-link is irregular: Far's patches over C^2PS level-1 points)
-        int kind = 0;
-        int pole = -1;         ///< configuration index
-        int sector = 0;        ///< fan triangle h of the pole
-        double O[2] = {0, 0};  ///< (r, tau) = O + u A + v B: the origin
-        double A[2] = {0, 0};  ///< the image of the ptex u axis
-        double B[2] = {0, 0};  ///< the image of the ptex v axis
+    // One face-varying channel's patches and value space.
+    struct FVarChannel {
+        std::vector<OpenSubdiv::Osd::PatchArray> arrays;
+        std::vector<int> indices;
+        std::vector<OpenSubdiv::Osd::PatchParam> params;
+        std::vector<uint8_t> polarPole;  // per pole: C^2PS patches (continuous)
+        int numControl = 0;
+        int width = 2;
+        int numFarLocal = 0;
+        SparseRows moments, local;
     };
-    /// \brief (Internal) polar patches of one pole: first patch of level m
-    /// (index m, m = 1..D) and the first band stored at that level.
-    struct PolePatches {
-        int valence = 0;  ///< n, the pole's valence at level 0
-        /// The 2-link is irregular: the 1-2 quads are Far's patches (PtexRegion
-        /// kind 3) and the polar patches start at level 2 (at level 1 only the
-        /// end cap of polar depth 1, radii [0, 1])
-        bool farQuads = false;
-        /// The first level with polar patches: 1, or 2 where farQuads and D > 1
-        int firstLevel = 1;
-        std::vector<int> firstPatch;  ///< per level, -1 below firstLevel
-        std::vector<int> firstBand;   ///< 2 below D, 0 at D
-        std::vector<int> cornerPtex;  ///< ptex id of the pole corner of fan triangle h
-        std::vector<int> quadPtex;    ///< ptex id of the 1-2 quad h
-        std::vector<int> linkPtex;    ///< ptex ids of the link corners: 2h at q_1h, 2h+1 at q_1,h+1
-    };
-    /// \brief (Internal) one PtexRegion per ptex face.
-    std::vector<PtexRegion> const& GetPtexRegions() const { return _regions; }
-    /// \brief (Internal) the polar patches of every pole.
-    std::vector<PolePatches> const& GetPolePatches() const { return _poles; }
+    FVarChannel const& fvar(int channel) const;
+    std::vector<FVarChannel> _fvar;
 
-private:
-    std::vector<PtexRegion> _regions;
-    std::vector<PolePatches> _poles;
+    std::vector<internal::PtexRegion> _regions;  // one per ptex face
+    std::vector<internal::PolePatches> _poles;   // one per pole
 };
 
 /// \brief The polar rings of pole \p pole refined to \p level by C^2PS alone,
