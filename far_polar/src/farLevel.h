@@ -43,8 +43,12 @@ private:
     std::string* _previous;
 };
 
-/// A Catmull-Clark refiner over one level's faces and sharpness; Far's
-/// reason for a rejection (FarErrorCapture) is in the far_polar::Error.
+/// A Catmull-Clark refiner over one level's faces and sharpness: given the
+/// level's full topology where the level carries Far's edges
+/// (PolarLevel::farEdges, farTopology.h), else rebuilt by Far from the face
+/// list (level 0, or where the full topology cannot be given, see
+/// BuildFarTopology()). Far's reason for a rejection (FarErrorCapture) is in
+/// the far_polar::Error.
 std::unique_ptr<Far::TopologyRefiner> CreateFarRefiner(internal::PolarLevel const& level,
                                                        Sdc::Options const& sdc,
                                                        std::string const& name);
