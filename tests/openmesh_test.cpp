@@ -369,7 +369,16 @@ void ExpectErrorNamingFile(std::string const& path, std::string const& needle) {
 
 TEST(ReadMeshFile, BadFilesAreErrorsNamingTheFile) {
     ExpectErrorNamingFile(TempPath("missing.ply"), "cannot open");
-    ExpectErrorNamingFile(TempPath("mesh.xyz"), "unknown mesh file extension");
+    // Other extensions are OBJ text, as polar_refine always read them.
+    std::string const xyz = TempPath("mesh.xyz");
+    WriteText(xyz, "v 0 0 0\nv 1 0 0\nbogus\n");
+    try {
+        ReadMeshFile(xyz);
+        ADD_FAILURE() << xyz << ": no error";
+    } catch (Error const& e) {
+        EXPECT_EQ(xyz, e.GetPath()) << e.what();
+        EXPECT_EQ(3, e.GetLine()) << e.what();
+    }
     std::string const truncated = TempPath("truncated.off");
     WriteText(truncated, "OFF\n4 2 0\n0 0 0\n1 0 0\n");
     ExpectErrorNamingFile(truncated, "dropped a face");

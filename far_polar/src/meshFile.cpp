@@ -147,12 +147,9 @@ std::vector<std::string> GetMeshFileExtensions() {
 
 ControlMesh ReadMeshFile(std::string const& path, std::vector<std::string>* warnings) {
     std::string const ext = LowerExtension(path);
-    if (ext == "obj")
-        return ReadObj(path, warnings);
+    // Any other extension is OBJ text, as polar_refine has always read it.
     if (!IsOpenMeshFormat(ext))
-        throw Error(
-            path, 0,
-            "unknown mesh file extension '" + ext + "' (read: .obj, .off, .ply, .stl, .om)");
+        return ReadObj(path, warnings);
 #if FAR_POLAR_HAVE_OPENMESH
     if (!std::ifstream(path))
         throw Error(path, 0, "cannot open file");

@@ -66,7 +66,7 @@ def test_errors_name_the_file(tmp_path):
     missing = str(tmp_path / "missing.ply")
     with pytest.raises(ValueError, match="^" + missing):
         fp.read_mesh(missing)
-    bad = tmp_path / "mesh.xyz"
-    bad.write_text("")
-    with pytest.raises(ValueError, match="unknown mesh file extension"):
+    bad = tmp_path / "mesh.xyz"  # any other extension is read as OBJ text
+    bad.write_text("v 0 0 0\nbogus\n")
+    with pytest.raises(ValueError, match="^" + str(bad) + ":2: "):
         fp.read_mesh(str(bad))

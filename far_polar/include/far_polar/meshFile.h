@@ -14,8 +14,9 @@ namespace far_polar {
 /// \brief Reads a mesh file into a ControlMesh, choosing the reader by the
 /// file's extension (case-insensitive).
 ///
-/// `.obj` is read by ReadObj() (always; OBJ is the format for non-manifold
-/// meshes, OpenSubdiv's tags and UV seams). When far_polar is built with
+/// `.obj`, and every extension not listed below, is read by ReadObj()
+/// (always; OBJ is the format for non-manifold meshes, OpenSubdiv's tags and
+/// UV seams). When far_polar is built with
 /// OpenMesh (FAR_POLAR_BUILD_OPENMESH; GetMeshFileExtensions() lists "off"),
 /// `.off`, `.ply`, `.stl` and `.om` are read through OpenMesh::IO::read_mesh
 /// into a double-precision PolyMesh and converted by FromOpenMesh()
@@ -34,7 +35,7 @@ namespace far_polar {
 ///                       lines OpenMesh's reader printed
 ///
 /// \note Throws far_polar::Error naming \p path for an unreadable file, an
-///       extension this build does not read, a file OpenMesh::IO cannot read
+///       OpenMesh format in a build without OpenMesh, a file OpenMesh::IO cannot read
 ///       (malformed, truncated), a file whose faces OpenMesh had to drop or
 ///       split off (a face with an invalid or repeated vertex index, a
 ///       non-manifold face: convert it to OBJ), a file without faces, and
