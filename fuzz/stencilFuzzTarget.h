@@ -70,20 +70,20 @@ inline void FixChecksum(std::string& bytes) {
 template <typename REAL>
 void ReadAndEvaluate(std::string const& path) {
     far_polar::StencilFileReal<REAL> file = far_polar::ReadStencils<REAL>(path);
-    if (file.bufferSize < 0 || file.bufferSize > kMaxBufferElements)
+    if (file.chain.bufferSize < 0 || file.chain.bufferSize > kMaxBufferElements)
         return;  // valid but too large to evaluate quickly
-    std::vector<REAL> control(3 * (size_t)file.numControlVertices);
+    std::vector<REAL> control(3 * (size_t)file.chain.numControlVertices);
     for (size_t i = 0; i < control.size(); ++i)
         control[i] = REAL(std::sin(0.7 * double(i)));
     std::vector<REAL> buffer = far_polar::EvaluateStencilFile(file, control);
-    if (buffer.size() != 3 * (size_t)file.bufferSize)
+    if (buffer.size() != 3 * (size_t)file.chain.bufferSize)
         Finding("evaluated buffer of the wrong size");
     for (size_t c = 0; c < file.fvarChannels.size(); ++c) {
         auto const& ch = file.fvarChannels[c];
-        if (ch.bufferSize > kMaxBufferElements || ch.width > 8)
+        if (ch.chain.bufferSize > kMaxBufferElements || ch.width > 8)
             continue;  // valid but too large to evaluate quickly
         std::vector<REAL> values = far_polar::EvaluateStencilFileChannel(file, (int)c);
-        if (values.size() != (size_t)ch.width * (size_t)ch.numOutputVertices)
+        if (values.size() != (size_t)ch.width * (size_t)ch.chain.numOutputVertices)
             Finding("evaluated channel of the wrong size");
         if (ch.valueIndices.size() != file.faceVertices.size())
             Finding("channel value topology of the wrong size");

@@ -26,6 +26,8 @@
 #include <iterator>
 #include <random>
 #include <set>
+#include <type_traits>
+#include <utility>
 
 namespace far_polar {
 namespace {
@@ -78,23 +80,23 @@ void RoundTrip(ControlMesh const& mesh, int level) {
         EXPECT_EQ(GetStencilFileSize(a), Slurp(path).size());
         StencilFileReal<REAL> b = ReadStencils<REAL>(path);
         std::remove(path.c_str());
-        EXPECT_EQ(a.layout, b.layout);
-        EXPECT_EQ(a.level, b.level);
-        EXPECT_EQ(a.numControlVertices, b.numControlVertices);
-        EXPECT_EQ(a.bufferSize, b.bufferSize);
-        EXPECT_EQ(a.outputOffset, b.outputOffset);
-        EXPECT_EQ(a.numOutputVertices, b.numOutputVertices);
-        ASSERT_EQ(a.stages.size(), b.stages.size());
-        for (size_t s = 0; s < a.stages.size(); ++s) {
-            EXPECT_EQ(a.stages[s].srcOffset, b.stages[s].srcOffset);
-            EXPECT_EQ(a.stages[s].dstOffset, b.stages[s].dstOffset);
-            ExpectSameTable(*a.stages[s].table, *b.stages[s].table);
+        EXPECT_EQ(a.chain.layout, b.chain.layout);
+        EXPECT_EQ(a.chain.level, b.chain.level);
+        EXPECT_EQ(a.chain.numControlVertices, b.chain.numControlVertices);
+        EXPECT_EQ(a.chain.bufferSize, b.chain.bufferSize);
+        EXPECT_EQ(a.chain.outputOffset, b.chain.outputOffset);
+        EXPECT_EQ(a.chain.numOutputVertices, b.chain.numOutputVertices);
+        ASSERT_EQ(a.chain.stages.size(), b.chain.stages.size());
+        for (size_t s = 0; s < a.chain.stages.size(); ++s) {
+            EXPECT_EQ(a.chain.stages[s].srcOffset, b.chain.stages[s].srcOffset);
+            EXPECT_EQ(a.chain.stages[s].dstOffset, b.chain.stages[s].dstOffset);
+            ExpectSameTable(*a.chain.stages[s].table, *b.chain.stages[s].table);
         }
-        ASSERT_TRUE(b.limit);
-        EXPECT_EQ(a.limitSrcOffset, b.limitSrcOffset);
-        ExpectSameTable(*a.limit, *b.limit);
-        EXPECT_EQ(a.limit->GetDuWeights(), b.limit->GetDuWeights());
-        EXPECT_EQ(a.limit->GetDvWeights(), b.limit->GetDvWeights());
+        ASSERT_TRUE(b.chain.limit);
+        EXPECT_EQ(a.chain.limitSrcOffset, b.chain.limitSrcOffset);
+        ExpectSameTable(*a.chain.limit, *b.chain.limit);
+        EXPECT_EQ(a.chain.limit->GetDuWeights(), b.chain.limit->GetDuWeights());
+        EXPECT_EQ(a.chain.limit->GetDvWeights(), b.chain.limit->GetDvWeights());
         EXPECT_EQ(a.faceSizes, b.faceSizes);
         EXPECT_EQ(a.faceVertices, b.faceVertices);
         EXPECT_EQ(a.poleTriangle, b.poleTriangle);
@@ -133,30 +135,30 @@ TEST(StencilIO, TablesAreTheFactoryTables) {
     r.RefineUniform(2);
     int V0 = r.GetLevelData(0).numVertices, M0 = r.GetLevelData(0).GetNumMoments();
     StencilFileReal<double> c = CreateStencilFile<double>(r, 2);
-    ASSERT_EQ(c.stages.size(), 2u);
-    ExpectTableIsRows(*c.stages[0].table, r.GetFourierOperator());
+    ASSERT_EQ(c.chain.stages.size(), 2u);
+    ExpectTableIsRows(*c.chain.stages[0].table, r.GetFourierOperator());
     SparseRows composed = ComposeLevels(r, 2);  // S_0 -> S_2; the table keeps the vertex rows
     int V2 = r.GetLevelData(2).numVertices;
     composed.offsets.resize(V2 + 1);
     composed.indices.resize(composed.offsets.back());
     composed.weights.resize(composed.offsets.back());
-    ExpectTableIsRows(*c.stages[1].table, composed);
-    EXPECT_EQ(c.stages[0].dstOffset, V0);
-    EXPECT_EQ(c.stages[1].dstOffset, V0 + M0);
-    EXPECT_EQ(c.outputOffset, V0 + M0);
+    ExpectTableIsRows(*c.chain.stages[1].table, composed);
+    EXPECT_EQ(c.chain.stages[0].dstOffset, V0);
+    EXPECT_EQ(c.chain.stages[1].dstOffset, V0 + M0);
+    EXPECT_EQ(c.chain.outputOffset, V0 + M0);
 
     StencilExportOptions o;
     o.layout = StencilFileLayout::PerLevel;
     StencilFileReal<double> p = CreateStencilFile<double>(r, 2, o);
     PolarBufferLayout chain(r, 2);
-    ASSERT_EQ(p.stages.size(), 3u);
+    ASSERT_EQ(p.chain.stages.size(), 3u);
     for (int m = 0; m < 2; ++m) {
-        ExpectTableIsRows(*p.stages[m + 1].table, r.GetLevelOperator(m));
-        EXPECT_EQ(p.stages[m + 1].srcOffset, chain.levelOffset[m]);
-        EXPECT_EQ(p.stages[m + 1].dstOffset, chain.levelOffset[m + 1]);
+        ExpectTableIsRows(*p.chain.stages[m + 1].table, r.GetLevelOperator(m));
+        EXPECT_EQ(p.chain.stages[m + 1].srcOffset, chain.levelOffset[m]);
+        EXPECT_EQ(p.chain.stages[m + 1].dstOffset, chain.levelOffset[m + 1]);
     }
-    EXPECT_EQ(p.bufferSize, chain.totalSize);
-    EXPECT_EQ(p.outputOffset, chain.levelOffset[2]);
+    EXPECT_EQ(p.chain.bufferSize, chain.totalSize);
+    EXPECT_EQ(p.chain.outputOffset, chain.levelOffset[2]);
 }
 
 // Evaluating the chain read back reproduces RefinePositions (double, every layout).
@@ -173,8 +175,9 @@ TEST(StencilIO, ChainReproducesRefinePositions) {
             StencilFileReal<double> f = ReadStencils<double>(path);
             std::remove(path.c_str());
             std::vector<double> buf = EvaluateStencilFile(f, mesh.positions);
-            std::vector<double> out(buf.begin() + 3 * f.outputOffset,
-                                    buf.begin() + 3 * (f.outputOffset + f.numOutputVertices));
+            std::vector<double> out(
+                buf.begin() + 3 * f.chain.outputOffset,
+                buf.begin() + 3 * (f.chain.outputOffset + f.chain.numOutputVertices));
             EXPECT_LT(MaxAbsDiff(out, ref), 1e-12) << mesh.name << " layout " << (int)layout;
         }
     }
@@ -211,17 +214,17 @@ TEST(StencilIO, LimitStencilsMatchLimitRows) {
         WriteStencils(path, CreateStencilFile<double>(r, 1, o));
         StencilFileReal<double> f = ReadStencils<double>(path);
         std::remove(path.c_str());
-        ASSERT_TRUE(f.limit);
+        ASSERT_TRUE(f.chain.limit);
         std::vector<double> buf = EvaluateStencilFile(f, mesh.positions);
-        int n = f.limit->GetNumStencils();
+        int n = f.chain.limit->GetNumStencils();
         ASSERT_EQ(n, r.GetLevelData(1).numVertices);
         std::vector<P> pos(n), pu(n), pv(n);
-        P const* src = reinterpret_cast<P const*>(buf.data()) + f.limitSrcOffset;
+        P const* src = reinterpret_cast<P const*>(buf.data()) + f.chain.limitSrcOffset;
         P* dst = pos.data();
-        f.limit->UpdateValues(src, dst);
+        f.chain.limit->UpdateValues(src, dst);
         P* dstU = pu.data();
         P* dstV = pv.data();
-        f.limit->UpdateDerivs(src, dstU, dstV);
+        f.chain.limit->UpdateDerivs(src, dstU, dstV);
         auto flat = [](std::vector<P> const& v) {
             return std::vector<double>(&v[0].v[0], &v[0].v[0] + 3 * v.size());
         };
@@ -250,14 +253,14 @@ FileLimits<REAL> EvaluateFileLimits(StencilFileReal<REAL> const& f,
     };
     std::vector<REAL> buf =
         EvaluateStencilFile(f, std::vector<REAL>(control.begin(), control.end()));
-    int n = f.limit->GetNumStencils();
+    int n = f.chain.limit->GetNumStencils();
     std::vector<P> pos(n), pu(n), pv(n);
-    P const* src = reinterpret_cast<P const*>(buf.data()) + f.limitSrcOffset;
+    P const* src = reinterpret_cast<P const*>(buf.data()) + f.chain.limitSrcOffset;
     P* dst = pos.data();
-    f.limit->UpdateValues(src, dst);
+    f.chain.limit->UpdateValues(src, dst);
     P* dstU = pu.data();
     P* dstV = pv.data();
-    f.limit->UpdateDerivs(src, dstU, dstV);
+    f.chain.limit->UpdateDerivs(src, dstU, dstV);
     auto flat = [](std::vector<P> const& v) {
         std::vector<double> out;
         for (P const& p : v)
@@ -524,11 +527,11 @@ TEST_F(StencilIOBadFile, Version1FilesAreRead) {
     Spit(path, b);
     EXPECT_EQ(ReadStencilFileInfo(path).version, 1u);
     StencilFile old = ReadStencils<float>(path);
-    ASSERT_EQ(old.stages.size(), current.stages.size());
-    for (size_t s = 0; s < old.stages.size(); ++s)
-        ExpectSameTable(*old.stages[s].table, *current.stages[s].table);
-    ASSERT_TRUE(old.limit);
-    ExpectSameTable(*old.limit, *current.limit);
+    ASSERT_EQ(old.chain.stages.size(), current.chain.stages.size());
+    for (size_t s = 0; s < old.chain.stages.size(); ++s)
+        ExpectSameTable(*old.chain.stages[s].table, *current.chain.stages[s].table);
+    ASSERT_TRUE(old.chain.limit);
+    ExpectSameTable(*old.chain.limit, *current.chain.limit);
     EXPECT_EQ(old.faceVertices, current.faceVertices);
     // ...and checked as strictly: a version-1 file with a wrong meaning is refused.
     for (test::BadStencilFile const& f : test::SemanticCorruptions(b)) {
@@ -551,11 +554,11 @@ TEST_F(StencilIOBadFile, Version2FilesAreRead) {
     Spit(path, b);
     EXPECT_EQ(ReadStencilFileInfo(path).version, 2u);
     StencilFile old = ReadStencils<float>(path);
-    ASSERT_EQ(old.stages.size(), current.stages.size());
-    for (size_t s = 0; s < old.stages.size(); ++s)
-        ExpectSameTable(*old.stages[s].table, *current.stages[s].table);
-    ASSERT_TRUE(old.limit);
-    ExpectSameTable(*old.limit, *current.limit);
+    ASSERT_EQ(old.chain.stages.size(), current.chain.stages.size());
+    for (size_t s = 0; s < old.chain.stages.size(); ++s)
+        ExpectSameTable(*old.chain.stages[s].table, *current.chain.stages[s].table);
+    ASSERT_TRUE(old.chain.limit);
+    ExpectSameTable(*old.chain.limit, *current.chain.limit);
     EXPECT_EQ(old.faceVertices, current.faceVertices);
     EXPECT_TRUE(old.fvarChannels.empty());
     std::vector<test::BadStencilFile> bad = test::SemanticCorruptions(b);
@@ -614,40 +617,40 @@ void RoundTripChannels(ControlMesh const& mesh, int level) {
         ASSERT_EQ(b.fvarChannels.size(), 1u);
         StencilFVarChannelReal<REAL> const& ca = a.fvarChannels[0];
         StencilFVarChannelReal<REAL> const& cb = b.fvarChannels[0];
-        EXPECT_EQ(cb.interpolationMode,
+        EXPECT_EQ(cb.chain.interpolationMode,
                   PolarStencilChainReal<REAL>::Mode::INTERPOLATE_FACE_VARYING);
-        EXPECT_EQ(cb.fvarChannel, 0);
-        EXPECT_EQ(cb.layout, layout);
-        EXPECT_EQ(cb.level, level);
+        EXPECT_EQ(cb.chain.fvarChannel, 0);
+        EXPECT_EQ(cb.chain.layout, layout);
+        EXPECT_EQ(cb.chain.level, level);
         EXPECT_EQ(cb.width, 2);
         EXPECT_EQ(cb.fvarInterpolation, mesh.sdcOptions.GetFVarLinearInterpolation());
-        EXPECT_EQ(cb.numControlVertices, mesh.fvarChannels[0].numValues);
-        EXPECT_EQ(cb.numOutputVertices, r.GetLevelData(level).fvar[0].numValues);
-        EXPECT_EQ(cb.bufferSize, ca.bufferSize);
-        EXPECT_EQ(cb.outputOffset, ca.outputOffset);
+        EXPECT_EQ(cb.chain.numControlVertices, mesh.fvarChannels[0].numValues);
+        EXPECT_EQ(cb.chain.numOutputVertices, r.GetLevelData(level).fvar[0].numValues);
+        EXPECT_EQ(cb.chain.bufferSize, ca.chain.bufferSize);
+        EXPECT_EQ(cb.chain.outputOffset, ca.chain.outputOffset);
         EXPECT_EQ(cb.controlValues, mesh.fvarChannels[0].values);
         std::vector<int> visible;
         GetVisibleFaceValues(r.GetLevelData(level), 0, visible);
         EXPECT_EQ(cb.valueIndices, visible);
-        EXPECT_FALSE(cb.limit);  // limit stencils: vertex data only
+        EXPECT_FALSE(cb.chain.limit);  // limit stencils: vertex data only
         // The factory's face-varying chain, table for table.
         typename PolarStencilTableFactoryReal<REAL>::Options fo;
         fo.layout = layout;
         fo.level = level;
         fo.interpolationMode = PolarStencilChainReal<REAL>::Mode::INTERPOLATE_FACE_VARYING;
         auto chain = PolarStencilTableFactoryReal<REAL>::Create(r, fo);
-        EXPECT_EQ(cb.bufferSize, chain.bufferSize);
-        EXPECT_EQ(cb.outputOffset, chain.outputOffset);
-        ASSERT_EQ(cb.stages.size(), chain.stages.size());
-        ASSERT_EQ(cb.stages.size(), ca.stages.size());
-        for (size_t s = 0; s < cb.stages.size(); ++s) {
-            EXPECT_EQ(cb.stages[s].srcOffset, chain.stages[s].srcOffset);
-            EXPECT_EQ(cb.stages[s].dstOffset, chain.stages[s].dstOffset);
-            ExpectSameTable(*cb.stages[s].table, *chain.stages[s].table);
+        EXPECT_EQ(cb.chain.bufferSize, chain.bufferSize);
+        EXPECT_EQ(cb.chain.outputOffset, chain.outputOffset);
+        ASSERT_EQ(cb.chain.stages.size(), chain.stages.size());
+        ASSERT_EQ(cb.chain.stages.size(), ca.chain.stages.size());
+        for (size_t s = 0; s < cb.chain.stages.size(); ++s) {
+            EXPECT_EQ(cb.chain.stages[s].srcOffset, chain.stages[s].srcOffset);
+            EXPECT_EQ(cb.chain.stages[s].dstOffset, chain.stages[s].dstOffset);
+            ExpectSameTable(*cb.chain.stages[s].table, *chain.stages[s].table);
         }
         // The vertex chain is unchanged by the channels.
         EXPECT_EQ(b.faceVertices, a.faceVertices);
-        ASSERT_EQ(b.stages.size(), a.stages.size());
+        ASSERT_EQ(b.chain.stages.size(), a.chain.stages.size());
     }
 }
 
@@ -697,9 +700,9 @@ TEST(StencilIOChannels, ContinuousPolesGetTheirOwnFourierTable) {
         int V0 = m->fvarChannels[0].numValues;
         int M0 = r.GetLevelData(0).fvar[0].GetNumMoments();
         EXPECT_EQ(M0, m == &dome ? 5 : 0) << m->name;
-        ASSERT_EQ(c.stages.size(), m == &dome ? 2u : 1u) << m->name;
-        EXPECT_EQ(c.outputOffset, V0 + M0);
-        EXPECT_EQ(c.bufferSize, V0 + M0 + r.GetLevelData(1).fvar[0].numValues);
+        ASSERT_EQ(c.chain.stages.size(), m == &dome ? 2u : 1u) << m->name;
+        EXPECT_EQ(c.chain.outputOffset, V0 + M0);
+        EXPECT_EQ(c.chain.bufferSize, V0 + M0 + r.GetLevelData(1).fvar[0].numValues);
     }
 }
 
@@ -750,7 +753,7 @@ TEST(StencilIOChannels, DocumentedLayoutWalksTheFile) {
                       (uint32_t)mesh.sdcOptions.GetFVarLinearInterpolation());
             EXPECT_EQ(c.numControl, (uint32_t)ch.numValues);
             EXPECT_EQ(c.numOutput, (uint32_t)r.GetLevelData(2).fvar[0].numValues);
-            EXPECT_EQ(c.numTables, (uint32_t)f.fvarChannels[0].stages.size());
+            EXPECT_EQ(c.numTables, (uint32_t)f.fvarChannels[0].chain.stages.size());
             EXPECT_EQ(0, std::memcmp(b.data() + c.controlValues, ch.values.data(),
                                      8 * ch.values.size()));  // little-endian host
             std::vector<int> visible;
@@ -860,6 +863,54 @@ TEST(StencilIO, FuzzSeedsAreValidAndFixChecksumSealsEveryVersion) {
     EXPECT_EQ(withChannels, 2);
 }
 
+// A stencil file contains its chains (no slicing base class): it owns its
+// tables through std::unique_ptr, so it is move-only, and a move hands the
+// very same tables (and the channels' tables) to the new owner.
+static_assert(!std::is_copy_constructible<StencilFileReal<double>>::value &&
+                  !std::is_copy_assignable<StencilFileReal<double>>::value,
+              "a stencil file owns its tables: not copyable");
+static_assert(std::is_nothrow_move_constructible<StencilFileReal<float>>::value &&
+                  std::is_nothrow_move_assignable<StencilFileReal<float>>::value,
+              "a stencil file moves without throwing");
+static_assert(!std::is_copy_constructible<StencilFVarChannelReal<float>>::value &&
+                  std::is_nothrow_move_constructible<StencilFVarChannelReal<double>>::value,
+              "a channel owns its tables: move-only");
+static_assert(
+    !std::is_base_of<PolarStencilChainReal<float>, StencilFileReal<float>>::value &&
+        !std::is_base_of<PolarStencilChainReal<float>, StencilFVarChannelReal<float>>::value,
+    "the chain is a member, not a base");
+
+TEST(StencilIO, MoveKeepsTheTablesTheFileOwns) {
+    PolarRefiner r(CornersOnly(test::UvDome(5, 4)));
+    r.RefineUniform(2);
+    StencilExportOptions o;
+    o.limit = true;
+    StencilFileReal<double> a = CreateStencilFile<double>(r, 2, o);
+    ASSERT_FALSE(a.chain.stages.empty());
+    ASSERT_TRUE(a.chain.limit);
+    ASSERT_EQ(a.fvarChannels.size(), 1u);
+    ASSERT_FALSE(a.fvarChannels[0].chain.stages.empty());
+    auto const* stage0 = a.chain.stages[0].table.get();
+    auto const* limit = a.chain.limit.get();
+    auto const* channelStage0 = a.fvarChannels[0].chain.stages[0].table.get();
+    std::vector<double> buffer = EvaluateStencilFile(a, r.GetControlMesh().positions);
+    std::vector<double> uv = EvaluateStencilFileChannel(a, 0);
+
+    StencilFileReal<double> b = std::move(a);
+    EXPECT_EQ(b.chain.stages[0].table.get(), stage0);
+    EXPECT_EQ(b.chain.limit.get(), limit);
+    EXPECT_EQ(b.fvarChannels.at(0).chain.stages[0].table.get(), channelStage0);
+    EXPECT_TRUE(a.chain.stages.empty());  // NOLINT(bugprone-use-after-move): moved from
+    EXPECT_FALSE(a.chain.limit);          // NOLINT(bugprone-use-after-move)
+    EXPECT_EQ(EvaluateStencilFile(b, r.GetControlMesh().positions), buffer);
+    EXPECT_EQ(EvaluateStencilFileChannel(b, 0), uv);
+
+    StencilFileReal<double> c;
+    c = std::move(b);
+    EXPECT_EQ(c.chain.stages[0].table.get(), stage0);
+    EXPECT_EQ(c.fvarChannels.at(0).chain.stages[0].table.get(), channelStage0);
+}
+
 TEST(StencilIO, WritesAreAtomic) {
     PolarRefiner r(FlatCap(5, 3));
     r.RefineUniform(1);
@@ -883,7 +934,7 @@ TEST(StencilIO, WritesAreAtomic) {
     EXPECT_EQ(entries, 1);
     // An inconsistent table is refused before anything is written.
     StencilFile broken = CreateStencilFile<float>(r, 1);
-    broken.faceVertices[0] = broken.numOutputVertices;
+    broken.faceVertices[0] = broken.chain.numOutputVertices;
     std::vector<unsigned char> before = Slurp(path);
     EXPECT_THROW(WriteStencils(path, broken), Error);
     EXPECT_EQ(Slurp(path), before);

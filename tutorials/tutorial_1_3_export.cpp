@@ -69,17 +69,17 @@ int main(int argc, char** argv) {
 
         // Import, and evaluate what was read with Far alone.
         far_polar::StencilFileReal<double> file = far_polar::ReadStencils<double>(out);
-        std::vector<Point> buffer(file.bufferSize);
+        std::vector<Point> buffer(file.chain.bufferSize);
         for (int v = 0; v < mesh.numVertices; ++v)
             for (int c = 0; c < 3; ++c)
                 buffer[v].p[c] = mesh.positions[3 * v + c];
-        for (auto const& stage : file.stages)
+        for (auto const& stage : file.chain.stages)
             stage.table->UpdateValues(&buffer[stage.srcOffset], &buffer[stage.dstOffset]);
 
-        int n = file.numOutputVertices;
+        int n = file.chain.numOutputVertices;
         std::vector<Point> limit(n), du(n), dv(n);
-        file.limit->UpdateValues(&buffer[file.limitSrcOffset], limit.data());
-        file.limit->UpdateDerivs(&buffer[file.limitSrcOffset], du.data(), dv.data());
+        file.chain.limit->UpdateValues(&buffer[file.chain.limitSrcOffset], limit.data());
+        file.chain.limit->UpdateDerivs(&buffer[file.chain.limitSrcOffset], du.data(), dv.data());
 
         // Check 1: the level-L vertices against the refiner in double.
         std::vector<double> reference = far_polar::RefinePositions(refiner, mesh.positions, level);
@@ -88,8 +88,8 @@ int main(int argc, char** argv) {
         double error = reference.size() == 3 * size_t(n) ? 0.0 : INFINITY;
         for (int v = 0; v < n && 3 * size_t(v) < reference.size(); ++v)
             for (int c = 0; c < 3; ++c)
-                error = std::max(
-                    error, std::fabs(buffer[file.outputOffset + v].p[c] - reference[3 * v + c]));
+                error = std::max(error, std::fabs(buffer[file.chain.outputOffset + v].p[c] -
+                                                  reference[3 * v + c]));
         bool ok = error <= 1e-12 * (hi - lo);
         std::printf("level %d from the file vs RefinePositions: max difference %.3g %s\n", level,
                     error, ok ? "ok" : "WRONG");

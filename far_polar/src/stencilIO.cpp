@@ -428,7 +428,7 @@ void checkDestination(Reader& in, ChainInfo const& info, TableRecord const& a,
 
 template <typename REAL>
 void readStages(Reader& in, ChainInfo const& info, BufferRecord& buffer, bool build,
-                PolarStencilChainReal<REAL>& file) {
+                PolarStencilChainReal<REAL>& chain) {
     for (int t = 0; t < info.numTables; ++t) {
         std::string what = info.what + "table " + std::to_string(t);
         TableRecord a = readTableRecord(in, info, what);
@@ -444,7 +444,7 @@ void readStages(Reader& in, ChainInfo const& info, BufferRecord& buffer, bool bu
                 std::move(w)));
             stage.srcOffset = a.srcOffset;
             stage.dstOffset = a.dstOffset;
-            file.stages.push_back(std::move(stage));
+            chain.stages.push_back(std::move(stage));
         }
     }
     int i = buffer.FirstUndefined(info.outputOffset, info.numOutput);
@@ -456,7 +456,7 @@ void readStages(Reader& in, ChainInfo const& info, BufferRecord& buffer, bool bu
 
 template <typename REAL>
 void readLimit(Reader& in, StencilFileInfo const& info, BufferRecord const& buffer, bool build,
-               StencilFileReal<REAL>& file) {
+               PolarStencilChainReal<REAL>& chain) {
     std::string what = "the limit table";
     TableRecord a = readTableRecord(in, vertexChainInfo(info), what);
     checkSourceDefined(in, a, buffer, what);
@@ -470,9 +470,9 @@ void readLimit(Reader& in, StencilFileInfo const& info, BufferRecord const& buff
     std::vector<REAL> du = in.reals<REAL>(a.numWeights, "limit du weight");
     std::vector<REAL> dv = in.reals<REAL>(a.numWeights, "limit dv weight");
     if (build) {
-        file.limit.reset(new internal::OwnedLimitStencilTable<REAL>(
+        chain.limit.reset(new internal::OwnedLimitStencilTable<REAL>(
             a.numSources, a.sizes, a.offsets, a.indices, w, du, dv, {}, {}, {}));
-        file.limitSrcOffset = a.srcOffset;
+        chain.limitSrcOffset = a.srcOffset;
     }
 }
 
@@ -560,21 +560,22 @@ void readChannel(Reader& in, int index, size_t size, int numFaceVertices, bool b
 
     StencilFVarChannelReal<REAL> channel;
     BufferRecord buffer(c);
-    readStages(in, c, buffer, build, channel);
+    readStages(in, c, buffer, build, channel.chain);
     std::vector<int> values = in.ints(numFaceVertices, "value indices");
     for (int v : values)
         if (v < 0 || v >= c.numOutput)
             in.fail(c.what + "value index " + std::to_string(v) + " outside its " +
                     std::to_string(c.numOutput) + " level-L values");
     if (build) {
-        channel.layout = file.layout;
-        channel.level = file.level;
-        channel.interpolationMode = PolarStencilChainReal<REAL>::Mode::INTERPOLATE_FACE_VARYING;
-        channel.fvarChannel = index;
-        channel.numControlVertices = c.numControl;
-        channel.bufferSize = c.bufferSize;
-        channel.outputOffset = c.outputOffset;
-        channel.numOutputVertices = c.numOutput;
+        PolarStencilChainReal<REAL>& chain = channel.chain;
+        chain.layout = file.chain.layout;
+        chain.level = file.chain.level;
+        chain.interpolationMode = PolarStencilChainReal<REAL>::Mode::INTERPOLATE_FACE_VARYING;
+        chain.fvarChannel = index;
+        chain.numControlVertices = c.numControl;
+        chain.bufferSize = c.bufferSize;
+        chain.outputOffset = c.outputOffset;
+        chain.numOutputVertices = c.numOutput;
         channel.width = (int)width;
         channel.fvarInterpolation =
             OpenSubdiv::Sdc::Options::FVarLinearInterpolation(interpolation);
@@ -597,17 +598,18 @@ StencilFileReal<REAL> parse(unsigned char const* data, size_t size, std::string 
                 " weights; read it as " + (sizeof(REAL) == 4 ? "double" : "float"));
 
     StencilFileReal<REAL> file;
-    file.layout = info.layout;
-    file.level = info.level;
-    file.numControlVertices = info.numControlVertices;
-    file.bufferSize = info.bufferSize;
-    file.outputOffset = info.outputOffset;
-    file.numOutputVertices = info.numOutputVertices;
+    PolarStencilChainReal<REAL>& chain = file.chain;
+    chain.layout = info.layout;
+    chain.level = info.level;
+    chain.numControlVertices = info.numControlVertices;
+    chain.bufferSize = info.bufferSize;
+    chain.outputOffset = info.outputOffset;
+    chain.numOutputVertices = info.numOutputVertices;
 
     BufferRecord buffer(vertexChainInfo(info));
-    readStages(in, vertexChainInfo(info), buffer, build, file);
+    readStages(in, vertexChainInfo(info), buffer, build, chain);
     if (info.hasLimit)
-        readLimit(in, info, buffer, build, file);
+        readLimit(in, info, buffer, build, chain);
     readTopology(in, info, numFaceVertices, build, file);
     for (int c = 0; c < info.numFVarChannels; ++c)
         readChannel(in, c, size, numFaceVertices, build, file);
@@ -632,30 +634,31 @@ void writeArrays(Writer& out, TABLE const& t, int srcOffset, int dstOffset) {
 
 template <typename REAL>
 std::vector<unsigned char> serialize(StencilFileReal<REAL> const& file) {
+    PolarStencilChainReal<REAL> const& chain = file.chain;
     Writer out;
     out.bytes(kMagic, 8);
     out.u32(kVersion);
     out.u32(sizeof(REAL));
     out.u64(0);  // file size, patched below
     out.u32(0);  // crc, patched below
-    out.u32((uint32_t)file.layout);
-    out.u32((uint32_t)file.level);
-    out.u32((uint32_t)file.numControlVertices);
-    out.u32((uint32_t)file.bufferSize);
-    out.u32((uint32_t)file.outputOffset);
-    out.u32((uint32_t)file.numOutputVertices);
-    out.u32((uint32_t)file.stages.size());
-    out.u32(file.limit ? 1 : 0);
+    out.u32((uint32_t)chain.layout);
+    out.u32((uint32_t)chain.level);
+    out.u32((uint32_t)chain.numControlVertices);
+    out.u32((uint32_t)chain.bufferSize);
+    out.u32((uint32_t)chain.outputOffset);
+    out.u32((uint32_t)chain.numOutputVertices);
+    out.u32((uint32_t)chain.stages.size());
+    out.u32(chain.limit ? 1 : 0);
     out.u32((uint32_t)file.faceSizes.size());
     out.u32((uint32_t)file.faceVertices.size());
     out.u32((uint32_t)file.fvarChannels.size());
-    for (StencilStageReal<REAL> const& s : file.stages) {
+    for (StencilStageReal<REAL> const& s : chain.stages) {
         FAR_POLAR_CHECK(s.table, "WriteStencils: null table");
         writeArrays<REAL>(out, *s.table, s.srcOffset, s.dstOffset);
     }
-    if (file.limit) {
-        auto const& t = *file.limit;
-        writeArrays<REAL>(out, t, file.limitSrcOffset, 0);
+    if (chain.limit) {
+        auto const& t = *chain.limit;
+        writeArrays<REAL>(out, t, chain.limitSrcOffset, 0);
         FAR_POLAR_CHECK(t.GetDuWeights().size() == t.GetWeights().size() &&
                             t.GetDvWeights().size() == t.GetWeights().size(),
                         "WriteStencils: the limit table needs du and dv weights");
@@ -667,25 +670,27 @@ std::vector<unsigned char> serialize(StencilFileReal<REAL> const& file) {
     FAR_POLAR_CHECK(file.poleTriangle.size() == file.faceSizes.size(),
                     "WriteStencils: one pole-triangle flag per face");
     out.bytes(file.poleTriangle.data(), file.poleTriangle.size());
-    for (StencilFVarChannelReal<REAL> const& c : file.fvarChannels) {
-        FAR_POLAR_CHECK(c.controlValues.size() == (size_t)c.width * c.numControlVertices &&
-                            c.valueIndices.size() == file.faceVertices.size(),
-                        "WriteStencils: a channel needs width values per control value and "
-                        "one value index per face-vertex");
-        out.u32((uint32_t)c.width);
-        out.u32((uint32_t)c.fvarInterpolation);
+    for (StencilFVarChannelReal<REAL> const& channel : file.fvarChannels) {
+        PolarStencilChainReal<REAL> const& c = channel.chain;
+        FAR_POLAR_CHECK(
+            channel.controlValues.size() == (size_t)channel.width * c.numControlVertices &&
+                channel.valueIndices.size() == file.faceVertices.size(),
+            "WriteStencils: a channel needs width values per control value and "
+            "one value index per face-vertex");
+        out.u32((uint32_t)channel.width);
+        out.u32((uint32_t)channel.fvarInterpolation);
         out.u32((uint32_t)c.numControlVertices);
         out.u32((uint32_t)c.bufferSize);
         out.u32((uint32_t)c.outputOffset);
         out.u32((uint32_t)c.numOutputVertices);
         out.u32((uint32_t)c.stages.size());
         out.u32(0);  // reserved
-        out.array(c.controlValues);
+        out.array(channel.controlValues);
         for (StencilStageReal<REAL> const& s : c.stages) {
             FAR_POLAR_CHECK(s.table, "WriteStencils: null table");
             writeArrays<REAL>(out, *s.table, s.srcOffset, s.dstOffset);
         }
-        out.array(c.valueIndices);
+        out.array(channel.valueIndices);
     }
     std::vector<unsigned char>& bytes = out.data();
     out.patch64(16, bytes.size());
@@ -707,8 +712,7 @@ StencilFileReal<REAL> CreateStencilFile(PolarRefiner const& refiner, int level,
     chainOptions.limitStencils = options.limit;
     chainOptions.dropTolerance = options.dropTolerance;
     StencilFileReal<REAL> file;
-    static_cast<PolarStencilChainReal<REAL>&>(file) =
-        PolarStencilTableFactoryReal<REAL>::Create(refiner, chainOptions);
+    file.chain = PolarStencilTableFactoryReal<REAL>::Create(refiner, chainOptions);
     internal::PolarLevel const& LL = refiner.GetLevelData(level);
     // The visible faces (hole faces left out, GetVisibleFaces()) with their pole flags.
     GetVisibleFaces(LL, file.faceSizes, file.faceVertices);
@@ -724,8 +728,7 @@ StencilFileReal<REAL> CreateStencilFile(PolarRefiner const& refiner, int level,
         chainOptions.fvarChannel = c;
         chainOptions.limitStencils = false;  // vertex data only
         StencilFVarChannelReal<REAL> channel;
-        static_cast<PolarStencilChainReal<REAL>&>(channel) =
-            PolarStencilTableFactoryReal<REAL>::Create(refiner, chainOptions);
+        channel.chain = PolarStencilTableFactoryReal<REAL>::Create(refiner, chainOptions);
         FVarChannel const& source = mesh.fvarChannels[c];
         channel.width = source.width;
         channel.fvarInterpolation = mesh.sdcOptions.GetFVarLinearInterpolation();
@@ -738,21 +741,22 @@ StencilFileReal<REAL> CreateStencilFile(PolarRefiner const& refiner, int level,
 
 template <typename REAL>
 uint64_t GetStencilFileSize(StencilFileReal<REAL> const& file) {
-    auto tableBytes = [](auto const& t, int weightArrays) {
-        return kTableHeaderSize + 8 * (uint64_t)t.GetNumStencils() +
-               (4 + weightArrays * sizeof(REAL)) * (uint64_t)t.GetControlIndices().size();
+    auto tableBytes = [](auto const* t, int weightArrays) {
+        FAR_POLAR_CHECK(t, "GetStencilFileSize: null table");
+        return kTableHeaderSize + 8 * (uint64_t)t->GetNumStencils() +
+               (4 + weightArrays * sizeof(REAL)) * (uint64_t)t->GetControlIndices().size();
     };
     uint64_t n = kHeaderSize;
-    for (auto const& s : file.stages)
-        n += tableBytes(*s.table, 1);
-    if (file.limit)
-        n += tableBytes(*file.limit, 3);
+    for (auto const& s : file.chain.stages)
+        n += tableBytes(s.table.get(), 1);
+    if (file.chain.limit)
+        n += tableBytes(file.chain.limit.get(), 3);
     n += 5 * (uint64_t)file.faceSizes.size() + 4 * (uint64_t)file.faceVertices.size();
     for (StencilFVarChannelReal<REAL> const& c : file.fvarChannels) {
         n += kChannelHeaderSize + 8 * (uint64_t)c.controlValues.size() +
              4 * (uint64_t)c.valueIndices.size();
-        for (auto const& s : c.stages)
-            n += tableBytes(*s.table, 1);
+        for (auto const& s : c.chain.stages)
+            n += tableBytes(s.table.get(), 1);
     }
     return n;
 }
@@ -813,9 +817,9 @@ StencilFileReal<REAL> ReadStencils(std::string const& path) {
 template <typename REAL>
 std::vector<REAL> EvaluateStencilFile(StencilFileReal<REAL> const& file,
                                       std::vector<REAL> const& control) {
-    FAR_POLAR_CHECK(control.size() == 3 * (size_t)file.numControlVertices,
+    FAR_POLAR_CHECK(control.size() == 3 * (size_t)file.chain.numControlVertices,
                     "EvaluateStencilFile: 3 values per control point");
-    return file.Evaluate(control, 3);
+    return file.chain.Evaluate(control, 3);
 }
 
 template <typename REAL>
@@ -826,7 +830,7 @@ std::vector<REAL> EvaluateStencilFileChannel(StencilFileReal<REAL> const& file, 
                     std::to_string(file.fvarChannels.size()) + ")");
     StencilFVarChannelReal<REAL> const& c = file.fvarChannels[channel];
     std::vector<REAL> control(c.controlValues.begin(), c.controlValues.end());
-    return c.EvaluateOutput(control, c.width);
+    return c.chain.EvaluateOutput(control, c.width);
 }
 
 #define FAR_POLAR_INSTANTIATE(REAL)                                                           \

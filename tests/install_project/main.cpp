@@ -29,8 +29,8 @@ int main(int argc, char** argv) {
         std::vector<double> ref = far_polar::RefinePositions(refiner, mesh.positions, level);
         double d = 0.0;
         for (size_t i = 0; i < ref.size(); ++i)
-            d = std::fmax(d, std::fabs(ref[i] - buffer[3 * (size_t)file.outputOffset + i]));
-        std::printf("vertices %d faces %d poles %d maxdiff %.3g\n", file.numOutputVertices,
+            d = std::fmax(d, std::fabs(ref[i] - buffer[3 * (size_t)file.chain.outputOffset + i]));
+        std::printf("vertices %d faces %d poles %d maxdiff %.3g\n", file.chain.numOutputVertices,
                     (int)file.faceSizes.size(), refiner.GetNumPoles(), d);
     } catch (far_polar::Error const& e) {
         std::fprintf(stderr, "app: %s\n", e.what());

@@ -47,18 +47,27 @@ using StencilStageReal = PolarStencilStageReal<REAL>;
 /// values and the level-L value topology.
 ///
 /// The chain's control points are the channel's control values (buffer
-/// elements [0, numControlVertices), width components each); its output,
-/// elements [outputOffset, outputOffset + numOutputVertices), are the level-L
-/// values, numbered as internal::PolarLevel::fvar[channel] numbers them.
+/// elements [0, chain.numControlVertices), width components each); its
+/// output, elements [chain.outputOffset, chain.outputOffset +
+/// chain.numOutputVertices), are the level-L values, numbered as
+/// internal::PolarLevel::fvar[channel] numbers them.
+///
+/// \note Ownership: the channel owns its chain, and the chain owns its
+///       tables (std::unique_ptr), so a channel is move-only, like
+///       PolarStencilChainReal: moving it moves the tables, nothing is
+///       copied, and pointers to the tables stay valid after a move.
 template <typename REAL>
-struct StencilFVarChannelReal : PolarStencilChainReal<REAL> {
+struct StencilFVarChannelReal {
+    /// the channel's tables and buffer offsets (interpolationMode
+    /// INTERPOLATE_FACE_VARYING, fvarChannel the channel's index; no limit table)
+    PolarStencilChainReal<REAL> chain;
     int width = 2;  ///< components per value (2 for texture coordinates)
     /// the Sdc face-varying interpolation the tables were built with (informational)
     OpenSubdiv::Sdc::Options::FVarLinearInterpolation fvarInterpolation =
         OpenSubdiv::Sdc::Options::FVAR_LINEAR_ALL;
-    std::vector<double> controlValues;  ///< width * numControlVertices components
+    std::vector<double> controlValues;  ///< width * chain.numControlVertices components
     /// one level-L value index per face-vertex, parallel to
-    /// StencilFileReal::faceVertices (relative to outputOffset)
+    /// StencilFileReal::faceVertices (relative to chain.outputOffset)
     std::vector<int> valueIndices;
 };
 
@@ -66,13 +75,22 @@ struct StencilFVarChannelReal : PolarStencilChainReal<REAL> {
 /// (PolarStencilChainReal: stages, buffer offsets, optional limit table), the
 /// level-L topology and the face-varying channels.
 ///
-/// Evaluate it as a chain. Limit stencils in a file give one position, du and
-/// dv per level-L vertex (second derivatives are not stored).
+/// Evaluate it as a chain (chain.Evaluate(), or EvaluateStencilFile()). Limit
+/// stencils in a file give one position, du and dv per level-L vertex (second
+/// derivatives are not stored).
+///
+/// \note Ownership: the file owns its vertex chain and its channels, and each
+///       chain owns its tables (std::unique_ptr), so a StencilFileReal is
+///       move-only: return it by value and std::move() it, read its tables
+///       through chain.stages[i].table and chain.limit (valid while the file
+///       lives, and after the file is moved).
 template <typename REAL>
-struct StencilFileReal : PolarStencilChainReal<REAL> {
+struct StencilFileReal {
+    /// the vertex chain: layout, level, buffer offsets, stages, optional limit table
+    PolarStencilChainReal<REAL> chain;
     std::vector<int> faceSizes;         ///< level-L faces: vertices per face
     std::vector<int> faceVertices;      ///< level-L vertex indices (0-based, relative
-                                        ///< to outputOffset), concatenated
+                                        ///< to chain.outputOffset), concatenated
     std::vector<uint8_t> poleTriangle;  ///< 1 for a face of a polar fan
     /// face-varying channels, as ControlMesh::fvarChannels (none in files of
     /// versions 1 and 2)
@@ -103,37 +121,51 @@ struct StencilFileInfo {
 /// \p options (layout, limit stencils of position, du and dv, drop tolerance),
 /// with \p refiner's level-L topology: what a stencil file holds.
 ///
-/// @param[in] refiner  refined to at least \p level
-/// @param[in] level    the output level L (default: refiner.GetMaxLevel())
-/// @param[in] options  layout, limit stencils, drop tolerance
+/// @param[in] refiner  refined to at least \p level; not referenced after the
+///                     call (the file owns copies of everything it holds)
+/// @param[in] level    the output level L (a negative value: refiner.GetMaxLevel())
+/// @param[in] options  layout, limit stencils, drop tolerance, face-varying channels
+/// @return the file's content, owned by the caller (move-only, see StencilFileReal)
 ///
 /// \note Stages with no stencils (the Fourier table of a mesh without poles)
 ///       are left out. Limit stencils are composed onto the buffer range the
 ///       layout holds: S_0 = [control | moments] for Composed, the control
 ///       points for Flattened, S_L for PerLevel. With options.faceVarying
 ///       every channel of the control mesh gets its own chain in the same
-///       layout (StencilFVarChannelReal). Throws far_polar::Error when level
-///       is out of range.
+///       layout (StencilFVarChannelReal).
+/// \note Throws far_polar::Error when \p level is above refiner.GetMaxLevel(),
+///       and whatever PolarStencilTableFactoryReal::Create() throws.
 template <typename REAL>
 StencilFileReal<REAL> CreateStencilFile(PolarRefiner const& refiner, int level = -1,
                                         StencilExportOptions const& options = {});
 
 /// \brief Writes \p file in the format of docs/stencil-format.md (little-endian),
 /// atomically: a temporary file next to \p path is renamed over it.
+///
+/// @param[in] path  the file to write (replaced if it exists)
+/// @param[in] file  what to write; only read (the tables stay the caller's)
+///
 /// \note Checks \p file as ReadStencils() checks a file read (offsets, index
-///       ranges, evaluation order); throws far_polar::Error on failure and
-///       leaves no file behind.
+///       ranges, evaluation order) and throws far_polar::Error on failure, on
+///       a null table, on a channel whose controlValues or valueIndices have
+///       the wrong size, and when the file cannot be written; a failed call
+///       leaves no file (neither \p path nor the temporary) behind.
 template <typename REAL>
 void WriteStencils(std::string const& path, StencilFileReal<REAL> const& file);
 
 /// \brief Reads and checks only the fixed header of \p path.
-/// \note Throws far_polar::Error "PATH: problem" for a short file, a wrong
-///       magic, an unknown version (this reader reads 1 to 3) or precision,
-///       a file size field that disagrees with the file, an invalid layout,
-///       hasLimit or level, a reserved field that is not 0 (field 68 in
-///       versions 1 and 2; numFVarChannels in version 3), a count above
-///       2^31-1, a buffer layout that does not add up. The CRC and the tables
-///       are not checked (ReadStencils() checks them).
+///
+/// @param[in] path  the stencil file to read
+/// @return the header's fields
+///
+/// \note Throws far_polar::Error "PATH: problem" when the file cannot be
+///       opened or read, for a short file, a wrong magic, an unknown version
+///       (this reader reads 1 to 3) or precision, a file size field that
+///       disagrees with the file, an invalid layout, hasLimit or level, a
+///       reserved field that is not 0 (field 68 in versions 1 and 2;
+///       numFVarChannels in version 3), a count above 2^31-1, a buffer layout
+///       that does not add up. The CRC and the tables are not checked
+///       (ReadStencils() checks them).
 StencilFileInfo ReadStencilFileInfo(std::string const& path);
 
 /// \brief Reads a stencil file into real Far tables (Far::StencilTable for
@@ -145,7 +177,11 @@ StencilFileInfo ReadStencilFileInfo(std::string const& path);
 /// without channels) and version-1 files (far_polar 0.1, CRC of bytes
 /// [28, end)) are read too, and checked as strictly.
 ///
-/// \note Throws far_polar::Error "PATH: problem" when the file's precision is
+/// @param[in] path  the stencil file to read; its precision must be REAL's
+/// @return the file's content, owned by the caller (move-only, see StencilFileReal)
+///
+/// \note Throws far_polar::Error "PATH: problem" when the file cannot be
+///       opened or read, when the file's precision is
 ///       not REAL's, and for any malformed file, with one message per problem
 ///       (docs/stencil-format.md, "Checks a reader must make"): wrong magic,
 ///       version or precision, a size field that disagrees with the file's
@@ -165,21 +201,37 @@ StencilFileInfo ReadStencilFileInfo(std::string const& path);
 template <typename REAL>
 StencilFileReal<REAL> ReadStencils(std::string const& path);
 
-/// \brief Evaluates the chain of \p file on \p control (3 values per control
-/// point) in REAL (PolarStencilChainReal::Evaluate()); returns the whole buffer
-/// (3 values per element, bufferSize elements).
+/// \brief Evaluates the vertex chain of \p file on \p control (3 values per
+/// control point) in REAL (PolarStencilChainReal::Evaluate()).
+///
+/// @param[in] file     the file whose file.chain is evaluated
+/// @param[in] control  3 * file.chain.numControlVertices values (x, y, z per point)
+/// @return the whole buffer: 3 values per element, file.chain.bufferSize elements
+///         (the level-L vertices start at element file.chain.outputOffset)
+///
+/// \note Throws far_polar::Error when \p control does not hold 3 values per
+///       control point.
 template <typename REAL>
 std::vector<REAL> EvaluateStencilFile(StencilFileReal<REAL> const& file,
                                       std::vector<REAL> const& control);
 
 /// \brief Evaluates channel \p channel's chain of \p file on its control
-/// values (StencilFVarChannelReal::controlValues rounded to REAL); returns
-/// the level-L values, width components each (numOutputVertices values).
+/// values (StencilFVarChannelReal::controlValues rounded to REAL).
+///
+/// @param[in] file     the file holding the channel
+/// @param[in] channel  index into file.fvarChannels
+/// @return the level-L values, width components each (chain.numOutputVertices values)
+///
 /// \note Throws far_polar::Error when the file has no such channel.
 template <typename REAL>
 std::vector<REAL> EvaluateStencilFileChannel(StencilFileReal<REAL> const& file, int channel);
 
 /// \brief Bytes a file holding \p file takes (header, tables, limit, topology, channels).
+///
+/// @param[in] file  the content WriteStencils() would write
+/// @return the size of the file WriteStencils() writes, in bytes
+///
+/// \note Throws far_polar::Error on a null table (as WriteStencils() does).
 template <typename REAL>
 uint64_t GetStencilFileSize(StencilFileReal<REAL> const& file);
 
