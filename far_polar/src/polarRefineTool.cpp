@@ -17,8 +17,11 @@
 
 #include "far_polar/error.h"
 #include "far_polar/names.h"
+#include "far_polar/meshFile.h"
 #include "far_polar/objIO.h"
 #include "far_polar/polarLimit.h"
+#include "far_polar/limitTessellation.h"
+#include "far_polar/patchSampling.h"
 #include "far_polar/polarPatchMap.h"
 #include "far_polar/polarPatchTableFactory.h"
 #include "far_polar/polarRefiner.h"
@@ -59,6 +62,9 @@ char const* const kUsage =
     "                    [--report] [--max-memory MIB]\n"
     "                    [--stencils OUT.fps [--per-level | --flatten] [--limit]\n"
     "                     [--precision float|double]]\n"
+    "  IN.obj                    the control mesh: OBJ (any Far topology), or .off,\n"
+    "                            .ply, .stl, .om through OpenMesh (manifold meshes\n"
+    "                            only) when far_polar is built with it\n"
     "  --level L                 refinement level, 0..%d\n"
     "  --scheme c2ps|catmark     C^2 polar subdivision at poles (default) or plain\n"
     "                            OpenSubdiv Catmull-Clark everywhere\n"
@@ -294,7 +300,8 @@ void writeStencilFile(ToolOptions const& o, PolarRefiner const& refiner) {
 /// Reads, refines, computes everything, then writes: an error leaves no output file.
 void run(ToolOptions const& o, std::ostream& out, std::ostream& err) {
     std::vector<std::string> warnings;
-    ControlMesh mesh = ReadObj(o.in, &warnings);
+    // .obj by ReadObj; .off/.ply/.stl/.om through OpenMesh when built with it
+    ControlMesh mesh = ReadMeshFile(o.in, &warnings);
     if (o.fvarGiven)  // overrides t facevaryinginterpolateboundary
         mesh.sdcOptions.SetFVarLinearInterpolation(o.fvarInterpolation);
     for (std::string const& w : warnings)
