@@ -142,19 +142,22 @@ std::vector<std::string> HudLines(ViewerState const& state, Scene const& scene, 
     }
     if (limit && scene.GetNumSurfaces() > 0) {
         double N = scene.GetSurface(0).GetTessellationRate();
-        if (state.limitDraw == LimitDraw::Glsl && gl.HasTessellation())
+        bool const glsl = state.limitDraw == LimitDraw::Glsl;
+        if (glsl && gl.HasTessellation() && !t.glslLimitRefused)
             lines.push_back(
                 format("GLSL tessellation shaders (Osd patch basis, float), "
                        "%.0fx%.0f per ptex face",
                        N, N));
         else
-            lines.push_back(
-                format(state.limitDraw == LimitDraw::Glsl
-                           ? "CPU tessellation %.0fx%.0f per ptex face (no tessellation "
-                             "shaders in this context)"
-                           : "CPU tessellation %.0fx%.0f per ptex face (Osd::CpuEvaluator::"
-                             "EvalPatches; polar patches' derivatives in double)",
-                       N, N));
+            lines.push_back(format(glsl && !gl.HasTessellation()
+                                       ? "CPU tessellation %.0fx%.0f per ptex face (no "
+                                         "tessellation shaders in this context)"
+                                       : "CPU tessellation %.0fx%.0f per ptex face (Osd::"
+                                         "CpuEvaluator::EvalPatches; polar patches' "
+                                         "derivatives in double)",
+                                   N, N));
+        if (state.limitDraw == LimitDraw::Glsl && !t.limitDrawNote.empty())
+            lines.push_back(t.limitDrawNote);
     }
     if (state.display == DisplayMode::Texture) {
         if (!scene.HasUVs()) {
@@ -184,6 +187,9 @@ std::vector<std::string> HudLines(ViewerState const& state, Scene const& scene, 
     lines.push_back(format(limit ? "Osd::CpuEvaluator %.2f ms (points + patches)"
                                  : "Osd::CpuEvaluator %.2f ms (refine + limit)",
                            t.cpuEvalMs));
+    if (t.buildMs > 0)
+        lines.push_back(
+            format("built in %.2f s (refiners, tables, first evaluation)", t.buildMs / 1000.0));
     if (t.gpuEvalMs >= 0)
         lines.push_back(format("Osd::GLComputeEvaluator %.2f ms (refine)", t.gpuEvalMs));
     else if (!gpuNote.empty())
@@ -240,6 +246,11 @@ void BuildHud(Overlay* o, ViewerState const& state, Scene const& scene, HudTimin
         else
             title += ";  grey: no curvature (Catmull-Clark extraordinary)";
         o->AddText(0.5f * (width - cw * title.size()), y0 - lh, title, kWhite);
+    }
+    if (!t.status.empty()) {
+        float const w = cw * t.status.size(), x = 0.5f * (width - w), y = 0.5f * (height - lh);
+        o->AddRect(x - pad, y - pad, x + w + pad, y + lh + pad, kPanel);
+        o->AddText(x, y, t.status, kYellow);
     }
     if (state.showHelp) {
         auto const& keys = KeyHelp();
