@@ -59,7 +59,7 @@ char const* const kUsage =
     "                    [--no-uniform-first-step] [--fvar-interpolation MODE]\n"
     "                    [--out OUT.obj [--limit-positions\n"
     "                    [--limit-from patches|stencils]] [--tessellate N]]\n"
-    "                    [--report] [--max-memory MIB]\n"
+    "                    [--report] [--max-memory MIB] [--prepare-poles]\n"
     "                    [--stencils OUT.fps [--per-level | --flatten] [--limit]\n"
     "                     [--precision float|double]]\n"
     "  IN.obj                    the control mesh: OBJ (any Far topology), or .off,\n"
@@ -80,6 +80,10 @@ char const* const kUsage =
     "                            input has them\n"
     "  --report                  print a JSON report of poles and rejected candidates\n"
     "  --max-memory MIB          refuse refinements estimated above MIB (default 2048)\n"
+    "  --prepare-poles           make pole-like spots polar first by local, exact edits\n"
+    "                            (poke n-gon caps, split quad poles, a new link where a\n"
+    "                            fan's 1-link is irregular, creased or shared); inputs stay\n"
+    "                            the control points; --out at level 0 writes that cage\n"
     "  --limit-positions         with --out: move the level-L vertices to the limit\n"
     "                            surface and write their normals as vn\n"
     "  --limit-from patches|stencils  with --limit-positions: evaluate the limit through\n"
@@ -187,6 +191,8 @@ bool parseArgument(int argc, char const* const* argv, int& i, ToolOptions& o) {
         o.limitFrom = value("--limit-from");
         if (o.limitFrom != "patches" && o.limitFrom != "stencils")
             fail("unknown --limit-from '" + o.limitFrom + "' (patches or stencils)");
+    } else if (a == "--prepare-poles") {
+        o.refiner.preparePoles = true;
     } else if (a == "--report") {
         o.report = true;
     } else if (a == "--max-memory") {
@@ -265,15 +271,17 @@ void computeMesh(ToolOptions const& o, PolarRefiner const& refiner, ControlMesh 
     }
     if (o.tessellate) {
         auto table = PolarPatchTableFactory::Create(refiner);
-        LimitTessellation t = TessellateLimit(refiner, *table, table->ComputePoints(mesh.positions),
-                                              (int)o.tessellate);
+        LimitTessellation t = TessellateLimit(
+            refiner, *table, table->ComputePoints(PrepareControlPoints(refiner, mesh.positions)),
+            (int)o.tessellate);
         pos = std::move(t.positions);
         normals = std::move(t.normals);
         faceSizes.assign(t.quads.size() / 4, 4);
         faceVertices = std::move(t.quads);
     } else if (o.limitPositions && o.limitFrom == "patches") {
         auto table = PolarPatchTableFactory::Create(refiner);
-        EvaluateVertexLimitsFromPatches(refiner, *table, level, mesh.positions, &pos, &normals);
+        EvaluateVertexLimitsFromPatches(
+            refiner, *table, level, PrepareControlPoints(refiner, mesh.positions), &pos, &normals);
     } else if (o.limitPositions) {
         VertexLimits lim = EvaluateLimits(CreateLimitRows(refiner, level),
                                           RefineExtended(refiner, mesh.positions, level));
