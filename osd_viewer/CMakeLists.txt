@@ -74,7 +74,8 @@ if(FAR_POLAR_BUILD_TESTS)
         tests/limit_test.cpp
         tests/texture_test.cpp
         tests/window_test.cpp
-        tests/surface_test.cpp)
+        tests/surface_test.cpp
+        tests/prepare_test.cpp)
     target_compile_definitions(osd_viewer_tests PRIVATE
         OSD_VIEWER_EXE="$<TARGET_FILE:osd_viewer>"
         OSD_VIEWER_DATA_DIR="${PROJECT_SOURCE_DIR}/data"

@@ -4,7 +4,11 @@
 # limit surface into out/NAME.png (osd_viewer --offscreen, OSMesa: no display
 # needed) and writes out/NAME.report.json (polar_refine --report). The UV meshes
 # (data/*_uv.obj) are also rendered with --display texture (a checker through
-# their UVs) into out/NAME_texture.png.
+# their UVs) into out/NAME_texture.png. A mesh whose report has a "spots" entry
+# (pole-like spots that are not polar as made: n-gon caps, quad poles, rejected
+# fans; today data/cylinder_default.obj and data/cone_default.obj) is rendered
+# with --prepare-poles (the C2PS side on the prepared cage, Catmull-Clark on the
+# original one) and also gets out/NAME.prepared.report.json.
 #
 #   scripts/main.sh            all of data/*.obj
 #   scripts/main.sh data/globe.obj ...   only these
@@ -32,6 +36,7 @@ view_flags() {
         saddle3 | saddle4) echo "--pitch 50" ;;
         globe_uv) echo "--pitch 55" ;;
         dome_uv) echo "--up z --pitch 50" ;;  # z up, UVs projected from above
+        cylinder_default) echo "--zoom 1.2" ;;  # (the HUD would cover the top)
         *) echo "" ;;
     esac
 }
@@ -53,9 +58,29 @@ meshes=("$@")
 failed=()
 for obj in "${meshes[@]}"; do
     name="$(basename "$obj" .obj)"
-    # shellcheck disable=SC2046
+    # The report first: its "spots" entry (present only when there are any) says
+    # whether the C2PS side is rendered on the prepared cage.
+    prepare=""
+    if build/bin/polar_refine "$obj" --level 3 --report >"out/$name.report.json.tmp"; then
+        mv "out/$name.report.json.tmp" "out/$name.report.json"
+        if grep -q '"spots":' "out/$name.report.json"; then
+            prepare="--prepare-poles"
+            if build/bin/polar_refine "$obj" --level 3 --report --prepare-poles \
+                >"out/$name.prepared.report.json.tmp"; then
+                mv "out/$name.prepared.report.json.tmp" "out/$name.prepared.report.json"
+            else
+                rm -f "out/$name.prepared.report.json.tmp"
+                failed+=("$name (prepared report)")
+            fi
+        fi
+    else
+        rm -f "out/$name.report.json.tmp"
+        failed+=("$name (report)")
+    fi
+    # shellcheck disable=SC2046,SC2086
     if ! build/bin/osd_viewer --offscreen "out/$name.png" --scheme split --display gauss \
-        --level "$LEVEL" --width "${SIZE%x*}" --height "${SIZE#*x}" $(view_flags "$name") "$obj"; then
+        --level "$LEVEL" --width "${SIZE%x*}" --height "${SIZE#*x}" $prepare \
+        $(view_flags "$name") "$obj"; then
         failed+=("$name (render)")
     fi
     if [[ "$name" == *_uv ]]; then
@@ -65,18 +90,14 @@ for obj in "${meshes[@]}"; do
             $(texture_flags "$name") "$obj" || failed+=("$name (texture)")
         echo "main: $name -> out/${name}_texture.png"
     fi
-    if build/bin/polar_refine "$obj" --level 3 --report >"out/$name.report.json.tmp"; then
-        mv "out/$name.report.json.tmp" "out/$name.report.json"
-    else
-        rm -f "out/$name.report.json.tmp"
-        failed+=("$name (report)")
-    fi
-    echo "main: $name -> out/$name.png, out/$name.report.json"
+    echo "main: $name -> out/$name.png, out/$name.report.json${prepare:+ (poles prepared)}"
 done
 
 # Close-ups of single poles (also used in docs/images/).
 if [ $# -eq 0 ]; then
-    for spec in "catmark_bishop:2:--up z" "globe:0:" "finger_tips:1:"; do
+    # cylinder_default's pole 1: its bottom cap, poked and given a new link.
+    for spec in "catmark_bishop:2:--up z" "globe:0:" "finger_tips:1:" \
+        "cylinder_default:1:--prepare-poles --zoom 0.8"; do
         IFS=: read -r name pole flags <<<"$spec"
         # shellcheck disable=SC2086
         build/bin/osd_viewer --offscreen "out/${name}_pole$pole.png" --scheme split \

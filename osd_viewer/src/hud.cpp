@@ -102,6 +102,7 @@ std::vector<std::string> const& KeyHelp() {
         "k            limit display colouring: gauss -> mean -> shaded",
         "g            limit display drawing: CPU tessellation <-> GLSL tessellation shaders",
         "c            control cage over any display",
+        "r            C2PS side: prepare the poles (--prepare-poles) on / off",
         "a            animate the control points (re-evaluated through Osd every frame)",
         "e            evaluator: Osd::CpuEvaluator <-> Osd::GLComputeEvaluator (GL 4.3)",
         "f            frame the mesh;  u  up axis y <-> z",
@@ -140,6 +141,10 @@ std::vector<std::string> HudLines(ViewerState const& state, Scene const& scene, 
                         std::to_string(s.GetNumFaces()) + " faces, " +
                         std::to_string(countPoles(s)) + " polar configs");
     }
+    if (scene.GetNumPreparedPoles() >= 0)
+        lines.push_back("C2PS: poles prepared: " + std::to_string(scene.GetNumPreparedPoles()) +
+                        " (of " + std::to_string(scene.GetNumPoleSpots()) +
+                        " pole-like spots); Catmull-Clark: the original cage");
     if (limit && scene.GetNumSurfaces() > 0) {
         double N = scene.GetSurface(0).GetTessellationRate();
         bool const glsl = state.limitDraw == LimitDraw::Glsl;

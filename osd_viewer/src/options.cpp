@@ -63,6 +63,9 @@ std::string HelpText() {
         "  --zoom F                   camera distance times F after framing (default 1)\n"
         "  --supersample S            render S times larger and filter (default 2 offscreen)\n"
         "  --evaluator cpu|glcompute  Osd evaluator for the drawn positions (window only)\n"
+        "  --prepare-poles            C2PS side: prepare the poles first (n-gon caps poked,\n"
+        "                             quad poles split, new links; PolarRefinerOptions::\n"
+        "                             preparePoles); Catmull-Clark stays on the original cage\n"
         "  --cage                     draw the control cage over any display\n"
         "  --no-hud                   hide the HUD text (labels and colour bar stay)\n"
         "  --help                     this text\n"
@@ -152,6 +155,8 @@ bool parseDisplayFlag(std::string const& a, FlagValue const& value, ViewerState&
             s.evaluator = EvaluatorKind::GLCompute;
         else
             throw UsageError("--evaluator expects cpu or glcompute, got '" + v + "'");
+    } else if (a == "--prepare-poles") {
+        s.preparePoles = true;
     } else if (a == "--cage") {
         s.showCageOverlay = true;
     } else if (a == "--no-hud") {

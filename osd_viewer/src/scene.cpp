@@ -6,6 +6,7 @@
 
 #include <far_polar/error.h>
 #include <far_polar/objIO.h>
+#include <far_polar/polePreparation.h>
 
 #include <algorithm>
 #include <chrono>
@@ -106,10 +107,12 @@ std::unique_ptr<Surface> Scene::makeSurface(ViewerState const& state, PolarRefin
                      limit ? "grid quads" : "faces");
         std::fflush(stderr);
     }
+    // --prepare-poles: the C2PS side only (Catmull-Clark stays the modeller's cage).
+    bool const prepare = state.preparePoles && scheme == PolarRefiner::Scheme::C2PS;
     std::unique_ptr<Surface> s =
-        limit ? Surface::CreateLimit(_mesh, scheme, rate)
+        limit ? Surface::CreateLimit(_mesh, scheme, rate, prepare)
               : std::make_unique<Surface>(_mesh, scheme, state.level,
-                                          shown && state.display == DisplayMode::Texture);
+                                          shown && state.display == DisplayMode::Texture, prepare);
     if (report)
         std::fprintf(stderr, "osd_viewer: %s %s built in %.1f s\n", name,
                      limit ? "limit surface" : "surface", MsSince(t0) / 1000.0);
@@ -170,11 +173,46 @@ void Scene::rebuild(ViewerState const& state) {
         mean.push_back(&s->GetValues().mean);
         valid.push_back(&s->GetValues().hasCurvature);
     }
-    // Poles to frame, from the C2PS refiner's detection at level 0.
+    Surface const* framed = all[0];  // with a preparation, the prepared (C2PS) surface's poles
+    for (Surface const* s : all)
+        if (s->GetRefiner().GetPreparation())
+            framed = s;
+    findPoles(*framed);
+    reportPreparation(state, all);
+    _gaussScale = ChooseScale(gauss, valid);
+    _meanScale = ChooseScale(mean, valid);
+    ++_topologyVersion;
+    _buildMs = MsSince(t0);
+}
+
+void Scene::reportPreparation(ViewerState const& state, std::vector<Surface*> const& all) {
+    _preparedPoles = -1;
+    _preparedSpots = 0;
+    if (!state.preparePoles)
+        return;
+    for (Surface const* s : all)
+        if (PreparedCage const* p = s->GetRefiner().GetPreparation()) {
+            _preparedPoles = p->GetNumPolarSpots();
+            _preparedSpots = (int)p->spots.size();
+        }
+    if (_preparedPoles < 0)
+        return;  // (no C2PS surface: cannot happen, one is built for the colour scale)
+    std::fprintf(stderr, "osd_viewer: %s: poles prepared: %d (of %d pole-like spots)\n",
+                 _name.c_str(), _preparedPoles, _preparedSpots);
+}
+
+void Scene::findPoles(Surface const& surface) {
+    // Poles to frame, from the C2PS refiner's detection at level 0 (with a
+    // preparation: the prepared cage, its points from the original ones).
     _poles.clear();
-    internal::PolarLevel const& base = all[0]->GetRefiner().GetLevelData(0);
+    PolarRefiner const& refiner = surface.GetRefiner();
+    internal::PolarLevel const& base = refiner.GetLevelData(0);
+    std::vector<double> const level0 =
+        PrepareControlPoints(refiner, std::vector<double>(_base.begin(), _base.end()));
     for (PolarConfig const& pc : base.poles) {
-        auto P = [&](int v) { return Vec3f{_base[3 * v], _base[3 * v + 1], _base[3 * v + 2]}; };
+        auto P = [&](int v) {
+            return Vec3f{float(level0[3 * v]), float(level0[3 * v + 1]), float(level0[3 * v + 2])};
+        };
         Vec3f q = P(pc.pole), n{0, 0, 0};
         float r = 0;
         for (int h = 0; h < pc.GetValence(); ++h) {
@@ -194,10 +232,6 @@ void Scene::rebuild(ViewerState const& state) {
             n = {n[0] / l, n[1] / l, n[2] / l};
         _poles.push_back({q, n, r});
     }
-    _gaussScale = ChooseScale(gauss, valid);
-    _meanScale = ChooseScale(mean, valid);
-    ++_topologyVersion;
-    _buildMs = MsSince(t0);
 }
 
 void Scene::animate(int frame) {

@@ -53,6 +53,11 @@ public:
         float radius;    ///< farthest 2-link vertex
     };
     std::vector<PoleView> const& GetPoles() const { return _poles; }
+    /// With ViewerState::preparePoles: the pole-like spots of the mesh that
+    /// the C2PS side's preparation made polar (PreparedCage::GetNumPolarSpots()),
+    /// -1 without the flag; and how many spots it found.
+    int GetNumPreparedPoles() const { return _preparedPoles; }
+    int GetNumPoleSpots() const { return _preparedSpots; }
     /// Symmetric colour scales shared by all surfaces (from the unanimated mesh).
     float GetGaussScale() const { return _gaussScale; }
     float GetMeanScale() const { return _meanScale; }
@@ -81,6 +86,8 @@ private:
     void rebuild(ViewerState const& state);
     std::unique_ptr<Surface> makeSurface(ViewerState const& state, PolarRefiner::Scheme scheme,
                                          bool shown);
+    void findPoles(Surface const& c2ps);
+    void reportPreparation(ViewerState const& state, std::vector<Surface*> const& all);
     void animate(int frame);
 
     ControlMesh _mesh;
@@ -91,6 +98,7 @@ private:
     std::vector<char const*> _labels;
     Bounds _bounds;
     std::vector<PoleView> _poles;
+    int _preparedPoles = -1, _preparedSpots = 0;
     float _gaussScale = 1, _meanScale = 1;
     int _topologyVersion = 0, _positionsVersion = 0;
     double _evalMs = 0, _buildMs = 0;

@@ -65,7 +65,11 @@ struct ViewerState {
     /// or kFVarFromFile: the file's tag, FVAR_LINEAR_NONE without one.
     int fvarInterpolation = kFVarFromFile;
     Camera camera;
-    int focusPole = -1;    ///< frame this polar configuration (-1: the whole mesh)
+    int focusPole = -1;  ///< frame this polar configuration (-1: the whole mesh)
+    /// The C2PS surfaces prepare the poles first (PolarRefinerOptions::preparePoles:
+    /// level 0 is the prepared cage, the control points stay the original ones);
+    /// the Catmull-Clark surfaces stay on the original cage.
+    bool preparePoles = false;
     bool animate = false;  ///< move the control points every frame (glViewer's "animate vertices")
     bool showHud = true;
     bool showHelp = false;

@@ -21,11 +21,13 @@ namespace viewer {
 
 namespace Osd = OpenSubdiv::Osd;
 
-Surface::Surface(ControlMesh const& mesh, PolarRefiner::Scheme scheme, int level, bool withUVs)
+Surface::Surface(ControlMesh const& mesh, PolarRefiner::Scheme scheme, int level, bool withUVs,
+                 bool preparePoles)
     : _level(level) {
     auto t0 = std::chrono::steady_clock::now();
     PolarRefiner::Options options;
     options.scheme = scheme;
+    options.preparePoles = preparePoles;
     _refiner = std::make_unique<PolarRefiner>(mesh, options);
     _refiner->RefineUniform(level);
     _numControl = mesh.numVertices;
@@ -45,6 +47,8 @@ Surface::Surface(ControlMesh const& mesh, PolarRefiner::Scheme scheme, int level
     _chainSize = _stencils.bufferSize;
     _levelOffset = _stencils.outputOffset;
     _extendedSize = _stencils.limit->GetNumControlVertices();
+    // A preparation is the chain's first stage: it writes S_0 behind the control points.
+    _level0Offset = _refiner->GetPreparation() ? _numControl : 0;
     for (auto const& s : _stencils.stages)
         _steps.push_back({s.table.get(), s.srcOffset, s.dstOffset});
 
@@ -147,16 +151,16 @@ double distance2(float const* a, float const* b) {
 
 // The pole each level-L vertex \p P is re-evaluated about (-1: none): the
 // nearest level-L pole of \p last within its control 2-link radius (from
-// \p control and \p base, the configurations at level 0).
+// \p level0, the level-0 points, and \p base, the configurations at level 0).
 std::vector<int> poleOwners(internal::PolarLevel const& base, internal::PolarLevel const& last,
-                            float const* control, float const* P, int numVertices) {
+                            float const* level0, float const* P, int numVertices) {
     std::vector<int> owner(numVertices, -1);
     std::vector<double> best(numVertices, 0.0);
     for (size_t j = 0; j < last.poles.size(); ++j) {
         PolarConfig const& pc = base.poles[j];
         double radius2 = 0;
         for (int v : pc.link2)
-            radius2 = std::max(radius2, distance2(control + 3 * v, control + 3 * pc.pole));
+            radius2 = std::max(radius2, distance2(level0 + 3 * v, level0 + 3 * pc.pole));
         float const* pole = P + 3 * last.poles[j].pole;
         for (int i = 0; i < numVertices; ++i) {
             double const d2 = distance2(P + 3 * i, pole);
@@ -183,9 +187,10 @@ void Surface::refinePoleRegions(float const* control, std::vector<int>* slot,
     internal::PolarLevel const& base = _refiner->GetLevelData(0);
     internal::PolarLevel const& last = _refiner->GetLevelData(_level);
     float const* P = _chain->BindCpuBuffer() + 3 * _levelOffset;
+    float const* level0 = _chain->BindCpuBuffer() + 3 * _level0Offset;  // (prepared) S_0
     std::vector<int> owner;
     if (!last.poles.empty() && last.poles.size() == base.poles.size())
-        owner = poleOwners(base, last, control, P, _numVertices);
+        owner = poleOwners(base, last, level0, P, _numVertices);
     auto const& L = *_stencils.limit;
     float const* W[5] = {L.GetDuWeights().data(), L.GetDvWeights().data(), L.GetDuuWeights().data(),
                          L.GetDuvWeights().data(), L.GetDvvWeights().data()};

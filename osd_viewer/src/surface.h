@@ -73,15 +73,22 @@ class Surface {
 public:
     /// \brief Refines \p mesh to \p level with \p scheme and builds the tables;
     /// with \p withUVs and a face-varying channel 0, also its UV corners.
+    /// With \p preparePoles the refiner prepares the poles first
+    /// (PolarRefinerOptions::preparePoles): its levels are over the prepared
+    /// cage, Evaluate() still takes \p mesh's (the original) control points.
     /// \note Throws far_polar::Error for a mesh the refiner rejects.
-    Surface(ControlMesh const& mesh, PolarRefiner::Scheme scheme, int level, bool withUVs = false);
+    Surface(ControlMesh const& mesh, PolarRefiner::Scheme scheme, int level, bool withUVs = false,
+            bool preparePoles = false);
 
     /// \brief The limit surface of \p mesh with \p scheme from its patch
     /// table, tessellated on a \p rate x \p rate grid of every ptex face
     /// (CPU tessellation through Osd::CpuEvaluator::EvalPatches).
     /// \note Throws far_polar::Error when the patch table cannot be built.
+    /// With \p preparePoles: the patch table of the prepared cage, evaluated
+    /// from the original control points (PrepareControlPoints()).
     static std::unique_ptr<Surface> CreateLimit(ControlMesh const& mesh,
-                                                PolarRefiner::Scheme scheme, int rate);
+                                                PolarRefiner::Scheme scheme, int rate,
+                                                bool preparePoles = false);
     ~Surface();
 
     /// \brief Evaluates everything from \p control (3 floats per control vertex).
@@ -148,7 +155,8 @@ public:
 
 private:
     struct LimitTag {};
-    Surface(LimitTag, ControlMesh const& mesh, PolarRefiner::Scheme scheme, int rate);
+    Surface(LimitTag, ControlMesh const& mesh, PolarRefiner::Scheme scheme, int rate,
+            bool preparePoles);
     void buildTopology();
     void buildUVs(ControlMesh const& mesh);
     void buildLimitSamples();
@@ -162,6 +170,7 @@ private:
     PolarStencilChain _stencils;  // per-level chain with limit stencils over S_L
     std::vector<EvalStep> _steps;
     int _chainSize = 0, _levelOffset = 0, _extendedSize = 0;
+    int _level0Offset = 0;  // first element of S_0 (behind the control points when prepared)
     std::unique_ptr<OpenSubdiv::Osd::CpuVertexBuffer> _chain;
     std::unique_ptr<OpenSubdiv::Osd::CpuVertexBuffer> _limit[6];  // P, du, dv, duu, duv, dvv
     std::unique_ptr<OpenSubdiv::Osd::CpuVertexBuffer> _local;     // the chain about a pole

@@ -10,6 +10,7 @@
 #include <far_polar/patchSampling.h>
 #include <far_polar/polarLimit.h>
 #include <far_polar/polarPatchTableFactory.h>
+#include <far_polar/polePreparation.h>
 
 #include <opensubdiv/osd/bufferDescriptor.h>
 #include <opensubdiv/osd/cpuEvaluator.h>
@@ -24,17 +25,19 @@ namespace viewer {
 namespace Osd = OpenSubdiv::Osd;
 
 std::unique_ptr<Surface> Surface::CreateLimit(ControlMesh const& mesh, PolarRefiner::Scheme scheme,
-                                              int rate) {
-    return std::unique_ptr<Surface>(new Surface(LimitTag{}, mesh, scheme, rate));
+                                              int rate, bool preparePoles) {
+    return std::unique_ptr<Surface>(new Surface(LimitTag{}, mesh, scheme, rate, preparePoles));
 }
 
-Surface::Surface(LimitTag, ControlMesh const& mesh, PolarRefiner::Scheme scheme, int rate)
+Surface::Surface(LimitTag, ControlMesh const& mesh, PolarRefiner::Scheme scheme, int rate,
+                 bool preparePoles)
     : _rate(rate) {
     auto t0 = std::chrono::steady_clock::now();
     if (rate < 2)
         throw Error("limit tessellation rate must be at least 2");
     PolarRefiner::Options options;
     options.scheme = scheme;
+    options.preparePoles = preparePoles;
     _refiner = std::make_unique<PolarRefiner>(mesh, options);
     _numControl = mesh.numVertices;
     _patches = PolarPatchTableFactory::Create(*_refiner);
@@ -111,7 +114,12 @@ void Surface::buildLimitSamples() {
 void Surface::evaluateLimit(float const* control) {
     auto t0 = std::chrono::steady_clock::now();
     int const V0 = _patches->GetNumControlVertices(), M = _patches->GetNumMoments();
-    _points->UpdateData(control, 0, V0);
+    // The patch table is over level 0: with a pole preparation, the prepared
+    // cage's points (the preparation operator on the original control points).
+    std::vector<double> level0 =
+        PrepareControlPoints(*_refiner, std::vector<double>(control, control + 3 * _numControl));
+    std::vector<float> level0f(level0.begin(), level0.end());
+    _points->UpdateData(level0f.data(), 0, V0);
     Osd::BufferDescriptor src(0, 3, 3), dstM(3 * V0, 3, 3), dstL(3 * (V0 + M), 3, 3);
     if (M > 0)
         Osd::CpuEvaluator::EvalStencils(_points.get(), src, _points.get(), dstM,
@@ -136,8 +144,7 @@ void Surface::evaluateLimit(float const* control) {
     std::vector<std::array<double, 15>> nudgedD(_nudged.size());
     // The point space in double: for these derivatives and, split into high
     // and low floats, for the GLSL path.
-    std::vector<double> points =
-        _patches->ComputePoints(std::vector<double>(control, control + 3 * _numControl));
+    std::vector<double> points = _patches->ComputePoints(level0);
     _pointsHiLo.resize(2 * points.size());
     for (size_t k = 0; k < points.size(); ++k) {
         float hi = float(points[k]);

@@ -91,6 +91,10 @@ void Ui::OnChar(unsigned c) {
         case 'c':
             s.showCageOverlay = !s.showCageOverlay;
             break;
+        case 'r':  // --prepare-poles on the C2PS side
+            s.preparePoles = !s.preparePoles;
+            s.levelDirty = true;
+            break;
         case 'a':
             s.animate = !s.animate;
             break;
