@@ -53,7 +53,11 @@ bool PtexToPolar(PolarPatchTable const& table, int ptexFace, double u, double v,
 }
 
 PtexLocation PolarToPtex(PolarPatchTable const& table, int pole, double r, double tau) {
-    internal::PolePatches const& pp = PolarPatchTableAccess::GetPolePatches(table).at(pole);
+    std::vector<internal::PolePatches> const& poles = PolarPatchTableAccess::GetPolePatches(table);
+    if (pole < 0 || pole >= (int)poles.size())
+        throw Error("PolarToPtex: no pole " + std::to_string(pole) + " (the table has " +
+                    std::to_string(poles.size()) + ")");
+    internal::PolePatches const& pp = poles[pole];
     int n = pp.valence;
     int h = std::min(std::max((int)std::floor(tau), 0), n - 1);
     double phi = tau - h;
@@ -426,6 +430,8 @@ void EvaluateVertexLimitsFromPatches(PolarRefiner const& refiner, PolarPatchTabl
 LimitTessellation TessellateLimit(PolarRefiner const& refiner, PolarPatchTable const& table,
                                   std::vector<double> const& points, int N) {
     FAR_POLAR_CHECK(N >= 1 && N <= 1024, "TessellateLimit: N outside 1..1024");
+    FAR_POLAR_CHECK(points.size() == 3 * (size_t)table.GetNumPoints(),
+                    "TessellateLimit: expected GetNumPoints() points (ComputePoints)");
     PolarPatchMap map(table);
     LimitTessellation T;
     // Weld by position: shared edges are evaluated from both sides and agree

@@ -40,7 +40,12 @@ PolarPatchTable::PatchHandle PolarPatchTable::GetPatchHandle(int patch) const {
 }
 
 int const* PolarPatchTable::GetPatchVertices(PatchHandle const& h, int* count) const {
-    Osd::PatchArray const& A = _arrays.at(h.arrayIndex);
+    FAR_POLAR_CHECK(h.arrayIndex >= 0 && h.arrayIndex < (int)_arrays.size(),
+                    "GetPatchVertices: the handle's patch array does not exist");
+    Osd::PatchArray const& A = _arrays[h.arrayIndex];
+    FAR_POLAR_CHECK(
+        h.patchIndex >= A.primitiveIdBase && h.patchIndex < A.primitiveIdBase + A.numPatches,
+        "GetPatchVertices: the handle's patch is not in its array");
     *count = A.desc.GetNumControlVertices();
     return _indices.data() + A.indexBase + A.stride * (h.patchIndex - A.primitiveIdBase);
 }
@@ -69,6 +74,9 @@ void bspline(double t, double B[4], double D1[4], double D2[4]) {
 int PolarPatchTable::EvaluateBasis(PatchHandle const& h, double s, double t, double wP[],
                                    double wDs[], double wDt[], double wDss[], double wDst[],
                                    double wDtt[]) const {
+    FAR_POLAR_CHECK(h.patchIndex >= 0 && h.patchIndex < GetNumPatches() && h.arrayIndex >= 0 &&
+                        h.arrayIndex < (int)_arrays.size(),
+                    "EvaluateBasis: the handle's patch does not exist");
     if (h.patchIndex < _numFarPatches) {
         _far->EvaluateBasis<double>(h, s, t, wP, wDs, wDt, wDss, wDst, wDtt);
         return _arrays[h.arrayIndex].desc.GetNumControlVertices();
@@ -134,6 +142,24 @@ std::vector<double> PolarPatchTable::ComputePoints(std::vector<double> const& co
     return pts;
 }
 
+PolarPatchKind PolarPatchTable::GetPatchKind(int patch) const {
+    FAR_POLAR_CHECK(patch >= 0 && patch < GetNumPatches(), "GetPatchKind: no such patch");
+    return _kind[patch];
+}
+
+int PolarPatchTable::GetPatchLevel(int patch) const {
+    FAR_POLAR_CHECK(patch >= 0 && patch < GetNumPatches(), "GetPatchLevel: no such patch");
+    return _level[patch];
+}
+
+bool PolarPatchTable::IsFVarChannelPolar(int pole, int channel) const {
+    FVarChannel const& F = fvar(channel);
+    if (pole < 0 || pole >= (int)F.polarPole.size())
+        throw Error("IsFVarChannelPolar: no pole " + std::to_string(pole) + " (the table has " +
+                    std::to_string(F.polarPole.size()) + ")");
+    return F.polarPole[pole] != 0;
+}
+
 PolarPatchTable::FVarChannel const& PolarPatchTable::fvar(int channel) const {
     if (channel < 0 || channel >= (int)_fvar.size())
         throw Error("PolarPatchTable: no face-varying channel " + std::to_string(channel) + " (" +
@@ -154,7 +180,9 @@ Far::PatchParam PolarPatchTable::GetPatchFVarPatchParam(PatchHandle const& h, in
 
 Far::ConstIndexArray PolarPatchTable::GetPatchFVarValues(PatchHandle const& h, int channel) const {
     FVarChannel const& F = fvar(channel);
-    Osd::PatchArray const& A = F.arrays.at(h.arrayIndex);
+    FAR_POLAR_CHECK(h.arrayIndex >= 0 && h.arrayIndex < (int)F.arrays.size(),
+                    "GetPatchFVarValues: the handle's patch array does not exist");
+    Osd::PatchArray const& A = F.arrays[h.arrayIndex];
     int count = GetPatchFVarPatchParam(h, channel).IsRegular() ? A.regDesc.GetNumControlVertices()
                                                                : A.desc.GetNumControlVertices();
     return Far::ConstIndexArray(

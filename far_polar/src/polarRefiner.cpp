@@ -111,7 +111,7 @@ SparseRows const& PolarRefiner::GetVaryingLevelOperator(int m) const {
     if (!_options.varying)
         throw Error(_mesh.name, 0,
                     "varying data needs a PolarRefiner built with Options::varying = true");
-    return _varyingOperators.at(m);
+    return at(_varyingOperators, m, "varying level operator");
 }
 
 RefinementEstimate PolarRefiner::EstimateRefinement(int level) const {

@@ -14,6 +14,7 @@ namespace far_polar {
 // Eigencoefficients (eq. 27 corrected, see the header): coefficients on q00 and
 // on the moments.
 FourierRow PoleJet::EigenRow(int k) {
+    FAR_POLAR_CHECK(k >= 0 && k < 6, "PoleJet::EigenRow: k must be 0..5");
     FourierRow r;
     switch (k) {
         case 0:  // p0 = 2/3 q00 + 1/3 a0
@@ -84,6 +85,7 @@ constexpr double kJet[6][6] = {
 }  // namespace
 
 FourierRow PoleJet::DerivativeRow(int d) {
+    FAR_POLAR_CHECK(d >= 0 && d < 6, "PoleJet::DerivativeRow: d must be 0..5");
     FourierRow r;
     for (int k = 0; k < 6; ++k) {
         if (kJet[d][k] == 0.0)

@@ -53,6 +53,12 @@ enum class PolarPatchKind : uint8_t {
 /// derivatives are with respect to the patch's radial s and angular t.
 /// Elsewhere derivatives are as Far and Osd scale them, 2^depth per order
 /// (for sub-faces of non-quads twice the sub-face's own ptex parameter).
+///
+/// \note PolarPatchTableFactory::Create() returns the table owned by the
+///       caller. The pointers and references its accessors return (buffers,
+///       vectors, stencils, GetFarPatchTable()) point into the table and stay
+///       valid while it lives; the Create*StencilTable() tables are the
+///       caller's.
 class PolarPatchTable {
 public:
     /// \brief Far's patch handle (array, global patch index, first index).
@@ -85,12 +91,22 @@ public:
     /// \brief The polar depth D: ring patches at levels 1..D, the end cap at D.
     int GetPolarDepth() const { return _depth; }
     /// \brief Where patch \p patch (global index) comes from.
-    PolarPatchKind GetPatchKind(int patch) const { return _kind[patch]; }
+    /// @param patch 0 <= patch < GetNumPatches()
+    /// \note Throws far_polar::Error when the patch does not exist.
+    PolarPatchKind GetPatchKind(int patch) const;
     /// \brief The C^2PS level of a polar patch (-1 for Far's patches).
-    int GetPatchLevel(int patch) const { return _level[patch]; }
+    /// @param patch 0 <= patch < GetNumPatches()
+    /// \note Throws far_polar::Error when the patch does not exist.
+    int GetPatchLevel(int patch) const;
     /// \brief The handle of patch \p patch (global patch index).
+    /// @param patch 0 <= patch < GetNumPatches()
+    /// \note Throws far_polar::Error when the patch does not exist.
     PatchHandle GetPatchHandle(int patch) const;
     /// \brief Control point indices of a patch (16 or 20) and their count.
+    /// @param h a handle from GetPatchHandle()
+    /// @param[out] count the number of control points
+    /// \return the first of them, into the point space (pointer into this table)
+    /// \note Throws far_polar::Error when the handle's patch does not exist.
     int const* GetPatchVertices(PatchHandle const& h, int* count) const;
 
     /// \brief V0, the control vertices at the start of the point space.
@@ -110,32 +126,51 @@ public:
     SparseRows const& GetLocalPointStencils() const { return _local; }
 
     /// \brief The moment stencils as a Far table (float or double).
+    /// \note The caller owns the table (std::unique_ptr).
     template <typename REAL>
     std::unique_ptr<OpenSubdiv::Far::StencilTableReal<REAL> const> CreateMomentStencilTable() const;
     /// \brief The local point stencils as a Far table over [control | moments].
+    /// \note The caller owns the table (std::unique_ptr).
     template <typename REAL>
     std::unique_ptr<OpenSubdiv::Far::StencilTableReal<REAL> const> CreateLocalPointStencilTable()
         const;
 
     /// \brief All GetNumPoints() points (3 doubles each) from control positions.
+    /// @param controlPositions 3 doubles per control vertex (GetNumControlVertices())
+    /// \note Throws far_polar::Error when controlPositions has another size.
     std::vector<double> ComputePoints(std::vector<double> const& controlPositions) const;
 
     /// \brief Basis weights of patch \p h at (s, t) in double, as
     /// Far::PatchTable::EvaluateBasis: (s, t) is what Osd::PatchCoord holds
     /// (ptex coordinates, or the pole-corner patch's own), derivatives are with
     /// respect to them. Arrays hold 20 entries; null derivative pointers skip.
-    /// Returns the number of control points.
+    /// @param h a handle from GetPatchHandle()
+    /// @param s, t the patch coordinates
+    /// @param[out] wP the point weights
+    /// @param[out] wDs, wDt the first-derivative weights (or null)
+    /// @param[out] wDss, wDst, wDtt the second-derivative weights (or null)
+    /// \return the number of control points
+    /// \note Throws far_polar::Error when the handle's patch does not exist.
     int EvaluateBasis(PatchHandle const& h, double s, double t, double wP[], double wDs[] = nullptr,
                       double wDt[] = nullptr, double wDss[] = nullptr, double wDst[] = nullptr,
                       double wDtt[] = nullptr) const;
 
     /// \brief Position and derivatives at (s, t) of patch \p h from \p points
     /// (ComputePoints()); each output is 3 doubles or null.
+    /// @param h a handle from GetPatchHandle()
+    /// @param s, t the patch coordinates
+    /// @param points GetNumPoints() points, 3 doubles each
+    /// @param[out] P the position
+    /// @param[out] Ds, Dt the first derivatives (or null)
+    /// @param[out] Dss, Dst, Dtt the second derivatives (or null)
+    /// \note Throws far_polar::Error when the handle's patch does not exist or
+    ///       \p points has another size.
     void Evaluate(PatchHandle const& h, double s, double t, std::vector<double> const& points,
                   double* P, double* Ds = nullptr, double* Dt = nullptr, double* Dss = nullptr,
                   double* Dst = nullptr, double* Dtt = nullptr) const;
 
     /// \brief Far's own table for the Catmull-Clark part (null when Far made no patches).
+    /// \note This table owns it; do not delete it.
     OpenSubdiv::Far::PatchTable const* GetFarPatchTable() const { return _far.get(); }
 
     /// \name Face-varying patches
@@ -165,75 +200,108 @@ public:
     /// FVAR_LINEAR_ALL this is the refiner's limit exactly (inside radius
     /// 2^-D the end cap's band 0 is bilinear in the level-D fan); at a seam
     /// pole in a smooth mode the fan's values are exact but the 1-2 quads are
-    /// bilinear where Far's smooth rules act (see NOTES-patches.md).
+    /// bilinear where Far's smooth rules act: C0 at the seams and at link 1,
+    /// not at the 2-link against Far's smooth patches (on the jittered UV
+    /// sphere a 2-link vertex's UVs differ by 4.5e-3 between its faces, UV
+    /// step 0.125).
     /// \note The accessors taking a channel throw far_polar::Error when the
-    ///       channel does not exist.
+    ///       channel does not exist (channel: 0 <= channel < GetNumFVarChannels()),
+    ///       those taking a handle or pole when it does not exist. Pointers and
+    ///       references they return point into this table.
     ///@{
 
     /// \brief Number of face-varying channels with patches (0 unless generateFVarTables).
     int GetNumFVarChannels() const { return (int)_fvar.size(); }
     /// \brief Channel \p channel's patch arrays (one per vertex patch array).
+    /// @param channel the face-varying channel
     OpenSubdiv::Osd::PatchArray const* GetFVarPatchArrayBuffer(int channel = 0) const {
         return fvar(channel).arrays.data();
     }
     /// \brief Channel \p channel's value indices of all patches, into its value space.
+    /// @param channel the face-varying channel
     int const* GetFVarPatchIndexBuffer(int channel = 0) const {
         return fvar(channel).indices.data();
     }
     /// \brief Channel \p channel's PatchParam of every patch (Osd::PatchParam).
+    /// @param channel the face-varying channel
     OpenSubdiv::Osd::PatchParam const* GetFVarPatchParamBuffer(int channel = 0) const {
         return fvar(channel).params.data();
     }
     /// \brief The patch arrays as a vector (Osd::GLPatchTable::GetFVarPatchArrays()).
+    /// @param channel the face-varying channel
     std::vector<OpenSubdiv::Osd::PatchArray> const& GetFVarPatchArrays(int channel = 0) const {
         return fvar(channel).arrays;
     }
     /// \brief The value indices as a vector.
+    /// @param channel the face-varying channel
     std::vector<int> const& GetFVarPatchIndices(int channel = 0) const {
         return fvar(channel).indices;
     }
     /// \brief The face-varying patch params as a vector.
+    /// @param channel the face-varying channel
     std::vector<OpenSubdiv::Osd::PatchParam> const& GetFVarPatchParams(int channel = 0) const {
         return fvar(channel).params;
     }
     /// \brief The value indices of patch \p h (as many as its basis has).
+    /// @param h a handle from GetPatchHandle()
+    /// @param channel the face-varying channel
     OpenSubdiv::Far::ConstIndexArray GetPatchFVarValues(PatchHandle const& h,
                                                         int channel = 0) const;
     /// \brief The face-varying PatchParam of patch \p h.
+    /// @param h a handle from GetPatchHandle()
+    /// @param channel the face-varying channel
     OpenSubdiv::Far::PatchParam GetPatchFVarPatchParam(PatchHandle const& h, int channel = 0) const;
     /// \brief Doubles per value of channel \p channel (ControlMesh's FVarChannel::width).
+    /// @param channel the face-varying channel
     int GetFVarValueWidth(int channel = 0) const { return fvar(channel).width; }
     /// \brief Control values of the channel (at the start of its value space).
+    /// @param channel the face-varying channel
     int GetNumFVarControlValues(int channel = 0) const { return fvar(channel).numControl; }
     /// \brief The channel's moments (five per pole where it is continuous).
+    /// @param channel the face-varying channel
     int GetNumFVarMoments(int channel = 0) const { return fvar(channel).moments.GetNumRows(); }
     /// \brief The channel's local points (Far's, then the polar ones).
+    /// @param channel the face-varying channel
     int GetNumFVarLocalPoints(int channel = 0) const { return fvar(channel).local.GetNumRows(); }
     /// \brief How many of the channel's local points Far made (they come first).
+    /// @param channel the face-varying channel
     int GetNumFVarFarLocalPoints(int channel = 0) const { return fvar(channel).numFarLocal; }
     /// \brief The size of the channel's value space.
+    /// @param channel the face-varying channel
     int GetNumFVarPoints(int channel = 0) const {
         return GetNumFVarControlValues(channel) + GetNumFVarMoments(channel) +
                GetNumFVarLocalPoints(channel);
     }
     /// \brief Control values -> the channel's moments.
+    /// @param channel the face-varying channel
     SparseRows const& GetFVarMomentStencils(int channel = 0) const { return fvar(channel).moments; }
     /// \brief [values | moments] -> the channel's local points.
+    /// @param channel the face-varying channel
     SparseRows const& GetFVarLocalPointStencils(int channel = 0) const {
         return fvar(channel).local;
     }
     /// \brief Whether the channel's patches at pole \p pole are C^2PS's
     /// (the channel is continuous there), not the linear fan rule's.
-    bool IsFVarChannelPolar(int pole, int channel = 0) const {
-        return fvar(channel).polarPole.at(pole) != 0;
-    }
+    /// @param pole 0 <= pole < PolarRefiner::GetNumPoles()
+    /// @param channel the face-varying channel
+    bool IsFVarChannelPolar(int pole, int channel = 0) const;
     /// \brief All GetNumFVarPoints() values of the channel from its control
     /// values (GetFVarValueWidth() doubles each).
+    /// @param controlValues GetNumFVarControlValues() values
+    /// @param channel the face-varying channel
+    /// \note Throws far_polar::Error when controlValues has another size.
     std::vector<double> ComputeFVarPoints(std::vector<double> const& controlValues,
                                           int channel = 0) const;
     /// \brief Basis weights of channel \p channel's patch \p h at (s, t), as
     /// Far::PatchTable::EvaluateBasisFaceVarying (the same (s, t) as
-    /// EvaluateBasis()); returns the number of values.
+    /// EvaluateBasis()).
+    /// @param h a handle from GetPatchHandle()
+    /// @param s, t the patch coordinates
+    /// @param[out] wP the value weights
+    /// @param[out] wDs, wDt the first-derivative weights (or null)
+    /// @param[out] wDss, wDst, wDtt the second-derivative weights (or null)
+    /// @param channel the face-varying channel
+    /// \return the number of values
     int EvaluateBasisFaceVarying(PatchHandle const& h, double s, double t, double wP[],
                                  double wDs[] = nullptr, double wDt[] = nullptr,
                                  double wDss[] = nullptr, double wDst[] = nullptr,
@@ -241,6 +309,13 @@ public:
     /// \brief Channel \p channel's value and first derivatives at (s, t) of
     /// patch \p h from \p points (ComputeFVarPoints()); each output is
     /// GetFVarValueWidth() doubles or null.
+    /// @param h a handle from GetPatchHandle()
+    /// @param s, t the patch coordinates
+    /// @param points GetNumFVarPoints() values (ComputeFVarPoints())
+    /// @param channel the face-varying channel
+    /// @param[out] P the value
+    /// @param[out] Ds, Dt the first derivatives (or null)
+    /// \note Throws far_polar::Error when points has another size.
     void EvaluateFaceVarying(PatchHandle const& h, double s, double t,
                              std::vector<double> const& points, int channel, double* P,
                              double* Ds = nullptr, double* Dt = nullptr) const;
@@ -291,6 +366,12 @@ private:
 /// be regular (rows 3 of level 0 and 4, 5 of level 1 are link 3 and read it;
 /// an error when a 2-link vertex has not 4 neighbours); levels 2 and up read
 /// links 0-2 only and take any accepted pole.
+/// @param refiner the refiner (level 0 is enough)
+/// @param controlPositions 3 doubles per control vertex
+/// @param pole 0 <= pole < refiner.GetNumPoles()
+/// @param level 0..20
+/// \note Throws far_polar::Error for a pole or level out of range, positions
+///       of another size, or (levels 0 and 1) an irregular 2-link.
 std::vector<double> RefinePolarRings(PolarRefiner const& refiner,
                                      std::vector<double> const& controlPositions, int pole,
                                      int level);
