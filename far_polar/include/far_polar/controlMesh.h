@@ -21,7 +21,8 @@ namespace far_polar {
 /// to ControlMesh::faceVertices); faces that share a vertex and the same value
 /// index are continuous there, different indices make a seam. Refined by Far's
 /// face-varying rules (Sdc::Options::GetFVarLinearInterpolation()) away from
-/// the poles; at a pole as the README's "Face-varying data" section states.
+/// the poles; at a pole as docs/face-varying.md states (C^2PS where the
+/// channel is continuous, the linear fan rule at a seam).
 struct FVarChannel {
     int numValues = 0;              ///< distinct values of the channel
     int width = 2;                  ///< components per value (2 for u, v)
@@ -90,6 +91,7 @@ struct ControlMesh {
 /// size, no hashing. Topology Far rejects is reported when Far's refiner is
 /// built (PolarRefiner's constructor).
 ///
+/// @param mesh the mesh to check (its name starts each message)
 /// \note Throws far_polar::Error naming the first problem found.
 void ValidateControlMesh(ControlMesh const& mesh);
 

@@ -17,9 +17,13 @@ namespace far_polar {
 class Error : public std::runtime_error {
 public:
     /// \brief An error with a message of its own (not tied to a file).
+    /// @param message the whole message (what() returns it)
     explicit Error(std::string const& message) : std::runtime_error(message) {}
 
     /// \brief An error located in a file (line 0: the file as a whole).
+    /// @param path the file (GetPath())
+    /// @param line its 1-based line, or 0 (GetLine())
+    /// @param problem what is wrong; what() is "PATH:LINE: problem"
     Error(std::string const& path, int line, std::string const& problem)
         : std::runtime_error(format(path, line, problem)), _path(path), _line(line) {}
 

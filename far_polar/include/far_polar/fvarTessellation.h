@@ -28,7 +28,11 @@ struct LimitTessellationFVar {
 /// TessellateLimit(refiner, table, points, N): the same ptex faces, rates and
 /// quad order, each corner evaluated through the face-varying patch of its
 /// own ptex face, so the values of a seam stay apart on its two sides.
+/// @param refiner the refiner \p table was made from
+/// @param table the patch table (with face-varying patches)
 /// @param fvarPoints the channel's values, PolarPatchTable::ComputeFVarPoints()
+/// @param channel the face-varying channel
+/// @param N segments per quad edge, as TessellateLimit()
 /// \note Throws far_polar::Error when the table has no such channel, N is
 ///       outside 1..1024, or the table is not of this refiner.
 LimitTessellationFVar TessellateLimitFaceVarying(PolarRefiner const& refiner,

@@ -46,7 +46,9 @@ struct LimitRows {
 
 /// \brief Builds the limit rows of level \p level. Cost linear in the level's
 /// size (no further refinement, except one Far step on the control mesh).
-/// \note Refine first: 0 <= level <= refiner.GetMaxLevel().
+/// @param refiner the refiner, refined to at least \p level
+/// @param level 0 <= level <= refiner.GetMaxLevel()
+/// \note Throws far_polar::Error when the level is not refined yet.
 LimitRows CreateLimitRows(PolarRefiner const& refiner, int level);
 
 /// \brief Limit values of every level-L vertex from extended level-L values.
@@ -59,6 +61,9 @@ struct VertexLimits {
 };
 
 /// \brief Applies \p rows to \p extended (3 doubles per element of S_L).
+/// @param rows CreateLimitRows() of level L
+/// @param extended 3 doubles per element of S_L (rows.position.numColumns)
+/// \note Throws far_polar::Error when extended has another size.
 VertexLimits EvaluateLimits(LimitRows const& rows, std::vector<double> const& extended);
 
 }  // namespace far_polar

@@ -25,6 +25,12 @@ struct LimitTessellation {
 /// that the samples of every shared edge coincide; vertices on shared edges
 /// are evaluated from both sides and welded (they agree to rounding). Hole
 /// faces (no patches, as in Far) are left out.
+/// @param refiner the refiner \p table was made from
+/// @param table the patch table
+/// @param points the table's points (PolarPatchTable::ComputePoints())
+/// @param N segments per quad edge, 1..1024
+/// \note Throws far_polar::Error when N is outside 1..1024 or \p points has
+///       another size.
 LimitTessellation TessellateLimit(PolarRefiner const& refiner, PolarPatchTable const& table,
                                   std::vector<double> const& points, int N);
 

@@ -30,16 +30,18 @@ using SdcOptions = OpenSubdiv::Sdc::Options;
 /// "none", "corners-only", "corners-plus1", "corners-plus2", "boundaries", "all".
 /// Boundary interpolation: "none", "edge-only", "edge-and-corner". Creasing:
 /// "uniform", "chaikin". Triangle subdivision: "catmark", "smooth".
+/// @param value the value to name
+/// \return a static string (never null; not to be freed)
 /// \note A value outside the enum gives "?".
-char const* ToString(SubdivisionScheme scheme);
-char const* ToString(StencilLayout layout);  ///< \copydoc ToString(SubdivisionScheme)
+char const* ToString(SubdivisionScheme value);
+char const* ToString(StencilLayout value);  ///< \copydoc ToString(SubdivisionScheme)
 char const* ToString(
-    SdcOptions::FVarLinearInterpolation mode);  ///< \copydoc ToString(SubdivisionScheme)
+    SdcOptions::FVarLinearInterpolation value);  ///< \copydoc ToString(SubdivisionScheme)
 char const* ToString(
-    SdcOptions::VtxBoundaryInterpolation rule);           ///< \copydoc ToString(SubdivisionScheme)
-char const* ToString(SdcOptions::CreasingMethod method);  ///< \copydoc ToString(SubdivisionScheme)
+    SdcOptions::VtxBoundaryInterpolation value);         ///< \copydoc ToString(SubdivisionScheme)
+char const* ToString(SdcOptions::CreasingMethod value);  ///< \copydoc ToString(SubdivisionScheme)
 char const* ToString(
-    SdcOptions::TriangleSubdivision rule);  ///< \copydoc ToString(SubdivisionScheme)
+    SdcOptions::TriangleSubdivision value);  ///< \copydoc ToString(SubdivisionScheme)
 
 /// \brief Parses one of ToString()'s names (exactly, case-sensitive).
 /// @param[in]  name  the name
@@ -92,6 +94,7 @@ std::string DescribeNames() {
 /// \brief Parse() that throws.
 /// @param[in] name  the name
 /// @param[in] what  the option's name in the message (a flag, a keyword)
+/// \return the value named
 /// \note Throws far_polar::Error "unknown WHAT 'NAME' (a, b or c)" when
 ///       \p name is none of GetNames<E>().
 template <typename E>
@@ -106,17 +109,23 @@ E ParseOrThrow(std::string const& name, std::string const& what) {
 /// PolarRefinerOptions, StencilExportOptions and ControlMesh::DefaultSdcOptions()
 /// (what ReadObj() gives a file without tags).
 struct FrontEndDefaults {
+    /// \brief PolarRefinerOptions::scheme's default.
     static SubdivisionScheme Scheme() { return PolarRefinerOptions().scheme; }
+    /// \brief PolarStencilTableFactoryReal::Options::layout's default.
     static StencilLayout Layout() { return PolarStencilTableFactoryReal<double>::Options().layout; }
+    /// \brief The default Sdc face-varying interpolation.
     static SdcOptions::FVarLinearInterpolation FVarInterpolation() {
         return ControlMesh::DefaultSdcOptions().GetFVarLinearInterpolation();
     }
+    /// \brief The default Sdc boundary interpolation (edge-only).
     static SdcOptions::VtxBoundaryInterpolation Boundary() {
         return ControlMesh::DefaultSdcOptions().GetVtxBoundaryInterpolation();
     }
+    /// \brief The default Sdc creasing method.
     static SdcOptions::CreasingMethod Creasing() {
         return ControlMesh::DefaultSdcOptions().GetCreasingMethod();
     }
+    /// \brief The default Sdc triangle subdivision.
     static SdcOptions::TriangleSubdivision TriangleSubdivision() {
         return ControlMesh::DefaultSdcOptions().GetTriangleSubdivision();
     }

@@ -57,14 +57,20 @@ ControlMesh ReadObjFromString(std::string const& text, std::string const& name =
 /// \brief Writes positions (3 doubles per vertex, "%.17g") and faces as OBJ,
 /// atomically (a temporary file renamed over \p path).
 ///
+/// @param[in] path         the file to write
+/// @param[in] positions    3 doubles per vertex
+/// @param[in] faceSizes    vertices per face
+/// @param[in] faceVertices sum(faceSizes) vertex indices (0-based)
 /// @param[in] normals  optional, 3 per vertex; written as `vn` and referenced
 ///                     as `f v//n`
 /// @param[in] uvs      optional face-varying channel (width >= 2, value
 ///                     indices parallel to \p faceVertices): its first two
 ///                     components written as `vt` and referenced as `f v/t`
 ///                     (or `f v/t/n`)
-/// \note Throws far_polar::Error when the file cannot be written; no partial
-///       file is left behind.
+/// @param[in] header   optional text written verbatim before the data (its own
+///                     `#` and newlines included)
+/// \note Throws far_polar::Error when the file cannot be written or \p uvs
+///       does not match the faces; no partial file is left behind.
 void WriteObj(std::string const& path, std::vector<double> const& positions,
               std::vector<int> const& faceSizes, std::vector<int> const& faceVertices,
               std::vector<double> const* normals = nullptr,

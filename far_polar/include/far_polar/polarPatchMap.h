@@ -37,15 +37,25 @@ namespace far_polar {
 class PolarPatchMap {
 public:
     /// \brief A map of \p table (kept by reference; it must outlive the map).
+    /// @param table the patch table to search
     explicit PolarPatchMap(PolarPatchTable const& table);
     ~PolarPatchMap();
 
     /// \brief The patch at (u, v) of ptex face \p ptexFace, u, v in [0, 1],
     /// with the coordinates Osd's evaluators take.
+    /// @param ptexFace 0 <= ptexFace < PolarPatchTable::GetNumPtexFaces()
+    /// @param u, v the ptex coordinates (clamped to [0, 1])
+    /// \note Throws far_polar::Error when there is no patch there (ptex face
+    ///       out of range, or a hole face).
     OpenSubdiv::Osd::PatchCoord FindPatch(int ptexFace, double u, double v) const;
 
     /// \brief The same in double: the handle and the patch coordinates (s, t).
-    /// Returns false when the ptex face is out of range.
+    /// @param ptexFace the ptex face
+    /// @param u, v the ptex coordinates (clamped to [0, 1])
+    /// @param[out] handle the patch
+    /// @param[out] s, t the patch coordinates
+    /// \return false when there is no patch there (ptex face out of range, or
+    ///         a hole face); the outputs are then left unchanged.
     bool FindPatch(int ptexFace, double u, double v, PolarPatchTable::PatchHandle* handle,
                    double* s, double* t) const;
 
@@ -57,16 +67,32 @@ private:
 /// \brief The ptex location of every vertex of level \p level of \p refiner
 /// (refine first; \p table made from the same refiner): what Storm's primitive parameters and
 /// polar_refine --limit-from patches need.
+/// @param refiner the refiner
+/// @param table a patch table made from \p refiner
+/// @param level 0 <= level <= refiner.GetMaxLevel()
+/// \return one location per level-\p level vertex
+/// \note Throws far_polar::Error when the level is not refined or the table
+///       is not of this refiner.
 std::vector<PtexLocation> ComputeVertexLocations(PolarRefiner const& refiner,
                                                  PolarPatchTable const& table, int level);
 
 /// \brief The polar (r, tau) of a ptex location in a polar ptex face
-/// (PolarPatchMap's parametrization; false outside the polar faces).
+/// (PolarPatchMap's parametrization).
+/// @param table the patch table
+/// @param ptexFace the ptex face
+/// @param u, v the ptex coordinates
+/// @param[out] pole the pole whose faces hold the location
+/// @param[out] r, tau the polar coordinates
+/// \return false outside the polar faces (outputs left unchanged)
 bool PtexToPolar(PolarPatchTable const& table, int ptexFace, double u, double v, int* pole,
                  double* r, double* tau);
 
 /// \brief The inverse: the ptex location of polar (r, tau) of \p pole,
 /// 0 <= r <= 2, tau in [0, n].
+/// @param table the patch table
+/// @param pole 0 <= pole < PolarRefiner::GetNumPoles()
+/// @param r, tau the polar coordinates
+/// \note Throws far_polar::Error when the pole does not exist.
 PtexLocation PolarToPtex(PolarPatchTable const& table, int pole, double r, double tau);
 
 /// \brief The Jacobian of the patch coordinates (s, t) that PolarPatchMap::FindPatch
@@ -86,6 +112,12 @@ PtexLocation PolarToPtex(PolarPatchTable const& table, int pole, double r, doubl
 /// (the map has a kink on the diagonal u = v, where they jump; the normal does
 /// not). Returns false outside the ptex range and at the pole itself (u = v =
 /// 0), where the angular coordinate is singular.
+/// @param map a map of \p table
+/// @param table the patch table
+/// @param ptexFace the ptex face
+/// @param u, v the ptex coordinates
+/// @param[out] J ds/du, ds/dv, dt/du, dt/dv
+/// \return false outside the ptex range and at the pole
 bool PtexJacobian(PolarPatchMap const& map, PolarPatchTable const& table, int ptexFace, double u,
                   double v, double J[4]);
 

@@ -24,7 +24,8 @@ struct PolarPatchTableOptions {
     int isolationLevel = 4;
     /// Polar depth D >= 1: ring patches at levels 1..D, the end cap inside
     /// radius 2 2^-D. The default keeps the end cap's measured error below
-    /// 1e-6 of the mesh size on the meshes of data/ (see NOTES-patches.md).
+    /// 1e-6 of the mesh size on the meshes of data/ (at most 1.4e-8 of the
+    /// bounding-box diagonal: docs/patches.md, "Polar end cap").
     int polarDepth = 6;
     /// Also build face-varying patches of every channel of the control mesh
     /// (PolarPatchTable::GetNumFVarChannels(), as Far::PatchTableFactory's
@@ -80,6 +81,11 @@ public:
     /// \brief The options (nested, as Far's factories have them).
     using Options = PolarPatchTableOptions;
     /// \brief The table of \p refiner's control mesh (the refiner need not be refined).
+    /// @param refiner the refiner (not kept: the table holds its own data)
+    /// @param options end caps, isolation level, polar depth, face-varying tables
+    /// \return the table, owned by the caller (std::unique_ptr, as Far's
+    ///         factories return a table the caller deletes)
+    /// \note Throws far_polar::Error as the class's note says.
     static std::unique_ptr<PolarPatchTable const> Create(PolarRefiner const& refiner,
                                                          Options options = Options());
 };

@@ -36,12 +36,19 @@ struct FourierRow {
 class PolarScheme {
 public:
     /// \brief b_g of eq. (4) (g may be a half-integer, as in b_{h - j/2}).
+    /// @param n the valence being refined (n > 0)
+    /// @param g the index g
     static double B(int n, double g);
 
     /// \brief d_g of eq. (4).
+    /// @param n the valence being refined (n > 0)
+    /// @param g the index g
     static double D(int n, double g);
 
     /// \brief Weight of 1-link vertex h in moment k (see Moment).
+    /// @param k the moment
+    /// @param n the valence (n > 0)
+    /// @param h the 1-link vertex, 0 <= h < n
     static double MomentWeight(Moment k, int n, int h);
 
     /// \brief Rule (1): q'_00 = 3/4 q_00 + 1/4 a0.
@@ -50,22 +57,31 @@ public:
     /// \brief Rule (2) for q'_{1j}: 1/2 q_00 + sum_h b_{h-j/2} q_{1h}
     ///        = 1/2 q_00 + 1/2 a0 + c a1 + s b1 + 1/2 (c2 a2 + s2 b2),
     ///        c = c_{j/2n}, s = s_{j/2n}, c2 = c_{2j/2n}, s2 = s_{2j/2n}.
+    /// @param n the valence being refined (n > 0)
+    /// @param j the refined 1-link vertex, 0 <= j < 2n
     static FourierRow LinkRule(int n, int j);
 
     /// \brief The Fourier term of rule (3) for q'_{2j}:
     ///        sum_h d_{h-j/2} q_{1h} = -1/6 (c_{j/2n} a1 + s_{j/2n} b1).
+    /// @param n the valence being refined (n > 0)
+    /// @param j the refined 2-link vertex, 0 <= j < 2n
     static FourierRow TwoLinkFourierTerm(int n, int j);
 
     /// \brief The moments of the refined 1-link (valence 2n) as combinations of
     ///        q_00 and the old moments: a0' = (q_00 + a0)/2, a1' = a1/2,
     ///        b1' = b1/2, a2' = a2/4, b2' = b2/4 (exact for 2n >= 5).
+    /// @param k the refined moment
     static FourierRow RefinedMoment(Moment k);
 
     /// \brief Dense rule (2) weights on the n old 1-link vertices (the pole's
     ///        weight 1/2 not included). O(n); for checks and small tables.
+    /// @param n the valence being refined (n > 0)
+    /// @param j the refined 1-link vertex, 0 <= j < 2n
     static std::vector<double> LinkRuleDense(int n, int j);
 
     /// \brief Dense weights of sum_h d_{h-j/2} q_{1h} on the old 1-link.
+    /// @param n the valence being refined (n > 0)
+    /// @param j the refined 2-link vertex, 0 <= j < 2n
     static std::vector<double> TwoLinkFourierTermDense(int n, int j);
 };
 

@@ -44,6 +44,9 @@ struct PolarBufferLayout {
     int totalSize = 0;             ///< elements in the whole chain
 
     /// \brief The layout of levels 0 .. \p level (-1: the refiner's max level).
+    /// @param refiner the refiner
+    /// @param level the last level, or -1
+    /// \note Throws far_polar::Error when the level is not refined.
     explicit PolarBufferLayout(PolarRefiner const& refiner, int level = -1);
 };
 
@@ -104,12 +107,19 @@ struct PolarStencilChainReal {
     /// \brief Evaluates the stages on \p control (\p stride values per point)
     /// in REAL, summing each stencil in order as Far's UpdateValues does;
     /// returns the whole buffer, bufferSize * stride values.
+    /// @param control numControlVertices * stride values
+    /// @param stride values per point (> 0)
+    /// \note Throws far_polar::Error when control has another size or stride <= 0.
     std::vector<REAL> Evaluate(std::vector<REAL> const& control, int stride = 3) const;
 
     /// \brief The level-L vertices of Evaluate(): numOutputVertices * stride values.
+    /// @param control numControlVertices * stride values
+    /// @param stride values per point (> 0)
+    /// \note Throws far_polar::Error as Evaluate().
     std::vector<REAL> EvaluateOutput(std::vector<REAL> const& control, int stride = 3) const;
 };
 
+/// \brief PolarStencilChainReal in float (Far::StencilTable tables).
 using PolarStencilChain = PolarStencilChainReal<float>;
 
 /// \brief Builds real Far stencil tables from a refined PolarRefiner.
@@ -154,16 +164,23 @@ public:
     };
 
     /// \brief The chain of tables from the control points to level L.
+    /// @param refiner the refiner, refined to options.level
+    /// @param options the layout, mode, level and limit stencils
+    /// \return the chain; it owns its tables (std::unique_ptr)
     /// \note Throws far_polar::Error when the level is not refined yet, the
-    ///       channel does not exist, varying data was not recorded, or limit
-    ///       stencils are asked for other than vertex data.
+    ///       channel does not exist, varying data was not recorded, the layout
+    ///       or interpolation mode is unknown, or limit stencils are asked for
+    ///       other than vertex data.
     static Chain Create(PolarRefiner const& refiner, Options const& options = Options());
 
     /// \brief One limit stencil per pole (position, du, dv, duu, duv, dvv of
     /// eq. 32, see PoleJet) over the control vertices alone.
+    /// @param refiner the refiner (level 0 is enough)
+    /// \note The caller owns the table (std::unique_ptr).
     static std::unique_ptr<LimitTable const> CreatePoleLimitTable(PolarRefiner const& refiner);
 };
 
+/// \brief PolarStencilTableFactoryReal in float.
 using PolarStencilTableFactory = PolarStencilTableFactoryReal<float>;
 
 }  // namespace far_polar

@@ -32,21 +32,33 @@ struct PoleJet {
     double mean = 0.0;  ///< mean curvature, sign w.r.t. normal (sphere with outward normal: < 0)
 
     /// \brief The jet from the pole position and its 1-link (3n doubles, winding order).
+    /// @param q00 the pole's position
+    /// @param link1 the 1-link's positions, 3 doubles per vertex in winding order
     static PoleJet FromLink(Vec3 const& q00, std::vector<double> const& link1);
 
     /// \brief The jet from the pole position and the five moments (see Moment).
+    /// @param q00 the pole's position
+    /// @param m the moments a0, a1, b1, a2, b2 of the 1-link
     static PoleJet FromMoments(Vec3 const& q00, std::array<Vec3, kNumMoments> const& m);
 
     /// \brief The jet's weights: p_k = pole weight * q00 + sum moment weights.
+    /// @param k 0..5, the eigencoefficient p_k
+    /// \note Throws far_polar::Error when k is outside 0..5.
     static FourierRow EigenRow(int k);
 
     /// \brief Weights of derivative \p d of eq. (32) at the pole on q00 and the
     /// moments: d = 0 position p0, 1 du = p1, 2 dv = p2, 3 duu = 2(p3+p4),
     /// 4 duv = 2 p5, 5 dvv = 2(p3-p4).
+    /// @param d 0..5, as listed
+    /// \note Throws far_polar::Error when d is outside 0..5.
     static FourierRow DerivativeRow(int d);
 };
 
 /// \brief The jets of all poles from control positions (uses the Fourier operator).
+/// @param refiner the refiner whose poles are evaluated
+/// @param controlPositions 3 doubles per control vertex
+/// \return one jet per pole, in PolarRefiner::GetNumPoles() order
+/// \note Throws far_polar::Error when controlPositions has another size.
 std::vector<PoleJet> ComputePoleJets(PolarRefiner const& refiner,
                                      std::vector<double> const& controlPositions);
 

@@ -113,6 +113,7 @@ template <typename REAL>
 class PrimvarRefinerReal {
 public:
     /// \brief Refines primvars over \p refiner (refined with RefineUniform()).
+    /// @param refiner kept by reference; it must outlive this object
     explicit PrimvarRefinerReal(PolarRefiner const& refiner) : _refiner(refiner) {}
 
     /// \brief The refiner whose levels this object interpolates.
@@ -121,7 +122,7 @@ public:
     /// \brief Vertex data of level \p level from level \p level - 1.
     /// @param level 1 <= level <= refiner.GetMaxLevel()
     /// @param src   level-1 vertex values (GetLevel(level - 1).GetNumVertices())
-    /// @param dst   level vertex values (GetLevel(level).GetNumVertices()), written
+    /// @param[out] dst level vertex values (GetLevel(level).GetNumVertices())
     template <class T, class U>
     void Interpolate(int level, T const& src, U& dst) const {
         apply(internal::InterpolationRows(_refiner, level, 0, 0), src, dst);
@@ -129,6 +130,9 @@ public:
 
     /// \brief Varying data (Far's linear weights) of level \p level from
     /// level \p level - 1; needs PolarRefiner::Options::varying.
+    /// @param level 1 <= level <= refiner.GetMaxLevel()
+    /// @param src   level-1 varying values (GetLevel(level - 1).GetNumVertices())
+    /// @param[out] dst level varying values (GetLevel(level).GetNumVertices())
     template <class T, class U>
     void InterpolateVarying(int level, T const& src, U& dst) const {
         apply(internal::InterpolationRows(_refiner, level, 1, 0), src, dst);
@@ -136,6 +140,10 @@ public:
 
     /// \brief Face-varying channel \p channel's values of level \p level from
     /// level \p level - 1 (values numbered as GetLevel(m).GetFaceFVarValues()).
+    /// @param level 1 <= level <= refiner.GetMaxLevel()
+    /// @param src   level-1 values (GetLevel(level - 1).GetNumFVarValues(channel))
+    /// @param[out] dst level values (GetLevel(level).GetNumFVarValues(channel))
+    /// @param channel 0 <= channel < refiner.GetNumFVarChannels()
     template <class T, class U>
     void InterpolateFaceVarying(int level, T const& src, U& dst, int channel = 0) const {
         apply(internal::InterpolationRows(_refiner, level, 2, channel), src, dst);
@@ -143,7 +151,7 @@ public:
 
     /// \brief Limit positions of the last level's vertices (CreateLimitRows()).
     /// @param src    the last level's vertex values
-    /// @param dstPos one limit position per last-level vertex, written
+    /// @param[out] dstPos one limit position per last-level vertex
     template <class T, class U>
     void Limit(T const& src, U& dstPos) const {
         apply(internal::LimitRowsOfLastLevel(_refiner, -1), src, dstPos);
@@ -151,6 +159,10 @@ public:
 
     /// \brief Limit positions and the two tangents (du, dv of CreateLimitRows())
     /// of the last level's vertices.
+    /// @param src    the last level's vertex values
+    /// @param[out] dstPos  one limit position per last-level vertex
+    /// @param[out] dstTan1 one du per last-level vertex
+    /// @param[out] dstTan2 one dv per last-level vertex
     template <class T, class U, class U1, class U2>
     void Limit(T const& src, U& dstPos, U1& dstTan1, U2& dstTan2) const {
         internal::PrimvarRows rows = internal::LimitRowsOfLastLevel(_refiner, -1);
@@ -165,6 +177,9 @@ public:
     /// PrimvarRefiner::LimitFaceVarying on the last level's topology, and the
     /// C^2PS limit (eq. 32) at the value of every pole where the channel is
     /// continuous.
+    /// @param src the last level's values of the channel
+    /// @param[out] dst one limit value per last-level value
+    /// @param channel 0 <= channel < refiner.GetNumFVarChannels()
     template <class T, class U>
     void LimitFaceVarying(T const& src, U& dst, int channel = 0) const {
         apply(internal::LimitRowsOfLastLevel(_refiner, channel), src, dst);

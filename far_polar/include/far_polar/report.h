@@ -27,7 +27,8 @@ struct PolarReport {
         int valence = 0;                    ///< polar valence
         std::array<double, 3> limit{};      ///< limit point
         std::array<double, 3> normal{};     ///< unit normal at the limit
-        double gaussian = 0.0, mean = 0.0;  ///< curvatures at the limit
+        double gaussian = 0.0;              ///< Gaussian curvature at the limit
+        double mean = 0.0;                  ///< mean curvature at the limit
     };
     /// \brief A candidate polar detection rejected.
     struct Rejection {
@@ -56,11 +57,17 @@ struct PolarReport {
 
 /// \brief The report of level \p level of \p refiner, pole limits from the
 /// control mesh's positions.
-/// \note Throws far_polar::Error when \p level is not refined.
+/// @param refiner the refiner
+/// @param level 0 <= level <= refiner.GetMaxLevel()
+/// \note Throws far_polar::Error when \p level is not refined or the mesh has
+///       no positions (a topology-only mesh: pass them, overload below).
 PolarReport CreatePolarReport(PolarRefiner const& refiner, int level);
 
 /// \brief As CreatePolarReport(refiner, level), pole limits from other
 /// control positions of the same mesh (3 doubles per control vertex).
+/// @param refiner the refiner
+/// @param level 0 <= level <= refiner.GetMaxLevel()
+/// @param controlPositions 3 doubles per control vertex
 /// \note Throws far_polar::Error when \p level is not refined or the positions
 ///       do not fit the mesh.
 PolarReport CreatePolarReport(PolarRefiner const& refiner, int level,
@@ -71,6 +78,7 @@ PolarReport CreatePolarReport(PolarRefiner const& refiner, int level,
 /// "rejected":[{"vertex","reason"}...],"level","vertices","faces",
 /// "fvarChannels":[{"name","width","fvarInterpolation","values","continuousPoles"}...]}.
 /// Numbers as %.17g, null for non-finite ones.
+/// @param report the report to write
 std::string ToJson(PolarReport const& report);
 
 }  // namespace far_polar

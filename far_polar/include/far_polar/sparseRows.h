@@ -23,11 +23,14 @@ struct SparseRows {
     /// \brief Number of rows (offsets.size() - 1).
     int GetNumRows() const { return (int)offsets.size() - 1; }
     /// \brief Number of weights in row \p r.
+    /// @param r 0 <= r < GetNumRows() (not checked)
     int GetRowSize(int r) const { return offsets[r + 1] - offsets[r]; }
     /// \brief Number of weights in all rows.
     size_t GetNumWeights() const { return weights.size(); }
 
     /// \brief Appends one weight to the row being built (see EndRow()).
+    /// @param column the source column, 0 <= column < numColumns
+    /// @param weight its weight
     void Add(int column, double weight) {
         indices.push_back(column);
         weights.push_back(weight);
@@ -37,11 +40,18 @@ struct SparseRows {
 
     /// \brief y = A x for \p stride-interleaved values (x has numColumns
     /// elements, y GetNumRows()).
+    /// @param x numColumns values of \p stride doubles
+    /// @param[out] y GetNumRows() values of \p stride doubles
+    /// @param stride doubles per value
     void Apply(double const* x, double* y, int stride = 3) const;
 };
 
 /// \brief C = A * B (A's columns are B's rows); weights whose magnitude is at
 /// most \p dropTolerance are dropped. Cost linear in the weights produced.
+/// @param A the left factor (applied last)
+/// @param B the right factor (applied first)
+/// @param dropTolerance weights of at most this magnitude are dropped
+/// \note Throws far_polar::Error when A.numColumns != B.GetNumRows().
 SparseRows Compose(SparseRows const& A, SparseRows const& B, double dropTolerance = 0.0);
 
 }  // namespace far_polar

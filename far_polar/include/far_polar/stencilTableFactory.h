@@ -56,6 +56,8 @@ public:
         FarFactory::INTERPOLATE_FACE_VARYING;  ///< see above
 
     /// \brief The stencil table of \p refiner for \p options.
+    /// @param refiner the refiner
+    /// @param options Far's options (see above)
     /// \note The caller owns (deletes) the returned table, as with Far's
     ///       factory. Throws far_polar::Error for an unknown interpolation mode,
     ///       a missing face-varying channel, or varying stencils of a refiner

@@ -23,7 +23,7 @@ namespace far_polar {
 /// Face and vertex indices are Far's numbering of the level: vertices numbered
 /// as Far numbers the child vertices of the level above, faces as Far numbers
 /// child faces, except that each fan quad at a pole is split into two
-/// triangles (see README, "How a level is built").
+/// triangles (the polar fans are triangles at every level; docs/far-interfaces.md).
 /// \note Accessors taking an index check nothing, as Far's do; an index out of
 ///       range is undefined behaviour. The accessors are thread-safe.
 class TopologyLevel {
@@ -32,6 +32,7 @@ public:
     using ConstIndexArray = OpenSubdiv::Far::ConstIndexArray;  ///< Far's index array
 
     /// \brief A view of \p level (PolarRefiner builds these).
+    /// @param level the level's data (not owned; null: an empty view)
     explicit TopologyLevel(internal::PolarLevel const* level = nullptr) : _level(level) {}
 
     /// \name Counts, as Far::TopologyLevel
@@ -96,6 +97,7 @@ public:
     float GetSharpEdgeSharpness(int i) const { return _level->creaseSharpness[i]; }
     /// \brief Sharpness of the edge (\p v0, \p v1), 0 when untagged.
     /// \note Cost linear in GetNumSharpEdges().
+    /// @param v0, v1 vertices of this level (either order)
     float GetEdgeSharpness(Index v0, Index v1) const;
     //@}
 
@@ -105,6 +107,8 @@ public:
     /// carried; the valence doubles from one level to the next).
     int GetNumPoles() const { return (int)_level->poles.size(); }
     /// \brief Configuration \p i: pole vertex, 1-link, 2-link, fan faces.
+    /// @param i 0 <= i < GetNumPoles()
+    /// \return a reference into the refiner's level (valid while it lives)
     /// \note Throws far_polar::Error when \p i is out of range.
     PolarConfig const& GetPole(int i) const;
     /// \brief Moment rows of this level's extended space (five per pole).

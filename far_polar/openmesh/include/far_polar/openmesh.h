@@ -383,11 +383,15 @@ ControlMesh FromOpenMesh(MeshT const& mesh, std::string const& name = "<OpenMesh
 /// mesh already has stay. A TriMesh splits faces of more than three vertices
 /// into fans, as OpenMesh's TriConnectivity::add_face does.
 ///
-/// \note Throws far_polar::Error naming ControlMesh::name when OpenMesh
-///       refuses a face: OpenMesh's halfedge structure holds only manifold
-///       meshes (no edge in more than two faces, no vertex whose faces form
-///       several fans, no face repeating a vertex), which far_polar and Far
-///       refine; keep such meshes in a ControlMesh (ReadObj()).
+/// @param[in]  control the mesh to convert (validated first)
+/// @param[out] mesh    its elements replaced by \p control's
+///
+/// \note Throws far_polar::Error for whatever ValidateControlMesh() rejects,
+///       and naming ControlMesh::name when OpenMesh refuses a face: OpenMesh's
+///       halfedge structure holds only manifold meshes (no edge in more than
+///       two faces, no vertex whose faces form several fans, no face repeating
+///       a vertex), which far_polar and Far refine; keep such meshes in a
+///       ControlMesh (ReadObj()).
 template <typename MeshT>
 void ToOpenMesh(ControlMesh const& control, MeshT& mesh) {
     ValidateControlMesh(control);
@@ -456,10 +460,15 @@ public:
     using mesh_t = MeshT;
 
     /// \brief A subdivider to attach() to a mesh.
+    /// @param refiner the PolarRefiner options of every call
+    /// @param conversion how the mesh is read (FromOpenMesh())
     explicit PolarSubdividerT(PolarRefinerOptions refiner = PolarRefinerOptions(),
                               OpenMeshOptions conversion = OpenMeshOptions())
         : _refiner(refiner), _conversion(conversion) {}
     /// \brief A subdivider attached to \p mesh.
+    /// @param mesh the mesh to attach (it must outlive the subdivider or be detached)
+    /// @param refiner the PolarRefiner options of every call
+    /// @param conversion how the mesh is read (FromOpenMesh())
     explicit PolarSubdividerT(MeshT& mesh, PolarRefinerOptions refiner = PolarRefinerOptions(),
                               OpenMeshOptions conversion = OpenMeshOptions())
         : _refiner(refiner), _conversion(conversion) {
@@ -479,6 +488,10 @@ protected:
     /// \brief Nothing to clean up: no property is added.
     bool cleanup(MeshT&) override { return true; }
     /// \brief Replaces \p mesh by its level \p n (see the class comment).
+    /// @param[in,out] mesh the attached mesh
+    /// @param n the number of C^2PS steps
+    /// @param updatePoints false: topology only, refused (C^2PS places every vertex)
+    /// \return false when \p updatePoints is false (the mesh left as it is)
     bool subdivide(MeshT& mesh, size_t n, bool const updatePoints = true) override {
         if (!updatePoints)
             return false;
