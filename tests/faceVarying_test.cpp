@@ -882,7 +882,7 @@ TEST(FaceVaryingSeams, UvSphereAndCylinderKeepSeamsContinuityAndHullsAtLevels1To
 namespace {
 
 /// In \p expected (level m+1 values from Far's rules on the rebuild \p R of
-/// level \p m): the values of every seam pole's fan as the README states the
+/// level \p m): the values of every seam pole's fan as docs/face-varying.md states the
 /// rule -- each fan triangle's own values P (pole), A, B (its 1-link corners)
 /// give the child pole P, the spoke children (P + A) / 2 and (P + B) / 2, the
 /// face child (2 P + A + B) / 4 -- except in FVAR_LINEAR_ALL. Returns how many
@@ -936,7 +936,7 @@ int LinearSeamFans(internal::PolarLevel const& cur, Far::TopologyRefiner const& 
 
 }  // namespace
 
-// The rule at a seam pole and at a cap whose rim is a seam, as the README
+// The rule at a seam pole and at a cap whose rim is a seam, as docs/face-varying.md
 // states it: each level is Far's own face-varying refinement of the level
 // before on the C^2PS topology (split fan triangles, doubled valence), values
 // and value topology alike -- except the values of every seam pole's fan,

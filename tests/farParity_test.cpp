@@ -7,7 +7,7 @@
 // TRI_SUB_SMOOTH with a pole equal Far away from the pole.
 //
 // Far numbers the vertices of a multi-level refiner differently from the
-// per-level rebuild (DESIGN.md), so the comparison goes through a vertex map
+// per-level rebuild (docs/far-parity.md), so the comparison goes through a vertex map
 // built from the parent-child relations: level 0 is the identity; a child
 // vertex of level m+1 maps to Far's child of the mapped face, edge or vertex.
 // The rebuild's parent-child relations come from a Far refiner built here,

@@ -380,7 +380,8 @@ TEST(FVarPatches, SeamPoleLinearQuadsMeetFarsLinearPatchesAtTheTwoLink) {
     double all = SpreadAtLink2(*T, m, r.GetLevelData(0).poles[0], uvs);
     EXPECT_LT(all, 1e-12);
     // In a smooth mode Far's patches beyond the 2-link are smooth and ours
-    // linear: the jump there is measured, not hidden (NOTES-patches.md).
+    // linear: the jump there is measured, not hidden (4.5e-3 on this sphere,
+    // UV step 0.125; far_polar/polarPatchTable.h, "Face-varying patches").
     m.sdcOptions.SetFVarLinearInterpolation(Sdc::Options::FVAR_LINEAR_CORNERS_ONLY);
     PolarRefiner r2(m);
     auto T2 = FVarTable(r2);

@@ -24,8 +24,8 @@
 // p0 - p3 / (12 * 4^(L-1)) (eq. 34). The program checks all of this against
 // what the library computed and exits 1 on any difference above 1e-12.
 //
-// The region between the readme-snippet markers is the README's "Using the
-// library" example (ctest's tutorial_readme_snippet keeps the two identical).
+// The region between the readme-snippet markers is docs/using-the-library.md's
+// example (ctest's tutorial_readme_snippet keeps the two identical).
 //
 #include <far_polar/controlMesh.h>
 #include <far_polar/polarLimit.h>

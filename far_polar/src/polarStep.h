@@ -1,7 +1,7 @@
 //
 // far_polar -- Bi-3 C^2 polar subdivision on OpenSubdiv Far. (private header)
 //
-// One refinement step of a level (DESIGN.md): Far refines Catmull-Clark, the
+// One refinement step of a level: Far refines Catmull-Clark, the
 // rows of the new pole, 1-link and 2-link are replaced by the C^2PS rules,
 // five moment rows per pole are appended, the fan-corner quads are split and
 // the configurations and tags are carried to the next level:

@@ -101,7 +101,9 @@ def make(kind):
         bpy.ops.mesh.primitive_cube_add()
         # Semi-sharp creases that have decayed by the level compared (sharpness
         # 10 c^2 = 0.9): Blender's patch evaluation and Far's limit masks then
-        # agree; see NOTES-python.md for creases still sharp at the limit.
+        # agree. Creases still sharp at the compared level (crease 0.7, sharpness
+        # 4.9 at level 2) differ by 4.6e-2 at quality 3 and 1.3e-2 at quality 6,
+        # shrinking with quality; which side is exact there is not established.
         me = bpy.context.active_object.data
         me.edges[0].crease = 0.3
         me.edges[5].crease = 0.3
@@ -460,7 +462,8 @@ check(op_prop.default == uv_prop.default == "PRESERVE_BOUNDARIES",
 # mode, on closed meshes (UV seams only). On the open grid Blender's modifier
 # keeps the mesh boundary's UVs linear in "Keep Corners", "Keep Corners,
 # Junctions" and "All" where OpenSubdiv Far (and so far_polar) smooths them
-# (0.0625 apart at level 2, see NOTES-fvarpy.md); the other three modes agree.
+# (0.0625 apart at level 2: u 0.5375 vs 0.6 at (0.2, -0.5); the cause in
+# Blender's converter is not known); the other three modes agree.
 UV_TOL = 2e-6
 GRID_MODES = ("NONE", "PRESERVE_CORNERS_JUNCTIONS_AND_CONCAVE", "PRESERVE_BOUNDARIES")
 for kind in ("uvsphere", "cylinder_trifan", "cube", "torus", "grid"):
