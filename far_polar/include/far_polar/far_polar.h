@@ -32,6 +32,7 @@
 #include "far_polar/polarStencilTableFactory.h"
 #include "far_polar/polarSurfaceFactory.h"
 #include "far_polar/poleJet.h"
+#include "far_polar/polePreparation.h"
 #include "far_polar/primvarRefiner.h"
 #include "far_polar/ptexLimitEvaluator.h"
 #include "far_polar/ptexLocation.h"
