@@ -25,6 +25,7 @@
 #include "far_polar/primvarRefiner.h"
 #include "far_polar/report.h"
 #include "far_polar/stencilIO.h"
+#include "far_polar/surfaceTessellation.h"
 
 #include <cerrno>
 #include <cmath>
@@ -79,9 +80,12 @@ char const* const kUsage =
     "  --limit-from patches|stencils  with --limit-positions: evaluate the limit through\n"
     "                            the patch table at each vertex's ptex location, or (default)\n"
     "                            through the limit stencils\n"
-    "  --tessellate N            with --out: write the limit surface sampled on an N x N grid\n"
-    "                            of every ptex face, welded, with vn normals (no --level\n"
-    "                            needed; no texture coordinates)\n"
+    "  --tessellate N            with --out: write the limit surface tessellated face by\n"
+    "                            face (N segments on every control edge, N rounded up to\n"
+    "                            even: N x N on quads, N/2 x N/2 on each quad sub-face of\n"
+    "                            other faces), welded exactly, with vn normals and, when\n"
+    "                            the input has them, limit texture coordinates (vt; no\n"
+    "                            --level needed)\n"
     "  --stencils OUT.fps        write stencil tables (docs/stencil-format.md): by\n"
     "                            default the composed table, level L from the control\n"
     "                            points (after the Fourier table of the pole moments),\n"
@@ -120,7 +124,7 @@ struct ToolOptions {
     bool limitPositions = false, perLevel = false, flatten = false, limitStencils = false;
     bool doublePrecision = false, precisionGiven = false;
     long maxMiB = 2048;
-    long tessellate = 0;                 ///< --tessellate N (patches)
+    long tessellate = 0;                 ///< --tessellate N (TessellateSurfaces)
     std::string limitFrom = "stencils";  ///< --limit-from patches|stencils
     bool fvarGiven = false;              ///< --fvar-interpolation given (else: the file's)
     FVarInterpolation fvarInterpolation = FrontEndDefaults::FVarInterpolation();
@@ -233,12 +237,34 @@ struct OutMesh {
     std::vector<int> faceSizes, faceVertices;
     bool hasUVs = false;
     FVarChannel uvs;  ///< level-L values, value indices of the visible faces
+    int polarUVFaces = 0;  ///< --tessellate: polar faces whose vt is Catmark's limit
 };
+
+/// --tessellate N: TessellateSurfaces, channel 0 as vt when the input has it.
+void tessellate(ToolOptions const& o, PolarRefiner const& refiner, ControlMesh const& mesh,
+                OutMesh& out) {
+    SurfaceTessellationOptions so;
+    so.rate = (int)o.tessellate;
+    SurfaceTessellation t = TessellateSurfaces(refiner, mesh.positions, so);
+    out.pos = std::move(t.positions);
+    out.normals = std::move(t.normals);
+    out.faceSizes = std::move(t.faceSizes);
+    out.faceVertices = std::move(t.faceVertices);
+    out.polarUVFaces = t.numPolarUVFaces;
+    if (!t.uvs.empty() || !t.faceUVs.empty()) {
+        out.hasUVs = true;
+        out.uvs.name = mesh.fvarChannels[0].name;
+        out.uvs.width = 2;
+        out.uvs.numValues = (int)(t.uvs.size() / 2);
+        out.uvs.values = std::move(t.uvs);
+        out.uvs.valueIndices = std::move(t.faceUVs);
+    }
+}
 
 /// The level-L positions (or limit positions and normals) that --out writes,
 /// with channel 0's level-L values (the refined values, also with
-/// --limit-positions); with --tessellate the welded limit tessellation and
-/// its quads (no texture coordinates).
+/// --limit-positions); with --tessellate the welded limit tessellation
+/// (TessellateSurfaces: facets, normals, channel 0's limit values).
 void computeMesh(ToolOptions const& o, PolarRefiner const& refiner, ControlMesh const& mesh,
                  OutMesh& out) {
     std::vector<double>& pos = out.pos;
@@ -258,13 +284,7 @@ void computeMesh(ToolOptions const& o, PolarRefiner const& refiner, ControlMesh 
         GetVisibleFaceValues(LL, 0, out.uvs.valueIndices);
     }
     if (o.tessellate) {
-        auto table = PolarPatchTableFactory::Create(refiner);
-        LimitTessellation t = TessellateLimit(refiner, *table, table->ComputePoints(mesh.positions),
-                                              (int)o.tessellate);
-        pos = std::move(t.positions);
-        normals = std::move(t.normals);
-        faceSizes.assign(t.quads.size() / 4, 4);
-        faceVertices = std::move(t.quads);
+        tessellate(o, refiner, mesh, out);
     } else if (o.limitPositions && o.limitFrom == "patches") {
         auto table = PolarPatchTableFactory::Create(refiner);
         EvaluateVertexLimitsFromPatches(refiner, *table, level, mesh.positions, &pos, &normals);
@@ -331,9 +351,10 @@ void run(ToolOptions const& o, std::ostream& out, std::ostream& err) {
         }
     }
     // After the output is written, so that a failing run prints one line.
-    if (o.tessellate && !mesh.fvarChannels.empty())
-        err << "polar_refine: warning: " << o.in
-            << ": --tessellate writes no texture coordinates (vt left out)\n";
+    if (o.tessellate && m.polarUVFaces > 0)
+        err << "polar_refine: warning: " << o.in << ": --tessellate: vt on the " << m.polarUVFaces
+            << " polar faces is Catmull-Clark's face-varying limit (no C^2PS face-varying "
+               "surfaces yet)\n";
     if (o.report)
         out << ToJson(CreatePolarReport(refiner, (int)o.level)) << "\n";
 }

@@ -1,0 +1,68 @@
+//
+// far_polar -- Bi-3 C^2 polar subdivision on OpenSubdiv Far.
+//
+#ifndef FAR_POLAR_SURFACE_TESSELLATION_H
+#define FAR_POLAR_SURFACE_TESSELLATION_H
+
+#include "far_polar/polarRefiner.h"
+
+#include <vector>
+
+namespace far_polar {
+
+/// \brief Options of TessellateSurfaces (polar_refine --tessellate N).
+struct SurfaceTessellationOptions {
+    /// \brief N: segments along every edge of every face, rounded up to even
+    /// (1..1024). A quad is sampled on an N x N grid, each quad sub-face of a
+    /// non-quad (Bfr's parameterization) on an (N/2) x (N/2) grid: the sample
+    /// counts of TessellateLimit (polarPatchMap.h) for the same N.
+    int rate = 4;
+    /// \brief Evaluate unit normals (normalized Du x Dv).
+    bool normals = true;
+    /// \brief Face-varying channel evaluated as texture coordinates (its first
+    /// two components; -1: none; a channel the control mesh lacks, or one
+    /// without values, is skipped).
+    int uvChannel = 0;
+};
+
+/// \brief The limit surface tessellated face by face (Bfr::Tessellation on
+/// PolarSurfaceFactory's surfaces), welded exactly.
+struct SurfaceTessellation {
+    int rate = 0;                   ///< the Bfr rate used (N rounded up to even)
+    std::vector<double> positions;  ///< 3 per point
+    std::vector<double> normals;    ///< 3 per point, unit (empty unless asked)
+    std::vector<int> faceSizes;     ///< vertices of each facet (4; 3 where Bfr makes triangles)
+    std::vector<int> faceVertices;  ///< point indices, counter-clockwise as the control faces
+    std::vector<int> controlFace;   ///< the control-mesh face of each facet
+    std::vector<double> uvs;        ///< 2 per texture coordinate (empty: no channel)
+    std::vector<int> faceUVs;       ///< texture coordinate indices, parallel to faceVertices
+    int numPolarUVFaces = 0;        ///< polar faces whose uvs are the fallback (see below)
+};
+
+/// \brief Tessellates every non-hole face of \p refiner's control mesh at
+/// the uniform rate of \p options with Bfr::Tessellation, evaluating
+/// PolarSurfaceFactory's Surface<double> of the face (C^2PS at the poles,
+/// Bfr elsewhere) from \p controlPositions (3 per control vertex).
+///
+/// Welding is exact: a point at a control vertex is evaluated once (by the
+/// first face that reaches it) and keyed by the vertex; the points inside a
+/// control edge are evaluated once and keyed by (edge, index along the edge
+/// from its first vertex); interior points belong to their face. Texture
+/// coordinates are welded the same way where the face-varying values of the
+/// corners agree (a seam gets its own coordinates on each side).
+///
+/// Texture coordinates are the face-varying limit (Bfr's surface of the
+/// channel) on the faces away from the poles; on the polar faces, where
+/// PolarSurfaceFactory makes no face-varying surface, they are Catmull-Clark's
+/// face-varying limit there (Bfr's surface on the control mesh's Far
+/// refiner), not C^2PS's: numPolarUVFaces counts those faces.
+///
+/// \note Throws far_polar::Error when the rate is outside 1..1024 or the
+///       positions do not match the mesh.
+SurfaceTessellation TessellateSurfaces(PolarRefiner const& refiner,
+                                       std::vector<double> const& controlPositions,
+                                       SurfaceTessellationOptions const& options);
+
+}  // namespace far_polar
+
+#endif  // FAR_POLAR_SURFACE_TESSELLATION_H
