@@ -236,7 +236,7 @@ struct OutMesh {
     std::vector<double> pos, normals;
     std::vector<int> faceSizes, faceVertices;
     bool hasUVs = false;
-    FVarChannel uvs;  ///< level-L values, value indices of the visible faces
+    FVarChannel uvs;       ///< level-L values, value indices of the visible faces
     int polarUVFaces = 0;  ///< --tessellate: polar faces whose vt is Catmark's limit
 };
 
