@@ -1,6 +1,6 @@
 //
 // Tests of polar_refine's patch options: --tessellate N (the welded limit
-// tessellation, as the library's TessellateLimit) and --limit-positions
+// tessellation, as the library's TessellateSurfaces) and --limit-positions
 // --limit-from patches (equal to the limit stencils), and their failures
 // (exit 2, one line, no file).
 //
@@ -8,6 +8,7 @@
 #include "far_polar/polarPatchMap.h"
 #include "far_polar/polarPatchTableFactory.h"
 #include "far_polar/polarRefiner.h"
+#include "far_polar/surfaceTessellation.h"
 
 #include "testUtils.h"
 #include "toolRun.h"
@@ -56,11 +57,18 @@ TEST(PolarPatchTool, TessellateWritesTheWeldedLimitTessellation) {
     ControlMesh written = ReadObj(out);  // validates: manifold, consistently oriented
     ControlMesh m = ReadObj(in);
     PolarRefiner ref(m);
-    auto T = PolarPatchTableFactory::Create(ref);
-    LimitTessellation t = TessellateLimit(ref, *T, T->ComputePoints(m.positions), 6);
+    SurfaceTessellationOptions so;
+    so.rate = 6;
+    SurfaceTessellation t = TessellateSurfaces(ref, m.positions, so);
     EXPECT_EQ(written.positions, t.positions);  // %.17g: exact
-    EXPECT_EQ(written.faceVertices, t.quads);
+    EXPECT_EQ(written.faceVertices, t.faceVertices);
+    EXPECT_EQ(written.faceSizes, std::vector<int>(t.faceSizes.size(), 4));
     EXPECT_EQ(ReadNormals(out), t.normals);
+    // The former TessellateLimit's sample counts for the same N.
+    auto T = PolarPatchTableFactory::Create(ref);
+    LimitTessellation former = TessellateLimit(ref, *T, T->ComputePoints(m.positions), 6);
+    EXPECT_EQ(written.positions.size(), former.positions.size());
+    EXPECT_EQ(written.faceVertices.size(), former.quads.size());
     // Watertight: every edge in two faces.
     std::map<std::pair<int, int>, int> edges;
     for (size_t q = 0; q < written.faceVertices.size(); q += 4)
@@ -93,10 +101,11 @@ TEST(PolarPatchTool, TessellateOfTheBishopIsWatertight) {
     ControlMesh written = ReadObj(out);
     ControlMesh m = ReadObj(in);
     PolarRefiner ref(m);
-    auto T = PolarPatchTableFactory::Create(ref);
-    LimitTessellation t = TessellateLimit(ref, *T, T->ComputePoints(m.positions), 4);
+    SurfaceTessellationOptions so;
+    so.rate = 4;
+    SurfaceTessellation t = TessellateSurfaces(ref, m.positions, so);
     EXPECT_EQ(written.positions, t.positions);
-    EXPECT_EQ(written.faceVertices, t.quads);
+    EXPECT_EQ(written.faceVertices, t.faceVertices);
     std::map<std::pair<int, int>, int> edges;
     for (size_t q = 0; q < written.faceVertices.size(); q += 4)
         for (int k = 0; k < 4; ++k) {

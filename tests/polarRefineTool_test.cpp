@@ -5,6 +5,7 @@
 #include "far_polar/polarLimit.h"
 #include "far_polar/polarRefiner.h"
 #include "far_polar/primvarRefiner.h"
+#include "far_polar/surfaceTessellation.h"
 
 #include "testUtils.h"
 #include "toolRun.h"
@@ -340,16 +341,28 @@ TEST(PolarRefineToolUVs, ReportListsChannelsAndContinuousPoles) {
         std::remove(p.c_str());
 }
 
-// --tessellate writes no texture coordinates, and says so in one warning line.
-TEST(PolarRefineToolUVs, TessellateWarnsThatItWritesNoVt) {
+// --tessellate writes the limit texture coordinates (vt, f v/vt/vn), one per
+// facet corner, and says in one warning line that the polar faces' are
+// Catmull-Clark's face-varying limit (the fallback; TessellateSurfaces).
+TEST(PolarRefineToolUVs, TessellateWritesVtAndWarnsOnThePolarFaces) {
     std::string in = Tmp("dome_tess.obj"), out = Tmp("dome_tess_out.obj");
     test::WriteUvObj(in, test::UvDome(6, 6), 1);
     ToolRun r = RunTool(in + " --tessellate 4 --out " + out);
     ASSERT_EQ(r.status, 0) << r.err;
-    EXPECT_EQ(r.err, "polar_refine: warning: " + in +
-                         ": --tessellate writes no texture coordinates (vt left out)\n");
+    PolarRefiner refiner(ReadObj(in));
+    SurfaceTessellationOptions so;
+    so.rate = 4;
+    SurfaceTessellation t = TessellateSurfaces(refiner, refiner.GetControlMesh().positions, so);
+    ASSERT_GT(t.numPolarUVFaces, 0);
+    EXPECT_EQ(r.err, "polar_refine: warning: " + in + ": --tessellate: vt on the " +
+                         std::to_string(t.numPolarUVFaces) +
+                         " polar faces is Catmull-Clark's face-varying limit (no C^2PS "
+                         "face-varying surfaces yet)\n");
+    ControlMesh written = ReadObj(out);
+    ASSERT_EQ(written.fvarChannels.size(), 1u);
+    EXPECT_EQ(written.fvarChannels[0].values, t.uvs);
+    EXPECT_EQ(written.fvarChannels[0].valueIndices, t.faceUVs);
     std::string text = ReadText(out);
-    EXPECT_EQ(text.find("\nvt "), std::string::npos);
     EXPECT_NE(text.find("\nvn "), std::string::npos);
     for (std::string const& p : {in, out})
         std::remove(p.c_str());
