@@ -26,8 +26,10 @@
 #include "far_polar/polarLimit.h"
 #include "far_polar/polarRefiner.h"
 #include "far_polar/polarStencilTableFactory.h"
+#include "far_polar/polarSurfaceFactory.h"
 #include "far_polar/primvarRefiner.h"
 #include "far_polar/report.h"
+#include "far_polar/surfaceTessellation.h"
 
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
@@ -290,6 +292,8 @@ PyMesh MakeMesh(py::handle points, py::handle faceSizes, py::handle faceVertices
 
 struct PyRefiner {
     std::shared_ptr<PolarRefiner> refiner;
+    /// surface()'s factory, made on first use (the refiner must outlive it).
+    mutable std::shared_ptr<PolarSurfaceFactory> factory;
 
     PolarRefiner const& r() const { return *refiner; }
 
@@ -623,7 +627,7 @@ void bindRefinerCore(py::class_<PyRefiner>& cls) {
                 o.minValence = minValence;
                 o.maxBytes = maxBytes;
                 o.varying = varying;
-                return PyRefiner{std::make_shared<PolarRefiner>(mesh.mesh, o)};
+                return PyRefiner{std::make_shared<PolarRefiner>(mesh.mesh, o), nullptr};
             }),
             py::arg("mesh"), py::kw_only(),
             py::arg("scheme") = ToString(FrontEndDefaults::Scheme()),
@@ -634,7 +638,11 @@ void bindRefinerCore(py::class_<PyRefiner>& cls) {
             "varying=True also records Far's varying (linear) weights of every level\n"
             "(stencils(interpolation='varying')).")
         .def(
-            "refine", [](PyRefiner& s, int level) { s.refiner->RefineUniform(level); },
+            "refine",
+            [](PyRefiner& s, int level) {
+                s.factory.reset();  // surface()'s factory is remade on the refined refiner
+                s.refiner->RefineUniform(level);
+            },
             py::arg("level"),
             "Refines uniformly to level (0..MAX_LEVEL); levels already built are kept.")
         .def_property_readonly("max_level", [](PyRefiner const& s) { return s.r().GetMaxLevel(); })
@@ -882,12 +890,137 @@ void bindRefinerResults(py::class_<PyRefiner>& cls) {
         });
 }
 
+// ---------------------------------------------------------------------------
+// Limit surfaces: Refiner.surface(face) (Surface<double>) and
+// Refiner.tessellate(n) (TessellateSurfaces).
+
+/// One face's limit surface with its patch points (far_polar::Surface<double>).
+struct PySurface {
+    std::shared_ptr<PolarRefiner> refiner;  // keeps the mesh alive
+    int face = -1;
+    Surface<double> surface;
+    std::vector<double> patch;  // 3 per patch point
+};
+
+/// (P, Du, Dv) at (u, v): scalars give arrays of shape (3,), arrays of K
+/// coordinates arrays of shape (K, 3).
+py::tuple Evaluate(PySurface const& s, py::object u, py::object v) {
+    DoubleArray U = DoubleArray::ensure(u), V = DoubleArray::ensure(v);
+    if (!U || !V || U.size() != V.size())
+        throw Error("evaluate: u and v must be numbers or arrays of the same size");
+    size_t k = (size_t)U.size();
+    std::vector<double> P(3 * k), Du(3 * k), Dv(3 * k);
+    for (size_t i = 0; i < k; ++i) {
+        double uv[2] = {U.data()[i], V.data()[i]};
+        s.surface.Evaluate(uv, s.patch.data(), 3, &P[3 * i], &Du[3 * i], &Dv[3 * i]);
+    }
+    if (U.ndim() == 0 && V.ndim() == 0)
+        return py::make_tuple(Array1(P), Array1(Du), Array1(Dv));
+    return py::make_tuple(Points(P), Points(Du), Points(Dv));
+}
+
+void bindSurface(py::module_& m) {
+    py::class_<PySurface>(m, "Surface",
+                          "The limit surface of one control face (far_polar::Surface<double>,\n"
+                          "Bfr's interface: C2PS on the faces of links 0-2 of a pole, Bfr's\n"
+                          "surface elsewhere), with its patch points. Made by Refiner.surface().")
+        .def("evaluate", &Evaluate, py::arg("u"), py::arg("v"),
+             "(P, Du, Dv) at (u, v) of the face's Bfr parameterization (a quad's unit\n"
+             "square; the tiled sub-faces of other faces): shape (3,) each for numbers,\n"
+             "(K, 3) for arrays of K coordinates.")
+        .def_property_readonly("face", [](PySurface const& s) { return s.face; })
+        .def_property_readonly("is_polar", [](PySurface const& s) { return s.surface.IsPolar(); })
+        .def_property_readonly("is_regular",
+                               [](PySurface const& s) { return s.surface.IsRegular(); })
+        .def_property_readonly("face_size",
+                               [](PySurface const& s) { return s.surface.GetFaceSize(); })
+        .def(
+            "control_points",
+            [](PySurface const& s) {
+                std::vector<int> idx((size_t)s.surface.GetNumControlPoints());
+                s.surface.GetControlPointIndices(idx.data());
+                return Array1<int32_t>(std::vector<int32_t>(idx.begin(), idx.end()));
+            },
+            "Indices of the control points (mesh vertices) the surface depends on.")
+        .def("__repr__", [](PySurface const& s) {
+            return "<far_polar.Surface of face " + std::to_string(s.face) +
+                   (s.surface.IsPolar() ? " (C2PS)>" : " (Bfr)>");
+        });
+}
+
+/// Refiner.surface(face, points=None).
+PySurface MakeSurface(PyRefiner const& s, int face, py::object points) {
+    if (!s.factory)
+        s.factory = std::make_shared<PolarSurfaceFactory>(s.r());
+    if (face < 0 || face >= s.factory->GetNumFaces())
+        throw Error("face " + std::to_string(face) + " out of range (" +
+                    std::to_string(s.factory->GetNumFaces()) + " faces)");
+    PySurface out;
+    out.refiner = s.refiner;
+    out.face = face;
+    if (!s.factory->InitVertexSurface(face, &out.surface))
+        throw Error("face " + std::to_string(face) + " is a hole: it has no limit surface");
+    std::vector<double> control = s.Control(points);
+    out.patch.resize(3 * (size_t)out.surface.GetNumPatchPoints());
+    out.surface.PreparePatchPoints(control.data(), 3, out.patch.data(), 3);
+    return out;
+}
+
+/// Refiner.tessellate(n, points=None, normals=True, uv_channel=0).
+py::dict Tessellate(PyRefiner const& s, int n, py::object points, bool normals, int uvChannel) {
+    SurfaceTessellationOptions o;
+    o.rate = n;
+    o.normals = normals;
+    o.uvChannel = uvChannel;
+    SurfaceTessellation t = TessellateSurfaces(s.r(), s.Control(points), o);
+    py::dict d;
+    d["rate"] = t.rate;
+    d["positions"] = Points(t.positions);
+    if (normals)
+        d["normals"] = Points(t.normals);
+    d["face_sizes"] = Array1<int32_t>(std::vector<int32_t>(t.faceSizes.begin(), t.faceSizes.end()));
+    d["face_vertices"] =
+        Array1<int32_t>(std::vector<int32_t>(t.faceVertices.begin(), t.faceVertices.end()));
+    d["control_face"] =
+        Array1<int32_t>(std::vector<int32_t>(t.controlFace.begin(), t.controlFace.end()));
+    if (!t.faceUVs.empty()) {
+        d["uvs"] = Rows(t.uvs, 2);
+        d["face_uvs"] = Array1<int32_t>(std::vector<int32_t>(t.faceUVs.begin(), t.faceUVs.end()));
+        d["polar_uv_faces"] = t.numPolarUVFaces;
+        if (t.numPolarUVFaces > 0) {
+            std::string msg = "tessellate: uvs on the " + std::to_string(t.numPolarUVFaces) +
+                              " polar faces are Catmull-Clark's face-varying limit (no C2PS "
+                              "face-varying surfaces yet)";
+            if (PyErr_WarnEx(PyExc_UserWarning, msg.c_str(), 1) != 0)
+                throw py::error_already_set();
+        }
+    }
+    return d;
+}
+
+void bindRefinerSurfaces(py::class_<PyRefiner>& cls) {
+    cls.def("surface", &MakeSurface, py::arg("face"), py::arg("points") = py::none(),
+            "The limit surface of control face `face` (a Surface; ValueError for a hole\n"
+            "face), its patch points from the mesh's points or `points` (V0, 3).")
+        .def("tessellate", &Tessellate, py::arg("n"), py::arg("points") = py::none(), py::kw_only(),
+             py::arg("normals") = true, py::arg("uv_channel") = 0,
+             "polar_refine --tessellate n: every non-hole control face tessellated with\n"
+             "Bfr::Tessellation at rate n rounded up to even (n x n on quads, n/2 x n/2 on\n"
+             "each quad sub-face of other faces) on its Surface, welded exactly. A dict:\n"
+             "rate, positions (V, 3), normals (V, 3, unit Du x Dv), face_sizes,\n"
+             "face_vertices, control_face (int32, per facet); when the mesh has UV channel\n"
+             "uv_channel: uvs (T, 2) (the face-varying limit; Catmull-Clark's on the polar\n"
+             "faces, with a UserWarning), face_uvs (parallel to face_vertices) and\n"
+             "polar_uv_faces.");
+}
+
 /// Refiner: detection, refinement and every result.
 void bindRefiner(py::module_& m) {
     py::class_<PyRefiner> cls = py::class_<PyRefiner>(
         m, "Refiner", "Detects the polar configurations of a Mesh and refines it uniformly.");
     bindRefinerCore(cls);
     bindRefinerResults(cls);
+    bindRefinerSurfaces(cls);
 }
 
 }  // namespace
@@ -934,5 +1067,6 @@ PYBIND11_MODULE(far_polar, m) {
 
     bindMesh(m);
     bindReaders(m);
+    bindSurface(m);
     bindRefiner(m);
 }
