@@ -9,6 +9,7 @@
 //
 #include "far_polar/surfaceTessellation.h"
 #include "far_polar/objIO.h"
+#include "far_polar/limitTessellation.h"
 #include "far_polar/polarPatchMap.h"
 #include "far_polar/polarPatchTableFactory.h"
 #include "far_polar/polarRefiner.h"
