@@ -21,8 +21,8 @@
 //
 #include "far_polar/controlMesh.h"
 #include "far_polar/error.h"
-#include "far_polar/names.h"
 #include "far_polar/meshFile.h"
+#include "far_polar/names.h"
 #include "far_polar/objIO.h"
 #include "far_polar/polarLimit.h"
 #include "far_polar/polarRefiner.h"
@@ -999,13 +999,6 @@ py::dict Tessellate(PyRefiner const& s, int n, py::object points, bool normals, 
         d["uvs"] = Rows(t.uvs, 2);
         d["face_uvs"] = Array1<int32_t>(std::vector<int32_t>(t.faceUVs.begin(), t.faceUVs.end()));
         d["polar_uv_faces"] = t.numPolarUVFaces;
-        if (t.numPolarUVFaces > 0) {
-            std::string msg = "tessellate: uvs on the " + std::to_string(t.numPolarUVFaces) +
-                              " polar faces are Catmull-Clark's face-varying limit (no C2PS "
-                              "face-varying surfaces yet)";
-            if (PyErr_WarnEx(PyExc_UserWarning, msg.c_str(), 1) != 0)
-                throw py::error_already_set();
-        }
     }
     return d;
 }
@@ -1021,9 +1014,9 @@ void bindRefinerSurfaces(py::class_<PyRefiner>& cls) {
              "each quad sub-face of other faces) on its Surface, welded exactly. A dict:\n"
              "rate, positions (V, 3), normals (V, 3, unit Du x Dv), face_sizes,\n"
              "face_vertices, control_face (int32, per facet); when the mesh has UV channel\n"
-             "uv_channel: uvs (T, 2) (the face-varying limit; Catmull-Clark's on the polar\n"
-             "faces, with a UserWarning), face_uvs (parallel to face_vertices) and\n"
-             "polar_uv_faces.");
+             "uv_channel: uvs (T, 2) (the face-varying limit: Bfr's off the poles, the\n"
+             "patch table's face-varying patches on the polar faces), face_uvs (parallel\n"
+             "to face_vertices) and polar_uv_faces (faces evaluated by the patches).");
 }
 
 /// Refiner: detection, refinement and every result.

@@ -341,23 +341,20 @@ TEST(PolarRefineToolUVs, ReportListsChannelsAndContinuousPoles) {
         std::remove(p.c_str());
 }
 
-// --tessellate writes the limit texture coordinates (vt, f v/vt/vn), one per
-// facet corner, and says in one warning line that the polar faces' are
-// Catmull-Clark's face-varying limit (the fallback; TessellateSurfaces).
-TEST(PolarRefineToolUVs, TessellateWritesVtAndWarnsOnThePolarFaces) {
+// --tessellate writes the limit texture coordinates (vt, f v/vt/vn), those
+// of TessellateSurfaces (the polar faces' from the face-varying patches),
+// and no warning.
+TEST(PolarRefineToolUVs, TessellateWritesTheLimitVt) {
     std::string in = Tmp("dome_tess.obj"), out = Tmp("dome_tess_out.obj");
     test::WriteUvObj(in, test::UvDome(6, 6), 1);
     ToolRun r = RunTool(in + " --tessellate 4 --out " + out);
     ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.err, "");
     PolarRefiner refiner(ReadObj(in));
     SurfaceTessellationOptions so;
     so.rate = 4;
     SurfaceTessellation t = TessellateSurfaces(refiner, refiner.GetControlMesh().positions, so);
-    ASSERT_GT(t.numPolarUVFaces, 0);
-    EXPECT_EQ(r.err, "polar_refine: warning: " + in + ": --tessellate: vt on the " +
-                         std::to_string(t.numPolarUVFaces) +
-                         " polar faces is Catmull-Clark's face-varying limit (no C^2PS "
-                         "face-varying surfaces yet)\n");
+    EXPECT_GT(t.numPolarUVFaces, 0);
     ControlMesh written = ReadObj(out);
     ASSERT_EQ(written.fvarChannels.size(), 1u);
     EXPECT_EQ(written.fvarChannels[0].values, t.uvs);

@@ -8,8 +8,9 @@
 // the former TessellateLimit.
 //
 #include "far_polar/surfaceTessellation.h"
-#include "far_polar/objIO.h"
+#include "far_polar/fvarTessellation.h"
 #include "far_polar/limitTessellation.h"
+#include "far_polar/objIO.h"
 #include "far_polar/polarPatchMap.h"
 #include "far_polar/polarPatchTableFactory.h"
 #include "far_polar/polarRefiner.h"
@@ -282,13 +283,46 @@ TEST(SurfaceTessellation, LeavesHoleFacesOut) {
     }
 }
 
+/// Former pipeline's (position, uv) samples: TessellateLimit's grid and
+/// TessellateLimitFaceVarying's values (ptex-grid code of its own).
+struct FormerUVs {
+    std::vector<std::array<double, 5>> samples;  // x, y, z, u, v sorted
+    explicit FormerUVs(PolarRefiner const& r, int N) {
+        PolarPatchTableOptions o;
+        o.generateFVarTables = true;
+        auto table = PolarPatchTableFactory::Create(r, o);
+        ControlMesh const& m = r.GetControlMesh();
+        LimitTessellation t = TessellateLimit(r, *table, table->ComputePoints(m.positions), N);
+        LimitTessellationFVar f = TessellateLimitFaceVarying(
+            r, *table, table->ComputeFVarPoints(m.fvarChannels[0].values, 0), 0, N);
+        for (size_t k = 0; k < t.quads.size(); ++k) {
+            double const* p = &t.positions[3 * (size_t)t.quads[k]];
+            double const* q = &f.values[(size_t)f.width * f.quadValues[k]];
+            samples.push_back({p[0], p[1], p[2], q[0], q[1]});
+        }
+        std::sort(samples.begin(), samples.end());
+    }
+    /// Distance in uv to the nearest former sample at position \p p (1e-9).
+    double UVDistance(double const* p, double const* uv) const {
+        double best = 1e300;
+        auto it = std::lower_bound(samples.begin(), samples.end(),
+                                   std::array<double, 5>{p[0] - 1e-9, -1e300, -1e300, 0, 0});
+        for (; it != samples.end() && (*it)[0] <= p[0] + 1e-9; ++it)
+            if (Dist(p, it->data()) <= 1e-9)
+                best = std::min(best, Dist(uv, it->data() + 3, 2));
+        return best;
+    }
+};
+
 // Texture coordinates: at every facet corner the face-varying limit of its
-// face, Bfr's surface of channel 0 (a factory of Bfr's own on the same Far
-// refiner): away from the poles the limit, on the polar faces the stated
-// fallback (Catmull-Clark's face-varying limit), counted in numPolarUVFaces.
-// Welded where the values agree: one coordinate per (point, value) pair.
+// face. Away from the poles Bfr's surface of channel 0 (a factory of Bfr's
+// own on the same Far refiner), to 1e-12; on the polar faces the former
+// pipeline's values (TessellateLimit's ptex grid with TessellateLimitFaceVarying,
+// welded by value to 1e-9 of the range), to 1e-9; the shared points of the
+// two kinds of faces pass both. Welded where the values agree: one
+// coordinate per (point, value) pair.
 TEST(SurfaceTessellation, UVsAreTheFaceVaryingLimitWeldedOffTheSeams) {
-    for (char const* path : {"globe_uv.obj", "cylinder_uv.obj"}) {
+    for (char const* path : {"globe_uv.obj", "cylinder_uv.obj", "dome_uv.obj"}) {
         SCOPED_TRACE(path);
         PolarRefiner r(ReadObj(test::DataPath(path)));
         ASSERT_EQ(r.GetNumFVarChannels(), 1);
@@ -302,29 +336,39 @@ TEST(SurfaceTessellation, UVsAreTheFaceVaryingLimitWeldedOffTheSeams) {
             polar += factory.IsFacePolar(f) && factory.FaceHasLimitSurface(f);
         EXPECT_GT(polar, 0);
         EXPECT_EQ(T.numPolarUVFaces, polar);
+        FormerUVs former(r, 4);
         Bfr::Surface<double> s;
         std::vector<double> patch;
         int last = -1;
-        double worst = 0.0;
+        double worstBfr = 0.0, worstPolar = 0.0;
         std::map<std::pair<int, std::pair<double, double>>, int> pairs;
         ForEachCorner(
             factory, T, [&](int f, Surface<double> const&, double const* uv, int id, int uvId) {
-                if (f != last) {
-                    last = f;
-                    ASSERT_TRUE(bfr.InitFaceVaryingSurface(f, &s, 0));
-                    patch.resize(2 * (size_t)s.GetNumPatchPoints());
-                    s.PreparePatchPoints(ch.values.data(),
-                                         Bfr::Surface<double>::PointDescriptor(2, ch.width),
-                                         patch.data(), 2);
+                double const* mine = &T.uvs[2 * (size_t)uvId];
+                if (factory.IsFacePolar(f)) {
+                    worstPolar =
+                        std::max(worstPolar, former.UVDistance(&T.positions[3 * (size_t)id], mine));
+                } else {
+                    if (f != last) {
+                        last = f;
+                        ASSERT_TRUE(bfr.InitFaceVaryingSurface(f, &s, 0));
+                        patch.resize(2 * (size_t)s.GetNumPatchPoints());
+                        s.PreparePatchPoints(ch.values.data(),
+                                             Bfr::Surface<double>::PointDescriptor(2, ch.width),
+                                             patch.data(), 2);
+                    }
+                    double Q[2];
+                    s.Evaluate(uv, patch.data(), 2, Q);
+                    worstBfr = std::max(worstBfr, Dist(Q, mine, 2));
                 }
-                double Q[2];
-                s.Evaluate(uv, patch.data(), 2, Q);
-                worst = std::max(worst, Dist(Q, &T.uvs[2 * (size_t)uvId], 2));
-                pairs[{id, {std::round(Q[0] * 1e9), std::round(Q[1] * 1e9)}}] = uvId;
+                pairs[{id, {std::round(mine[0] * 1e9), std::round(mine[1] * 1e9)}}] = uvId;
             });
-        std::printf("%s: %zu uvs for %zu points, %d polar faces, |uv - Bfr fvar| %.1e\n", path,
-                    T.uvs.size() / 2, T.positions.size() / 3, polar, worst);
-        EXPECT_LE(worst, 1e-12);
+        std::printf(
+            "%s: %zu uvs for %zu points, %d polar faces, |uv - Bfr fvar| %.1e, "
+            "|uv - former patches| %.1e\n",
+            path, T.uvs.size() / 2, T.positions.size() / 3, polar, worstBfr, worstPolar);
+        EXPECT_LE(worstBfr, 1e-12);
+        EXPECT_LE(worstPolar, 1e-9);
         EXPECT_EQ(pairs.size(), T.uvs.size() / 2);
     }
 }

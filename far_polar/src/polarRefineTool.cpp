@@ -16,12 +16,12 @@
 #include "far_polar/polarRefineTool.h"
 
 #include "far_polar/error.h"
-#include "far_polar/names.h"
-#include "far_polar/meshFile.h"
-#include "far_polar/objIO.h"
-#include "far_polar/polarLimit.h"
 #include "far_polar/limitTessellation.h"
+#include "far_polar/meshFile.h"
+#include "far_polar/names.h"
+#include "far_polar/objIO.h"
 #include "far_polar/patchSampling.h"
+#include "far_polar/polarLimit.h"
 #include "far_polar/polarPatchMap.h"
 #include "far_polar/polarPatchTableFactory.h"
 #include "far_polar/polarRefiner.h"
@@ -242,8 +242,7 @@ struct OutMesh {
     std::vector<double> pos, normals;
     std::vector<int> faceSizes, faceVertices;
     bool hasUVs = false;
-    FVarChannel uvs;       ///< level-L values, value indices of the visible faces
-    int polarUVFaces = 0;  ///< --tessellate: polar faces whose vt is Catmark's limit
+    FVarChannel uvs;  ///< level-L values, value indices of the visible faces
 };
 
 /// --tessellate N: TessellateSurfaces, channel 0 as vt when the input has it.
@@ -256,7 +255,6 @@ void tessellate(ToolOptions const& o, PolarRefiner const& refiner, ControlMesh c
     out.normals = std::move(t.normals);
     out.faceSizes = std::move(t.faceSizes);
     out.faceVertices = std::move(t.faceVertices);
-    out.polarUVFaces = t.numPolarUVFaces;
     if (!t.uvs.empty() || !t.faceUVs.empty()) {
         out.hasUVs = true;
         out.uvs.name = mesh.fvarChannels[0].name;
@@ -358,10 +356,6 @@ void run(ToolOptions const& o, std::ostream& out, std::ostream& err) {
         }
     }
     // After the output is written, so that a failing run prints one line.
-    if (o.tessellate && m.polarUVFaces > 0)
-        err << "polar_refine: warning: " << o.in << ": --tessellate: vt on the " << m.polarUVFaces
-            << " polar faces is Catmull-Clark's face-varying limit (no C^2PS face-varying "
-               "surfaces yet)\n";
     if (o.report)
         out << ToJson(CreatePolarReport(refiner, (int)o.level)) << "\n";
 }

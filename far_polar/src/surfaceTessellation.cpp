@@ -6,10 +6,15 @@
 #include "far_polar/surfaceTessellation.h"
 
 #include "far_polar/error.h"
+#include "far_polar/polarPatchMap.h"
+#include "far_polar/polarPatchTableFactory.h"
 #include "far_polar/polarSurfaceFactory.h"
 
 #include <opensubdiv/bfr/tessellation.h>
+#include <opensubdiv/far/ptexIndices.h>
 #include <opensubdiv/far/topologyRefiner.h>
+
+#include <memory>
 
 #include <array>
 #include <cmath>
@@ -159,6 +164,44 @@ void EvaluateUVs(SURFACE const& s, FVarChannel const& ch, std::vector<double> co
     }
 }
 
+/// The face-varying patches of one channel (PolarPatchTable with
+/// generateFVarTables) at the Bfr coordinates of a face: Bfr's quad
+/// coordinates are its ptex (u, v), a non-quad's normalized sub-face
+/// coordinates those of its sub-face's ptex face.
+struct FVarPatches {
+    std::unique_ptr<PolarPatchTable const> table;
+    std::unique_ptr<PolarPatchMap> map;
+    std::unique_ptr<Far::PtexIndices> ptex;
+    std::vector<double> points;  ///< ComputeFVarPoints
+    int channel = 0;
+
+    FVarPatches(PolarRefiner const& refiner, int ch, int polarDepth) : channel(ch) {
+        PolarPatchTableOptions o;
+        o.generateFVarTables = true;
+        o.polarDepth = polarDepth;
+        table = PolarPatchTableFactory::Create(refiner, o);
+        map = std::make_unique<PolarPatchMap>(*table);
+        ptex = std::make_unique<Far::PtexIndices>(refiner.GetBaseFarRefiner());
+        points =
+            table->ComputeFVarPoints(refiner.GetControlMesh().fvarChannels[(size_t)ch].values, ch);
+    }
+    void Evaluate(int face, Bfr::Parameterization const& param, double const uv[2],
+                  double out[2]) const {
+        double st[2] = {uv[0], uv[1]};
+        int sub = 0;
+        if (param.HasSubFaces())
+            sub = param.ConvertCoordToNormalizedSubFace(uv, st);
+        PolarPatchTable::PatchHandle h;
+        double s, t;
+        FAR_POLAR_CHECK(map->FindPatch(ptex->GetFaceId(face) + sub, st[0], st[1], &h, &s, &t),
+                        "TessellateSurfaces: no face-varying patch at a polar face's sample");
+        std::vector<double> value((size_t)table->GetFVarValueWidth(channel));
+        table->EvaluateFaceVarying(h, s, t, points, channel, value.data());
+        out[0] = value[0];
+        out[1] = value.size() > 1 ? value[1] : 0.0;
+    }
+};
+
 /// The channel to evaluate, or -1.
 int UsableChannel(PolarRefiner const& refiner, int channel) {
     ControlMesh const& m = refiner.GetControlMesh();
@@ -180,9 +223,9 @@ struct Tessellator {
     ExactWeld points, uvWeld;
     SurfaceTessellation T;
     Surface<double> surface, fvar;
-    Bfr::Surface<double> bfrFVar;
     std::vector<double> patch, uv;
     std::vector<int> ids, uvIds, fresh, facets;
+    std::unique_ptr<FVarPatches> fvarPatches;  // the polar faces' UVs, made when first needed
 
     Tessellator(PolarRefiner const& r, std::vector<double> const& x,
                 SurfaceTessellationOptions const& o)
@@ -241,13 +284,17 @@ struct Tessellator {
         T.uvs.resize(2 * (size_t)uvWeld.Count());
         if (factory.InitFaceVaryingSurface(f, &fvar, channel)) {
             EvaluateUVs(fvar, ch, uv, uvIds, fresh, T);
-        } else if (factory.GetBfrFactory().InitFaceVaryingSurface(f, &bfrFVar, channel)) {
-            EvaluateUVs(bfrFVar, ch, uv, uvIds, fresh, T);  // a polar face: Catmark's limit
-            ++T.numPolarUVFaces;
-        } else {
-            throw Error("TessellateSurfaces: no face-varying surface for face " +
-                        std::to_string(f));
+            return;
         }
+        FAR_POLAR_CHECK(factory.IsFacePolar(f),
+                        "TessellateSurfaces: no face-varying surface for a non-polar face");
+        if (!fvarPatches)
+            fvarPatches = std::make_unique<FVarPatches>(refiner, channel,
+                                                        factory.GetOptions().GetPolarDepth());
+        Bfr::Parameterization param = surface.GetParameterization();
+        for (int b : fresh)  // a polar face: the C^2PS face-varying patches
+            fvarPatches->Evaluate(f, param, &uv[2 * (size_t)b], &T.uvs[2 * (size_t)uvIds[b]]);
+        ++T.numPolarUVFaces;
     }
 };
 

@@ -76,14 +76,13 @@ def test_tessellate_equals_polar_refine_tessellate(tmp_path, name):
     assert np.array_equal(t["normals"], vn)
     assert np.array_equal(t["face_sizes"], sizes)
     assert np.array_equal(t["face_vertices"], verts)
-    if "uvs" in t:  # globe_uv: the tool's vt, and the warning it prints
+    assert not w and p.stderr == ""
+    if "uvs" in t:  # globe_uv: the tool's vt
         assert np.array_equal(t["uvs"], vt)
         assert np.array_equal(t["face_uvs"], uvs)
         assert t["polar_uv_faces"] > 0
-        assert "polar faces is Catmull-Clark's face-varying limit" in p.stderr
-        assert any("Catmull-Clark's face-varying limit" in str(x.message) for x in w)
     else:
-        assert len(vt) == 0 and not w
+        assert len(vt) == 0
 
 
 def test_tessellate_globe_is_closed():

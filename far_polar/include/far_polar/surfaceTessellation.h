@@ -51,11 +51,14 @@ struct SurfaceTessellation {
 /// coordinates are welded the same way where the face-varying values of the
 /// corners agree (a seam gets its own coordinates on each side).
 ///
-/// Texture coordinates are the face-varying limit (Bfr's surface of the
-/// channel) on the faces away from the poles; on the polar faces, where
-/// PolarSurfaceFactory makes no face-varying surface, they are Catmull-Clark's
-/// face-varying limit there (Bfr's surface on the control mesh's Far
-/// refiner), not C^2PS's: numPolarUVFaces counts those faces.
+/// Texture coordinates are the channel's face-varying limit: Bfr's
+/// face-varying surface on the faces away from the poles, and on the polar
+/// faces (where PolarSurfaceFactory makes no face-varying surface yet) the
+/// face-varying patches of a PolarPatchTable made with generateFVarTables,
+/// at the ptex location of each sample (C^2PS patches of the values where
+/// the channel is continuous at the pole, the limit of the linear fan rule at
+/// seam poles and in mode FVAR_LINEAR_ALL: see PolarPatchTable);
+/// numPolarUVFaces counts those faces.
 ///
 /// \note Throws far_polar::Error when the rate is outside 1..1024 or the
 ///       positions do not match the mesh.
