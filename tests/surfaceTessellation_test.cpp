@@ -108,7 +108,7 @@ void ForEachCorner(PolarSurfaceFactory const& factory, SurfaceTessellation const
 void ExpectPointsAreTheSurfaces(PolarRefiner const& r, SurfaceTessellation const& T) {
     PolarSurfaceFactory factory(r);
     Bfr::RefinerSurfaceFactory<> bfr(r.GetBaseFarRefiner());
-    std::vector<double> const& x = r.GetControlMesh().positions;
+    std::vector<double> const x = PrepareControlPoints(r, r.GetControlMesh().positions);
     int V = (int)T.positions.size() / 3;
     std::vector<double> bestN((size_t)V, 1e300);
     double worstP = 0.0, worstBfr = 0.0, worstOtherN = 0.0;
@@ -217,6 +217,22 @@ TEST(SurfaceTessellation, PointsAndNormalsAreTheSurfaceEvaluationOfEveryFaceHold
                   Euler(r.GetControlMesh().numVertices, r.GetControlMesh().faceSizes,
                         r.GetControlMesh().faceVertices));
     }
+}
+
+// With a pole preparation (the cylinder's 32-gon caps poked into fans) the
+// faces are the prepared cage's and the points its surfaces' from the
+// prepared points; the surface is closed.
+TEST(SurfaceTessellation, PreparedPolesTessellateThePreparedCage) {
+    PolarRefiner::Options o;
+    o.preparePoles = true;
+    PolarRefiner r(ReadObj(test::DataPath("cylinder_default.obj")), o);
+    ASSERT_NE(r.GetPreparation(), nullptr);
+    ASSERT_EQ(r.GetNumPoles(), 2);
+    SurfaceTessellation T = Tessellate(r, 4);
+    ExpectPointsAreTheSurfaces(r, T);
+    for (auto const& e : EdgeUses(T.faceSizes, T.faceVertices))
+        ASSERT_EQ(e.second, 2);
+    EXPECT_EQ(Euler((int)T.positions.size() / 3, T.faceSizes, T.faceVertices), 2);
 }
 
 // At each pole the point is eq. (32)'s limit and its normal the pole's normal.

@@ -7,12 +7,14 @@
 //
 #include "polarStep.h"
 
+#include "farTopology.h"
 #include "far_polar/error.h"
 #include "far_polar/polarScheme.h"
 #include "polarRows.h"
 
 #include <opensubdiv/sdc/crease.h>
 
+#include <algorithm>
 #include <unordered_map>
 
 namespace far_polar {
@@ -70,6 +72,19 @@ struct CarriedConfigs {
     std::vector<int> splitQuadOf;    ///< per child face: its configuration if a fan-corner quad
 };
 
+/// The edges of \p pole by their other end vertex (one search per spoke
+/// would cost the square of the valence).
+std::unordered_map<int, int> spokesOf(Far::TopologyLevel const& L, int pole) {
+    std::unordered_map<int, int> spoke;
+    auto edges = L.GetVertexEdges(pole);
+    spoke.reserve(edges.size());
+    for (int e : edges) {
+        auto ev = L.GetEdgeVertices(e);
+        spoke.emplace(ev[0] == pole ? ev[1] : ev[0], e);
+    }
+    return spoke;
+}
+
 /// The configurations of the next level (valence 2n, fan faces filled in by
 /// splitFanQuads()), and the polar rows and fan-corner quads they imply.
 CarriedConfigs carryConfigurations(internal::PolarLevel const& cur, Far::TopologyLevel const& L0,
@@ -85,9 +100,11 @@ CarriedConfigs carryConfigurations(internal::PolarLevel const& cur, Far::Topolog
         nc.pole = L0.GetVertexChildVertex(cfg.pole);
         nc.link1.resize(2 * n);
         nc.link2.resize(2 * n);
+        std::unordered_map<int, int> spoke = spokesOf(L0, cfg.pole);
         for (int h = 0; h < n; ++h) {
             int q = cfg.link1[h], qn = cfg.link1[(h + 1) % n];
-            int radial = L0.FindEdge(cfg.pole, q), rim = L0.FindEdge(q, qn);
+            auto it = spoke.find(q);
+            int radial = it == spoke.end() ? -1 : it->second, rim = L0.FindEdge(q, qn);
             FAR_POLAR_CHECK(radial >= 0 && rim >= 0, "polar configuration lost an edge");
             nc.link1[2 * h] = L0.GetEdgeChildVertex(radial);
             nc.link1[2 * h + 1] = L0.GetFaceChildVertex(cfg.fanFaces[h]);
@@ -175,10 +192,96 @@ SparseRows assembleOperator(internal::PolarLevel const& cur, RowRecorder const& 
                         uniform2Link);
 }
 
+/// The key (FarEdgeKeys) of the edge of every corner of Far's level 1
+/// (four per child face), from the parent level \p L0 alone -- Far's level 1
+/// need not hold its edges. Child face k of parent face f is (child of
+/// vertex k, child of edge k, child of f, child of edge k-1); its edges are
+/// the halves of edges k and k-1 at vertex k (keys C + 2e + half, C the
+/// parent's face-corners) and the two interior edges of f at its edges k and
+/// k-1 (keys offset(f) + k, offset(f) + k-1). An edge from a vertex to itself
+/// has its halves told apart by the face's orientation (it has one face).
+/// Far's non-manifold tags of level 1 follow from the parent's: a child of a
+/// vertex or half of an edge inherits its tag, interior edges have none.
+void childTags(Far::TopologyLevel const& L0, Far::TopologyLevel const& L1, FarEdgeKeys& keys);
+
+void childEdgeKeys(Far::TopologyLevel const& L0, Far::TopologyLevel const& L1,
+                   std::vector<int>& quadKeys, FarEdgeKeys& keys) {
+    int C = L0.GetNumFaceVertices();
+    quadKeys.assign(4 * (size_t)L1.GetNumFaces(), -1);
+    int offset = 0;
+    for (int f = 0; f < L0.GetNumFaces(); ++f) {
+        auto fv = L0.GetFaceVertices(f);
+        auto fe = L0.GetFaceEdges(f);
+        auto kids = L0.GetFaceChildFaces(f);
+        int n = fv.size(), fc = L0.GetFaceChildVertex(f);
+        for (int k = 0; k < n && k < kids.size(); ++k) {
+            int kp = k ? k - 1 : n - 1;
+            auto half = [&](int e, bool leaving) {
+                auto ev = L0.GetEdgeVertices(e);
+                int end = ev[0] == ev[1] ? !leaving : ev[0] != fv[k];
+                return C + 2 * e + end;
+            };
+            int a = L0.GetVertexChildVertex(fv[k]), b = L0.GetEdgeChildVertex(fe[k]);
+            int d = L0.GetEdgeChildVertex(fe[kp]);
+            int ends[4][2] = {{a, b}, {b, fc}, {fc, d}, {d, a}};
+            int key[4] = {half(fe[k], true), offset + k, offset + kp, half(fe[kp], false)};
+            int g = kids[k];
+            auto gv = L1.GetFaceVertices(g);
+            FAR_POLAR_CHECK(gv.size() == 4, "Far's child face is no quad");
+            int* out = quadKeys.data() + 4 * (size_t)g;
+            // Vtr's QuadRefinement puts the vertex's child at corner k of a
+            // quad's child, at corner 0 of another face's child.
+            int r = n == 4 ? k : 0;
+            if (gv[r] == a && gv[(r + 1) % 4] == b && gv[(r + 2) % 4] == fc &&
+                gv[(r + 3) % 4] == d) {
+                for (int i = 0; i < 4; ++i)
+                    out[(r + i) % 4] = key[i];
+                continue;
+            }
+            for (int i = 0; i < 4; ++i) {  // any other corner order, by end vertices
+                int u = gv[i], w = gv[(i + 1) % 4];
+                for (int j = 0; j < 4; ++j)
+                    if ((ends[j][0] == u && ends[j][1] == w) ||
+                        (ends[j][0] == w && ends[j][1] == u))
+                        out[i] = key[j];
+                FAR_POLAR_CHECK(out[i] >= 0, "Far's child face has an unknown edge");
+            }
+        }
+        offset += n;
+    }
+    childTags(L0, L1, keys);
+}
+
+/// Far's non-manifold tags of level 1 by key and vertex (childEdgeKeys()).
+void childTags(Far::TopologyLevel const& L0, Far::TopologyLevel const& L1, FarEdgeKeys& keys) {
+    int C = L0.GetNumFaceVertices();
+    keys.numFarEdges = C + 2 * L0.GetNumEdges();
+    keys.edgeNonManifold.assign(keys.numFarEdges, 0);
+    keys.vertexNonManifold.assign(L1.GetNumVertices(), 0);
+    for (int e = 0; e < L0.GetNumEdges(); ++e) {
+        uint8_t t = (uint8_t)L0.IsEdgeNonManifold(e);
+        keys.edgeNonManifold[C + 2 * e] = keys.edgeNonManifold[C + 2 * e + 1] = t;
+        keys.vertexNonManifold[L0.GetEdgeChildVertex(e)] = t;
+    }
+    for (int v = 0; v < L0.GetNumVertices(); ++v)
+        keys.vertexNonManifold[L0.GetVertexChildVertex(v)] = (uint8_t)L0.IsVertexNonManifold(v);
+    // Most levels have no non-manifold feature: keep no tags then.
+    auto none = [](std::vector<uint8_t> const& t) {
+        return std::find(t.begin(), t.end(), 1) == t.end();
+    };
+    if (none(keys.edgeNonManifold) && none(keys.vertexNonManifold)) {
+        keys.edgeNonManifold.clear();
+        keys.vertexNonManifold.clear();
+    }
+}
+
 /// Far's faces of level 1 as the next level's faces, with every fan-corner
-/// quad (pole, E_h, F_h, E_h+1) split into (pole, E_h, F_h) and (pole, F_h, E_h+1).
-void splitFanQuads(Far::TopologyLevel const& L1, std::vector<int> const& splitQuadOf,
-                   internal::PolarLevel& next) {
+/// quad (pole, E_h, F_h, E_h+1) split into (pole, E_h, F_h) and (pole, F_h, E_h+1);
+/// with \p keys, the key of every face-corner's edge (childEdgeKeys(), the
+/// diagonal of the i-th split quad after them).
+void splitFanQuads(Far::TopologyLevel const& L0, Far::TopologyLevel const& L1,
+                   std::vector<int> const& splitQuadOf, internal::PolarLevel& next,
+                   FarEdgeKeys* keys) {
     int nf1 = L1.GetNumFaces();
     size_t split = 0;  // each fan-corner quad becomes two triangles
     for (int c : splitQuadOf)
@@ -196,12 +299,21 @@ void splitFanQuads(Far::TopologyLevel const& L1, std::vector<int> const& splitQu
     int numChannels = (int)next.fvar.size();
     for (internal::PolarFVarLevel& ch : next.fvar)
         ch.valueIndices.reserve(4 * (size_t)nf1 + 2 * split);
+    std::vector<int> quadKeys;
+    if (keys) {
+        childEdgeKeys(L0, L1, quadKeys, *keys);
+        keys->cornerKeys.reserve(4 * (size_t)nf1 + 2 * split);
+    }
+    int diagonal = keys ? keys->numFarEdges : 0;
     for (int f = 0; f < nf1; ++f) {
         auto fv = L1.GetFaceVertices(f);
         if (splitQuadOf[f] < 0) {
             next.faceSizes.push_back(fv.size());
             for (int k = 0; k < fv.size(); ++k)
                 next.faceVertices.push_back(fv[k]);
+            if (keys)
+                keys->cornerKeys.insert(keys->cornerKeys.end(), quadKeys.begin() + 4 * (size_t)f,
+                                        quadKeys.begin() + 4 * (size_t)f + 4);
             for (int c = 0; c < numChannels; ++c) {
                 auto fval = L1.GetFaceFVarValues(f, c);
                 next.fvar[c].valueIndices.insert(next.fvar[c].valueIndices.end(), fval.begin(),
@@ -220,6 +332,13 @@ void splitFanQuads(Far::TopologyLevel const& L1, std::vector<int> const& splitQu
         int N = (int)nc.link1.size();
         FAR_POLAR_CHECK(ja >= 0 && jF == (ja + 1) % N && jb == (ja + 2) % N,
                         "fan corner quad is not (pole, E_h, F_h, E_h+1)");
+        if (keys) {  // (pole, a, F) and (pole, F, b), the diagonal pole-F between them
+            int const* fe = quadKeys.data() + 4 * (size_t)f;
+            keys->cornerKeys.insert(
+                keys->cornerKeys.end(),
+                {fe[k], fe[(k + 1) % 4], diagonal, diagonal, fe[(k + 2) % 4], fe[(k + 3) % 4]});
+            ++diagonal;
+        }
         nc.fanFaces[ja] = next.GetNumFaces();
         next.faceSizes.push_back(3);
         next.faceVertices.insert(next.faceVertices.end(), {nc.pole, a, F});
@@ -241,6 +360,8 @@ void splitFanQuads(Far::TopologyLevel const& L1, std::vector<int> const& splitQu
                                              {fval[k], fval[(k + 2) % 4], fval[(k + 3) % 4]});
         }
     }
+    if (keys)
+        keys->numKeys = diagonal;
 }
 
 /// Edge and vertex sharpness of the refined level, derived from the parent
@@ -347,6 +468,7 @@ void seamFanRows(internal::PolarLevel const& cur, internal::PolarFVarLevel const
             continue;  // continuous: the C^2PS rules
         PolarConfig const& cfg = cur.poles[q];
         int n = cfg.GetValence(), pole1 = next.poles[q].pole;
+        std::unordered_map<int, int> spoke = spokesOf(L0, cfg.pole);
         for (int h = 0; h < n; ++h) {
             int f = cfg.fanFaces[h], lh = cfg.link1[h], lh1 = cfg.link1[(h + 1) % n];
             auto fv = L0.GetFaceVertices(f);
@@ -361,8 +483,11 @@ void seamFanRows(internal::PolarLevel const& cur, internal::PolarFVarLevel const
                     B = fval[k];
             }
             FAR_POLAR_CHECK(P >= 0 && A >= 0 && B >= 0, "fan triangle without its polar values");
-            int eA = L0.GetEdgeChildVertex(L0.FindEdge(cfg.pole, lh));
-            int eB = L0.GetEdgeChildVertex(L0.FindEdge(cfg.pole, lh1));
+            auto a = spoke.find(lh), b = spoke.find(lh1);
+            FAR_POLAR_CHECK(a != spoke.end() && b != spoke.end(),
+                            "polar configuration lost an edge");
+            int eA = L0.GetEdgeChildVertex(a->second);
+            int eB = L0.GetEdgeChildVertex(b->second);
             int fc1 = L0.GetFaceChildVertex(f);
             for (int g : L0.GetFaceChildFaces(f)) {
                 auto gv = L1.GetFaceVertices(g);
@@ -503,7 +628,11 @@ StepResult StepLevel(internal::PolarLevel const& cur, std::unique_ptr<Far::Topol
     stepFaceVarying(cur, *refiner, 1, options.uniform2Link, result.next, result.fvarOps);
     if (options.varying)
         result.varyingOp = recordVaryingRows(*refiner, cur.numVertices, 1);
-    splitFanQuads(L1, carried.splitQuadOf, result.next);
+    std::shared_ptr<FarEdgeKeys> keys;
+    if (options.deriveTopology)
+        keys = std::make_shared<FarEdgeKeys>();
+    splitFanQuads(L0, L1, carried.splitQuadOf, result.next, keys.get());
+    result.next.farEdges = std::move(keys);
     if (options.carryTags)
         carryTags(L0, refiner->GetSchemeOptions(), result.next);
     result.refiner = std::move(refiner);
@@ -526,7 +655,7 @@ StepResult StepFarLevel(internal::PolarLevel const& cur, Far::TopologyRefiner co
     stepFaceVarying(cur, refiner, m + 1, options.uniform2Link, result.next, result.fvarOps);
     if (options.varying)
         result.varyingOp = recordVaryingRows(refiner, cur.numVertices, m + 1);
-    splitFanQuads(L1, carried.splitQuadOf, result.next);
+    splitFanQuads(L0, L1, carried.splitQuadOf, result.next, nullptr);
     if (options.carryTags)
         carryTags(L0, refiner.GetSchemeOptions(), result.next);
     return result;

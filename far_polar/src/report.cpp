@@ -70,6 +70,25 @@ void addChannels(PolarRefiner const& refiner, int level, PolarReport& r) {
     }
 }
 
+std::string spotsJson(std::vector<PoleSpot> const& spots) {
+    if (spots.empty())
+        return std::string();
+    std::string s = ",\"spots\":[";
+    for (size_t i = 0; i < spots.size(); ++i) {
+        PoleSpot const& p = spots[i];
+        std::string edits;
+        for (size_t e = 0; e < p.edits.size(); ++e)
+            edits += (e ? "," : "") + jsonString(p.edits[e]);
+        s += std::string(i ? "," : "") + "{\"kind\":" + jsonString(PoleSpotKindName(p.kind)) +
+             ",\"face\":" + std::to_string(p.face) + ",\"vertex\":" + std::to_string(p.vertex) +
+             ",\"valence\":" + std::to_string(p.valence) + ",\"reason\":" + jsonString(p.reason) +
+             ",\"remedy\":" + jsonString(p.remedy) + ",\"edits\":[" + edits +
+             "],\"polar\":" + (p.polar ? "true" : "false") +
+             ",\"remaining\":" + jsonString(p.remaining) + "}";
+    }
+    return s + "]";
+}
+
 }  // namespace
 
 PolarReport CreatePolarReport(PolarRefiner const& refiner, int level) {
@@ -105,6 +124,7 @@ PolarReport CreatePolarReport(PolarRefiner const& refiner, int level,
     r.vertices = L.numVertices;
     r.faces = (int)visibleSizes.size();
     addChannels(refiner, level, r);
+    r.spots = ReportPoleSpots(refiner);
     return r;
 }
 
@@ -121,8 +141,9 @@ std::string ToJson(PolarReport const& r) {
     for (size_t k = 0; k < r.rejected.size(); ++k)
         s += (k ? "," : "") + std::string("{\"vertex\":") + std::to_string(r.rejected[k].vertex) +
              ",\"reason\":" + jsonString(r.rejected[k].reason) + "}";
-    s += "],\"level\":" + std::to_string(r.level) + ",\"vertices\":" + std::to_string(r.vertices) +
-         ",\"faces\":" + std::to_string(r.faces) + ",\"fvarChannels\":[";
+    s += "]" + spotsJson(r.spots) + ",\"level\":" + std::to_string(r.level) +
+         ",\"vertices\":" + std::to_string(r.vertices) + ",\"faces\":" + std::to_string(r.faces) +
+         ",\"fvarChannels\":[";
     for (size_t c = 0; c < r.fvarChannels.size(); ++c) {
         PolarReport::FVarChannel const& ch = r.fvarChannels[c];
         s += (c ? "," : "") + std::string("{\"name\":") + jsonString(ch.name) +

@@ -164,6 +164,12 @@ void EvaluateUVs(SURFACE const& s, FVarChannel const& ch, std::vector<double> co
     }
 }
 
+/// Level 0's mesh: the prepared cage with a pole preparation, else the control mesh.
+ControlMesh const& LevelZeroMesh(PolarRefiner const& refiner) {
+    PreparedCage const* prep = refiner.GetPreparation();
+    return prep ? prep->mesh : refiner.GetControlMesh();
+}
+
 /// The face-varying patches of one channel (PolarPatchTable with
 /// generateFVarTables) at the Bfr coordinates of a face: Bfr's quad
 /// coordinates are its ptex (u, v), a non-quad's normalized sub-face
@@ -183,7 +189,7 @@ struct FVarPatches {
         map = std::make_unique<PolarPatchMap>(*table);
         ptex = std::make_unique<Far::PtexIndices>(refiner.GetBaseFarRefiner());
         points =
-            table->ComputeFVarPoints(refiner.GetControlMesh().fvarChannels[(size_t)ch].values, ch);
+            table->ComputeFVarPoints(LevelZeroMesh(refiner).fvarChannels[(size_t)ch].values, ch);
     }
     void Evaluate(int face, Bfr::Parameterization const& param, double const uv[2],
                   double out[2]) const {
@@ -204,7 +210,7 @@ struct FVarPatches {
 
 /// The channel to evaluate, or -1.
 int UsableChannel(PolarRefiner const& refiner, int channel) {
-    ControlMesh const& m = refiner.GetControlMesh();
+    ControlMesh const& m = LevelZeroMesh(refiner);
     if (channel < 0 || channel >= (int)m.fvarChannels.size())
         return -1;
     FVarChannel const& ch = m.fvarChannels[(size_t)channel];
@@ -278,7 +284,7 @@ struct Tessellator {
     }
 
     void FaceUVs(int f, int numCoords) {
-        FVarChannel const& ch = refiner.GetControlMesh().fvarChannels[(size_t)channel];
+        FVarChannel const& ch = LevelZeroMesh(refiner).fvarChannels[(size_t)channel];
         Far::ConstIndexArray values = L.GetFaceFVarValues(f, channel);
         uvWeld.Assign(MakeFaceKeys(L, f, values), numCoords, uvIds, fresh);
         T.uvs.resize(2 * (size_t)uvWeld.Count());
@@ -305,9 +311,10 @@ SurfaceTessellation TessellateSurfaces(PolarRefiner const& refiner,
                                        SurfaceTessellationOptions const& options) {
     FAR_POLAR_CHECK(options.rate >= 1 && options.rate <= 1024,
                     "TessellateSurfaces: rate outside 1..1024");
-    FAR_POLAR_CHECK(controlPositions.size() == 3 * (size_t)refiner.GetLevelData(0).numVertices,
+    FAR_POLAR_CHECK(controlPositions.size() == 3 * (size_t)refiner.GetNumControlVertices(),
                     "TessellateSurfaces: expected 3 coordinates per control vertex");
-    Tessellator t(refiner, controlPositions, options);
+    std::vector<double> level0 = PrepareControlPoints(refiner, controlPositions);
+    Tessellator t(refiner, level0, options);
     for (int f = 0; f < t.factory.GetNumFaces(); ++f)
         t.Face(f);
     return std::move(t.T);

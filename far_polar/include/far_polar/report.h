@@ -52,6 +52,9 @@ struct PolarReport {
     int vertices = 0;                       ///< vertices of that level
     int faces = 0;                          ///< faces of that level, hole faces left out
     std::vector<FVarChannel> fvarChannels;  ///< one per face-varying channel
+    /// Pole-like spots (issue 19, ReportPoleSpots()): what --prepare-poles did,
+    /// or would do; written as "spots" only when there are any.
+    std::vector<PoleSpot> spots;
 };
 
 /// \brief The report of level \p level of \p refiner, pole limits from the
@@ -69,7 +72,9 @@ PolarReport CreatePolarReport(PolarRefiner const& refiner, int level,
 /// \brief \p report as one line of JSON (no newline):
 /// {"poles":[{"vertex","valence","limit","normal","gaussian","mean"}...],
 /// "rejected":[{"vertex","reason"}...],"level","vertices","faces",
-/// "fvarChannels":[{"name","width","fvarInterpolation","values","continuousPoles"}...]}.
+/// "fvarChannels":[{"name","width","fvarInterpolation","values","continuousPoles"}...]},
+/// "spots" after "rejected" when there are any: [{"kind","face","vertex","valence",
+/// "reason","remedy","edits","polar","remaining"}...].
 /// Numbers as %.17g, null for non-finite ones.
 std::string ToJson(PolarReport const& report);
 

@@ -42,7 +42,9 @@ struct SurfaceTessellation {
 /// \brief Tessellates every non-hole face of \p refiner's control mesh at
 /// the uniform rate of \p options with Bfr::Tessellation, evaluating
 /// PolarSurfaceFactory's Surface<double> of the face (C^2PS at the poles,
-/// Bfr elsewhere) from \p controlPositions (3 per control vertex).
+/// Bfr elsewhere) from \p controlPositions (3 per control vertex of
+/// GetControlMesh(); with a pole preparation they are mapped to level 0 by
+/// PrepareControlPoints, and the faces are those of the prepared cage).
 ///
 /// Welding is exact: a point at a control vertex is evaluated once (by the
 /// first face that reaches it) and keyed by the vertex; the points inside a
