@@ -388,3 +388,45 @@ TEST(SurfaceTessellation, UVsAreTheFaceVaryingLimitWeldedOffTheSeams) {
         EXPECT_EQ(pairs.size(), T.uvs.size() / 2);
     }
 }
+
+// OpenSubdiv 3.5.0's Bfr crashes making the surfaces of faces at a valence-2
+// interior vertex (catmark_val2_interior crashed polar_refine --tessellate
+// about one run in two): those faces go through Far's patches. The result is
+// as watertight as the control mesh (open edges R x its open edges, its Euler
+// characteristic), every run.
+TEST(SurfaceTessellation, Valence2InteriorFacesGoThroughFarPatches) {
+    ControlMesh m = test::LoadShape("catmark_val2_interior.obj");
+    PolarRefiner r(m);
+    auto control = EdgeUses(m.faceSizes, m.faceVertices);
+    std::map<int, int> valence;
+    for (auto const& e : control)
+        valence[e.first.first] += 1, valence[e.first.second] += 1;
+    std::vector<char> interior(m.numVertices, 1);
+    for (auto const& e : control)
+        if (e.second == 1)
+            interior[e.first.first] = interior[e.first.second] = 0;
+    int expected = 0;
+    size_t o = 0;
+    for (int s : m.faceSizes) {
+        bool val2 = false;
+        for (int k = 0; k < s; ++k)
+            val2 |= valence[m.faceVertices[o + k]] == 2 && interior[m.faceVertices[o + k]];
+        expected += val2;
+        o += s;
+    }
+    ASSERT_GT(expected, 0);
+    for (int run = 0; run < 3; ++run) {
+        SurfaceTessellation T = Tessellate(r, 4);
+        EXPECT_EQ(T.numPatchFaces, expected);
+        int open = 0, controlOpen = 0;
+        for (auto const& e : EdgeUses(T.faceSizes, T.faceVertices)) {
+            EXPECT_LE(e.second, 2);
+            open += e.second == 1;
+        }
+        for (auto const& e : control)
+            controlOpen += e.second == 1;
+        EXPECT_EQ(open, 4 * controlOpen);
+        EXPECT_EQ(Euler((int)T.positions.size() / 3, T.faceSizes, T.faceVertices),
+                  Euler(m.numVertices, m.faceSizes, m.faceVertices));
+    }
+}

@@ -6,6 +6,7 @@
 #include "far_polar/surfaceTessellation.h"
 
 #include "far_polar/error.h"
+#include "far_polar/patchSampling.h"
 #include "far_polar/polarPatchMap.h"
 #include "far_polar/polarPatchTableFactory.h"
 #include "far_polar/polarSurfaceFactory.h"
@@ -124,12 +125,12 @@ void Normalize(double const* Du, double const* Dv, double* n) {
 /// Positions (and normals) of the fresh coordinates of one face.
 void EvaluatePoints(Surface<double> const& s, std::vector<double> const& patch,
                     std::vector<double> const& uv, std::vector<int> const& ids,
-                    std::vector<int> const& fresh, bool normals, SurfaceTessellation& T) {
+                    std::vector<int> const& fresh, SurfaceTessellation& T) {
     for (int b : fresh) {
         double P[3], Du[3], Dv[3], N[3];
         s.Evaluate(&uv[2 * (size_t)b], patch.data(), 3, P, Du, Dv);
         Normalize(Du, Dv, N);
-        if (normals && N[0] == 0.0 && N[1] == 0.0 && N[2] == 0.0) {
+        if (N[0] == 0.0 && N[1] == 0.0 && N[2] == 0.0) {
             // Degenerate derivatives: the normal a little towards the face's centre.
             double c[2], q[2], Q[3];
             s.GetParameterization().GetCenterCoord(c);
@@ -141,8 +142,7 @@ void EvaluatePoints(Surface<double> const& s, std::vector<double> const& patch,
         size_t id = (size_t)ids[(size_t)b];
         for (int c = 0; c < 3; ++c) {
             T.positions[3 * id + c] = P[c];
-            if (normals)
-                T.normals[3 * id + c] = N[c];
+            T.normals[3 * id + c] = N[c];
         }
     }
 }
@@ -170,43 +170,70 @@ ControlMesh const& LevelZeroMesh(PolarRefiner const& refiner) {
     return prep ? prep->mesh : refiner.GetControlMesh();
 }
 
-/// The face-varying patches of one channel (PolarPatchTable with
-/// generateFVarTables) at the Bfr coordinates of a face: Bfr's quad
+/// A PolarPatchTable evaluated at the Bfr coordinates of a face (Bfr's quad
 /// coordinates are its ptex (u, v), a non-quad's normalized sub-face
-/// coordinates those of its sub-face's ptex face.
-struct FVarPatches {
+/// coordinates those of its sub-face's ptex face): the face-varying patches
+/// of the polar faces (generateFVarTables), and positions and normals where
+/// Bfr cannot make the surface (see Val2Faces).
+struct PatchEvaluator {
     std::unique_ptr<PolarPatchTable const> table;
     std::unique_ptr<PolarPatchMap> map;
     std::unique_ptr<Far::PtexIndices> ptex;
-    std::vector<double> points;  ///< ComputeFVarPoints
-    int channel = 0;
+    std::vector<double> points, fvarPoints;  ///< ComputePoints, ComputeFVarPoints
+    int channel = -1;
 
-    FVarPatches(PolarRefiner const& refiner, int ch, int polarDepth) : channel(ch) {
+    PatchEvaluator(PolarRefiner const& refiner, std::vector<double> const& level0, int ch,
+                   int polarDepth)
+        : channel(ch) {
         PolarPatchTableOptions o;
-        o.generateFVarTables = true;
+        o.generateFVarTables = ch >= 0;
         o.polarDepth = polarDepth;
         table = PolarPatchTableFactory::Create(refiner, o);
         map = std::make_unique<PolarPatchMap>(*table);
         ptex = std::make_unique<Far::PtexIndices>(refiner.GetBaseFarRefiner());
-        points =
-            table->ComputeFVarPoints(LevelZeroMesh(refiner).fvarChannels[(size_t)ch].values, ch);
+        points = table->ComputePoints(level0);
+        if (ch >= 0)
+            fvarPoints = table->ComputeFVarPoints(
+                LevelZeroMesh(refiner).fvarChannels[(size_t)ch].values, ch);
     }
-    void Evaluate(int face, Bfr::Parameterization const& param, double const uv[2],
-                  double out[2]) const {
-        double st[2] = {uv[0], uv[1]};
-        int sub = 0;
-        if (param.HasSubFaces())
-            sub = param.ConvertCoordToNormalizedSubFace(uv, st);
+    /// The ptex face and (u, v) of Bfr coordinate \p uv of \p face.
+    int Locate(int face, Bfr::Parameterization const& param, double const uv[2],
+               double st[2]) const {
+        st[0] = uv[0], st[1] = uv[1];
+        int sub = param.HasSubFaces() ? param.ConvertCoordToNormalizedSubFace(uv, st) : 0;
+        return ptex->GetFaceId(face) + sub;
+    }
+    void UV(int face, Bfr::Parameterization const& param, double const uv[2], double out[2]) const {
+        double st[2], s, t;
+        int pf = Locate(face, param, uv, st);
         PolarPatchTable::PatchHandle h;
-        double s, t;
-        FAR_POLAR_CHECK(map->FindPatch(ptex->GetFaceId(face) + sub, st[0], st[1], &h, &s, &t),
-                        "TessellateSurfaces: no face-varying patch at a polar face's sample");
+        FAR_POLAR_CHECK(map->FindPatch(pf, st[0], st[1], &h, &s, &t),
+                        "TessellateSurfaces: no face-varying patch at a sample");
         std::vector<double> value((size_t)table->GetFVarValueWidth(channel));
-        table->EvaluateFaceVarying(h, s, t, points, channel, value.data());
+        table->EvaluateFaceVarying(h, s, t, fvarPoints, channel, value.data());
         out[0] = value[0];
         out[1] = value.size() > 1 ? value[1] : 0.0;
     }
+    void Point(int face, Bfr::Parameterization const& param, double const uv[2], double P[3],
+               double N[3]) const {
+        double st[2];
+        int pf = Locate(face, param, uv, st);
+        SamplePositionNormal(*table, *map, points, pf, st[0], st[1], P, N);
+    }
 };
+
+/// Faces with a valence-2 interior vertex at a corner: OpenSubdiv 3.5.0's
+/// Bfr crashes building their irregular patch (catmark_val2_interior; see
+/// PixarAnimationStudios/OpenSubdiv#1353), so they are evaluated through
+/// Far's patches (PatchEvaluator) instead.
+std::vector<char> Val2Faces(Far::TopologyLevel const& L) {
+    std::vector<char> out((size_t)L.GetNumFaces(), 0);
+    for (int v = 0; v < L.GetNumVertices(); ++v)
+        if (L.GetVertexEdges(v).size() == 2 && !L.IsVertexBoundary(v))
+            for (int f : L.GetVertexFaces(v))
+                out[(size_t)f] = 1;
+    return out;
+}
 
 /// The channel to evaluate, or -1.
 int UsableChannel(PolarRefiner const& refiner, int channel) {
@@ -225,13 +252,23 @@ struct Tessellator {
     SurfaceTessellationOptions const& options;
     Far::TopologyLevel const& L;
     PolarSurfaceFactory factory;
+    std::vector<char> val2;  // faces Bfr cannot make (Val2Faces)
     int channel, R;
     ExactWeld points, uvWeld;
     SurfaceTessellation T;
     Surface<double> surface, fvar;
     std::vector<double> patch, uv;
     std::vector<int> ids, uvIds, fresh, facets;
-    std::unique_ptr<FVarPatches> fvarPatches;  // the polar faces' UVs, made when first needed
+    std::unique_ptr<PatchEvaluator> patches;  // made when first needed
+
+    PatchEvaluator const& Patches() {
+        if (!patches)
+            patches = std::make_unique<PatchEvaluator>(refiner, control, channel,
+                                                       factory.GetOptions().GetPolarDepth());
+        return *patches;
+    }
+    /// Through Far's patches: a face Bfr cannot make.
+    bool ByPatches(int f) const { return val2[(size_t)f] && !factory.IsFacePolar(f); }
 
     Tessellator(PolarRefiner const& r, std::vector<double> const& x,
                 SurfaceTessellationOptions const& o)
@@ -240,6 +277,7 @@ struct Tessellator {
           options(o),
           L(r.GetBaseFarRefiner().GetLevel(0)),
           factory(r),
+          val2(Val2Faces(L)),
           channel(UsableChannel(r, o.uvChannel)),
           R(o.rate + (o.rate & 1)),
           points(L.GetNumVertices(), L.GetNumEdges(), R),
@@ -248,21 +286,32 @@ struct Tessellator {
     }
 
     void Face(int f) {
-        if (!factory.InitVertexSurface(f, &surface))
+        if (!factory.FaceHasLimitSurface(f))
             return;  // a hole: no limit surface
-        patch.resize(3 * (size_t)surface.GetNumPatchPoints());
-        surface.PreparePatchPoints(control.data(), 3, patch.data(), 3);
-        Bfr::Tessellation tess(surface.GetParameterization(), R,
+        Bfr::Parameterization param = factory.GetFaceParameterization(f);
+        if (!ByPatches(f)) {
+            FAR_POLAR_CHECK(factory.InitVertexSurface(f, &surface),
+                            "TessellateSurfaces: no surface for a face");
+            patch.resize(3 * (size_t)surface.GetNumPatchPoints());
+            surface.PreparePatchPoints(control.data(), 3, patch.data(), 3);
+        }
+        Bfr::Tessellation tess(param, R,
                                Bfr::Tessellation::Options().SetFacetSize(4).PreserveQuads(true));
         uv.resize(2 * (size_t)tess.GetNumCoords());
         tess.GetCoords(uv.data());
-        FAR_POLAR_CHECK(tess.GetNumBoundaryCoords() == R * surface.GetFaceSize(),
+        FAR_POLAR_CHECK(tess.GetNumBoundaryCoords() == R * param.GetFaceSize(),
                         "TessellateSurfaces: unexpected Bfr boundary layout");
         points.Assign(MakeFaceKeys(L, f, L.GetFaceVertices(f)), tess.GetNumCoords(), ids, fresh);
         T.positions.resize(3 * (size_t)points.Count());
-        if (options.normals)
-            T.normals.resize(3 * (size_t)points.Count());
-        EvaluatePoints(surface, patch, uv, ids, fresh, options.normals, T);
+        T.normals.resize(3 * (size_t)points.Count());
+        if (!ByPatches(f)) {
+            EvaluatePoints(surface, patch, uv, ids, fresh, T);
+        } else {
+            for (int b : fresh)
+                Patches().Point(f, param, &uv[2 * (size_t)b], &T.positions[3 * (size_t)ids[b]],
+                                &T.normals[3 * (size_t)ids[b]]);
+            ++T.numPatchFaces;
+        }
         if (channel >= 0)
             FaceUVs(f, tess.GetNumCoords());
         facets.resize((size_t)tess.GetFacetSize() * tess.GetNumFacets());
@@ -288,19 +337,17 @@ struct Tessellator {
         Far::ConstIndexArray values = L.GetFaceFVarValues(f, channel);
         uvWeld.Assign(MakeFaceKeys(L, f, values), numCoords, uvIds, fresh);
         T.uvs.resize(2 * (size_t)uvWeld.Count());
-        if (factory.InitFaceVaryingSurface(f, &fvar, channel)) {
+        if (!ByPatches(f) && factory.InitFaceVaryingSurface(f, &fvar, channel)) {
             EvaluateUVs(fvar, ch, uv, uvIds, fresh, T);
             return;
         }
-        FAR_POLAR_CHECK(factory.IsFacePolar(f),
+        FAR_POLAR_CHECK(factory.IsFacePolar(f) || ByPatches(f),
                         "TessellateSurfaces: no face-varying surface for a non-polar face");
-        if (!fvarPatches)
-            fvarPatches = std::make_unique<FVarPatches>(refiner, channel,
-                                                        factory.GetOptions().GetPolarDepth());
-        Bfr::Parameterization param = surface.GetParameterization();
+        Bfr::Parameterization param = factory.GetFaceParameterization(f);
         for (int b : fresh)  // a polar face: the C^2PS face-varying patches
-            fvarPatches->Evaluate(f, param, &uv[2 * (size_t)b], &T.uvs[2 * (size_t)uvIds[b]]);
-        ++T.numPolarUVFaces;
+            Patches().UV(f, param, &uv[2 * (size_t)b], &T.uvs[2 * (size_t)uvIds[b]]);
+        if (factory.IsFacePolar(f))
+            ++T.numPolarUVFaces;
     }
 };
 
@@ -317,6 +364,8 @@ SurfaceTessellation TessellateSurfaces(PolarRefiner const& refiner,
     Tessellator t(refiner, level0, options);
     for (int f = 0; f < t.factory.GetNumFaces(); ++f)
         t.Face(f);
+    if (!options.normals)
+        t.T.normals.clear();
     return std::move(t.T);
 }
 

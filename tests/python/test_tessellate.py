@@ -176,3 +176,17 @@ def test_surface_refuses_holes_and_faces_out_of_range():
     t = r.tessellate(2)
     assert not set(t["control_face"].tolist()) & set(holes.tolist())
     assert mesh is not None
+
+
+def test_valence2_interior_faces():
+    r = fp.Refiner(fp.read_obj(str(SHAPES / "catmark_val2_interior.obj")))
+    t = r.tessellate(4)  # those faces through Far's patches: no crash
+    assert len(t["face_sizes"]) > 0
+    refused = 0
+    for f in range(len(r.faces(0, holes=True)[0])):
+        try:
+            r.surface(f)
+        except ValueError as e:
+            assert "valence-2 interior vertex" in str(e)
+            refused += 1
+    assert refused > 0

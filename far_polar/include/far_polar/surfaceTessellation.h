@@ -36,6 +36,7 @@ struct SurfaceTessellation {
     std::vector<int> controlFace;   ///< the control-mesh face of each facet
     std::vector<double> uvs;        ///< 2 per texture coordinate (empty: no channel)
     std::vector<int> faceUVs;       ///< texture coordinate indices, parallel to faceVertices
+    int numPatchFaces = 0;          ///< faces evaluated through Far's patches (see below)
     int numPolarUVFaces = 0;        ///< polar faces whose uvs are the fallback (see below)
 };
 
@@ -61,6 +62,11 @@ struct SurfaceTessellation {
 /// the channel is continuous at the pole, the limit of the linear fan rule at
 /// seam poles and in mode FVAR_LINEAR_ALL: see PolarPatchTable);
 /// numPolarUVFaces counts those faces.
+///
+/// Faces with a valence-2 interior vertex at a corner (away from the poles)
+/// are evaluated through Far's patches (PolarPatchTable at the samples' ptex
+/// locations: positions, normals, face-varying values) because OpenSubdiv
+/// 3.5.0's Bfr crashes building their surfaces; numPatchFaces counts them.
 ///
 /// \note Throws far_polar::Error when the rate is outside 1..1024 or the
 ///       positions do not match the mesh.
