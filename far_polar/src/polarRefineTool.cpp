@@ -16,18 +16,19 @@
 #include "far_polar/polarRefineTool.h"
 
 #include "far_polar/error.h"
-#include "far_polar/names.h"
-#include "far_polar/meshFile.h"
-#include "far_polar/objIO.h"
-#include "far_polar/polarLimit.h"
 #include "far_polar/limitTessellation.h"
+#include "far_polar/meshFile.h"
+#include "far_polar/names.h"
+#include "far_polar/objIO.h"
 #include "far_polar/patchSampling.h"
+#include "far_polar/polarLimit.h"
 #include "far_polar/polarPatchMap.h"
 #include "far_polar/polarPatchTableFactory.h"
 #include "far_polar/polarRefiner.h"
 #include "far_polar/primvarRefiner.h"
 #include "far_polar/report.h"
 #include "far_polar/stencilIO.h"
+#include "far_polar/surfaceTessellation.h"
 
 #include <cerrno>
 #include <cmath>
@@ -89,9 +90,12 @@ char const* const kUsage =
     "  --limit-from patches|stencils  with --limit-positions: evaluate the limit through\n"
     "                            the patch table at each vertex's ptex location, or (default)\n"
     "                            through the limit stencils\n"
-    "  --tessellate N            with --out: write the limit surface sampled on an N x N grid\n"
-    "                            of every ptex face, welded, with vn normals (no --level\n"
-    "                            needed; no texture coordinates)\n"
+    "  --tessellate N            with --out: write the limit surface tessellated face by\n"
+    "                            face (N segments on every control edge, N rounded up to\n"
+    "                            even: N x N on quads, N/2 x N/2 on each quad sub-face of\n"
+    "                            other faces), welded exactly, with vn normals and, when\n"
+    "                            the input has them, limit texture coordinates (vt; no\n"
+    "                            --level needed)\n"
     "  --stencils OUT.fps        write stencil tables (docs/stencil-format.md): by\n"
     "                            default the composed table, level L from the control\n"
     "                            points (after the Fourier table of the pole moments),\n"
@@ -130,7 +134,7 @@ struct ToolOptions {
     bool limitPositions = false, perLevel = false, flatten = false, limitStencils = false;
     bool doublePrecision = false, precisionGiven = false;
     long maxMiB = 2048;
-    long tessellate = 0;                 ///< --tessellate N (patches)
+    long tessellate = 0;                 ///< --tessellate N (TessellateSurfaces)
     std::string limitFrom = "stencils";  ///< --limit-from patches|stencils
     bool fvarGiven = false;              ///< --fvar-interpolation given (else: the file's)
     FVarInterpolation fvarInterpolation = FrontEndDefaults::FVarInterpolation();
@@ -247,10 +251,30 @@ struct OutMesh {
     FVarChannel uvs;  ///< level-L values, value indices of the visible faces
 };
 
+/// --tessellate N: TessellateSurfaces, channel 0 as vt when the input has it.
+void tessellate(ToolOptions const& o, PolarRefiner const& refiner, ControlMesh const& mesh,
+                OutMesh& out) {
+    SurfaceTessellationOptions so;
+    so.rate = (int)o.tessellate;
+    SurfaceTessellation t = TessellateSurfaces(refiner, mesh.positions, so);
+    out.pos = std::move(t.positions);
+    out.normals = std::move(t.normals);
+    out.faceSizes = std::move(t.faceSizes);
+    out.faceVertices = std::move(t.faceVertices);
+    if (!t.uvs.empty() || !t.faceUVs.empty()) {
+        out.hasUVs = true;
+        out.uvs.name = mesh.fvarChannels[0].name;
+        out.uvs.width = 2;
+        out.uvs.numValues = (int)(t.uvs.size() / 2);
+        out.uvs.values = std::move(t.uvs);
+        out.uvs.valueIndices = std::move(t.faceUVs);
+    }
+}
+
 /// The level-L positions (or limit positions and normals) that --out writes,
 /// with channel 0's level-L values (the refined values, also with
-/// --limit-positions); with --tessellate the welded limit tessellation and
-/// its quads (no texture coordinates).
+/// --limit-positions); with --tessellate the welded limit tessellation
+/// (TessellateSurfaces: facets, normals, channel 0's limit values).
 void computeMesh(ToolOptions const& o, PolarRefiner const& refiner, ControlMesh const& mesh,
                  OutMesh& out) {
     std::vector<double>& pos = out.pos;
@@ -270,14 +294,7 @@ void computeMesh(ToolOptions const& o, PolarRefiner const& refiner, ControlMesh 
         GetVisibleFaceValues(LL, 0, out.uvs.valueIndices);
     }
     if (o.tessellate) {
-        auto table = PolarPatchTableFactory::Create(refiner);
-        LimitTessellation t = TessellateLimit(
-            refiner, *table, table->ComputePoints(PrepareControlPoints(refiner, mesh.positions)),
-            (int)o.tessellate);
-        pos = std::move(t.positions);
-        normals = std::move(t.normals);
-        faceSizes.assign(t.quads.size() / 4, 4);
-        faceVertices = std::move(t.quads);
+        tessellate(o, refiner, mesh, out);
     } else if (o.limitPositions && o.limitFrom == "patches") {
         auto table = PolarPatchTableFactory::Create(refiner);
         EvaluateVertexLimitsFromPatches(
@@ -346,9 +363,6 @@ void run(ToolOptions const& o, std::ostream& out, std::ostream& err) {
         }
     }
     // After the output is written, so that a failing run prints one line.
-    if (o.tessellate && !mesh.fvarChannels.empty())
-        err << "polar_refine: warning: " << o.in
-            << ": --tessellate writes no texture coordinates (vt left out)\n";
     if (o.report)
         out << ToJson(CreatePolarReport(refiner, (int)o.level)) << "\n";
 }
