@@ -18,6 +18,7 @@
 #include "benchMeshes.h"
 
 #include "farLevel.h"
+#include "far_polar/farDescriptor.h"
 #include "far_polar/polarRefiner.h"
 #include "polarStep.h"
 
@@ -92,14 +93,7 @@ struct Sink {
 void RefineFar(benchmark::State& state, ControlMesh const* mesh, int L) {
     int V = 0;
     for (auto _ : state) {
-        Far::TopologyDescriptor d;
-        d.numVertices = mesh->numVertices;
-        d.numFaces = mesh->GetNumFaces();
-        d.numVertsPerFace = mesh->faceSizes.data();
-        d.vertIndicesPerFace = mesh->faceVertices.data();
-        using Factory = Far::TopologyRefinerFactory<Far::TopologyDescriptor>;
-        std::unique_ptr<Far::TopologyRefiner> r(
-            Factory::Create(d, Factory::Options(Sdc::SCHEME_CATMARK, mesh->sdcOptions)));
+        std::unique_ptr<Far::TopologyRefiner> r = CreateFarTopologyRefiner(*mesh, false);
         r->RefineUniform(Far::TopologyRefiner::UniformOptions(L));
         Far::PrimvarRefinerReal<double> primvar(*r);
         std::vector<Sink> src(mesh->numVertices), dst;

@@ -16,6 +16,7 @@
 // irregular 2-link, whose 1-2 quads are Far's patches over C^2PS level-1 points.
 //
 #include "benchMeshes.h"
+#include "far_polar/farDescriptor.h"
 #include "far_polar/error.h"
 #include "far_polar/objIO.h"
 #include "far_polar/polarPatchMap.h"
@@ -47,22 +48,7 @@ constexpr int kIsolation = 4;
 constexpr int kPoints = 100000;
 
 std::unique_ptr<Far::TopologyRefiner> farRefiner(ControlMesh const& m) {
-    Far::TopologyDescriptor d;
-    d.numVertices = m.numVertices;
-    d.numFaces = m.GetNumFaces();
-    d.numVertsPerFace = m.faceSizes.data();
-    d.vertIndicesPerFace = m.faceVertices.data();
-    d.numCreases = (int)m.creaseSharpness.size();
-    d.creaseVertexIndexPairs = m.creaseVertexPairs.data();
-    d.creaseWeights = m.creaseSharpness.data();
-    d.numCorners = (int)m.cornerSharpness.size();
-    d.cornerVertexIndices = m.cornerVertices.data();
-    d.cornerWeights = m.cornerSharpness.data();
-    d.numHoles = (int)m.holeFaces.size();
-    d.holeIndices = m.holeFaces.data();
-    using Factory = Far::TopologyRefinerFactory<Far::TopologyDescriptor>;
-    return std::unique_ptr<Far::TopologyRefiner>(
-        Factory::Create(d, Factory::Options(OpenSubdiv::Sdc::SCHEME_CATMARK, m.sdcOptions)));
+    return CreateFarTopologyRefiner(m, false);
 }
 
 struct FarPatches {

@@ -33,6 +33,7 @@
 //
 #include "benchMeshes.h"
 
+#include "far_polar/farDescriptor.h"
 #include "far_polar/error.h"
 #include "far_polar/objIO.h"
 #include "far_polar/polarRefiner.h"
@@ -183,27 +184,7 @@ PolyMesh const& polyOf(Mesh& m) {
 
 // Far's refiner of \p mesh (with its face-varying channels, if it has any).
 std::unique_ptr<Far::TopologyRefiner> farRefiner(ControlMesh const& mesh) {
-    Far::TopologyDescriptor desc;
-    desc.numVertices = mesh.numVertices;
-    desc.numFaces = mesh.GetNumFaces();
-    desc.numVertsPerFace = mesh.faceSizes.data();
-    desc.vertIndicesPerFace = mesh.faceVertices.data();
-    desc.numCreases = (int)mesh.creaseSharpness.size();
-    desc.creaseVertexIndexPairs = mesh.creaseVertexPairs.data();
-    desc.creaseWeights = mesh.creaseSharpness.data();
-    desc.numCorners = (int)mesh.cornerSharpness.size();
-    desc.cornerVertexIndices = mesh.cornerVertices.data();
-    desc.cornerWeights = mesh.cornerSharpness.data();
-    std::vector<Far::TopologyDescriptor::FVarChannel> channels(mesh.fvarChannels.size());
-    for (size_t c = 0; c < channels.size(); ++c) {
-        channels[c].numValues = mesh.fvarChannels[c].numValues;
-        channels[c].valueIndices = mesh.fvarChannels[c].valueIndices.data();
-    }
-    desc.numFVarChannels = (int)channels.size();
-    desc.fvarChannels = channels.data();
-    using F = Far::TopologyRefinerFactory<Far::TopologyDescriptor>;
-    return std::unique_ptr<Far::TopologyRefiner>(
-        F::Create(desc, F::Options(Sdc::SCHEME_CATMARK, mesh.sdcOptions)));
+    return CreateFarTopologyRefiner(mesh);
 }
 
 std::unique_ptr<Table const> farTable(Far::TopologyRefiner const& refiner, int level) {

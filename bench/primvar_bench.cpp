@@ -13,6 +13,7 @@
 // Refiners are built before timing (both sides). Counters: ns_per_vertex (time
 // / vertices of levels 1..L), vertices, weights_per_vertex (tables).
 //
+#include "far_polar/farDescriptor.h"
 #include "far_polar/objIO.h"
 #include "far_polar/polarRefiner.h"
 #include "far_polar/primvarRefiner.h"
@@ -51,20 +52,7 @@ struct Vertex {  // as Far's tutorials'
 };
 
 std::unique_ptr<Far::TopologyRefiner> farRefiner(ControlMesh const& m, int level) {
-    Far::TopologyDescriptor d;
-    d.numVertices = m.numVertices;
-    d.numFaces = m.GetNumFaces();
-    d.numVertsPerFace = m.faceSizes.data();
-    d.vertIndicesPerFace = m.faceVertices.data();
-    d.numCreases = (int)m.creaseSharpness.size();
-    d.creaseVertexIndexPairs = m.creaseVertexPairs.data();
-    d.creaseWeights = m.creaseSharpness.data();
-    d.numCorners = (int)m.cornerSharpness.size();
-    d.cornerVertexIndices = m.cornerVertices.data();
-    d.cornerWeights = m.cornerSharpness.data();
-    using F = Far::TopologyRefinerFactory<Far::TopologyDescriptor>;
-    std::unique_ptr<Far::TopologyRefiner> r(
-        F::Create(d, F::Options(OpenSubdiv::Sdc::SCHEME_CATMARK, m.sdcOptions)));
+    std::unique_ptr<Far::TopologyRefiner> r = CreateFarTopologyRefiner(m, false);
     r->RefineUniform(Far::TopologyRefiner::UniformOptions(level));
     return r;
 }

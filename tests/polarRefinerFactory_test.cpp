@@ -5,6 +5,7 @@
 //
 #include "far_polar/polarRefinerFactory.h"
 #include "farReference.h"
+#include "far_polar/farDescriptor.h"
 #include "far_polar/objIO.h"
 #include "far_polar/primvarRefiner.h"
 #include "testUtils.h"
@@ -22,32 +23,11 @@ namespace Sdc = OpenSubdiv::Sdc;
 
 namespace {
 
-/// A descriptor over the arrays of \p m (which must outlive it).
+/// Far's descriptor of \p m (which must outlive it), editable as a client's.
 struct Descriptor {
+    FarTopologyDescriptor far;
     Far::TopologyDescriptor d;
-    std::vector<Far::TopologyDescriptor::FVarChannel> channels;
-    explicit Descriptor(ControlMesh const& m) {
-        d.numVertices = m.numVertices;
-        d.numFaces = m.GetNumFaces();
-        d.numVertsPerFace = m.faceSizes.data();
-        d.vertIndicesPerFace = m.faceVertices.data();
-        d.numCreases = (int)m.creaseSharpness.size();
-        d.creaseVertexIndexPairs = m.creaseVertexPairs.data();
-        d.creaseWeights = m.creaseSharpness.data();
-        d.numCorners = (int)m.cornerSharpness.size();
-        d.cornerVertexIndices = m.cornerVertices.data();
-        d.cornerWeights = m.cornerSharpness.data();
-        d.numHoles = (int)m.holeFaces.size();
-        d.holeIndices = m.holeFaces.data();
-        for (FVarChannel const& c : m.fvarChannels) {
-            Far::TopologyDescriptor::FVarChannel ch;
-            ch.numValues = c.numValues;
-            ch.valueIndices = c.valueIndices.data();
-            channels.push_back(ch);
-        }
-        d.numFVarChannels = (int)channels.size();
-        d.fvarChannels = channels.data();
-    }
+    explicit Descriptor(ControlMesh const& m) : far(m), d(far.Get()) {}
 };
 
 std::unique_ptr<Far::TopologyRefiner> farFromDescriptor(Far::TopologyDescriptor const& d,

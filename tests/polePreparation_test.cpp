@@ -2,6 +2,7 @@
 // far_polar tests -- pole preparation (issue 19): n-gon caps, quad poles,
 // short cylinders, cones and creased rims made polar by local, exact edits.
 //
+#include "far_polar/farDescriptor.h"
 #include "far_polar/polePreparation.h"
 #include "far_polar/limitStencilTableFactory.h"
 #include "far_polar/polarLimit.h"
@@ -434,17 +435,7 @@ TEST(PolePreparation, FaceVaryingChainsAndSeamsFollowThePreparation) {
 
 /// Level-L vertices on the creased rims of Far's uniform refinement of \p m.
 std::vector<std::array<double, 3>> FarCreasePoints(ControlMesh const& m, int L) {
-    Far::TopologyDescriptor d;
-    d.numVertices = m.numVertices;
-    d.numFaces = m.GetNumFaces();
-    d.numVertsPerFace = m.faceSizes.data();
-    d.vertIndicesPerFace = m.faceVertices.data();
-    d.numCreases = (int)m.creaseSharpness.size();
-    d.creaseVertexIndexPairs = m.creaseVertexPairs.data();
-    d.creaseWeights = m.creaseSharpness.data();
-    using Factory = Far::TopologyRefinerFactory<Far::TopologyDescriptor>;
-    std::unique_ptr<Far::TopologyRefiner> r(
-        Factory::Create(d, Factory::Options(OpenSubdiv::Sdc::SCHEME_CATMARK, m.sdcOptions)));
+    std::unique_ptr<Far::TopologyRefiner> r = CreateFarTopologyRefiner(m, false);
     Far::TopologyRefiner::UniformOptions uo(L);
     uo.fullTopologyInLastLevel = true;
     r->RefineUniform(uo);
@@ -575,14 +566,7 @@ TEST(PolePreparation, PokedPoleLimitIsCatmullClarksFacePointLimit) {
         PolarRefiner prep(m, Prepared());
         std::vector<PoleJet> jets = ComputePoleJets(prep, m.positions);
         // Far: one step, then the limit of the face point of the base n-gon (last face).
-        Far::TopologyDescriptor d;
-        d.numVertices = m.numVertices;
-        d.numFaces = m.GetNumFaces();
-        d.numVertsPerFace = m.faceSizes.data();
-        d.vertIndicesPerFace = m.faceVertices.data();
-        using Factory = Far::TopologyRefinerFactory<Far::TopologyDescriptor>;
-        std::unique_ptr<Far::TopologyRefiner> r(
-            Factory::Create(d, Factory::Options(OpenSubdiv::Sdc::SCHEME_CATMARK, m.sdcOptions)));
+        std::unique_ptr<Far::TopologyRefiner> r = CreateFarTopologyRefiner(m, false);
         Far::TopologyRefiner::UniformOptions uo(1);
         uo.fullTopologyInLastLevel = true;
         r->RefineUniform(uo);

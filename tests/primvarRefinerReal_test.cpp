@@ -6,6 +6,7 @@
 // the limit rows polar_refine --limit-positions evaluates, and Far's own
 // PrimvarRefiner on meshes without poles.
 //
+#include "far_polar/farDescriptor.h"
 #include "far_polar/primvarRefiner.h"
 
 #include "farReference.h"
@@ -421,18 +422,9 @@ TEST(PrimvarRefinerReal, InterpolateAndLimitEqualPolarRefineOutAndLimitPositions
 // carry them, and the results are those of a refiner built with them.
 TEST(PrimvarRefinerReal, TopologyOnlyRefinerFromADescriptorRefinesTheCallersBuffers) {
     ControlMesh m = ReadObj(DataPath("globe_uv.obj"));
-    Far::TopologyDescriptor d;
-    d.numVertices = m.numVertices;
-    d.numFaces = m.GetNumFaces();
-    d.numVertsPerFace = m.faceSizes.data();
-    d.vertIndicesPerFace = m.faceVertices.data();
-    Far::TopologyDescriptor::FVarChannel ch;
-    ch.numValues = m.fvarChannels[0].numValues;
-    ch.valueIndices = m.fvarChannels[0].valueIndices.data();
-    d.numFVarChannels = 1;
-    d.fvarChannels = &ch;
+    FarTopologyDescriptor d(m);
     std::unique_ptr<PolarRefiner> r = PolarRefinerFactory::Create(
-        d, PolarRefinerFactory::Options(OpenSubdiv::Sdc::SCHEME_CATMARK, m.sdcOptions));
+        d.Get(), PolarRefinerFactory::Options(OpenSubdiv::Sdc::SCHEME_CATMARK, m.sdcOptions));
     ASSERT_GT(r->GetNumPoles(), 0);
     r->RefineUniform(2);
     PolarRefiner withPoints(m);

@@ -5,6 +5,7 @@
 // level 0 of a Far::TopologyRefiner, as a Far client builds its refiner.
 //
 #include "far_polar/polarRefinerFactory.h"
+#include "far_polar/farDescriptor.h"
 
 #include "farLevel.h"
 
@@ -97,16 +98,12 @@ void copyFVar(Far::TopologyDescriptor const& d, ControlMesh& m) {
 // Far's own factory with validateFullTopology set: Far's verdict on the mesh,
 // with Far's message.
 void validateWithFar(ControlMesh const& mesh) {
-    Far::TopologyDescriptor d;
-    d.numVertices = mesh.numVertices;
-    d.numFaces = mesh.GetNumFaces();
-    d.numVertsPerFace = mesh.faceSizes.data();
-    d.vertIndicesPerFace = mesh.faceVertices.data();
+    FarTopologyDescriptor d(mesh);
     using Factory = Far::TopologyRefinerFactory<Far::TopologyDescriptor>;
     Factory::Options o(Sdc::SCHEME_CATMARK, mesh.sdcOptions);
     o.validateFullTopology = true;
     internal::FarErrorCapture capture;  // Far's reason, on this thread only
-    std::unique_ptr<Far::TopologyRefiner> far(Factory::Create(d, o));
+    std::unique_ptr<Far::TopologyRefiner> far(Factory::Create(d.Get(), o));
     if (!far)
         throw Error(mesh.name, 0,
                     "Far's full topology validation failed" +

@@ -15,6 +15,7 @@
 #include "testUtil.h"
 #include "ui.h"
 
+#include <far_polar/farDescriptor.h>
 #include <far_polar/objIO.h>
 
 #define GLFW_INCLUDE_NONE
@@ -72,26 +73,15 @@ struct Corner {
 /// Far's uniform refinement of \p m to \p level (positions and channel 0):
 /// the distinct (vertex, value) corners of its faces.
 std::vector<Corner> farCorners(ControlMesh const& m, int level) {
-    Far::TopologyDescriptor d;
-    d.numVertices = m.numVertices;
-    d.numFaces = m.GetNumFaces();
-    d.numVertsPerFace = m.faceSizes.data();
-    d.vertIndicesPerFace = m.faceVertices.data();
-    Far::TopologyDescriptor::FVarChannel ch;
-    ch.numValues = m.fvarChannels[0].numValues;
-    ch.valueIndices = m.fvarChannels[0].valueIndices.data();
-    d.numFVarChannels = 1;
-    d.fvarChannels = &ch;
-    using Factory = Far::TopologyRefinerFactory<Far::TopologyDescriptor>;
-    std::unique_ptr<Far::TopologyRefiner> r(
-        Factory::Create(d, Factory::Options(Sdc::SCHEME_CATMARK, m.sdcOptions)));
+    std::unique_ptr<Far::TopologyRefiner> r = CreateFarTopologyRefiner(m);
+    int numValues = m.fvarChannels[0].numValues;
     r->RefineUniform(Far::TopologyRefiner::UniformOptions(level));
     std::vector<Point> P(m.numVertices);
     for (int i = 0; i < m.numVertices; ++i)
         for (int c = 0; c < 3; ++c)
             P[i].p[c] = m.positions[3 * i + c];
-    std::vector<Point> UV(ch.numValues);
-    for (int i = 0; i < ch.numValues; ++i)
+    std::vector<Point> UV(numValues);
+    for (int i = 0; i < numValues; ++i)
         UV[i] = {{m.fvarChannels[0].values[2 * i], m.fvarChannels[0].values[2 * i + 1], 0.0}};
     Far::PrimvarRefinerReal<double> pr(*r);
     for (int l = 1; l <= level; ++l) {

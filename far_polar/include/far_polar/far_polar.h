@@ -10,6 +10,7 @@
 #include "far_polar/controlMesh.h"
 #include "far_polar/curvature.h"
 #include "far_polar/error.h"
+#include "far_polar/farDescriptor.h"
 #include "far_polar/farErrors.h"
 #include "far_polar/fvarTessellation.h"
 #include "far_polar/levelOperators.h"
