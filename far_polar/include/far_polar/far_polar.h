@@ -43,6 +43,7 @@
 #include "far_polar/stencilIO.h"
 #include "far_polar/stencilTableFactory.h"
 #include "far_polar/surface.h"
+#include "far_polar/surfaceTessellation.h"
 #include "far_polar/topologyLevel.h"
 
 #endif  // FAR_POLAR_FAR_POLAR_H
