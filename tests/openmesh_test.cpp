@@ -406,12 +406,12 @@ TEST(PolarRefineTool, ReadsOffAsItReadsObj) {
     std::string const a = TempPath("a.obj"), b = TempPath("b.obj");
     ASSERT_TRUE(OpenMesh::IO::write_mesh(om, off, OpenMesh::IO::Options::Default, 17));
     WriteObj(obj, globe.positions, globe.faceSizes, globe.faceVertices);
-    test::ToolRun ra = test::RunTool("'" + off + "' --level 2 --out '" + a + "'");
+    test::ToolRun ra = test::RunTool(off + " --level 2 --out " + a);
     ASSERT_EQ(0, ra.status) << ra.err;
-    test::ToolRun rb = test::RunTool("'" + obj + "' --level 2 --out '" + b + "'");
+    test::ToolRun rb = test::RunTool(obj + " --level 2 --out " + b);
     ASSERT_EQ(0, rb.status) << rb.err;
     ExpectSameMesh(ReadObj(b), ReadObj(a), 0.0);
-    test::ToolRun bad = test::RunTool("'" + TempPath("missing.stl") + "' --level 1");
+    test::ToolRun bad = test::RunTool(TempPath("missing.stl") + " --level 1");
     EXPECT_EQ(2, bad.status);
     EXPECT_NE(std::string::npos, bad.err.find(TempPath("missing.stl"))) << bad.err;
     for (std::string const& p : {off, obj, a, b})
