@@ -27,7 +27,9 @@ public:
     /// @param mesh the control mesh (not copied; must outlive this object)
     /// @param withFVar also describe the mesh's face-varying channels
     explicit FarTopologyDescriptor(ControlMesh const& mesh, bool withFVar = true);
+    /// \brief Moves (the descriptor keeps pointing at the moved channel records).
     FarTopologyDescriptor(FarTopologyDescriptor&&) = default;
+    /// \brief Moves (the descriptor keeps pointing at the moved channel records).
     FarTopologyDescriptor& operator=(FarTopologyDescriptor&&) = default;
     FarTopologyDescriptor(FarTopologyDescriptor const&) = delete;
     FarTopologyDescriptor& operator=(FarTopologyDescriptor const&) = delete;
