@@ -293,7 +293,7 @@ void WriteUVs(std::vector<double> const& values, int width, std::vector<int> con
     for (auto f : mesh.faces())
         for (auto h : mesh.fh_range(f)) {
             int i = valueIndices[corners[c++]];
-            T t(Scalar(values[width * i]), Scalar(values[width * i + 1]));
+            T const t = T(Scalar(values[width * i]), Scalar(values[width * i + 1]));
             mesh.set_texcoord2D(h, t);
             if (mesh.has_vertex_texcoords2D())
                 mesh.set_texcoord2D(mesh.to_vertex_handle(h), t);
