@@ -44,7 +44,8 @@ int const kMaxLevel = 3;
 
 /// A Far refiner of one far_polar level (its faces, carried sharpness and
 /// holes), refined once: the parent-child relations of the rebuild.
-std::unique_ptr<Far::TopologyRefiner> RebuildLevel(internal::PolarLevel const& lv, Sdc::Options sdc) {
+std::unique_ptr<Far::TopologyRefiner> RebuildLevel(internal::PolarLevel const& lv,
+                                                   Sdc::Options sdc) {
     std::vector<int> holes;
     for (size_t f = 0; f < lv.faceHole.size(); ++f)
         if (lv.faceHole[f])
@@ -92,11 +93,11 @@ bool IdentityLevel(std::vector<int> const& vmap, std::vector<int> const& fmap,
 /// The vertex and face maps of level m+1 from those of level m, through the
 /// parent-child relations of a Far refiner rebuilt from far_polar's level m,
 /// and the vertices C2PS taints (its rows, and every vertex depending on one).
-bool MapThroughRebuild(ControlMesh const& mesh, internal::PolarLevel const& cur, internal::PolarLevel const& next,
-                       Far::TopologyLevel const& F0, std::vector<int> const& vmap,
-                       std::vector<int> const& fmap, std::vector<uint8_t> const& tainted,
-                       std::vector<int>& vmap1, std::vector<int>& fmap1,
-                       std::vector<uint8_t>& tainted1) {
+bool MapThroughRebuild(ControlMesh const& mesh, internal::PolarLevel const& cur,
+                       internal::PolarLevel const& next, Far::TopologyLevel const& F0,
+                       std::vector<int> const& vmap, std::vector<int> const& fmap,
+                       std::vector<uint8_t> const& tainted, std::vector<int>& vmap1,
+                       std::vector<int>& fmap1, std::vector<uint8_t>& tainted1) {
     auto R = RebuildLevel(cur, mesh.sdcOptions);
     if (!R) {
         ADD_FAILURE() << "Far refused a level";
@@ -422,35 +423,6 @@ TEST(FarParityHoles, StencilFilesLeaveHoleFacesOut) {
 
 // --- built meshes: non-manifold parts next to a pole ----------------------------
 
-/// A globe: poles at +-z of valence n, `rings` latitude rings of quads between
-/// two fans (vertex 0 south, vertex 1 north, then the rings).
-ControlMesh Globe(int n, int rings, double cx = 0.0) {
-    ControlMesh m;
-    m.positions = {cx, 0.0, -1.0, cx, 0.0, 1.0};
-    for (int i = 1; i <= rings; ++i) {
-        double phi = M_PI * i / (rings + 1) - M_PI / 2;
-        for (int j = 0; j < n; ++j) {
-            double t = 2 * M_PI * j / n;
-            m.positions.insert(m.positions.end(), {cx + std::cos(phi) * std::cos(t),
-                                                   std::cos(phi) * std::sin(t), std::sin(phi)});
-        }
-    }
-    m.numVertices = 2 + rings * n;
-    auto ring = [n](int i, int j) { return 2 + (i - 1) * n + (j % n); };
-    for (int j = 0; j < n; ++j) {
-        m.faceSizes.push_back(3);
-        m.faceVertices.insert(m.faceVertices.end(), {0, ring(1, j + 1), ring(1, j)});
-        for (int i = 1; i < rings; ++i) {
-            m.faceSizes.push_back(4);
-            m.faceVertices.insert(m.faceVertices.end(),
-                                  {ring(i, j), ring(i, j + 1), ring(i + 1, j + 1), ring(i + 1, j)});
-        }
-        m.faceSizes.push_back(3);
-        m.faceVertices.insert(m.faceVertices.end(), {1, ring(rings, j), ring(rings, j + 1)});
-    }
-    return m;
-}
-
 int CountPoles(PolarRefiner const& r) {
     return r.GetNumPoles();
 }
@@ -459,7 +431,7 @@ int CountPoles(PolarRefiner const& r) {
 // four faces (non-manifold). The poles stay C2PS, the rest equals Far.
 TEST(FarParityNonManifold, GlobeWithAFinKeepsItsPoles) {
     int const n = 12, rings = 7;
-    ControlMesh m = Globe(n, rings);
+    ControlMesh m = test::Globe(n, rings);
     int a = 2 + 3 * n, b = a + 1;  // an edge of the middle ring
     int base = m.numVertices;
     for (int k = 0; k < 4; ++k) {
@@ -488,7 +460,7 @@ TEST(FarParityNonManifold, GlobeWithAFinKeepsItsPoles) {
 // a bowtie vertex). All four poles are C2PS, the rest equals Far.
 TEST(FarParityNonManifold, TwoGlobesTouchingAtAVertex) {
     int const n = 10, rings = 7;
-    ControlMesh g1 = Globe(n, rings), g2 = Globe(n, rings, 2.0);
+    ControlMesh g1 = test::Globe(n, rings), g2 = test::Globe(n, rings, 2.0);
     int touch1 = 2 + 3 * n;          // (1, 0, 0) on the first globe's equator
     int touch2 = 2 + 3 * n + n / 2;  // (1, 0, 0) on the second one (angle pi)
     ControlMesh m = g1;
@@ -535,7 +507,7 @@ TEST(FarParityNonManifold, DetectionRejectsPolesTouchedByNonManifoldFeaturesOrHo
     auto ring = [n](int i, int j) { return 2 + (i - 1) * n + (j % n); };
     {
         // a fin on a rim edge of the south pole's 1-link (ring 1)
-        ControlMesh m = Globe(n, rings);
+        ControlMesh m = test::Globe(n, rings);
         int a = ring(1, 0), b = ring(1, 1), base = m.numVertices;
         m.positions.insert(m.positions.end(), {0.5, -0.5, -2.0, 0.8, 0.3, -2.0});
         m.numVertices += 2;
@@ -553,7 +525,7 @@ TEST(FarParityNonManifold, DetectionRejectsPolesTouchedByNonManifoldFeaturesOrHo
     }
     {
         // the same fin on a 2-link edge (ring 2)
-        ControlMesh m = Globe(n, rings);
+        ControlMesh m = test::Globe(n, rings);
         int a = ring(2, 0), b = ring(2, 1), base = m.numVertices;
         m.positions.insert(m.positions.end(), {0.5, -0.5, -2.0, 0.8, 0.3, -2.0});
         m.numVertices += 2;
@@ -567,7 +539,7 @@ TEST(FarParityNonManifold, DetectionRejectsPolesTouchedByNonManifoldFeaturesOrHo
     }
     {
         // a hole: a fan triangle of the south pole, a quad at the north 1-link
-        ControlMesh m = Globe(n, rings);
+        ControlMesh m = test::Globe(n, rings);
         m.holeFaces = {0};  // (0, ring(1,1), ring(1,0))
         int northQuad = -1;
         size_t at = 0;
@@ -593,7 +565,7 @@ TEST(FarParityNonManifold, DetectionRejectsPolesTouchedByNonManifoldFeaturesOrHo
 // carried through the per-level rebuild as Far carries them.
 TEST(FarParityHoles, HolesAwayFromThePolesAreCarriedThroughTheRebuild) {
     int const n = 8, rings = 7;
-    ControlMesh m = Globe(n, rings);
+    ControlMesh m = test::Globe(n, rings);
     size_t at = 0;
     for (int f = 0; f < m.GetNumFaces(); ++f) {
         if (m.faceSizes[f] == 4 && m.faceVertices[at] == 2 + 3 * n + 2)
@@ -635,7 +607,7 @@ double SurfaceDifference(ControlMesh const& a, ControlMesh const& b, int level) 
 
 TEST(FarParityOptions, ChaikinWithAPoleEqualsFarAwayFromThePole) {
     int const n = 8, rings = 7;
-    ControlMesh m = Globe(n, rings);
+    ControlMesh m = test::Globe(n, rings);
     // a semi-sharp crease loop along ring 4 with varying sharpness
     for (int j = 0; j < n; ++j) {
         m.creaseVertexPairs.insert(m.creaseVertexPairs.end(),
@@ -659,7 +631,7 @@ TEST(FarParityOptions, ChaikinWithAPoleEqualsFarAwayFromThePole) {
 // (here a triangulated band) follow Far's smooth-triangle rule.
 TEST(FarParityOptions, SmoothTrianglesWithAPoleEqualFarAwayFromThePole) {
     int const n = 8, rings = 7;
-    ControlMesh g = Globe(n, rings);
+    ControlMesh g = test::Globe(n, rings);
     // split the quads of ring band 4-5 into triangles
     ControlMesh m = g;
     m.faceSizes.clear();

@@ -8,6 +8,7 @@
 #define FAR_POLAR_TESTS_FAR_REFERENCE_H
 
 #include "far_polar/controlMesh.h"
+#include "far_polar/farDescriptor.h"
 
 #include <opensubdiv/far/primvarRefiner.h>
 #include <opensubdiv/far/topologyDescriptor.h>
@@ -93,9 +94,7 @@ inline std::unique_ptr<OpenSubdiv::Far::TopologyRefiner> FarRefinerFromArrays(
 /// topology.
 inline std::unique_ptr<OpenSubdiv::Far::TopologyRefiner> FarRefiner(ControlMesh const& m, int level,
                                                                     bool withFVar = false) {
-    auto r = FarRefinerFromArrays(m.numVertices, m.faceSizes, m.faceVertices, m.creaseVertexPairs,
-                                  m.creaseSharpness, m.cornerVertices, m.cornerSharpness,
-                                  m.holeFaces, m.sdcOptions, withFVar ? &m.fvarChannels : nullptr);
+    auto r = CreateFarTopologyRefiner(m, withFVar);
     if (!r)
         return r;
     OpenSubdiv::Far::TopologyRefiner::UniformOptions uo(level);

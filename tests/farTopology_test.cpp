@@ -76,32 +76,9 @@ std::string compareLevels(Far::TopologyLevel const& a, Far::TopologyLevel const&
     return "";
 }
 
-/// A globe: poles at -z (vertex 0) and +z (vertex 1) of valence n, \p rings
-/// latitude rings of quads between two fans.
+/// The tests' globe (testUtils.h), named for the messages.
 ControlMesh globe(int n, int rings) {
-    ControlMesh m;
-    m.positions = {0.0, 0.0, -1.0, 0.0, 0.0, 1.0};
-    for (int i = 1; i <= rings; ++i) {
-        double phi = M_PI * i / (rings + 1) - M_PI / 2;
-        for (int j = 0; j < n; ++j) {
-            double t = 2 * M_PI * j / n;
-            m.positions.insert(m.positions.end(), {std::cos(phi) * std::cos(t),
-                                                   std::cos(phi) * std::sin(t), std::sin(phi)});
-        }
-    }
-    m.numVertices = 2 + rings * n;
-    auto ring = [n](int i, int j) { return 2 + (i - 1) * n + (j % n); };
-    for (int j = 0; j < n; ++j) {
-        m.faceSizes.push_back(3);
-        m.faceVertices.insert(m.faceVertices.end(), {0, ring(1, j + 1), ring(1, j)});
-        for (int i = 1; i < rings; ++i) {
-            m.faceSizes.push_back(4);
-            m.faceVertices.insert(m.faceVertices.end(),
-                                  {ring(i, j), ring(i, j + 1), ring(i + 1, j + 1), ring(i + 1, j)});
-        }
-        m.faceSizes.push_back(3);
-        m.faceVertices.insert(m.faceVertices.end(), {1, ring(rings, j), ring(rings, j + 1)});
-    }
+    ControlMesh m = Globe(n, rings);
     m.name = "globe";
     return m;
 }

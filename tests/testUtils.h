@@ -63,6 +63,36 @@ inline ControlMesh FlatCap(int n, int rings = 4) {
     return PolarCap(n, rings, [](double, double) { return 0.0; });
 }
 
+/// A globe: poles at +-z of valence n, `rings` latitude rings of quads between
+/// two fans (vertex 0 south, vertex 1 north, then the rings), centred at
+/// x = \p cx.
+inline ControlMesh Globe(int n, int rings, double cx = 0.0) {
+    ControlMesh m;
+    m.positions = {cx, 0.0, -1.0, cx, 0.0, 1.0};
+    for (int i = 1; i <= rings; ++i) {
+        double phi = M_PI * i / (rings + 1) - M_PI / 2;
+        for (int j = 0; j < n; ++j) {
+            double t = 2 * M_PI * j / n;
+            m.positions.insert(m.positions.end(), {cx + std::cos(phi) * std::cos(t),
+                                                   std::cos(phi) * std::sin(t), std::sin(phi)});
+        }
+    }
+    m.numVertices = 2 + rings * n;
+    auto ring = [n](int i, int j) { return 2 + (i - 1) * n + (j % n); };
+    for (int j = 0; j < n; ++j) {
+        m.faceSizes.push_back(3);
+        m.faceVertices.insert(m.faceVertices.end(), {0, ring(1, j + 1), ring(1, j)});
+        for (int i = 1; i < rings; ++i) {
+            m.faceSizes.push_back(4);
+            m.faceVertices.insert(m.faceVertices.end(),
+                                  {ring(i, j), ring(i, j + 1), ring(i + 1, j + 1), ring(i + 1, j)});
+        }
+        m.faceSizes.push_back(3);
+        m.faceVertices.insert(m.faceVertices.end(), {1, ring(rings, j), ring(rings, j + 1)});
+    }
+    return m;
+}
+
 /// Table 1's radial right eigenvectors v^_k (links 0..5), k = 0..5.
 inline std::array<std::array<double, 6>, 6> const& Table1RightEigenvectors() {
     static const std::array<std::array<double, 6>, 6> v = {{
