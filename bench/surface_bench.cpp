@@ -8,6 +8,11 @@
 //   SurfaceEval/<c2ps|bfr>/<mesh>   Evaluate (P, Du, Dv) at the same random
 //                                   (face, u, v), surfaces made beforehand;
 //                                   ns_per_point
+//   SurfaceInitEval/<c2ps|bfr>/<mesh> the factory, every face's surface and
+//                                   patch points, then Evaluate at the same
+//                                   random points: ns_per_point (the cost
+//                                   per evaluated point, initialisation
+//                                   included)
 //
 // Meshes: generated globes of valence 16, 64, 256 (about 2048 faces; also at
 // polar depth 3, suffix _D3, Bfr's rows being the same mesh again), the
@@ -160,6 +165,42 @@ void EvalBfr(benchmark::State& state, Case const* c) {
     runEval(state, s, pp, randomPoints(f, c->mesh.GetNumFaces()));
 }
 
+// Init (factory, every face) and Eval in one timed loop: ns per evaluated point.
+template <class Factory, class SurfaceT, class MakeFactory>
+void runInitEval(benchmark::State& state, Case const* c, std::vector<Point> const& pts,
+                 MakeFactory make) {
+    std::vector<SurfaceT> s;
+    std::vector<std::vector<double>> pp;
+    int nf = c->mesh.GetNumFaces();
+    double P[3], Du[3], Dv[3], acc = 0.0;
+    for (auto _ : state) {
+        std::unique_ptr<Factory> f = make();
+        initAll(*f, nf, c->mesh.positions, &s, &pp);
+        for (Point const& p : pts) {
+            if (!s[p.face].IsValid())
+                continue;
+            s[p.face].Evaluate(p.uv, pp[p.face].data(), 3, P, Du, Dv);
+            acc += P[0] + Du[1] + Dv[2];
+        }
+        benchmark::DoNotOptimize(acc);
+    }
+    perItem(state, (int)pts.size(), "ns_per_point");
+}
+
+void InitEvalC2ps(benchmark::State& state, Case const* c) {
+    PolarRefiner refiner(c->mesh, c->options);
+    auto make = [&] { return std::make_unique<PolarSurfaceFactory>(refiner, factoryOptions(c)); };
+    std::vector<Point> pts = randomPoints(make()->GetBfrFactory(), c->mesh.GetNumFaces());
+    runInitEval<PolarSurfaceFactory, Surface<double>>(state, c, pts, make);
+}
+
+void InitEvalBfr(benchmark::State& state, Case const* c) {
+    auto far = farRefiner(c->mesh);
+    auto make = [&] { return std::make_unique<Bfr::RefinerSurfaceFactory<>>(*far); };
+    std::vector<Point> pts = randomPoints(*make(), c->mesh.GetNumFaces());
+    runInitEval<Bfr::RefinerSurfaceFactory<>, Bfr::Surface<double>>(state, c, pts, make);
+}
+
 std::vector<std::unique_ptr<Case>> g_cases;
 
 }  // namespace
@@ -196,6 +237,8 @@ int main(int argc, char** argv) {
         reg("SurfaceFaces/bfr/" + p->name, [p](benchmark::State& s) { InitBfr(s, p, false); });
         reg("SurfaceEval/c2ps/" + p->name, [p](benchmark::State& s) { EvalC2ps(s, p); });
         reg("SurfaceEval/bfr/" + p->name, [p](benchmark::State& s) { EvalBfr(s, p); });
+        reg("SurfaceInitEval/c2ps/" + p->name, [p](benchmark::State& s) { InitEvalC2ps(s, p); });
+        reg("SurfaceInitEval/bfr/" + p->name, [p](benchmark::State& s) { InitEvalBfr(s, p); });
     }
     std::vector<char*> args;
     for (int i = 0; i < argc; ++i)
