@@ -164,12 +164,79 @@ struct RowBuilder {
     }
 };
 
-void appendRows(SparseRows& dst, SparseRows const& src, int first, int count) {
-    for (int r = first; r < first + count; ++r) {
-        for (int k = src.offsets[r]; k < src.offsets[r + 1]; ++k)
-            dst.Add(src.indices[k], src.weights[k]);
-        dst.EndRow();
+}  // namespace
+
+// far_polar::Compose(A, B) (tolerance 0: exact zeros dropped) written into C,
+// with the accumulator kept between calls (generation marks: no clearing)
+// and C's arrays reused: the same operations in the same order, so C is
+// bitwise Compose's.
+void RingComposer::Compose(SparseRows const& A, SparseRows const& B, SparseRows& C) {
+    FAR_POLAR_CHECK(A.numColumns == B.GetNumRows(), "ring step: inner dimensions differ");
+    if ((int)slots.size() < B.numColumns)
+        slots.resize(B.numColumns, Slot{0.0, 0});
+    C.numColumns = B.numColumns;
+    int rows = A.GetNumRows();
+    C.offsets.resize((size_t)rows + 1);
+    C.offsets[0] = 0;
+    C.indices.clear();
+    C.weights.clear();
+    size_t estimate = 2 * B.weights.size() + 8 * (size_t)rows;  // ring steps: ~1.1 x this
+    C.indices.reserve(estimate);
+    C.weights.reserve(estimate);
+    int const* aOff = A.offsets.data();
+    int const* aIdx = A.indices.data();
+    double const* aW = A.weights.data();
+    int const* bOff = B.offsets.data();
+    int const* bIdx = B.indices.data();
+    double const* bW = B.weights.data();
+    Slot* acc = slots.data();
+    for (int r = 0; r < rows; ++r) {
+        unsigned g = ++gen;
+        if (g == 0) {  // wrapped: clear the marks once
+            for (Slot& x : slots)
+                x.mark = 0;
+            g = gen = 1;
+        }
+        touched.clear();
+        for (int k = aOff[r]; k < aOff[r + 1]; ++k) {
+            double wa = aW[k];
+            int br = aIdx[k];
+            for (int l = bOff[br]; l < bOff[br + 1]; ++l) {
+                Slot& x = acc[bIdx[l]];
+                if (x.mark != g) {
+                    x.mark = g;
+                    x.acc = 0.0;
+                    touched.push_back(bIdx[l]);
+                }
+                x.acc += wa * bW[l];
+            }
+        }
+        for (int c : touched) {
+            double w = acc[c].acc;
+            if (w != 0.0) {
+                C.indices.push_back(c);
+                C.weights.push_back(w);
+            }
+        }
+        C.offsets[(size_t)r + 1] = (int)C.indices.size();
     }
+}
+
+namespace {
+
+// Rows first..first+count-1 of src appended to dst (one copy of each array).
+void appendRows(SparseRows& dst, SparseRows const& src, int first, int count) {
+    if (count <= 0)
+        return;
+    int b = src.offsets[first], e = src.offsets[first + count];
+    int shift = (int)dst.indices.size() - b;
+    dst.indices.insert(dst.indices.end(), src.indices.begin() + b, src.indices.begin() + e);
+    dst.weights.insert(dst.weights.end(), src.weights.begin() + b, src.weights.begin() + e);
+    size_t o = dst.offsets.size();
+    dst.offsets.insert(dst.offsets.end(), src.offsets.begin() + first + 1,
+                       src.offsets.begin() + first + count + 1);
+    for (size_t i = o; i < dst.offsets.size(); ++i)
+        dst.offsets[i] += shift;
 }
 
 // A level-1 vertex that follows the C^2PS rules (pole < 0: Far's rule).
@@ -568,15 +635,10 @@ SparseRows PolarPatchTableBuilder::appendRingRows(int p, SparseRows lev, SparseR
     bool uniformFirst = _refiner.GetOptions().uniformFirstStep;
     ringBase.assign(_D + 1, -1);
     int N = _L0.poles[p].GetValence();
+    SparseRows next;
     for (int m = 0; m < _D; ++m) {
-        SparseRows op;
-        op.numColumns = lev.GetNumRows();
-        size_t opRows = 6 + (size_t)kRingRowsOut * 2 * N;
-        op.offsets.reserve(opRows + 1);
-        op.indices.reserve(10 * opRows);
-        op.weights.reserve(10 * opRows);
-        EmitRingStep(N, uniformFirst && m == 0, op);
-        lev = Compose(op, lev);
+        _ring.Compose(ringStep(N, uniformFirst && m == 0, lev.GetNumRows()), lev, next);
+        std::swap(lev, next);
         N *= 2;
         if (_irregular[p] && m == 0) {
             // Level 1 of an irregular pole: only the end cap of D = 1 reads
@@ -593,6 +655,21 @@ SparseRows PolarPatchTableBuilder::appendRingRows(int p, SparseRows lev, SparseR
     return lev;
 }
 
+// The rows of one ring step from valence N (EmitRingStep) over numColumns
+// columns, made once per (N, uniform) for all poles.
+SparseRows const& PolarPatchTableBuilder::ringStep(int N, bool uniform, int numColumns) const {
+    SparseRows& op = _ringSteps[std::make_pair(N, uniform)];
+    if (op.GetNumRows() == 0) {
+        size_t opRows = 6 + (size_t)kRingRowsOut * 2 * N;
+        op.offsets.reserve(opRows + 1);
+        op.indices.reserve(10 * opRows);
+        op.weights.reserve(10 * opRows);
+        EmitRingStep(N, uniform, op);
+    }
+    op.numColumns = numColumns;
+    return op;
+}
+
 // The end cap's rows -1 and 0 at level D (N = n 2^D) from the level-D grid,
 // appended to \p local; returns the point index of the first.
 int PolarPatchTableBuilder::appendCapRows(int p, SparseRows const& lev, SparseRows& local,
@@ -607,10 +684,14 @@ int PolarPatchTableBuilder::appendCapRows(int p, SparseRows const& lev, SparseRo
             rb.addRow(lev, 1 + k, w * fr.moment[k]);
     };
     int capBase = localBase + local.GetNumRows();
+    std::vector<double> cs(2 * (size_t)N);  // cos, sin of 2 pi j / N (both rows)
+    for (int j = 0; j < N; ++j) {
+        cs[2 * j] = std::cos(2.0 * M_PI * j / N);
+        cs[2 * j + 1] = std::sin(2.0 * M_PI * j / N);
+    }
     for (int row = -1; row <= 0; ++row)
         for (int j = 0; j < N; ++j) {
-            double c = std::cos(2.0 * M_PI * j / N);
-            double s = std::sin(2.0 * M_PI * j / N);
+            double c = cs[2 * j], s = cs[2 * j + 1];
             rb.begin();
             int q1 = RingIndex(N, 1, j);
             if (row == -1) {  // q_1j - 2 T_j
@@ -733,17 +814,27 @@ void PolarPatchTableBuilder::appendPolePatches(int p) {
 }
 
 // The point index of row k (-1..5), column j of a level-m grid of valence
-// n 2^m whose ring rows start at ringBase[m] and cap rows at capBase.
-static int gridPoint(int n, int D, std::vector<int> const& ringBase, int capBase, int m, int k,
-                     int j) {
+// n 2^m whose ring rows start at ringBase[m] and cap rows at capBase. Patches
+// read columns within a few of 0..N-1: wrapped by steps of N.
+static void gridRowOutOfRange(int k) {  // throws
+    FAR_POLAR_CHECK(false, k >= 1 ? "ring row out of range" : "cap row out of range");
+}
+
+static inline int gridPoint(int n, int D, std::vector<int> const& ringBase, int capBase, int m,
+                            int k, int j) {
     int N = n << m;
-    int jj = ((j % N) + N) % N;
+    while (j < 0)
+        j += N;
+    while (j >= N)
+        j -= N;
     if (k >= 1) {
-        FAR_POLAR_CHECK(k <= 5, "ring row out of range");
-        return ringBase[m] + (k - 1) * N + jj;
+        if (k > 5)
+            gridRowOutOfRange(k);
+        return ringBase[m] + (k - 1) * N + j;
     }
-    FAR_POLAR_CHECK(m == D && k >= -1, "cap row out of range");
-    return capBase + (k + 1) * N + jj;
+    if (m != D || k < -1)
+        gridRowOutOfRange(k);
+    return capBase + (k + 1) * N + j;
 }
 
 int PolarPatchTableBuilder::polarPoint(int p, int m, int k, int j) const {

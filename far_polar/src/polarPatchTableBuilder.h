@@ -19,6 +19,7 @@
 
 #include <array>
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <unordered_map>
 #include <vector>
@@ -40,6 +41,18 @@ struct PolarCell {
 };
 
 struct FanFace;
+
+/// Compose(A, B) into a reused C with a reused accumulator (the ring steps).
+struct RingComposer {
+    struct Slot {
+        double acc;
+        unsigned mark;
+    };
+    std::vector<Slot> slots;
+    std::vector<int> touched;
+    unsigned gen = 0;
+    void Compose(SparseRows const& A, SparseRows const& B, SparseRows& C);
+};
 
 class PolarPatchTableBuilder {
 public:
@@ -74,6 +87,7 @@ private:
     SparseRows levelZeroGrid(int p) const;
     SparseRows appendRingRows(int p, SparseRows lev, SparseRows& local, int localBase,
                               std::vector<int>& ringBase) const;
+    SparseRows const& ringStep(int N, bool uniform, int numColumns) const;
     int appendCapRows(int p, SparseRows const& lev, SparseRows& local, int localBase) const;
     void quadRegion(int p, int h, PolePatches& pp);
     void fanRegions(int p, int h, PolePatches& pp);
@@ -106,6 +120,8 @@ private:
     std::vector<std::vector<int>> _ringBase;  // per pole per level: point index of row 1
     std::vector<int> _capBase;                // per pole: point index of cap row -1
     int _firstPolarPatch = 0, _firstPolarIndex = 0;
+    mutable RingComposer _ring;                                     // appendRingRows' scratch
+    mutable std::map<std::pair<int, bool>, SparseRows> _ringSteps;  // ringStep()'s cache
     std::vector<PolarCell> _cells;  // per polar patch, kept for face-varying patches
     // Per face-varying channel being built: per pole its ring and cap bases.
     std::vector<std::vector<int>> _fvarRingBase;
