@@ -8,10 +8,10 @@
 #include "farReference.h"
 #include "far_polar/error.h"
 #include "far_polar/internal/polarPatchData.h"
-#include "far_polar/objIO.h"
-#include "far_polar/polarLimit.h"
 #include "far_polar/limitTessellation.h"
+#include "far_polar/objIO.h"
 #include "far_polar/patchSampling.h"
+#include "far_polar/polarLimit.h"
 #include "far_polar/polarPatchMap.h"
 #include "far_polar/polarPatchTableFactory.h"
 #include "far_polar/polarRefiner.h"
@@ -1275,6 +1275,132 @@ TEST(EvaluateVertexLimitsFromPatches, HoleMeshesTakeVisibleFacesFirst) {
         EXPECT_EQ(onPatches, numVisible) << name;
         EXPECT_GT(holeOnly, 0) << name;
         EXPECT_LT(worst, 1e-12) << name;
+    }
+}
+
+// --- PolarPatchTableOptions::polarFacesOnly
+
+// The largest difference of two evaluations (position, first and second
+// derivatives; face-varying: value and first derivatives), and whether they
+// are bitwise equal.
+struct Diff {
+    double max = 0.0;
+    bool bitwise = true;
+    void add(double const* a, double const* b, int n) {
+        for (int i = 0; i < n; ++i) {
+            max = std::max(max, std::fabs(a[i] - b[i]));
+            bitwise = bitwise && a[i] == b[i];
+        }
+    }
+};
+
+Diff evalDiff(PolarPatchTable const& A, Handle const& ha, std::vector<double> const& pa,
+              PolarPatchTable const& B, Handle const& hb, std::vector<double> const& pb, double s,
+              double t) {
+    double a[6][3], b[6][3];
+    A.Evaluate(ha, s, t, pa, a[0], a[1], a[2], a[3], a[4], a[5]);
+    B.Evaluate(hb, s, t, pb, b[0], b[1], b[2], b[3], b[4], b[5]);
+    Diff d;
+    d.add(a[0], b[0], 18);
+    return d;
+}
+
+Diff fvarDiff(PolarPatchTable const& A, Handle const& ha, std::vector<double> const& pa,
+              PolarPatchTable const& B, Handle const& hb, std::vector<double> const& pb, int c,
+              double s, double t) {
+    int w = A.GetFVarValueWidth(c);
+    std::vector<double> a(3 * w), b(3 * w);
+    A.EvaluateFaceVarying(ha, s, t, pa, c, &a[0], &a[w], &a[2 * w]);
+    B.EvaluateFaceVarying(hb, s, t, pb, c, &b[0], &b[w], &b[2 * w]);
+    Diff d;
+    d.add(a.data(), b.data(), 3 * w);
+    return d;
+}
+
+// The table with polarFacesOnly has the full table's ptex regions, no patch
+// on the other ptex faces, no Far table where every 2-link is regular (fewer
+// Far patches where one is not), and on every polar ptex face the same
+// surface at the same ptex locations: bitwise on the C^2PS ring and cap
+// patches (the same stencils), within 1e-14 of the size on Far's patches of
+// the irregular poles' 1-2 quads (Far refines around them alone: measured
+// bitwise too), positions with first and second derivatives, and the
+// face-varying values.
+TEST(PolarFacesOnly, SameSurfaceOnThePolarFacesAndNoOtherPatches) {
+    std::vector<std::pair<ControlMesh, int>> cases = {{test::Globe(16, 6), 6},
+                                                      {test::Globe(5, 3), 2},
+                                                      {ReadObj(test::DataPath("globe_uv.obj")), 4},
+                                                      {test::LoadShape("catmark_bishop.obj"), 6},
+                                                      {test::LoadShape("catmark_pole64.obj"), 3}};
+    for (auto const& c : cases) {
+        ControlMesh const& mesh = c.first;
+        PolarRefiner refiner(mesh);
+        PolarPatchTableFactory::Options o;
+        o.polarDepth = c.second;
+        o.generateFVarTables = !mesh.fvarChannels.empty();
+        auto full = PolarPatchTableFactory::Create(refiner, o);
+        o.polarFacesOnly = true;
+        auto lean = PolarPatchTableFactory::Create(refiner, o);
+        PolarPatchMap mapF(*full), mapL(*lean);
+        std::vector<double> pf = full->ComputePoints(mesh.positions);
+        std::vector<double> pl = lean->ComputePoints(mesh.positions);
+        std::vector<std::vector<double>> vf, vl;
+        for (int ch = 0; ch < lean->GetNumFVarChannels(); ++ch) {
+            vf.push_back(full->ComputeFVarPoints(mesh.fvarChannels[ch].values, ch));
+            vl.push_back(lean->ComputeFVarPoints(mesh.fvarChannels[ch].values, ch));
+        }
+        ASSERT_EQ(lean->GetNumFVarChannels(), full->GetNumFVarChannels());
+        if (NumIrregularPoles(*full) == 0)
+            EXPECT_EQ(lean->GetFarPatchTable(), nullptr) << mesh.name;
+        else
+            EXPECT_LE(lean->GetFarPatchTable()->GetNumPatchesTotal(),
+                      full->GetFarPatchTable()->GetNumPatchesTotal());
+        ASSERT_EQ(lean->GetNumPtexFaces(), full->GetNumPtexFaces());
+        double size = diagonal(mesh), farMax = 0.0, fvarMax = 0.0;
+        bool polarBitwise = true;
+        int polarSamples = 0, farSamples = 0;
+        std::mt19937 rng(5);
+        std::uniform_real_distribution<double> U(0.0, 1.0);
+        for (int F = 0; F < full->GetNumPtexFaces(); ++F) {
+            internal::PtexRegion const &RF = test::PtexRegions(*full)[F],
+                                       &RL = test::PtexRegions(*lean)[F];
+            ASSERT_EQ(RL.kind, RF.kind);
+            Handle hf, hl;
+            double s, t, sl, tl;
+            if (RF.kind == 0) {
+                EXPECT_FALSE(mapL.FindPatch(F, 0.5, 0.5, &hl, &sl, &tl)) << F;
+                continue;
+            }
+            EXPECT_EQ(RL.pole, RF.pole);
+            EXPECT_EQ(RL.sector, RF.sector);
+            for (int i = 0; i < 36; ++i) {
+                double u = i < 25 ? (i % 5) / 4.0 : U(rng), v = i < 25 ? (i / 5) / 4.0 : U(rng);
+                ASSERT_TRUE(mapF.FindPatch(F, u, v, &hf, &s, &t));
+                ASSERT_TRUE(mapL.FindPatch(F, u, v, &hl, &sl, &tl)) << F;
+                EXPECT_EQ(full->GetPatchKind(hf.patchIndex), lean->GetPatchKind(hl.patchIndex));
+                bool far = full->GetPatchKind(hf.patchIndex) == PolarPatchKind::Far;
+                if (!far) {
+                    EXPECT_TRUE(s == sl && t == tl);
+                }
+                Diff d = evalDiff(*full, hf, pf, *lean, hl, pl, sl, tl);
+                for (int ch = 0; ch < lean->GetNumFVarChannels(); ++ch)
+                    fvarMax = std::max(
+                        fvarMax, fvarDiff(*full, hf, vf[ch], *lean, hl, vl[ch], ch, sl, tl).max);
+                if (far)
+                    farMax = std::max(farMax, d.max / size), ++farSamples;
+                else
+                    polarBitwise = polarBitwise && d.bitwise, ++polarSamples;
+            }
+        }
+        std::printf(
+            "%s depth %d: %d polar samples (bitwise %d), %d on Far's 1-2 quads (max "
+            "difference %.1e of the size), %d face-varying channels (max %.1e)\n",
+            mesh.name.c_str(), c.second, polarSamples, (int)polarBitwise, farSamples, farMax,
+            lean->GetNumFVarChannels(), fvarMax);
+        EXPECT_GT(polarSamples, 0);
+        EXPECT_TRUE(polarBitwise) << mesh.name;
+        EXPECT_EQ(farSamples > 0, NumIrregularPoles(*full) > 0) << mesh.name;
+        EXPECT_LE(farMax, 1e-15) << mesh.name;
+        EXPECT_LE(fvarMax, 1e-15) << mesh.name;
     }
 }
 

@@ -474,8 +474,16 @@ void PolarPatchTableBuilder::FindPoleRings() {
     _T->_numControl = _V0;
     _T->_depth = _D;
     _T->_moments = _refiner.GetFourierOperator();
-    _far = CreateFarRefiner(_L0, _mesh.sdcOptions, _mesh.name);
-    Far::TopologyLevel const& FL = _far->GetLevel(0);
+    // The level-0 topology: the refiner's own Far refiner when only the polar
+    // faces are built (Far's refiner of the patches is then made only if some
+    // 1-2 quads need Far's patches, BuildFarPatches).
+    if (_options.polarFacesOnly) {
+        _topo = &_refiner.GetBaseFarRefiner();
+    } else {
+        _far = CreateFarRefiner(_L0, _mesh.sdcOptions, _mesh.name);
+        _topo = _far.get();
+    }
+    Far::TopologyLevel const& FL = _topo->GetLevel(0);
     _polarFace.assign(_L0.GetNumFaces(), 0);
     _irregular.assign(_P, 0);
     for (int p = 0; p < _P; ++p) {
@@ -490,7 +498,7 @@ void PolarPatchTableBuilder::FindPoleRings() {
             for (int f : _rings.back().quad12)
                 _polarFace[f] = 1;
     }
-    _ptex.reset(new Far::PtexIndices(*_far));
+    _ptex.reset(new Far::PtexIndices(*_topo));
     _T->_numPtexFaces = _ptex->GetNumFaces();
 }
 
@@ -509,13 +517,30 @@ Far::PatchTableFactory::Options PolarPatchTableBuilder::farOptions() const {
     return po;
 }
 
+// The faces given to Far: every face but the polar ones, or with
+// Options::polarFacesOnly the 1-2 quads of the irregular poles only.
+std::vector<int> PolarPatchTableBuilder::farFaces() const {
+    std::vector<int> selected;
+    if (!_options.polarFacesOnly) {
+        for (int f = 0; f < _L0.GetNumFaces(); ++f)
+            if (!_polarFace[f])
+                selected.push_back(f);
+        return selected;
+    }
+    for (int p = 0; p < _P; ++p)
+        if (_irregular[p])
+            selected.insert(selected.end(), _rings[p].quad12.begin(), _rings[p].quad12.end());
+    std::sort(selected.begin(), selected.end());
+    selected.erase(std::unique(selected.begin(), selected.end()), selected.end());
+    return selected;
+}
+
 void PolarPatchTableBuilder::BuildFarPatches() {
     _farRows.numColumns = _V0;
-    std::vector<int> selected;
-    for (int f = 0; f < _L0.GetNumFaces(); ++f)
-        if (!_polarFace[f])
-            selected.push_back(f);
+    std::vector<int> selected = farFaces();
     if (!selected.empty()) {
+        if (!_far)
+            _far = CreateFarRefiner(_L0, _mesh.sdcOptions, _mesh.name);
         Far::PatchTableFactory::Options po = farOptions();
         Far::ConstIndexArray sel(selected.data(), (int)selected.size());
         _far->RefineAdaptive(po.GetRefineAdaptiveOptions(), sel);
@@ -733,7 +758,7 @@ void PolarPatchTableBuilder::quadRegion(int p, int h, PolePatches& pp) {
     PoleRings const& R = _rings[p];
     int hn = (h + 1) % pp.valence;
     int qf = R.quad12[h];
-    auto fv = _far->GetLevel(0).GetFaceVertices(qf);
+    auto fv = _topo->GetLevel(0).GetFaceVertices(qf);
     auto polar = [&](int v, double out[2]) {
         if (v == R.link1[h])
             out[0] = 1, out[1] = h;
@@ -765,7 +790,7 @@ void PolarPatchTableBuilder::quadRegion(int p, int h, PolePatches& pp) {
 void PolarPatchTableBuilder::fanRegions(int p, int h, PolePatches& pp) {
     PoleRings const& R = _rings[p];
     int tf = R.fan[h];
-    auto tv = _far->GetLevel(0).GetFaceVertices(tf);
+    auto tv = _topo->GetLevel(0).GetFaceVertices(tf);
     int first = _ptex->GetFaceId(tf);
     for (int c = 0; c < 3; ++c) {
         PtexRegion& RG = _T->_regions[first + c];
@@ -1054,7 +1079,7 @@ SparseRows PolarPatchTableBuilder::fvarGrid(int c, int p,
     PolarConfig const& vc = ch.configs[ch.poleConfig[p]];
     PoleRings const& R = _rings[p];
     int n = (int)R.link1.size();
-    Far::TopologyLevel const& FL = _far->GetLevel(0);
+    Far::TopologyLevel const& FL = _topo->GetLevel(0);
     std::vector<int> link3(n, -1);
     for (int h = 0; h < n && !_irregular[p]; ++h) {
         int f = findQuad(FL, R.link2[h], R.link2[(h + 1) % n], R.link3[(h + 1) % n], R.link3[h]);
@@ -1167,7 +1192,7 @@ void PolarPatchTableBuilder::fanFace(int c, PolarCell const& cell, FanFace& F) c
     F.innerPole = cell.k == 0;
     double width = std::ldexp(1.0, -F.l), tau0 = std::ldexp((double)cell.j, -cell.m) - h;
     F.i = std::min((int)std::floor(tau0 / width + 1e-9), (1 << F.l) - 1);
-    Far::TopologyLevel const& FL = _far->GetLevel(0);
+    Far::TopologyLevel const& FL = _topo->GetLevel(0);
     for (auto& k : F.corner)
         k.clear();
     if (F.l == 0 && !F.innerPole) {  // the 1-2 quad with its own values

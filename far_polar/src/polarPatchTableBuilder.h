@@ -81,6 +81,7 @@ public:
 private:
     void checkIsolation(int p, std::string const& why) const;
     OpenSubdiv::Far::PatchTableFactory::Options farOptions() const;
+    std::vector<int> farFaces() const;
     void farStencilRows();
     void copyFarArrays();
     void reservePolarPoints();
@@ -110,7 +111,8 @@ private:
     PolarLevel const& _L0;
     int _D = 0, _V0 = 0, _P = 0, _M = 0;
     std::unique_ptr<PolarPatchTable> _T;
-    std::unique_ptr<OpenSubdiv::Far::TopologyRefiner> _far;
+    std::unique_ptr<OpenSubdiv::Far::TopologyRefiner> _far;   // refined for Far's patches
+    OpenSubdiv::Far::TopologyRefiner const* _topo = nullptr;  // level 0: _far's or the refiner's
     std::unique_ptr<OpenSubdiv::Far::PtexIndices> _ptex;
     std::vector<PoleRings> _rings;
     std::vector<uint8_t> _polarFace;  // per control face: a fan triangle or regular 1-2 quad

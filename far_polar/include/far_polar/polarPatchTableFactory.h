@@ -34,6 +34,18 @@ struct PolarPatchTableOptions {
     /// each channel's interpolation mode), and Far then isolates face-varying
     /// features too, so its vertex patches can be finer than without.
     bool generateFVarTables = false;
+    /// Build the patches of the polar faces only (each pole's fan triangles
+    /// and 1-2 quads), what PolarSurfaceFactory needs: Far's patches only on
+    /// the 1-2 quads of poles whose 2-link is not regular (none, and no Far
+    /// refinement, when every 2-link is regular); the other ptex faces get no
+    /// patch (PolarPatchMap finds none there). The polar patches and the
+    /// stencils of their points are the full table's (bitwise; other point
+    /// indices where Far's points differ), Far's patches on those 1-2 quads
+    /// the same surface (Far refines around them alone). The level-0
+    /// topology is then read from the refiner's own Far refiner
+    /// (PolarRefiner::GetBaseFarRefiner()). Off by default: every face has
+    /// patches.
+    bool polarFacesOnly = false;
 };
 
 /// \brief Builds the patch table of a PolarRefiner's limit surface.
