@@ -838,16 +838,13 @@ void PolarPatchTableBuilder::appendPolePatches(int p) {
     }
 }
 
-// The point index of row k (-1..5), column j of a level-m grid of valence
-// n 2^m whose ring rows start at ringBase[m] and cap rows at capBase. Patches
-// read columns within a few of 0..N-1: wrapped by steps of N.
 static void gridRowOutOfRange(int k) {  // throws
     FAR_POLAR_CHECK(false, k >= 1 ? "ring row out of range" : "cap row out of range");
 }
 
-static inline int gridPoint(int n, int D, std::vector<int> const& ringBase, int capBase, int m,
-                            int k, int j) {
-    int N = n << m;
+// The point index of row k (-1..5), column j of the level's grid. Patches
+// read columns within a few of 0..N-1: wrapped by steps of N.
+int LevelGrid::operator()(int k, int j) const {
     while (j < 0)
         j += N;
     while (j >= N)
@@ -855,15 +852,31 @@ static inline int gridPoint(int n, int D, std::vector<int> const& ringBase, int 
     if (k >= 1) {
         if (k > 5)
             gridRowOutOfRange(k);
-        return ringBase[m] + (k - 1) * N + j;
+        return ringBase + (k - 1) * N + j;
     }
-    if (m != D || k < -1)
+    if (!capLevel || k < -1)
         gridRowOutOfRange(k);
     return capBase + (k + 1) * N + j;
 }
 
-int PolarPatchTableBuilder::polarPoint(int p, int m, int k, int j) const {
-    return gridPoint(_L0.poles[p].GetValence(), _D, _ringBase[p], _capBase[p], m, k, j);
+// The level-m grid of valence n 2^m whose ring rows start at ringBase[m] and
+// cap rows (level D only) at capBase.
+static LevelGrid levelGridOf(int n, int D, std::vector<int> const& ringBase, int capBase, int m) {
+    LevelGrid g;
+    g.N = n << m;
+    g.ringBase = ringBase[m];
+    g.capBase = capBase;
+    g.capLevel = m == D;
+    return g;
+}
+
+static int gridPoint(int n, int D, std::vector<int> const& ringBase, int capBase, int m, int k,
+                     int j) {
+    return levelGridOf(n, D, ringBase, capBase, m)(k, j);
+}
+
+LevelGrid PolarPatchTableBuilder::levelGrid(int p, int m) const {
+    return levelGridOf(_L0.poles[p].GetValence(), _D, _ringBase[p], _capBase[p], m);
 }
 
 // The patch of cell (band k, column j) of level m of pole p: radii
@@ -882,11 +895,12 @@ void PolarPatchTableBuilder::appendPatch(int p, int m, int k, int j) {
         region = pp.cornerPtex[h];
     if (_T->_regions[region].kind == 2) {
         int cp[16], grid[16][2];
+        LevelGrid G = levelGrid(p, m);
         for (int i = 0; i < 4; ++i)
             for (int l = 0; l < 4; ++l) {
                 grid[4 * i + l][0] = k - 1 + l;
                 grid[4 * i + l][1] = j - 1 + i;
-                cp[4 * i + l] = polarPoint(p, m, k - 1 + l, j - 1 + i);
+                cp[4 * i + l] = G(k - 1 + l, j - 1 + i);
             }
         _T->_params.push_back(makeParam(region, 0, 0, 0, false));
         _T->_indices.insert(_T->_indices.end(), cp, cp + 16);
@@ -923,11 +937,12 @@ void PolarPatchTableBuilder::affinePatch(int p, int m, int k, int j, int region)
     int Ar = (int)std::lround(RG.A[0] / sR), At = (int)std::lround(RG.A[1] / sR);
     int Br = (int)std::lround(RG.B[0] / sR), Bt = (int)std::lround(RG.B[1] / sR);
     int cp[16], grid[16][2];
+    LevelGrid G = levelGrid(p, m);
     for (int i = 0; i < 4; ++i)
         for (int l = 0; l < 4; ++l) {
             grid[4 * i + l][0] = row0 + (l - 1) * Ar + (i - 1) * Br;
             grid[4 * i + l][1] = col0 + (l - 1) * At + (i - 1) * Bt;
-            cp[4 * i + l] = polarPoint(p, m, grid[4 * i + l][0], grid[4 * i + l][1]);
+            cp[4 * i + l] = G(grid[4 * i + l][0], grid[4 * i + l][1]);
         }
     bool nonquad = sR < 0.75;
     _T->_params.push_back(makeParam(region, u0, v0, m, nonquad));

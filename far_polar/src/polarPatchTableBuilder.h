@@ -42,6 +42,13 @@ struct PolarCell {
 
 struct FanFace;
 
+/// The point indices of one level's grid (rows -1..5, columns wrapped).
+struct LevelGrid {
+    int N = 0, ringBase = 0, capBase = 0;
+    bool capLevel = false;  // the level-D grid: rows -1 and 0 are the cap's
+    int operator()(int k, int j) const;
+};
+
 /// Compose(A, B) into a reused C with a reused accumulator (the ring steps).
 struct RingComposer {
     struct Slot {
@@ -93,7 +100,7 @@ private:
     void quadRegion(int p, int h, PolePatches& pp);
     void fanRegions(int p, int h, PolePatches& pp);
     void appendPolePatches(int p);
-    int polarPoint(int p, int m, int k, int j) const;
+    LevelGrid levelGrid(int p, int m) const;
     void appendPatch(int p, int m, int k, int j);
     void affinePatch(int p, int m, int k, int j, int region);
     void keepCell(int p, int m, int k, int j, int const cp[16][2]);
