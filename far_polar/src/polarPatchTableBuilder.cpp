@@ -224,6 +224,22 @@ void RingComposer::Compose(SparseRows const& A, SparseRows const& B, SparseRows&
 
 namespace {
 
+// The rows of src appended to dst, column c renamed to columns[c] (>= 0).
+void appendRenamed(SparseRows& dst, SparseRows const& src, std::vector<int> const& columns) {
+    size_t b = dst.indices.size(), n = src.indices.size();
+    dst.indices.resize(b + n);
+    for (size_t i = 0; i < n; ++i) {
+        int c = columns[src.indices[i]];
+        FAR_POLAR_CHECK(c >= 0, "a polar row reads an empty grid row");
+        dst.indices[b + i] = c;
+    }
+    dst.weights.insert(dst.weights.end(), src.weights.begin(), src.weights.end());
+    size_t o = dst.offsets.size();
+    dst.offsets.insert(dst.offsets.end(), src.offsets.begin() + 1, src.offsets.end());
+    for (size_t i = o; i < dst.offsets.size(); ++i)
+        dst.offsets[i] += (int)b;
+}
+
 // Rows first..first+count-1 of src appended to dst (one copy of each array).
 void appendRows(SparseRows& dst, SparseRows const& src, int first, int count) {
     if (count <= 0)
@@ -608,19 +624,6 @@ void PolarPatchTableBuilder::reservePolarPoints() {
     T._level.reserve(T._level.size() + cells);
 }
 
-void PolarPatchTableBuilder::BuildPolarPoints() {
-    SparseRows& local = _T->_local;
-    local.numColumns = _V0 + _M;
-    reservePolarPoints();
-    appendRows(local, _farRows, 0, _farRows.GetNumRows());
-    _ringBase.assign(_P, std::vector<int>());
-    _capBase.assign(_P, 0);
-    for (int p = 0; p < _P; ++p) {
-        SparseRows lev = appendRingRows(p, levelZeroGrid(p), local, _V0 + _M, _ringBase[p]);
-        _capBase[p] = appendCapRows(p, lev, local, _V0 + _M);
-    }
-}
-
 // A level-0 ring grid: the pole, five moments, links 1-3 (entries -1 give
 // empty rows), over numColumns columns.
 static SparseRows ringGrid(int pole, int momentBase, std::vector<int> const* const links[3],
@@ -732,6 +735,76 @@ int PolarPatchTableBuilder::appendCapRows(int p, SparseRows const& lev, SparseRo
             rb.end(local);
         }
     return capBase;
+}
+
+// The vertex-data ring and cap rows of every pole. They are computed over
+// the pole's level-0 grid (column r = grid row r: pole, moments, links 1-3),
+// once per valence and kind of 2-link, then each pole's copy renamed to its
+// grid's columns. Every grid row is one column of weight 1 (or empty), so
+// composing over the grid and renaming is the same arithmetic, in the same
+// order, as composing over [control | moments] (the rows are bitwise the
+// same) -- when the grid's columns are distinct; otherwise (a vertex in two
+// links) the pole's rows are composed over [control | moments] directly.
+void PolarPatchTableBuilder::BuildPolarPoints() {
+    SparseRows& local = _T->_local;
+    local.numColumns = _V0 + _M;
+    reservePolarPoints();
+    appendRows(local, _farRows, 0, _farRows.GetNumRows());
+    _ringBase.assign(_P, std::vector<int>());
+    _capBase.assign(_P, 0);
+    std::map<std::pair<int, bool>, PoleRows> shared;
+    for (int p = 0; p < _P; ++p) {
+        std::vector<int> columns = gridColumns(p);
+        std::vector<int> sorted(columns);
+        std::sort(sorted.begin(), sorted.end());
+        sorted.erase(std::remove(sorted.begin(), sorted.end(), -1), sorted.end());
+        if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end()) {
+            SparseRows lev = appendRingRows(p, levelZeroGrid(p), local, _V0 + _M, _ringBase[p]);
+            _capBase[p] = appendCapRows(p, lev, local, _V0 + _M);
+            continue;
+        }
+        auto key = std::make_pair(_L0.poles[p].GetValence(), _irregular[p] != 0);
+        auto it = shared.find(key);
+        if (it == shared.end())
+            it = shared.emplace(key, gridPoleRows(p)).first;
+        PoleRows const& R = it->second;
+        int base = _V0 + _M + local.GetNumRows();
+        appendRenamed(local, R.rows, columns);
+        _ringBase[p] = R.ringBase;
+        for (int& b : _ringBase[p])
+            b = b < 0 ? -1 : base + b;
+        _capBase[p] = base + R.capBase;
+    }
+}
+
+// The columns of pole p's level-0 grid rows (levelZeroGrid; -1: an empty row).
+std::vector<int> PolarPatchTableBuilder::gridColumns(int p) const {
+    PoleRings const& R = _rings[p];
+    std::vector<int> c = {_L0.poles[p].pole};
+    for (int k = 0; k < kNumMoments; ++k)
+        c.push_back(_V0 + 5 * p + k);
+    for (auto const* link : {&R.link1, &R.link2, &R.link3})
+        c.insert(c.end(), link->begin(), link->end());
+    return c;
+}
+
+// Pole p's ring and cap rows over its own level-0 grid (gridColumns()).
+PolarPatchTableBuilder::PoleRows PolarPatchTableBuilder::gridPoleRows(int p) const {
+    int n = _L0.poles[p].GetValence();
+    std::vector<int> own[3];
+    for (int l = 0; l < 3; ++l)
+        for (int h = 0; h < n; ++h)
+            own[l].push_back(l == 2 && _irregular[p] ? -1 : 6 + l * n + h);
+    std::vector<int> const* const links[3] = {&own[0], &own[1], &own[2]};
+    PoleRows R;
+    R.rows.numColumns = 6 + 3 * n;
+    size_t rows = 5 * ((size_t)n << (_D + 1)) + 2 * ((size_t)n << _D);  // as reservePolarPoints
+    R.rows.offsets.reserve(rows + 1);
+    R.rows.indices.reserve(12 * rows);
+    R.rows.weights.reserve(12 * rows);
+    SparseRows lev = appendRingRows(p, ringGrid(0, 1, links, 6 + 3 * n), R.rows, 0, R.ringBase);
+    R.capBase = appendCapRows(p, lev, R.rows, 0);
+    return R;
 }
 
 void PolarPatchTableBuilder::BuildPtexRegions() {
