@@ -224,20 +224,27 @@ void RingComposer::Compose(SparseRows const& A, SparseRows const& B, SparseRows&
 
 namespace {
 
-// The rows of src appended to dst, column c renamed to columns[c] (>= 0).
-void appendRenamed(SparseRows& dst, SparseRows const& src, std::vector<int> const& columns) {
-    size_t b = dst.indices.size(), n = src.indices.size();
-    dst.indices.resize(b + n);
-    for (size_t i = 0; i < n; ++i) {
-        int c = columns[src.indices[i]];
-        FAR_POLAR_CHECK(c >= 0, "a polar row reads an empty grid row");
-        dst.indices[b + i] = c;
+// True when the columns (-1: none) are distinct.
+bool distinctColumns(std::vector<int> columns) {
+    std::sort(columns.begin(), columns.end());
+    columns.erase(std::remove(columns.begin(), columns.end(), -1), columns.end());
+    return std::adjacent_find(columns.begin(), columns.end()) == columns.end();
+}
+
+// Rows first..end-1 of rows appended to rows, column c renamed to rename(c).
+template <class Rename>
+void appendRenamedCopy(SparseRows& rows, int first, int end, Rename rename) {
+    size_t b = rows.offsets[first], e = rows.offsets[end], o = rows.indices.size();
+    rows.indices.resize(o + (e - b));
+    rows.weights.resize(o + (e - b));
+    for (size_t i = 0; i < e - b; ++i) {
+        rows.indices[o + i] = rename(rows.indices[b + i]);
+        rows.weights[o + i] = rows.weights[b + i];
     }
-    dst.weights.insert(dst.weights.end(), src.weights.begin(), src.weights.end());
-    size_t o = dst.offsets.size();
-    dst.offsets.insert(dst.offsets.end(), src.offsets.begin() + 1, src.offsets.end());
-    for (size_t i = o; i < dst.offsets.size(); ++i)
-        dst.offsets[i] += (int)b;
+    size_t r0 = rows.offsets.size();
+    rows.offsets.resize(r0 + (end - first));
+    for (int r = 0; r < end - first; ++r)
+        rows.offsets[r0 + r] = rows.offsets[first + 1 + r] - (int)b + (int)o;
 }
 
 // Rows first..first+count-1 of src appended to dst (one copy of each array).
@@ -703,7 +710,7 @@ SparseRows const& PolarPatchTableBuilder::ringStep(int N, bool uniform, int numC
 int PolarPatchTableBuilder::appendCapRows(int p, SparseRows const& lev, SparseRows& local,
                                           int localBase) const {
     int N = _L0.poles[p].GetValence() << _D;
-    RowBuilder rb(local.numColumns);
+    RowBuilder rb(lev.numColumns);
     std::array<FourierRow, 3> jet = {PoleJet::DerivativeRow(0), PoleJet::DerivativeRow(1),
                                      PoleJet::DerivativeRow(2)};
     auto addJet = [&](FourierRow const& fr, double w) {
@@ -737,14 +744,15 @@ int PolarPatchTableBuilder::appendCapRows(int p, SparseRows const& lev, SparseRo
     return capBase;
 }
 
-// The vertex-data ring and cap rows of every pole. They are computed over
-// the pole's level-0 grid (column r = grid row r: pole, moments, links 1-3),
-// once per valence and kind of 2-link, then each pole's copy renamed to its
-// grid's columns. Every grid row is one column of weight 1 (or empty), so
-// composing over the grid and renaming is the same arithmetic, in the same
-// order, as composing over [control | moments] (the rows are bitwise the
-// same) -- when the grid's columns are distinct; otherwise (a vertex in two
-// links) the pole's rows are composed over [control | moments] directly.
+// The vertex-data ring and cap rows of every pole, written once into the
+// table's local points. They are composed over the pole's level-0 grid
+// (column r = grid row r: pole, moments, links 1-3) and the columns then
+// renamed to the grid's; the next pole of the same valence and kind of
+// 2-link copies them, renamed to its grid. Every grid row is one column of
+// weight 1 (or empty), so this is the same arithmetic, in the same order, as
+// composing over [control | moments] (the rows are bitwise the same) when
+// the grid's columns are distinct; a pole whose grid repeats a vertex is
+// composed over [control | moments] directly.
 void PolarPatchTableBuilder::BuildPolarPoints() {
     SparseRows& local = _T->_local;
     local.numColumns = _V0 + _M;
@@ -752,28 +760,45 @@ void PolarPatchTableBuilder::BuildPolarPoints() {
     appendRows(local, _farRows, 0, _farRows.GetNumRows());
     _ringBase.assign(_P, std::vector<int>());
     _capBase.assign(_P, 0);
-    std::map<std::pair<int, bool>, PoleRows> shared;
+    std::map<std::pair<int, bool>, std::array<int, 3>> shared;  // pole, its first and end rows
+    std::vector<int> gridRow(_V0 + _M, -1);                     // of a column in the copied pole
     for (int p = 0; p < _P; ++p) {
         std::vector<int> columns = gridColumns(p);
-        std::vector<int> sorted(columns);
-        std::sort(sorted.begin(), sorted.end());
-        sorted.erase(std::remove(sorted.begin(), sorted.end(), -1), sorted.end());
-        if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end()) {
+        int first = local.GetNumRows();
+        if (!distinctColumns(columns)) {
             SparseRows lev = appendRingRows(p, levelZeroGrid(p), local, _V0 + _M, _ringBase[p]);
             _capBase[p] = appendCapRows(p, lev, local, _V0 + _M);
             continue;
         }
         auto key = std::make_pair(_L0.poles[p].GetValence(), _irregular[p] != 0);
         auto it = shared.find(key);
-        if (it == shared.end())
-            it = shared.emplace(key, gridPoleRows(p)).first;
-        PoleRows const& R = it->second;
-        int base = _V0 + _M + local.GetNumRows();
-        appendRenamed(local, R.rows, columns);
-        _ringBase[p] = R.ringBase;
+        if (it == shared.end()) {
+            appendOwnGridRows(p, local);
+            shared[key] = {p, first, local.GetNumRows()};
+            for (int k = local.offsets[first]; k < (int)local.indices.size(); ++k) {
+                int c = columns[local.indices[k]];
+                FAR_POLAR_CHECK(c >= 0, "a polar row reads an empty grid row");
+                local.indices[k] = c;
+            }
+            continue;
+        }
+        int q = it->second[0];
+        std::vector<int> from = gridColumns(q);
+        for (int i = 0; i < (int)from.size(); ++i)
+            if (from[i] >= 0)
+                gridRow[from[i]] = i;
+        appendRenamedCopy(local, it->second[1], it->second[2], [&](int c) {
+            FAR_POLAR_CHECK(gridRow[c] >= 0, "a polar row reads a column off its grid");
+            return columns[gridRow[c]];
+        });
+        for (int c : from)
+            if (c >= 0)
+                gridRow[c] = -1;
+        int shift = first - it->second[1];
+        _ringBase[p] = _ringBase[q];
         for (int& b : _ringBase[p])
-            b = b < 0 ? -1 : base + b;
-        _capBase[p] = base + R.capBase;
+            b = b < 0 ? -1 : b + shift;
+        _capBase[p] = _capBase[q] + shift;
     }
 }
 
@@ -788,23 +813,19 @@ std::vector<int> PolarPatchTableBuilder::gridColumns(int p) const {
     return c;
 }
 
-// Pole p's ring and cap rows over its own level-0 grid (gridColumns()).
-PolarPatchTableBuilder::PoleRows PolarPatchTableBuilder::gridPoleRows(int p) const {
+// Pole p's ring and cap rows over its own level-0 grid (column r: row r of
+// gridColumns(p)) appended to local, their point indices in _ringBase[p] and
+// _capBase[p].
+void PolarPatchTableBuilder::appendOwnGridRows(int p, SparseRows& local) {
     int n = _L0.poles[p].GetValence();
     std::vector<int> own[3];
     for (int l = 0; l < 3; ++l)
         for (int h = 0; h < n; ++h)
             own[l].push_back(l == 2 && _irregular[p] ? -1 : 6 + l * n + h);
     std::vector<int> const* const links[3] = {&own[0], &own[1], &own[2]};
-    PoleRows R;
-    R.rows.numColumns = 6 + 3 * n;
-    size_t rows = 5 * ((size_t)n << (_D + 1)) + 2 * ((size_t)n << _D);  // as reservePolarPoints
-    R.rows.offsets.reserve(rows + 1);
-    R.rows.indices.reserve(12 * rows);
-    R.rows.weights.reserve(12 * rows);
-    SparseRows lev = appendRingRows(p, ringGrid(0, 1, links, 6 + 3 * n), R.rows, 0, R.ringBase);
-    R.capBase = appendCapRows(p, lev, R.rows, 0);
-    return R;
+    SparseRows lev =
+        appendRingRows(p, ringGrid(0, 1, links, 6 + 3 * n), local, _V0 + _M, _ringBase[p]);
+    _capBase[p] = appendCapRows(p, lev, local, _V0 + _M);
 }
 
 void PolarPatchTableBuilder::BuildPtexRegions() {

@@ -92,14 +92,8 @@ private:
     void farStencilRows();
     void copyFarArrays();
     void reservePolarPoints();
-    /// A pole's ring and cap rows (rows from ringBase[m] and capBase).
-    struct PoleRows {
-        SparseRows rows;
-        std::vector<int> ringBase;
-        int capBase = 0;
-    };
     std::vector<int> gridColumns(int p) const;
-    PoleRows gridPoleRows(int p) const;
+    void appendOwnGridRows(int p, SparseRows& local);
     SparseRows levelZeroGrid(int p) const;
     SparseRows appendRingRows(int p, SparseRows lev, SparseRows& local, int localBase,
                               std::vector<int>& ringBase) const;
