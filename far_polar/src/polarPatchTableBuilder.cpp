@@ -166,31 +166,23 @@ struct RowBuilder {
 
 }  // namespace
 
-// far_polar::Compose(A, B) (tolerance 0: exact zeros dropped) written into C,
-// with the accumulator kept between calls (generation marks: no clearing)
-// and C's arrays reused: the same operations in the same order, so C is
-// bitwise Compose's.
-void RingComposer::Compose(SparseRows const& A, SparseRows const& B, SparseRows& C) {
+// far_polar::Compose(A, B) (tolerance 0: exact zeros dropped), B a ring grid
+// whose rows past its head are rows of another table: rows r < headRows of
+// the product into head, the others appended to tail. The accumulator is
+// kept between calls (generation marks: no clearing). The same operations in
+// the same order as Compose, so the rows are bitwise Compose's. Each row's
+// inputs are read before its output is written (tail may be B's body).
+void RingComposer::Compose(SparseRows const& A, RingGrid const& B, SparseRows& head, int headRows,
+                           SparseRows* tail) {
     FAR_POLAR_CHECK(A.numColumns == B.GetNumRows(), "ring step: inner dimensions differ");
-    if ((int)slots.size() < B.numColumns)
-        slots.resize(B.numColumns, Slot{0.0, 0});
-    C.numColumns = B.numColumns;
-    int rows = A.GetNumRows();
-    C.offsets.resize((size_t)rows + 1);
-    C.offsets[0] = 0;
-    C.indices.clear();
-    C.weights.clear();
-    size_t estimate = 2 * B.weights.size() + 8 * (size_t)rows;  // ring steps: ~1.1 x this
-    C.indices.reserve(estimate);
-    C.weights.reserve(estimate);
-    int const* aOff = A.offsets.data();
-    int const* aIdx = A.indices.data();
-    double const* aW = A.weights.data();
-    int const* bOff = B.offsets.data();
-    int const* bIdx = B.indices.data();
-    double const* bW = B.weights.data();
+    int numColumns = B.head.numColumns;
+    if ((int)slots.size() < numColumns)
+        slots.resize(numColumns, Slot{0.0, 0});
+    head = SparseRows();
+    head.numColumns = numColumns;
+    int hn = B.head.GetNumRows();
     Slot* acc = slots.data();
-    for (int r = 0; r < rows; ++r) {
+    for (int r = 0; r < A.GetNumRows(); ++r) {
         unsigned g = ++gen;
         if (g == 0) {  // wrapped: clear the marks once
             for (Slot& x : slots)
@@ -198,27 +190,30 @@ void RingComposer::Compose(SparseRows const& A, SparseRows const& B, SparseRows&
             g = gen = 1;
         }
         touched.clear();
-        for (int k = aOff[r]; k < aOff[r + 1]; ++k) {
-            double wa = aW[k];
-            int br = aIdx[k];
-            for (int l = bOff[br]; l < bOff[br + 1]; ++l) {
-                Slot& x = acc[bIdx[l]];
+        for (int k = A.offsets[r]; k < A.offsets[r + 1]; ++k) {
+            double wa = A.weights[k];
+            int br = A.indices[k];
+            SparseRows const& S = br < hn ? B.head : *B.body;
+            int sr = br < hn ? br : B.bodyFirst + br - hn;
+            int const* idx = S.indices.data();
+            double const* w = S.weights.data();
+            for (int l = S.offsets[sr]; l < S.offsets[sr + 1]; ++l) {
+                Slot& x = acc[idx[l]];
                 if (x.mark != g) {
                     x.mark = g;
                     x.acc = 0.0;
-                    touched.push_back(bIdx[l]);
+                    touched.push_back(idx[l]);
                 }
-                x.acc += wa * bW[l];
+                x.acc += wa * w[l];
             }
         }
+        SparseRows& C = r < headRows ? head : *tail;
         for (int c : touched) {
             double w = acc[c].acc;
-            if (w != 0.0) {
-                C.indices.push_back(c);
-                C.weights.push_back(w);
-            }
+            if (w != 0.0)
+                C.Add(c, w);
         }
-        C.offsets[(size_t)r + 1] = (int)C.indices.size();
+        C.EndRow();
     }
 }
 
@@ -665,27 +660,34 @@ SparseRows PolarPatchTableBuilder::levelZeroGrid(int p) const {
 // (only rows 1..3 of level 1 of an irregular pole, and only for D = 1),
 // appended to \p local (point index of its row 0: \p localBase), their point
 // indices in \p ringBase (per level, row 1); returns the level-D grid.
-SparseRows PolarPatchTableBuilder::appendRingRows(int p, SparseRows lev, SparseRows& local,
-                                                  int localBase, std::vector<int>& ringBase) const {
+RingGrid PolarPatchTableBuilder::appendRingRows(int p, SparseRows grid, SparseRows& local,
+                                                int localBase, std::vector<int>& ringBase) const {
     bool uniformFirst = _refiner.GetOptions().uniformFirstStep;
     ringBase.assign(_D + 1, -1);
     int N = _L0.poles[p].GetValence();
-    SparseRows next;
+    RingGrid lev;
+    lev.head = std::move(grid);
     for (int m = 0; m < _D; ++m) {
-        _ring.Compose(ringStep(N, uniformFirst && m == 0, lev.GetNumRows()), lev, next);
-        std::swap(lev, next);
+        SparseRows const& op = ringStep(N, uniformFirst && m == 0, lev.GetNumRows());
+        RingGrid next;
         N *= 2;
         if (_irregular[p] && m == 0) {
             // Level 1 of an irregular pole: only the end cap of D = 1 reads
             // it (rows 1..3); the 1-2 quads are Far's.
+            _ring.Compose(op, lev, next.head, op.GetNumRows(), nullptr);
             if (_D == 1) {
                 ringBase[1] = localBase + local.GetNumRows();
-                appendRows(local, lev, 6, 3 * N);
+                appendRows(local, next.head, 6, 3 * N);
             }
-            continue;
+        } else {  // rows 1..5 of the level straight into local
+            int first = local.GetNumRows();
+            _ring.Compose(op, lev, next.head, 6, &local);
+            next.body = &local;
+            next.bodyFirst = first;
+            next.bodyRows = kRingRowsOut * N;
+            ringBase[m + 1] = localBase + first;
         }
-        ringBase[m + 1] = localBase + local.GetNumRows();
-        appendRows(local, lev, 6, kRingRowsOut * N);
+        lev = std::move(next);
     }
     return lev;
 }
@@ -707,16 +709,23 @@ SparseRows const& PolarPatchTableBuilder::ringStep(int N, bool uniform, int numC
 
 // The end cap's rows -1 and 0 at level D (N = n 2^D) from the level-D grid,
 // appended to \p local; returns the point index of the first.
-int PolarPatchTableBuilder::appendCapRows(int p, SparseRows const& lev, SparseRows& local,
+int PolarPatchTableBuilder::appendCapRows(int p, RingGrid const& lev, SparseRows& local,
                                           int localBase) const {
     int N = _L0.poles[p].GetValence() << _D;
-    RowBuilder rb(lev.numColumns);
+    RowBuilder rb(lev.head.numColumns);
     std::array<FourierRow, 3> jet = {PoleJet::DerivativeRow(0), PoleJet::DerivativeRow(1),
                                      PoleJet::DerivativeRow(2)};
+    int hn = lev.head.GetNumRows();
+    auto addRow = [&](int r, double w) {
+        if (r < hn)
+            rb.addRow(lev.head, r, w);
+        else
+            rb.addRow(*lev.body, lev.bodyFirst + r - hn, w);
+    };
     auto addJet = [&](FourierRow const& fr, double w) {
-        rb.addRow(lev, 0, w * fr.pole);
+        addRow(0, w * fr.pole);
         for (int k = 0; k < kNumMoments; ++k)
-            rb.addRow(lev, 1 + k, w * fr.moment[k]);
+            addRow(1 + k, w * fr.moment[k]);
     };
     int capBase = localBase + local.GetNumRows();
     std::vector<double> cs(2 * (size_t)N);  // cos, sin of 2 pi j / N (both rows)
@@ -730,12 +739,12 @@ int PolarPatchTableBuilder::appendCapRows(int p, SparseRows const& lev, SparseRo
             rb.begin();
             int q1 = RingIndex(N, 1, j);
             if (row == -1) {  // q_1j - 2 T_j
-                rb.addRow(lev, q1, 1.0);
+                addRow(q1, 1.0);
                 addJet(jet[1], -2.0 * c);
                 addJet(jet[2], -2.0 * s);
             } else {  // (6 p0 - 2 q_1j + 2 T_j) / 4
                 addJet(jet[0], 1.5);
-                rb.addRow(lev, q1, -0.5);
+                addRow(q1, -0.5);
                 addJet(jet[1], 0.5 * c);
                 addJet(jet[2], 0.5 * s);
             }
@@ -766,7 +775,7 @@ void PolarPatchTableBuilder::BuildPolarPoints() {
         std::vector<int> columns = gridColumns(p);
         int first = local.GetNumRows();
         if (!distinctColumns(columns)) {
-            SparseRows lev = appendRingRows(p, levelZeroGrid(p), local, _V0 + _M, _ringBase[p]);
+            RingGrid lev = appendRingRows(p, levelZeroGrid(p), local, _V0 + _M, _ringBase[p]);
             _capBase[p] = appendCapRows(p, lev, local, _V0 + _M);
             continue;
         }
@@ -823,7 +832,7 @@ void PolarPatchTableBuilder::appendOwnGridRows(int p, SparseRows& local) {
         for (int h = 0; h < n; ++h)
             own[l].push_back(l == 2 && _irregular[p] ? -1 : 6 + l * n + h);
     std::vector<int> const* const links[3] = {&own[0], &own[1], &own[2]};
-    SparseRows lev =
+    RingGrid lev =
         appendRingRows(p, ringGrid(0, 1, links, 6 + 3 * n), local, _V0 + _M, _ringBase[p]);
     _capBase[p] = appendCapRows(p, lev, local, _V0 + _M);
 }
@@ -1214,7 +1223,7 @@ void PolarPatchTableBuilder::appendFVarPolarPoints(int c, PolarPatchTable::FVarC
         if (p >= (int)ch.poleConfig.size() || ch.poleConfig[p] < 0)
             continue;
         F.polarPole[p] = 1;
-        SparseRows lev = appendRingRows(p, fvarGrid(c, p, F), F.local, localBase, _fvarRingBase[p]);
+        RingGrid lev = appendRingRows(p, fvarGrid(c, p, F), F.local, localBase, _fvarRingBase[p]);
         _fvarCapBase[p] = appendCapRows(p, lev, F.local, localBase);
     }
 }

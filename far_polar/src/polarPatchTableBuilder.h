@@ -49,7 +49,16 @@ struct LevelGrid {
     int operator()(int k, int j) const;
 };
 
-/// Compose(A, B) into a reused C with a reused accumulator (the ring steps).
+/// A level's ring grid (polarRings.h): its rows in head, or rows 0..5 (pole,
+/// moments) in head and rows 6.. those of \p body from bodyFirst.
+struct RingGrid {
+    SparseRows head;
+    SparseRows const* body = nullptr;
+    int bodyFirst = 0, bodyRows = 0;
+    int GetNumRows() const { return head.GetNumRows() + bodyRows; }
+};
+
+/// Compose(A, B) of the ring steps with a reused accumulator.
 struct RingComposer {
     struct Slot {
         double acc;
@@ -58,7 +67,8 @@ struct RingComposer {
     std::vector<Slot> slots;
     std::vector<int> touched;
     unsigned gen = 0;
-    void Compose(SparseRows const& A, SparseRows const& B, SparseRows& C);
+    void Compose(SparseRows const& A, RingGrid const& B, SparseRows& head, int headRows,
+                 SparseRows* tail);
 };
 
 class PolarPatchTableBuilder {
@@ -95,10 +105,10 @@ private:
     std::vector<int> gridColumns(int p) const;
     void appendOwnGridRows(int p, SparseRows& local);
     SparseRows levelZeroGrid(int p) const;
-    SparseRows appendRingRows(int p, SparseRows lev, SparseRows& local, int localBase,
-                              std::vector<int>& ringBase) const;
+    RingGrid appendRingRows(int p, SparseRows grid, SparseRows& local, int localBase,
+                            std::vector<int>& ringBase) const;
     SparseRows const& ringStep(int N, bool uniform, int numColumns) const;
-    int appendCapRows(int p, SparseRows const& lev, SparseRows& local, int localBase) const;
+    int appendCapRows(int p, RingGrid const& lev, SparseRows& local, int localBase) const;
     void quadRegion(int p, int h, PolePatches& pp);
     void fanRegions(int p, int h, PolePatches& pp);
     void appendPolePatches(int p);
