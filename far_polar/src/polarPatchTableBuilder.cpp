@@ -176,8 +176,10 @@ void RingComposer::Compose(SparseRows const& A, RingGrid const& B, SparseRows& h
                            SparseRows* tail) {
     FAR_POLAR_CHECK(A.numColumns == B.GetNumRows(), "ring step: inner dimensions differ");
     int numColumns = B.head.numColumns;
-    if ((int)slots.size() < numColumns)
+    if ((int)slots.size() < numColumns) {
         slots.resize(numColumns, Slot{0.0, 0});
+        touched.resize(numColumns);  // a row's distinct columns
+    }
     head = SparseRows();
     head.numColumns = numColumns;
     int hn = B.head.GetNumRows();
@@ -189,7 +191,8 @@ void RingComposer::Compose(SparseRows const& A, RingGrid const& B, SparseRows& h
                 x.mark = 0;
             g = gen = 1;
         }
-        touched.clear();
+        int* t = touched.data();
+        int nt = 0;
         for (int k = A.offsets[r]; k < A.offsets[r + 1]; ++k) {
             double wa = A.weights[k];
             int br = A.indices[k];
@@ -197,21 +200,22 @@ void RingComposer::Compose(SparseRows const& A, RingGrid const& B, SparseRows& h
             int sr = br < hn ? br : B.bodyFirst + br - hn;
             int const* idx = S.indices.data();
             double const* w = S.weights.data();
-            for (int l = S.offsets[sr]; l < S.offsets[sr + 1]; ++l) {
-                Slot& x = acc[idx[l]];
+            for (int l = S.offsets[sr], e = S.offsets[sr + 1]; l < e; ++l) {
+                int c = idx[l];
+                Slot& x = acc[c];
                 if (x.mark != g) {
                     x.mark = g;
                     x.acc = 0.0;
-                    touched.push_back(idx[l]);
+                    t[nt++] = c;
                 }
                 x.acc += wa * w[l];
             }
         }
         SparseRows& C = r < headRows ? head : *tail;
-        for (int c : touched) {
-            double w = acc[c].acc;
+        for (int i = 0; i < nt; ++i) {
+            double w = acc[t[i]].acc;
             if (w != 0.0)
-                C.Add(c, w);
+                C.Add(t[i], w);
         }
         C.EndRow();
     }
