@@ -1404,5 +1404,92 @@ TEST(PolarFacesOnly, SameSurfaceOnThePolarFacesAndNoOtherPatches) {
     }
 }
 
+// With polarFacesOnly, the faces of farFaces get the full table's Far patches
+// and the other non-polar faces none: the faces at catmark_val2_interior's
+// valence-2 interior vertices (no pole), and faces of the bishop beside its
+// poles' own. The same surface: position and first derivatives within 1e-15
+// of the size (measured bitwise), second derivatives within 1e-12 of their
+// size (measured: bitwise but for Dss at one corner of a Gregory end cap of
+// catmark_val2_interior, 1.1e-14 -- Far refines only around the chosen faces,
+// and the end cap's points are composed from other refined points). A polar
+// face in farFaces is refused.
+TEST(PolarFacesOnly, FarFacesGetTheFullTablesFarPatches) {
+    for (char const* name : {"catmark_val2_interior.obj", "catmark_bishop.obj"}) {
+        ControlMesh mesh = test::LoadShape(name);
+        PolarRefiner refiner(mesh);
+        Far::TopologyLevel const& L = refiner.GetBaseFarRefiner().GetLevel(0);
+        std::vector<int> chosen;  // valence-2 corners, else every 50th face
+        for (int v = 0; v < L.GetNumVertices(); ++v)
+            if (L.GetVertexEdges(v).size() == 2 && !L.IsVertexBoundary(v))
+                for (int f : L.GetVertexFaces(v))
+                    chosen.push_back(f);
+        auto full = PolarPatchTableFactory::Create(refiner);
+        std::vector<int> firstPtex(L.GetNumFaces() + 1, 0);
+        for (int f = 0; f < L.GetNumFaces(); ++f) {
+            int n = L.GetFaceVertices(f).size();
+            firstPtex[f + 1] = firstPtex[f] + (n == 4 ? 1 : n);
+            if (chosen.empty() || refiner.GetNumPoles() > 0)
+                if (f % 50 == 0 && test::PtexRegions(*full)[firstPtex[f]].kind == 0)
+                    chosen.push_back(f);
+        }
+        std::sort(chosen.begin(), chosen.end());
+        chosen.erase(std::unique(chosen.begin(), chosen.end()), chosen.end());
+        ASSERT_FALSE(chosen.empty()) << name;
+        PolarPatchTableFactory::Options o;
+        o.polarFacesOnly = true;
+        o.farFaces = chosen;
+        auto lean = PolarPatchTableFactory::Create(refiner, o);
+        PolarPatchMap mapF(*full), mapL(*lean);
+        std::vector<double> pf = full->ComputePoints(mesh.positions);
+        std::vector<double> pl = lean->ComputePoints(mesh.positions);
+        std::vector<uint8_t> isChosen(L.GetNumFaces(), 0);
+        for (int f : chosen)
+            isChosen[f] = 1;
+        double size = diagonal(mesh), dmax[6] = {0};  // P, Ds, Dt, Dss, Dst, Dtt
+        int samples = 0;
+        for (int f = 0; f < L.GetNumFaces(); ++f)
+            for (int F = firstPtex[f]; F < firstPtex[f + 1]; ++F) {
+                if (test::PtexRegions(*full)[F].kind != 0)
+                    continue;
+                Handle hf, hl;
+                double s, t, sl, tl;
+                if (!isChosen[f]) {
+                    EXPECT_FALSE(mapL.FindPatch(F, 0.5, 0.5, &hl, &sl, &tl)) << name << " " << F;
+                    continue;
+                }
+                for (int i = 0; i < 25; ++i) {
+                    double u = (i % 5) / 4.0, v = (i / 5) / 4.0;
+                    ASSERT_TRUE(mapF.FindPatch(F, u, v, &hf, &s, &t));
+                    ASSERT_TRUE(mapL.FindPatch(F, u, v, &hl, &sl, &tl)) << name << " " << F;
+                    double a[6][3], b[6][3];
+                    full->Evaluate(hf, s, t, pf, a[0], a[1], a[2], a[3], a[4], a[5]);
+                    lean->Evaluate(hl, sl, tl, pl, b[0], b[1], b[2], b[3], b[4], b[5]);
+                    for (int d = 0; d < 6; ++d) {
+                        double scale = 0.0, e = 0.0;
+                        for (int c = 0; c < 3; ++c) {
+                            scale = std::max(scale, std::fabs(a[d][c]));
+                            e = std::max(e, std::fabs(a[d][c] - b[d][c]));
+                        }
+                        dmax[d] = std::max(dmax[d], e / std::max(scale, size));
+                    }
+                    ++samples;
+                }
+            }
+        std::printf(
+            "%s: %zu faces in farFaces, %d samples; largest difference (of the size "
+            "or the value) P %.1e, Ds %.1e, Dt %.1e, Dss %.1e, Dst %.1e, Dtt %.1e\n",
+            name, chosen.size(), samples, dmax[0], dmax[1], dmax[2], dmax[3], dmax[4], dmax[5]);
+        EXPECT_GT(samples, 0);
+        for (int d = 0; d < 6; ++d)  // second derivatives: Far's Gregory corners (see above)
+            EXPECT_LE(dmax[d], d < 3 ? 1e-15 : 1e-12) << name << " derivative " << d;
+        if (refiner.GetNumPoles() > 0) {
+            o.farFaces = {refiner.GetLevelData(0).poles[0].fanFaces[0]};
+            EXPECT_THROW(PolarPatchTableFactory::Create(refiner, o), Error);
+        }
+        o.farFaces = {L.GetNumFaces()};
+        EXPECT_THROW(PolarPatchTableFactory::Create(refiner, o), Error);
+    }
+}
+
 }  // namespace
 }  // namespace far_polar

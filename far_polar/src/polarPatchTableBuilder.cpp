@@ -540,7 +540,8 @@ Far::PatchTableFactory::Options PolarPatchTableBuilder::farOptions() const {
 }
 
 // The faces given to Far: every face but the polar ones, or with
-// Options::polarFacesOnly the 1-2 quads of the irregular poles only.
+// Options::polarFacesOnly the 1-2 quads of the irregular poles and the
+// options' farFaces only.
 std::vector<int> PolarPatchTableBuilder::farFaces() const {
     std::vector<int> selected;
     if (!_options.polarFacesOnly) {
@@ -552,6 +553,16 @@ std::vector<int> PolarPatchTableBuilder::farFaces() const {
     for (int p = 0; p < _P; ++p)
         if (_irregular[p])
             selected.insert(selected.end(), _rings[p].quad12.begin(), _rings[p].quad12.end());
+    for (int f : _options.farFaces) {
+        if (f < 0 || f >= _L0.GetNumFaces())
+            throw Error(_mesh.name, 0,
+                        "polar patches: face " + str(f) + " of farFaces is not a face (" +
+                            str(_L0.GetNumFaces()) + " faces)");
+        if (_polarFace[f])
+            throw Error(_mesh.name, 0,
+                        "polar patches: face " + str(f) + " of farFaces is a polar face");
+        selected.push_back(f);
+    }
     std::sort(selected.begin(), selected.end());
     selected.erase(std::unique(selected.begin(), selected.end()), selected.end());
     return selected;

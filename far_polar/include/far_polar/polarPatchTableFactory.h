@@ -9,6 +9,7 @@
 #include "far_polar/polarRefiner.h"
 
 #include <memory>
+#include <vector>
 
 namespace far_polar {
 
@@ -46,6 +47,11 @@ struct PolarPatchTableOptions {
     /// (PolarRefiner::GetBaseFarRefiner()). Off by default: every face has
     /// patches.
     bool polarFacesOnly = false;
+    /// With polarFacesOnly: control faces that get Far's patches too (none of
+    /// them a polar face), e.g. PolarSurfaceFactory's faces at a valence-2
+    /// interior vertex, where OpenSubdiv 3.5.0's Bfr fails. Read only with
+    /// polarFacesOnly.
+    std::vector<int> farFaces;
 };
 
 /// \brief Builds the patch table of a PolarRefiner's limit surface.
@@ -85,7 +91,8 @@ struct PolarPatchTableOptions {
 /// patch is regular (C^2PS is Catmull-Clark beyond the level-1 2-link), and
 /// Far's end caps approximate it at the irregular vertex, as anywhere else.
 ///
-/// \note Throws far_polar::Error for options out of range, and for
+/// \note Throws far_polar::Error for options out of range (a face of
+///       farFaces that is not a face or is a polar one included), and for
 ///       isolationLevel 0 when a pole's 2-link is not regular (its 1-2 quads
 ///       need Far's patches of level 1 or deeper).
 class PolarPatchTableFactory {
