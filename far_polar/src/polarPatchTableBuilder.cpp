@@ -230,20 +230,21 @@ bool distinctColumns(std::vector<int> columns) {
     return std::adjacent_find(columns.begin(), columns.end()) == columns.end();
 }
 
-// Rows first..end-1 of rows appended to rows, column c renamed to rename(c).
-template <class Rename>
-void appendRenamedCopy(SparseRows& rows, int first, int end, Rename rename) {
+// Rows first..end-1 of rows appended to rows, column c renamed to
+// columns[c] (>= 0).
+void appendRenamedCopy(SparseRows& rows, int first, int end, std::vector<int> const& columns) {
     size_t b = rows.offsets[first], e = rows.offsets[end], o = rows.indices.size();
-    rows.indices.resize(o + (e - b));
-    rows.weights.resize(o + (e - b));
-    for (size_t i = 0; i < e - b; ++i) {
-        rows.indices[o + i] = rename(rows.indices[b + i]);
-        rows.weights[o + i] = rows.weights[b + i];
+    rows.indices.reserve(o + (e - b));  // no reallocation below: reads stay valid
+    rows.weights.reserve(o + (e - b));
+    rows.offsets.reserve(rows.offsets.size() + (end - first));
+    for (size_t i = b; i < e; ++i) {
+        int c = columns[rows.indices[i]];
+        FAR_POLAR_CHECK(c >= 0, "a polar row reads a column off its grid");
+        rows.indices.push_back(c);
+        rows.weights.push_back(rows.weights[i]);
     }
-    size_t r0 = rows.offsets.size();
-    rows.offsets.resize(r0 + (end - first));
-    for (int r = 0; r < end - first; ++r)
-        rows.offsets[r0 + r] = rows.offsets[first + 1 + r] - (int)b + (int)o;
+    for (int r = first + 1; r <= end; ++r)
+        rows.offsets.push_back(rows.offsets[r] - (int)b + (int)o);
 }
 
 // Rows first..first+count-1 of src appended to dst (one copy of each array).
@@ -785,7 +786,7 @@ void PolarPatchTableBuilder::BuildPolarPoints() {
     _ringBase.assign(_P, std::vector<int>());
     _capBase.assign(_P, 0);
     std::map<std::pair<int, bool>, std::array<int, 3>> shared;  // pole, its first and end rows
-    std::vector<int> gridRow(_V0 + _M, -1);                     // of a column in the copied pole
+    std::vector<int> toPole(_V0 + _M, -1);  // the copied pole's columns to this pole's
     for (int p = 0; p < _P; ++p) {
         std::vector<int> columns = gridColumns(p);
         int first = local.GetNumRows();
@@ -810,14 +811,11 @@ void PolarPatchTableBuilder::BuildPolarPoints() {
         std::vector<int> from = gridColumns(q);
         for (int i = 0; i < (int)from.size(); ++i)
             if (from[i] >= 0)
-                gridRow[from[i]] = i;
-        appendRenamedCopy(local, it->second[1], it->second[2], [&](int c) {
-            FAR_POLAR_CHECK(gridRow[c] >= 0, "a polar row reads a column off its grid");
-            return columns[gridRow[c]];
-        });
+                toPole[from[i]] = columns[i];
+        appendRenamedCopy(local, it->second[1], it->second[2], toPole);
         for (int c : from)
             if (c >= 0)
-                gridRow[c] = -1;
+                toPole[c] = -1;
         int shift = first - it->second[1];
         _ringBase[p] = _ringBase[q];
         for (int& b : _ringBase[p])
@@ -948,11 +946,12 @@ void PolarPatchTableBuilder::appendPolePatches(int p) {
     for (int m = pp.firstLevel; m <= _D; ++m) {
         int N = pp.valence << m;
         pp.firstPatch[m] = (int)_T->_params.size();
+        CellLevel L{p, m, std::ldexp(1.0, -m), std::ldexp(1.0, m), levelGrid(p, m)};
         // Level 1 of an irregular pole (D = 1): the end cap only, radii [0, 1].
         int lastBand = m == 1 && _irregular[p] ? 1 : 3;
         for (int k = pp.firstBand[m]; k <= lastBand; ++k)
             for (int j = 0; j < N; ++j)
-                appendPatch(p, m, k, j);
+                appendPatch(L, k, j);
     }
 }
 
@@ -962,7 +961,7 @@ static void gridRowOutOfRange(int k) {  // throws
 
 // The point index of row k (-1..5), column j of the level's grid. Patches
 // read columns within a few of 0..N-1: wrapped by steps of N.
-int LevelGrid::operator()(int k, int j) const {
+inline int LevelGrid::operator()(int k, int j) const {
     while (j < 0)
         j += N;
     while (j >= N)
@@ -999,11 +998,10 @@ LevelGrid PolarPatchTableBuilder::levelGrid(int p, int m) const {
 
 // The patch of cell (band k, column j) of level m of pole p: radii
 // [k, k+1] 2^-m, angles [j, j+1] 2^-m, in the ptex face that holds it.
-void PolarPatchTableBuilder::appendPatch(int p, int m, int k, int j) {
-    PolePatches const& pp = _T->_poles[p];
-    double delta = std::ldexp(1.0, -m);
-    int h = j >> m;
-    double r0 = k * delta, t0 = j * delta;
+void PolarPatchTableBuilder::appendPatch(CellLevel const& L, int k, int j) {
+    PolePatches const& pp = _T->_poles[L.p];
+    int m = L.m, h = j >> m;
+    double r0 = k * L.delta, t0 = j * L.delta;
     int region;
     if (r0 >= 1.0)
         region = pp.quadPtex[h];
@@ -1013,18 +1011,17 @@ void PolarPatchTableBuilder::appendPatch(int p, int m, int k, int j) {
         region = pp.cornerPtex[h];
     if (_T->_regions[region].kind == 2) {
         int cp[16], grid[16][2];
-        LevelGrid G = levelGrid(p, m);
         for (int i = 0; i < 4; ++i)
             for (int l = 0; l < 4; ++l) {
                 grid[4 * i + l][0] = k - 1 + l;
                 grid[4 * i + l][1] = j - 1 + i;
-                cp[4 * i + l] = G(k - 1 + l, j - 1 + i);
+                cp[4 * i + l] = L.grid(k - 1 + l, j - 1 + i);
             }
         _T->_params.push_back(makeParam(region, 0, 0, 0, false));
         _T->_indices.insert(_T->_indices.end(), cp, cp + 16);
-        keepCell(p, m, k, j, grid);
+        keepCell(L.p, m, k, j, grid);
     } else {
-        affinePatch(p, m, k, j, region);
+        affinePatch(L, k, j, region);
     }
     _T->_kind.push_back(m == _D && k < 2 ? PolarPatchKind::Cap : PolarPatchKind::Ring);
     _T->_level.push_back(m);
@@ -1032,11 +1029,20 @@ void PolarPatchTableBuilder::appendPatch(int p, int m, int k, int j) {
 
 // A cell in an affine ptex region: its sub-square of the ptex face (depth m)
 // and its control points in the order of the ptex axes.
-void PolarPatchTableBuilder::affinePatch(int p, int m, int k, int j, int region) {
+void PolarPatchTableBuilder::affinePatch(CellLevel const& L, int k, int j, int region) {
     PtexRegion const& RG = _T->_regions[region];
-    double delta = std::ldexp(1.0, -m);
+    int m = L.m;
+    double delta = L.delta;
     double r0 = k * delta, t0 = j * delta;
-    double sR = std::fabs(RG.A[0]) + std::fabs(RG.A[1]);
+    if (region != _axes.region) {  // the region's axes in grid steps
+        _axes.region = region;
+        _axes.sR = std::fabs(RG.A[0]) + std::fabs(RG.A[1]);
+        _axes.Ar = (int)std::lround(RG.A[0] / _axes.sR);
+        _axes.At = (int)std::lround(RG.A[1] / _axes.sR);
+        _axes.Br = (int)std::lround(RG.B[0] / _axes.sR);
+        _axes.Bt = (int)std::lround(RG.B[1] / _axes.sR);
+    }
+    double sR = _axes.sR;
     double f = delta / sR;
     double aa = sR * sR;
     double umin = 1e30, vmin = 1e30;
@@ -1049,23 +1055,20 @@ void PolarPatchTableBuilder::affinePatch(int p, int m, int k, int j, int region)
     int u0 = (int)std::lround(umin / f), v0 = (int)std::lround(vmin / f);
     double X0[2] = {RG.O[0] + u0 * f * RG.A[0] + v0 * f * RG.B[0],
                     RG.O[1] + u0 * f * RG.A[1] + v0 * f * RG.B[1]};
-    double scale = std::ldexp(1.0, m);
-    int row0 = (int)std::lround(X0[0] * scale);
-    int col0 = (int)std::lround(X0[1] * scale);
-    int Ar = (int)std::lround(RG.A[0] / sR), At = (int)std::lround(RG.A[1] / sR);
-    int Br = (int)std::lround(RG.B[0] / sR), Bt = (int)std::lround(RG.B[1] / sR);
+    int row0 = (int)std::lround(X0[0] * L.scale);
+    int col0 = (int)std::lround(X0[1] * L.scale);
+    int Ar = _axes.Ar, At = _axes.At, Br = _axes.Br, Bt = _axes.Bt;
     int cp[16], grid[16][2];
-    LevelGrid G = levelGrid(p, m);
     for (int i = 0; i < 4; ++i)
         for (int l = 0; l < 4; ++l) {
             grid[4 * i + l][0] = row0 + (l - 1) * Ar + (i - 1) * Br;
             grid[4 * i + l][1] = col0 + (l - 1) * At + (i - 1) * Bt;
-            cp[4 * i + l] = G(grid[4 * i + l][0], grid[4 * i + l][1]);
+            cp[4 * i + l] = L.grid(grid[4 * i + l][0], grid[4 * i + l][1]);
         }
     bool nonquad = sR < 0.75;
     _T->_params.push_back(makeParam(region, u0, v0, m, nonquad));
     _T->_indices.insert(_T->_indices.end(), cp, cp + 16);
-    keepCell(p, m, k, j, grid);
+    keepCell(L.p, m, k, j, grid);
 }
 
 void PolarPatchTableBuilder::keepCell(int p, int m, int k, int j, int const cp[16][2]) {

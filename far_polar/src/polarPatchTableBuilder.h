@@ -113,8 +113,14 @@ private:
     void fanRegions(int p, int h, PolePatches& pp);
     void appendPolePatches(int p);
     LevelGrid levelGrid(int p, int m) const;
-    void appendPatch(int p, int m, int k, int j);
-    void affinePatch(int p, int m, int k, int j, int region);
+    /// One level's cells: pole p, level m, 2^-m, 2^m, the level's grid.
+    struct CellLevel {
+        int p, m;
+        double delta, scale;
+        LevelGrid grid;
+    };
+    void appendPatch(CellLevel const& L, int k, int j);
+    void affinePatch(CellLevel const& L, int k, int j, int region);
     void keepCell(int p, int m, int k, int j, int const cp[16][2]);
     void copyFarFVar(int c, PolarPatchTable::FVarChannel& F);
     SparseRows c2psFarFVarRows(int c, PolarPatchTable::FVarChannel const& F) const;
@@ -143,6 +149,11 @@ private:
     int _firstPolarPatch = 0, _firstPolarIndex = 0;
     mutable RingComposer _ring;                                     // appendRingRows' scratch
     mutable std::map<std::pair<int, bool>, SparseRows> _ringSteps;  // ringStep()'s cache
+    struct {  // affinePatch's last region: its axes in grid steps
+        int region = -1;
+        double sR = 0.0;
+        int Ar = 0, At = 0, Br = 0, Bt = 0;
+    } _axes;
     std::vector<PolarCell> _cells;  // per polar patch, kept for face-varying patches
     // Per face-varying channel being built: per pole its ring and cap bases.
     std::vector<std::vector<int>> _fvarRingBase;
