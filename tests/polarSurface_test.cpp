@@ -17,6 +17,7 @@
 #include "far_polar/primvarRefiner.h"
 #include "far_polar/ptexLimitEvaluator.h"
 #include "testUtils.h"
+#include "uvMeshes.h"
 
 #include <opensubdiv/bfr/refinerSurfaceFactory.h>
 #include <opensubdiv/bfr/tessellation.h>
@@ -39,6 +40,7 @@ namespace far_polar {
 namespace {
 
 namespace Far = OpenSubdiv::Far;
+namespace Sdc = OpenSubdiv::Sdc;
 using Vec = std::array<double, 3>;
 
 double Size(ControlMesh const& m) {
@@ -723,9 +725,9 @@ TEST(PolarSurface, SurfacesOutliveTheFactoryAndIgnoreTheCache) {
     }
 }
 
-// InitSurfaces on a mesh with UVs: vertex and varying surfaces everywhere
-// (varying = Bfr's linear rule), face-varying ones Bfr's away from the poles
-// and refused (false, invalid surface) on the polar faces.
+// InitSurfaces on a mesh with UVs: vertex, varying and face-varying surfaces
+// on every face; varying = Bfr's linear rule, face-varying = Bfr's away from
+// the poles (identical), the table's face-varying patches on the polar faces.
 TEST(PolarSurface, VaryingAndFaceVaryingSurfaces) {
     ControlMesh mesh = ReadObj(test::DataPath("globe_uv.obj"));
     ASSERT_FALSE(mesh.fvarChannels.empty());
@@ -733,37 +735,174 @@ TEST(PolarSurface, VaryingAndFaceVaryingSurfaces) {
     PolarSurfaceFactory factory(refiner, PolarSurfaceFactory::Options().SetDefaultFVarID(0));
     auto far = test::FarRefiner(mesh, 0, true);
     Bfr::RefinerSurfaceFactory<> bfr(*far, Bfr::SurfaceFactory::Options().SetDefaultFVarID(0));
+    std::vector<double> const& uvs = mesh.fvarChannels[0].values;
     int polar = 0, other = 0;
     for (int f = 0; f < factory.GetNumFaces(); ++f) {
         Surface<double> vtx, fvar, var;
-        bool ok = factory.InitSurfaces(f, &vtx, &fvar, nullptr, 0, &var);
-        EXPECT_TRUE(vtx.IsValid());
-        EXPECT_TRUE(var.IsValid());
+        EXPECT_TRUE(factory.InitSurfaces(f, &vtx, &fvar, nullptr, 0, &var));
+        EXPECT_TRUE(vtx.IsValid() && var.IsValid() && fvar.IsValid());
         Bfr::Surface<double> bvar, bfvar;
         ASSERT_TRUE(bfr.InitVaryingSurface(f, &bvar));
         EXPECT_EQ(var.GetNumControlPoints(), bvar.GetNumControlPoints());
+        std::vector<double> a(2 * (size_t)fvar.GetNumPatchPoints());
+        fvar.PreparePatchPoints(uvs.data(), 2, a.data(), 2);
+        double uv[2] = {0.4, 0.7}, x[2], y[2];
+        fvar.Evaluate(uv, a.data(), 2, x);
+        EXPECT_EQ(fvar.IsPolar(), factory.IsFacePolar(f));
         if (factory.IsFacePolar(f)) {
             ++polar;
-            EXPECT_FALSE(ok);
-            EXPECT_FALSE(fvar.IsValid());
+            EXPECT_TRUE(std::isfinite(x[0]) && std::isfinite(x[1]));
             continue;
         }
         ++other;
-        EXPECT_TRUE(ok);
         ASSERT_TRUE(bfr.InitFaceVaryingSurface(f, &bfvar));
-        std::vector<double> const& uvs = mesh.fvarChannels[0].values;
-        std::vector<double> a(2 * (size_t)fvar.GetNumPatchPoints()),
-            b(2 * (size_t)bfvar.GetNumPatchPoints());
-        fvar.PreparePatchPoints(uvs.data(), 2, a.data(), 2);
+        std::vector<double> b(2 * (size_t)bfvar.GetNumPatchPoints());
         bfvar.PreparePatchPoints(uvs.data(), 2, b.data(), 2);
-        double uv[2] = {0.4, 0.7}, x[2], y[2];
-        fvar.Evaluate(uv, a.data(), 2, x);
         bfvar.Evaluate(uv, b.data(), 2, y);
         EXPECT_EQ(x[0], y[0]);
         EXPECT_EQ(x[1], y[1]);
     }
     EXPECT_GT(polar, 0);
     EXPECT_GT(other, 0);
+    // No such channel: false, as Bfr.
+    Surface<double> s;
+    for (int f : {0, factory.GetNumFaces() - 1})
+        for (int id : {-1, 1}) {
+            EXPECT_FALSE(factory.InitFaceVaryingSurface(f, &s, id));
+            EXPECT_FALSE(s.IsValid());
+        }
+}
+
+// A face's face-varying surface (2 components) with its patch points.
+struct EvaluatedUV {
+    Surface<double> s;
+    std::vector<double> pp;
+    void Prepare(std::vector<double> const& values) {
+        pp.resize(2 * (size_t)s.GetNumPatchPoints());
+        s.PreparePatchPoints(values.data(), 2, pp.data(), 2);
+    }
+    void Eval(double const uv[2], double* P, double* D) const {
+        s.Evaluate(uv, pp.data(), 2, P, D, D + 2, D + 4, D + 6, D + 8);
+    }
+};
+
+// A channel continuous at the pole whose values are the (x, y) of the control
+// points (a wobbly dome): in every mode but FVAR_LINEAR_ALL the channel is
+// refined as the positions there, so on every polar face its limit and its
+// first and second derivatives are the (x, y) of the vertex surface's, pole
+// corners and the pole itself included.
+TEST(PolarSurface, ContinuousChannelIsTheVertexSurfacesXY) {
+    for (auto mode : {Sdc::Options::FVAR_LINEAR_NONE, Sdc::Options::FVAR_LINEAR_CORNERS_PLUS1,
+                      Sdc::Options::FVAR_LINEAR_BOUNDARIES}) {
+        ControlMesh mesh = test::UvDome(7, 6, 0.15);
+        mesh.sdcOptions.SetFVarLinearInterpolation(mode);
+        PolarRefiner refiner(mesh);
+        PolarSurfaceFactory factory(refiner);
+        std::mt19937 rng(5);
+        double worst = 0.0;
+        int faces = 0;
+        for (int f = 0; f < factory.GetNumFaces(); ++f) {
+            if (!factory.IsFacePolar(f))
+                continue;
+            ++faces;
+            Evaluated p;
+            EvaluatedUV q;
+            ASSERT_TRUE(factory.InitVertexSurface(f, &p.s));
+            ASSERT_TRUE(factory.InitFaceVaryingSurface(f, &q.s, 0));
+            ASSERT_TRUE(q.s.IsPolar());
+            p.Prepare(mesh.positions);
+            q.Prepare(mesh.fvarChannels[0].values);
+            for (int i = 0; i < 8; ++i) {
+                Sample S = RandomSample(q.s.GetParameterization(), rng, 0.01);
+                if (i == 0)  // the face's first corner (the pole on a fan triangle)
+                    S.uv[0] = S.uv[1] = 0.0;
+                double P[3], D[15], X[2], E[10];
+                p.Eval(S.uv[0], S.uv[1], P, D);
+                q.Eval(S.uv, X, E);
+                double scale = 1.0 + Norm(D) + Norm(D + 3);
+                worst = std::max(worst, std::hypot(X[0] - P[0], X[1] - P[1]));
+                for (int d = 0; d < 5; ++d)
+                    worst = std::max(worst, std::hypot(E[2 * d] - D[3 * d],
+                                                       E[2 * d + 1] - D[3 * d + 1]) /
+                                                scale);
+            }
+        }
+        EXPECT_EQ(faces, 14);
+        EXPECT_LE(worst, 1e-11) << "mode " << mode;
+        std::printf("mode %d: %d polar faces, face-varying vs (x, y) of the vertex surface: %.2e\n",
+                    (int)mode, faces, worst);
+    }
+}
+
+// At a seam pole (Blender's UV sphere: each fan triangle its own value P at
+// the pole) the face-varying surface is the limit of the linear fan rule:
+// on fan triangle (P, A, B), at polar (r, tau) of the table's map,
+// P + r ((1 - a) A + a B - P), a = tau - h its angular fraction. Checked at
+// random points of every sub-face of every fan triangle, the pole included,
+// in a smooth mode; its derivatives against central differences.
+TEST(PolarSurface, SeamPoleChannelIsTheLinearFanRulesLimit) {
+    ControlMesh mesh = test::UvSphere(8, 6);
+    mesh.sdcOptions.SetFVarLinearInterpolation(Sdc::Options::FVAR_LINEAR_CORNERS_PLUS1);
+    std::mt19937 jitter(3);
+    std::uniform_real_distribution<double> J(-0.01, 0.01);
+    for (double& x : mesh.fvarChannels[0].values)
+        x += J(jitter);
+    PolarRefiner refiner(mesh);
+    ASSERT_EQ(refiner.GetNumPoles(), 2);
+    PolarSurfaceFactory factory(refiner);
+    auto table = PolarPatchTableFactory::Create(refiner);
+    Far::PtexIndices ptex(*test::FarRefiner(mesh, 0));
+    FVarChannel const& ch = mesh.fvarChannels[0];
+    std::mt19937 rng(9);
+    double worst = 0.0, worstFD = 0.0;
+    int triangles = 0;
+    for (int f = 0, first = 0; f < factory.GetNumFaces(); first += mesh.faceSizes[f++]) {
+        if (mesh.faceSizes[f] != 3)
+            continue;
+        ++triangles;
+        EvaluatedUV q;
+        ASSERT_TRUE(factory.InitFaceVaryingSurface(f, &q.s, 0));
+        q.Prepare(ch.values);
+        int const* t = ch.valueIndices.data() + first;  // corner 0 is the pole
+        for (int i = 0; i < 12; ++i) {
+            Sample S = RandomSample(q.s.GetParameterization(), rng, 0.02);
+            if (i == 0)
+                S = {{0.0, 0.0}, 0};
+            double st[2];
+            int sub = q.s.GetParameterization().ConvertCoordToNormalizedSubFace(S.uv, st);
+            int pole;
+            double r, tau;
+            ASSERT_TRUE(PtexToPolar(*table, ptex.GetFaceId(f) + sub, st[0], st[1], &pole, &r, &tau));
+            double a = tau - std::floor(tau + 1e-12);
+            if (i == 0)
+                a = 0.0;
+            double X[2], E[10];
+            q.Eval(S.uv, X, E);
+            for (int c = 0; c < 2; ++c) {
+                double P = ch.values[2 * t[0] + c], A = ch.values[2 * t[1] + c],
+                       B = ch.values[2 * t[2] + c];
+                worst = std::max(worst, std::fabs(X[c] - (P + r * ((1 - a) * A + a * B - P))));
+            }
+            if (i == 0)
+                continue;
+            double h = 1e-5;
+            for (int dir = 0; dir < 2; ++dir) {
+                double lo[2] = {S.uv[0], S.uv[1]}, hi[2] = {S.uv[0], S.uv[1]}, Xl[2], Xh[2];
+                lo[dir] -= h, hi[dir] += h;
+                q.Eval(lo, Xl, E + 0), q.Eval(hi, Xh, E + 0);
+                double D[10];
+                q.Eval(S.uv, X, D);
+                for (int c = 0; c < 2; ++c)
+                    worstFD = std::max(worstFD, std::fabs((Xh[c] - Xl[c]) / (2 * h) -
+                                                          D[2 * dir + c]));
+            }
+        }
+    }
+    EXPECT_EQ(triangles, 16);
+    EXPECT_LE(worst, 1e-12);
+    EXPECT_LE(worstFD, 1e-7);
+    std::printf("seam poles: %d fan triangles, linear fan rule %.2e, finite differences %.2e\n",
+                triangles, worst, worstFD);
 }
 
 }  // namespace

@@ -27,41 +27,55 @@ namespace Far = OpenSubdiv::Far;
 
 namespace internal {
 
-/// The patch table of the control mesh, its map, and the patches of every
+/// Where each patch's points are in a table's index buffer: for the vertex
+/// patches or one face-varying channel's.
+struct PatchSpans {
+    std::vector<int> first, size;  // per patch
+};
+
+/// A patch table of the control mesh, its map, and the patches of every
 /// ptex face: built on the first polar face's Init (not by the constructor).
 struct PolarTableData {
     std::unique_ptr<PolarPatchTable const> table;
     std::unique_ptr<PolarPatchMap> map;
-    std::vector<std::vector<int>> ptexPatches;    // per ptex face, global patch indices
-    std::vector<int> patchFirstIndex, patchSize;  // per patch, into the index buffer
+    std::vector<std::vector<int>> ptexPatches;  // per ptex face, global patch indices
+    std::vector<PatchSpans> spans;              // [0] vertex, [1 + c] channel c
 };
 
 /// What every polar surface of one factory shares: which faces are polar
-/// (from the topology), the table data (lazily), the cache of built faces.
+/// (from the topology), the tables (lazily), the cache of built faces.
+/// Two tables: the vertex one, and one with face-varying patches (Far's part
+/// of a table isolates face-varying features too, so the vertex surfaces do
+/// not depend on whether face-varying surfaces were asked for).
 struct PolarSurfaceShared {
-    PolarRefiner const* refiner = nullptr;  // only read while building the table
+    PolarRefiner const* refiner = nullptr;  // only read while building a table
     PolarPatchTableOptions tableOptions;
+    int numFVarChannels = 0;
     std::vector<int> firstPtex;      // per control face
     std::vector<uint8_t> polarFace;  // per control face: fan triangle or 1-2 quad
-    mutable std::once_flag built;
-    mutable std::unique_ptr<PolarTableData const> data;
+    mutable std::once_flag built[2];
+    mutable std::unique_ptr<PolarTableData const> data[2];  // vertex, face-varying
     bool caching = true;
     // Built faces (Options::EnableCaching): their surfaces depend on the
     // topology and the table only, so every Init of a face shares one.
     mutable std::mutex mutex;
-    mutable std::vector<std::shared_ptr<PolarFaceSurface const>> cache;  // per control face
+    // per control face and kind: [face * (1 + numFVarChannels) + 1 + channel]
+    mutable std::vector<std::shared_ptr<PolarFaceSurface const>> cache;
 
-    /// The table data, built by the first caller (thread-safe).
-    PolarTableData const& Data() const;
-    PolarPatchTable const& Table() const { return *data->table; }  // once built
-    PolarPatchMap const& Map() const { return *data->map; }        // once built
+    /// The vertex table's (channel < 0) or the face-varying one's data,
+    /// built by the first caller (thread-safe).
+    PolarTableData const& Data(int channel) const;
 };
 
-/// The C^2PS surface of one polar face: its control points, the patch points
-/// computed from them (moments, then ring / cap / Far local points, each a
-/// row over earlier patch points), and each patch's points in that space.
+/// The C^2PS surface of one polar face for the vertex data (channel < 0) or
+/// a face-varying channel: its control points (mesh points or the channel's
+/// values), the patch points computed from them (moments, then ring / cap /
+/// Far local points, each a row over earlier patch points), and each
+/// patch's points in that space.
 struct PolarFaceSurface {
     std::shared_ptr<PolarSurfaceShared const> shared;
+    PolarTableData const* data = nullptr;  // kept alive by shared
+    int channel = -1;                      // -1 vertex, else the face-varying channel
     Bfr::Parameterization param;
     int firstPtex = 0;
     std::vector<int> cvs;  // mesh indices of the control points
@@ -77,12 +91,25 @@ struct PolarFaceSurface {
     std::vector<Run> runs;
     std::vector<int> localIdx;  // patch points of each patch
 
+    PolarPatchTable const& Table() const { return *data->table; }
+    PolarPatchMap const& Map() const { return *data->map; }
+
     int const* PatchPoints(int patch) const {
         auto it = std::upper_bound(runs.begin(), runs.end(), patch,
                                    [](int p, Run const& r) { return p < r.patch; });
         FAR_POLAR_CHECK(it != runs.begin(), "polar surface: patch not its face's");
         --it;
         return localIdx.data() + it->first + (size_t)(patch - it->patch) * it->size;
+    }
+
+    /// The basis of patch \p h at (s, t): the vertex patches' or the channel's.
+    int Basis(PolarPatchTable::PatchHandle const& h, double s, double t, double* wP,
+              double* wDs = nullptr, double* wDt = nullptr, double* wDss = nullptr,
+              double* wDst = nullptr, double* wDtt = nullptr) const {
+        if (channel < 0)
+            return Table().EvaluateBasis(h, s, t, wP, wDs, wDt, wDss, wDst, wDtt);
+        return Table().EvaluateBasisFaceVarying(h, s, t, wP, wDs, wDt, wDss, wDst, wDtt,
+                                                channel);
     }
 };
 
@@ -114,12 +141,12 @@ CornerJet cornerJet(double u, double v, int m) {
 // s-derivative at 0 is -3 q(0) + 4 q(1/2) - q(1), exactly.
 // (Eq. (32) in these coordinates: Duv = pi / (2n) (p5 cos 2 theta - p4 sin 2 theta),
 // theta = 2 pi h / n, up to the end cap's O((2 pi / N)^2), N = n 2^D.)
-void poleDuv(PolarPatchTable const& T, PolarPatchTable::PatchHandle const& h, double t, double c,
+void poleDuv(PolarFaceSurface const& F, PolarPatchTable::PatchHandle const& h, double t, double c,
              double* w) {
     double b[3][6][20];
     int ne = 0;
     for (int i = 0; i < 3; ++i)
-        ne = T.EvaluateBasis(h, 0.5 * i, t, b[i][0], b[i][1], b[i][2], b[i][3], b[i][4], b[i][5]);
+        ne = F.Basis(h, 0.5 * i, t, b[i][0], b[i][1], b[i][2], b[i][3], b[i][4], b[i][5]);
     for (int k = 0; k < ne; ++k)
         w[k] = 0.5 * c * c * c * (-3.0 * b[0][4][k] + 4.0 * b[1][4][k] - b[2][4][k]);
 }
@@ -128,8 +155,8 @@ void poleDuv(PolarPatchTable const& T, PolarPatchTable::PatchHandle const& h, do
 // (u, v) (normalized sub-face coordinates).
 int cornerBasis(PolarFaceSurface const& F, int ptex, double u, double v, int nd, double w[6][40],
                 int idx[40], int const** idxp) {
-    PolarPatchTable const& T = F.shared->Table();
-    PolarPatchMap const& M = F.shared->Map();
+    PolarPatchTable const& T = F.Table();
+    PolarPatchMap const& M = F.Map();
     PolarPatchTable::PatchHandle h;
     double s, t;
     double b[6][20];
@@ -141,7 +168,7 @@ int cornerBasis(PolarFaceSurface const& F, int ptex, double u, double v, int nd,
         for (int e = 0; e < 2; ++e) {
             FAR_POLAR_CHECK(M.FindPatch(ptex, e ? 0.0 : 1e-12, e ? 1e-12 : 0.0, &h, &s, &t),
                             "no patch at a pole");
-            int ne = T.EvaluateBasis(h, 0.0, t, b[0], b[1], b[2], b[3], b[4], b[5]);
+            int ne = F.Basis(h, 0.0, t, b[0], b[1], b[2], b[3], b[4], b[5]);
             int m = T.GetPatchLevel(h.patchIndex);
             double c = std::ldexp(1.0, m - 1);
             int const* pi = F.PatchPoints(h.patchIndex);
@@ -154,13 +181,13 @@ int cornerBasis(PolarFaceSurface const& F, int ptex, double u, double v, int nd,
                 w[e ? 5 : 3][n] = c * c * b[3][k];
             }
             if (e == 0 && nd == 6)
-                poleDuv(T, h, t, c, w[4] + n - ne);
+                poleDuv(F, h, t, c, w[4] + n - ne);
         }
         *idxp = idx;
         return n;
     }
     FAR_POLAR_CHECK(M.FindPatch(ptex, u, v, &h, &s, &t), "no patch in a pole corner");
-    int n = T.EvaluateBasis(h, s, t, b[0], b[1], b[2], b[3], b[4], b[5]);
+    int n = F.Basis(h, s, t, b[0], b[1], b[2], b[3], b[4], b[5]);
     *idxp = F.PatchPoints(h.patchIndex);
     CornerJet J = cornerJet(u, v, T.GetPatchLevel(h.patchIndex));
     for (int k = 0; k < n; ++k) {
@@ -191,7 +218,7 @@ int polarBasis(PolarFaceSurface const& F, double const uv[2], int nd, double w[6
         ptex += F.param.ConvertCoordToNormalizedSubFace(uv, st);
         f = 2.0;
     }
-    PolarPatchTable const& T = F.shared->Table();
+    PolarPatchTable const& T = F.Table();
     double u = std::min(std::max(st[0], 0.0), 1.0), v = std::min(std::max(st[1], 0.0), 1.0);
     int n;
     if (internal::PolarPatchTableAccess::GetPtexRegions(T)[ptex].kind == 2) {
@@ -205,10 +232,10 @@ int polarBasis(PolarFaceSurface const& F, double const uv[2], int nd, double w[6
     // twice the normalized coordinate on a sub-face, i.e. Bfr's tile coordinate.
     PolarPatchTable::PatchHandle h;
     double s, t;
-    FAR_POLAR_CHECK(F.shared->Map().FindPatch(ptex, u, v, &h, &s, &t), "no patch on a polar face");
-    n = nd == 1   ? T.EvaluateBasis(h, s, t, w[0])
-        : nd == 3 ? T.EvaluateBasis(h, s, t, w[0], w[1], w[2])
-                  : T.EvaluateBasis(h, s, t, w[0], w[1], w[2], w[3], w[4], w[5]);
+    FAR_POLAR_CHECK(F.Map().FindPatch(ptex, u, v, &h, &s, &t), "no patch on a polar face");
+    n = nd == 1   ? F.Basis(h, s, t, w[0])
+        : nd == 3 ? F.Basis(h, s, t, w[0], w[1], w[2])
+                  : F.Basis(h, s, t, w[0], w[1], w[2], w[3], w[4], w[5]);
     *idxp = F.PatchPoints(h.patchIndex);
     return n;
 }
@@ -494,20 +521,48 @@ std::unique_ptr<PolarPatchTable const> createTable(PolarRefiner const& refiner,
     return PolarPatchTableFactory::Create(refiner, to);
 }
 
-std::unique_ptr<internal::PolarTableData const> buildData(internal::PolarSurfaceShared const& S) {
+// Where each patch's points are in the index buffer of \p arrays.
+internal::PatchSpans patchSpans(std::vector<OpenSubdiv::Osd::PatchArray> const& arrays,
+                                int numPatches) {
+    internal::PatchSpans S;
+    S.first.resize(numPatches);
+    S.size.resize(numPatches);
+    for (OpenSubdiv::Osd::PatchArray const& A : arrays)
+        for (int i = 0; i < A.numPatches; ++i) {
+            S.first[A.primitiveIdBase + i] = A.indexBase + A.stride * i;
+            S.size[A.primitiveIdBase + i] = A.desc.GetNumControlVertices();
+        }
+    return S;
+}
+
+// The same for channel \p c's patches, whose size is per patch (a polar
+// array holds REGULAR and QUADS patches).
+internal::PatchSpans fvarPatchSpans(PolarPatchTable const& T, int c) {
+    internal::PatchSpans S;
+    S.first.resize(T.GetNumPatches());
+    S.size.resize(T.GetNumPatches());
+    int const* base = T.GetFVarPatchIndexBuffer(c);
+    for (int p = 0; p < T.GetNumPatches(); ++p) {
+        OpenSubdiv::Far::ConstIndexArray cv = T.GetPatchFVarValues(T.GetPatchHandle(p), c);
+        S.first[p] = (int)(&cv[0] - base);
+        S.size[p] = cv.size();
+    }
+    return S;
+}
+
+std::unique_ptr<internal::PolarTableData const> buildData(internal::PolarSurfaceShared const& S,
+                                                          bool fvar) {
     std::unique_ptr<internal::PolarTableData> D(new internal::PolarTableData);
-    D->table = createTable(*S.refiner, S.tableOptions);
+    PolarPatchTableOptions to = S.tableOptions;
+    to.generateFVarTables = fvar;
+    D->table = createTable(*S.refiner, to);
     D->map.reset(new PolarPatchMap(*D->table));
     PolarPatchTable const& T = *D->table;
     D->ptexPatches.resize(T.GetNumPtexFaces());
     auto const& regions = internal::PolarPatchTableAccess::GetPtexRegions(T);
-    D->patchFirstIndex.resize(T.GetNumPatches());
-    D->patchSize.resize(T.GetNumPatches());
-    for (OpenSubdiv::Osd::PatchArray const& A : T.GetPatchArrays())
-        for (int i = 0; i < A.numPatches; ++i) {
-            D->patchFirstIndex[A.primitiveIdBase + i] = A.indexBase + A.stride * i;
-            D->patchSize[A.primitiveIdBase + i] = A.desc.GetNumControlVertices();
-        }
+    D->spans.push_back(patchSpans(T.GetPatchArrays(), T.GetNumPatches()));
+    for (int c = 0; c < T.GetNumFVarChannels(); ++c)
+        D->spans.push_back(fvarPatchSpans(T, c));
     for (int p = 0; p < T.GetNumPatches(); ++p) {
         int face = T.GetPatchParams()[p].GetFaceId();
         if (regions[face].kind != 0)
@@ -550,7 +605,8 @@ std::shared_ptr<internal::PolarSurfaceShared> makeShared(PolarRefiner const& ref
     int nf = far.GetLevel(0).GetNumFaces();
     S->firstPtex.resize(nf);
     S->caching = o.IsCachingEnabled();
-    S->cache.resize(nf);
+    S->numFVarChannels = far.GetNumFVarChannels();
+    S->cache.resize((size_t)nf * (1 + S->numFVarChannels));
     for (int f = 0; f < nf; ++f)
         S->firstPtex[f] = ptex.GetFaceId(f);
     S->polarFace = polarFaces(refiner, far.GetLevel(0));
@@ -561,23 +617,70 @@ std::shared_ptr<internal::PolarSurfaceShared> makeShared(PolarRefiner const& ref
 
 namespace internal {
 
-PolarTableData const& PolarSurfaceShared::Data() const {
-    std::call_once(built, [this] { data = buildData(*this); });
-    return *data;
+PolarTableData const& PolarSurfaceShared::Data(int channel) const {
+    int k = channel < 0 ? 0 : 1;
+    std::call_once(built[k], [this, k] { data[k] = buildData(*this, k == 1); });
+    return *data[k];
 }
 
 }  // namespace internal
 
 namespace {
 
+// The point space of a table's vertex patches (channel < 0) or of one
+// face-varying channel's: control points, moments, local points.
+struct PointSpace {
+    int V0, M, numPoints;
+    SparseRows const& moments;
+    SparseRows const& local;
+    int const* indices;
+    internal::PatchSpans const& spans;
+
+    static PointSpace Of(internal::PolarTableData const& D, int channel) {
+        PolarPatchTable const& T = *D.table;
+        if (channel < 0)
+            return {T.GetNumControlVertices(), T.GetNumMoments(),    T.GetNumPoints(),
+                    T.GetMomentStencils(),     T.GetLocalPointStencils(), T.GetPatchIndexBuffer(),
+                    D.spans[0]};
+        return {T.GetNumFVarControlValues(channel),
+                T.GetNumFVarMoments(channel),
+                T.GetNumFVarPoints(channel),
+                T.GetFVarMomentStencils(channel),
+                T.GetFVarLocalPointStencils(channel),
+                T.GetFVarPatchIndexBuffer(channel),
+                D.spans[1 + channel]};
+    }
+    SparseRows const& Rows(int g) const { return g < V0 + M ? moments : local; }
+    int Row(int g) const { return g < V0 + M ? g - V0 : g - V0 - M; }
+};
+
+// The table points F's patches read: control points, moments and local
+// points, each list in first-seen order (slot[g] >= 0 marks the seen ones).
+void gatherPoints(PointSpace const& P, PolarFaceSurface const& F, std::vector<int>& slot,
+                  std::vector<int> lists[3]) {
+    auto use = [&](int g) {
+        if (slot[g] >= 0)
+            return;
+        slot[g] = 0;
+        lists[g < P.V0 ? 0 : g < P.V0 + P.M ? 1 : 2].push_back(g);
+    };
+    for (int p : F.patchIds)
+        for (int k = P.spans.first[p]; k < P.spans.first[p] + P.spans.size[p]; ++k)
+            use(P.indices[k]);
+    for (int l : {2, 1})  // local points read moments and control points; moments control points
+        for (size_t i = 0; i < lists[l].size(); ++i) {
+            int g = lists[l][i];
+            SparseRows const& R = P.Rows(g);
+            for (int e = R.offsets[P.Row(g)]; e < R.offsets[P.Row(g) + 1]; ++e)
+                use(R.indices[e]);
+        }
+}
+
 // The face's points: [control points | moments | local points] of the table's
 // point space that its patches read, with the rows of the computed ones.
-void buildFace(internal::PolarSurfaceShared const& S, int faceSize, PolarFaceSurface* F) {
-    internal::PolarTableData const& D = S.Data();
-    PolarPatchTable const& T = *D.table;
-    int V0 = T.GetNumControlVertices(), M = T.GetNumMoments();
-    SparseRows const& moments = T.GetMomentStencils();
-    SparseRows const& local = T.GetLocalPointStencils();
+void buildFace(int faceSize, PolarFaceSurface* F) {
+    internal::PolarTableData const& D = *F->data;
+    PointSpace P = PointSpace::Of(D, F->channel);
     int nptex = faceSize == 4 ? 1 : faceSize;
     for (int k = 0; k < nptex; ++k)
         for (int p : D.ptexPatches[F->firstPtex + k])
@@ -585,73 +688,44 @@ void buildFace(internal::PolarSurfaceShared const& S, int faceSize, PolarFaceSur
     std::sort(F->patchIds.begin(), F->patchIds.end());
     // slot[g]: -1 unseen, then the patch point of table point g.
     thread_local std::vector<int> slot;
-    if ((int)slot.size() < T.GetNumPoints())
-        slot.assign(T.GetNumPoints(), -1);
-    std::vector<int> cvs, moms, locs;
-    auto use = [&](int g) {
-        if (slot[g] >= 0)
-            return;
-        slot[g] = 0;
-        (g < V0 ? cvs : g < V0 + M ? moms : locs).push_back(g);
-    };
-    int const* idx = T.GetPatchIndexBuffer();
-    for (int p : F->patchIds)
-        for (int k = D.patchFirstIndex[p]; k < D.patchFirstIndex[p] + D.patchSize[p]; ++k)
-            use(idx[k]);
-    for (int g : locs) {
-        int l = g - V0 - M;
-        for (int e = local.offsets[l]; e < local.offsets[l + 1]; ++e)
-            use(local.indices[e]);
-    }
-    for (int g : moms) {
-        int m = g - V0;
-        for (int e = moments.offsets[m]; e < moments.offsets[m + 1]; ++e)
-            use(moments.indices[e]);
-    }
-    int nc = (int)cvs.size(), nm = (int)moms.size();
-    for (int i = 0; i < nc; ++i)
-        slot[cvs[i]] = i;
-    for (int i = 0; i < nm; ++i)
-        slot[moms[i]] = nc + i;
-    for (int i = 0; i < (int)locs.size(); ++i)
-        slot[locs[i]] = nc + nm + i;
-    size_t nw = 0, ni = 0;
-    for (int g : moms)
-        nw += moments.offsets[g - V0 + 1] - moments.offsets[g - V0];
-    for (int g : locs)
-        nw += local.offsets[g - V0 - M + 1] - local.offsets[g - V0 - M];
-    for (int p : F->patchIds)
-        ni += D.patchSize[p];
+    if ((int)slot.size() < P.numPoints)
+        slot.assign(P.numPoints, -1);
+    std::vector<int> lists[3];  // control points, moments, local points
+    gatherPoints(P, *F, slot, lists);
+    int next = 0;
+    for (auto const& list : lists)
+        for (int g : list)
+            slot[g] = next++;
+    size_t nw = 0;
+    for (int l = 1; l < 3; ++l)
+        for (int g : lists[l])
+            nw += P.Rows(g).offsets[P.Row(g) + 1] - P.Rows(g).offsets[P.Row(g)];
     F->rowCols.reserve(nw);
     F->rowWeights.reserve(nw);
-    F->rowOffsets.reserve(moms.size() + locs.size() + 1);
-    F->localIdx.reserve(ni);
-    auto addRow = [&](SparseRows const& R, int r) {
-        for (int e = R.offsets[r]; e < R.offsets[r + 1]; ++e) {
-            F->rowCols.push_back(slot[R.indices[e]]);
-            F->rowWeights.push_back(R.weights[e]);
+    F->rowOffsets.reserve(lists[1].size() + lists[2].size() + 1);
+    for (int l = 1; l < 3; ++l)
+        for (int g : lists[l]) {
+            SparseRows const& R = P.Rows(g);
+            for (int e = R.offsets[P.Row(g)]; e < R.offsets[P.Row(g) + 1]; ++e) {
+                F->rowCols.push_back(slot[R.indices[e]]);
+                F->rowWeights.push_back(R.weights[e]);
+            }
+            F->rowOffsets.push_back((int)F->rowCols.size());
         }
-        F->rowOffsets.push_back((int)F->rowCols.size());
-    };
-    for (int g : moms)
-        addRow(moments, g - V0);
-    for (int g : locs)
-        addRow(local, g - V0 - M);
-    for (size_t i = 0; i < F->patchIds.size(); ++i) {
-        int p = F->patchIds[i];
+    for (int p : F->patchIds) {
         auto& runs = F->runs;
-        int first = (int)F->localIdx.size();
+        int first = (int)F->localIdx.size(), size = P.spans.size[p];
         int count = (int)(runs.empty() ? 0 : (first - runs.back().first) / runs.back().size);
-        if (runs.empty() || runs.back().size != D.patchSize[p] || runs.back().patch + count != p)
-            runs.push_back({p, D.patchSize[p], first});
-        for (int k = D.patchFirstIndex[p]; k < D.patchFirstIndex[p] + D.patchSize[p]; ++k)
-            F->localIdx.push_back(slot[idx[k]]);
+        if (runs.empty() || runs.back().size != size || runs.back().patch + count != p)
+            runs.push_back({p, size, first});
+        for (int k = P.spans.first[p]; k < P.spans.first[p] + size; ++k)
+            F->localIdx.push_back(slot[P.indices[k]]);
     }
-    for (auto const* list : {&cvs, &moms, &locs})
-        for (int g : *list)
+    for (auto const& list : lists)
+        for (int g : list)
             slot[g] = -1;
-    F->numPatchPoints = nc + nm + (int)locs.size();
-    F->cvs = std::move(cvs);
+    F->numPatchPoints = next;
+    F->cvs = std::move(lists[0]);
 }
 
 }  // namespace
@@ -692,24 +766,27 @@ bool PolarSurfaceFactory::IsFacePolar(Index face) const {
 }
 
 template <typename REAL>
-bool PolarSurfaceFactory::initPolar(Index face, Surface<REAL>* surface) const {
+bool PolarSurfaceFactory::initPolar(Index face, int channel, Surface<REAL>* surface) const {
     internal::PolarSurfaceShared const& S = *_shared;
+    size_t key = (size_t)face * (1 + S.numFVarChannels) + 1 + channel;
     if (S.caching) {
         std::lock_guard<std::mutex> lock(S.mutex);
-        if (S.cache[face]) {
-            surface->_polar = S.cache[face];
+        if (S.cache[key]) {
+            surface->_polar = S.cache[key];
             return true;
         }
     }
     auto F = std::make_shared<PolarFaceSurface>();
     F->shared = _shared;
+    F->data = &S.Data(channel);
+    F->channel = channel;
     F->param = _bfr->GetFaceParameterization(face);
     F->firstPtex = S.firstPtex[face];
-    buildFace(S, F->param.GetFaceSize(), F.get());
+    buildFace(F->param.GetFaceSize(), F.get());
     if (S.caching) {
         std::lock_guard<std::mutex> lock(S.mutex);
-        if (!S.cache[face])
-            S.cache[face] = F;
+        if (!S.cache[key])
+            S.cache[key] = F;
     }
     surface->_polar = std::move(F);
     return true;
@@ -719,7 +796,7 @@ template <typename REAL>
 bool PolarSurfaceFactory::InitVertexSurface(Index face, Surface<REAL>* surface) const {
     surface->Clear();
     if (IsFacePolar(face))
-        return FaceHasLimitSurface(face) && initPolar(face, surface);
+        return FaceHasLimitSurface(face) && initPolar(face, -1, surface);
     return _bfr->InitVertexSurface(face, &surface->_bfr);
 }
 
@@ -733,9 +810,11 @@ template <typename REAL>
 bool PolarSurfaceFactory::InitFaceVaryingSurface(Index face, Surface<REAL>* surface,
                                                  FVarID fvarID) const {
     surface->Clear();
-    if (IsFacePolar(face))
-        return false;  // not done: C^2PS face-varying surfaces at the poles
-    return _bfr->InitFaceVaryingSurface(face, &surface->_bfr, fvarID);
+    if (!IsFacePolar(face))
+        return _bfr->InitFaceVaryingSurface(face, &surface->_bfr, fvarID);
+    if (fvarID < 0 || fvarID >= _shared->numFVarChannels)
+        return false;  // as Bfr: no such channel
+    return FaceHasLimitSurface(face) && initPolar(face, (int)fvarID, surface);
 }
 
 template <typename REAL>

@@ -171,7 +171,7 @@ private:
     template <typename REAL>
     Surface<REAL>* create(Index face, int kind, FVarID id) const;
     template <typename REAL>
-    bool initPolar(Index face, Surface<REAL>* surface) const;
+    bool initPolar(Index face, int channel, Surface<REAL>* surface) const;
 
     PolarRefiner const& _refiner;
     Options _options;
