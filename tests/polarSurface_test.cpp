@@ -822,9 +822,9 @@ TEST(PolarSurface, ContinuousChannelIsTheVertexSurfacesXY) {
                 double scale = 1.0 + Norm(D) + Norm(D + 3);
                 worst = std::max(worst, std::hypot(X[0] - P[0], X[1] - P[1]));
                 for (int d = 0; d < 5; ++d)
-                    worst = std::max(worst, std::hypot(E[2 * d] - D[3 * d],
-                                                       E[2 * d + 1] - D[3 * d + 1]) /
-                                                scale);
+                    worst = std::max(
+                        worst,
+                        std::hypot(E[2 * d] - D[3 * d], E[2 * d + 1] - D[3 * d + 1]) / scale);
             }
         }
         EXPECT_EQ(faces, 14);
@@ -832,6 +832,47 @@ TEST(PolarSurface, ContinuousChannelIsTheVertexSurfacesXY) {
         std::printf("mode %d: %d polar faces, face-varying vs (x, y) of the vertex surface: %.2e\n",
                     (int)mode, faces, worst);
     }
+}
+
+// A continuous channel: along every edge between a polar face and one of
+// Bfr's, the two face-varying surfaces agree (the polar faces' UVs join Bfr's).
+TEST(PolarSurface, ContinuousChannelJoinsBfrFacesAcrossTheirEdges) {
+    ControlMesh mesh = test::UvDome(9, 6, 0.15);
+    mesh.sdcOptions.SetFVarLinearInterpolation(Sdc::Options::FVAR_LINEAR_CORNERS_ONLY);
+    PolarRefiner refiner(mesh);
+    PolarSurfaceFactory factory(refiner);
+    auto const& L0 = refiner.GetLevelData(0);
+    std::map<std::pair<int, int>, std::pair<int, int>> edges;  // (a, b) -> (face, edge)
+    for (int f = 0, first = 0; f < L0.GetNumFaces(); first += L0.faceSizes[f++])
+        for (int k = 0; k < L0.faceSizes[f]; ++k)
+            edges[{L0.faceVertices[first + k],
+                   L0.faceVertices[first + (k + 1) % L0.faceSizes[f]]}] = {f, k};
+    double worst = 0.0;
+    int shared = 0;
+    for (auto const& e : edges) {
+        auto it = edges.find({e.first.second, e.first.first});
+        if (it == edges.end() || !factory.IsFacePolar(e.second.first) ||
+            factory.IsFacePolar(it->second.first))
+            continue;
+        EvaluatedUV a, b;
+        ASSERT_TRUE(factory.InitFaceVaryingSurface(e.second.first, &a.s, 0));
+        ASSERT_TRUE(factory.InitFaceVaryingSurface(it->second.first, &b.s, 0));
+        EXPECT_TRUE(a.s.IsPolar() && !b.s.IsPolar());
+        a.Prepare(mesh.fvarChannels[0].values);
+        b.Prepare(mesh.fvarChannels[0].values);
+        for (double t : {0.0, 0.3, 0.5, 0.8, 1.0}) {
+            double ua[2], ub[2], X[2], Y[2], D[10];
+            a.s.GetParameterization().GetEdgeCoord(e.second.second, t, ua);
+            b.s.GetParameterization().GetEdgeCoord(it->second.second, 1.0 - t, ub);
+            a.Eval(ua, X, D);
+            b.Eval(ub, Y, D);
+            worst = std::max(worst, std::hypot(X[0] - Y[0], X[1] - Y[1]));
+        }
+        ++shared;
+    }
+    EXPECT_EQ(shared, 9);
+    EXPECT_LE(worst, 1e-13);
+    std::printf("continuous channel: %d polar/Bfr edges, max UV gap %.2e\n", shared, worst);
 }
 
 // At a seam pole (Blender's UV sphere: each fan triangle its own value P at
@@ -872,7 +913,8 @@ TEST(PolarSurface, SeamPoleChannelIsTheLinearFanRulesLimit) {
             int sub = q.s.GetParameterization().ConvertCoordToNormalizedSubFace(S.uv, st);
             int pole;
             double r, tau;
-            ASSERT_TRUE(PtexToPolar(*table, ptex.GetFaceId(f) + sub, st[0], st[1], &pole, &r, &tau));
+            ASSERT_TRUE(
+                PtexToPolar(*table, ptex.GetFaceId(f) + sub, st[0], st[1], &pole, &r, &tau));
             double a = tau - std::floor(tau + 1e-12);
             if (i == 0)
                 a = 0.0;
@@ -893,8 +935,8 @@ TEST(PolarSurface, SeamPoleChannelIsTheLinearFanRulesLimit) {
                 double D[10];
                 q.Eval(S.uv, X, D);
                 for (int c = 0; c < 2; ++c)
-                    worstFD = std::max(worstFD, std::fabs((Xh[c] - Xl[c]) / (2 * h) -
-                                                          D[2 * dir + c]));
+                    worstFD =
+                        std::max(worstFD, std::fabs((Xh[c] - Xl[c]) / (2 * h) - D[2 * dir + c]));
             }
         }
     }

@@ -14,7 +14,8 @@ set(FAR_POLAR_TUTORIALS
     far_tutorial_1_1_polar
     far_tutorial_2_2_polar
     far_tutorial_4_1_polar
-    osd_tutorial_0_polar)
+    osd_tutorial_0_polar
+    bfr_tutorial_1_3_polar)
 foreach(_name ${FAR_POLAR_TUTORIALS})
     add_executable(${_name} ${_name}.cpp)
     target_link_libraries(${_name} PRIVATE far_polar far_polar_warnings)
@@ -32,6 +33,10 @@ if(FAR_POLAR_BUILD_TESTS)
              COMMAND tutorial_2_1_evaluate_surfaces "${PROJECT_SOURCE_DIR}/data/globe.obj")
     add_test(NAME tutorial_2_1_evaluate_surfaces_bishop
              COMMAND tutorial_2_1_evaluate_surfaces "${PROJECT_SOURCE_DIR}/data/catmark_bishop.obj")
+    foreach(_uvMesh dome_uv globe_uv cylinder_uv)
+        add_test(NAME bfr_tutorial_1_3_polar_${_uvMesh}
+                 COMMAND bfr_tutorial_1_3_polar "${PROJECT_SOURCE_DIR}/data/${_uvMesh}.obj")
+    endforeach()
     add_test(NAME tutorial_2_2_ptex_limits
              COMMAND tutorial_2_2_ptex_limits "${PROJECT_SOURCE_DIR}/data/globe.obj")
     # Ports of OpenSubdiv's far_tutorial_1_1, far_tutorial_2_2,

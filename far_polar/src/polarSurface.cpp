@@ -108,8 +108,7 @@ struct PolarFaceSurface {
               double* wDst = nullptr, double* wDtt = nullptr) const {
         if (channel < 0)
             return Table().EvaluateBasis(h, s, t, wP, wDs, wDt, wDss, wDst, wDtt);
-        return Table().EvaluateBasisFaceVarying(h, s, t, wP, wDs, wDt, wDss, wDst, wDtt,
-                                                channel);
+        return Table().EvaluateBasisFaceVarying(h, s, t, wP, wDs, wDt, wDss, wDst, wDtt, channel);
     }
 };
 
@@ -639,8 +638,12 @@ struct PointSpace {
     static PointSpace Of(internal::PolarTableData const& D, int channel) {
         PolarPatchTable const& T = *D.table;
         if (channel < 0)
-            return {T.GetNumControlVertices(), T.GetNumMoments(),    T.GetNumPoints(),
-                    T.GetMomentStencils(),     T.GetLocalPointStencils(), T.GetPatchIndexBuffer(),
+            return {T.GetNumControlVertices(),
+                    T.GetNumMoments(),
+                    T.GetNumPoints(),
+                    T.GetMomentStencils(),
+                    T.GetLocalPointStencils(),
+                    T.GetPatchIndexBuffer(),
                     D.spans[0]};
         return {T.GetNumFVarControlValues(channel),
                 T.GetNumFVarMoments(channel),

@@ -83,13 +83,23 @@ private:
 /// everywhere.
 ///
 /// Vertex surfaces everywhere; varying surfaces as Far's linear rule (Bfr's
-/// varying surfaces, which C^2PS does not change); face-varying surfaces are
-/// Bfr's on the faces away from the poles, and not made (Init returns false)
-/// on the polar faces.
+/// varying surfaces, which C^2PS does not change); face-varying surfaces of
+/// any channel (FVarID = the channel's index; false for one that does not
+/// exist, as Bfr): Bfr's away from the poles, and on the polar faces the
+/// face-varying patches of PolarPatchTable (generateFVarTables) in Bfr's
+/// parameterization: the C^2PS limit of the channel where it is continuous
+/// at the pole (the same rows as the positions: values that are the (x, y)
+/// of the control points give the (x, y) of the vertex surface), the limit of
+/// the linear fan rule at a seam pole and in mode FVAR_LINEAR_ALL (see
+/// PolarPatchTable's face-varying patches, and its note on the 1-2 quads of a
+/// seam pole in a smooth mode).
 ///
 /// The polar faces' data (the control mesh's PolarPatchTable, its map) is
 /// built by the first Init of a polar face, not by the constructor: a factory
-/// used only away from the poles costs what Bfr's does.
+/// used only away from the poles costs what Bfr's does. The face-varying
+/// surfaces use a second table (with face-varying patches), built by the
+/// first face-varying Init of a polar face, so the vertex surfaces do not
+/// depend on whether face-varying ones were made.
 ///
 /// \note The refiner must outlive the factory; surfaces do not refer to the
 ///       factory once made. Throws far_polar::Error for a polar depth outside
