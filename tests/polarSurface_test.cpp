@@ -773,6 +773,76 @@ TEST(PolarSurface, VaryingAndFaceVaryingSurfaces) {
         }
 }
 
+// OpenSubdiv 3.5.0's Bfr crashes making the surface of a face with a corner
+// at a valence-2 interior vertex (catmark_val2_interior; fixed upstream after
+// 3.5.0): the factory makes those from Far's patches at Bfr's approximation
+// level (isolation 2, Gregory end caps). They equal Far::PatchTable's own
+// evaluation there; the other faces stay Bfr's. Caching on and off.
+TEST(PolarSurface, Valence2InteriorFacesAreFarsPatchesNotBfrs) {
+    ControlMesh mesh = test::LoadShape("catmark_val2_interior.obj");
+    PolarRefiner refiner(mesh);
+    auto far = test::FarRefiner(mesh, 0);
+    Far::PatchTableFactory::Options po(2);
+    po.SetEndCapType(Far::PatchTableFactory::Options::ENDCAP_GREGORY_BASIS);
+    po.SetPatchPrecision<double>();
+    far->RefineAdaptive(po.GetRefineAdaptiveOptions());
+    std::unique_ptr<Far::PatchTable> patches(Far::PatchTableFactory::Create(*far, po));
+    using STF = Far::StencilTableFactoryReal<double>;
+    STF::Options so;
+    so.generateIntermediateLevels = true;
+    std::unique_ptr<Far::StencilTableReal<double> const> st(STF::Create(*far, so));
+    if (auto const* lp = patches->GetLocalPointStencilTable<double>())
+        st.reset(STF::AppendLocalPointStencilTable(*far, st.get(), lp));
+    std::vector<double> pts(mesh.positions);
+    pts.resize(3 * ((size_t)mesh.numVertices + st->GetNumStencils()));
+    for (int i = 0; i < st->GetNumStencils(); ++i) {  // refined and local points
+        auto s = st->GetStencil(i);
+        for (int k = 0; k < s.GetSize(); ++k)
+            for (int c = 0; c < 3; ++c)
+                pts[3 * ((size_t)mesh.numVertices + i) + c] +=
+                    s.GetWeights()[k] * mesh.positions[3 * (size_t)s.GetVertexIndices()[k] + c];
+    }
+    Far::PatchMap map(*patches);
+    Far::PtexIndices ptex(*far);
+    for (bool caching : {true, false}) {
+        PolarSurfaceFactory factory(refiner, PolarSurfaceFactory::Options().EnableCaching(caching));
+        std::mt19937 rng(4);
+        std::uniform_real_distribution<double> U(0.0, 1.0);
+        int guarded = 0;
+        double worst = 0.0;
+        for (int f = 0; f < factory.GetNumFaces(); ++f) {
+            if (mesh.faceSizes[f] != 4)
+                continue;
+            Evaluated a;
+            ASSERT_TRUE(factory.InitVertexSurface(f, &a.s));
+            EXPECT_FALSE(a.s.IsPolar());
+            EXPECT_FALSE(factory.IsFacePolar(f));
+            if (a.s.GetBfrSurface().IsValid())
+                continue;  // Bfr's own
+            ++guarded;
+            a.Prepare(mesh.positions);
+            for (int i = 0; i < 10; ++i) {
+                double u = U(rng), v = U(rng), P[3], D[15], Q[9] = {};
+                a.Eval(u, v, P, D);
+                auto const* h = map.FindPatch(ptex.GetFaceId(f), u, v);
+                ASSERT_TRUE(h);
+                double w[3][20];
+                patches->EvaluateBasis<double>(*h, u, v, w[0], w[1], w[2]);
+                auto cvs = patches->GetPatchVertices(*h);
+                for (int k = 0; k < cvs.size(); ++k)
+                    for (int d = 0; d < 3; ++d)
+                        for (int c = 0; c < 3; ++c)
+                            Q[3 * d + c] += w[d][k] * pts[3 * (size_t)cvs[k] + c];
+                worst = std::max({worst, Dist(P, Q), Dist(D, Q + 3), Dist(D + 3, Q + 6)});
+            }
+        }
+        EXPECT_GT(guarded, 0);
+        EXPECT_LE(worst, 1e-12 * Size(mesh));
+        std::printf("caching %d: %d quads from Far's patches, max |P, Du, Dv - Far's| %.2e\n",
+                    (int)caching, guarded, worst);
+    }
+}
+
 // A face's face-varying surface (2 components) with its patch points.
 struct EvaluatedUV {
     Surface<double> s;

@@ -51,8 +51,13 @@ struct PolarSurfaceShared {
     PolarRefiner const* refiner = nullptr;  // only read while building a table
     PolarPatchTableOptions tableOptions;
     int numFVarChannels = 0;
-    std::vector<int> firstPtex;      // per control face
-    std::vector<uint8_t> polarFace;  // per control face: fan triangle or 1-2 quad
+    std::vector<int> firstPtex;  // per control face
+    // per control face: 0 Bfr's, 1 polar (fan triangle or 1-2 quad), 2 Far's
+    // patches of the table (a corner at a valence-2 interior vertex, where
+    // OpenSubdiv 3.5.0's Bfr crashes: PixarAnimationStudios/OpenSubdiv#1353)
+    std::vector<uint8_t> polarFace;
+    std::vector<uint8_t> tablePtex;  // per ptex face: a face of kind 2
+    bool leanTable = true;           // no face of kind 2: Far's part at level 0 if it can
     mutable std::once_flag built[2];
     mutable std::unique_ptr<PolarTableData const> data[2];  // vertex, face-varying
     bool caching = true;
@@ -76,6 +81,7 @@ struct PolarFaceSurface {
     std::shared_ptr<PolarSurfaceShared const> shared;
     PolarTableData const* data = nullptr;  // kept alive by shared
     int channel = -1;                      // -1 vertex, else the face-varying channel
+    bool polar = true;                     // false: Far's patches (a valence-2 guard)
     Bfr::Parameterization param;
     int firstPtex = 0;
     std::vector<int> cvs;  // mesh indices of the control points
@@ -248,6 +254,11 @@ template <typename REAL>
 void Surface<REAL>::Clear() {
     _bfr.Clear();
     _polar.reset();
+}
+
+template <typename REAL>
+bool Surface<REAL>::IsPolar() const {
+    return _polar && _polar->polar;
 }
 
 template <typename REAL>
@@ -507,8 +518,8 @@ namespace {
 // irregular: without such a pole Far's part is built at isolation level 0
 // (the factory refuses 0 when one exists: then the options' level).
 std::unique_ptr<PolarPatchTable const> createTable(PolarRefiner const& refiner,
-                                                   PolarPatchTableOptions to) {
-    if (to.isolationLevel > 0) {
+                                                   PolarPatchTableOptions to, bool lean) {
+    if (lean && to.isolationLevel > 0) {
         PolarPatchTableOptions lean = to;
         lean.isolationLevel = 0;
         try {
@@ -554,7 +565,7 @@ std::unique_ptr<internal::PolarTableData const> buildData(internal::PolarSurface
     std::unique_ptr<internal::PolarTableData> D(new internal::PolarTableData);
     PolarPatchTableOptions to = S.tableOptions;
     to.generateFVarTables = fvar;
-    D->table = createTable(*S.refiner, to);
+    D->table = createTable(*S.refiner, to, S.leanTable);
     D->map.reset(new PolarPatchMap(*D->table));
     PolarPatchTable const& T = *D->table;
     D->ptexPatches.resize(T.GetNumPtexFaces());
@@ -564,7 +575,7 @@ std::unique_ptr<internal::PolarTableData const> buildData(internal::PolarSurface
         D->spans.push_back(fvarPatchSpans(T, c));
     for (int p = 0; p < T.GetNumPatches(); ++p) {
         int face = T.GetPatchParams()[p].GetFaceId();
-        if (regions[face].kind != 0)
+        if (regions[face].kind != 0 || S.tablePtex[face])
             D->ptexPatches[face].push_back(p);
     }
     return std::unique_ptr<internal::PolarTableData const>(D.release());
@@ -589,6 +600,25 @@ std::vector<uint8_t> polarFaces(PolarRefiner const& refiner, Far::TopologyLevel 
     return polar;
 }
 
+// Marks (2) the non-polar faces with a corner at a valence-2 interior vertex.
+void markValence2Faces(Far::TopologyLevel const& L, std::vector<uint8_t>& mark) {
+    for (int v = 0; v < L.GetNumVertices(); ++v)
+        if (L.GetVertexEdges(v).size() == 2 && !L.IsVertexBoundary(v))
+            for (int f : L.GetVertexFaces(v))
+                if (mark[f] == 0)
+                    mark[f] = 2;
+}
+
+// Whether the factory needs a table: poles to refine by C^2PS, or faces Bfr
+// cannot make.
+bool needsTable(PolarRefiner const& refiner) {
+    if (refiner.GetNumPoles() > 0 && refiner.GetOptions().scheme == SubdivisionScheme::C2PS)
+        return true;
+    std::vector<uint8_t> mark(refiner.GetBaseFarRefiner().GetLevel(0).GetNumFaces(), 0);
+    markValence2Faces(refiner.GetBaseFarRefiner().GetLevel(0), mark);
+    return std::count(mark.begin(), mark.end(), 2) > 0;
+}
+
 std::shared_ptr<internal::PolarSurfaceShared> makeShared(PolarRefiner const& refiner,
                                                          PolarSurfaceFactoryOptions const& o) {
     Far::TopologyRefiner const& far = refiner.GetBaseFarRefiner();
@@ -608,7 +638,22 @@ std::shared_ptr<internal::PolarSurfaceShared> makeShared(PolarRefiner const& ref
     S->cache.resize((size_t)nf * (1 + S->numFVarChannels));
     for (int f = 0; f < nf; ++f)
         S->firstPtex[f] = ptex.GetFaceId(f);
-    S->polarFace = polarFaces(refiner, far.GetLevel(0));
+    if (refiner.GetOptions().scheme == SubdivisionScheme::C2PS)
+        S->polarFace = polarFaces(refiner, far.GetLevel(0));
+    else
+        S->polarFace.assign(nf, 0);
+    markValence2Faces(far.GetLevel(0), S->polarFace);
+    S->tablePtex.assign(ptex.GetNumFaces(), 0);
+    bool guarded = false;
+    for (int f = 0; f < nf; ++f)
+        if (S->polarFace[f] == 2) {
+            guarded = true;
+            int n = far.GetLevel(0).GetFaceVertices(f).size();
+            for (int k = 0; k < (n == 4 ? 1 : n); ++k)
+                S->tablePtex[S->firstPtex[f] + k] = 1;
+        }
+    // Far's patches stand for Bfr's there: at Bfr's approximation level.
+    S->leanTable = !guarded;
     return S;
 }
 
@@ -737,7 +782,7 @@ PolarSurfaceFactory::PolarSurfaceFactory(PolarRefiner const& refiner, Options co
     : _refiner(refiner), _options(options) {
     Far::TopologyRefiner const& far = refiner.GetBaseFarRefiner();
     _bfr.reset(new Bfr::RefinerSurfaceFactory<>(far, options.GetBfrOptions()));
-    if (refiner.GetNumPoles() > 0 && refiner.GetOptions().scheme == SubdivisionScheme::C2PS)
+    if (needsTable(refiner))
         _shared = makeShared(refiner, options);
 }
 
@@ -762,10 +807,20 @@ Bfr::Parameterization PolarSurfaceFactory::GetFaceParameterization(Index face) c
     return _bfr->GetFaceParameterization(face);
 }
 
-bool PolarSurfaceFactory::IsFacePolar(Index face) const {
+bool PolarSurfaceFactory::fromTable(Index face) const {
     if (!_shared || face < 0 || face >= (int)_shared->firstPtex.size())
         return false;
     return _shared->polarFace[face] != 0;
+}
+
+bool PolarSurfaceFactory::IsFaceFromFarPatches(Index face) const {
+    return fromTable(face) && _shared->polarFace[face] == 2;
+}
+
+bool PolarSurfaceFactory::IsFacePolar(Index face) const {
+    if (!_shared || face < 0 || face >= (int)_shared->firstPtex.size())
+        return false;
+    return _shared->polarFace[face] == 1;
 }
 
 template <typename REAL>
@@ -783,6 +838,7 @@ bool PolarSurfaceFactory::initPolar(Index face, int channel, Surface<REAL>* surf
     F->shared = _shared;
     F->data = &S.Data(channel);
     F->channel = channel;
+    F->polar = S.polarFace[face] == 1;
     F->param = _bfr->GetFaceParameterization(face);
     F->firstPtex = S.firstPtex[face];
     buildFace(F->param.GetFaceSize(), F.get());
@@ -798,7 +854,7 @@ bool PolarSurfaceFactory::initPolar(Index face, int channel, Surface<REAL>* surf
 template <typename REAL>
 bool PolarSurfaceFactory::InitVertexSurface(Index face, Surface<REAL>* surface) const {
     surface->Clear();
-    if (IsFacePolar(face))
+    if (fromTable(face))
         return FaceHasLimitSurface(face) && initPolar(face, -1, surface);
     return _bfr->InitVertexSurface(face, &surface->_bfr);
 }
@@ -813,7 +869,7 @@ template <typename REAL>
 bool PolarSurfaceFactory::InitFaceVaryingSurface(Index face, Surface<REAL>* surface,
                                                  FVarID fvarID) const {
     surface->Clear();
-    if (!IsFacePolar(face))
+    if (!fromTable(face))
         return _bfr->InitFaceVaryingSurface(face, &surface->_bfr, fvarID);
     if (fvarID < 0 || fvarID >= _shared->numFVarChannels)
         return false;  // as Bfr: no such channel

@@ -6,16 +6,10 @@
 #include "far_polar/surfaceTessellation.h"
 
 #include "far_polar/error.h"
-#include "far_polar/patchSampling.h"
-#include "far_polar/polarPatchMap.h"
-#include "far_polar/polarPatchTableFactory.h"
 #include "far_polar/polarSurfaceFactory.h"
 
 #include <opensubdiv/bfr/tessellation.h>
-#include <opensubdiv/far/ptexIndices.h>
 #include <opensubdiv/far/topologyRefiner.h>
-
-#include <memory>
 
 #include <array>
 #include <cmath>
@@ -170,71 +164,6 @@ ControlMesh const& LevelZeroMesh(PolarRefiner const& refiner) {
     return prep ? prep->mesh : refiner.GetControlMesh();
 }
 
-/// A PolarPatchTable evaluated at the Bfr coordinates of a face (Bfr's quad
-/// coordinates are its ptex (u, v), a non-quad's normalized sub-face
-/// coordinates those of its sub-face's ptex face): the face-varying patches
-/// of the polar faces (generateFVarTables), and positions and normals where
-/// Bfr cannot make the surface (see Val2Faces).
-struct PatchEvaluator {
-    std::unique_ptr<PolarPatchTable const> table;
-    std::unique_ptr<PolarPatchMap> map;
-    std::unique_ptr<Far::PtexIndices> ptex;
-    std::vector<double> points, fvarPoints;  ///< ComputePoints, ComputeFVarPoints
-    int channel = -1;
-
-    PatchEvaluator(PolarRefiner const& refiner, std::vector<double> const& level0, int ch,
-                   int polarDepth)
-        : channel(ch) {
-        PolarPatchTableOptions o;
-        o.generateFVarTables = ch >= 0;
-        o.polarDepth = polarDepth;
-        table = PolarPatchTableFactory::Create(refiner, o);
-        map = std::make_unique<PolarPatchMap>(*table);
-        ptex = std::make_unique<Far::PtexIndices>(refiner.GetBaseFarRefiner());
-        points = table->ComputePoints(level0);
-        if (ch >= 0)
-            fvarPoints = table->ComputeFVarPoints(
-                LevelZeroMesh(refiner).fvarChannels[(size_t)ch].values, ch);
-    }
-    /// The ptex face and (u, v) of Bfr coordinate \p uv of \p face.
-    int Locate(int face, Bfr::Parameterization const& param, double const uv[2],
-               double st[2]) const {
-        st[0] = uv[0], st[1] = uv[1];
-        int sub = param.HasSubFaces() ? param.ConvertCoordToNormalizedSubFace(uv, st) : 0;
-        return ptex->GetFaceId(face) + sub;
-    }
-    void UV(int face, Bfr::Parameterization const& param, double const uv[2], double out[2]) const {
-        double st[2], s, t;
-        int pf = Locate(face, param, uv, st);
-        PolarPatchTable::PatchHandle h;
-        FAR_POLAR_CHECK(map->FindPatch(pf, st[0], st[1], &h, &s, &t),
-                        "TessellateSurfaces: no face-varying patch at a sample");
-        std::vector<double> value((size_t)table->GetFVarValueWidth(channel));
-        table->EvaluateFaceVarying(h, s, t, fvarPoints, channel, value.data());
-        out[0] = value[0];
-        out[1] = value.size() > 1 ? value[1] : 0.0;
-    }
-    void Point(int face, Bfr::Parameterization const& param, double const uv[2], double P[3],
-               double N[3]) const {
-        double st[2];
-        int pf = Locate(face, param, uv, st);
-        SamplePositionNormal(*table, *map, points, pf, st[0], st[1], P, N);
-    }
-};
-
-/// Faces with a valence-2 interior vertex at a corner: OpenSubdiv 3.5.0's
-/// Bfr crashes building their irregular patch (catmark_val2_interior; see
-/// PixarAnimationStudios/OpenSubdiv#1353), so they are evaluated through
-/// Far's patches (PatchEvaluator) instead.
-std::vector<char> Val2Faces(Far::TopologyLevel const& L) {
-    std::vector<char> out((size_t)L.GetNumFaces(), 0);
-    for (int v = 0; v < L.GetNumVertices(); ++v)
-        if (L.GetVertexEdges(v).size() == 2 && !L.IsVertexBoundary(v))
-            for (int f : L.GetVertexFaces(v))
-                out[(size_t)f] = 1;
-    return out;
-}
-
 /// The channel to evaluate, or -1.
 int UsableChannel(PolarRefiner const& refiner, int channel) {
     ControlMesh const& m = LevelZeroMesh(refiner);
@@ -252,23 +181,12 @@ struct Tessellator {
     SurfaceTessellationOptions const& options;
     Far::TopologyLevel const& L;
     PolarSurfaceFactory factory;
-    std::vector<char> val2;  // faces Bfr cannot make (Val2Faces)
     int channel, R;
     ExactWeld points, uvWeld;
     SurfaceTessellation T;
     Surface<double> surface, fvar;
     std::vector<double> patch, uv;
     std::vector<int> ids, uvIds, fresh, facets;
-    std::unique_ptr<PatchEvaluator> patches;  // made when first needed
-
-    PatchEvaluator const& Patches() {
-        if (!patches)
-            patches = std::make_unique<PatchEvaluator>(refiner, control, channel,
-                                                       factory.GetOptions().GetPolarDepth());
-        return *patches;
-    }
-    /// Through Far's patches: a face Bfr cannot make.
-    bool ByPatches(int f) const { return val2[(size_t)f] && !factory.IsFacePolar(f); }
 
     Tessellator(PolarRefiner const& r, std::vector<double> const& x,
                 SurfaceTessellationOptions const& o)
@@ -277,7 +195,6 @@ struct Tessellator {
           options(o),
           L(r.GetBaseFarRefiner().GetLevel(0)),
           factory(r),
-          val2(Val2Faces(L)),
           channel(UsableChannel(r, o.uvChannel)),
           R(o.rate + (o.rate & 1)),
           points(L.GetNumVertices(), L.GetNumEdges(), R),
@@ -289,12 +206,11 @@ struct Tessellator {
         if (!factory.FaceHasLimitSurface(f))
             return;  // a hole: no limit surface
         Bfr::Parameterization param = factory.GetFaceParameterization(f);
-        if (!ByPatches(f)) {
-            FAR_POLAR_CHECK(factory.InitVertexSurface(f, &surface),
-                            "TessellateSurfaces: no surface for a face");
-            patch.resize(3 * (size_t)surface.GetNumPatchPoints());
-            surface.PreparePatchPoints(control.data(), 3, patch.data(), 3);
-        }
+        FAR_POLAR_CHECK(factory.InitVertexSurface(f, &surface),
+                        "TessellateSurfaces: no surface for a face");
+        patch.resize(3 * (size_t)surface.GetNumPatchPoints());
+        surface.PreparePatchPoints(control.data(), 3, patch.data(), 3);
+        T.numPatchFaces += factory.IsFaceFromFarPatches(f) ? 1 : 0;
         Bfr::Tessellation tess(param, R,
                                Bfr::Tessellation::Options().SetFacetSize(4).PreserveQuads(true));
         uv.resize(2 * (size_t)tess.GetNumCoords());
@@ -304,14 +220,7 @@ struct Tessellator {
         points.Assign(MakeFaceKeys(L, f, L.GetFaceVertices(f)), tess.GetNumCoords(), ids, fresh);
         T.positions.resize(3 * (size_t)points.Count());
         T.normals.resize(3 * (size_t)points.Count());
-        if (!ByPatches(f)) {
-            EvaluatePoints(surface, patch, uv, ids, fresh, T);
-        } else {
-            for (int b : fresh)
-                Patches().Point(f, param, &uv[2 * (size_t)b], &T.positions[3 * (size_t)ids[b]],
-                                &T.normals[3 * (size_t)ids[b]]);
-            ++T.numPatchFaces;
-        }
+        EvaluatePoints(surface, patch, uv, ids, fresh, T);
         if (channel >= 0)
             FaceUVs(f, tess.GetNumCoords());
         facets.resize((size_t)tess.GetFacetSize() * tess.GetNumFacets());
@@ -337,17 +246,10 @@ struct Tessellator {
         Far::ConstIndexArray values = L.GetFaceFVarValues(f, channel);
         uvWeld.Assign(MakeFaceKeys(L, f, values), numCoords, uvIds, fresh);
         T.uvs.resize(2 * (size_t)uvWeld.Count());
-        if (!ByPatches(f) && factory.InitFaceVaryingSurface(f, &fvar, channel)) {
-            EvaluateUVs(fvar, ch, uv, uvIds, fresh, T);
-            return;
-        }
-        FAR_POLAR_CHECK(factory.IsFacePolar(f) || ByPatches(f),
-                        "TessellateSurfaces: no face-varying surface for a non-polar face");
-        Bfr::Parameterization param = factory.GetFaceParameterization(f);
-        for (int b : fresh)  // a polar face: the C^2PS face-varying patches
-            Patches().UV(f, param, &uv[2 * (size_t)b], &T.uvs[2 * (size_t)uvIds[b]]);
-        if (factory.IsFacePolar(f))
-            ++T.numPolarUVFaces;
+        FAR_POLAR_CHECK(factory.InitFaceVaryingSurface(f, &fvar, channel),
+                        "TessellateSurfaces: no face-varying surface for a face");
+        EvaluateUVs(fvar, ch, uv, uvIds, fresh, T);
+        T.numPolarUVFaces += fvar.IsPolar() ? 1 : 0;
     }
 };
 

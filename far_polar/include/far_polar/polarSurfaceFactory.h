@@ -132,6 +132,12 @@ public:
     Bfr::Parameterization GetFaceParameterization(Index face) const;
     /// \brief Whether face \p face lies in links 0-2 of a pole (C^2PS surface).
     bool IsFacePolar(Index face) const;
+    /// \brief Whether face \p face's surfaces are Far's patches (PolarPatchTable
+    /// at isolation GetApproxLevelSmooth(), Gregory end caps) instead of Bfr's:
+    /// the non-polar faces with a corner at a valence-2 interior vertex, where
+    /// OpenSubdiv 3.5.0's Bfr crashes building the surface (fixed upstream
+    /// after 3.5.0, PixarAnimationStudios/OpenSubdiv#1353).
+    bool IsFaceFromFarPatches(Index face) const;
 
     /// \brief Initializes \p surface with the vertex surface of \p face.
     template <typename REAL>
@@ -182,6 +188,7 @@ private:
     Surface<REAL>* create(Index face, int kind, FVarID id) const;
     template <typename REAL>
     bool initPolar(Index face, int channel, Surface<REAL>* surface) const;
+    bool fromTable(Index face) const;  // polar, or Bfr 3.5.0 cannot make it
 
     PolarRefiner const& _refiner;
     Options _options;

@@ -65,8 +65,9 @@ public:
     bool IsValid() const { return _polar ? true : _bfr.IsValid(); }
     /// \brief Back to the invalid, default-constructed state.
     void Clear();
-    /// \brief The C^2PS limit of a polar face (false: Bfr's surface).
-    bool IsPolar() const { return (bool)_polar; }
+    /// \brief The C^2PS limit of a polar face (false: Bfr's surface, or
+    /// Far's patches where OpenSubdiv 3.5.0's Bfr cannot make it).
+    bool IsPolar() const;
 
     /// \brief The face's parameterization: Bfr's for that face under Catmark.
     Bfr::Parameterization GetParameterization() const;

@@ -37,7 +37,7 @@ struct SurfaceTessellation {
     std::vector<double> uvs;        ///< 2 per texture coordinate (empty: no channel)
     std::vector<int> faceUVs;       ///< texture coordinate indices, parallel to faceVertices
     int numPatchFaces = 0;          ///< faces evaluated through Far's patches (see below)
-    int numPolarUVFaces = 0;        ///< polar faces whose uvs are the fallback (see below)
+    int numPolarUVFaces = 0;        ///< polar faces whose uvs are polar face-varying surfaces
 };
 
 /// \brief Tessellates every non-hole face of \p refiner's control mesh at
@@ -54,19 +54,16 @@ struct SurfaceTessellation {
 /// coordinates are welded the same way where the face-varying values of the
 /// corners agree (a seam gets its own coordinates on each side).
 ///
-/// Texture coordinates are the channel's face-varying limit: Bfr's
-/// face-varying surface on the faces away from the poles, and on the polar
-/// faces (where PolarSurfaceFactory makes no face-varying surface yet) the
-/// face-varying patches of a PolarPatchTable made with generateFVarTables,
-/// at the ptex location of each sample (C^2PS patches of the values where
-/// the channel is continuous at the pole, the limit of the linear fan rule at
-/// seam poles and in mode FVAR_LINEAR_ALL: see PolarPatchTable);
-/// numPolarUVFaces counts those faces.
+/// Texture coordinates are the channel's face-varying limit: the factory's
+/// face-varying surfaces, Bfr's away from the poles and on the polar faces
+/// the face-varying patches of a PolarPatchTable (C^2PS patches of the values
+/// where the channel is continuous at the pole, the limit of the linear fan
+/// rule at seam poles and in mode FVAR_LINEAR_ALL: see PolarPatchTable);
+/// numPolarUVFaces counts the polar faces.
 ///
 /// Faces with a valence-2 interior vertex at a corner (away from the poles)
-/// are evaluated through Far's patches (PolarPatchTable at the samples' ptex
-/// locations: positions, normals, face-varying values) because OpenSubdiv
-/// 3.5.0's Bfr crashes building their surfaces; numPatchFaces counts them.
+/// are Far's patches (PolarSurfaceFactory::IsFaceFromFarPatches: OpenSubdiv
+/// 3.5.0's Bfr crashes building their surfaces); numPatchFaces counts them.
 ///
 /// \note Throws far_polar::Error when the rate is outside 1..1024 or the
 ///       positions do not match the mesh.
