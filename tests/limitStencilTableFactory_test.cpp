@@ -13,8 +13,11 @@
 #include "far_polar/polarPatchMap.h"
 #include "far_polar/polarPatchTableFactory.h"
 #include "far_polar/polarRefiner.h"
+#include "far_polar/polarSurfaceFactory.h"
+#include "far_polar/polePreparation.h"
 #include "far_polar/primvarRefiner.h"
 #include "testUtils.h"
+#include "uvMeshes.h"
 
 #include <opensubdiv/far/ptexIndices.h>
 #include <opensubdiv/far/stencilTableFactory.h>
@@ -247,6 +250,101 @@ TEST(LimitStencilTableFactory, DerivativesAreFarsPtexDerivativesOnPolarFaces) {
     }
     std::printf("%zu polar ptex faces: finite differences %.2e (relative)\n", factor.size(), worst);
     EXPECT_LE(worst, 1e-6);
+}
+
+// Random locations on every ptex face of a refiner's level 0 (the prepared
+// cage's with a preparation).
+Locations RandomLocations(PolarRefiner const& refiner, int perFace, unsigned seed) {
+    Far::PtexIndices ptex(refiner.GetBaseFarRefiner());
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> U(0.0, 1.0);
+    Locations L;
+    for (int p = 0; p < ptex.GetNumFaces(); ++p) {
+        std::vector<double> s, t;
+        for (int i = 0; i < perFace; ++i)
+            s.push_back(U(rng)), t.push_back(U(rng));
+        L.Add(p, s, t);
+    }
+    return L;
+}
+
+// Face-varying stencils on the polar faces too: on a dome whose UVs are the
+// (x, y) of its control points (continuous at the pole, a smooth mode) the
+// UV stencils applied to the UVs are the vertex stencils applied to the
+// positions, in (x, y), with their derivatives, everywhere.
+TEST(LimitStencilTableFactory, FaceVaryingStencilsOnPolarFacesAreTheSurfacesXY) {
+    ControlMesh mesh = test::UvDome(9, 6, 0.1);
+    mesh.sdcOptions.SetFVarLinearInterpolation(OpenSubdiv::Sdc::Options::FVAR_LINEAR_CORNERS_ONLY);
+    PolarRefiner refiner(mesh);
+    Locations locs = RandomLocations(refiner, 4, 21);
+    Factory::Options o;
+    o.generate2ndDerivatives = true;
+    std::unique_ptr<Far::LimitStencilTableReal<double> const> V(
+        Factory::Create(refiner, locs.Get(), o));
+    o.interpolationMode = FarFactory::INTERPOLATE_FACE_VARYING;
+    o.fvarChannel = 0;
+    std::unique_ptr<Far::LimitStencilTableReal<double> const> F(
+        Factory::Create(refiner, locs.Get(), o));
+    EXPECT_EQ(F->GetNumControlVertices(), mesh.fvarChannels[0].numValues);
+    std::vector<double> uv3;  // the UVs as 3-vectors (z = 0) for Apply
+    for (size_t i = 0; i < mesh.fvarChannels[0].values.size(); i += 2)
+        uv3.insert(uv3.end(),
+                   {mesh.fvarChannels[0].values[i], mesh.fvarChannels[0].values[i + 1], 0.0});
+    std::vector<double> a = Apply(*V, mesh.positions), b = Apply(*F, uv3);
+    double worst = 0.0;
+    for (size_t i = 0; i < a.size(); i += 3)
+        worst = std::max({worst, std::fabs(a[i] - b[i]), std::fabs(a[i + 1] - b[i + 1])});
+    EXPECT_LE(worst, 1e-11);
+    std::printf("%d stencils: face-varying vs vertex (x, y) %.2e\n", F->GetNumStencils(), worst);
+}
+
+// A refiner with prepared poles (the cylinder's 32-gon caps poked into fans):
+// the locations are on the prepared cage's ptex faces, the stencils on the
+// original control points, and applied to them they give the surfaces of the
+// prepared points (PrepareControlPoints).
+TEST(LimitStencilTableFactory, PreparedRefinerStencilsAreOnTheOriginalPoints) {
+    ControlMesh mesh = ReadObj(test::DataPath("cylinder_default.obj"));
+    PolarRefiner::Options ro;
+    ro.preparePoles = true;
+    PolarRefiner refiner(mesh, ro);
+    ASSERT_NE(refiner.GetPreparation(), nullptr);
+    ASSERT_EQ(refiner.GetNumPoles(), 2);
+    Locations locs = RandomLocations(refiner, 3, 8);
+    Factory::Options o;
+    std::unique_ptr<Far::LimitStencilTableReal<double> const> T(
+        Factory::Create(refiner, locs.Get(), o));
+    EXPECT_EQ(T->GetNumControlVertices(), mesh.numVertices);
+    std::vector<double> got = Apply(*T, mesh.positions);
+    std::vector<double> prepared = PrepareControlPoints(refiner, mesh.positions);
+    PolarSurfaceFactory factory(refiner);
+    Far::PtexIndices ptex(refiner.GetBaseFarRefiner());
+    double worst = 0.0;
+    int row = 0, polar = 0;
+    for (auto const& A : locs.Get()) {
+        int face = 0;
+        while (face + 1 < factory.GetNumFaces() && ptex.GetFaceId(face + 1) <= A.ptexIdx)
+            ++face;
+        Surface<double> s;
+        ASSERT_TRUE(factory.InitVertexSurface(face, &s));
+        polar += s.IsPolar();
+        std::vector<double> pp(3 * (size_t)s.GetNumPatchPoints());
+        s.PreparePatchPoints(prepared.data(), 3, pp.data(), 3);
+        for (int i = 0; i < A.numLocations; ++i, ++row) {
+            double st[2] = {A.s[i], A.t[i]}, uv[2] = {st[0], st[1]}, P[3], Du[3], Dv[3];
+            if (s.GetParameterization().HasSubFaces())
+                s.GetParameterization().ConvertNormalizedSubFaceToCoord(
+                    A.ptexIdx - ptex.GetFaceId(face), st, uv);
+            s.Evaluate(uv, pp.data(), 3, P, Du, Dv);
+            for (int c = 0; c < 3; ++c)
+                worst = std::max({worst, std::fabs(got[18 * (size_t)row + c] - P[c]),
+                                  std::fabs(got[18 * (size_t)row + 3 + c] - Du[c]),
+                                  std::fabs(got[18 * (size_t)row + 6 + c] - Dv[c])});
+        }
+    }
+    EXPECT_GT(polar, 0);
+    EXPECT_LE(worst, 1e-12 * Size(mesh));
+    std::printf("%d stencils of a prepared refiner: vs its surfaces %.2e of the size\n", row,
+                worst / Size(mesh));
 }
 
 TEST(LimitStencilTableFactory, OptionsAndErrors) {

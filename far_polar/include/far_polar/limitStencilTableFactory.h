@@ -26,7 +26,14 @@ namespace far_polar {
 /// (Far's 2^depth scaling; Bfr's sub-face tile coordinate), in the pole
 /// corners too. At the pole itself (s = t = 0 of a pole corner) the
 /// derivatives are the one-sided ones along the corner's two edges (see
-/// Surface).
+/// Surface). Face-varying stencils (INTERPOLATE_FACE_VARYING, fvarChannel)
+/// are on the channel's control values, from the factory's face-varying
+/// surfaces, polar faces included.
+///
+/// A refiner with prepared poles (PolarRefiner::Options::preparePoles): the
+/// locations are ptex locations of the prepared cage (level 0, whose faces
+/// the surfaces have), and the stencils are on the original control points
+/// (or values), composed with the preparation's operator.
 template <typename REAL>
 class LimitStencilTableFactoryReal {
 public:
@@ -50,8 +57,8 @@ public:
     /// @param factory        optional: a surface factory of \p refiner to use
     ///                       (saves building one)
     /// \note The caller deletes the table. Throws far_polar::Error for a ptex
-    ///       index out of range, a hole face, a face-varying channel out of
-    ///       range, and face-varying stencils on a polar face (not done).
+    ///       index out of range, a hole face, and a face-varying channel out of
+    ///       range.
     static OpenSubdiv::Far::LimitStencilTableReal<REAL> const* Create(
         PolarRefiner const& refiner, LocationArrayVec const& locationArrays,
         Options options = Options(), PolarSurfaceFactory const* factory = nullptr);
