@@ -60,3 +60,12 @@ endif()
 add_executable(primvar_bench primvar_bench.cpp)
 target_link_libraries(primvar_bench PRIVATE far_polar benchmark::benchmark far_polar_warnings)
 target_compile_definitions(primvar_bench PRIVATE FAR_POLAR_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+
+# fvar_bench: texture coordinates on the limit (face-varying EvalPatches and
+# face-varying surfaces) against Far's and Bfr's, same meshes, same run.
+add_executable(fvar_bench fvar_bench.cpp benchMeshes.cpp benchMeshes.h)
+target_link_libraries(fvar_bench PRIVATE far_polar benchmark::benchmark far_polar_warnings)
+if(FAR_POLAR_BUILD_TESTS)
+    add_test(NAME fvar_bench_smoke COMMAND fvar_bench --smoke --benchmark_min_time=0)
+    set_tests_properties(fvar_bench_smoke PROPERTIES TIMEOUT 300 LABELS bench)
+endif()

@@ -105,6 +105,11 @@ struct PolarFaceSurface {
                                    [](int p, Run const& r) { return p < r.patch; });
         FAR_POLAR_CHECK(it != runs.begin(), "polar surface: patch not its face's");
         --it;
+        FAR_POLAR_CHECK(
+            patch - it->patch <
+                (int)((it + 1 == runs.end() ? localIdx.size() : (it + 1)->first) - it->first) /
+                    it->size,
+            "polar surface: patch not its face's");
         return localIdx.data() + it->first + (size_t)(patch - it->patch) * it->size;
     }
 
@@ -220,7 +225,9 @@ int polarBasis(PolarFaceSurface const& F, double const uv[2], int nd, double w[6
     double st[2] = {uv[0], uv[1]};
     double f = 1.0;  // d(normalized sub-face coordinate) / d(Bfr coordinate)
     if (F.param.HasSubFaces()) {
-        ptex += F.param.ConvertCoordToNormalizedSubFace(uv, st);
+        // A coordinate outside the face's tiles: its nearest sub-face's (clamped below).
+        int sub = F.param.ConvertCoordToNormalizedSubFace(uv, st);
+        ptex += std::min(std::max(sub, 0), F.param.GetFaceSize() - 1);
         f = 2.0;
     }
     PolarPatchTable const& T = F.Table();
