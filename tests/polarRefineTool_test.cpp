@@ -2,7 +2,9 @@
 // Tests of the polar_refine tool: --report against the library's closed form,
 // --out against RefinePositions, and failures (exit 2, one line, no file).
 //
+#include "far_polar/fvarLimits.h"
 #include "far_polar/polarLimit.h"
+#include "far_polar/polarPatchTableFactory.h"
 #include "far_polar/polarRefiner.h"
 #include "far_polar/primvarRefiner.h"
 #include "far_polar/surfaceTessellation.h"
@@ -236,22 +238,45 @@ TEST(PolarRefineToolUVs, OutWritesTheLevelTextureCoordinates) {
 }
 
 // With --limit-positions the faces are f v/t/n: limit positions and normals,
-// the level-L texture coordinates (not limits) unchanged.
-TEST(PolarRefineToolUVs, LimitPositionsWriteVtAndVn) {
-    std::string in = Tmp("dome_limit.obj"), out = Tmp("dome_limit_out.obj");
-    test::WriteUvObj(in, test::UvDome(6, 6), 1);
-    ToolRun r = RunTool(in + " --level 2 --limit-positions --out " + out);
-    ASSERT_EQ(r.status, 0) << r.err;
-    std::string text = ReadText(out);
-    EXPECT_TRUE(std::regex_search(text, std::regex(R"(\nf [0-9]+/[0-9]+/[0-9]+ )")))
-        << text.substr(0, 200);
-    EXPECT_NE(text.find("\nvn "), std::string::npos);
-    ControlMesh written = ReadObj(out);
-    LevelUVs uv = ExpectedUVs(in, 2);
-    ASSERT_EQ(written.fvarChannels.size(), 1u);
-    EXPECT_EQ(written.fvarChannels[0].values, uv.values);
-    EXPECT_EQ(written.fvarChannels[0].valueIndices, uv.indices);
-    for (std::string const& p : {in, out})
+// and the limits of the texture coordinates (LimitFaceVarying in this process:
+// one per level-L value, %.17g, the value indices of --out), which differ
+// from the level-L values --out writes without it on the dome (continuous at
+// its pole) and the UV sphere (a seam through each pole), both corners-only,
+// and equal them on catmark_fvar_bound1 and catmark_hole_test2 (untagged:
+// mode all, linear UVs, whose limits are the values).
+TEST(PolarRefineToolUVs, LimitPositionsWriteLimitVtAndVn) {
+    std::vector<std::string> inputs = UvInputs();
+    std::string out = Tmp("limit_out.obj"), refinedOut = Tmp("limit_refined.obj");
+    for (std::string const& in : inputs)
+        for (char const* from : {"stencils", "patches"}) {
+            SCOPED_TRACE(in + " --limit-from " + from);
+            ToolRun r =
+                RunTool(in + " --level 2 --limit-positions --limit-from " + from + " --out " + out);
+            ASSERT_EQ(r.status, 0) << r.err;
+            ASSERT_EQ(RunTool(in + " --level 2 --out " + refinedOut).status, 0);
+            std::string text = ReadText(out);
+            EXPECT_TRUE(std::regex_search(text, std::regex(R"(\nf [0-9]+/[0-9]+/[0-9]+ )")))
+                << text.substr(0, 200);
+            EXPECT_NE(text.find("\nvn "), std::string::npos);
+            ControlMesh written = ReadObj(out), refined = ReadObj(refinedOut);
+            ASSERT_EQ(written.fvarChannels.size(), 1u);
+            PolarRefiner pr(ReadObj(in));
+            pr.RefineUniform(2);
+            PolarPatchTableOptions po;
+            po.generateFVarTables = true;
+            auto table = PolarPatchTableFactory::Create(pr, po);
+            EXPECT_EQ(written.fvarChannels[0].values, LimitFaceVarying(pr, *table, 2, 0));
+            EXPECT_EQ(written.fvarChannels[0].numValues, refined.fvarChannels[0].numValues);
+            EXPECT_EQ(written.fvarChannels[0].valueIndices, refined.fvarChannels[0].valueIndices);
+            double moved =
+                test::MaxAbsDiff(written.fvarChannels[0].values, refined.fvarChannels[0].values);
+            if (pr.GetControlMesh().sdcOptions.GetFVarLinearInterpolation() ==
+                FVar::FVAR_LINEAR_ALL)
+                EXPECT_LE(moved, 1e-12);  // untagged: Far's default, linear UVs
+            else
+                EXPECT_GT(moved, 1e-3);
+        }
+    for (std::string const& p : {inputs[0], inputs[1], out, refinedOut})
         std::remove(p.c_str());
 }
 

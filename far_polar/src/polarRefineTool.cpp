@@ -10,12 +10,14 @@
 //             [--precision float|double]]
 //
 // Texture coordinates (OBJ vt, face-varying channel 0) are refined with the
-// mesh and written by --out; stencil files carry every channel's tables.
+// mesh and written by --out (their limits with --limit-positions and
+// --tessellate); stencil files carry every channel's tables.
 // Stencil files are described in docs/stencil-format.md.
 //
 #include "far_polar/polarRefineTool.h"
 
 #include "far_polar/error.h"
+#include "far_polar/fvarLimits.h"
 #include "far_polar/limitTessellation.h"
 #include "far_polar/meshFile.h"
 #include "far_polar/names.h"
@@ -36,6 +38,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <memory>
 #include <new>
 #include <ostream>
 #include <string>
@@ -86,7 +89,9 @@ char const* const kUsage =
     "                            fan's 1-link is irregular, creased or shared); inputs stay\n"
     "                            the control points; --out at level 0 writes that cage\n"
     "  --limit-positions         with --out: move the level-L vertices to the limit\n"
-    "                            surface and write their normals as vn\n"
+    "                            surface and write their normals as vn, and the\n"
+    "                            texture coordinates' limits (each face corner's in\n"
+    "                            its own face, so seams stay apart) as vt\n"
     "  --limit-from patches|stencils  with --limit-positions: evaluate the limit through\n"
     "                            the patch table at each vertex's ptex location, or (default)\n"
     "                            through the limit stencils\n"
@@ -272,9 +277,9 @@ void tessellate(ToolOptions const& o, PolarRefiner const& refiner, ControlMesh c
 }
 
 /// The level-L positions (or limit positions and normals) that --out writes,
-/// with channel 0's level-L values (the refined values, also with
-/// --limit-positions); with --tessellate the welded limit tessellation
-/// (TessellateSurfaces: facets, normals, channel 0's limit values).
+/// with channel 0's level-L values (the refined values; with
+/// --limit-positions their limits, LimitFaceVarying); with --tessellate the welded limit
+/// tessellation (TessellateSurfaces: facets, normals, channel 0's limit values).
 void computeMesh(ToolOptions const& o, PolarRefiner const& refiner, ControlMesh const& mesh,
                  OutMesh& out) {
     std::vector<double>& pos = out.pos;
@@ -293,10 +298,17 @@ void computeMesh(ToolOptions const& o, PolarRefiner const& refiner, ControlMesh 
         out.uvs.values = RefineFaceVarying(refiner, 0, level);
         GetVisibleFaceValues(LL, 0, out.uvs.valueIndices);
     }
+    std::unique_ptr<PolarPatchTable const> table;
+    if (o.limitPositions && (out.hasUVs || o.limitFrom == "patches")) {
+        PolarPatchTableOptions po;
+        po.generateFVarTables = out.hasUVs;
+        table = PolarPatchTableFactory::Create(refiner, po);
+    }
+    if (o.limitPositions && out.hasUVs)  // each corner's limit in its own face
+        out.uvs.values = LimitFaceVarying(refiner, *table, level, 0);
     if (o.tessellate) {
         tessellate(o, refiner, mesh, out);
     } else if (o.limitPositions && o.limitFrom == "patches") {
-        auto table = PolarPatchTableFactory::Create(refiner);
         EvaluateVertexLimitsFromPatches(
             refiner, *table, level, PrepareControlPoints(refiner, mesh.positions), &pos, &normals);
     } else if (o.limitPositions) {

@@ -12,6 +12,7 @@
 #include "far_polar/error.h"
 #include "far_polar/farDescriptor.h"
 #include "far_polar/farErrors.h"
+#include "far_polar/fvarLimits.h"
 #include "far_polar/fvarTessellation.h"
 #include "far_polar/levelOperators.h"
 #include "far_polar/limitRows.h"
