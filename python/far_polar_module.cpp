@@ -7,6 +7,7 @@
 //   r.refine(3)
 //   r.positions(3), r.faces(3), r.stencils(3), r.limit(3), r.poles(), r.rejected()
 //   r.refine_uvs(3), r.stencils(3, interpolation="face-varying")   # UVs (OBJ vt)
+//   r.limit_uvs(3)                                                  # their limits
 //
 // Option names and defaults are the library's (far_polar/names.h: the names
 // polar_refine and osd_viewer take), and report() is far_polar/report.h's
@@ -21,10 +22,12 @@
 //
 #include "far_polar/controlMesh.h"
 #include "far_polar/error.h"
+#include "far_polar/fvarLimits.h"
 #include "far_polar/meshFile.h"
 #include "far_polar/names.h"
 #include "far_polar/objIO.h"
 #include "far_polar/polarLimit.h"
+#include "far_polar/polarPatchTableFactory.h"
 #include "far_polar/polarRefiner.h"
 #include "far_polar/polarStencilTableFactory.h"
 #include "far_polar/polarSurfaceFactory.h"
@@ -836,6 +839,34 @@ void bindRefinerResults(py::class_<PyRefiner>& cls) {
             "Varying data (V_0, K) refined to level L (V_L, K) by Far's varying\n"
             "(linear) weights, as stencils(interpolation='varying'); needs\n"
             "Refiner(..., varying=True).")
+        .def(
+            "limit_uvs",
+            [](PyRefiner const& s, py::object level, int channel, bool holes) {
+                int l = s.Level(level);
+                if (channel < 0 || channel >= s.r().GetNumFVarChannels())
+                    throw Error("UV channel " + std::to_string(channel) +
+                                " does not exist (the mesh has " +
+                                std::to_string(s.r().GetNumFVarChannels()) + ")");
+                PolarPatchTableOptions po;
+                po.generateFVarTables = true;
+                auto table = PolarPatchTableFactory::Create(s.r(), po);
+                std::vector<double> values = LimitFaceVarying(s.r(), *table, l, channel);
+                internal::PolarLevel const& L = s.r().GetLevelData(l);
+                std::vector<int> indices;
+                if (holes)
+                    indices = L.fvar[(size_t)channel].valueIndices;
+                else
+                    GetVisibleFaceValues(L, channel, indices);
+                return py::make_tuple(Rows(values, table->GetFVarValueWidth(channel)),
+                                      Array1<int32_t>(indices));
+            },
+            py::arg("level") = py::none(), py::arg("channel") = 0, py::arg("holes") = false,
+            "Limits of the level-L UVs of a channel: (values (N_L, 2) float64,\n"
+            "uv_indices int32), numbered and indexed as refine_uvs(level, channel, holes).\n"
+            "Each value is the channel's face-varying patch at a face corner using it, in\n"
+            "that face (seams keep both sides; at a seam pole each fan triangle its own\n"
+            "value): the vt of polar_refine --limit-positions, the UVs that go with\n"
+            "limit(level)['positions']. Values of hole faces only keep refine_uvs'.")
         .def(
             "uv_pole_continuous",
             [](PyRefiner const& s, int channel) {
