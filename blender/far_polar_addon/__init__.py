@@ -280,8 +280,8 @@ def refine_object(fp, obj, levels, scheme, limit_surface, boundary_smooth="ALL",
     """Refines obj's base mesh (modifiers ignored) in its local coordinates.
     Returns (refiner, points, face_sizes, face_vertices, normals or None, uvs),
     uvs a list of (UV map name, per-loop UVs of the result (loops, 2)): the UV
-    maps refined as face-varying data (refined values, also with the limit
-    surface)."""
+    maps refined as face-varying data (refine_uvs), and with the limit surface
+    their limits (limit_uvs: each loop's in its own face, seams kept)."""
     mesh = mesh_to_far_polar(fp, obj.data, BOUNDARY[boundary_smooth], use_creases, obj.name,
                              UV_SMOOTH[uv_smooth], uv_maps)
     r = fp.Refiner(mesh, scheme=scheme.lower(), prepare_poles=prepare_poles)
@@ -289,7 +289,8 @@ def refine_object(fp, obj, levels, scheme, limit_surface, boundary_smooth="ALL",
     fs, fv = r.faces(levels)
     uvs = []
     for c, name in enumerate(mesh.uv_names):
-        values, indices = r.refine_uvs(levels, channel=c)
+        uvs_of = r.limit_uvs if limit_surface else r.refine_uvs
+        values, indices = uvs_of(levels, channel=c)
         uvs.append((name, values[indices]))
     if limit_surface:
         lim = r.limit(levels)
@@ -340,7 +341,8 @@ class OBJECT_OT_far_polar_subdivide(bpy.types.Operator):
     scheme: EnumProperty(name="Scheme", items=SCHEMES, default="C2PS")
     limit_surface: BoolProperty(
         name="Limit Surface", default=False,
-        description="Move the refined vertices to the limit surface and use its normals")
+        description="Move the refined vertices to the limit surface and use its normals; "
+                    "the UV maps get their limits too")
     keep_original: BoolProperty(
         name="Keep Original", default=True,
         description="Put the result in a new object (replaced on the next run) and hide the "

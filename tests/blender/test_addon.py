@@ -19,7 +19,8 @@ checks:
   - UV maps: CATMARK loop positions and UVs against Blender's own modifier
     (without the limit surface: plain OpenSubdiv refinement) in all six UV
     Smooth modes; C2PS on the UV sphere: the UV maps carried, one UV per loop,
-    inside [0, 1], the u = 0 | 1 seam kept; several maps, the active one, none.
+    inside [0, 1], the u = 0 | 1 seam kept; several maps, the active one, none;
+    with the limit surface every map = the module's limit_uvs (float32).
 Any failed check raises; --python-exit-code 1 turns that into exit status 1.
 """
 import json
@@ -595,7 +596,7 @@ layer.data.foreach_set("uv", gap.astype(np.float32).ravel())
 values2, idx2 = mod.mesh_to_far_polar(fp, src.data).uvs()
 check(len(values2) == len(values0) + 1, "a UV 1e-3 apart makes its own value (a seam)")
 
-# 4d. Several UV maps; the active one only; none; the limit surface keeps the UVs.
+# 4d. Several UV maps; the active one only; none; the limit surface's limit UVs.
 src = make("uvsphere")
 second = src.data.uv_layers.new(name="Second")
 P0, _ = loops_of(src.data)
@@ -616,9 +617,26 @@ check(any("UV map 'Second': C2PS on the UVs at 2 poles" in l for l in lines),
 P, uv2 = loops_of(res.data)  # the active map, "Second": 0.5 + 0.5 (x, y) of the refined points
 check(np.abs(uv2 - (0.5 + 0.5 * P[:, :2])).max() <= 1e-6,
       "a UV map that is an affine image of the points refines as the points (C2PS at the poles)")
+# With the limit surface every UV map gets its limits: the module's limit_uvs
+# (float32 in Blender), which differ from the refined UVs; on "Second" (an
+# affine image of the points) they are that image of the limit points.
 with_limit = subdivide(src, levels=2, scheme="C2PS", limit_surface=True, keep_original=True)
-check(np.array_equal(loop_uvs(with_limit.data, "UVMap"), loop_uvs(res.data, "UVMap")),
-      "the limit surface keeps the refined UVs")
+for c, name in enumerate(fm.uv_names):
+    lv, li = r.limit_uvs(2, channel=c)
+    rv, ri = r.refine_uvs(2, channel=c)
+    got = loop_uvs(with_limit.data, name)
+    d = np.abs(got - lv[li]).max()
+    MEASURED["limit UVs %s - limit_uvs" % name] = d
+    check(len(got) == len(li) and d <= 1e-6,
+          "limit surface: UV map %s = the module's limit_uvs (max %.3g)" % (name, d))
+    moved = np.abs(got - rv[ri]).max()
+    print("limit surface: UV map %s: - limit_uvs %.3g, - refine_uvs %.3g" % (name, d, moved))
+    check(moved > 1e-4, "limit surface: UV map %s is not the refined (%.3g)" % (name, moved))
+Pl, uvl = loops_of(with_limit.data)
+d = np.abs(uvl - (0.5 + 0.5 * Pl[:, :2])).max()
+MEASURED["limit UVs Second - 0.5 + 0.5 (x, y) of the limit"] = d
+print("limit surface: UV map Second - 0.5 + 0.5 (x, y) of the limit points %.3g" % d)
+check(d <= 1e-6, "limit surface: the seamless map is the points' image of the limit points (%.3g)" % d)
 res = subdivide(src, levels=2, scheme="C2PS", keep_original=True, uv_maps="ACTIVE")
 check([l.name for l in res.data.uv_layers] == ["Second"], "uv_maps ACTIVE: the active map only")
 res = subdivide(src, levels=2, scheme="C2PS", keep_original=True, uv_maps="NONE")
