@@ -98,6 +98,7 @@ std::vector<std::string> const& KeyHelp() {
         "F1 .. F8     display cage / wire / shaded / gauss / mean / lines / limit / texture",
         "l            limit display: the patch table's limit surface",
         "t            texture display: a checker through the UVs (face-varying channel 0)",
+        "T            texture display on the refined mesh <-> on the limit surface",
         "v            UV interpolation: the file's -> none -> corners-only -> ... -> all",
         "k            limit display colouring: gauss -> mean -> shaded",
         "g            limit display drawing: CPU tessellation <-> GLSL tessellation shaders",
@@ -147,7 +148,8 @@ std::vector<std::string> HudLines(ViewerState const& state, Scene const& scene, 
                         " pole-like spots); Catmull-Clark: the original cage");
     if (limit && scene.GetNumSurfaces() > 0) {
         double N = scene.GetSurface(0).GetTessellationRate();
-        bool const glsl = state.limitDraw == LimitDraw::Glsl;
+        // (the texture display on the limit surface draws the CPU tessellation)
+        bool const glsl = state.limitDraw == LimitDraw::Glsl && state.display == DisplayMode::Limit;
         if (glsl && gl.HasTessellation() && !t.glslLimitRefused)
             lines.push_back(
                 format("GLSL tessellation shaders (Osd patch basis, float), "
@@ -161,7 +163,7 @@ std::vector<std::string> HudLines(ViewerState const& state, Scene const& scene, 
                                          "CpuEvaluator::EvalPatches; polar patches' "
                                          "derivatives in double)",
                                    N, N));
-        if (state.limitDraw == LimitDraw::Glsl && !t.limitDrawNote.empty())
+        if (glsl && !t.limitDrawNote.empty())
             lines.push_back(t.limitDrawNote);
     }
     if (state.display == DisplayMode::Texture) {
@@ -183,8 +185,14 @@ std::vector<std::string> HudLines(ViewerState const& state, Scene const& scene, 
                                              " of " + std::to_string(base.poles.size()) +
                                              " poles (continuous there), linear seam fans "
                                              "at the others, Far's rules elsewhere";
+                if (s.IsLimit())
+                    rule =
+                        "limit UVs: the face-varying patches (Osd::CpuEvaluator::"
+                        "EvalPatchesFaceVarying); " +
+                        rule;
                 lines.push_back(std::string(scene.GetSurfaceLabel(i)) + ": " +
-                                std::to_string(s.GetNumUVValues()) + " UV values, " +
+                                std::to_string(s.GetNumUVValues()) +
+                                (s.IsLimit() ? " control UV values, " : " UV values, ") +
                                 std::to_string(s.GetCornerVertices().size()) + " corners; " + rule);
             }
         }

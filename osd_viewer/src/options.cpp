@@ -51,6 +51,9 @@ std::string HelpText() {
         "  --fvar-interpolation none|corners-only|corners-plus1|corners-plus2|boundaries|all\n"
         "                             Sdc face-varying interpolation of the UVs (default: the\n"
         "                             file's t facevaryinginterpolateboundary, else none)\n"
+        "  --texture-surface refined|limit  --display texture on the refined mesh (default) or\n"
+        "                             on the limit surface (the patch table's CPU tessellation,\n"
+        "                             UVs from its face-varying patches)\n"
         "  --limit-color gauss|mean|shaded  colouring of --display limit (default gauss)\n"
         "  --limit-draw glsl|cpu      --display limit drawn by GLSL tessellation shaders (Osd's\n"
         "                             patch basis, float; default where the context has them)\n"
@@ -143,6 +146,11 @@ bool parseDisplayFlag(std::string const& a, FlagValue const& value, ViewerState&
         std::string v = value();
         if (!ParseLimitColor(v, &s.limitColor))
             throw UsageError("--limit-color expects gauss, mean or shaded, got '" + v + "'");
+    } else if (a == "--texture-surface") {
+        std::string v = value();
+        if (v != "refined" && v != "limit")
+            throw UsageError("--texture-surface expects refined or limit, got '" + v + "'");
+        s.textureOnLimit = v == "limit";
     } else if (a == "--limit-draw") {
         std::string v = value();
         if (!ParseLimitDraw(v, &s.limitDraw))

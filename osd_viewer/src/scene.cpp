@@ -73,7 +73,7 @@ long long Scene::EstimateFaces(ControlMesh const& mesh, int level) {
 }
 
 std::string Scene::PendingBuild(ViewerState const& state) const {
-    bool const limit = state.display == DisplayMode::Limit;
+    bool const limit = ShowsLimitSurfaces(state);
     bool const rebuild = state.levelDirty || limit != _limitShown ||
                          (state.display == DisplayMode::Texture) != _textureShown;
     if (state.meshDirty || !rebuild || _mesh.numVertices == 0)
@@ -94,7 +94,7 @@ std::unique_ptr<Surface> Scene::makeSurface(ViewerState const& state, PolarRefin
                                             bool shown) {
     // Big builds take seconds (a 64 x 32 UV sphere at level 4: ~10 s a
     // scheme): say so on the terminal rather than freeze silently.
-    bool const limit = state.display == DisplayMode::Limit;
+    bool const limit = ShowsLimitSurfaces(state);
     int const rate = LimitTessellationRate(state.level);
     long long const size =
         limit ? EstimateFaces(_mesh, 0) * rate * rate : EstimateFaces(_mesh, state.level);
@@ -110,7 +110,8 @@ std::unique_ptr<Surface> Scene::makeSurface(ViewerState const& state, PolarRefin
     // --prepare-poles: the C2PS side only (Catmull-Clark stays the modeller's cage).
     bool const prepare = state.preparePoles && scheme == PolarRefiner::Scheme::C2PS;
     std::unique_ptr<Surface> s =
-        limit ? Surface::CreateLimit(_mesh, scheme, rate, prepare)
+        limit ? Surface::CreateLimit(_mesh, scheme, rate, prepare,
+                                     shown && state.display == DisplayMode::Texture)
               : std::make_unique<Surface>(_mesh, scheme, state.level,
                                           shown && state.display == DisplayMode::Texture, prepare);
     if (report)
@@ -121,7 +122,7 @@ std::unique_ptr<Surface> Scene::makeSurface(ViewerState const& state, PolarRefin
 
 void Scene::rebuild(ViewerState const& state) {
     auto t0 = std::chrono::steady_clock::now();
-    _limitShown = state.display == DisplayMode::Limit;
+    _limitShown = ShowsLimitSurfaces(state);
     _textureShown = state.display == DisplayMode::Texture;
     // The UVs' face-varying interpolation (positions do not depend on it).
     if (state.fvarInterpolation != kFVarFromFile) {
@@ -259,17 +260,19 @@ void Scene::Update(ViewerState& state) {
         load(state.meshPaths.at(state.meshIndex));
         state.levelDirty = true;
     }
-    if ((state.display == DisplayMode::Limit) != _limitShown ||
+    if (ShowsLimitSurfaces(state) != _limitShown ||
         (state.display == DisplayMode::Texture) != _textureShown)
         state.levelDirty = true;  // into or out of the limit / texture display: other surfaces
     if (state.levelDirty) {
         state.levelDirty = false;
-        if (state.interactive && state.display == DisplayMode::Limit) {
+        if (state.interactive && ShowsLimitSurfaces(state)) {
             try {
                 rebuild(state);
             } catch (Error const& e) {
                 std::fprintf(stderr, "osd_viewer: %s (limit display off)\n", e.what());
-                state.display = DisplayMode::Gauss;
+                if (state.display == DisplayMode::Limit)
+                    state.display = DisplayMode::Gauss;
+                state.textureOnLimit = false;
                 rebuild(state);
             }
         } else {

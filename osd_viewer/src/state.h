@@ -61,6 +61,9 @@ struct ViewerState {
     EvaluatorKind evaluator = EvaluatorKind::Cpu;
     LimitColor limitColor = LimitColor::Gauss;  ///< colouring of DisplayMode::Limit
     LimitDraw limitDraw = LimitDraw::Glsl;      ///< how DisplayMode::Limit is drawn
+    /// DisplayMode::Texture on the limit surface (the patch table's CPU
+    /// tessellation, UVs from its face-varying patches) instead of the refined mesh.
+    bool textureOnLimit = false;
     /// Sdc::Options::FVarLinearInterpolation of face-varying channel 0 (0..5),
     /// or kFVarFromFile: the file's tag, FVAR_LINEAR_NONE without one.
     int fvarInterpolation = kFVarFromFile;
@@ -94,6 +97,13 @@ char const* ToString(LimitColor c);
 
 /// \brief The limit display's tessellation rate (segments per ptex face edge) at \p level.
 int LimitTessellationRate(int level);
+
+/// \brief Whether the surfaces shown are limit (patch table) surfaces: the
+/// limit display, and the texture display with ViewerState::textureOnLimit.
+inline bool ShowsLimitSurfaces(ViewerState const& s) {
+    return s.display == DisplayMode::Limit ||
+           (s.display == DisplayMode::Texture && s.textureOnLimit);
+}
 
 /// \brief Parses "c2ps", "catmark", "split" (false when unknown).
 bool ParseScheme(std::string const& s, SchemeMode* out);

@@ -19,13 +19,16 @@
 // on a UV seam is split into one corner per value, each with the vertex's
 // position, normal and curvature, so seams stay seams.
 //
-// A limit Surface (the --display limit mode) instead builds the scheme's
+// A limit Surface (the --display limit mode, and --display texture with
+// --texture-surface limit) instead builds the scheme's
 // patch table (far_polar::PolarPatchTableFactory; for Catmark, Far's own
 // patches through the same factory) and tessellates every ptex face on an
 // N x N grid on the CPU: Osd::CpuEvaluator::EvalStencils fills the patch
 // table's point space, Osd::CpuEvaluator::EvalPatches evaluates position and
 // first and second derivatives at the grid's patch coordinates, so curvature
 // exists everywhere (Far's Gregory end caps and boundary patches included).
+// With UVs its samples are also the UV corners: channel 0's face-varying
+// patches evaluated at each sample (Osd::CpuEvaluator::EvalPatchesFaceVarying).
 //
 #ifndef FAR_POLAR_VIEWER_SURFACE_H
 #define FAR_POLAR_VIEWER_SURFACE_H
@@ -85,10 +88,14 @@ public:
     /// (CPU tessellation through Osd::CpuEvaluator::EvalPatches).
     /// \note Throws far_polar::Error when the patch table cannot be built.
     /// With \p preparePoles: the patch table of the prepared cage, evaluated
-    /// from the original control points (PrepareControlPoints()).
+    /// from the original control points (PrepareControlPoints()). With
+    /// \p withUVs and a face-varying channel 0: the table's face-varying
+    /// patches too, and one UV corner per sample (the channel's limit there,
+    /// Osd::CpuEvaluator::EvalPatchesFaceVarying at the sample's PatchCoord;
+    /// each ptex face's grid is its own, so seams stay seams).
     static std::unique_ptr<Surface> CreateLimit(ControlMesh const& mesh,
                                                 PolarRefiner::Scheme scheme, int rate,
-                                                bool preparePoles = false);
+                                                bool preparePoles = false, bool withUVs = false);
     ~Surface();
 
     /// \brief Evaluates everything from \p control (3 floats per control vertex).
@@ -156,10 +163,11 @@ public:
 private:
     struct LimitTag {};
     Surface(LimitTag, ControlMesh const& mesh, PolarRefiner::Scheme scheme, int rate,
-            bool preparePoles);
+            bool preparePoles, bool withUVs);
     void buildTopology();
     void buildUVs(ControlMesh const& mesh);
     void buildLimitSamples();
+    void buildLimitUVs();
     void evaluateLimit(float const* control);
     void refinePoleRegions(float const* control, std::vector<int>* slot,
                            std::vector<std::array<double, 15>>* derivs);

@@ -11,6 +11,7 @@
 #include <far_polar/polarLimit.h>
 #include <far_polar/polarPatchTableFactory.h>
 #include <far_polar/polePreparation.h>
+#include <far_polar/refinePrimvars.h>
 
 #include <opensubdiv/osd/bufferDescriptor.h>
 #include <opensubdiv/osd/cpuEvaluator.h>
@@ -25,12 +26,13 @@ namespace viewer {
 namespace Osd = OpenSubdiv::Osd;
 
 std::unique_ptr<Surface> Surface::CreateLimit(ControlMesh const& mesh, PolarRefiner::Scheme scheme,
-                                              int rate, bool preparePoles) {
-    return std::unique_ptr<Surface>(new Surface(LimitTag{}, mesh, scheme, rate, preparePoles));
+                                              int rate, bool preparePoles, bool withUVs) {
+    return std::unique_ptr<Surface>(
+        new Surface(LimitTag{}, mesh, scheme, rate, preparePoles, withUVs));
 }
 
 Surface::Surface(LimitTag, ControlMesh const& mesh, PolarRefiner::Scheme scheme, int rate,
-                 bool preparePoles)
+                 bool preparePoles, bool withUVs)
     : _rate(rate) {
     auto t0 = std::chrono::steady_clock::now();
     if (rate < 2)
@@ -40,11 +42,15 @@ Surface::Surface(LimitTag, ControlMesh const& mesh, PolarRefiner::Scheme scheme,
     options.preparePoles = preparePoles;
     _refiner = std::make_unique<PolarRefiner>(mesh, options);
     _numControl = mesh.numVertices;
-    _patches = PolarPatchTableFactory::Create(*_refiner);
+    PolarPatchTableOptions patchOptions;
+    patchOptions.generateFVarTables = withUVs && !mesh.fvarChannels.empty();
+    _patches = PolarPatchTableFactory::Create(*_refiner, patchOptions);
     _momentTable = _patches->CreateMomentStencilTable<float>();
     _localTable = _patches->CreateLocalPointStencilTable<float>();
     _points.reset(Osd::CpuVertexBuffer::Create(3, _patches->GetNumPoints()));
     buildLimitSamples();
+    if (patchOptions.generateFVarTables)
+        buildLimitUVs();
     _buildMs = MsSince(t0);
 }
 
@@ -109,6 +115,32 @@ void Surface::buildLimitSamples() {
     _numFaces = (int)_triangles.size() / 6;
     for (auto& b : _limit)
         b.reset(Osd::CpuVertexBuffer::Create(3, (int)_coords.coords.size()));
+}
+
+// The UV corners of a limit surface: one per sample (its own vertex), the
+// UV channel 0's limit there from the table's face-varying patches at the
+// sample's PatchCoord. UVs do not move with the control points: evaluated once.
+void Surface::buildLimitUVs() {
+    auto t0 = std::chrono::steady_clock::now();
+    std::vector<double> values = _patches->ComputeFVarPoints(RefineFaceVarying(*_refiner, 0, 0), 0);
+    int const width = _patches->GetFVarValueWidth(0), n = (int)_coords.coords.size();
+    std::vector<float> valuesf(values.begin(), values.end());
+    std::unique_ptr<Osd::CpuVertexBuffer> src(
+        Osd::CpuVertexBuffer::Create(width, (int)values.size() / width));
+    src->UpdateData(valuesf.data(), 0, (int)values.size() / width);
+    std::unique_ptr<Osd::CpuVertexBuffer> dst(Osd::CpuVertexBuffer::Create(2, n));
+    Osd::BufferDescriptor srcDesc(0, 2, width), dstDesc(0, 2, 2);
+    if (!Osd::CpuEvaluator::EvalPatchesFaceVarying(src.get(), srcDesc, dst.get(), dstDesc, n,
+                                                   &_coords, _patches.get(), 0))
+        throw Error("the limit surface's UVs could not be evaluated");
+    float const* uv = dst->BindCpuBuffer();
+    _cornerUV.assign(uv, uv + 2 * n);
+    _cornerVertex.resize(n);
+    for (int i = 0; i < n; ++i)
+        _cornerVertex[i] = (uint32_t)i;
+    _cornerTriangles = _triangles;
+    _numUVValues = _refiner->GetLevelData(0).fvar[0].numValues;
+    _uvMs = MsSince(t0);
 }
 
 void Surface::evaluateLimit(float const* control) {

@@ -78,6 +78,10 @@ void Ui::OnChar(unsigned c) {
         case 't':
             s.display = DisplayMode::Texture;
             break;
+        case 'T':  // the texture display on the refined mesh <-> the limit surface
+            s.display = DisplayMode::Texture;
+            s.textureOnLimit = !s.textureOnLimit;
+            break;
         case 'v':  // the file's (or none) -> none -> ... -> all -> the file's
             s.fvarInterpolation = (s.fvarInterpolation + 2) % (kNumFVarModes + 1) - 1;
             s.levelDirty = true;

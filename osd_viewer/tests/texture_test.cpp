@@ -31,6 +31,7 @@
 #include <fstream>
 #include <map>
 #include <memory>
+#include <set>
 #include <tuple>
 
 using namespace far_polar;
@@ -509,4 +510,112 @@ TEST(TextureUVs, CylinderCapIslandsKeepTheirRimSeamAndStayInTheirIslands) {
             EXPECT_EQ(std::count(islands.begin(), islands.end(), 2 | 4), 0);
         }
     }
+}
+
+// --- the texture display on the limit surface (--texture-surface limit) ------------
+
+// The limit surface's UV corners (one per sample, channel 0's face-varying
+// patches through Osd::CpuEvaluator::EvalPatchesFaceVarying) on the dome, whose
+// UVs are an affine image of the control points' (x, y): within two control
+// rings of the pole, the pole's own samples included, every sample's UV is the
+// projection of its limit position (EvalPatches of the same PatchCoord), C2PS
+// and Catmull-Clark; FVAR_LINEAR_ALL (linear UVs) is not, and must fail.
+TEST(TextureLimit, DomeLimitUVsAreTheProjectedLimitPositionsUpToThePole) {
+    for (auto scheme : {PolarRefiner::Scheme::C2PS, PolarRefiner::Scheme::Catmark})
+        for (auto mode : {Sdc::Options::FVAR_LINEAR_NONE, Sdc::Options::FVAR_LINEAR_BOUNDARIES,
+                          Sdc::Options::FVAR_LINEAR_ALL}) {
+            ControlMesh m = withMode(kDomeUV, mode);
+            auto s = Surface::CreateLimit(m, scheme, 8, false, true);
+            ASSERT_TRUE(s->HasUVs());
+            std::vector<float> control(m.positions.begin(), m.positions.end());
+            s->Evaluate(control.data());
+            EXPECT_EQ(s->GetCornerVertices().size(), size_t(s->GetNumVertices()));
+            EXPECT_EQ(s->GetCornerTriangles(), s->GetTriangles());
+            double worst = 0;
+            int near = 0, pole = 0;
+            for (Corner const& c : viewerCorners(*s)) {
+                double r = std::hypot(c.position[0], c.position[1]);
+                if (r > kDomeRing2)
+                    continue;
+                ++near;
+                pole += r < 1e-6;
+                worst = std::max({worst, std::fabs(c.uv[0] - (c.position[0] / kDomeRim + 1) / 2),
+                                  std::fabs(c.uv[1] - (c.position[1] / kDomeRim + 1) / 2)});
+            }
+            std::printf(
+                "[ info     ] limit dome %s mode %d: %d samples near the pole (%d at it), "
+                "max |uv - projection| %.2e\n",
+                scheme == PolarRefiner::Scheme::C2PS ? "c2ps" : "catmark", int(mode), near, pole,
+                worst);
+            EXPECT_GT(near, 500);
+            EXPECT_GE(pole, 12);  // every pole corner's sample
+            if (mode == Sdc::Options::FVAR_LINEAR_ALL)
+                EXPECT_GT(worst, 1e-3);
+            else
+                EXPECT_LT(worst, 2e-6);
+        }
+}
+
+// Blender's UV sphere (globe_uv.obj): at each pole every fan triangle's
+// samples at the pole keep that triangle's own UV, u = (j + 1/2) / 16: 16
+// values at each pole, a seam along every spoke; without UVs no corners.
+TEST(TextureLimit, SeamPoleSamplesKeepEachFanTrianglesOwnUV) {
+    ControlMesh m = withMode(kGlobeUV, Sdc::Options::FVAR_LINEAR_NONE);
+    auto s = Surface::CreateLimit(m, PolarRefiner::Scheme::C2PS, 8, false, true);
+    std::vector<float> control(m.positions.begin(), m.positions.end());
+    s->Evaluate(control.data());
+    std::map<int, std::set<long>> uAtPole;  // pole (sign of y) -> u * 32 (odd: (2j + 1) / 32)
+    double worst = 0;
+    for (Corner const& c : viewerCorners(*s)) {
+        if (std::hypot(c.position[0], c.position[2]) > 1e-6)
+            continue;
+        double k = c.uv[0] * 32;
+        worst = std::max(worst, std::fabs(k - std::lround(k)));
+        uAtPole[c.position[1] > 0].insert(std::lround(k));
+    }
+    ASSERT_EQ(uAtPole.size(), 2u);
+    for (auto const& [north, us] : uAtPole) {
+        EXPECT_EQ(us.size(), 16u) << (north ? "north" : "south");
+        for (long k : us)
+            EXPECT_EQ(k % 2, 1) << "u = (j + 1/2) / 16";
+    }
+    EXPECT_LT(worst, 32 * 1e-6);
+    EXPECT_FALSE(Surface::CreateLimit(m, PolarRefiner::Scheme::C2PS, 8)->HasUVs());
+}
+
+TEST(TextureLimit, FlagKeyAndSceneShowTheTextureOnTheLimitSurface) {
+    ViewerState s = textureState(kGlobeUV);
+    s.textureOnLimit = true;
+    Scene scene;
+    scene.Update(s);
+    ASSERT_EQ(scene.GetNumSurfaces(), 2);
+    for (int i = 0; i < 2; ++i)
+        EXPECT_TRUE(scene.GetSurface(i).IsLimit() && scene.GetSurface(i).HasUVs());
+    EXPECT_TRUE(hasLine(HudLines(s, scene, HudTimings{}, ""), "limit UVs: the face-varying"));
+    Ui ui(&s);
+    ui.OnChar('T');
+    EXPECT_FALSE(s.textureOnLimit);
+    scene.Update(s);
+    EXPECT_FALSE(scene.GetSurface(0).IsLimit());
+    EXPECT_TRUE(scene.GetSurface(0).HasUVs());
+    s.display = DisplayMode::Shaded;
+    ui.OnChar('T');
+    EXPECT_EQ(s.display, DisplayMode::Texture);
+    EXPECT_TRUE(s.textureOnLimit);
+
+    std::string dir = TempDir("texture_limit");
+    std::string const args =
+        " --width 320 --height 240 --level 3 --pole 1 --scheme c2ps --display texture --no-hud ";
+    for (char const* surf : {"refined", "limit"})
+        ASSERT_EQ(RunViewer("--offscreen " + dir + "/" + surf + ".png --texture-surface " + surf +
+                            args + kGlobeUV),
+                  0);
+    Image a = ReadPng(dir + "/refined.png"), b = ReadPng(dir + "/limit.png");
+    ASSERT_EQ(a.rgba.size(), b.rgba.size());
+    EXPECT_NE(a.rgba, b.rgba);
+    EXPECT_EQ(RunViewer("--offscreen " + dir + "/x.png --texture-surface smooth" + args + kGlobeUV,
+                        dir + "/err.txt"),
+              2);
+    EXPECT_NE(readAll(dir + "/err.txt").find("--texture-surface expects refined or limit"),
+              std::string::npos);
 }
