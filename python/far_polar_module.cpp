@@ -1040,15 +1040,6 @@ PySurface MakeSurface(PyRefiner const& s, int face, py::object points) {
     if (face < 0 || face >= s.factory->GetNumFaces())
         throw Error("face " + std::to_string(face) + " out of range (" +
                     std::to_string(s.factory->GetNumFaces()) + " faces)");
-    // OpenSubdiv 3.5.0's Bfr crashes on faces at a valence-2 interior vertex
-    // (TessellateSurfaces evaluates those through Far's patches).
-    OpenSubdiv::Far::TopologyLevel const& L = s.r().GetBaseFarRefiner().GetLevel(0);
-    if (!s.factory->IsFacePolar(face))
-        for (int v : L.GetFaceVertices(face))
-            if (L.GetVertexEdges(v).size() == 2 && !L.IsVertexBoundary(v))
-                throw Error("face " + std::to_string(face) +
-                            " has a valence-2 interior vertex: OpenSubdiv 3.5.0's Bfr cannot "
-                            "make its surface");
     PySurface out;
     out.refiner = s.refiner;
     out.face = face;

@@ -775,14 +775,18 @@ TEST(PolarSurface, VaryingAndFaceVaryingSurfaces) {
 
 // OpenSubdiv 3.5.0's Bfr crashes making the surface of a face with a corner
 // at a valence-2 interior vertex (catmark_val2_interior; fixed upstream after
-// 3.5.0): the factory makes those from Far's patches at Bfr's approximation
-// level (isolation 2, Gregory end caps). They equal Far::PatchTable's own
-// evaluation there; the other faces stay Bfr's. Caching on and off.
+// 3.5.0): the factory makes those from Far's patches at Bfr's sharp
+// approximation level (isolation 6, Gregory end caps). They equal
+// Far::PatchTable's own evaluation there; the other faces stay Bfr's. Caching
+// on and off. Far's patches there are off the limit by about 2^-6 of a face
+// (measured against Far's vertex limit masks at the faces' other corners; at
+// the valence-2 vertex itself Far's patches and masks differ by 0.36 of the
+// face, which of them is right there is not checked).
 TEST(PolarSurface, Valence2InteriorFacesAreFarsPatchesNotBfrs) {
     ControlMesh mesh = test::LoadShape("catmark_val2_interior.obj");
     PolarRefiner refiner(mesh);
     auto far = test::FarRefiner(mesh, 0);
-    Far::PatchTableFactory::Options po(2);
+    Far::PatchTableFactory::Options po(6);
     po.SetEndCapType(Far::PatchTableFactory::Options::ENDCAP_GREGORY_BASIS);
     po.SetPatchPrecision<double>();
     far->RefineAdaptive(po.GetRefineAdaptiveOptions());
@@ -793,6 +797,13 @@ TEST(PolarSurface, Valence2InteriorFacesAreFarsPatchesNotBfrs) {
     std::unique_ptr<Far::StencilTableReal<double> const> st(STF::Create(*far, so));
     if (auto const* lp = patches->GetLocalPointStencilTable<double>())
         st.reset(STF::AppendLocalPointStencilTable(*far, st.get(), lp));
+    std::vector<double> limit(3 * (size_t)mesh.numVertices);
+    {
+        auto farU = test::FarRefiner(mesh, 0);
+        test::Point3 const* src = reinterpret_cast<test::Point3 const*>(mesh.positions.data());
+        test::Point3* dst = reinterpret_cast<test::Point3*>(limit.data());
+        Far::PrimvarRefinerReal<double>(*farU).Limit(src, dst);
+    }
     std::vector<double> pts(mesh.positions);
     pts.resize(3 * ((size_t)mesh.numVertices + st->GetNumStencils()));
     for (int i = 0; i < st->GetNumStencils(); ++i) {  // refined and local points
@@ -809,8 +820,8 @@ TEST(PolarSurface, Valence2InteriorFacesAreFarsPatchesNotBfrs) {
         std::mt19937 rng(4);
         std::uniform_real_distribution<double> U(0.0, 1.0);
         int guarded = 0;
-        double worst = 0.0;
-        for (int f = 0; f < factory.GetNumFaces(); ++f) {
+        double worst = 0.0, offLimit = 0.0;
+        for (int f = 0, first = 0; f < factory.GetNumFaces(); first += mesh.faceSizes[f++]) {
             if (mesh.faceSizes[f] != 4)
                 continue;
             Evaluated a;
@@ -821,6 +832,13 @@ TEST(PolarSurface, Valence2InteriorFacesAreFarsPatchesNotBfrs) {
                 continue;  // Bfr's own
             ++guarded;
             a.Prepare(mesh.positions);
+            for (int k = 0; k < 4; ++k) {
+                double P[3], uv[2] = {double(k == 1 || k == 2), double(k >= 2)};
+                a.Eval(uv[0], uv[1], P);
+                int v = mesh.faceVertices[(size_t)first + k];
+                if (far->GetLevel(0).GetVertexEdges(v).size() != 2)  // see above
+                    offLimit = std::max(offLimit, Dist(P, &limit[3 * (size_t)v]));
+            }
             for (int i = 0; i < 10; ++i) {
                 double u = U(rng), v = U(rng), P[3], D[15], Q[9] = {};
                 a.Eval(u, v, P, D);
@@ -838,8 +856,11 @@ TEST(PolarSurface, Valence2InteriorFacesAreFarsPatchesNotBfrs) {
         }
         EXPECT_GT(guarded, 0);
         EXPECT_LE(worst, 1e-12 * Size(mesh));
-        std::printf("caching %d: %d quads from Far's patches, max |P, Du, Dv - Far's| %.2e\n",
-                    (int)caching, guarded, worst);
+        EXPECT_LE(offLimit, 1e-3 * Size(mesh));
+        std::printf(
+            "caching %d: %d quads from Far's patches, max |P, Du, Dv - Far's| %.2e, "
+            "corners off the limit %.2e of the size\n",
+            (int)caching, guarded, worst, offLimit / Size(mesh));
     }
 }
 

@@ -659,8 +659,15 @@ std::shared_ptr<internal::PolarSurfaceShared> makeShared(PolarRefiner const& ref
             for (int k = 0; k < (n == 4 ? 1 : n); ++k)
                 S->tablePtex[S->firstPtex[f] + k] = 1;
         }
-    // Far's patches stand for Bfr's there: at Bfr's approximation level.
+    // Far's patches stand for Bfr's there. Around a valence-2 vertex they
+    // converge to the limit only as the isolation deepens (their corners are
+    // off the limit points by about 2^-level of the face: 0.033 of a unit face
+    // at level 2, 1.5e-3 at 6 on catmark_val2_interior), so those faces use
+    // Bfr's sharp approximation level (default 6).
     S->leanTable = !guarded;
+    if (guarded)
+        S->tableOptions.isolationLevel =
+            std::max(S->tableOptions.isolationLevel, o.GetApproxLevelSharp());
     return S;
 }
 

@@ -179,14 +179,43 @@ def test_surface_refuses_holes_and_faces_out_of_range():
 
 
 def test_valence2_interior_faces():
+    # OpenSubdiv 3.5.0's Bfr crashes making these faces' surfaces: the
+    # factory makes them from Far's patches, and the tessellation and
+    # surface() agree there.
     r = fp.Refiner(fp.read_obj(str(SHAPES / "catmark_val2_interior.obj")))
-    t = r.tessellate(4)  # those faces through Far's patches: no crash
+    t = r.tessellate(2)
     assert len(t["face_sizes"]) > 0
-    refused = 0
-    for f in range(len(r.faces(0, holes=True)[0])):
-        try:
-            r.surface(f)
-        except ValueError as e:
-            assert "valence-2 interior vertex" in str(e)
-            refused += 1
-    assert refused > 0
+    # The faces with a corner at a valence-2 interior vertex (two faces, each
+    # of its two edges shared by two faces) are Far's patches; their corners
+    # are off the limit points (and Bfr's neighbours) by about 2^-6 of a face.
+    sizes, verts = r.faces(0, holes=True)[:2]
+    fstart = np.concatenate([[0], np.cumsum(sizes)])
+    faces = [verts[fstart[f]:fstart[f + 1]].tolist() for f in range(len(sizes))]
+    edges = {}
+    for fv in faces:
+        for a, b in zip(fv, fv[1:] + fv[:1]):
+            edges[frozenset((a, b))] = edges.get(frozenset((a, b)), 0) + 1
+    ring = {}
+    for e, n in edges.items():
+        for v in e:
+            ring.setdefault(v, []).append(n)
+    val2 = {v for v, ns in ring.items() if len(ns) == 2 and all(n == 2 for n in ns)}
+    starts = np.concatenate([[0], np.cumsum(t["face_sizes"])])
+    checked, far = 0, 0
+    for f, fv in enumerate(faces):
+        s = r.surface(f)
+        facets = np.nonzero(t["control_face"] == f)[0]
+        if s.face_size != 4 or len(facets) == 0:
+            continue
+        ids = np.concatenate([t["face_vertices"][starts[q]:starts[q + 1]] for q in facets])
+        pts = t["positions"][ids]
+        # welded points come from the first face that reaches them: a Far
+        # face's neighbours see its corners and edges
+        near = any(set(fv) & set(g) for g in faces if set(g) & val2)
+        tol = 2.5e-3 if near else 1e-9
+        far += tol > 1e-9
+        for u, v in [(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0), (0.5, 0.5)]:
+            P = s.evaluate(u, v)[0]
+            assert np.min(np.linalg.norm(pts - P, axis=1)) < tol
+        checked += 1
+    assert checked > 0 and far > 0
