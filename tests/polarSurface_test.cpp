@@ -572,6 +572,52 @@ TEST(PolarSurface, BfrTessellationOfEveryFaceIsWatertight) {
     EXPECT_EQ(chi, 2);
 }
 
+// Far's own adaptive patches of a mesh (Gregory end caps, double) with its
+// refined and local points: Far::PatchMap + EvaluateBasis at ptex (u, v).
+struct FarAdaptive {
+    std::unique_ptr<Far::TopologyRefiner> far;
+    std::unique_ptr<Far::PatchTable> patches;
+    std::unique_ptr<Far::PatchMap> map;
+    std::vector<double> pts;  // control, refined and local points
+
+    FarAdaptive(ControlMesh const& mesh, int isolation) : far(test::FarRefiner(mesh, 0)) {
+        Far::PatchTableFactory::Options po(isolation);
+        po.SetEndCapType(Far::PatchTableFactory::Options::ENDCAP_GREGORY_BASIS);
+        po.SetPatchPrecision<double>();
+        far->RefineAdaptive(po.GetRefineAdaptiveOptions());
+        patches.reset(Far::PatchTableFactory::Create(*far, po));
+        using STF = Far::StencilTableFactoryReal<double>;
+        STF::Options so;
+        so.generateIntermediateLevels = true;
+        std::unique_ptr<Far::StencilTableReal<double> const> st(STF::Create(*far, so));
+        if (auto const* lp = patches->GetLocalPointStencilTable<double>())
+            st.reset(STF::AppendLocalPointStencilTable(*far, st.get(), lp));
+        pts = mesh.positions;
+        pts.resize(3 * ((size_t)mesh.numVertices + st->GetNumStencils()));
+        for (int i = 0; i < st->GetNumStencils(); ++i) {
+            auto s = st->GetStencil(i);
+            for (int k = 0; k < s.GetSize(); ++k)
+                for (int c = 0; c < 3; ++c)
+                    pts[3 * ((size_t)mesh.numVertices + i) + c] +=
+                        s.GetWeights()[k] * mesh.positions[3 * (size_t)s.GetVertexIndices()[k] + c];
+        }
+        map.reset(new Far::PatchMap(*patches));
+    }
+    // P, Du, Dv (9 doubles) at ptex (u, v) of ptex face p.
+    void Eval(int p, double u, double v, double Q[9]) const {
+        auto const* h = map->FindPatch(p, u, v);
+        ASSERT_TRUE(h);
+        double w[3][20];
+        patches->EvaluateBasis<double>(*h, u, v, w[0], w[1], w[2]);
+        auto cvs = patches->GetPatchVertices(*h);
+        std::fill(Q, Q + 9, 0.0);
+        for (int k = 0; k < cvs.size(); ++k)
+            for (int d = 0; d < 3; ++d)
+                for (int c = 0; c < 3; ++c)
+                    Q[3 * d + c] += w[d][k] * pts[3 * (size_t)cvs[k] + c];
+    }
+};
+
 // Far's idiom (far_tutorial_5_1): Far::PatchMap::FindPatch at ptex (face, u,
 // v), EvaluateBasis at the same (u, v), weights on Far's refined and local
 // points. On the faces away from the poles whose surface is one regular patch
@@ -583,28 +629,7 @@ TEST(PtexLimitEvaluator, EqualsFarPatchTableIdiomAwayFromPoles) {
     PolarRefiner refiner(mesh);
     PolarSurfaceFactory factory(refiner);
     PtexLimitEvaluator eval(factory, mesh.positions);
-    auto far = test::FarRefiner(mesh, 0);
-    Far::PatchTableFactory::Options po(6);
-    po.SetEndCapType(Far::PatchTableFactory::Options::ENDCAP_GREGORY_BASIS);
-    po.SetPatchPrecision<double>();
-    far->RefineAdaptive(po.GetRefineAdaptiveOptions());
-    std::unique_ptr<Far::PatchTable> patches(Far::PatchTableFactory::Create(*far, po));
-    using STF = Far::StencilTableFactoryReal<double>;
-    STF::Options so;
-    so.generateIntermediateLevels = true;
-    std::unique_ptr<Far::StencilTableReal<double> const> st(STF::Create(*far, so));
-    if (auto const* lp = patches->GetLocalPointStencilTable<double>())
-        st.reset(STF::AppendLocalPointStencilTable(*far, st.get(), lp));
-    std::vector<double> pts(mesh.positions);
-    pts.resize(3 * ((size_t)mesh.numVertices + st->GetNumStencils()));
-    for (int i = 0; i < st->GetNumStencils(); ++i) {
-        auto s = st->GetStencil(i);
-        for (int k = 0; k < s.GetSize(); ++k)
-            for (int c = 0; c < 3; ++c)
-                pts[3 * ((size_t)mesh.numVertices + i) + c] +=
-                    s.GetWeights()[k] * mesh.positions[3 * (size_t)s.GetVertexIndices()[k] + c];
-    }
-    Far::PatchMap map(*patches);
+    FarAdaptive farPatches(mesh, 6);
     std::mt19937 rng(17);
     std::uniform_real_distribution<double> U(0.0, 1.0);
     double worstRegular = 0.0, ours = 0.0, theirs = 0.0;
@@ -619,15 +644,7 @@ TEST(PtexLimitEvaluator, EqualsFarPatchTableIdiomAwayFromPoles) {
         ASSERT_TRUE(factory.InitVertexSurface(f, &s));
         double P[3], Du[3], Dv[3], Q[9] = {};
         ASSERT_TRUE(eval.Evaluate(L, P, Du, Dv));
-        auto const* h = map.FindPatch(p, L.u, L.v);
-        ASSERT_TRUE(h);
-        double w[3][20];
-        patches->EvaluateBasis<double>(*h, L.u, L.v, w[0], w[1], w[2]);
-        auto cvs = patches->GetPatchVertices(*h);
-        for (int k = 0; k < cvs.size(); ++k)
-            for (int d = 0; d < 3; ++d)
-                for (int c = 0; c < 3; ++c)
-                    Q[3 * d + c] += w[d][k] * pts[3 * (size_t)cvs[k] + c];
+        farPatches.Eval(p, L.u, L.v, Q);
         if (s.IsRegular()) {
             ++regular;
             double D[9] = {P[0], P[1], P[2], Du[0], Du[1], Du[2], Dv[0], Dv[1], Dv[2]};
@@ -785,18 +802,7 @@ TEST(PolarSurface, VaryingAndFaceVaryingSurfaces) {
 TEST(PolarSurface, Valence2InteriorFacesAreFarsPatchesNotBfrs) {
     ControlMesh mesh = test::LoadShape("catmark_val2_interior.obj");
     PolarRefiner refiner(mesh);
-    auto far = test::FarRefiner(mesh, 0);
-    Far::PatchTableFactory::Options po(6);
-    po.SetEndCapType(Far::PatchTableFactory::Options::ENDCAP_GREGORY_BASIS);
-    po.SetPatchPrecision<double>();
-    far->RefineAdaptive(po.GetRefineAdaptiveOptions());
-    std::unique_ptr<Far::PatchTable> patches(Far::PatchTableFactory::Create(*far, po));
-    using STF = Far::StencilTableFactoryReal<double>;
-    STF::Options so;
-    so.generateIntermediateLevels = true;
-    std::unique_ptr<Far::StencilTableReal<double> const> st(STF::Create(*far, so));
-    if (auto const* lp = patches->GetLocalPointStencilTable<double>())
-        st.reset(STF::AppendLocalPointStencilTable(*far, st.get(), lp));
+    FarAdaptive farPatches(mesh, 6);
     std::vector<double> limit(3 * (size_t)mesh.numVertices);
     {
         auto farU = test::FarRefiner(mesh, 0);
@@ -804,17 +810,7 @@ TEST(PolarSurface, Valence2InteriorFacesAreFarsPatchesNotBfrs) {
         test::Point3* dst = reinterpret_cast<test::Point3*>(limit.data());
         Far::PrimvarRefinerReal<double>(*farU).Limit(src, dst);
     }
-    std::vector<double> pts(mesh.positions);
-    pts.resize(3 * ((size_t)mesh.numVertices + st->GetNumStencils()));
-    for (int i = 0; i < st->GetNumStencils(); ++i) {  // refined and local points
-        auto s = st->GetStencil(i);
-        for (int k = 0; k < s.GetSize(); ++k)
-            for (int c = 0; c < 3; ++c)
-                pts[3 * ((size_t)mesh.numVertices + i) + c] +=
-                    s.GetWeights()[k] * mesh.positions[3 * (size_t)s.GetVertexIndices()[k] + c];
-    }
-    Far::PatchMap map(*patches);
-    Far::PtexIndices ptex(*far);
+    Far::PtexIndices ptex(*farPatches.far);
     for (bool caching : {true, false}) {
         PolarSurfaceFactory factory(refiner, PolarSurfaceFactory::Options().EnableCaching(caching));
         std::mt19937 rng(4);
@@ -836,21 +832,13 @@ TEST(PolarSurface, Valence2InteriorFacesAreFarsPatchesNotBfrs) {
                 double P[3], uv[2] = {double(k == 1 || k == 2), double(k >= 2)};
                 a.Eval(uv[0], uv[1], P);
                 int v = mesh.faceVertices[(size_t)first + k];
-                if (far->GetLevel(0).GetVertexEdges(v).size() != 2)  // see above
+                if (farPatches.far->GetLevel(0).GetVertexEdges(v).size() != 2)  // see above
                     offLimit = std::max(offLimit, Dist(P, &limit[3 * (size_t)v]));
             }
             for (int i = 0; i < 10; ++i) {
-                double u = U(rng), v = U(rng), P[3], D[15], Q[9] = {};
+                double u = U(rng), v = U(rng), P[3], D[15], Q[9];
                 a.Eval(u, v, P, D);
-                auto const* h = map.FindPatch(ptex.GetFaceId(f), u, v);
-                ASSERT_TRUE(h);
-                double w[3][20];
-                patches->EvaluateBasis<double>(*h, u, v, w[0], w[1], w[2]);
-                auto cvs = patches->GetPatchVertices(*h);
-                for (int k = 0; k < cvs.size(); ++k)
-                    for (int d = 0; d < 3; ++d)
-                        for (int c = 0; c < 3; ++c)
-                            Q[3 * d + c] += w[d][k] * pts[3 * (size_t)cvs[k] + c];
+                farPatches.Eval(ptex.GetFaceId(f), u, v, Q);
                 worst = std::max({worst, Dist(P, Q), Dist(D, Q + 3), Dist(D + 3, Q + 6)});
             }
         }
