@@ -500,6 +500,13 @@ py::list Rejected(PyRefiner const& self) {
 namespace {
 
 /// Mesh: the control mesh class.
+/// Throws far_polar::Error when \p channel is not one of the refiner's UV channels.
+void CheckUVChannel(PolarRefiner const& r, int channel) {
+    if (channel < 0 || channel >= r.GetNumFVarChannels())
+        throw Error("UV channel " + std::to_string(channel) + " does not exist (the mesh has " +
+                    std::to_string(r.GetNumFVarChannels()) + ")");
+}
+
 void bindMesh(py::module_& m) {
     py::class_<PyMesh>(
         m, "Mesh",
@@ -800,10 +807,7 @@ void bindRefinerResults(py::class_<PyRefiner>& cls) {
             "refine_uvs",
             [](PyRefiner const& s, py::object level, int channel, bool holes) {
                 int l = s.Level(level);
-                if (channel < 0 || channel >= s.r().GetNumFVarChannels())
-                    throw Error("UV channel " + std::to_string(channel) +
-                                " does not exist (the mesh has " +
-                                std::to_string(s.r().GetNumFVarChannels()) + ")");
+                CheckUVChannel(s.r(), channel);
                 internal::PolarLevel const& L = s.r().GetLevelData(l);
                 std::vector<double> values = RefineFaceVarying(s.r(), channel, l);
                 int width = s.r().GetControlMesh().fvarChannels[(size_t)channel].width;
@@ -843,10 +847,7 @@ void bindRefinerResults(py::class_<PyRefiner>& cls) {
             "limit_uvs",
             [](PyRefiner const& s, py::object level, int channel, bool holes) {
                 int l = s.Level(level);
-                if (channel < 0 || channel >= s.r().GetNumFVarChannels())
-                    throw Error("UV channel " + std::to_string(channel) +
-                                " does not exist (the mesh has " +
-                                std::to_string(s.r().GetNumFVarChannels()) + ")");
+                CheckUVChannel(s.r(), channel);
                 PolarPatchTableOptions po;
                 po.generateFVarTables = true;
                 auto table = PolarPatchTableFactory::Create(s.r(), po);
@@ -870,10 +871,7 @@ void bindRefinerResults(py::class_<PyRefiner>& cls) {
         .def(
             "uv_pole_continuous",
             [](PyRefiner const& s, int channel) {
-                if (channel < 0 || channel >= s.r().GetNumFVarChannels())
-                    throw Error("UV channel " + std::to_string(channel) +
-                                " does not exist (the mesh has " +
-                                std::to_string(s.r().GetNumFVarChannels()) + ")");
+                CheckUVChannel(s.r(), channel);
                 internal::PolarFVarLevel const& f = s.r().GetLevelData(0).fvar[(size_t)channel];
                 py::array_t<bool> out((py::ssize_t)f.poleConfig.size());
                 for (size_t p = 0; p < f.poleConfig.size(); ++p)
