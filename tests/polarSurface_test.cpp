@@ -852,6 +852,102 @@ TEST(PolarSurface, Valence2InteriorFacesAreFarsPatchesNotBfrs) {
     }
 }
 
+// Bfr client code, written once against Bfr's interface and instantiated
+// with Bfr's types and with ours: every call of Bfr::SurfaceFactory and
+// Bfr::Surface a client makes (Init*, Create*, control and patch points,
+// bounds, Evaluate with 0-2 derivatives, stencils applied both ways,
+// Bfr::Tessellation). Returns everything it computed, flattened.
+template <class Factory, class SurfaceT>
+std::vector<double> BfrClient(Factory const& factory, std::vector<double> const& pos,
+                              std::vector<double> const& uvs) {
+    using PointDescriptor = typename SurfaceT::PointDescriptor;
+    std::vector<double> out;
+    out.push_back(factory.GetNumFVarChannels());
+    out.push_back(factory.GetMesh().GetLevel(0).GetNumVertices());
+    out.push_back((double)factory.GetSchemeType());
+    SurfaceT vtx, uv[1];
+    for (int f = 0; f < factory.GetNumFaces(); ++f) {
+        if (!factory.FaceHasLimitSurface(f))
+            continue;
+        typename Factory::FVarID const fvarIDs[1] = {0};
+        factory.InitSurfaces(f, &vtx, uv, fvarIDs, 1);
+        if (!vtx.IsValid() || !uv[0].IsValid())
+            continue;
+        out.push_back(vtx.GetFaceSize() + 10 * vtx.IsRegular() +
+                      100 * factory.GetFaceParameterization(f).GetFaceSize());
+        std::vector<int> cvs(vtx.GetNumControlPoints());
+        vtx.GetControlPointIndices(cvs.data());
+        std::vector<double> cp(3 * cvs.size()), pp(3 * (size_t)vtx.GetNumPatchPoints());
+        vtx.GatherControlPoints(pos.data(), PointDescriptor(3), cp.data(), PointDescriptor(3));
+        double lo[3], hi[3];
+        vtx.BoundControlPoints(cp.data(), PointDescriptor(3), lo, hi);
+        out.insert(out.end(), {lo[0], lo[1], lo[2], hi[0], hi[1], hi[2]});
+        vtx.BoundControlPointsFromMesh(pos.data(), PointDescriptor(3), lo, hi);
+        out.insert(out.end(), {lo[0], lo[1], lo[2], hi[0], hi[1], hi[2]});
+        std::copy(cp.begin(), cp.end(), pp.begin());
+        vtx.ComputePatchPoints(pp.data(), PointDescriptor(3));
+        std::vector<double> uvp(2 * (size_t)uv[0].GetNumPatchPoints());
+        uv[0].PreparePatchPoints(uvs.data(), PointDescriptor(2), uvp.data(), PointDescriptor(2));
+        OpenSubdiv::Bfr::Tessellation tess(vtx.GetParameterization(), 3);
+        std::vector<double> coords(2 * (size_t)tess.GetNumCoords());
+        tess.GetCoords(coords.data());
+        std::vector<double> st(6 * cvs.size());
+        for (int i = 0; i < tess.GetNumCoords(); ++i) {
+            double const* c = &coords[2 * (size_t)i];
+            double P[3], D[15], T[2];
+            vtx.Evaluate(c, pp.data(), PointDescriptor(3), P);
+            out.insert(out.end(), P, P + 3);
+            vtx.Evaluate(c, pp.data(), PointDescriptor(3), P, D, D + 3);
+            vtx.Evaluate(c, pp.data(), PointDescriptor(3), P, D, D + 3, D + 6, D + 9, D + 12);
+            out.insert(out.end(), D, D + 15);
+            uv[0].Evaluate(c, uvp.data(), PointDescriptor(2), T);
+            out.insert(out.end(), T, T + 2);
+            size_t n = cvs.size();
+            vtx.EvaluateStencil(c, st.data(), st.data() + n, st.data() + 2 * n, st.data() + 3 * n,
+                                st.data() + 4 * n, st.data() + 5 * n);
+            vtx.ApplyStencil(st.data() + n, cp.data(), PointDescriptor(3), P);
+            out.insert(out.end(), P, P + 3);
+            vtx.ApplyStencilFromMesh(st.data(), pos.data(), PointDescriptor(3), P);
+            out.insert(out.end(), P, P + 3);
+        }
+    }
+    std::unique_ptr<SurfaceT> made(factory.template CreateVertexSurface<double>(0));
+    std::unique_ptr<SurfaceT> madeUV(factory.template CreateFaceVaryingSurface<double>(0, 0));
+    out.push_back(made && made->IsValid() && madeUV && madeUV->IsValid());
+    return out;
+}
+
+// That client gives bit-identical results with our types on a mesh without
+// poles (OpenSubdiv's catmark_fvar_bound1) and runs on one with poles, where
+// the numbers differ only on the polar faces.
+TEST(PolarSurface, BfrClientCodeRunsWithOurTypesAndEqualsBfrWithoutPoles) {
+    for (char const* name : {"catmark_fvar_bound1.obj", "globe_uv"}) {
+        SCOPED_TRACE(name);
+        ControlMesh mesh = std::string(name) == "globe_uv" ? ReadObj(test::DataPath("globe_uv.obj"))
+                                                           : test::LoadShape(name);
+        ASSERT_FALSE(mesh.fvarChannels.empty());
+        PolarRefiner refiner(mesh);
+        PolarSurfaceFactory ours(refiner);
+        auto far = test::FarRefiner(mesh, 0, true);
+        Bfr::RefinerSurfaceFactory<> bfr(*far);
+        std::vector<double> a = BfrClient<PolarSurfaceFactory, Surface<double>>(
+            ours, mesh.positions, mesh.fvarChannels[0].values);
+        std::vector<double> b = BfrClient<Bfr::RefinerSurfaceFactory<>, Bfr::Surface<double>>(
+            bfr, mesh.positions, mesh.fvarChannels[0].values);
+        ASSERT_EQ(a.size(), b.size());
+        EXPECT_EQ(a.back(), 1.0);
+        size_t differ = 0;
+        for (size_t i = 0; i < a.size(); ++i)
+            differ += a[i] != b[i];
+        if (refiner.GetNumPoles() == 0)
+            EXPECT_EQ(differ, 0u);
+        else
+            EXPECT_GT(differ, 0u);
+        std::printf("%s: %zu numbers, %zu differ from Bfr's (%d poles)\n", name, a.size(), differ,
+                    refiner.GetNumPoles());
+    }
+}
+
 // A face's face-varying surface (2 components) with its patch points.
 struct EvaluatedUV {
     Surface<double> s;

@@ -126,6 +126,14 @@ public:
     Options const& GetOptions() const { return _options; }
     /// \brief Number of faces of the control mesh.
     int GetNumFaces() const;
+    /// \brief Number of face-varying channels of the control mesh.
+    int GetNumFVarChannels() const { return _bfr->GetNumFVarChannels(); }
+    /// \brief The control mesh's Far refiner (Bfr::RefinerSurfaceFactory::GetMesh()).
+    OpenSubdiv::Far::TopologyRefiner const& GetMesh() const { return _bfr->GetMesh(); }
+    /// \brief Catmark (Bfr's GetSchemeType(): the scheme away from the poles).
+    OpenSubdiv::Sdc::SchemeType GetSchemeType() const { return _bfr->GetSchemeType(); }
+    /// \brief The Sdc options (Bfr's GetSchemeOptions()).
+    OpenSubdiv::Sdc::Options GetSchemeOptions() const { return _bfr->GetSchemeOptions(); }
     /// \brief Whether face \p face has a limit surface (false for holes).
     bool FaceHasLimitSurface(Index face) const;
     /// \brief Bfr's parameterization of face \p face under Catmark.
