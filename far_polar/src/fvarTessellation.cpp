@@ -6,6 +6,7 @@
 #include "far_polar/fvarTessellation.h"
 
 #include "far_polar/error.h"
+#include "far_polar/internal/polarPatchLookup.h"
 
 #include <algorithm>
 #include <array>
@@ -103,13 +104,13 @@ LimitTessellationFVar TessellateLimitFaceVarying(PolarRefiner const& refiner,
         int R = rate[face];
         PolarPatchTable::PatchHandle h;
         double s, t;
-        if (!map.FindPatch(face, 0.5, 0.5, &h, &s, &t))
+        if (!internal::FindPatchST(map, face, 0.5, 0.5, &h, &s, &t))
             continue;  // a hole face, as TessellateLimit leaves it out
         ids.assign((R + 1) * (R + 1), -1);
         for (int i = 0; i <= R; ++i)
             for (int l = 0; l <= R; ++l) {
-                map.FindPatch(face, (double)l / R, (double)i / R, &h, &s, &t);
-                table.EvaluateFaceVarying(h, s, t, fvarPoints, channel, value.data());
+                internal::FindPatchST(map, face, (double)l / R, (double)i / R, &h, &s, &t);
+                table.EvaluateFaceVaryingAtPatchCoord(h, s, t, fvarPoints, channel, value.data());
                 ids[i * (R + 1) + l] = welder.Weld(value.data());
             }
         for (int i = 0; i < R; ++i)

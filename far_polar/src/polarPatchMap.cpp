@@ -5,12 +5,13 @@
 // pole regions, ptex locations of refined vertices, and the welded limit
 // tessellation.
 //
+#include "far_polar/polarPatchMap.h"
 #include "far_polar/limitTessellation.h"
 #include "far_polar/patchSampling.h"
-#include "far_polar/polarPatchMap.h"
 
 #include "far_polar/error.h"
 #include "far_polar/internal/polarPatchData.h"
+#include "far_polar/internal/polarPatchLookup.h"
 #include "far_polar/polarLimit.h"
 #include "far_polar/primvarRefiner.h"
 
@@ -89,18 +90,19 @@ PtexLocation PolarToPtex(PolarPatchTable const& table, int pole, double r, doubl
     return L;
 }
 
-bool PolarPatchMap::FindPatch(int ptexFace, double u, double v,
-                              PolarPatchTable::PatchHandle* handle, double* s, double* t) const {
-    auto const& regions = PolarPatchTableAccess::GetPtexRegions(_table);
+bool internal::FindPatchST(PolarPatchMap const& map, int ptexFace, double u, double v,
+                           PolarPatchTable::PatchHandle* handle, double* s, double* t) {
+    PolarPatchTable const& table = map._table;
+    auto const& regions = PolarPatchTableAccess::GetPtexRegions(table);
     if (ptexFace < 0 || ptexFace >= (int)regions.size())
         return false;
     u = std::min(std::max(u, 0.0), 1.0);
     v = std::min(std::max(v, 0.0), 1.0);
     internal::PtexRegion const& R = regions[ptexFace];
     if (R.kind == 0 || R.kind == 3) {
-        if (!_farMap)
+        if (!map._farMap)
             return false;
-        Far::PatchTable::PatchHandle const* h = _farMap->FindPatch(ptexFace, u, v);
+        Far::PatchTable::PatchHandle const* h = map._farMap->FindPatch(ptexFace, u, v);
         if (!h)
             return false;
         *handle = *h;
@@ -110,9 +112,9 @@ bool PolarPatchMap::FindPatch(int ptexFace, double u, double v,
     }
     int pole;
     double r, tau;
-    PtexToPolar(_table, ptexFace, u, v, &pole, &r, &tau);
-    internal::PolePatches const& pp = PolarPatchTableAccess::GetPolePatches(_table)[pole];
-    int D = _table.GetPolarDepth();
+    PtexToPolar(table, ptexFace, u, v, &pole, &r, &tau);
+    internal::PolePatches const& pp = PolarPatchTableAccess::GetPolePatches(table)[pole];
+    int D = table.GetPolarDepth();
     // The region's radii and angles, and the first level whose cells lie in it.
     double rlo, rhi, tlo, thi;
     int mlo;
@@ -139,53 +141,13 @@ bool PolarPatchMap::FindPatch(int ptexFace, double u, double v,
     int jlo = (int)std::lround(std::ldexp(tlo, m)), jhi = (int)std::lround(std::ldexp(thi, m)) - 1;
     int j = std::min(std::max((int)std::floor(y), jlo), jhi);
     int patch = pp.firstPatch[m] + (k - pp.firstBand[m]) * N + j;
-    *handle = _table.GetPatchHandle(patch);
+    *handle = table.GetPatchHandle(patch);
     if (R.kind == 2) {
         *s = std::min(std::max(x - k, 0.0), 1.0);
         *t = std::min(std::max(y - j, 0.0), 1.0);
     } else {
         *s = u;
         *t = v;
-    }
-    return true;
-}
-
-Osd::PatchCoord PolarPatchMap::FindPatch(int ptexFace, double u, double v) const {
-    PolarPatchTable::PatchHandle h;
-    double s, t;
-    if (!FindPatch(ptexFace, u, v, &h, &s, &t))
-        throw Error("PolarPatchMap::FindPatch: no patch at ptex face " + std::to_string(ptexFace));
-    return Osd::PatchCoord(h, (float)s, (float)t);
-}
-
-bool PtexJacobian(PolarPatchMap const& map, PolarPatchTable const& table, int ptexFace, double u,
-                  double v, double J[4]) {
-    auto const& regions = PolarPatchTableAccess::GetPtexRegions(table);
-    if (ptexFace < 0 || ptexFace >= (int)regions.size())
-        return false;
-    u = std::min(std::max(u, 0.0), 1.0);
-    v = std::min(std::max(v, 0.0), 1.0);
-    bool corner = regions[ptexFace].kind == 2;
-    if (corner && u <= 0.0 && v <= 0.0)
-        return false;
-    PolarPatchTable::PatchHandle h;
-    double s, t;
-    if (!map.FindPatch(ptexFace, u, v, &h, &s, &t))
-        return false;
-    if (!corner) {
-        // (s, t) = (u, v); Far scales a sub-face of a non-quad by 2^depth,
-        // twice its own ptex parameter's 2^(depth-1).
-        double f = table.GetPatchParams()[h.patchIndex].NonQuadRoot() ? 0.5 : 1.0;
-        J[0] = f, J[1] = 0.0, J[2] = 0.0, J[3] = f;
-        return true;
-    }
-    double scale = std::ldexp(1.0, table.GetPatchLevel(h.patchIndex));  // 2^m
-    if (u >= v) {                                                       // r = u/2, tau = h + v/(2u)
-        J[0] = 0.5 * scale, J[1] = 0.0;
-        J[2] = -scale * v / (2.0 * u * u), J[3] = scale / (2.0 * u);
-    } else {  // r = v/2, tau = h + 1 - u/(2v)
-        J[0] = 0.0, J[1] = 0.5 * scale;
-        J[2] = -scale / (2.0 * v), J[3] = scale * u / (2.0 * v * v);
     }
     return true;
 }
@@ -378,8 +340,9 @@ void SamplePositionNormal(PolarPatchTable const& table, PolarPatchMap const& map
                           double* P, double* nrm) {
     PolarPatchTable::PatchHandle h;
     double s, t, Ds[3], Dt[3], Dss[3], Dst[3], Dtt[3];
-    FAR_POLAR_CHECK(map.FindPatch(face, u, v, &h, &s, &t), "no patch at a ptex location");
-    table.Evaluate(h, s, t, points, P, Ds, Dt, Dss, Dst, Dtt);
+    FAR_POLAR_CHECK(internal::FindPatchST(map, face, u, v, &h, &s, &t),
+                    "no patch at a ptex location");
+    table.EvaluateAtPatchCoord(h, s, t, points, P, Ds, Dt, Dss, Dst, Dtt);
     auto len = [](double const* x) { return std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]); };
     // Where one tangent vanishes (the pole: t is the angle at r = 0), the
     // normal is the limit of Ds x Dt / r, i.e. Ds x Dst (or Dst x Dt).
@@ -407,7 +370,7 @@ void EvaluateVertexLimitsFromPatches(PolarRefiner const& refiner, PolarPatchTabl
     for (size_t v = 0; v < loc.size(); ++v) {
         PolarPatchTable::PatchHandle h;
         double s, t;
-        if (!map.FindPatch(loc[v].face, loc[v].u, loc[v].v, &h, &s, &t)) {
+        if (!internal::FindPatchST(map, loc[v].face, loc[v].u, loc[v].v, &h, &s, &t)) {
             noSurface.push_back((int)v);
             continue;
         }
@@ -498,7 +461,7 @@ LimitTessellation TessellateLimit(PolarRefiner const& refiner, PolarPatchTable c
         int R = rate[face];
         PolarPatchTable::PatchHandle h;
         double s, t;
-        if (!map.FindPatch(face, 0.5, 0.5, &h, &s, &t))
+        if (!internal::FindPatchST(map, face, 0.5, 0.5, &h, &s, &t))
             continue;  // a hole face: Far makes no patches there, no surface
         ids.assign((R + 1) * (R + 1), -1);
         for (int i = 0; i <= R; ++i)

@@ -71,9 +71,9 @@ void bspline(double t, double B[4], double D1[4], double D2[4]) {
 
 }  // namespace
 
-int PolarPatchTable::EvaluateBasis(PatchHandle const& h, double s, double t, double wP[],
-                                   double wDs[], double wDt[], double wDss[], double wDst[],
-                                   double wDtt[]) const {
+int PolarPatchTable::EvaluateBasisAtPatchCoord(PatchHandle const& h, double s, double t,
+                                               double wP[], double wDs[], double wDt[],
+                                               double wDss[], double wDst[], double wDtt[]) const {
     FAR_POLAR_CHECK(h.patchIndex >= 0 && h.patchIndex < GetNumPatches() && h.arrayIndex >= 0 &&
                         h.arrayIndex < (int)_arrays.size(),
                     "EvaluateBasis: the handle's patch does not exist");
@@ -109,11 +109,12 @@ int PolarPatchTable::EvaluateBasis(PatchHandle const& h, double s, double t, dou
     return 16;
 }
 
-void PolarPatchTable::Evaluate(PatchHandle const& h, double s, double t,
-                               std::vector<double> const& points, double* P, double* Ds, double* Dt,
-                               double* Dss, double* Dst, double* Dtt) const {
+void PolarPatchTable::EvaluateAtPatchCoord(PatchHandle const& h, double s, double t,
+                                           std::vector<double> const& points, double* P, double* Ds,
+                                           double* Dt, double* Dss, double* Dst,
+                                           double* Dtt) const {
     double w[6][20];
-    int n = EvaluateBasis(h, s, t, w[0], w[1], w[2], w[3], w[4], w[5]);
+    int n = EvaluateBasisAtPatchCoord(h, s, t, w[0], w[1], w[2], w[3], w[4], w[5]);
     int count = 0;
     int const* cv = GetPatchVertices(h, &count);
     FAR_POLAR_CHECK(count == n, "Evaluate: basis size differs from the patch's");
@@ -205,16 +206,17 @@ std::vector<double> PolarPatchTable::ComputeFVarPoints(std::vector<double> const
     return pts;
 }
 
-int PolarPatchTable::EvaluateBasisFaceVarying(PatchHandle const& h, double s, double t, double wP[],
-                                              double wDs[], double wDt[], double wDss[],
-                                              double wDst[], double wDtt[], int channel) const {
+int PolarPatchTable::EvaluateBasisFaceVaryingAtPatchCoord(PatchHandle const& h, double s, double t,
+                                                          double wP[], double wDs[], double wDt[],
+                                                          double wDss[], double wDst[],
+                                                          double wDtt[], int channel) const {
     Far::ConstIndexArray cv = GetPatchFVarValues(h, channel);
     if (h.patchIndex < _numFarPatches) {
         _far->EvaluateBasisFaceVarying<double>(h, s, t, wP, wDs, wDt, wDss, wDst, wDtt, channel);
         return cv.size();
     }
     if (GetPatchFVarPatchParam(h, channel).IsRegular())  // the vertex patch's param and basis
-        return EvaluateBasis(h, s, t, wP, wDs, wDt, wDss, wDst, wDtt);
+        return EvaluateBasisAtPatchCoord(h, s, t, wP, wDs, wDt, wDss, wDst, wDtt);
     // A QUADS patch (the linear fan rule's cells): bilinear, as Far's.
     Far::PatchParam param = GetPatchFVarPatchParam(h, channel);
     double u = s, v = t;
@@ -239,11 +241,13 @@ int PolarPatchTable::EvaluateBasisFaceVarying(PatchHandle const& h, double s, do
     return 4;
 }
 
-void PolarPatchTable::EvaluateFaceVarying(PatchHandle const& h, double s, double t,
-                                          std::vector<double> const& points, int channel, double* P,
-                                          double* Ds, double* Dt) const {
+void PolarPatchTable::EvaluateFaceVaryingAtPatchCoord(PatchHandle const& h, double s, double t,
+                                                      std::vector<double> const& points,
+                                                      int channel, double* P, double* Ds,
+                                                      double* Dt) const {
     double w[3][20];
-    int n = EvaluateBasisFaceVarying(h, s, t, w[0], w[1], w[2], nullptr, nullptr, nullptr, channel);
+    int n = EvaluateBasisFaceVaryingAtPatchCoord(h, s, t, w[0], w[1], w[2], nullptr, nullptr,
+                                                 nullptr, channel);
     Far::ConstIndexArray cv = GetPatchFVarValues(h, channel);
     FAR_POLAR_CHECK(cv.size() == n, "EvaluateFaceVarying: basis size differs from the patch's");
     size_t width = fvar(channel).width;

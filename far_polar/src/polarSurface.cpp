@@ -10,6 +10,7 @@
 #include "far_polar/error.h"
 #include "far_polar/internal/polarLevel.h"
 #include "far_polar/internal/polarPatchData.h"
+#include "far_polar/internal/polarPatchLookup.h"
 #include "far_polar/polarPatchMap.h"
 #include "far_polar/polarPatchTableFactory.h"
 
@@ -119,7 +120,8 @@ void poleDuv(PolarPatchTable const& T, PolarPatchTable::PatchHandle const& h, do
     double b[3][6][20];
     int ne = 0;
     for (int i = 0; i < 3; ++i)
-        ne = T.EvaluateBasis(h, 0.5 * i, t, b[i][0], b[i][1], b[i][2], b[i][3], b[i][4], b[i][5]);
+        ne = T.EvaluateBasisAtPatchCoord(h, 0.5 * i, t, b[i][0], b[i][1], b[i][2], b[i][3], b[i][4],
+                                         b[i][5]);
     for (int k = 0; k < ne; ++k)
         w[k] = 0.5 * c * c * c * (-3.0 * b[0][4][k] + 4.0 * b[1][4][k] - b[2][4][k]);
 }
@@ -139,9 +141,10 @@ int cornerBasis(PolarFaceSurface const& F, int ptex, double u, double v, int nd,
         // Duv is its one-sided limit along v = 0 (see poleDuv).
         int n = 0;
         for (int e = 0; e < 2; ++e) {
-            FAR_POLAR_CHECK(M.FindPatch(ptex, e ? 0.0 : 1e-12, e ? 1e-12 : 0.0, &h, &s, &t),
-                            "no patch at a pole");
-            int ne = T.EvaluateBasis(h, 0.0, t, b[0], b[1], b[2], b[3], b[4], b[5]);
+            FAR_POLAR_CHECK(
+                internal::FindPatchST(M, ptex, e ? 0.0 : 1e-12, e ? 1e-12 : 0.0, &h, &s, &t),
+                "no patch at a pole");
+            int ne = T.EvaluateBasisAtPatchCoord(h, 0.0, t, b[0], b[1], b[2], b[3], b[4], b[5]);
             int m = T.GetPatchLevel(h.patchIndex);
             double c = std::ldexp(1.0, m - 1);
             int const* pi = F.PatchPoints(h.patchIndex);
@@ -159,8 +162,8 @@ int cornerBasis(PolarFaceSurface const& F, int ptex, double u, double v, int nd,
         *idxp = idx;
         return n;
     }
-    FAR_POLAR_CHECK(M.FindPatch(ptex, u, v, &h, &s, &t), "no patch in a pole corner");
-    int n = T.EvaluateBasis(h, s, t, b[0], b[1], b[2], b[3], b[4], b[5]);
+    FAR_POLAR_CHECK(internal::FindPatchST(M, ptex, u, v, &h, &s, &t), "no patch in a pole corner");
+    int n = T.EvaluateBasisAtPatchCoord(h, s, t, b[0], b[1], b[2], b[3], b[4], b[5]);
     *idxp = F.PatchPoints(h.patchIndex);
     CornerJet J = cornerJet(u, v, T.GetPatchLevel(h.patchIndex));
     for (int k = 0; k < n; ++k) {
@@ -205,10 +208,11 @@ int polarBasis(PolarFaceSurface const& F, double const uv[2], int nd, double w[6
     // twice the normalized coordinate on a sub-face, i.e. Bfr's tile coordinate.
     PolarPatchTable::PatchHandle h;
     double s, t;
-    FAR_POLAR_CHECK(F.shared->Map().FindPatch(ptex, u, v, &h, &s, &t), "no patch on a polar face");
-    n = nd == 1   ? T.EvaluateBasis(h, s, t, w[0])
-        : nd == 3 ? T.EvaluateBasis(h, s, t, w[0], w[1], w[2])
-                  : T.EvaluateBasis(h, s, t, w[0], w[1], w[2], w[3], w[4], w[5]);
+    FAR_POLAR_CHECK(internal::FindPatchST(F.shared->Map(), ptex, u, v, &h, &s, &t),
+                    "no patch on a polar face");
+    n = nd == 1   ? T.EvaluateBasisAtPatchCoord(h, s, t, w[0])
+        : nd == 3 ? T.EvaluateBasisAtPatchCoord(h, s, t, w[0], w[1], w[2])
+                  : T.EvaluateBasisAtPatchCoord(h, s, t, w[0], w[1], w[2], w[3], w[4], w[5]);
     *idxp = F.PatchPoints(h.patchIndex);
     return n;
 }

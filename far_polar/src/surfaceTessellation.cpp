@@ -6,6 +6,7 @@
 #include "far_polar/surfaceTessellation.h"
 
 #include "far_polar/error.h"
+#include "far_polar/internal/polarPatchLookup.h"
 #include "far_polar/patchSampling.h"
 #include "far_polar/polarPatchMap.h"
 #include "far_polar/polarPatchTableFactory.h"
@@ -207,10 +208,10 @@ struct PatchEvaluator {
         double st[2], s, t;
         int pf = Locate(face, param, uv, st);
         PolarPatchTable::PatchHandle h;
-        FAR_POLAR_CHECK(map->FindPatch(pf, st[0], st[1], &h, &s, &t),
+        FAR_POLAR_CHECK(internal::FindPatchST(*map, pf, st[0], st[1], &h, &s, &t),
                         "TessellateSurfaces: no face-varying patch at a sample");
         std::vector<double> value((size_t)table->GetFVarValueWidth(channel));
-        table->EvaluateFaceVarying(h, s, t, fvarPoints, channel, value.data());
+        table->EvaluateFaceVaryingAtPatchCoord(h, s, t, fvarPoints, channel, value.data());
         out[0] = value[0];
         out[1] = value.size() > 1 ? value[1] : 0.0;
     }

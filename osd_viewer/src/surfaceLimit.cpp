@@ -6,6 +6,7 @@
 
 #include <far_polar/error.h>
 #include <far_polar/internal/polarPatchData.h>
+#include <far_polar/internal/polarPatchLookup.h>
 #include <far_polar/limitTessellation.h>
 #include <far_polar/patchSampling.h>
 #include <far_polar/polarLimit.h>
@@ -66,7 +67,7 @@ void Surface::buildLimitSamples() {
         int R = rate[face];
         PolarPatchTable::PatchHandle h;
         double s, t;
-        if (!map.FindPatch(face, 0.5, 0.5, &h, &s, &t) || h.patchIndex < 0)
+        if (!internal::FindPatchST(map, face, 0.5, 0.5, &h, &s, &t) || h.patchIndex < 0)
             continue;  // no patch (a hole face)
         int first = (int)_coords.coords.size();
         _gridStart.push_back(first);
@@ -74,7 +75,7 @@ void Surface::buildLimitSamples() {
         for (int i = 0; i <= R; ++i)
             for (int l = 0; l <= R; ++l) {
                 double u = double(l) / R, v = double(i) / R;
-                map.FindPatch(face, u, v, &h, &s, &t);
+                internal::FindPatchST(map, face, u, v, &h, &s, &t);
                 _coords.coords.emplace_back(h, float(s), float(t));
                 // The polar patches' derivatives are taken in double
                 // (PolarPatchTable::Evaluate on double points): the ring
@@ -88,7 +89,7 @@ void Surface::buildLimitSamples() {
                     internal::PolarPatchTableAccess::GetPtexRegions(*_patches)[face].kind;
                 if (kind != 0) {
                     if (kind == 2 && u == 0.0 && v == 0.0)
-                        map.FindPatch(face, 1e-4, 1e-4, &h, &s, &t);
+                        internal::FindPatchST(map, face, 1e-4, 1e-4, &h, &s, &t);
                     _nudged.push_back(first + i * (R + 1) + l);
                     _nudgedCoords.push_back({h, s, t});
                 }

@@ -23,6 +23,7 @@
 #include "far_polar/patchSampling.h"
 #include "far_polar/polarConfig.h"
 #include "far_polar/polarLimit.h"
+#include "far_polar/polarPatchCoord.h"
 #include "far_polar/polarPatchMap.h"
 #include "far_polar/polarPatchTable.h"
 #include "far_polar/polarPatchTableFactory.h"

@@ -4,6 +4,7 @@
 #ifndef FAR_POLAR_POLAR_PATCH_MAP_H
 #define FAR_POLAR_POLAR_PATCH_MAP_H
 
+#include "far_polar/polarPatchCoord.h"
 #include "far_polar/polarPatchTable.h"
 #include "far_polar/polarRefiner.h"
 #include "far_polar/ptexLocation.h"
@@ -14,6 +15,13 @@
 #include <vector>
 
 namespace far_polar {
+
+class PolarPatchMap;
+namespace internal {
+/// \brief (Internal: far_polar/internal/polarPatchLookup.h) the raw lookup.
+bool FindPatchST(PolarPatchMap const& map, int ptexFace, double u, double v,
+                 PolarPatchTable::PatchHandle* handle, double* s, double* t);
+}  // namespace internal
 
 /// \brief Finds the patch of a PolarPatchTable at a ptex location, as
 /// Far::PatchMap does for a Far::PatchTable.
@@ -41,25 +49,28 @@ public:
     explicit PolarPatchMap(PolarPatchTable const& table);
     ~PolarPatchMap();
 
-    /// \brief The patch at (u, v) of ptex face \p ptexFace, u, v in [0, 1],
-    /// with the coordinates Osd's evaluators take.
+    /// \brief The patch at (u, v) of ptex face \p ptexFace, u, v in [0, 1], with
+    /// what evaluating the surface there with ptex derivatives takes (the port
+    /// of Far::PatchMap::FindPatch: pass the result to
+    /// PolarPatchTable::EvaluateBasis(coord, ...) or Evaluate(coord, ...), or
+    /// its GetOsdPatchCoord() to Osd's evaluators and ConvertToPtexDerivatives()).
     /// @param ptexFace 0 <= ptexFace < PolarPatchTable::GetNumPtexFaces()
     /// @param u, v the ptex coordinates (clamped to [0, 1])
     /// \note Throws far_polar::Error when there is no patch there (ptex face
     ///       out of range, or a hole face).
-    OpenSubdiv::Osd::PatchCoord FindPatch(int ptexFace, double u, double v) const;
+    PolarPatchCoord FindPatch(int ptexFace, double u, double v) const;
 
-    /// \brief The same in double: the handle and the patch coordinates (s, t).
+    /// \brief The same without throwing.
     /// @param ptexFace the ptex face
     /// @param u, v the ptex coordinates (clamped to [0, 1])
-    /// @param[out] handle the patch
-    /// @param[out] s, t the patch coordinates
+    /// @param[out] coord the coordinate
     /// \return false when there is no patch there (ptex face out of range, or
-    ///         a hole face); the outputs are then left unchanged.
-    bool FindPatch(int ptexFace, double u, double v, PolarPatchTable::PatchHandle* handle,
-                   double* s, double* t) const;
+    ///         a hole face); \p coord is then left unchanged.
+    bool FindPatch(int ptexFace, double u, double v, PolarPatchCoord* coord) const;
 
 private:
+    friend bool internal::FindPatchST(PolarPatchMap const&, int, double, double,
+                                      PolarPatchTable::PatchHandle*, double*, double*);
     PolarPatchTable const& _table;
     std::unique_ptr<OpenSubdiv::Far::PatchMap> _farMap;
 };
@@ -94,32 +105,6 @@ bool PtexToPolar(PolarPatchTable const& table, int ptexFace, double u, double v,
 /// @param r, tau the polar coordinates
 /// \note Throws far_polar::Error when the pole does not exist.
 PtexLocation PolarToPtex(PolarPatchTable const& table, int pole, double r, double tau);
-
-/// \brief The Jacobian of the patch coordinates (s, t) that PolarPatchMap::FindPatch
-/// gives at ptex (u, v) of \p ptexFace: J = {ds/du, ds/dv, dt/du, dt/dv}.
-///
-/// Osd's EvalPatches and PolarPatchTable::Evaluate return derivatives with
-/// respect to (s, t); the ptex derivatives are dP/du = Ds J[0] + Dt J[2] and
-/// dP/dv = Ds J[1] + Dt J[3] (second derivatives follow by the chain rule, J
-/// being constant along each patch only away from the pole corners). Outside
-/// the pole corners (s, t) is (u, v): J is the identity, or 1/2 the identity
-/// on a sub-face of a non-quad (PatchParam::NonQuadRoot(): Far and Osd scale
-/// its derivatives by 2^depth, twice the sub-face's own ptex parameter). In a
-/// pole corner (s, t) is the ring cell's own radial and
-/// angular coordinate of level m (r = max(u, v) / 2, see PolarPatchMap): for
-/// u >= v, J = 2^m {1/2, 0, -v/(2u^2), 1/(2u)}, for v > u, J = 2^m {0, 1/2,
-/// -1/(2v), u/(2v^2)}: derivatives with respect to the corner's own ptex (u, v)
-/// (the map has a kink on the diagonal u = v, where they jump; the normal does
-/// not). Returns false outside the ptex range and at the pole itself (u = v =
-/// 0), where the angular coordinate is singular.
-/// @param map a map of \p table
-/// @param table the patch table
-/// @param ptexFace the ptex face
-/// @param u, v the ptex coordinates
-/// @param[out] J ds/du, ds/dv, dt/du, dt/dv
-/// \return false outside the ptex range and at the pole
-bool PtexJacobian(PolarPatchMap const& map, PolarPatchTable const& table, int ptexFace, double u,
-                  double v, double J[4]);
 
 }  // namespace far_polar
 

@@ -4,6 +4,7 @@
 #ifndef FAR_POLAR_POLAR_PATCH_TABLE_H
 #define FAR_POLAR_POLAR_PATCH_TABLE_H
 
+#include "far_polar/polarPatchCoord.h"
 #include "far_polar/polarRefiner.h"
 #include "far_polar/sparseRows.h"
 
@@ -50,7 +51,9 @@ enum class PolarPatchKind : uint8_t {
 /// index layout); the polar patches follow in one REGULAR array. Polar patches
 /// in the pole corners use their own (s, t) (see PolarPatchMap; their
 /// PatchParam has depth 0, so Osd takes (s, t) as they are): their
-/// derivatives are with respect to the patch's radial s and angular t.
+/// derivatives are with respect to the patch's radial s and angular t
+/// (PolarPatchCoord, EvaluateBasis(PolarPatchCoord const&, ...) and
+/// ConvertToPtexDerivatives() give ptex derivatives).
 /// Elsewhere derivatives are as Far and Osd scale them, 2^depth per order
 /// (for sub-faces of non-quads twice the sub-face's own ptex parameter).
 ///
@@ -140,10 +143,44 @@ public:
     /// \note Throws far_polar::Error when controlPositions has another size.
     std::vector<double> ComputePoints(std::vector<double> const& controlPositions) const;
 
-    /// \brief Basis weights of patch \p h at (s, t) in double, as
-    /// Far::PatchTable::EvaluateBasis: (s, t) is what Osd::PatchCoord holds
-    /// (ptex coordinates, or the pole-corner patch's own), derivatives are with
-    /// respect to them. Arrays hold 20 entries; null derivative pointers skip.
+    /// \brief Basis weights of the limit surface at \p coord
+    /// (PolarPatchMap::FindPatch), derivatives with respect to ptex (u, v) in
+    /// Far's convention: what Far::PatchTable::EvaluateBasis gives at the same
+    /// ptex location of a Far patch table, in the pole corners included. The
+    /// weights apply to the points \p indices names (into the point space:
+    /// GetNumPoints()); arrays hold PolarPatchCoord::kMaxBasisPoints entries
+    /// (at the pole two patches' points), null derivative pointers skip.
+    /// @param coord a coordinate from PolarPatchMap::FindPatch on this table
+    /// @param[out] indices the points the weights apply to
+    /// @param[out] wP the point weights
+    /// @param[out] wDu, wDv the first-derivative weights (or null)
+    /// @param[out] wDuu, wDuv, wDvv the second-derivative weights (or null)
+    /// \return the number of points
+    /// \note Throws far_polar::Error when the coordinate's patch does not exist.
+    int EvaluateBasis(PolarPatchCoord const& coord, int indices[], double wP[],
+                      double wDu[] = nullptr, double wDv[] = nullptr, double wDuu[] = nullptr,
+                      double wDuv[] = nullptr, double wDvv[] = nullptr) const;
+
+    /// \brief Position and ptex derivatives (Far's convention) of the limit
+    /// surface at \p coord from \p points (ComputePoints()); each output is 3
+    /// doubles or null.
+    /// @param coord a coordinate from PolarPatchMap::FindPatch on this table
+    /// @param points GetNumPoints() points, 3 doubles each
+    /// @param[out] P the position
+    /// @param[out] Du, Dv the first derivatives (or null)
+    /// @param[out] Duu, Duv, Dvv the second derivatives (or null)
+    /// \note Throws far_polar::Error when the coordinate's patch does not exist
+    ///       or \p points has another size.
+    void Evaluate(PolarPatchCoord const& coord, std::vector<double> const& points, double* P,
+                  double* Du = nullptr, double* Dv = nullptr, double* Duu = nullptr,
+                  double* Duv = nullptr, double* Dvv = nullptr) const;
+
+    /// \brief Basis weights of patch \p h at its own coordinates (s, t), what
+    /// Osd::PatchCoord holds (PolarPatchCoord::GetPatchS(), GetPatchT()), in
+    /// double, as Far::PatchTable::EvaluateBasis: derivatives with respect to
+    /// (s, t). In a pole corner (s, t) are not ptex (u, v) (for those use
+    /// EvaluateBasis(PolarPatchCoord const&, ...)). Arrays hold 20 entries;
+    /// null derivative pointers skip.
     /// @param h a handle from GetPatchHandle()
     /// @param s, t the patch coordinates
     /// @param[out] wP the point weights
@@ -151,12 +188,14 @@ public:
     /// @param[out] wDss, wDst, wDtt the second-derivative weights (or null)
     /// \return the number of control points
     /// \note Throws far_polar::Error when the handle's patch does not exist.
-    int EvaluateBasis(PatchHandle const& h, double s, double t, double wP[], double wDs[] = nullptr,
-                      double wDt[] = nullptr, double wDss[] = nullptr, double wDst[] = nullptr,
-                      double wDtt[] = nullptr) const;
+    int EvaluateBasisAtPatchCoord(PatchHandle const& h, double s, double t, double wP[],
+                                  double wDs[] = nullptr, double wDt[] = nullptr,
+                                  double wDss[] = nullptr, double wDst[] = nullptr,
+                                  double wDtt[] = nullptr) const;
 
-    /// \brief Position and derivatives at (s, t) of patch \p h from \p points
-    /// (ComputePoints()); each output is 3 doubles or null.
+    /// \brief Position and (s, t) derivatives at the patch coordinates (s, t)
+    /// of patch \p h from \p points (ComputePoints()), as
+    /// EvaluateBasisAtPatchCoord(); each output is 3 doubles or null.
     /// @param h a handle from GetPatchHandle()
     /// @param s, t the patch coordinates
     /// @param points GetNumPoints() points, 3 doubles each
@@ -165,9 +204,10 @@ public:
     /// @param[out] Dss, Dst, Dtt the second derivatives (or null)
     /// \note Throws far_polar::Error when the handle's patch does not exist or
     ///       \p points has another size.
-    void Evaluate(PatchHandle const& h, double s, double t, std::vector<double> const& points,
-                  double* P, double* Ds = nullptr, double* Dt = nullptr, double* Dss = nullptr,
-                  double* Dst = nullptr, double* Dtt = nullptr) const;
+    void EvaluateAtPatchCoord(PatchHandle const& h, double s, double t,
+                              std::vector<double> const& points, double* P, double* Ds = nullptr,
+                              double* Dt = nullptr, double* Dss = nullptr, double* Dst = nullptr,
+                              double* Dtt = nullptr) const;
 
     /// \brief Far's own table for the Catmull-Clark part (null when Far made no patches).
     /// \note This table owns it; do not delete it.
@@ -292,9 +332,40 @@ public:
     /// \note Throws far_polar::Error when controlValues has another size.
     std::vector<double> ComputeFVarPoints(std::vector<double> const& controlValues,
                                           int channel = 0) const;
-    /// \brief Basis weights of channel \p channel's patch \p h at (s, t), as
-    /// Far::PatchTable::EvaluateBasisFaceVarying (the same (s, t) as
-    /// EvaluateBasis()).
+    /// \brief Basis weights of channel \p channel at \p coord, derivatives
+    /// with respect to ptex (u, v) in Far's convention (as
+    /// EvaluateBasis(PolarPatchCoord const&, ...)); the weights apply to the
+    /// values \p indices names (into the channel's value space), arrays of
+    /// PolarPatchCoord::kMaxBasisPoints entries.
+    /// @param coord a coordinate from PolarPatchMap::FindPatch on this table
+    /// @param[out] indices the values the weights apply to
+    /// @param[out] wP the value weights
+    /// @param[out] wDu, wDv the first-derivative weights (or null)
+    /// @param[out] wDuu, wDuv, wDvv the second-derivative weights (or null)
+    /// @param channel the face-varying channel
+    /// \return the number of values
+    int EvaluateBasisFaceVarying(PolarPatchCoord const& coord, int indices[], double wP[],
+                                 double wDu[] = nullptr, double wDv[] = nullptr,
+                                 double wDuu[] = nullptr, double wDuv[] = nullptr,
+                                 double wDvv[] = nullptr, int channel = 0) const;
+    /// \brief Channel \p channel's value and ptex derivatives (Far's
+    /// convention) at \p coord from \p points (ComputeFVarPoints()); each
+    /// output is GetFVarValueWidth() doubles or null.
+    /// @param coord a coordinate from PolarPatchMap::FindPatch on this table
+    /// @param points GetNumFVarPoints() values (ComputeFVarPoints())
+    /// @param channel the face-varying channel
+    /// @param[out] P the value
+    /// @param[out] Du, Dv the first derivatives (or null)
+    /// @param[out] Duu, Duv, Dvv the second derivatives (or null)
+    /// \note Throws far_polar::Error when points has another size.
+    void EvaluateFaceVarying(PolarPatchCoord const& coord, std::vector<double> const& points,
+                             int channel, double* P, double* Du = nullptr, double* Dv = nullptr,
+                             double* Duu = nullptr, double* Duv = nullptr,
+                             double* Dvv = nullptr) const;
+    /// \brief Basis weights of channel \p channel's patch \p h at its own
+    /// coordinates (s, t), as Far::PatchTable::EvaluateBasisFaceVarying (the
+    /// same (s, t) as EvaluateBasisAtPatchCoord(): not ptex (u, v) in a pole
+    /// corner).
     /// @param h a handle from GetPatchHandle()
     /// @param s, t the patch coordinates
     /// @param[out] wP the value weights
@@ -302,13 +373,13 @@ public:
     /// @param[out] wDss, wDst, wDtt the second-derivative weights (or null)
     /// @param channel the face-varying channel
     /// \return the number of values
-    int EvaluateBasisFaceVarying(PatchHandle const& h, double s, double t, double wP[],
-                                 double wDs[] = nullptr, double wDt[] = nullptr,
-                                 double wDss[] = nullptr, double wDst[] = nullptr,
-                                 double wDtt[] = nullptr, int channel = 0) const;
-    /// \brief Channel \p channel's value and first derivatives at (s, t) of
-    /// patch \p h from \p points (ComputeFVarPoints()); each output is
-    /// GetFVarValueWidth() doubles or null.
+    int EvaluateBasisFaceVaryingAtPatchCoord(PatchHandle const& h, double s, double t, double wP[],
+                                             double wDs[] = nullptr, double wDt[] = nullptr,
+                                             double wDss[] = nullptr, double wDst[] = nullptr,
+                                             double wDtt[] = nullptr, int channel = 0) const;
+    /// \brief Channel \p channel's value and first (s, t) derivatives at the
+    /// patch coordinates (s, t) of patch \p h from \p points
+    /// (ComputeFVarPoints()); each output is GetFVarValueWidth() doubles or null.
     /// @param h a handle from GetPatchHandle()
     /// @param s, t the patch coordinates
     /// @param points GetNumFVarPoints() values (ComputeFVarPoints())
@@ -316,9 +387,9 @@ public:
     /// @param[out] P the value
     /// @param[out] Ds, Dt the first derivatives (or null)
     /// \note Throws far_polar::Error when points has another size.
-    void EvaluateFaceVarying(PatchHandle const& h, double s, double t,
-                             std::vector<double> const& points, int channel, double* P,
-                             double* Ds = nullptr, double* Dt = nullptr) const;
+    void EvaluateFaceVaryingAtPatchCoord(PatchHandle const& h, double s, double t,
+                                         std::vector<double> const& points, int channel, double* P,
+                                         double* Ds = nullptr, double* Dt = nullptr) const;
     ///@}
 
 private:
