@@ -16,8 +16,8 @@
 // irregular 2-link, whose 1-2 quads are Far's patches over C^2PS level-1 points.
 //
 #include "benchMeshes.h"
-#include "far_polar/farDescriptor.h"
 #include "far_polar/error.h"
+#include "far_polar/farDescriptor.h"
 #include "far_polar/objIO.h"
 #include "far_polar/polarPatchMap.h"
 #include "far_polar/polarPatchTableFactory.h"
@@ -142,7 +142,7 @@ void EvalPatchesC2ps(benchmark::State& state, ControlMesh const* m) {
     PolarPatchMap map(*t);
     CoordBuffer coords;
     for (PtexLocation const& p : randomPoints(t->GetNumPtexFaces()))
-        coords.c.push_back(map.FindPatch(p.face, p.u, p.v));
+        coords.c.push_back(map.FindPatch(p.face, p.u, p.v).GetOsdPatchCoord());
     runEval(state, src.get(), &coords, t.get());
 }
 

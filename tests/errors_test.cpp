@@ -98,7 +98,8 @@ TEST_F(Errors, LevelFunctionsRejectUnrefinedLevelsAndBadSizes) {
 TEST_F(Errors, StencilFactoriesRejectMissingChannelsLevelsAndModes) {
     PolarRefiner const& r = *refiner;
     PolarStencilTableFactoryReal<double>::Options o;
-    o.interpolationMode = OpenSubdiv::Far::StencilTableFactoryReal<double>::INTERPOLATE_FACE_VARYING;
+    o.interpolationMode =
+        OpenSubdiv::Far::StencilTableFactoryReal<double>::INTERPOLATE_FACE_VARYING;
     o.fvarChannel = 5;
     ExpectError([&] { PolarStencilTableFactoryReal<double>::Create(r, o); },
                 "face-varying channel 5 does not exist");
@@ -150,10 +151,10 @@ TEST_F(Errors, PatchTableAccessorsRejectMissingPatchesPolesAndChannels) {
     ExpectError([&] { T->GetPatchVertices(h, &count); }, "patch array does not exist");
     ExpectError([&] { T->GetPatchFVarValues(h, 0); }, "patch array does not exist");
     double w[20];
-    ExpectError([&] { T->EvaluateBasis(h, 0.5, 0.5, w); }, "patch does not exist");
+    ExpectError([&] { T->EvaluateBasisAtPatchCoord(h, 0.5, 0.5, w); }, "patch does not exist");
     h = T->GetPatchHandle(0);
     h.patchIndex = -1;
-    ExpectError([&] { T->EvaluateBasis(h, 0.5, 0.5, w); }, "patch does not exist");
+    ExpectError([&] { T->EvaluateBasisAtPatchCoord(h, 0.5, 0.5, w); }, "patch does not exist");
     ExpectError([&] { T->GetPatchVertices(h, &count); }, "not in its array");
     ExpectError([&] { T->GetFVarValueWidth(3); }, "no face-varying channel 3");
     ExpectError([&] { T->IsFVarChannelPolar(0, 3); }, "no face-varying channel 3");
@@ -165,6 +166,20 @@ TEST_F(Errors, PatchTableAccessorsRejectMissingPatchesPolesAndChannels) {
     PolarPatchMap map(*T);
     ExpectError([&] { map.FindPatch(-1, 0.5, 0.5); }, "ptex face -1");
     ExpectError([&] { map.FindPatch(T->GetNumPtexFaces(), 0.5, 0.5); }, "ptex face");
+    PolarPatchCoord none;  // not made by a map
+    EXPECT_FALSE(map.FindPatch(-1, 0.5, 0.5, &none));
+    EXPECT_FALSE(none.IsValid());
+    int idx[PolarPatchCoord::kMaxBasisPoints];
+    double wc[PolarPatchCoord::kMaxBasisPoints];
+    ExpectError([&] { T->EvaluateBasis(none, idx, wc); }, "invalid PolarPatchCoord");
+    ExpectError([&] { T->EvaluateFaceVarying(none, std::vector<double>(), 0, wc); },
+                "GetNumFVarPoints() values");
+    double d[3] = {0, 0, 0};
+    ExpectError([&] { ConvertToPtexDerivatives(&none, 1, 3, 3, d, d); }, "invalid PolarPatchCoord");
+    PolarPatchCoord some = map.FindPatch(0, 0.5, 0.5);
+    ExpectError([&] { ConvertToPtexDerivatives(&some, 1, 3, 2, d, d); }, "stride below length");
+    ExpectError([&] { ConvertToPtexDerivatives(&some, 1, 3, 3, d, d, d); },
+                "all three second-derivative buffers");
     std::vector<double> points = T->ComputePoints(refiner->GetControlMesh().positions);
     double P[3], N[3];
     ExpectError([&] { SamplePositionNormal(*T, map, points, -1, 0.5, 0.5, P, N); }, "no patch");

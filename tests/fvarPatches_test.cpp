@@ -10,6 +10,7 @@
 #include "far_polar/error.h"
 #include "far_polar/fvarTessellation.h"
 #include "far_polar/internal/polarPatchData.h"
+#include "far_polar/internal/polarPatchLookup.h"
 #include "far_polar/limitTessellation.h"
 #include "far_polar/patchSampling.h"
 #include "far_polar/polarPatchMap.h"
@@ -108,9 +109,9 @@ TEST(FVarPatches, DomeUVsAreTheLimitXYNearTheContinuousPole) {
                 for (double v : kUV) {
                     Handle h;
                     double s, t, P[3], Ds[3], Dt[3], UV[2], UVs[2], UVt[2];
-                    ASSERT_TRUE(map.FindPatch(F, u, v, &h, &s, &t));
-                    T->Evaluate(h, s, t, pts, P, Ds, Dt);
-                    T->EvaluateFaceVarying(h, s, t, uvs, 0, UV, UVs, UVt);
+                    ASSERT_TRUE(internal::FindPatchST(map, F, u, v, &h, &s, &t));
+                    T->EvaluateAtPatchCoord(h, s, t, pts, P, Ds, Dt);
+                    T->EvaluateFaceVaryingAtPatchCoord(h, s, t, uvs, 0, UV, UVs, UVt);
                     double e = std::max(std::fabs(UV[0] - P[0]), std::fabs(UV[1] - P[1]));
                     for (int c = 0; c < 2; ++c)
                         errD =
@@ -237,8 +238,8 @@ TEST(FVarPatches, WithoutPolesTheyAreFarsOwnFaceVaryingPatches) {
                             want[c] += w[k] * ref[2 * (size_t)cv[k] + c];
                     Handle h;
                     double s, t, got[2];
-                    ASSERT_TRUE(map.FindPatch(F, u, v, &h, &s, &t));
-                    T->EvaluateFaceVarying(h, s, t, ours, 0, got);
+                    ASSERT_TRUE(internal::FindPatchST(map, F, u, v, &h, &s, &t));
+                    T->EvaluateFaceVaryingAtPatchCoord(h, s, t, ours, 0, got);
                     for (int c = 0; c < 2; ++c) {
                         err = std::max(err, std::fabs(got[c] - want[c]));
                         scale = std::max(scale, std::fabs(want[c]));
@@ -270,8 +271,8 @@ void UvAt(PolarPatchTable const& T, PolarPatchMap const& map, std::vector<double
     PtexLocation L = PolarToPtex(T, 0, r, tau);
     Handle h;
     double s, t;
-    ASSERT_TRUE(map.FindPatch(L.face, L.u, L.v, &h, &s, &t));
-    T.EvaluateFaceVarying(h, s, t, uvs, 0, out);
+    ASSERT_TRUE(internal::FindPatchST(map, L.face, L.u, L.v, &h, &s, &t));
+    T.EvaluateFaceVaryingAtPatchCoord(h, s, t, uvs, 0, out);
 }
 
 // At a seam pole the fan triangles are refined by the linear rule (polarStep's
@@ -361,8 +362,8 @@ double SpreadAtLink2(PolarPatchTable const& T, ControlMesh const& m, PolarConfig
             double u = (k == 1 || k == 2) ? 1.0 : 0.0, w = (k >= 2) ? 1.0 : 0.0;
             Handle hd;
             double s, t, out[2];
-            EXPECT_TRUE(map.FindPatch(ptex.GetFaceId(f), u, w, &hd, &s, &t));
-            T.EvaluateFaceVarying(hd, s, t, uvs, 0, out);
+            EXPECT_TRUE(internal::FindPatchST(map, ptex.GetFaceId(f), u, w, &hd, &s, &t));
+            T.EvaluateFaceVaryingAtPatchCoord(hd, s, t, uvs, 0, out);
             seen.push_back({out[0], out[1]});
         }
         for (auto const& a : seen)
@@ -499,8 +500,8 @@ TEST(FVarPatches, InModeAllThePatchesInterpolateTheRefinedUVs) {
                 continue;
             Handle h;
             double s, t, got[2];
-            ASSERT_TRUE(map.FindPatch(loc[v].face, loc[v].u, loc[v].v, &h, &s, &t));
-            T->EvaluateFaceVarying(h, s, t, uvs, 0, got);
+            ASSERT_TRUE(internal::FindPatchST(map, loc[v].face, loc[v].u, loc[v].v, &h, &s, &t));
+            T->EvaluateFaceVaryingAtPatchCoord(h, s, t, uvs, 0, got);
             double e = std::max(std::fabs(got[0] - refined[2 * (size_t)valueOf[v]]),
                                 std::fabs(got[1] - refined[2 * (size_t)valueOf[v] + 1]));
             bool polar = regions[loc[v].face].kind != 0;
@@ -562,9 +563,9 @@ TEST(FVarPatches, IrregularPoleContinuousUVsAreTheLimitXY) {
             for (double v : kUV) {
                 Handle h;
                 double s, t, P[3], UV[2];
-                ASSERT_TRUE(map.FindPatch(F, u, v, &h, &s, &t));
-                T->Evaluate(h, s, t, pts, P);
-                T->EvaluateFaceVarying(h, s, t, uvs, 0, UV);
+                ASSERT_TRUE(internal::FindPatchST(map, F, u, v, &h, &s, &t));
+                T->EvaluateAtPatchCoord(h, s, t, pts, P);
+                T->EvaluateFaceVaryingAtPatchCoord(h, s, t, uvs, 0, UV);
                 double& e = err[regions[F].kind];
                 e = std::max({e, std::fabs(UV[0] - P[0]), std::fabs(UV[1] - P[1])});
             }

@@ -108,7 +108,7 @@ TEST(PolarPatchGL, GLComputeEvaluatorEqualsTheCpuEvaluator) {
         std::uniform_real_distribution<double> U(0.0, 1.0);
         for (int F = 0; F < T->GetNumPtexFaces(); ++F)
             for (int i = 0; i < 4; ++i)
-                coords.c.push_back(map.FindPatch(F, U(rng), U(rng)));
+                coords.c.push_back(map.FindPatch(F, U(rng), U(rng)).GetOsdPatchCoord());
         int n = (int)coords.c.size();
         OsdNS::BufferDescriptor src(0, 3, 3), dst(0, 3, 3);
         // CPU.
@@ -150,7 +150,7 @@ TEST(PolarPatchGL, GLComputeEvaluatorEqualsTheCpuEvaluator) {
         for (int i = 0; i < n; ++i) {
             Osd::PatchCoord const& pc = coords.c[i];
             double w[3][20];
-            int nw = T->EvaluateBasis(pc.handle, pc.s, pc.t, w[0], w[1], w[2]);
+            int nw = T->EvaluateBasisAtPatchCoord(pc.handle, pc.s, pc.t, w[0], w[1], w[2]);
             int cnt = 0;
             int const* cv = T->GetPatchVertices(pc.handle, &cnt);
             for (int k = 0; k < 3; ++k) {

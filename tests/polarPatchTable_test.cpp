@@ -8,10 +8,11 @@
 #include "farReference.h"
 #include "far_polar/error.h"
 #include "far_polar/internal/polarPatchData.h"
-#include "far_polar/objIO.h"
-#include "far_polar/polarLimit.h"
+#include "far_polar/internal/polarPatchLookup.h"
 #include "far_polar/limitTessellation.h"
+#include "far_polar/objIO.h"
 #include "far_polar/patchSampling.h"
+#include "far_polar/polarLimit.h"
 #include "far_polar/polarPatchMap.h"
 #include "far_polar/polarPatchTableFactory.h"
 #include "far_polar/polarRefiner.h"
@@ -84,9 +85,9 @@ Sample eval(PolarPatchTable const& T, PolarPatchMap const& map, std::vector<doub
             int face, double u, double v) {
     Handle h;
     double s, t;
-    EXPECT_TRUE(map.FindPatch(face, u, v, &h, &s, &t));
+    EXPECT_TRUE(internal::FindPatchST(map, face, u, v, &h, &s, &t));
     Sample S;
-    T.Evaluate(h, s, t, pts, S.P.data(), S.Ds.data(), S.Dt.data());
+    T.EvaluateAtPatchCoord(h, s, t, pts, S.P.data(), S.Ds.data(), S.Dt.data());
     S.N = unit(cross(S.Ds.data(), S.Dt.data()));
     return S;
 }
@@ -320,8 +321,8 @@ TEST(PolarEndCap, ErrorAgainstDeepRefinementAndThePoleJet) {
             int j = std::min(N - 1, (int)std::floor(y));
             Handle hd = T->GetPatchHandle(pp.firstPatch[D] + j);  // band 0 of level D
             Vec3 P, Dt, Dtt;
-            T->Evaluate(hd, 0.0, y - j, pts, P.data(), Ds->data(), Dt.data(), Dss->data(),
-                        Dst->data(), Dtt.data());
+            T->EvaluateAtPatchCoord(hd, 0.0, y - j, pts, P.data(), Ds->data(), Dt.data(),
+                                    Dss->data(), Dst->data(), Dtt.data());
             return P;
         };
         double posErr = 0.0, nrmErr = 0.0;
@@ -430,8 +431,8 @@ void MeasureContinuity(ControlMesh const& mesh, Continuity* out,
                 return;
             Handle ha, hb;
             double s, t;
-            map.FindPatch(F, u, v, &ha, &s, &t);
-            map.FindPatch(G, ug, vg, &hb, &s, &t);
+            internal::FindPatchST(map, F, u, v, &ha, &s, &t);
+            internal::FindPatchST(map, G, ug, vg, &hb, &s, &t);
             double& e = IsRegularPatch(*T, ha) && IsRegularPatch(*T, hb) ? C.nrmErr : C.capNrmErr;
             e = std::max(e, dist(a.N.data(), b.N.data()));
         };
@@ -488,21 +489,24 @@ void MeasureContinuity(ControlMesh const& mesh, Continuity* out,
                         int outer = m > 3 ? pp.firstPatch[m - 1] +
                                                 (2 - pp.firstBand[m - 1]) * (N / 2) + j / 2
                                           : -1;
-                        T->Evaluate(T->GetPatchHandle(inner), 1.0, t, pts, a.P.data(), a.Ds.data(),
-                                    a.Dt.data());
+                        T->EvaluateAtPatchCoord(T->GetPatchHandle(inner), 1.0, t, pts, a.P.data(),
+                                                a.Ds.data(), a.Dt.data());
                         a.N = unit(cross(a.Ds.data(), a.Dt.data()));
                         if (outer >= 0) {
-                            T->Evaluate(T->GetPatchHandle(outer), 0.0, ((j & 1) + t) / 2, pts,
-                                        b.P.data(), b.Ds.data(), b.Dt.data());
+                            T->EvaluateAtPatchCoord(T->GetPatchHandle(outer), 0.0,
+                                                    ((j & 1) + t) / 2, pts, b.P.data(), b.Ds.data(),
+                                                    b.Dt.data());
                             b.N = unit(cross(b.Ds.data(), b.Dt.data()));
                             compare(a, b, true);
                         }
                         if (m == D) {  // cap band 1 against ring band 2 of level D
                             Sample c, d;
-                            T->Evaluate(T->GetPatchHandle(pp.firstPatch[D] + N + j), 1.0, t, pts,
-                                        c.P.data(), c.Ds.data(), c.Dt.data());
-                            T->Evaluate(T->GetPatchHandle(pp.firstPatch[D] + 2 * N + j), 0.0, t,
-                                        pts, d.P.data(), d.Ds.data(), d.Dt.data());
+                            T->EvaluateAtPatchCoord(T->GetPatchHandle(pp.firstPatch[D] + N + j),
+                                                    1.0, t, pts, c.P.data(), c.Ds.data(),
+                                                    c.Dt.data());
+                            T->EvaluateAtPatchCoord(T->GetPatchHandle(pp.firstPatch[D] + 2 * N + j),
+                                                    0.0, t, pts, d.P.data(), d.Ds.data(),
+                                                    d.Dt.data());
                             c.N = unit(cross(c.Ds.data(), c.Dt.data()));
                             d.N = unit(cross(d.Ds.data(), d.Dt.data()));
                             compare(c, d, true);
@@ -694,7 +698,7 @@ TEST(PolarPatchTable, IsolationLevel10GivesTheSamePtexRegions) {
         }
         Handle h;
         double s, t;
-        EXPECT_TRUE(map.FindPatch(F, 0.5, 0.5, &h, &s, &t)) << F;
+        EXPECT_TRUE(internal::FindPatchST(map, F, 0.5, 0.5, &h, &s, &t)) << F;
     }
 }
 
@@ -735,7 +739,7 @@ TEST(PolarPatchTable, OsdCpuEvaluatorEqualsTheDoubleEvaluation) {
             for (int i = 0; i < 3; ++i) {
                 PtexLocation L{F, U(rng), U(rng)};
                 where.push_back(L);
-                coords.coords.push_back(map.FindPatch(F, L.u, L.v));
+                coords.coords.push_back(map.FindPatch(F, L.u, L.v).GetOsdPatchCoord());
             }
         int n = (int)coords.coords.size();
         std::unique_ptr<OsdNS::CpuVertexBuffer> out[6];
@@ -753,10 +757,11 @@ TEST(PolarPatchTable, OsdCpuEvaluatorEqualsTheDoubleEvaluation) {
         for (int i = 0; i < n; ++i) {
             Osd::PatchCoord const& c = coords.coords[i];
             Vec3 R[6];
-            T->Evaluate(c.handle, c.s, c.t, pts, R[0].data(), R[1].data(), R[2].data(), R[3].data(),
-                        R[4].data(), R[5].data());
+            T->EvaluateAtPatchCoord(c.handle, c.s, c.t, pts, R[0].data(), R[1].data(), R[2].data(),
+                                    R[3].data(), R[4].data(), R[5].data());
             double w[6][20];
-            int nw = T->EvaluateBasis(c.handle, c.s, c.t, w[0], w[1], w[2], w[3], w[4], w[5]);
+            int nw = T->EvaluateBasisAtPatchCoord(c.handle, c.s, c.t, w[0], w[1], w[2], w[3], w[4],
+                                                  w[5]);
             int cnt = 0;
             int const* cv = T->GetPatchVertices(c.handle, &cnt);
             for (int k = 0; k < 6; ++k) {
@@ -818,12 +823,12 @@ TEST(IrregularPoles, EveryPtexFaceIsCoveredAndTheQuadsAreFarsPatchesOnLevel0Ptex
                 for (int l = 0; l <= 8; ++l) {
                     Handle h;
                     double s, t;
-                    ASSERT_TRUE(map.FindPatch(F, l / 8.0, i / 8.0, &h, &s, &t))
+                    ASSERT_TRUE(internal::FindPatchST(map, F, l / 8.0, i / 8.0, &h, &s, &t))
                         << mesh.name << " ptex face " << F;
                     Osd::PatchParam const& pp = T->GetPatchParams()[h.patchIndex];
                     EXPECT_EQ(pp.GetFaceId(), F) << mesh.name;
                     Vec3 P;
-                    T->Evaluate(h, s, t, pts, P.data());
+                    T->EvaluateAtPatchCoord(h, s, t, pts, P.data());
                     EXPECT_TRUE(std::isfinite(P[0] + P[1] + P[2]));
                     ++found;
                     if (kind == 3) {  // a 1-2 quad of the irregular pole: Far's, refined
@@ -904,7 +909,7 @@ void MeasureAroundThePole(PolarRefiner const& refiner, PolarPatchTable const& T,
             continue;
         Handle h;
         double s, t;
-        ASSERT_TRUE(map.FindPatch(loc[v].face, loc[v].u, loc[v].v, &h, &s, &t));
+        ASSERT_TRUE(internal::FindPatchST(map, loc[v].face, loc[v].u, loc[v].v, &h, &s, &t));
         Sample S = eval(T, map, pts, loc[v].face, loc[v].u, loc[v].v);
         double e = dist(S.P.data(), &lim.position[3 * v]) / size;
         double en = dist(S.N.data(), &lim.normal[3 * v]);
@@ -1028,7 +1033,7 @@ TEST(IrregularPoles, OnlyFarsEndCapsChangeWithTheIsolationLevel) {
             double u = U(rng), v = U(rng);
             Handle h;
             double s, t;
-            ASSERT_TRUE(map.FindPatch(F, u, v, &h, &s, &t));
+            ASSERT_TRUE(internal::FindPatchST(map, F, u, v, &h, &s, &t));
             Sample a = eval(*T, map, pts, F, u, v), b = eval(*T10, map10, pts10, F, u, v);
             double e = dist(a.P.data(), b.P.data()) / size;
             if (IsRegularPatch(*T, h)) {
@@ -1120,16 +1125,16 @@ TEST(IrregularPoles, IsolationLevel0IsRefusedNamingThePoleAndWhy) {
     EXPECT_NO_THROW(PolarPatchTableFactory::Create(g, opt));
 }
 
-// Ptex derivatives: PtexJacobian turns the (s, t) derivatives of every
-// ptex face into derivatives with respect to its ptex (u, v), checked against
-// central differences of the positions (h = 1e-5, all four points in the same
-// patch) in the pole corners (off their diagonal u = v, where the map has a
-// kink), the link corners (sub-faces of the fan triangles: Far's 2^depth
-// scaling, J = 1/2), the 1-2 quads and Far's faces (quads and sub-faces), on
-// every REGULAR patch. (In Far's Gregory end caps Far's own derivatives
-// differ from differences of its positions, by up to 1.2e-3 of the size on
-// the bishop: reported.)
-TEST(PolarPatchMap, PtexJacobianGivesPtexDerivativesAgainstFiniteDifferences) {
+// Ptex derivatives: Evaluate(PolarPatchCoord) gives derivatives of every ptex
+// face with respect to its ptex (u, v) in Far's convention, checked against
+// central differences of its positions (h = 1e-5, all four points in the same
+// patch; times 2 on sub-faces of non-quads, Far's 2^depth) in the pole
+// corners (off their diagonal u = v, where the map has a kink), the link
+// corners (sub-faces of the fan triangles), the 1-2 quads and Far's faces
+// (quads and sub-faces), on every REGULAR patch. (In Far's Gregory end caps
+// Far's own derivatives differ from differences of its positions, by up to
+// 1.2e-3 of the size on the bishop: reported.)
+TEST(PolarPatchMap, PatchCoordGivesPtexDerivativesAgainstFiniteDifferences) {
     for (ControlMesh const& mesh : {ReadObj(test::DataPath("globe.obj")), WavyCap(7),
                                     test::LoadShape("catmark_bishop.obj")}) {
         PolarRefiner refiner(mesh);
@@ -1137,6 +1142,9 @@ TEST(PolarPatchMap, PtexJacobianGivesPtexDerivativesAgainstFiniteDifferences) {
         PolarPatchMap map(*T);
         std::vector<double> pts = T->ComputePoints(mesh.positions);
         double size = diagonal(mesh);
+        std::vector<double> farScale;  // per ptex face: 2 on a sub-face of a non-quad
+        for (int n : mesh.faceSizes)
+            farScale.insert(farScale.end(), n == 4 ? 1 : n, n == 4 ? 1.0 : 2.0);
         std::mt19937 rng(17);
         std::uniform_real_distribution<double> U(0.05, 0.95);
         double const h = 1e-5;
@@ -1144,40 +1152,35 @@ TEST(PolarPatchMap, PtexJacobianGivesPtexDerivativesAgainstFiniteDifferences) {
         double gregory = 0.0;
         int nGregory = 0;
         int count[4] = {0, 0, 0, 0};
+        auto position = [&](int F, double u, double v, double* P) {
+            T->Evaluate(map.FindPatch(F, u, v), pts, P);
+        };
         for (int F = 0; F < T->GetNumPtexFaces(); ++F) {
             int kind = test::PtexRegions(*T)[F].kind;
             for (int i = 0; i < 8; ++i) {
                 double u = U(rng), v = U(rng);
                 if (kind == 2 && std::fabs(u - v) < 4 * h)
                     continue;
-                Handle hc, hx;
-                double s, t;
-                ASSERT_TRUE(map.FindPatch(F, u, v, &hc, &s, &t));
+                PolarPatchCoord c = map.FindPatch(F, u, v);
                 bool onePatch = true;
                 for (auto const& d : {std::array<double, 2>{h, 0}, std::array<double, 2>{-h, 0},
-                                      std::array<double, 2>{0, h}, std::array<double, 2>{0, -h}}) {
-                    map.FindPatch(F, u + d[0], v + d[1], &hx, &s, &t);
-                    onePatch &= hx.patchIndex == hc.patchIndex;
-                }
+                                      std::array<double, 2>{0, h}, std::array<double, 2>{0, -h}})
+                    onePatch &= map.FindPatch(F, u + d[0], v + d[1]).GetPatchHandle().patchIndex ==
+                                c.GetPatchHandle().patchIndex;
                 if (!onePatch)
                     continue;
-                double J[4];
-                ASSERT_TRUE(PtexJacobian(map, *T, F, u, v, J));
-                Sample S = eval(*T, map, pts, F, u, v);
-                Vec3 Du, Dv;
-                for (int c = 0; c < 3; ++c) {
-                    Du[c] = S.Ds[c] * J[0] + S.Dt[c] * J[2];
-                    Dv[c] = S.Ds[c] * J[1] + S.Dt[c] * J[3];
-                }
-                Sample a = eval(*T, map, pts, F, u + h, v), b = eval(*T, map, pts, F, u - h, v);
-                Sample c = eval(*T, map, pts, F, u, v + h), d = eval(*T, map, pts, F, u, v - h);
+                EXPECT_EQ(c.IsPoleCorner(), kind == 2);
+                Vec3 P, Du, Dv, a, b, cc, d;
+                T->Evaluate(c, pts, P.data(), Du.data(), Dv.data());
+                position(F, u + h, v, a.data()), position(F, u - h, v, b.data());
+                position(F, u, v + h, cc.data()), position(F, u, v - h, d.data());
                 Vec3 fu, fv;
                 for (int k = 0; k < 3; ++k) {
-                    fu[k] = (a.P[k] - b.P[k]) / (2 * h);
-                    fv[k] = (c.P[k] - d.P[k]) / (2 * h);
+                    fu[k] = farScale[F] * (a[k] - b[k]) / (2 * h);
+                    fv[k] = farScale[F] * (cc[k] - d[k]) / (2 * h);
                 }
                 double e = std::max(dist(Du.data(), fu.data()), dist(Dv.data(), fv.data())) / size;
-                if (!IsRegularPatch(*T, hc)) {  // Far's Gregory end caps: apart
+                if (!IsRegularPatch(*T, c.GetPatchHandle())) {  // Far's Gregory end caps: apart
                     gregory = std::max(gregory, e), ++nGregory;
                     continue;
                 }
@@ -1186,9 +1189,9 @@ TEST(PolarPatchMap, PtexJacobianGivesPtexDerivativesAgainstFiniteDifferences) {
             }
         }
         std::printf(
-            "%s: |J-chain - central difference| / size: Far's faces %.2e (%d), link corners and "
-            "ring quads %.2e (%d), pole corners %.2e (%d), Far's 1-2 quads %.2e (%d); in Far's "
-            "Gregory end caps %.2e (%d, Far's own derivatives)\n",
+            "%s: |ptex derivative - central difference| / size: Far's faces %.2e (%d), link "
+            "corners and ring quads %.2e (%d), pole corners %.2e (%d), Far's 1-2 quads %.2e (%d); "
+            "in Far's Gregory end caps %.2e (%d, Far's own derivatives)\n",
             mesh.name.c_str(), worst[0], count[0], worst[1], count[1], worst[2], count[2], worst[3],
             count[3], gregory, nGregory);
         EXPECT_GT(count[2], 0);
@@ -1216,7 +1219,8 @@ TEST(TessellateLimit, LeavesHoleFacesOut) {
             for (int c = 0; c < k; ++c, ++ptex) {
                 Handle h;
                 double s, t;
-                EXPECT_EQ(map.FindPatch(ptex, 0.5, 0.5, &h, &s, &t), !hole[f]) << name << " " << f;
+                EXPECT_EQ(internal::FindPatchST(map, ptex, 0.5, 0.5, &h, &s, &t), !hole[f])
+                    << name << " " << f;
                 if (!hole[f])
                     expected += mesh.faceSizes[f] == 4 ? 4 * 4 : 2 * 2;
             }
@@ -1251,7 +1255,7 @@ TEST(EvaluateVertexLimitsFromPatches, HoleMeshesTakeVisibleFacesFirst) {
         for (size_t v = 0; v < loc.size(); ++v) {
             Handle h;
             double s, t;
-            bool found = map.FindPatch(loc[v].face, loc[v].u, loc[v].v, &h, &s, &t);
+            bool found = internal::FindPatchST(map, loc[v].face, loc[v].u, loc[v].v, &h, &s, &t);
             onPatches += found;
             holeOnly += !found;
             worst = std::max(worst, dist(&P[3 * v], &lim.position[3 * v]) / size);
