@@ -236,5 +236,199 @@ TEST(PolarPatchCoord, FarIdiomEqualsFarPatchTableWithoutPoles) {
     EXPECT_GT(allSubFaces, 1000);
 }
 
+// Max over k of |a_k - b_k| / scale, three doubles each.
+double maxRel(Vec3 const* a, Vec3 const* b, int first, int last, double scale) {
+    double e = 0.0;
+    for (int d = first; d < last; ++d)
+        e = std::max(e, dist(a[d].data(), b[d].data()) / scale);
+    return e;
+}
+
+// (2) In the pole corners of globes (the unit globe of the issue, and a
+// valence-7 one) the derivatives of Evaluate(coord) are the ptex ones in
+// Far's convention (the corner is a sub-face of its fan triangle: twice the
+// normalized corner's), checked against central differences of P (first) and
+// of the first derivatives (second) off the diagonal u = v, and they equal
+// PtexLimitEvaluator's (Surface's) everywhere in the corners, the diagonal and
+// the pole included.
+TEST(PolarPatchCoord, PoleCornersGivePtexDerivativesAgainstFiniteDifferences) {
+    for (ControlMesh const& mesh : {ReadObj(test::DataPath("globe.obj")), test::Globe(7, 4)}) {
+        PolarRefiner refiner(mesh);
+        auto T = PolarPatchTableFactory::Create(refiner);
+        PolarPatchMap map(*T);
+        std::vector<double> pts = T->ComputePoints(mesh.positions);
+        PolarSurfaceFactory factory(refiner);
+        PtexLimitEvaluator eval(factory, mesh.positions);
+        auto const& regions = internal::PolarPatchTableAccess::GetPtexRegions(*T);
+        std::mt19937 rng(29);
+        std::uniform_real_distribution<double> U(0.005, 0.995);
+        double const h1 = 1e-6, h2 = 1e-5;
+        double fd1 = 0.0, fd2 = 0.0, vsEval = 0.0, vsEvalPole = 0.0;
+        int corners = 0, samples = 0;
+        auto at = [&](int F, double u, double v, Vec3* D) {
+            T->Evaluate(map.FindPatch(F, u, v), pts, D[0].data(), D[1].data(), D[2].data(),
+                        D[3].data(), D[4].data(), D[5].data());
+        };
+        for (int F = 0; F < T->GetNumPtexFaces(); ++F) {
+            if (regions[F].kind != 2)
+                continue;
+            ++corners;
+            for (int i = 0; i < 24; ++i) {
+                double u = U(rng), v = U(rng);
+                if (i == 0)
+                    u = v;  // the diagonal: no differences, Surface's side of it
+                else if (std::fabs(u - v) < 0.01)
+                    continue;
+                PolarPatchCoord c = map.FindPatch(F, u, v);
+                ASSERT_TRUE(c.IsPoleCorner() && !c.IsPole());
+                Vec3 D[6], E[6];
+                at(F, u, v, D);
+                ASSERT_TRUE(eval.Evaluate({F, u, v}, E[0].data(), E[1].data(), E[2].data(),
+                                          E[3].data(), E[4].data(), E[5].data()));
+                double s1 = std::max(norm(D[1].data()), norm(D[2].data()));
+                double s2 = std::max({norm(D[3].data()), norm(D[4].data()), norm(D[5].data())});
+                vsEval = std::max({vsEval, maxRel(D, E, 0, 1, 1.0), maxRel(D, E, 1, 3, s1),
+                                   maxRel(D, E, 3, 6, s2)});
+                if (i == 0)
+                    continue;
+                ++samples;
+                Vec3 A[6], B[6], F1[3], F2[3];
+                for (int dir = 0; dir < 2; ++dir) {
+                    double du = dir ? 0.0 : 1.0, dv = dir ? 1.0 : 0.0;
+                    at(F, u + h1 * du, v + h1 * dv, A);
+                    at(F, u - h1 * du, v - h1 * dv, B);
+                    for (int x = 0; x < 3; ++x)  // Far's factor 2 on a sub-face
+                        F1[1 + dir][x] = 2.0 * (A[0][x] - B[0][x]) / (2 * h1);
+                    at(F, u + h2 * du, v + h2 * dv, A);
+                    at(F, u - h2 * du, v - h2 * dv, B);
+                    for (int x = 0; x < 3; ++x) {
+                        // d/du of Du -> Duu; d/dv of Dv -> Dvv; d/dv of Du -> Duv
+                        if (dir == 0)
+                            F2[0][x] = 2.0 * (A[1][x] - B[1][x]) / (2 * h2);
+                        else {
+                            F2[2][x] = 2.0 * (A[2][x] - B[2][x]) / (2 * h2);
+                            F2[1][x] = 2.0 * (A[1][x] - B[1][x]) / (2 * h2);
+                        }
+                    }
+                }
+                fd1 = std::max(fd1, maxRel(D, F1, 1, 3, s1));
+                Vec3 S[6] = {D[0], D[0], D[0], F2[0], F2[1], F2[2]};
+                fd2 = std::max(fd2, maxRel(D, S, 3, 6, s2));
+            }
+            // The pole.
+            PolarPatchCoord c = map.FindPatch(F, 0.0, 0.0);
+            ASSERT_TRUE(c.IsPole());
+            Vec3 D[6], E[6];
+            T->Evaluate(c, pts, D[0].data(), D[1].data(), D[2].data(), D[3].data(), D[4].data(),
+                        D[5].data());
+            ASSERT_TRUE(eval.Evaluate({F, 0.0, 0.0}, E[0].data(), E[1].data(), E[2].data(),
+                                      E[3].data(), E[4].data(), E[5].data()));
+            double s1 = std::max(norm(E[1].data()), norm(E[2].data()));
+            double s2 = std::max({norm(E[3].data()), norm(E[4].data()), norm(E[5].data())});
+            vsEvalPole = std::max({vsEvalPole, maxRel(D, E, 0, 1, 1.0), maxRel(D, E, 1, 3, s1),
+                                   maxRel(D, E, 3, 6, s2)});
+        }
+        std::printf(
+            "%s: %d pole corners, %d samples: ptex derivatives vs central differences "
+            "%.1e (first), %.1e (second); vs PtexLimitEvaluator %.1e, at the pole %.1e "
+            "(relative)\n",
+            mesh.name.c_str(), corners, samples, fd1, fd2, vsEval, vsEvalPole);
+        EXPECT_GT(samples, 20 * corners);
+        EXPECT_LE(fd1, 1e-6) << mesh.name;
+        EXPECT_LE(fd2, 1e-5) << mesh.name;
+        EXPECT_LE(vsEval, 1e-12) << mesh.name;
+        EXPECT_LE(vsEvalPole, 1e-12) << mesh.name;
+    }
+}
+
+// The Osd path: Osd::CpuEvaluator::EvalPatches at GetOsdPatchCoord() (float),
+// then ConvertToPtexDerivatives, gives Evaluate(coord)'s ptex derivatives to
+// float rounding; the same conversion of double (s, t) derivatives
+// (EvaluateAtPatchCoord at the coordinate's (s, t)) gives them to rounding. At
+// the pole Du, Duu are converted and Dv, Duv, Dvv are NaN (one patch cannot
+// give them).
+TEST(PolarPatchCoord, OsdDerivativesConvertToPtexDerivatives) {
+    ControlMesh mesh = ReadObj(test::DataPath("globe.obj"));
+    PolarRefiner refiner(mesh);
+    auto T = PolarPatchTableFactory::Create(refiner);
+    PolarPatchMap map(*T);
+    std::vector<double> pts = T->ComputePoints(mesh.positions);
+    std::mt19937 rng(31);
+    std::uniform_real_distribution<double> U(0.0, 1.0);
+    std::vector<PolarPatchCoord> coords;
+    for (int F = 0; F < T->GetNumPtexFaces(); ++F) {
+        for (int i = 0; i < 8; ++i)
+            coords.push_back(map.FindPatch(F, U(rng), U(rng)));
+        coords.push_back(map.FindPatch(F, 0.0, 0.0));
+    }
+    int n = (int)coords.size();
+    // Osd, float.
+    std::vector<float> fp(pts.begin(), pts.end());
+    std::unique_ptr<Osd::CpuVertexBuffer> src(Osd::CpuVertexBuffer::Create(3, T->GetNumPoints()));
+    src->UpdateData(fp.data(), 0, T->GetNumPoints());
+    std::unique_ptr<Osd::CpuVertexBuffer> out[6];
+    for (auto& o : out)
+        o.reset(Osd::CpuVertexBuffer::Create(3, n));
+    struct Coords {
+        std::vector<Osd::PatchCoord> c;
+        Osd::PatchCoord* BindCpuBuffer() { return c.data(); }
+    } oc;
+    for (PolarPatchCoord const& c : coords)
+        oc.c.push_back(c.GetOsdPatchCoord());
+    Osd::BufferDescriptor d(0, 3, 3);
+    ASSERT_TRUE(Osd::CpuEvaluator::EvalPatches(src.get(), d, out[0].get(), d, out[1].get(), d,
+                                               out[2].get(), d, out[3].get(), d, out[4].get(), d,
+                                               out[5].get(), d, n, &oc, T.get()));
+    float* f[6];
+    for (int k = 0; k < 6; ++k)
+        f[k] = out[k]->BindCpuBuffer();
+    ConvertToPtexDerivatives(coords.data(), n, 3, 3, f[1], f[2], f[3], f[4], f[5]);
+    double worstFloat = 0.0, worstDouble = 0.0, worstFloat2 = 0.0, worstDouble2 = 0.0;
+    int poles = 0, corners = 0;
+    for (int i = 0; i < n; ++i) {
+        PolarPatchCoord const& c = coords[i];
+        Vec3 D[6], S[6];
+        T->Evaluate(c, pts, D[0].data(), D[1].data(), D[2].data(), D[3].data(), D[4].data(),
+                    D[5].data());
+        T->EvaluateAtPatchCoord(c.GetPatchHandle(), c.GetPatchS(), c.GetPatchT(), pts, S[0].data(),
+                                S[1].data(), S[2].data(), S[3].data(), S[4].data(), S[5].data());
+        double* s[6];
+        for (int k = 0; k < 6; ++k)
+            s[k] = S[k].data();
+        ConvertToPtexDerivatives(&c, 1, 3, 3, s[1], s[2], s[3], s[4], s[5]);
+        Vec3 O[6];
+        for (int k = 0; k < 6; ++k)
+            for (int x = 0; x < 3; ++x)
+                O[k][x] = f[k][3 * i + x];
+        corners += c.IsPoleCorner();
+        // Which derivatives one patch gives: all but at the pole.
+        int const have[6] = {1, 1, !c.IsPole(), 1, !c.IsPole(), !c.IsPole()};
+        for (int k = 0; k < 6; ++k) {
+            if (!have[k]) {
+                EXPECT_TRUE(std::isnan(O[k][0]) && std::isnan(S[k][0])) << i << " " << k;
+                continue;
+            }
+            double scale = std::max(norm(D[k].data()), 1.0);
+            double& wf = k < 3 ? worstFloat : worstFloat2;
+            wf = std::max(wf, dist(O[k].data(), D[k].data()) / scale);
+            double& wd = k < 3 ? worstDouble : worstDouble2;
+            wd = std::max(wd, dist(S[k].data(), D[k].data()) / scale);
+        }
+        poles += c.IsPole();
+    }
+    std::printf(
+        "globe: %d coords (%d in pole corners, %d poles): ConvertToPtexDerivatives vs "
+        "Evaluate(coord), relative: of Osd's float P, Du, Dv %.1e (second derivatives "
+        "%.1e: float), of double (s, t) ones %.1e (second %.1e)\n",
+        n, corners, poles, worstFloat, worstFloat2, worstDouble, worstDouble2);
+    EXPECT_EQ(poles, 40);
+    EXPECT_GT(corners, 300);
+    EXPECT_LE(worstFloat, 1e-4);
+    EXPECT_LE(worstDouble, 1e-12);
+    // The chain rule on summed derivatives against on weights: near the
+    // corner's edges the terms P_t t_vv (t_vv ~ 1/v^3) cancel to 1e-10.
+    EXPECT_LE(worstDouble2, 1e-9);
+}
+
 }  // namespace
 }  // namespace far_polar
