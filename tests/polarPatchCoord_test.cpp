@@ -430,5 +430,45 @@ TEST(PolarPatchCoord, OsdDerivativesConvertToPtexDerivatives) {
     EXPECT_LE(worstDouble2, 1e-9);
 }
 
+// Why the trap matters (the numbers, unit globe): Far's idiom taken
+// literally on the patch table, ptex (u, v) as the patch's (s, t), lands
+// elsewhere in the pole corners; with the right (s, t) but without the chain
+// rule the tangents are far from the ptex ones. (These calls compile only
+// under their explicit *AtPatchCoord names.)
+TEST(PolarPatchCoord, PtexAsPatchCoordinatesIsWrongInPoleCorners) {
+    ControlMesh mesh = ReadObj(test::DataPath("globe.obj"));
+    PolarRefiner refiner(mesh);
+    auto T = PolarPatchTableFactory::Create(refiner);
+    PolarPatchMap map(*T);
+    std::vector<double> pts = T->ComputePoints(mesh.positions);
+    auto const& regions = internal::PolarPatchTableAccess::GetPtexRegions(*T);
+    double position = 0.0, tangent = 0.0;
+    for (int F = 0; F < T->GetNumPtexFaces(); ++F) {
+        if (regions[F].kind != 2)
+            continue;
+        for (int i = 1; i < 8; ++i)
+            for (int l = 1; l < 8; ++l) {
+                double u = l / 8.0, v = i / 8.0 + 1.0 / 64;
+                PolarPatchCoord c = map.FindPatch(F, u, v);
+                Vec3 P, Du, Dv, Q, Ds, Dt;
+                T->Evaluate(c, pts, P.data(), Du.data(), Dv.data());
+                T->EvaluateAtPatchCoord(c.GetPatchHandle(), c.GetPatchS(), c.GetPatchT(), pts,
+                                        Q.data(), Ds.data(), Dt.data());
+                EXPECT_LE(dist(P.data(), Q.data()), 1e-15);  // the right (s, t): the same point
+                Vec3 W;
+                T->EvaluateAtPatchCoord(c.GetPatchHandle(), u, v, pts, W.data());
+                position = std::max(position, dist(W.data(), P.data()));
+                tangent = std::max({tangent, dist(Ds.data(), Du.data()) / norm(Du.data()),
+                                    dist(Dt.data(), Dv.data()) / norm(Dv.data())});
+            }
+    }
+    std::printf(
+        "globe pole corners: ptex (u, v) as (s, t): %.3f off; (s, t) derivatives as "
+        "ptex ones: %.0f%% off\n",
+        position, 100 * tangent);
+    EXPECT_GT(position, 0.01);
+    EXPECT_GT(tangent, 0.5);
+}
+
 }  // namespace
 }  // namespace far_polar

@@ -157,7 +157,8 @@ void Surface::evaluateLimit(float const* control) {
             NudgedCoord const& c = _nudgedCoords[k];
             double* o = nudgedD[k].data();
             double Pd[3];
-            _patches->Evaluate(c.handle, c.s, c.t, points, Pd, o, o + 3, o + 6, o + 9, o + 12);
+            _patches->EvaluateAtPatchCoord(c.handle, c.s, c.t, points, Pd, o, o + 3, o + 6, o + 9,
+                                           o + 12);
             nudgedOf[_nudged[k]] = (int)k;
         }
     }

@@ -48,9 +48,16 @@ public:
     /// for (u, v) (so that dP/du = P_s su + P_t tu, and
     /// d2P/du2 = P_ss su^2 + 2 P_st su tu + P_tt tu^2 + P_s suu + P_t tuu).
     struct Jacobian {
-        double su = 1.0, sv = 0.0, tu = 0.0, tv = 1.0;  ///< first derivatives
-        double suu = 0.0, suv = 0.0, svv = 0.0;         ///< second derivatives of s
-        double tuu = 0.0, tuv = 0.0, tvv = 0.0;         ///< second derivatives of t
+        double su = 1.0;  ///< ds/du
+        double sv = 0.0;  ///< ds/dv
+        double tu = 0.0;  ///< dt/du
+        double tv = 1.0;  ///< dt/dv
+        double suu = 0.0;  ///< d2s/du2
+        double suv = 0.0;  ///< d2s/dudv
+        double svv = 0.0;  ///< d2s/dv2
+        double tuu = 0.0;  ///< d2t/du2
+        double tuv = 0.0;  ///< d2t/dudv
+        double tvv = 0.0;  ///< d2t/dv2
     };
 
     /// \brief The most point (or value) indices and weights

@@ -27,10 +27,10 @@ namespace far_polar {
 /// the pole u = v = 0 they are the one-sided derivatives along the corner's
 /// edges: see Surface).
 ///
-/// This is the ptex path to use. PolarPatchMap::FindPatch and
-/// PolarPatchTable::Evaluate work in the patches' own (s, t) (the ring cells'
-/// radial and angular coordinates in the pole corners), for Osd's evaluators;
-/// their derivatives need PtexJacobian and are not Far's on sub-faces.
+/// The same numbers come from the patch table: PolarPatchMap::FindPatch gives
+/// a PolarPatchCoord, PolarPatchTable::Evaluate(coord, ...) evaluates it (and
+/// Osd's evaluators take its GetOsdPatchCoord(), their (s, t) derivatives
+/// converted by ConvertToPtexDerivatives()).
 ///
 /// Built on PolarSurfaceFactory: every face's surface and patch points are
 /// made at construction, for one set of control points.
