@@ -48,10 +48,10 @@ public:
     /// for (u, v) (so that dP/du = P_s su + P_t tu, and
     /// d2P/du2 = P_ss su^2 + 2 P_st su tu + P_tt tu^2 + P_s suu + P_t tuu).
     struct Jacobian {
-        double su = 1.0;  ///< ds/du
-        double sv = 0.0;  ///< ds/dv
-        double tu = 0.0;  ///< dt/du
-        double tv = 1.0;  ///< dt/dv
+        double su = 1.0;   ///< ds/du
+        double sv = 0.0;   ///< ds/dv
+        double tu = 0.0;   ///< dt/du
+        double tv = 1.0;   ///< dt/dv
         double suu = 0.0;  ///< d2s/du2
         double suv = 0.0;  ///< d2s/dudv
         double svv = 0.0;  ///< d2s/dv2
@@ -60,9 +60,12 @@ public:
         double tvv = 0.0;  ///< d2t/dv2
     };
 
-    /// \brief The most point (or value) indices and weights
-    /// PolarPatchTable::EvaluateBasis(coord, ...) gives (two patches at a pole).
-    static constexpr int kMaxBasisPoints = 40;
+    /// \brief Array sizes (an enum: usable by reference from C++14 code too).
+    enum : int {
+        /// The most point (or value) indices and weights
+        /// PolarPatchTable::EvaluateBasis(coord, ...) gives (two patches at a pole).
+        kMaxBasisPoints = 40
+    };
 
     /// \brief An invalid coordinate (IsValid() false); PolarPatchMap::FindPatch makes valid ones.
     PolarPatchCoord() = default;
