@@ -113,7 +113,7 @@ void FVarEvalPatchesC2ps(benchmark::State& state, ControlMesh const* m) {
     PolarPatchMap map(*t);
     CoordBuffer coords;
     for (Sample const& p : randomSamples(t->GetNumPtexFaces()))
-        coords.c.push_back(map.FindPatch(p.face, p.u, p.v));
+        coords.c.push_back(map.FindPatch(p.face, p.u, p.v).GetOsdPatchCoord());
     runEval(state, src.get(), &coords, t.get());  // the table has Osd::CpuPatchTable's buffers
 }
 

@@ -8,6 +8,7 @@
 #include "far_polar/fvarLimits.h"
 #include "farReference.h"
 #include "far_polar/error.h"
+#include "far_polar/internal/polarPatchLookup.h"
 #include "far_polar/limitRows.h"
 #include "far_polar/objIO.h"
 #include "far_polar/polarPatchMap.h"
@@ -85,8 +86,9 @@ double CornerDisagreement(PolarRefiner const& r, PolarPatchTable const& T, int l
         for (int k = L.faceOffsets[f]; k < L.faceOffsets[f + 1]; ++k) {
             PolarPatchTable::PatchHandle h;
             double s, t, P[2];
-            EXPECT_TRUE(map.FindPatch(corners[k].face, corners[k].u, corners[k].v, &h, &s, &t));
-            T.EvaluateFaceVarying(h, s, t, pts, 0, P);
+            EXPECT_TRUE(internal::FindPatchST(map, corners[k].face, corners[k].u, corners[k].v, &h,
+                                              &s, &t));
+            T.EvaluateFaceVaryingAtPatchCoord(h, s, t, pts, 0, P);
             int i = L.fvar[0].valueIndices[k];
             double e = std::max(std::fabs(P[0] - limit[2 * i]), std::fabs(P[1] - limit[2 * i + 1]));
             worst = std::max(worst, e);

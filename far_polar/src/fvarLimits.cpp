@@ -10,6 +10,7 @@
 
 #include "far_polar/error.h"
 #include "far_polar/internal/polarPatchData.h"
+#include "far_polar/internal/polarPatchLookup.h"
 #include "far_polar/polarPatchMap.h"
 #include "far_polar/refinePrimvars.h"
 
@@ -248,8 +249,9 @@ std::vector<double> LimitFaceVarying(PolarRefiner const& refiner, PolarPatchTabl
     for (size_t i = 0; i < loc.size(); ++i) {
         PolarPatchTable::PatchHandle h;
         double s, t;
-        if (loc[i].face >= 0 && map.FindPatch(loc[i].face, loc[i].u, loc[i].v, &h, &s, &t))
-            table.EvaluateFaceVarying(h, s, t, points, channel, &out[i * w]);
+        if (loc[i].face >= 0 &&
+            internal::FindPatchST(map, loc[i].face, loc[i].u, loc[i].v, &h, &s, &t))
+            table.EvaluateFaceVaryingAtPatchCoord(h, s, t, points, channel, &out[i * w]);
     }
     return out;
 }
