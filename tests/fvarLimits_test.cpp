@@ -307,8 +307,8 @@ TEST(FVarLimits, SingleValuedVerticesMatchTheVertexLocationsAndErrorsThrow) {
             ++single;
             PolarPatchTable::PatchHandle h;
             double s, t, P[2];
-            ASSERT_TRUE(map.FindPatch(at[v].face, at[v].u, at[v].v, &h, &s, &t));
-            T->EvaluateFaceVarying(h, s, t, pts, 0, P);
+            ASSERT_TRUE(internal::FindPatchST(map, at[v].face, at[v].u, at[v].v, &h, &s, &t));
+            T->EvaluateFaceVaryingAtPatchCoord(h, s, t, pts, 0, P);
             int value = *valuesOf[v].begin();
             worst = std::max(
                 {worst, std::fabs(P[0] - uv[2 * value]), std::fabs(P[1] - uv[2 * value + 1])});
