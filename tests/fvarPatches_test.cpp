@@ -218,40 +218,49 @@ TEST(FVarPatches, WithoutPolesTheyAreFarsOwnFaceVaryingPatches) {
         std::vector<double> ours = T->ComputeFVarPoints(m.fvarChannels[0].values, 0);
         Far::PatchMap farMap(*FT);
         PolarPatchMap map(*T);
-        double err = 0, scale = 0;
+        double err = 0, scale = 0, errCoord = 0;
         int samples = 0;
         for (int F = 0; F < T->GetNumPtexFaces(); ++F)
             for (double u : kUV)
                 for (double v : kUV) {
                     Far::PatchTable::PatchHandle const* fh = farMap.FindPatch(F, u, v);
                     ASSERT_NE(fh, nullptr);
-                    double w[20], want[2] = {0, 0};
-                    FT->EvaluateBasisFaceVarying<double>(*fh, u, v, w, nullptr, nullptr, nullptr,
+                    double w[3][20], want[3][2] = {};
+                    FT->EvaluateBasisFaceVarying<double>(*fh, u, v, w[0], w[1], w[2], nullptr,
                                                          nullptr, nullptr, 0);
                     Far::ConstIndexArray cv = FT->GetPatchFVarValues(*fh, 0);
                     int count =
                         FT->GetPatchFVarPatchParam(*fh, 0).IsRegular()
                             ? FT->GetFVarPatchDescriptorRegular(0).GetNumControlVertices()
                             : FT->GetFVarPatchDescriptorIrregular(0).GetNumControlVertices();
-                    for (int k = 0; k < count; ++k)
-                        for (int c = 0; c < 2; ++c)
-                            want[c] += w[k] * ref[2 * (size_t)cv[k] + c];
+                    for (int d = 0; d < 3; ++d)
+                        for (int k = 0; k < count; ++k)
+                            for (int c = 0; c < 2; ++c)
+                                want[d][c] += w[d][k] * ref[2 * (size_t)cv[k] + c];
                     Handle h;
                     double s, t, got[2];
                     ASSERT_TRUE(internal::FindPatchST(map, F, u, v, &h, &s, &t));
                     T->EvaluateFaceVaryingAtPatchCoord(h, s, t, ours, 0, got);
+                    // Far's idiom through PolarPatchCoord, derivatives included.
+                    double viaCoord[3][2];
+                    T->EvaluateFaceVarying(map.FindPatch(F, u, v), ours, 0, viaCoord[0],
+                                           viaCoord[1], viaCoord[2]);
                     for (int c = 0; c < 2; ++c) {
-                        err = std::max(err, std::fabs(got[c] - want[c]));
-                        scale = std::max(scale, std::fabs(want[c]));
+                        err = std::max(err, std::fabs(got[c] - want[0][c]));
+                        scale = std::max(scale, std::fabs(want[0][c]));
+                        for (int d = 0; d < 3; ++d)
+                            errCoord = std::max(errCoord, std::fabs(viaCoord[d][c] - want[d][c]) /
+                                                              std::max(1.0, std::fabs(want[d][c])));
                     }
                     ++samples;
                 }
         EXPECT_GT(scale, 0.1);
         EXPECT_LT(err, 1e-13) << "mode " << mode;
+        EXPECT_LT(errCoord, 1e-13) << "mode " << mode;
         std::printf(
             "catmark_fvar_bound1 mode %d: against Far's face-varying patches %.2e over %d "
-            "samples (%d patches)\n",
-            (int)mode, err, samples, T->GetNumPatches());
+            "samples (%d patches); through PolarPatchCoord, Du and Dv included, %.2e\n",
+            (int)mode, err, samples, T->GetNumPatches(), errCoord);
     }
 }
 

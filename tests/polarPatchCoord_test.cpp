@@ -9,6 +9,7 @@
 #include "far_polar/polarPatchCoord.h"
 #include "farReference.h"
 #include "far_polar/internal/polarPatchData.h"
+#include "far_polar/internal/polarPatchLookup.h"
 #include "far_polar/objIO.h"
 #include "far_polar/polarPatchMap.h"
 #include "far_polar/polarPatchTableFactory.h"
@@ -16,6 +17,7 @@
 #include "far_polar/polarSurfaceFactory.h"
 #include "far_polar/ptexLimitEvaluator.h"
 #include "testUtils.h"
+#include "uvMeshes.h"
 
 #include <opensubdiv/far/patchMap.h>
 #include <opensubdiv/far/patchTableFactory.h>
@@ -468,6 +470,109 @@ TEST(PolarPatchCoord, PtexAsPatchCoordinatesIsWrongInPoleCorners) {
         position, 100 * tangent);
     EXPECT_GT(position, 0.01);
     EXPECT_GT(tangent, 0.5);
+}
+
+// Face-varying: EvaluateFaceVarying(coord) gives the ptex derivatives of the
+// channel's values in the pole corners, against central differences (times
+// 2, Far's factor on the corner sub-face), where all difference points lie in
+// the coordinate's patch: on a dome whose UVs are continuous at the pole
+// (C^2PS patches of the values) and on a UV sphere with a seam at every spoke
+// (the linear fan rule's bilinear cells, C0 across their edges). At the pole
+// the value is the patches' and the weights span the two edge patches.
+TEST(PolarPatchCoord, FaceVaryingPoleCornersGivePtexDerivatives) {
+    ControlMesh dome = test::UvDome(7, 4, 0.2);
+    dome.sdcOptions.SetFVarLinearInterpolation(OpenSubdiv::Sdc::Options::FVAR_LINEAR_NONE);
+    for (ControlMesh const& mesh : {dome, test::UvSphere(8, 6)}) {
+        PolarRefiner refiner(mesh);
+        PolarPatchTableOptions opt;
+        opt.generateFVarTables = true;
+        auto T = PolarPatchTableFactory::Create(refiner, opt);
+        PolarPatchMap map(*T);
+        std::vector<double> pts = T->ComputeFVarPoints(mesh.fvarChannels[0].values, 0);
+        auto const& regions = internal::PolarPatchTableAccess::GetPtexRegions(*T);
+        std::mt19937 rng(37);
+        std::uniform_real_distribution<double> U(0.01, 0.99);
+        double const h1 = 1e-6, h2 = 1e-5;
+        double fd1 = 0.0, fd2 = 0.0, pole = 0.0;
+        int samples = 0, poles = 0;
+        using V6 = std::array<std::array<double, 2>, 6>;
+        auto at = [&](PolarPatchCoord const& c, V6* D) {
+            T->EvaluateFaceVarying(c, pts, 0, (*D)[0].data(), (*D)[1].data(), (*D)[2].data(),
+                                   (*D)[3].data(), (*D)[4].data(), (*D)[5].data());
+        };
+        auto d2 = [](double const* a, double const* b) {
+            return std::hypot(a[0] - b[0], a[1] - b[1]);
+        };
+        for (int F = 0; F < T->GetNumPtexFaces(); ++F) {
+            if (regions[F].kind != 2)
+                continue;
+            for (int i = 0; i < 40; ++i) {
+                double u = U(rng), v = U(rng);
+                if (std::fabs(u - v) < 0.01)
+                    continue;
+                PolarPatchCoord c = map.FindPatch(F, u, v);
+                int patch = c.GetPatchHandle().patchIndex;
+                V6 D, A, B;
+                at(c, &D);
+                double s1 = std::max(std::hypot(D[1][0], D[1][1]), std::hypot(D[2][0], D[2][1]));
+                double s2 = std::max({std::hypot(D[3][0], D[3][1]), std::hypot(D[4][0], D[4][1]),
+                                      std::hypot(D[5][0], D[5][1]), 1e-3 * s1});
+                bool same = true;
+                double e1 = 0.0, e2 = 0.0;
+                for (int dir = 0; dir < 2 && same; ++dir)
+                    for (double h : {h1, h2}) {
+                        double du = dir ? 0.0 : h, dv = dir ? h : 0.0;
+                        PolarPatchCoord a = map.FindPatch(F, u + du, v + dv);
+                        PolarPatchCoord b = map.FindPatch(F, u - du, v - dv);
+                        same &= a.GetPatchHandle().patchIndex == patch &&
+                                b.GetPatchHandle().patchIndex == patch;
+                        at(a, &A), at(b, &B);
+                        double f[2], g[2], q[2];
+                        for (int x = 0; x < 2; ++x) {
+                            f[x] = 2.0 * (A[0][x] - B[0][x]) / (2 * h);              // D[1 + dir]
+                            g[x] = 2.0 * (A[1 + dir][x] - B[1 + dir][x]) / (2 * h);  // Duu, Dvv
+                            q[x] = 2.0 * (A[1][x] - B[1][x]) / (2 * h);              // Duu or Duv
+                        }
+                        if (h == h1)
+                            e1 = std::max(e1, d2(f, D[1 + dir].data()) / s1);
+                        else
+                            e2 = std::max({e2, d2(g, D[dir ? 5 : 3].data()) / s2,
+                                           d2(q, D[dir ? 4 : 3].data()) / s2});
+                    }
+                if (!same)
+                    continue;
+                ++samples;
+                fd1 = std::max(fd1, e1), fd2 = std::max(fd2, e2);
+            }
+            PolarPatchCoord c = map.FindPatch(F, 0.0, 0.0);
+            ASSERT_TRUE(c.IsPole());
+            V6 D;
+            at(c, &D);
+            Handle h;
+            double s, t, raw[2];
+            ASSERT_TRUE(internal::FindPatchST(map, F, 0.0, 0.0, &h, &s, &t));
+            T->EvaluateFaceVaryingAtPatchCoord(h, s, t, pts, 0, raw);
+            pole = std::max(pole, d2(raw, D[0].data()));
+            for (int k = 1; k < 6; ++k)
+                EXPECT_TRUE(std::isfinite(D[k][0] + D[k][1])) << mesh.name << " " << k;
+            int idx[PolarPatchCoord::kMaxBasisPoints];
+            double w[PolarPatchCoord::kMaxBasisPoints];
+            EXPECT_EQ(T->EvaluateBasisFaceVarying(c, idx, w),
+                      T->GetPatchFVarValues(c.GetPatchHandle()).size() +
+                          T->GetPatchFVarValues(c.GetPolePatchHandle()).size());
+            ++poles;
+        }
+        std::printf(
+            "%s (%s at the pole): %d samples in %d pole corners: ptex derivatives "
+            "vs central differences %.1e (first), %.1e (second); pole value vs the raw "
+            "lookup's %.1e\n",
+            mesh.name.c_str(), T->IsFVarChannelPolar(0) ? "C2PS" : "linear fan rule", samples,
+            poles, fd1, fd2, pole);
+        EXPECT_GT(samples, 10 * poles);
+        EXPECT_LE(fd1, 1e-6) << mesh.name;
+        EXPECT_LE(fd2, 1e-5) << mesh.name;
+        EXPECT_LE(pole, 1e-14) << mesh.name;
+    }
 }
 
 }  // namespace
