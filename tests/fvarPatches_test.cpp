@@ -10,6 +10,7 @@
 #include "far_polar/error.h"
 #include "far_polar/fvarTessellation.h"
 #include "far_polar/internal/polarPatchData.h"
+#include "far_polar/internal/polarPatchLookup.h"
 #include "far_polar/limitTessellation.h"
 #include "far_polar/patchSampling.h"
 #include "far_polar/polarPatchMap.h"
@@ -108,9 +109,9 @@ TEST(FVarPatches, DomeUVsAreTheLimitXYNearTheContinuousPole) {
                 for (double v : kUV) {
                     Handle h;
                     double s, t, P[3], Ds[3], Dt[3], UV[2], UVs[2], UVt[2];
-                    ASSERT_TRUE(map.FindPatch(F, u, v, &h, &s, &t));
-                    T->Evaluate(h, s, t, pts, P, Ds, Dt);
-                    T->EvaluateFaceVarying(h, s, t, uvs, 0, UV, UVs, UVt);
+                    ASSERT_TRUE(internal::FindPatchST(map, F, u, v, &h, &s, &t));
+                    T->EvaluateAtPatchCoord(h, s, t, pts, P, Ds, Dt);
+                    T->EvaluateFaceVaryingAtPatchCoord(h, s, t, uvs, 0, UV, UVs, UVt);
                     double e = std::max(std::fabs(UV[0] - P[0]), std::fabs(UV[1] - P[1]));
                     for (int c = 0; c < 2; ++c)
                         errD =
@@ -217,40 +218,49 @@ TEST(FVarPatches, WithoutPolesTheyAreFarsOwnFaceVaryingPatches) {
         std::vector<double> ours = T->ComputeFVarPoints(m.fvarChannels[0].values, 0);
         Far::PatchMap farMap(*FT);
         PolarPatchMap map(*T);
-        double err = 0, scale = 0;
+        double err = 0, scale = 0, errCoord = 0;
         int samples = 0;
         for (int F = 0; F < T->GetNumPtexFaces(); ++F)
             for (double u : kUV)
                 for (double v : kUV) {
                     Far::PatchTable::PatchHandle const* fh = farMap.FindPatch(F, u, v);
                     ASSERT_NE(fh, nullptr);
-                    double w[20], want[2] = {0, 0};
-                    FT->EvaluateBasisFaceVarying<double>(*fh, u, v, w, nullptr, nullptr, nullptr,
+                    double w[3][20], want[3][2] = {};
+                    FT->EvaluateBasisFaceVarying<double>(*fh, u, v, w[0], w[1], w[2], nullptr,
                                                          nullptr, nullptr, 0);
                     Far::ConstIndexArray cv = FT->GetPatchFVarValues(*fh, 0);
                     int count =
                         FT->GetPatchFVarPatchParam(*fh, 0).IsRegular()
                             ? FT->GetFVarPatchDescriptorRegular(0).GetNumControlVertices()
                             : FT->GetFVarPatchDescriptorIrregular(0).GetNumControlVertices();
-                    for (int k = 0; k < count; ++k)
-                        for (int c = 0; c < 2; ++c)
-                            want[c] += w[k] * ref[2 * (size_t)cv[k] + c];
+                    for (int d = 0; d < 3; ++d)
+                        for (int k = 0; k < count; ++k)
+                            for (int c = 0; c < 2; ++c)
+                                want[d][c] += w[d][k] * ref[2 * (size_t)cv[k] + c];
                     Handle h;
                     double s, t, got[2];
-                    ASSERT_TRUE(map.FindPatch(F, u, v, &h, &s, &t));
-                    T->EvaluateFaceVarying(h, s, t, ours, 0, got);
+                    ASSERT_TRUE(internal::FindPatchST(map, F, u, v, &h, &s, &t));
+                    T->EvaluateFaceVaryingAtPatchCoord(h, s, t, ours, 0, got);
+                    // Far's idiom through PolarPatchCoord, derivatives included.
+                    double viaCoord[3][2];
+                    T->EvaluateFaceVarying(map.FindPatch(F, u, v), ours, 0, viaCoord[0],
+                                           viaCoord[1], viaCoord[2]);
                     for (int c = 0; c < 2; ++c) {
-                        err = std::max(err, std::fabs(got[c] - want[c]));
-                        scale = std::max(scale, std::fabs(want[c]));
+                        err = std::max(err, std::fabs(got[c] - want[0][c]));
+                        scale = std::max(scale, std::fabs(want[0][c]));
+                        for (int d = 0; d < 3; ++d)
+                            errCoord = std::max(errCoord, std::fabs(viaCoord[d][c] - want[d][c]) /
+                                                              std::max(1.0, std::fabs(want[d][c])));
                     }
                     ++samples;
                 }
         EXPECT_GT(scale, 0.1);
         EXPECT_LT(err, 1e-13) << "mode " << mode;
+        EXPECT_LT(errCoord, 1e-13) << "mode " << mode;
         std::printf(
             "catmark_fvar_bound1 mode %d: against Far's face-varying patches %.2e over %d "
-            "samples (%d patches)\n",
-            (int)mode, err, samples, T->GetNumPatches());
+            "samples (%d patches); through PolarPatchCoord, Du and Dv included, %.2e\n",
+            (int)mode, err, samples, T->GetNumPatches(), errCoord);
     }
 }
 
@@ -270,8 +280,8 @@ void UvAt(PolarPatchTable const& T, PolarPatchMap const& map, std::vector<double
     PtexLocation L = PolarToPtex(T, 0, r, tau);
     Handle h;
     double s, t;
-    ASSERT_TRUE(map.FindPatch(L.face, L.u, L.v, &h, &s, &t));
-    T.EvaluateFaceVarying(h, s, t, uvs, 0, out);
+    ASSERT_TRUE(internal::FindPatchST(map, L.face, L.u, L.v, &h, &s, &t));
+    T.EvaluateFaceVaryingAtPatchCoord(h, s, t, uvs, 0, out);
 }
 
 // At a seam pole the fan triangles are refined by the linear rule (polarStep's
@@ -361,8 +371,8 @@ double SpreadAtLink2(PolarPatchTable const& T, ControlMesh const& m, PolarConfig
             double u = (k == 1 || k == 2) ? 1.0 : 0.0, w = (k >= 2) ? 1.0 : 0.0;
             Handle hd;
             double s, t, out[2];
-            EXPECT_TRUE(map.FindPatch(ptex.GetFaceId(f), u, w, &hd, &s, &t));
-            T.EvaluateFaceVarying(hd, s, t, uvs, 0, out);
+            EXPECT_TRUE(internal::FindPatchST(map, ptex.GetFaceId(f), u, w, &hd, &s, &t));
+            T.EvaluateFaceVaryingAtPatchCoord(hd, s, t, uvs, 0, out);
             seen.push_back({out[0], out[1]});
         }
         for (auto const& a : seen)
@@ -499,8 +509,8 @@ TEST(FVarPatches, InModeAllThePatchesInterpolateTheRefinedUVs) {
                 continue;
             Handle h;
             double s, t, got[2];
-            ASSERT_TRUE(map.FindPatch(loc[v].face, loc[v].u, loc[v].v, &h, &s, &t));
-            T->EvaluateFaceVarying(h, s, t, uvs, 0, got);
+            ASSERT_TRUE(internal::FindPatchST(map, loc[v].face, loc[v].u, loc[v].v, &h, &s, &t));
+            T->EvaluateFaceVaryingAtPatchCoord(h, s, t, uvs, 0, got);
             double e = std::max(std::fabs(got[0] - refined[2 * (size_t)valueOf[v]]),
                                 std::fabs(got[1] - refined[2 * (size_t)valueOf[v] + 1]));
             bool polar = regions[loc[v].face].kind != 0;
@@ -562,9 +572,9 @@ TEST(FVarPatches, IrregularPoleContinuousUVsAreTheLimitXY) {
             for (double v : kUV) {
                 Handle h;
                 double s, t, P[3], UV[2];
-                ASSERT_TRUE(map.FindPatch(F, u, v, &h, &s, &t));
-                T->Evaluate(h, s, t, pts, P);
-                T->EvaluateFaceVarying(h, s, t, uvs, 0, UV);
+                ASSERT_TRUE(internal::FindPatchST(map, F, u, v, &h, &s, &t));
+                T->EvaluateAtPatchCoord(h, s, t, pts, P);
+                T->EvaluateFaceVaryingAtPatchCoord(h, s, t, uvs, 0, UV);
                 double& e = err[regions[F].kind];
                 e = std::max({e, std::fabs(UV[0] - P[0]), std::fabs(UV[1] - P[1])});
             }

@@ -10,6 +10,7 @@
 #include "far_polar/error.h"
 #include "far_polar/internal/polarLevel.h"
 #include "far_polar/internal/polarPatchData.h"
+#include "far_polar/internal/polarPatchLookup.h"
 #include "far_polar/polarPatchMap.h"
 #include "far_polar/polarPatchTableFactory.h"
 
@@ -118,8 +119,9 @@ struct PolarFaceSurface {
               double* wDs = nullptr, double* wDt = nullptr, double* wDss = nullptr,
               double* wDst = nullptr, double* wDtt = nullptr) const {
         if (channel < 0)
-            return Table().EvaluateBasis(h, s, t, wP, wDs, wDt, wDss, wDst, wDtt);
-        return Table().EvaluateBasisFaceVarying(h, s, t, wP, wDs, wDt, wDss, wDst, wDtt, channel);
+            return Table().EvaluateBasisAtPatchCoord(h, s, t, wP, wDs, wDt, wDss, wDst, wDtt);
+        return Table().EvaluateBasisFaceVaryingAtPatchCoord(h, s, t, wP, wDs, wDt, wDss, wDst, wDtt,
+                                                            channel);
     }
 };
 
@@ -176,8 +178,9 @@ int cornerBasis(PolarFaceSurface const& F, int ptex, double u, double v, int nd,
         // Duv is its one-sided limit along v = 0 (see poleDuv).
         int n = 0;
         for (int e = 0; e < 2; ++e) {
-            FAR_POLAR_CHECK(M.FindPatch(ptex, e ? 0.0 : 1e-12, e ? 1e-12 : 0.0, &h, &s, &t),
-                            "no patch at a pole");
+            FAR_POLAR_CHECK(
+                internal::FindPatchST(M, ptex, e ? 0.0 : 1e-12, e ? 1e-12 : 0.0, &h, &s, &t),
+                "no patch at a pole");
             int ne = F.Basis(h, 0.0, t, b[0], b[1], b[2], b[3], b[4], b[5]);
             int m = T.GetPatchLevel(h.patchIndex);
             double c = std::ldexp(1.0, m - 1);
@@ -196,7 +199,7 @@ int cornerBasis(PolarFaceSurface const& F, int ptex, double u, double v, int nd,
         *idxp = idx;
         return n;
     }
-    FAR_POLAR_CHECK(M.FindPatch(ptex, u, v, &h, &s, &t), "no patch in a pole corner");
+    FAR_POLAR_CHECK(internal::FindPatchST(M, ptex, u, v, &h, &s, &t), "no patch in a pole corner");
     int n = F.Basis(h, s, t, b[0], b[1], b[2], b[3], b[4], b[5]);
     *idxp = F.PatchPoints(h.patchIndex);
     CornerJet J = cornerJet(u, v, T.GetPatchLevel(h.patchIndex));
@@ -244,7 +247,8 @@ int polarBasis(PolarFaceSurface const& F, double const uv[2], int nd, double w[6
     // twice the normalized coordinate on a sub-face, i.e. Bfr's tile coordinate.
     PolarPatchTable::PatchHandle h;
     double s, t;
-    FAR_POLAR_CHECK(F.Map().FindPatch(ptex, u, v, &h, &s, &t), "no patch on a polar face");
+    FAR_POLAR_CHECK(internal::FindPatchST(F.Map(), ptex, u, v, &h, &s, &t),
+                    "no patch on a polar face");
     n = nd == 1   ? F.Basis(h, s, t, w[0])
         : nd == 3 ? F.Basis(h, s, t, w[0], w[1], w[2])
                   : F.Basis(h, s, t, w[0], w[1], w[2], w[3], w[4], w[5]);
