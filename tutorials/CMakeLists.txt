@@ -15,7 +15,8 @@ set(FAR_POLAR_TUTORIALS
     far_tutorial_2_2_polar
     far_tutorial_4_1_polar
     osd_tutorial_0_polar
-    bfr_tutorial_1_3_polar)
+    bfr_tutorial_1_3_polar
+    far_tutorial_5_1_polar)
 foreach(_name ${FAR_POLAR_TUTORIALS})
     add_executable(${_name} ${_name}.cpp)
     target_link_libraries(${_name} PRIVATE far_polar far_polar_warnings)
@@ -43,7 +44,7 @@ if(FAR_POLAR_BUILD_TESTS)
     # far_tutorial_4_1 and osd_tutorial_0 to a mesh with poles; each checks
     # its buffers against double-precision references.
     foreach(_port far_tutorial_1_1_polar far_tutorial_2_2_polar far_tutorial_4_1_polar
-                  osd_tutorial_0_polar)
+                  far_tutorial_5_1_polar osd_tutorial_0_polar)
         add_test(NAME ${_port} COMMAND ${_port})
     endforeach()
     # docs/using-the-library.md's code block is the readme-snippet region
