@@ -2,8 +2,8 @@
 // far_polar tests -- pole preparation (issue 19): n-gon caps, quad poles,
 // short cylinders, cones and creased rims made polar by local, exact edits.
 //
-#include "far_polar/farDescriptor.h"
 #include "far_polar/polePreparation.h"
+#include "far_polar/farDescriptor.h"
 #include "far_polar/limitStencilTableFactory.h"
 #include "far_polar/polarLimit.h"
 #include "far_polar/polarRefiner.h"
@@ -21,6 +21,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <memory>
 #include <set>
 
 namespace far_polar {
@@ -635,7 +636,7 @@ TEST(PolePreparation, SpotsThatStayRejectedAreLeftUnedited) {
 
 /// Bfr-style evaluation over the prepared level 0 takes the original points
 /// (PtexLimitEvaluator); Far-style limit stencil tables refuse a prepared refiner.
-TEST(PolePreparation, PtexLimitEvaluatorTakesOriginalPoints) {
+TEST(PolePreparation, PtexLimitEvaluatorAndLimitStencilsTakeOriginalPoints) {
     ControlMesh m = Cone(12, Cap::Ngon);
     PolarRefiner prep(m, Prepared());
     PolarRefiner cage(prep.GetPreparation()->mesh);
@@ -657,8 +658,36 @@ TEST(PolePreparation, PtexLimitEvaluatorTakesOriginalPoints) {
     }
     EXPECT_GT(evaluated, 0);
     EXPECT_THROW(PtexLimitEvaluator(fa, prep.GetPreparation()->mesh.positions), Error);
-    LimitStencilTableFactoryReal<double>::LocationArrayVec none;
-    EXPECT_THROW(LimitStencilTableFactoryReal<double>::Create(prep, none), Error);
+    // Limit stencils of the prepared refiner: at the prepared cage's ptex
+    // locations, on the original control points, the evaluator's limit.
+    using LSF = LimitStencilTableFactoryReal<double>;
+    std::vector<double> s(a.GetNumPtexFaces(), 0.3), t(a.GetNumPtexFaces(), 0.6);
+    LSF::LocationArrayVec locs;
+    for (int p = 0; p < a.GetNumPtexFaces(); ++p) {
+        LSF::LocationArray A;
+        A.ptexIdx = p;
+        A.numLocations = 1;
+        A.s = &s[p];
+        A.t = &t[p];
+        PtexLocation L{p, 0.3, 0.6};
+        double x[3];
+        if (a.Evaluate(L, x))  // not a hole
+            locs.push_back(A);
+    }
+    std::unique_ptr<OpenSubdiv::Far::LimitStencilTableReal<double> const> T(
+        LSF::Create(prep, locs));
+    ASSERT_EQ(T->GetNumStencils(), (int)locs.size());
+    EXPECT_EQ(T->GetNumControlVertices(), m.numVertices);
+    for (int i = 0; i < T->GetNumStencils(); ++i) {
+        auto st = T->GetLimitStencil(i);
+        double y[3] = {0, 0, 0}, x[3];
+        for (int k = 0; k < st.GetSize(); ++k)
+            for (int c = 0; c < 3; ++c)
+                y[c] += st.GetWeights()[k] * m.positions[3 * (size_t)st.GetVertexIndices()[k] + c];
+        a.Evaluate(PtexLocation{locs[i].ptexIdx, 0.3, 0.6}, x);
+        for (int c = 0; c < 3; ++c)
+            EXPECT_NEAR(x[c], y[c], 1e-12);
+    }
 }
 
 TEST(PolePreparation, BadOptionsThrow) {
