@@ -94,6 +94,9 @@ private:
 /// PolarPatchTable's face-varying patches, and its note on the 1-2 quads of a
 /// seam pole in a smooth mode).
 ///
+/// Faces with a corner at a valence-2 interior vertex, where OpenSubdiv
+/// 3.5.0's Bfr crashes, are Far's patches instead (IsFaceFromFarPatches()).
+///
 /// The polar faces' data (the control mesh's PolarPatchTable, its map) is
 /// built by the first Init of a polar face, not by the constructor: a factory
 /// used only away from the poles costs what Bfr's does. The face-varying
