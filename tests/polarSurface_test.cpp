@@ -17,6 +17,7 @@
 #include "far_polar/primvarRefiner.h"
 #include "far_polar/ptexLimitEvaluator.h"
 #include "testUtils.h"
+#include "uvMeshes.h"
 
 #include <opensubdiv/bfr/refinerSurfaceFactory.h>
 #include <opensubdiv/bfr/tessellation.h>
@@ -39,6 +40,7 @@ namespace far_polar {
 namespace {
 
 namespace Far = OpenSubdiv::Far;
+namespace Sdc = OpenSubdiv::Sdc;
 using Vec = std::array<double, 3>;
 
 double Size(ControlMesh const& m) {
@@ -570,6 +572,52 @@ TEST(PolarSurface, BfrTessellationOfEveryFaceIsWatertight) {
     EXPECT_EQ(chi, 2);
 }
 
+// Far's own adaptive patches of a mesh (Gregory end caps, double) with its
+// refined and local points: Far::PatchMap + EvaluateBasis at ptex (u, v).
+struct FarAdaptive {
+    std::unique_ptr<Far::TopologyRefiner> far;
+    std::unique_ptr<Far::PatchTable> patches;
+    std::unique_ptr<Far::PatchMap> map;
+    std::vector<double> pts;  // control, refined and local points
+
+    FarAdaptive(ControlMesh const& mesh, int isolation) : far(test::FarRefiner(mesh, 0)) {
+        Far::PatchTableFactory::Options po(isolation);
+        po.SetEndCapType(Far::PatchTableFactory::Options::ENDCAP_GREGORY_BASIS);
+        po.SetPatchPrecision<double>();
+        far->RefineAdaptive(po.GetRefineAdaptiveOptions());
+        patches.reset(Far::PatchTableFactory::Create(*far, po));
+        using STF = Far::StencilTableFactoryReal<double>;
+        STF::Options so;
+        so.generateIntermediateLevels = true;
+        std::unique_ptr<Far::StencilTableReal<double> const> st(STF::Create(*far, so));
+        if (auto const* lp = patches->GetLocalPointStencilTable<double>())
+            st.reset(STF::AppendLocalPointStencilTable(*far, st.get(), lp));
+        pts = mesh.positions;
+        pts.resize(3 * ((size_t)mesh.numVertices + st->GetNumStencils()));
+        for (int i = 0; i < st->GetNumStencils(); ++i) {
+            auto s = st->GetStencil(i);
+            for (int k = 0; k < s.GetSize(); ++k)
+                for (int c = 0; c < 3; ++c)
+                    pts[3 * ((size_t)mesh.numVertices + i) + c] +=
+                        s.GetWeights()[k] * mesh.positions[3 * (size_t)s.GetVertexIndices()[k] + c];
+        }
+        map.reset(new Far::PatchMap(*patches));
+    }
+    // P, Du, Dv (9 doubles) at ptex (u, v) of ptex face p.
+    void Eval(int p, double u, double v, double Q[9]) const {
+        auto const* h = map->FindPatch(p, u, v);
+        ASSERT_TRUE(h);
+        double w[3][20];
+        patches->EvaluateBasis<double>(*h, u, v, w[0], w[1], w[2]);
+        auto cvs = patches->GetPatchVertices(*h);
+        std::fill(Q, Q + 9, 0.0);
+        for (int k = 0; k < cvs.size(); ++k)
+            for (int d = 0; d < 3; ++d)
+                for (int c = 0; c < 3; ++c)
+                    Q[3 * d + c] += w[d][k] * pts[3 * (size_t)cvs[k] + c];
+    }
+};
+
 // Far's idiom (far_tutorial_5_1): Far::PatchMap::FindPatch at ptex (face, u,
 // v), EvaluateBasis at the same (u, v), weights on Far's refined and local
 // points. On the faces away from the poles whose surface is one regular patch
@@ -581,28 +629,7 @@ TEST(PtexLimitEvaluator, EqualsFarPatchTableIdiomAwayFromPoles) {
     PolarRefiner refiner(mesh);
     PolarSurfaceFactory factory(refiner);
     PtexLimitEvaluator eval(factory, mesh.positions);
-    auto far = test::FarRefiner(mesh, 0);
-    Far::PatchTableFactory::Options po(6);
-    po.SetEndCapType(Far::PatchTableFactory::Options::ENDCAP_GREGORY_BASIS);
-    po.SetPatchPrecision<double>();
-    far->RefineAdaptive(po.GetRefineAdaptiveOptions());
-    std::unique_ptr<Far::PatchTable> patches(Far::PatchTableFactory::Create(*far, po));
-    using STF = Far::StencilTableFactoryReal<double>;
-    STF::Options so;
-    so.generateIntermediateLevels = true;
-    std::unique_ptr<Far::StencilTableReal<double> const> st(STF::Create(*far, so));
-    if (auto const* lp = patches->GetLocalPointStencilTable<double>())
-        st.reset(STF::AppendLocalPointStencilTable(*far, st.get(), lp));
-    std::vector<double> pts(mesh.positions);
-    pts.resize(3 * ((size_t)mesh.numVertices + st->GetNumStencils()));
-    for (int i = 0; i < st->GetNumStencils(); ++i) {
-        auto s = st->GetStencil(i);
-        for (int k = 0; k < s.GetSize(); ++k)
-            for (int c = 0; c < 3; ++c)
-                pts[3 * ((size_t)mesh.numVertices + i) + c] +=
-                    s.GetWeights()[k] * mesh.positions[3 * (size_t)s.GetVertexIndices()[k] + c];
-    }
-    Far::PatchMap map(*patches);
+    FarAdaptive farPatches(mesh, 6);
     std::mt19937 rng(17);
     std::uniform_real_distribution<double> U(0.0, 1.0);
     double worstRegular = 0.0, ours = 0.0, theirs = 0.0;
@@ -617,15 +644,7 @@ TEST(PtexLimitEvaluator, EqualsFarPatchTableIdiomAwayFromPoles) {
         ASSERT_TRUE(factory.InitVertexSurface(f, &s));
         double P[3], Du[3], Dv[3], Q[9] = {};
         ASSERT_TRUE(eval.Evaluate(L, P, Du, Dv));
-        auto const* h = map.FindPatch(p, L.u, L.v);
-        ASSERT_TRUE(h);
-        double w[3][20];
-        patches->EvaluateBasis<double>(*h, L.u, L.v, w[0], w[1], w[2]);
-        auto cvs = patches->GetPatchVertices(*h);
-        for (int k = 0; k < cvs.size(); ++k)
-            for (int d = 0; d < 3; ++d)
-                for (int c = 0; c < 3; ++c)
-                    Q[3 * d + c] += w[d][k] * pts[3 * (size_t)cvs[k] + c];
+        farPatches.Eval(p, L.u, L.v, Q);
         if (s.IsRegular()) {
             ++regular;
             double D[9] = {P[0], P[1], P[2], Du[0], Du[1], Du[2], Dv[0], Dv[1], Dv[2]};
@@ -723,9 +742,9 @@ TEST(PolarSurface, SurfacesOutliveTheFactoryAndIgnoreTheCache) {
     }
 }
 
-// InitSurfaces on a mesh with UVs: vertex and varying surfaces everywhere
-// (varying = Bfr's linear rule), face-varying ones Bfr's away from the poles
-// and refused (false, invalid surface) on the polar faces.
+// InitSurfaces on a mesh with UVs: vertex, varying and face-varying surfaces
+// on every face; varying = Bfr's linear rule, face-varying = Bfr's away from
+// the poles (identical), the table's face-varying patches on the polar faces.
 TEST(PolarSurface, VaryingAndFaceVaryingSurfaces) {
     ControlMesh mesh = ReadObj(test::DataPath("globe_uv.obj"));
     ASSERT_FALSE(mesh.fvarChannels.empty());
@@ -733,37 +752,374 @@ TEST(PolarSurface, VaryingAndFaceVaryingSurfaces) {
     PolarSurfaceFactory factory(refiner, PolarSurfaceFactory::Options().SetDefaultFVarID(0));
     auto far = test::FarRefiner(mesh, 0, true);
     Bfr::RefinerSurfaceFactory<> bfr(*far, Bfr::SurfaceFactory::Options().SetDefaultFVarID(0));
+    std::vector<double> const& uvs = mesh.fvarChannels[0].values;
     int polar = 0, other = 0;
     for (int f = 0; f < factory.GetNumFaces(); ++f) {
         Surface<double> vtx, fvar, var;
-        bool ok = factory.InitSurfaces(f, &vtx, &fvar, nullptr, 0, &var);
-        EXPECT_TRUE(vtx.IsValid());
-        EXPECT_TRUE(var.IsValid());
+        EXPECT_TRUE(factory.InitSurfaces(f, &vtx, &fvar, nullptr, 0, &var));
+        EXPECT_TRUE(vtx.IsValid() && var.IsValid() && fvar.IsValid());
         Bfr::Surface<double> bvar, bfvar;
         ASSERT_TRUE(bfr.InitVaryingSurface(f, &bvar));
         EXPECT_EQ(var.GetNumControlPoints(), bvar.GetNumControlPoints());
+        std::vector<double> a(2 * (size_t)fvar.GetNumPatchPoints());
+        fvar.PreparePatchPoints(uvs.data(), 2, a.data(), 2);
+        double uv[2] = {0.4, 0.7}, x[2], y[2];
+        fvar.Evaluate(uv, a.data(), 2, x);
+        EXPECT_EQ(fvar.IsPolar(), factory.IsFacePolar(f));
         if (factory.IsFacePolar(f)) {
             ++polar;
-            EXPECT_FALSE(ok);
-            EXPECT_FALSE(fvar.IsValid());
+            EXPECT_TRUE(std::isfinite(x[0]) && std::isfinite(x[1]));
             continue;
         }
         ++other;
-        EXPECT_TRUE(ok);
         ASSERT_TRUE(bfr.InitFaceVaryingSurface(f, &bfvar));
-        std::vector<double> const& uvs = mesh.fvarChannels[0].values;
-        std::vector<double> a(2 * (size_t)fvar.GetNumPatchPoints()),
-            b(2 * (size_t)bfvar.GetNumPatchPoints());
-        fvar.PreparePatchPoints(uvs.data(), 2, a.data(), 2);
+        std::vector<double> b(2 * (size_t)bfvar.GetNumPatchPoints());
         bfvar.PreparePatchPoints(uvs.data(), 2, b.data(), 2);
-        double uv[2] = {0.4, 0.7}, x[2], y[2];
-        fvar.Evaluate(uv, a.data(), 2, x);
         bfvar.Evaluate(uv, b.data(), 2, y);
         EXPECT_EQ(x[0], y[0]);
         EXPECT_EQ(x[1], y[1]);
     }
     EXPECT_GT(polar, 0);
     EXPECT_GT(other, 0);
+    // No such channel: false, as Bfr.
+    Surface<double> s;
+    for (int f : {0, factory.GetNumFaces() - 1})
+        for (int id : {-1, 1}) {
+            EXPECT_FALSE(factory.InitFaceVaryingSurface(f, &s, id));
+            EXPECT_FALSE(s.IsValid());
+        }
+}
+
+// OpenSubdiv 3.5.0's Bfr crashes making the surface of a face with a corner
+// at a valence-2 interior vertex (catmark_val2_interior; fixed upstream after
+// 3.5.0): the factory makes those from Far's patches at Bfr's sharp
+// approximation level (isolation 6, Gregory end caps). They equal
+// Far::PatchTable's own evaluation there; the other faces stay Bfr's. Caching
+// on and off. Far's patches there are off the limit by about 2^-6 of a face
+// (measured against Far's vertex limit masks at the faces' other corners; at
+// the valence-2 vertex itself Far's patches and masks differ by 0.36 of the
+// face, which of them is right there is not checked).
+TEST(PolarSurface, Valence2InteriorFacesAreFarsPatchesNotBfrs) {
+    ControlMesh mesh = test::LoadShape("catmark_val2_interior.obj");
+    PolarRefiner refiner(mesh);
+    FarAdaptive farPatches(mesh, 6);
+    std::vector<double> limit(3 * (size_t)mesh.numVertices);
+    {
+        auto farU = test::FarRefiner(mesh, 0);
+        test::Point3 const* src = reinterpret_cast<test::Point3 const*>(mesh.positions.data());
+        test::Point3* dst = reinterpret_cast<test::Point3*>(limit.data());
+        Far::PrimvarRefinerReal<double>(*farU).Limit(src, dst);
+    }
+    Far::PtexIndices ptex(*farPatches.far);
+    for (bool caching : {true, false}) {
+        PolarSurfaceFactory factory(refiner, PolarSurfaceFactory::Options().EnableCaching(caching));
+        std::mt19937 rng(4);
+        std::uniform_real_distribution<double> U(0.0, 1.0);
+        int guarded = 0;
+        double worst = 0.0, offLimit = 0.0;
+        for (int f = 0, first = 0; f < factory.GetNumFaces(); first += mesh.faceSizes[f++]) {
+            if (mesh.faceSizes[f] != 4)
+                continue;
+            Evaluated a;
+            ASSERT_TRUE(factory.InitVertexSurface(f, &a.s));
+            EXPECT_FALSE(a.s.IsPolar());
+            EXPECT_FALSE(factory.IsFacePolar(f));
+            if (a.s.GetBfrSurface().IsValid())
+                continue;  // Bfr's own
+            ++guarded;
+            a.Prepare(mesh.positions);
+            for (int k = 0; k < 4; ++k) {
+                double P[3], uv[2] = {double(k == 1 || k == 2), double(k >= 2)};
+                a.Eval(uv[0], uv[1], P);
+                int v = mesh.faceVertices[(size_t)first + k];
+                if (farPatches.far->GetLevel(0).GetVertexEdges(v).size() != 2)  // see above
+                    offLimit = std::max(offLimit, Dist(P, &limit[3 * (size_t)v]));
+            }
+            for (int i = 0; i < 10; ++i) {
+                double u = U(rng), v = U(rng), P[3], D[15], Q[9];
+                a.Eval(u, v, P, D);
+                farPatches.Eval(ptex.GetFaceId(f), u, v, Q);
+                worst = std::max({worst, Dist(P, Q), Dist(D, Q + 3), Dist(D + 3, Q + 6)});
+            }
+        }
+        EXPECT_GT(guarded, 0);
+        EXPECT_LE(worst, 1e-12 * Size(mesh));
+        EXPECT_LE(offLimit, 1e-3 * Size(mesh));
+        std::printf(
+            "caching %d: %d quads from Far's patches, max |P, Du, Dv - Far's| %.2e, "
+            "corners off the limit %.2e of the size\n",
+            (int)caching, guarded, worst, offLimit / Size(mesh));
+    }
+}
+
+// Bfr client code, written once against Bfr's interface and instantiated
+// with Bfr's types and with ours: every call of Bfr::SurfaceFactory and
+// Bfr::Surface a client makes (Init*, Create*, control and patch points,
+// bounds, Evaluate with 0-2 derivatives, stencils applied both ways,
+// Bfr::Tessellation). Returns everything it computed, flattened.
+template <class Factory, class SurfaceT>
+std::vector<double> BfrClient(Factory const& factory, std::vector<double> const& pos,
+                              std::vector<double> const& uvs) {
+    using PointDescriptor = typename SurfaceT::PointDescriptor;
+    std::vector<double> out;
+    out.push_back(factory.GetNumFVarChannels());
+    out.push_back(factory.GetMesh().GetLevel(0).GetNumVertices());
+    out.push_back((double)factory.GetSchemeType());
+    SurfaceT vtx, uv[1];
+    for (int f = 0; f < factory.GetNumFaces(); ++f) {
+        if (!factory.FaceHasLimitSurface(f))
+            continue;
+        typename Factory::FVarID const fvarIDs[1] = {0};
+        factory.InitSurfaces(f, &vtx, uv, fvarIDs, 1);
+        if (!vtx.IsValid() || !uv[0].IsValid())
+            continue;
+        out.push_back(vtx.GetFaceSize() + 10 * vtx.IsRegular() +
+                      100 * factory.GetFaceParameterization(f).GetFaceSize());
+        std::vector<int> cvs(vtx.GetNumControlPoints());
+        vtx.GetControlPointIndices(cvs.data());
+        std::vector<double> cp(3 * cvs.size()), pp(3 * (size_t)vtx.GetNumPatchPoints());
+        vtx.GatherControlPoints(pos.data(), PointDescriptor(3), cp.data(), PointDescriptor(3));
+        double lo[3], hi[3];
+        vtx.BoundControlPoints(cp.data(), PointDescriptor(3), lo, hi);
+        out.insert(out.end(), {lo[0], lo[1], lo[2], hi[0], hi[1], hi[2]});
+        vtx.BoundControlPointsFromMesh(pos.data(), PointDescriptor(3), lo, hi);
+        out.insert(out.end(), {lo[0], lo[1], lo[2], hi[0], hi[1], hi[2]});
+        std::copy(cp.begin(), cp.end(), pp.begin());
+        vtx.ComputePatchPoints(pp.data(), PointDescriptor(3));
+        std::vector<double> uvp(2 * (size_t)uv[0].GetNumPatchPoints());
+        uv[0].PreparePatchPoints(uvs.data(), PointDescriptor(2), uvp.data(), PointDescriptor(2));
+        OpenSubdiv::Bfr::Tessellation tess(vtx.GetParameterization(), 3);
+        std::vector<double> coords(2 * (size_t)tess.GetNumCoords());
+        tess.GetCoords(coords.data());
+        std::vector<double> st(6 * cvs.size());
+        for (int i = 0; i < tess.GetNumCoords(); ++i) {
+            double const* c = &coords[2 * (size_t)i];
+            double P[3], D[15], T[2];
+            vtx.Evaluate(c, pp.data(), PointDescriptor(3), P);
+            out.insert(out.end(), P, P + 3);
+            vtx.Evaluate(c, pp.data(), PointDescriptor(3), P, D, D + 3);
+            vtx.Evaluate(c, pp.data(), PointDescriptor(3), P, D, D + 3, D + 6, D + 9, D + 12);
+            out.insert(out.end(), D, D + 15);
+            uv[0].Evaluate(c, uvp.data(), PointDescriptor(2), T);
+            out.insert(out.end(), T, T + 2);
+            size_t n = cvs.size();
+            vtx.EvaluateStencil(c, st.data(), st.data() + n, st.data() + 2 * n, st.data() + 3 * n,
+                                st.data() + 4 * n, st.data() + 5 * n);
+            vtx.ApplyStencil(st.data() + n, cp.data(), PointDescriptor(3), P);
+            out.insert(out.end(), P, P + 3);
+            vtx.ApplyStencilFromMesh(st.data(), pos.data(), PointDescriptor(3), P);
+            out.insert(out.end(), P, P + 3);
+        }
+    }
+    std::unique_ptr<SurfaceT> made(factory.template CreateVertexSurface<double>(0));
+    std::unique_ptr<SurfaceT> madeUV(factory.template CreateFaceVaryingSurface<double>(0, 0));
+    out.push_back(made && made->IsValid() && madeUV && madeUV->IsValid());
+    return out;
+}
+
+// That client gives bit-identical results with our types on a mesh without
+// poles (OpenSubdiv's catmark_fvar_bound1) and runs on one with poles, where
+// the numbers differ only on the polar faces.
+TEST(PolarSurface, BfrClientCodeRunsWithOurTypesAndEqualsBfrWithoutPoles) {
+    for (char const* name : {"catmark_fvar_bound1.obj", "globe_uv"}) {
+        SCOPED_TRACE(name);
+        ControlMesh mesh = std::string(name) == "globe_uv" ? ReadObj(test::DataPath("globe_uv.obj"))
+                                                           : test::LoadShape(name);
+        ASSERT_FALSE(mesh.fvarChannels.empty());
+        PolarRefiner refiner(mesh);
+        PolarSurfaceFactory ours(refiner);
+        auto far = test::FarRefiner(mesh, 0, true);
+        Bfr::RefinerSurfaceFactory<> bfr(*far);
+        std::vector<double> a = BfrClient<PolarSurfaceFactory, Surface<double>>(
+            ours, mesh.positions, mesh.fvarChannels[0].values);
+        std::vector<double> b = BfrClient<Bfr::RefinerSurfaceFactory<>, Bfr::Surface<double>>(
+            bfr, mesh.positions, mesh.fvarChannels[0].values);
+        ASSERT_EQ(a.size(), b.size());
+        EXPECT_EQ(a.back(), 1.0);
+        size_t differ = 0;
+        for (size_t i = 0; i < a.size(); ++i)
+            differ += a[i] != b[i];
+        if (refiner.GetNumPoles() == 0)
+            EXPECT_EQ(differ, 0u);
+        else
+            EXPECT_GT(differ, 0u);
+        std::printf("%s: %zu numbers, %zu differ from Bfr's (%d poles)\n", name, a.size(), differ,
+                    refiner.GetNumPoles());
+    }
+}
+
+// A face's face-varying surface (2 components) with its patch points.
+struct EvaluatedUV {
+    Surface<double> s;
+    std::vector<double> pp;
+    void Prepare(std::vector<double> const& values) {
+        pp.resize(2 * (size_t)s.GetNumPatchPoints());
+        s.PreparePatchPoints(values.data(), 2, pp.data(), 2);
+    }
+    void Eval(double const uv[2], double* P, double* D) const {
+        s.Evaluate(uv, pp.data(), 2, P, D, D + 2, D + 4, D + 6, D + 8);
+    }
+};
+
+// A channel continuous at the pole whose values are the (x, y) of the control
+// points (a wobbly dome): in every mode but FVAR_LINEAR_ALL the channel is
+// refined as the positions there, so on every polar face its limit and its
+// first and second derivatives are the (x, y) of the vertex surface's, pole
+// corners and the pole itself included.
+TEST(PolarSurface, ContinuousChannelIsTheVertexSurfacesXY) {
+    for (auto mode : {Sdc::Options::FVAR_LINEAR_NONE, Sdc::Options::FVAR_LINEAR_CORNERS_PLUS1,
+                      Sdc::Options::FVAR_LINEAR_BOUNDARIES}) {
+        ControlMesh mesh = test::UvDome(7, 6, 0.15);
+        mesh.sdcOptions.SetFVarLinearInterpolation(mode);
+        PolarRefiner refiner(mesh);
+        PolarSurfaceFactory factory(refiner);
+        std::mt19937 rng(5);
+        double worst = 0.0;
+        int faces = 0;
+        for (int f = 0; f < factory.GetNumFaces(); ++f) {
+            if (!factory.IsFacePolar(f))
+                continue;
+            ++faces;
+            Evaluated p;
+            EvaluatedUV q;
+            ASSERT_TRUE(factory.InitVertexSurface(f, &p.s));
+            ASSERT_TRUE(factory.InitFaceVaryingSurface(f, &q.s, 0));
+            ASSERT_TRUE(q.s.IsPolar());
+            p.Prepare(mesh.positions);
+            q.Prepare(mesh.fvarChannels[0].values);
+            for (int i = 0; i < 8; ++i) {
+                Sample S = RandomSample(q.s.GetParameterization(), rng, 0.01);
+                if (i == 0)  // the face's first corner (the pole on a fan triangle)
+                    S.uv[0] = S.uv[1] = 0.0;
+                double P[3], D[15], X[2], E[10];
+                p.Eval(S.uv[0], S.uv[1], P, D);
+                q.Eval(S.uv, X, E);
+                double scale = 1.0 + Norm(D) + Norm(D + 3);
+                worst = std::max(worst, std::hypot(X[0] - P[0], X[1] - P[1]));
+                for (int d = 0; d < 5; ++d)
+                    worst = std::max(
+                        worst,
+                        std::hypot(E[2 * d] - D[3 * d], E[2 * d + 1] - D[3 * d + 1]) / scale);
+            }
+        }
+        EXPECT_EQ(faces, 14);
+        EXPECT_LE(worst, 1e-11) << "mode " << mode;
+        std::printf("mode %d: %d polar faces, face-varying vs (x, y) of the vertex surface: %.2e\n",
+                    (int)mode, faces, worst);
+    }
+}
+
+// A continuous channel: along every edge between a polar face and one of
+// Bfr's, the two face-varying surfaces agree (the polar faces' UVs join Bfr's).
+TEST(PolarSurface, ContinuousChannelJoinsBfrFacesAcrossTheirEdges) {
+    ControlMesh mesh = test::UvDome(9, 6, 0.15);
+    mesh.sdcOptions.SetFVarLinearInterpolation(Sdc::Options::FVAR_LINEAR_CORNERS_ONLY);
+    PolarRefiner refiner(mesh);
+    PolarSurfaceFactory factory(refiner);
+    auto const& L0 = refiner.GetLevelData(0);
+    std::map<std::pair<int, int>, std::pair<int, int>> edges;  // (a, b) -> (face, edge)
+    for (int f = 0, first = 0; f < L0.GetNumFaces(); first += L0.faceSizes[f++])
+        for (int k = 0; k < L0.faceSizes[f]; ++k)
+            edges[{L0.faceVertices[first + k],
+                   L0.faceVertices[first + (k + 1) % L0.faceSizes[f]]}] = {f, k};
+    double worst = 0.0;
+    int shared = 0;
+    for (auto const& e : edges) {
+        auto it = edges.find({e.first.second, e.first.first});
+        if (it == edges.end() || !factory.IsFacePolar(e.second.first) ||
+            factory.IsFacePolar(it->second.first))
+            continue;
+        EvaluatedUV a, b;
+        ASSERT_TRUE(factory.InitFaceVaryingSurface(e.second.first, &a.s, 0));
+        ASSERT_TRUE(factory.InitFaceVaryingSurface(it->second.first, &b.s, 0));
+        EXPECT_TRUE(a.s.IsPolar() && !b.s.IsPolar());
+        a.Prepare(mesh.fvarChannels[0].values);
+        b.Prepare(mesh.fvarChannels[0].values);
+        for (double t : {0.0, 0.3, 0.5, 0.8, 1.0}) {
+            double ua[2], ub[2], X[2], Y[2], D[10];
+            a.s.GetParameterization().GetEdgeCoord(e.second.second, t, ua);
+            b.s.GetParameterization().GetEdgeCoord(it->second.second, 1.0 - t, ub);
+            a.Eval(ua, X, D);
+            b.Eval(ub, Y, D);
+            worst = std::max(worst, std::hypot(X[0] - Y[0], X[1] - Y[1]));
+        }
+        ++shared;
+    }
+    EXPECT_EQ(shared, 9);
+    EXPECT_LE(worst, 1e-13);
+    std::printf("continuous channel: %d polar/Bfr edges, max UV gap %.2e\n", shared, worst);
+}
+
+// At a seam pole (Blender's UV sphere: each fan triangle its own value P at
+// the pole) the face-varying surface is the limit of the linear fan rule:
+// on fan triangle (P, A, B), at polar (r, tau) of the table's map,
+// P + r ((1 - a) A + a B - P), a = tau - h its angular fraction. Checked at
+// random points of every sub-face of every fan triangle, the pole included,
+// in a smooth mode; its derivatives against central differences.
+TEST(PolarSurface, SeamPoleChannelIsTheLinearFanRulesLimit) {
+    ControlMesh mesh = test::UvSphere(8, 6);
+    mesh.sdcOptions.SetFVarLinearInterpolation(Sdc::Options::FVAR_LINEAR_CORNERS_PLUS1);
+    std::mt19937 jitter(3);
+    std::uniform_real_distribution<double> J(-0.01, 0.01);
+    for (double& x : mesh.fvarChannels[0].values)
+        x += J(jitter);
+    PolarRefiner refiner(mesh);
+    ASSERT_EQ(refiner.GetNumPoles(), 2);
+    PolarSurfaceFactory factory(refiner);
+    auto table = PolarPatchTableFactory::Create(refiner);
+    Far::PtexIndices ptex(*test::FarRefiner(mesh, 0));
+    FVarChannel const& ch = mesh.fvarChannels[0];
+    std::mt19937 rng(9);
+    double worst = 0.0, worstFD = 0.0;
+    int triangles = 0;
+    for (int f = 0, first = 0; f < factory.GetNumFaces(); first += mesh.faceSizes[f++]) {
+        if (mesh.faceSizes[f] != 3)
+            continue;
+        ++triangles;
+        EvaluatedUV q;
+        ASSERT_TRUE(factory.InitFaceVaryingSurface(f, &q.s, 0));
+        q.Prepare(ch.values);
+        int const* t = ch.valueIndices.data() + first;  // corner 0 is the pole
+        for (int i = 0; i < 12; ++i) {
+            Sample S = RandomSample(q.s.GetParameterization(), rng, 0.02);
+            if (i == 0)
+                S = {{0.0, 0.0}, 0};
+            double st[2];
+            int sub = q.s.GetParameterization().ConvertCoordToNormalizedSubFace(S.uv, st);
+            int pole;
+            double r, tau;
+            ASSERT_TRUE(
+                PtexToPolar(*table, ptex.GetFaceId(f) + sub, st[0], st[1], &pole, &r, &tau));
+            double a = tau - std::floor(tau + 1e-12);
+            if (i == 0)
+                a = 0.0;
+            double X[2], E[10];
+            q.Eval(S.uv, X, E);
+            for (int c = 0; c < 2; ++c) {
+                double P = ch.values[2 * t[0] + c], A = ch.values[2 * t[1] + c],
+                       B = ch.values[2 * t[2] + c];
+                worst = std::max(worst, std::fabs(X[c] - (P + r * ((1 - a) * A + a * B - P))));
+            }
+            if (i == 0)
+                continue;
+            double h = 1e-5;
+            for (int dir = 0; dir < 2; ++dir) {
+                double lo[2] = {S.uv[0], S.uv[1]}, hi[2] = {S.uv[0], S.uv[1]}, Xl[2], Xh[2];
+                lo[dir] -= h, hi[dir] += h;
+                q.Eval(lo, Xl, E + 0), q.Eval(hi, Xh, E + 0);
+                double D[10];
+                q.Eval(S.uv, X, D);
+                for (int c = 0; c < 2; ++c)
+                    worstFD =
+                        std::max(worstFD, std::fabs((Xh[c] - Xl[c]) / (2 * h) - D[2 * dir + c]));
+            }
+        }
+    }
+    EXPECT_EQ(triangles, 16);
+    EXPECT_LE(worst, 1e-12);
+    EXPECT_LE(worstFD, 1e-7);
+    std::printf("seam poles: %d fan triangles, linear fan rule %.2e, finite differences %.2e\n",
+                triangles, worst, worstFD);
 }
 
 }  // namespace

@@ -6,11 +6,13 @@
 
 #include <far_polar/error.h>
 #include <far_polar/internal/polarPatchData.h>
+#include <far_polar/internal/polarPatchLookup.h>
 #include <far_polar/limitTessellation.h>
 #include <far_polar/patchSampling.h>
 #include <far_polar/polarLimit.h>
 #include <far_polar/polarPatchTableFactory.h>
 #include <far_polar/polePreparation.h>
+#include <far_polar/refinePrimvars.h>
 
 #include <opensubdiv/osd/bufferDescriptor.h>
 #include <opensubdiv/osd/cpuEvaluator.h>
@@ -25,12 +27,13 @@ namespace viewer {
 namespace Osd = OpenSubdiv::Osd;
 
 std::unique_ptr<Surface> Surface::CreateLimit(ControlMesh const& mesh, PolarRefiner::Scheme scheme,
-                                              int rate, bool preparePoles) {
-    return std::unique_ptr<Surface>(new Surface(LimitTag{}, mesh, scheme, rate, preparePoles));
+                                              int rate, bool preparePoles, bool withUVs) {
+    return std::unique_ptr<Surface>(
+        new Surface(LimitTag{}, mesh, scheme, rate, preparePoles, withUVs));
 }
 
 Surface::Surface(LimitTag, ControlMesh const& mesh, PolarRefiner::Scheme scheme, int rate,
-                 bool preparePoles)
+                 bool preparePoles, bool withUVs)
     : _rate(rate) {
     auto t0 = std::chrono::steady_clock::now();
     if (rate < 2)
@@ -40,11 +43,15 @@ Surface::Surface(LimitTag, ControlMesh const& mesh, PolarRefiner::Scheme scheme,
     options.preparePoles = preparePoles;
     _refiner = std::make_unique<PolarRefiner>(mesh, options);
     _numControl = mesh.numVertices;
-    _patches = PolarPatchTableFactory::Create(*_refiner);
+    PolarPatchTableOptions patchOptions;
+    patchOptions.generateFVarTables = withUVs && !mesh.fvarChannels.empty();
+    _patches = PolarPatchTableFactory::Create(*_refiner, patchOptions);
     _momentTable = _patches->CreateMomentStencilTable<float>();
     _localTable = _patches->CreateLocalPointStencilTable<float>();
     _points.reset(Osd::CpuVertexBuffer::Create(3, _patches->GetNumPoints()));
     buildLimitSamples();
+    if (patchOptions.generateFVarTables)
+        buildLimitUVs();
     _buildMs = MsSince(t0);
 }
 
@@ -66,7 +73,7 @@ void Surface::buildLimitSamples() {
         int R = rate[face];
         PolarPatchTable::PatchHandle h;
         double s, t;
-        if (!map.FindPatch(face, 0.5, 0.5, &h, &s, &t) || h.patchIndex < 0)
+        if (!internal::FindPatchST(map, face, 0.5, 0.5, &h, &s, &t) || h.patchIndex < 0)
             continue;  // no patch (a hole face)
         int first = (int)_coords.coords.size();
         _gridStart.push_back(first);
@@ -74,7 +81,7 @@ void Surface::buildLimitSamples() {
         for (int i = 0; i <= R; ++i)
             for (int l = 0; l <= R; ++l) {
                 double u = double(l) / R, v = double(i) / R;
-                map.FindPatch(face, u, v, &h, &s, &t);
+                internal::FindPatchST(map, face, u, v, &h, &s, &t);
                 _coords.coords.emplace_back(h, float(s), float(t));
                 // The polar patches' derivatives are taken in double
                 // (PolarPatchTable::Evaluate on double points): the ring
@@ -88,7 +95,7 @@ void Surface::buildLimitSamples() {
                     internal::PolarPatchTableAccess::GetPtexRegions(*_patches)[face].kind;
                 if (kind != 0) {
                     if (kind == 2 && u == 0.0 && v == 0.0)
-                        map.FindPatch(face, 1e-4, 1e-4, &h, &s, &t);
+                        internal::FindPatchST(map, face, 1e-4, 1e-4, &h, &s, &t);
                     _nudged.push_back(first + i * (R + 1) + l);
                     _nudgedCoords.push_back({h, s, t});
                 }
@@ -109,6 +116,32 @@ void Surface::buildLimitSamples() {
     _numFaces = (int)_triangles.size() / 6;
     for (auto& b : _limit)
         b.reset(Osd::CpuVertexBuffer::Create(3, (int)_coords.coords.size()));
+}
+
+// The UV corners of a limit surface: one per sample (its own vertex), the
+// UV channel 0's limit there from the table's face-varying patches at the
+// sample's PatchCoord. UVs do not move with the control points: evaluated once.
+void Surface::buildLimitUVs() {
+    auto t0 = std::chrono::steady_clock::now();
+    std::vector<double> values = _patches->ComputeFVarPoints(RefineFaceVarying(*_refiner, 0, 0), 0);
+    int const width = _patches->GetFVarValueWidth(0), n = (int)_coords.coords.size();
+    std::vector<float> valuesf(values.begin(), values.end());
+    std::unique_ptr<Osd::CpuVertexBuffer> src(
+        Osd::CpuVertexBuffer::Create(width, (int)values.size() / width));
+    src->UpdateData(valuesf.data(), 0, (int)values.size() / width);
+    std::unique_ptr<Osd::CpuVertexBuffer> dst(Osd::CpuVertexBuffer::Create(2, n));
+    Osd::BufferDescriptor srcDesc(0, 2, width), dstDesc(0, 2, 2);
+    if (!Osd::CpuEvaluator::EvalPatchesFaceVarying(src.get(), srcDesc, dst.get(), dstDesc, n,
+                                                   &_coords, _patches.get(), 0))
+        throw Error("the limit surface's UVs could not be evaluated");
+    float const* uv = dst->BindCpuBuffer();
+    _cornerUV.assign(uv, uv + 2 * n);
+    _cornerVertex.resize(n);
+    for (int i = 0; i < n; ++i)
+        _cornerVertex[i] = (uint32_t)i;
+    _cornerTriangles = _triangles;
+    _numUVValues = _refiner->GetLevelData(0).fvar[0].numValues;
+    _uvMs = MsSince(t0);
 }
 
 void Surface::evaluateLimit(float const* control) {
@@ -156,7 +189,8 @@ void Surface::evaluateLimit(float const* control) {
             NudgedCoord const& c = _nudgedCoords[k];
             double* o = nudgedD[k].data();
             double Pd[3];
-            _patches->Evaluate(c.handle, c.s, c.t, points, Pd, o, o + 3, o + 6, o + 9, o + 12);
+            _patches->EvaluateAtPatchCoord(c.handle, c.s, c.t, points, Pd, o, o + 3, o + 6, o + 9,
+                                           o + 12);
             nudgedOf[_nudged[k]] = (int)k;
         }
     }
