@@ -1302,8 +1302,8 @@ Diff evalDiff(PolarPatchTable const& A, Handle const& ha, std::vector<double> co
               PolarPatchTable const& B, Handle const& hb, std::vector<double> const& pb, double s,
               double t) {
     double a[6][3], b[6][3];
-    A.Evaluate(ha, s, t, pa, a[0], a[1], a[2], a[3], a[4], a[5]);
-    B.Evaluate(hb, s, t, pb, b[0], b[1], b[2], b[3], b[4], b[5]);
+    A.EvaluateAtPatchCoord(ha, s, t, pa, a[0], a[1], a[2], a[3], a[4], a[5]);
+    B.EvaluateAtPatchCoord(hb, s, t, pb, b[0], b[1], b[2], b[3], b[4], b[5]);
     Diff d;
     d.add(a[0], b[0], 18);
     return d;
@@ -1314,8 +1314,8 @@ Diff fvarDiff(PolarPatchTable const& A, Handle const& ha, std::vector<double> co
               double s, double t) {
     int w = A.GetFVarValueWidth(c);
     std::vector<double> a(3 * w), b(3 * w);
-    A.EvaluateFaceVarying(ha, s, t, pa, c, &a[0], &a[w], &a[2 * w]);
-    B.EvaluateFaceVarying(hb, s, t, pb, c, &b[0], &b[w], &b[2 * w]);
+    A.EvaluateFaceVaryingAtPatchCoord(ha, s, t, pa, c, &a[0], &a[w], &a[2 * w]);
+    B.EvaluateFaceVaryingAtPatchCoord(hb, s, t, pb, c, &b[0], &b[w], &b[2 * w]);
     Diff d;
     d.add(a.data(), b.data(), 3 * w);
     return d;
@@ -1371,15 +1371,15 @@ TEST(PolarFacesOnly, SameSurfaceOnThePolarFacesAndNoOtherPatches) {
             Handle hf, hl;
             double s, t, sl, tl;
             if (RF.kind == 0) {
-                EXPECT_FALSE(mapL.FindPatch(F, 0.5, 0.5, &hl, &sl, &tl)) << F;
+                EXPECT_FALSE(internal::FindPatchST(mapL, F, 0.5, 0.5, &hl, &sl, &tl)) << F;
                 continue;
             }
             EXPECT_EQ(RL.pole, RF.pole);
             EXPECT_EQ(RL.sector, RF.sector);
             for (int i = 0; i < 36; ++i) {
                 double u = i < 25 ? (i % 5) / 4.0 : U(rng), v = i < 25 ? (i / 5) / 4.0 : U(rng);
-                ASSERT_TRUE(mapF.FindPatch(F, u, v, &hf, &s, &t));
-                ASSERT_TRUE(mapL.FindPatch(F, u, v, &hl, &sl, &tl)) << F;
+                ASSERT_TRUE(internal::FindPatchST(mapF, F, u, v, &hf, &s, &t));
+                ASSERT_TRUE(internal::FindPatchST(mapL, F, u, v, &hl, &sl, &tl)) << F;
                 EXPECT_EQ(full->GetPatchKind(hf.patchIndex), lean->GetPatchKind(hl.patchIndex));
                 bool far = full->GetPatchKind(hf.patchIndex) == PolarPatchKind::Far;
                 if (!far) {
@@ -1458,16 +1458,18 @@ TEST(PolarFacesOnly, FarFacesGetTheFullTablesFarPatches) {
                 Handle hf, hl;
                 double s, t, sl, tl;
                 if (!isChosen[f]) {
-                    EXPECT_FALSE(mapL.FindPatch(F, 0.5, 0.5, &hl, &sl, &tl)) << name << " " << F;
+                    EXPECT_FALSE(internal::FindPatchST(mapL, F, 0.5, 0.5, &hl, &sl, &tl))
+                        << name << " " << F;
                     continue;
                 }
                 for (int i = 0; i < 25; ++i) {
                     double u = (i % 5) / 4.0, v = (i / 5) / 4.0;
-                    ASSERT_TRUE(mapF.FindPatch(F, u, v, &hf, &s, &t));
-                    ASSERT_TRUE(mapL.FindPatch(F, u, v, &hl, &sl, &tl)) << name << " " << F;
+                    ASSERT_TRUE(internal::FindPatchST(mapF, F, u, v, &hf, &s, &t));
+                    ASSERT_TRUE(internal::FindPatchST(mapL, F, u, v, &hl, &sl, &tl))
+                        << name << " " << F;
                     double a[6][3], b[6][3];
-                    full->Evaluate(hf, s, t, pf, a[0], a[1], a[2], a[3], a[4], a[5]);
-                    lean->Evaluate(hl, sl, tl, pl, b[0], b[1], b[2], b[3], b[4], b[5]);
+                    full->EvaluateAtPatchCoord(hf, s, t, pf, a[0], a[1], a[2], a[3], a[4], a[5]);
+                    lean->EvaluateAtPatchCoord(hl, sl, tl, pl, b[0], b[1], b[2], b[3], b[4], b[5]);
                     for (int d = 0; d < 6; ++d) {
                         double scale = 0.0, e = 0.0;
                         for (int c = 0; c < 3; ++c) {
