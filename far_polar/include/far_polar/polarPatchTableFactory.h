@@ -56,7 +56,8 @@ struct PolarPatchTableOptions {
 
 /// \brief Builds the patch table of a PolarRefiner's limit surface.
 ///
-/// Every ptex face of the control mesh is covered:
+/// Every ptex face of the control mesh is covered (with
+/// Options::polarFacesOnly only the polar faces and Options::farFaces):
 ///  - faces outside links 0-2 of every pole: Far::PatchTableFactory on the
 ///    control mesh (adaptive to Options::isolationLevel, Far's end caps), which
 ///    is exactly the C^2PS limit there (C^2PS changes no point Far uses);
