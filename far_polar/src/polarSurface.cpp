@@ -524,21 +524,14 @@ template class Surface<double>;
 
 namespace {
 
-// The table of the whole control mesh. Far's patches in it serve no surface
-// (non-polar faces are Bfr's) except the 1-2 quads of a pole whose 2-link is
-// irregular: without such a pole Far's part is built at isolation level 0
-// (the factory refuses 0 when one exists: then the options' level).
+// Without a face of kind 2 (lean), the table of the polar faces alone
+// (PolarPatchTableOptions::polarFacesOnly): the other faces are Bfr's, and
+// Far's patches are made only on the 1-2 quads of a pole whose 2-link is
+// irregular. Else the whole mesh's (Far's patches stand for Bfr's on the
+// faces of kind 2), at the options' isolation level.
 std::unique_ptr<PolarPatchTable const> createTable(PolarRefiner const& refiner,
                                                    PolarPatchTableOptions to, bool lean) {
-    if (lean && to.isolationLevel > 0) {
-        PolarPatchTableOptions lean = to;
-        lean.isolationLevel = 0;
-        try {
-            return PolarPatchTableFactory::Create(refiner, lean);
-        } catch (Error const&) {
-            // an irregular 2-link: its 1-2 quads need Far's patches
-        }
-    }
+    to.polarFacesOnly = lean;
     return PolarPatchTableFactory::Create(refiner, to);
 }
 
