@@ -58,7 +58,6 @@ struct PolarSurfaceShared {
     // OpenSubdiv 3.5.0's Bfr crashes: PixarAnimationStudios/OpenSubdiv#1353)
     std::vector<uint8_t> polarFace;
     std::vector<uint8_t> tablePtex;  // per ptex face: a face of kind 2
-    bool leanTable = true;           // no face of kind 2: Far's part at level 0 if it can
     mutable std::once_flag built[2];
     mutable std::unique_ptr<PolarTableData const> data[2];  // vertex, face-varying
     bool caching = true;
@@ -524,15 +523,16 @@ template class Surface<double>;
 
 namespace {
 
-// Without a face of kind 2 (lean), the table of the polar faces alone
-// (PolarPatchTableOptions::polarFacesOnly): the other faces are Bfr's, and
-// Far's patches are made only on the 1-2 quads of a pole whose 2-link is
-// irregular. Else the whole mesh's (Far's patches stand for Bfr's on the
-// faces of kind 2), at the options' isolation level.
-std::unique_ptr<PolarPatchTable const> createTable(PolarRefiner const& refiner,
-                                                   PolarPatchTableOptions to, bool lean) {
-    to.polarFacesOnly = lean;
-    return PolarPatchTableFactory::Create(refiner, to);
+// The table of the polar faces alone (PolarPatchTableOptions::polarFacesOnly):
+// Far's patches only on the 1-2 quads of a pole whose 2-link is irregular and
+// on the faces Bfr cannot make (kind 2).
+std::unique_ptr<PolarPatchTable const> createTable(internal::PolarSurfaceShared const& S,
+                                                   PolarPatchTableOptions to) {
+    to.polarFacesOnly = true;
+    for (int f = 0; f < (int)S.polarFace.size(); ++f)
+        if (S.polarFace[f] == 2)
+            to.farFaces.push_back(f);
+    return PolarPatchTableFactory::Create(*S.refiner, to);
 }
 
 // Where each patch's points are in the index buffer of \p arrays.
@@ -569,7 +569,7 @@ std::unique_ptr<internal::PolarTableData const> buildData(internal::PolarSurface
     std::unique_ptr<internal::PolarTableData> D(new internal::PolarTableData);
     PolarPatchTableOptions to = S.tableOptions;
     to.generateFVarTables = fvar;
-    D->table = createTable(*S.refiner, to, S.leanTable);
+    D->table = createTable(S, to);
     D->map.reset(new PolarPatchMap(*D->table));
     PolarPatchTable const& T = *D->table;
     D->ptexPatches.resize(T.GetNumPtexFaces());
@@ -661,7 +661,6 @@ std::shared_ptr<internal::PolarSurfaceShared> makeShared(PolarRefiner const& ref
     // off the limit points by about 2^-level of the face: 0.033 of a unit face
     // at level 2, 1.5e-3 at 6 on catmark_val2_interior), so those faces use
     // Bfr's sharp approximation level (default 6).
-    S->leanTable = !guarded;
     if (guarded)
         S->tableOptions.isolationLevel =
             std::max(S->tableOptions.isolationLevel, o.GetApproxLevelSharp());
