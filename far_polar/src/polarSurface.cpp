@@ -75,8 +75,9 @@ struct PolarSurfaceShared {
 /// The C^2PS surface of one polar face for the vertex data (channel < 0) or
 /// a face-varying channel: its control points (mesh points or the channel's
 /// values), the patch points computed from them (moments, then ring / cap /
-/// Far local points, each a row over earlier patch points), and each
-/// patch's points in that space.
+/// Far local points, each a row of the table over earlier patch points), and
+/// each patch's points in that space. The rows are the table's own (read
+/// through the table's point ids, not copied).
 struct PolarFaceSurface {
     std::shared_ptr<PolarSurfaceShared const> shared;
     PolarTableData const* data = nullptr;  // kept alive by shared
@@ -84,10 +85,10 @@ struct PolarFaceSurface {
     bool polar = true;                     // false: Far's patches (a valence-2 guard)
     Bfr::Parameterization param;
     int firstPtex = 0;
-    std::vector<int> cvs;  // mesh indices of the control points
-    int numPatchPoints = 0;
-    std::vector<int> rowOffsets{0}, rowCols;  // computed points nc.. in order
-    std::vector<double> rowWeights;
+    int numControlPoints = 0;
+    // The table point of each patch point: the control points (mesh indices,
+    // or the channel's value indices), then the computed points in order.
+    std::vector<int> points;
     std::vector<int> patchIds;  // sorted global patch indices
     // Runs of consecutive patches of one size: first patch, size, first entry
     // of localIdx (what Evaluate searches, a handful of entries per face).
@@ -129,6 +130,67 @@ struct PolarFaceSurface {
 namespace {
 
 using internal::PolarFaceSurface;
+
+// The point space of a table's vertex patches (channel < 0) or of one
+// face-varying channel's: control points, moments, local points.
+struct PointSpace {
+    int V0, M, numPoints;
+    SparseRows const& moments;
+    SparseRows const& local;
+    int const* indices;
+    internal::PatchSpans const& spans;
+
+    static PointSpace Of(internal::PolarTableData const& D, int channel) {
+        PolarPatchTable const& T = *D.table;
+        if (channel < 0)
+            return {T.GetNumControlVertices(),
+                    T.GetNumMoments(),
+                    T.GetNumPoints(),
+                    T.GetMomentStencils(),
+                    T.GetLocalPointStencils(),
+                    T.GetPatchIndexBuffer(),
+                    D.spans[0]};
+        return {T.GetNumFVarControlValues(channel),
+                T.GetNumFVarMoments(channel),
+                T.GetNumFVarPoints(channel),
+                T.GetFVarMomentStencils(channel),
+                T.GetFVarLocalPointStencils(channel),
+                T.GetFVarPatchIndexBuffer(channel),
+                D.spans[1 + channel]};
+    }
+    SparseRows const& Rows(int g) const { return g < V0 + M ? moments : local; }
+    int Row(int g) const { return g < V0 + M ? g - V0 : g - V0 - M; }
+};
+
+// A dense map from table points to patch points, -1 where unused: one per
+// thread, all -1 between uses.
+int* slotArray(int numPoints) {
+    thread_local std::vector<int> slot;
+    if ((int)slot.size() < numPoints)
+        slot.assign(numPoints, -1);
+    return slot.data();
+}
+
+// The patch point of each of F's table points while it lives.
+class SlotMap {
+public:
+    SlotMap(PointSpace const& P, PolarFaceSurface const& F)
+        : _slot(slotArray(P.numPoints)), _points(F.points) {
+        for (int i = 0; i < (int)_points.size(); ++i)
+            _slot[_points[i]] = i;
+    }
+    ~SlotMap() {
+        for (int g : _points)
+            _slot[g] = -1;
+    }
+    SlotMap(SlotMap const&) = delete;
+    SlotMap& operator=(SlotMap const&) = delete;
+    int operator[](int g) const { return _slot[g]; }
+
+private:
+    int* _slot;
+    std::vector<int> const& _points;
+};
 
 // d(s, t)/d(u, v) and its second derivatives in a pole corner, (u, v) the
 // corner's normalized ptex coordinates, m the cell's level (see PolarPatchMap).
@@ -278,20 +340,21 @@ Bfr::Parameterization Surface<REAL>::GetParameterization() const {
 
 template <typename REAL>
 int Surface<REAL>::GetNumControlPoints() const {
-    return _polar ? (int)_polar->cvs.size() : _bfr.GetNumControlPoints();
+    return _polar ? _polar->numControlPoints : _bfr.GetNumControlPoints();
 }
 
 template <typename REAL>
 int const* Surface<REAL>::controlIndices() const {
-    return _polar->cvs.data();
+    return _polar->points.data();
 }
 
 template <typename REAL>
 int Surface<REAL>::GetControlPointIndices(Index meshPointIndices[]) const {
     if (!_polar)
         return _bfr.GetControlPointIndices(meshPointIndices);
-    std::copy(_polar->cvs.begin(), _polar->cvs.end(), meshPointIndices);
-    return (int)_polar->cvs.size();
+    std::copy(_polar->points.begin(), _polar->points.begin() + _polar->numControlPoints,
+              meshPointIndices);
+    return _polar->numControlPoints;
 }
 
 template <typename REAL>
@@ -326,7 +389,7 @@ void Surface<REAL>::BoundControlPointsFromMesh(REAL const mp[], PointDescriptor 
 
 template <typename REAL>
 int Surface<REAL>::GetNumPatchPoints() const {
-    return _polar ? _polar->numPatchPoints : _bfr.GetNumPatchPoints();
+    return _polar ? (int)_polar->points.size() : _bfr.GetNumPatchPoints();
 }
 
 template <typename REAL>
@@ -336,32 +399,34 @@ void Surface<REAL>::ComputePatchPoints(REAL pp[], PointDescriptor const& desc) c
         return;
     }
     PolarFaceSurface const& F = *_polar;
-    int nc = (int)F.cvs.size();
-    if (desc.size == 3) {  // the common case: no buffer, three accumulators
-        for (int r = 0; r + nc < F.numPatchPoints; ++r) {
+    PointSpace P = PointSpace::Of(*F.data, F.channel);
+    SlotMap slot(P, F);
+    int np = (int)F.points.size();
+    std::vector<double> acc(desc.size == 3 ? 0 : desc.size);
+    for (int i = F.numControlPoints; i < np; ++i) {
+        int g = F.points[i];
+        SparseRows const& R = P.Rows(g);
+        int const* col = R.indices.data();
+        double const* wt = R.weights.data();
+        int end = R.offsets[P.Row(g) + 1];
+        REAL* y = pp + (size_t)i * desc.stride;
+        if (desc.size == 3) {  // the common case: no buffer, three accumulators
             double a0 = 0.0, a1 = 0.0, a2 = 0.0;
-            for (int e = F.rowOffsets[r]; e < F.rowOffsets[r + 1]; ++e) {
-                REAL const* x = pp + (size_t)F.rowCols[e] * desc.stride;
-                double wt = F.rowWeights[e];
-                a0 += wt * x[0];
-                a1 += wt * x[1];
-                a2 += wt * x[2];
+            for (int e = R.offsets[P.Row(g)]; e < end; ++e) {
+                REAL const* x = pp + (size_t)slot[col[e]] * desc.stride;
+                a0 += wt[e] * x[0];
+                a1 += wt[e] * x[1];
+                a2 += wt[e] * x[2];
             }
-            REAL* y = pp + (size_t)(nc + r) * desc.stride;
             y[0] = (REAL)a0, y[1] = (REAL)a1, y[2] = (REAL)a2;
+            continue;
         }
-        return;
-    }
-    std::vector<double> acc(desc.size);
-    for (int r = 0; r + nc < F.numPatchPoints; ++r) {
         std::fill(acc.begin(), acc.end(), 0.0);
-        for (int e = F.rowOffsets[r]; e < F.rowOffsets[r + 1]; ++e) {
-            REAL const* x = pp + (size_t)F.rowCols[e] * desc.stride;
-            double wt = F.rowWeights[e];
+        for (int e = R.offsets[P.Row(g)]; e < end; ++e) {
+            REAL const* x = pp + (size_t)slot[col[e]] * desc.stride;
             for (int c = 0; c < desc.size; ++c)
-                acc[c] += wt * x[c];
+                acc[c] += wt[e] * x[c];
         }
-        REAL* y = pp + (size_t)(nc + r) * desc.stride;
         for (int c = 0; c < desc.size; ++c)
             y[c] = (REAL)acc[c];
     }
@@ -441,19 +506,23 @@ int Surface<REAL>::evaluateStencil(REAL const uv[2], int nd, REAL* out[6]) const
     double duv[2] = {(double)uv[0], (double)uv[1]};
     int const* idx = nullptr;
     int n = polarBasis(F, duv, nd, w, buf, &idx);
-    int nc = (int)F.cvs.size();
-    std::vector<double> acc((size_t)F.numPatchPoints);
+    int nc = F.numControlPoints, np = (int)F.points.size();
+    PointSpace P = PointSpace::Of(*F.data, F.channel);
+    SlotMap slot(P, F);
+    std::vector<double> acc((size_t)np);
     for (int d = 0; d < nd; ++d) {
         std::fill(acc.begin(), acc.end(), 0.0);
         for (int k = 0; k < n; ++k)
             acc[idx[k]] += w[d][k];
         // Back through the computed points, last first (rows read earlier points).
-        for (int r = F.numPatchPoints - nc - 1; r >= 0; --r) {
-            double W = acc[nc + r];
+        for (int i = np - 1; i >= nc; --i) {
+            double W = acc[i];
             if (W == 0.0)
                 continue;
-            for (int e = F.rowOffsets[r]; e < F.rowOffsets[r + 1]; ++e)
-                acc[F.rowCols[e]] += W * F.rowWeights[e];
+            int g = F.points[i];
+            SparseRows const& R = P.Rows(g);
+            for (int e = R.offsets[P.Row(g)]; e < R.offsets[P.Row(g) + 1]; ++e)
+                acc[slot[R.indices[e]]] += W * R.weights[e];
         }
         for (int i = 0; i < nc; ++i)
             out[d][i] = (REAL)acc[i];
@@ -681,40 +750,9 @@ PolarTableData const& PolarSurfaceShared::Data(int channel) const {
 
 namespace {
 
-// The point space of a table's vertex patches (channel < 0) or of one
-// face-varying channel's: control points, moments, local points.
-struct PointSpace {
-    int V0, M, numPoints;
-    SparseRows const& moments;
-    SparseRows const& local;
-    int const* indices;
-    internal::PatchSpans const& spans;
-
-    static PointSpace Of(internal::PolarTableData const& D, int channel) {
-        PolarPatchTable const& T = *D.table;
-        if (channel < 0)
-            return {T.GetNumControlVertices(),
-                    T.GetNumMoments(),
-                    T.GetNumPoints(),
-                    T.GetMomentStencils(),
-                    T.GetLocalPointStencils(),
-                    T.GetPatchIndexBuffer(),
-                    D.spans[0]};
-        return {T.GetNumFVarControlValues(channel),
-                T.GetNumFVarMoments(channel),
-                T.GetNumFVarPoints(channel),
-                T.GetFVarMomentStencils(channel),
-                T.GetFVarLocalPointStencils(channel),
-                T.GetFVarPatchIndexBuffer(channel),
-                D.spans[1 + channel]};
-    }
-    SparseRows const& Rows(int g) const { return g < V0 + M ? moments : local; }
-    int Row(int g) const { return g < V0 + M ? g - V0 : g - V0 - M; }
-};
-
 // The table points F's patches read: control points, moments and local
 // points, each list in first-seen order (slot[g] >= 0 marks the seen ones).
-void gatherPoints(PointSpace const& P, PolarFaceSurface const& F, std::vector<int>& slot,
+void gatherPoints(PointSpace const& P, PolarFaceSurface const& F, int* slot,
                   std::vector<int> lists[3]) {
     auto use = [&](int g) {
         if (slot[g] >= 0)
@@ -745,30 +783,15 @@ void buildFace(int faceSize, PolarFaceSurface* F) {
             F->patchIds.push_back(p);
     std::sort(F->patchIds.begin(), F->patchIds.end());
     // slot[g]: -1 unseen, then the patch point of table point g.
-    thread_local std::vector<int> slot;
-    if ((int)slot.size() < P.numPoints)
-        slot.assign(P.numPoints, -1);
+    int* slot = slotArray(P.numPoints);
     std::vector<int> lists[3];  // control points, moments, local points
     gatherPoints(P, *F, slot, lists);
-    int next = 0;
+    F->numControlPoints = (int)lists[0].size();
+    F->points.reserve(lists[0].size() + lists[1].size() + lists[2].size());
     for (auto const& list : lists)
-        for (int g : list)
-            slot[g] = next++;
-    size_t nw = 0;
-    for (int l = 1; l < 3; ++l)
-        for (int g : lists[l])
-            nw += P.Rows(g).offsets[P.Row(g) + 1] - P.Rows(g).offsets[P.Row(g)];
-    F->rowCols.reserve(nw);
-    F->rowWeights.reserve(nw);
-    F->rowOffsets.reserve(lists[1].size() + lists[2].size() + 1);
-    for (int l = 1; l < 3; ++l)
-        for (int g : lists[l]) {
-            SparseRows const& R = P.Rows(g);
-            for (int e = R.offsets[P.Row(g)]; e < R.offsets[P.Row(g) + 1]; ++e) {
-                F->rowCols.push_back(slot[R.indices[e]]);
-                F->rowWeights.push_back(R.weights[e]);
-            }
-            F->rowOffsets.push_back((int)F->rowCols.size());
+        for (int g : list) {
+            slot[g] = (int)F->points.size();
+            F->points.push_back(g);
         }
     for (int p : F->patchIds) {
         auto& runs = F->runs;
@@ -779,11 +802,8 @@ void buildFace(int faceSize, PolarFaceSurface* F) {
         for (int k = P.spans.first[p]; k < P.spans.first[p] + size; ++k)
             F->localIdx.push_back(slot[P.indices[k]]);
     }
-    for (auto const& list : lists)
-        for (int g : list)
-            slot[g] = -1;
-    F->numPatchPoints = next;
-    F->cvs = std::move(lists[0]);
+    for (int g : F->points)
+        slot[g] = -1;
 }
 
 }  // namespace
