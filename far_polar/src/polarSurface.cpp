@@ -752,17 +752,30 @@ namespace {
 
 // The table points F's patches read: control points, moments and local
 // points, each list in first-seen order (slot[g] >= 0 marks the seen ones).
-void gatherPoints(PointSpace const& P, PolarFaceSurface const& F, int* slot,
-                  std::vector<int> lists[3]) {
+// F's runs and localIdx, the latter in table points.
+void gatherPoints(PointSpace const& P, PolarFaceSurface* F, int* slot, std::vector<int> lists[3]) {
     auto use = [&](int g) {
         if (slot[g] >= 0)
             return;
         slot[g] = 0;
         lists[g < P.V0 ? 0 : g < P.V0 + P.M ? 1 : 2].push_back(g);
     };
-    for (int p : F.patchIds)
-        for (int k = P.spans.first[p]; k < P.spans.first[p] + P.spans.size[p]; ++k)
-            use(P.indices[k]);
+    size_t total = 0;
+    for (int p : F->patchIds)
+        total += P.spans.size[p];
+    F->localIdx.resize(total);
+    int* out = F->localIdx.data();
+    auto& runs = F->runs;
+    for (int p : F->patchIds) {
+        int first = (int)(out - F->localIdx.data()), size = P.spans.size[p];
+        int count = (int)(runs.empty() ? 0 : (first - runs.back().first) / runs.back().size);
+        if (runs.empty() || runs.back().size != size || runs.back().patch + count != p)
+            runs.push_back({p, size, first});
+        for (int const *k = P.indices + P.spans.first[p], *end = k + size; k < end; ++k) {
+            use(*k);
+            *out++ = *k;
+        }
+    }
     for (int l : {2, 1})  // local points read moments and control points; moments control points
         for (size_t i = 0; i < lists[l].size(); ++i) {
             int g = lists[l][i];
@@ -772,20 +785,33 @@ void gatherPoints(PointSpace const& P, PolarFaceSurface const& F, int* slot,
         }
 }
 
-// The face's points: [control points | moments | local points] of the table's
-// point space that its patches read, with the rows of the computed ones.
-void buildFace(int faceSize, PolarFaceSurface* F) {
-    internal::PolarTableData const& D = *F->data;
-    PointSpace P = PointSpace::Of(D, F->channel);
+// The face's patches, sorted: its ptex faces' (each list sorted), merged.
+void facePatches(internal::PolarTableData const& D, int faceSize, PolarFaceSurface* F) {
+    std::vector<int>& ids = F->patchIds;
     int nptex = faceSize == 4 ? 1 : faceSize;
+    size_t n = 0;
     for (int k = 0; k < nptex; ++k)
-        for (int p : D.ptexPatches[F->firstPtex + k])
-            F->patchIds.push_back(p);
-    std::sort(F->patchIds.begin(), F->patchIds.end());
+        n += D.ptexPatches[F->firstPtex + k].size();
+    ids.reserve(n);
+    for (int k = 0; k < nptex; ++k) {
+        std::vector<int> const& list = D.ptexPatches[F->firstPtex + k];
+        auto mid = (std::ptrdiff_t)ids.size();
+        ids.insert(ids.end(), list.begin(), list.end());
+        if (mid > 0 && !list.empty() && ids[mid - 1] > list.front())
+            std::inplace_merge(ids.begin(), ids.begin() + mid, ids.end());
+    }
+}
+
+// The face's points: [control points | moments | local points] of the table's
+// point space that its patches read (the computed ones' rows are the table's),
+// and each patch's points among them.
+void buildFace(int faceSize, PolarFaceSurface* F) {
+    PointSpace P = PointSpace::Of(*F->data, F->channel);
+    facePatches(*F->data, faceSize, F);
     // slot[g]: -1 unseen, then the patch point of table point g.
     int* slot = slotArray(P.numPoints);
     std::vector<int> lists[3];  // control points, moments, local points
-    gatherPoints(P, *F, slot, lists);
+    gatherPoints(P, F, slot, lists);
     F->numControlPoints = (int)lists[0].size();
     F->points.reserve(lists[0].size() + lists[1].size() + lists[2].size());
     for (auto const& list : lists)
@@ -793,15 +819,8 @@ void buildFace(int faceSize, PolarFaceSurface* F) {
             slot[g] = (int)F->points.size();
             F->points.push_back(g);
         }
-    for (int p : F->patchIds) {
-        auto& runs = F->runs;
-        int first = (int)F->localIdx.size(), size = P.spans.size[p];
-        int count = (int)(runs.empty() ? 0 : (first - runs.back().first) / runs.back().size);
-        if (runs.empty() || runs.back().size != size || runs.back().patch + count != p)
-            runs.push_back({p, size, first});
-        for (int k = P.spans.first[p]; k < P.spans.first[p] + size; ++k)
-            F->localIdx.push_back(slot[P.indices[k]]);
-    }
+    for (int& k : F->localIdx)
+        k = slot[k];
     for (int g : F->points)
         slot[g] = -1;
 }
