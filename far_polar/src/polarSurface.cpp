@@ -780,8 +780,10 @@ void gatherPoints(PointSpace const& P, PolarFaceSurface* F, int* slot, std::vect
         for (size_t i = 0; i < lists[l].size(); ++i) {
             int g = lists[l][i];
             SparseRows const& R = P.Rows(g);
-            for (int e = R.offsets[P.Row(g)]; e < R.offsets[P.Row(g) + 1]; ++e)
-                use(R.indices[e]);
+            int const* row = R.indices.data();
+            for (int const *e = row + R.offsets[P.Row(g)], *end = row + R.offsets[P.Row(g) + 1];
+                 e < end; ++e)
+                use(*e);
         }
 }
 
@@ -813,11 +815,12 @@ void buildFace(int faceSize, PolarFaceSurface* F) {
     std::vector<int> lists[3];  // control points, moments, local points
     gatherPoints(P, F, slot, lists);
     F->numControlPoints = (int)lists[0].size();
-    F->points.reserve(lists[0].size() + lists[1].size() + lists[2].size());
+    F->points.resize(lists[0].size() + lists[1].size() + lists[2].size());
+    int next = 0;
     for (auto const& list : lists)
         for (int g : list) {
-            slot[g] = (int)F->points.size();
-            F->points.push_back(g);
+            slot[g] = next;
+            F->points[next++] = g;
         }
     for (int& k : F->localIdx)
         k = slot[k];
