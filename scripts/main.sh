@@ -4,7 +4,8 @@
 # limit surface into out/NAME.png (osd_viewer --offscreen, OSMesa: no display
 # needed) and writes out/NAME.report.json (polar_refine --report). The UV meshes
 # (data/*_uv.obj) are also rendered with --display texture (a checker through
-# their UVs) into out/NAME_texture.png. A mesh whose report has a "spots" entry
+# their UVs) into out/NAME_texture.png, and on the limit surface (limit UVs,
+# --texture-surface limit) into out/NAME_texture_limit.png. A mesh whose report has a "spots" entry
 # (pole-like spots that are not polar as made: n-gon caps, quad poles, rejected
 # fans; today data/cylinder_default.obj and data/cone_default.obj) is rendered
 # with --prepare-poles (the C2PS side on the prepared cage, Catmull-Clark on the
@@ -88,7 +89,12 @@ for obj in "${meshes[@]}"; do
         build/bin/osd_viewer --offscreen "out/${name}_texture.png" --scheme split \
             --display texture --level "$LEVEL" --width "${SIZE%x*}" --height "${SIZE#*x}" \
             $(texture_flags "$name") "$obj" || failed+=("$name (texture)")
-        echo "main: $name -> out/${name}_texture.png"
+        # shellcheck disable=SC2046
+        build/bin/osd_viewer --offscreen "out/${name}_texture_limit.png" --scheme split \
+            --display texture --texture-surface limit --level "$LEVEL" \
+            --width "${SIZE%x*}" --height "${SIZE#*x}" \
+            $(texture_flags "$name") "$obj" || failed+=("$name (limit texture)")
+        echo "main: $name -> out/${name}_texture.png, out/${name}_texture_limit.png"
     fi
     echo "main: $name -> out/$name.png, out/$name.report.json${prepare:+ (poles prepared)}"
 done
