@@ -131,19 +131,25 @@ void InitBfr(benchmark::State& state, Case const* c, bool withFactory) {
     perItem(state, nf, "ns_per_face");
 }
 
+// Evaluate(P, Du, Dv) at every point (a sum, so nothing is optimized away).
+template <class SurfaceT>
+double evalAll(std::vector<SurfaceT> const& s, std::vector<std::vector<double>> const& pp,
+               std::vector<Point> const& pts) {
+    double P[3], Du[3], Dv[3], acc = 0.0;
+    for (Point const& p : pts) {
+        if (!s[p.face].IsValid())
+            continue;
+        s[p.face].Evaluate(p.uv, pp[p.face].data(), 3, P, Du, Dv);
+        acc += P[0] + Du[1] + Dv[2];
+    }
+    return acc;
+}
+
 template <class SurfaceT>
 void runEval(benchmark::State& state, std::vector<SurfaceT> const& s,
              std::vector<std::vector<double>> const& pp, std::vector<Point> const& pts) {
-    double P[3], Du[3], Dv[3], acc = 0.0;
-    for (auto _ : state) {
-        for (Point const& p : pts) {
-            if (!s[p.face].IsValid())
-                continue;
-            s[p.face].Evaluate(p.uv, pp[p.face].data(), 3, P, Du, Dv);
-            acc += P[0] + Du[1] + Dv[2];
-        }
-        benchmark::DoNotOptimize(acc);
-    }
+    for (auto _ : state)
+        benchmark::DoNotOptimize(evalAll(s, pp, pts));
     perItem(state, (int)pts.size(), "ns_per_point");
 }
 
@@ -172,17 +178,10 @@ void runInitEval(benchmark::State& state, Case const* c, std::vector<Point> cons
     std::vector<SurfaceT> s;
     std::vector<std::vector<double>> pp;
     int nf = c->mesh.GetNumFaces();
-    double P[3], Du[3], Dv[3], acc = 0.0;
     for (auto _ : state) {
         std::unique_ptr<Factory> f = make();
         initAll(*f, nf, c->mesh.positions, &s, &pp);
-        for (Point const& p : pts) {
-            if (!s[p.face].IsValid())
-                continue;
-            s[p.face].Evaluate(p.uv, pp[p.face].data(), 3, P, Du, Dv);
-            acc += P[0] + Du[1] + Dv[2];
-        }
-        benchmark::DoNotOptimize(acc);
+        benchmark::DoNotOptimize(evalAll(s, pp, pts));
     }
     perItem(state, (int)pts.size(), "ns_per_point");
 }

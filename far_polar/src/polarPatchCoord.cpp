@@ -12,6 +12,7 @@
 #include "far_polar/internal/polarPatchLookup.h"
 #include "far_polar/polarPatchMap.h"
 #include "far_polar/polarPatchTable.h"
+#include "weightedSums.h"
 
 #include <algorithm>
 #include <cmath>
@@ -145,20 +146,6 @@ int coordBasis(PolarPatchCoord const& c, PolarPatchTable const& T, BASIS const& 
     return n;
 }
 
-// Weighted sums of width-\p width values.
-void accumulate(int n, int const* idx, double* const w[6], std::vector<double> const& points,
-                size_t width, double* const out[6]) {
-    for (int d = 0; d < 6; ++d) {
-        if (!out[d])
-            continue;
-        for (size_t c = 0; c < width; ++c)
-            out[d][c] = 0.0;
-        for (int k = 0; k < n; ++k)
-            for (size_t c = 0; c < width; ++c)
-                out[d][c] += w[d][k] * points[width * (size_t)idx[k] + c];
-    }
-}
-
 template <typename REAL>
 void convert(PolarPatchCoord const* coords, int count, int length, int stride, REAL* du, REAL* dv,
              REAL* duu, REAL* duv, REAL* dvv) {
@@ -264,7 +251,7 @@ void PolarPatchTable::Evaluate(PolarPatchCoord const& coord, std::vector<double>
     double* wp[6] = {w[0], w[1], w[2], w[3], w[4], w[5]};
     int n = EvaluateBasis(coord, idx, w[0], w[1], w[2], w[3], w[4], w[5]);
     double* out[6] = {P, Du, Dv, Duu, Duv, Dvv};
-    accumulate(n, idx, wp, points, 3, out);
+    internal::WeightedSums(n, idx, wp, points, 3, out, 6);
 }
 
 int PolarPatchTable::EvaluateBasisFaceVarying(PolarPatchCoord const& coord, int indices[],
@@ -297,7 +284,7 @@ void PolarPatchTable::EvaluateFaceVarying(PolarPatchCoord const& coord,
     double* wp[6] = {w[0], w[1], w[2], w[3], w[4], w[5]};
     int n = EvaluateBasisFaceVarying(coord, idx, w[0], w[1], w[2], w[3], w[4], w[5], channel);
     double* out[6] = {P, Du, Dv, Duu, Duv, Dvv};
-    accumulate(n, idx, wp, points, width, out);
+    internal::WeightedSums(n, idx, wp, points, width, out, 6);
 }
 
 //------------------------------------------------------------------------------

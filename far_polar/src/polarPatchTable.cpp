@@ -10,6 +10,7 @@
 #include "far_polar/error.h"
 #include "far_polar/internal/polarPatchData.h"
 #include "polarRings.h"
+#include "weightedSums.h"
 
 #include <algorithm>
 #include <cmath>
@@ -254,15 +255,8 @@ void PolarPatchTable::EvaluateFaceVaryingAtPatchCoord(PatchHandle const& h, doub
     FAR_POLAR_CHECK(points.size() == width * (size_t)GetNumFVarPoints(channel),
                     "EvaluateFaceVarying: expected GetNumFVarPoints() values (ComputeFVarPoints)");
     double* out[3] = {P, Ds, Dt};
-    for (int d = 0; d < 3; ++d) {
-        if (!out[d])
-            continue;
-        for (size_t c = 0; c < width; ++c)
-            out[d][c] = 0.0;
-        for (int k = 0; k < n; ++k)
-            for (size_t c = 0; c < width; ++c)
-                out[d][c] += w[d][k] * points[width * (size_t)cv[k] + c];
-    }
+    double* wp[3] = {w[0], w[1], w[2]};
+    internal::WeightedSums(n, &cv[0], wp, points, width, out, 3);
 }
 
 namespace {
