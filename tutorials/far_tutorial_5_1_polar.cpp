@@ -208,6 +208,69 @@ struct FarReference {
     }
 };
 
+// Central differences of the position in ptex (s, t) at a sample (Far's
+// convention: twice the sub-face's own on the sub-faces of a non-quad);
+// false where the sample is too close to an edge or the pole corner's diagonal.
+static bool centralDifferences(far_polar::PolarPatchTable const& patchTable,
+                               far_polar::PolarPatchMap const& patchmap,
+                               std::vector<Vertex> const& verts, Sample const& x, Real scale,
+                               Real Du[3], Real Dv[3]) {
+    Real h = 1e-5;
+    if (x.s < 2 * h || x.s > 1 - 2 * h || x.t < 2 * h || x.t > 1 - 2 * h ||
+        std::fabs(x.s - x.t) < 2 * h)
+        return false;
+    LimitFrame a = evaluate(patchTable, patchmap, verts, x.face, x.s - h, x.t),
+               b = evaluate(patchTable, patchmap, verts, x.face, x.s + h, x.t),
+               c = evaluate(patchTable, patchmap, verts, x.face, x.s, x.t - h),
+               d = evaluate(patchTable, patchmap, verts, x.face, x.s, x.t + h);
+    for (int k = 0; k < 3; ++k) {
+        Du[k] = scale * (b.point[k] - a.point[k]) / (2 * h);
+        Dv[k] = scale * (d.point[k] - c.point[k]) / (2 * h);
+    }
+    return true;
+}
+
+// The samples against PtexLimitEvaluator, central differences and, away
+// from the poles, Far's own patch table; prints the figures.
+static bool check(far_polar::PolarRefiner const& refiner,
+                  far_polar::PolarPatchTable const& patchTable,
+                  far_polar::PolarPatchMap const& patchmap, std::vector<Vertex> const& verts,
+                  std::vector<Real> const& control, std::vector<Sample> const& samples,
+                  int maxPatchLevel) {
+    far_polar::PolarSurfaceFactory surfaces(refiner);
+    far_polar::PtexLimitEvaluator limit(surfaces, control);
+    Far::PatchTableFactory::Options farOptions(maxPatchLevel);
+    farOptions.SetPatchPrecision<Real>();
+    farOptions.generateVaryingTables = false;
+    farOptions.endCapType = Far::PatchTableFactory::Options::ENDCAP_GREGORY_BASIS;
+    FarReference far(farOptions);
+    double vsLimit = 0.0, vsFD = 0.0, vsFar = 0.0;
+    int farSamples = 0;
+    for (Sample const& x : samples) {
+        Real P[3], Du[3], Dv[3], uv[2];
+        limit.Evaluate({x.face, x.s, x.t}, P, Du, Dv);
+        vsLimit = std::max(vsLimit, frameDiff(x.frame, P, Du, Dv));
+        int controlFace = limit.PtexToFaceCoord({x.face, x.s, x.t}, uv);
+        if (!surfaces.IsFacePolar(controlFace)) {
+            LimitFrame f = far.Evaluate(x.face, x.s, x.t);
+            vsFar = std::max(vsFar, frameDiff(x.frame, f.point, f.deriv1, f.deriv2));
+            ++farSamples;
+        }
+        Real scale = g_vertsperface[controlFace] == 4 ? 1.0 : 2.0;
+        if (centralDifferences(patchTable, patchmap, verts, x, scale, Du, Dv))
+            vsFD = std::max(vsFD, frameDiff(x.frame, x.frame.point, Du, Dv));
+    }
+    fprintf(stderr, "%zu samples (%d poles)\n", samples.size(), refiner.GetNumPoles());
+    fprintf(stderr, "vs PtexLimitEvaluator: %.2e, vs central differences: %.2e (relative)\n",
+            vsLimit, vsFD);
+    fprintf(stderr, "away from the poles, vs Far::PatchTable: %.2e (%d samples)\n", vsFar,
+            farSamples);
+    bool ok = vsLimit <= 1e-12 && vsFD <= 1e-7 && vsFar == 0.0 && farSamples > 0 &&
+              refiner.GetNumPoles() == 2;
+    fprintf(stderr, "%s\n", ok ? "ok" : "FAILED");
+    return ok;
+}
+
 //------------------------------------------------------------------------------
 int main(int, char**) {
     try {
@@ -254,53 +317,8 @@ int main(int, char**) {
         printMel(samples);
 
         // The checks.
-        far_polar::PolarSurfaceFactory surfaces(*refiner);
-        far_polar::PtexLimitEvaluator limit(surfaces, control);
-        Far::PatchTableFactory::Options farOptions(maxPatchLevel);
-        farOptions.SetPatchPrecision<Real>();
-        farOptions.generateVaryingTables = false;
-        farOptions.endCapType = Far::PatchTableFactory::Options::ENDCAP_GREGORY_BASIS;
-        FarReference far(farOptions);
-        double vsLimit = 0.0, vsFD = 0.0, vsFar = 0.0;
-        int farSamples = 0;
-        for (Sample const& x : samples) {
-            Real P[3], Du[3], Dv[3];
-            limit.Evaluate({x.face, x.s, x.t}, P, Du, Dv);
-            vsLimit = std::max(vsLimit, frameDiff(x.frame, P, Du, Dv));
-            Real uv[2];
-            int controlFace = limit.PtexToFaceCoord({x.face, x.s, x.t}, uv);
-            if (!surfaces.IsFacePolar(controlFace)) {
-                LimitFrame f = far.Evaluate(x.face, x.s, x.t);
-                vsFar = std::max(vsFar, frameDiff(x.frame, f.point, f.deriv1, f.deriv2));
-                ++farSamples;
-            }
-            Real h = 1e-5;  // central differences inside the face (off the pole diagonal)
-            if (x.s < 2 * h || x.s > 1 - 2 * h || x.t < 2 * h || x.t > 1 - 2 * h ||
-                std::fabs(x.s - x.t) < 2 * h)
-                continue;
-            LimitFrame a = evaluate(*patchTable, patchmap, verts, x.face, x.s - h, x.t),
-                       b = evaluate(*patchTable, patchmap, verts, x.face, x.s + h, x.t),
-                       c = evaluate(*patchTable, patchmap, verts, x.face, x.s, x.t - h),
-                       d = evaluate(*patchTable, patchmap, verts, x.face, x.s, x.t + h);
-            // Far's convention: on the sub-faces of a non-quad (the globe's
-            // triangles) the derivatives are twice the sub-face's own.
-            Real scale = g_vertsperface[controlFace] == 4 ? 1.0 : 2.0;
-            for (int k = 0; k < 3; ++k) {
-                Du[k] = scale * (b.point[k] - a.point[k]) / (2 * h);
-                Dv[k] = scale * (d.point[k] - c.point[k]) / (2 * h);
-            }
-            vsFD = std::max(vsFD, frameDiff(x.frame, x.frame.point, Du, Dv));
-        }
-        fprintf(stderr, "%zu samples on %d ptex faces (%d poles)\n", samples.size(), nfaces,
-                refiner->GetNumPoles());
-        fprintf(stderr, "vs PtexLimitEvaluator: %.2e, vs central differences: %.2e (relative)\n",
-                vsLimit, vsFD);
-        fprintf(stderr, "away from the poles, vs Far::PatchTable: %.2e (%d samples)\n", vsFar,
-                farSamples);
-        bool ok = vsLimit <= 1e-12 && vsFD <= 1e-7 && vsFar == 0.0 && farSamples > 0 &&
-                  refiner->GetNumPoles() == 2;
-        fprintf(stderr, "%s\n", ok ? "ok" : "FAILED");
-        return ok ? 0 : 1;
+        return check(*refiner, *patchTable, patchmap, verts, control, samples, maxPatchLevel) ? 0
+                                                                                              : 1;
     } catch (far_polar::Error const& e) {
         fprintf(stderr, "far_tutorial_5_1_polar: %s\n", e.what());
         return 2;
