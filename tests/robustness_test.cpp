@@ -11,6 +11,7 @@
 // what it did with the odd part (rejected poles with their reason, warnings).
 //
 #include "far_polar/error.h"
+#include "far_polar/farDescriptor.h"
 #include "far_polar/objIO.h"
 #include "far_polar/polarRefiner.h"
 #include "far_polar/primvarRefiner.h"
@@ -21,6 +22,8 @@
 #include "../fuzz/stencilFuzzTarget.h"
 
 #include <gtest/gtest.h>
+#include <opensubdiv/far/topologyRefiner.h>
+#include <opensubdiv/sdc/crease.h>
 
 #include <fcntl.h>
 #include <spawn.h>
@@ -640,6 +643,37 @@ TEST(GeneratedTest, TopologyFarRejectsIsOneLineNamingFarsReason) {
     ExpectCleanFailure(r, path, 0,
                        "OpenSubdiv Far rejected the mesh topology: vertex with valence 80000 > "
                        "65535 max",
+                       out);
+}
+
+// A face that visits a boundary vertex twice (found by the fuzzer): OpenSubdiv
+// 3.5.0's Far gives that vertex the dart rule with 4 face corners and 5 edge
+// ends, and its vertex mask then reads weights it never wrote (Far's own
+// debug build asserts there; the release build refined it into garbage, NaN
+// when the stack held some). Refused in one line naming the vertex, as any
+// other topology Far cannot refine; the vertex's Far rule is checked too.
+TEST(GeneratedTest, FaceVisitingABoundaryVertexTwiceIsRefused) {
+    TempDir dir;
+    std::string path = dir.File("boundary_vertex_twice.obj");
+    std::string s;
+    for (int i = 0; i < 9; ++i)
+        s += "v " + std::to_string(std::cos(0.5 * i) * (1 + i % 3)) + " " +
+             std::to_string(std::sin(0.5 * i) * (1 + i % 3)) + " 0\n";
+    s += "f 1 2 6 3\nf 1 3 7 1 4 8 5\nf 1 5 9 2\n";
+    WriteFile(path, s);
+    ControlMesh mesh = ReadObj(path);
+    {
+        auto far = CreateFarTopologyRefiner(mesh);
+        ASSERT_TRUE(far);
+        OpenSubdiv::Far::TopologyLevel const& L = far->GetLevel(0);
+        EXPECT_TRUE(L.IsVertexBoundary(0));
+        EXPECT_EQ(L.GetVertexRule(0), OpenSubdiv::Sdc::Crease::RULE_DART);
+        EXPECT_NE(L.GetVertexFaces(0).size(), L.GetVertexEdges(0).size());
+    }
+    EXPECT_THROW(PolarRefiner{mesh}, Error);
+    TempDir out;
+    RunResult r = RunTool({path, "--level", "2", "--out", out.File("o.obj"), "--report"});
+    ExpectCleanFailure(r, path, 0, "vertex 1 (4 face corners, 5 edge ends, a face visits it twice)",
                        out);
 }
 

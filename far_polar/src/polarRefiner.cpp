@@ -13,7 +13,9 @@
 #include "polarRows.h"
 #include "polarStep.h"
 
+#include <opensubdiv/far/topologyLevel.h>
 #include <opensubdiv/far/types.h>
+#include <opensubdiv/sdc/crease.h>
 
 #include <algorithm>
 
@@ -71,8 +73,36 @@ std::string str(int i) {
 }
 }  // namespace
 
+namespace {
+
+// OpenSubdiv 3.5.0's Far gives a vertex whose faces repeat it on a boundary
+// (a face visiting it twice) the smooth or dart rule with more edges than
+// faces; its vertex mask then reads weights it never wrote (its debug build
+// asserts "vertex.GetNumFaces() == vertex.GetNumEdges()" in
+// Sdc::Scheme::assignSmoothMaskForVertex): no refinement of such a mesh is
+// defined, so it is refused here.
+void checkFarVertexRules(Far::TopologyLevel const& L, std::string const& name) {
+    for (int v = 0; v < L.GetNumVertices(); ++v) {
+        OpenSubdiv::Sdc::Crease::Rule rule = L.GetVertexRule(v);
+        bool smooth = rule == OpenSubdiv::Sdc::Crease::RULE_SMOOTH ||
+                      rule == OpenSubdiv::Sdc::Crease::RULE_DART;
+        int faces = L.GetVertexFaces(v).size(), edges = L.GetVertexEdges(v).size();
+        if (smooth && faces != edges)
+            throw Error(name, 0,
+                        "vertex " + str(v + 1) + " (" + str(faces) + " face corners, " +
+                            str(edges) +
+                            " edge ends, a face visits it twice): OpenSubdiv's Far "
+                            "gives it the " +
+                            (rule == OpenSubdiv::Sdc::Crease::RULE_DART ? "dart" : "smooth") +
+                            " rule and its weights are undefined there; split the face");
+    }
+}
+
+}  // namespace
+
 void PolarRefiner::detectPoles() {
     _farBase = internal::CreateFarRefiner(_levels[0], _mesh.sdcOptions, _mesh.name);
+    checkFarVertexRules(_farBase->GetLevel(0), _mesh.name);
     // Far adds holes of its own (the faces at the boundary with VTX_BOUNDARY_NONE).
     for (int f = 0; f < _levels[0].GetNumFaces(); ++f)
         _levels[0].faceHole[f] |= (uint8_t)_farBase->GetLevel(0).IsFaceHole(f);
