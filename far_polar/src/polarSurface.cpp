@@ -682,18 +682,20 @@ void markValence2Faces(Far::TopologyLevel const& L, std::vector<uint8_t>& mark) 
                     mark[f] = 2;
 }
 
-// Whether the factory needs a table: poles to refine by C^2PS, or faces Bfr
-// cannot make.
-bool needsTable(PolarRefiner const& refiner) {
-    if (refiner.GetNumPoles() > 0 && refiner.GetOptions().scheme == SubdivisionScheme::C2PS)
-        return true;
-    std::vector<uint8_t> mark(refiner.GetBaseFarRefiner().GetLevel(0).GetNumFaces(), 0);
-    markValence2Faces(refiner.GetBaseFarRefiner().GetLevel(0), mark);
-    return std::count(mark.begin(), mark.end(), 2) > 0;
+// Per control face: 1 polar (a C^2PS scheme's pole faces), 2 a face Bfr
+// cannot make (markValence2Faces), 0 Bfr's.
+std::vector<uint8_t> faceKinds(PolarRefiner const& refiner) {
+    Far::TopologyLevel const& L = refiner.GetBaseFarRefiner().GetLevel(0);
+    std::vector<uint8_t> kind = refiner.GetOptions().scheme == SubdivisionScheme::C2PS
+                                    ? polarFaces(refiner, L)
+                                    : std::vector<uint8_t>(L.GetNumFaces(), 0);
+    markValence2Faces(L, kind);
+    return kind;
 }
 
 std::shared_ptr<internal::PolarSurfaceShared> makeShared(PolarRefiner const& refiner,
-                                                         PolarSurfaceFactoryOptions const& o) {
+                                                         PolarSurfaceFactoryOptions const& o,
+                                                         std::vector<uint8_t> kinds) {
     Far::TopologyRefiner const& far = refiner.GetBaseFarRefiner();
     if (o.GetPolarDepth() < 1 || o.GetPolarDepth() > 16)
         throw Error(refiner.GetControlMesh().name, 0,
@@ -711,11 +713,7 @@ std::shared_ptr<internal::PolarSurfaceShared> makeShared(PolarRefiner const& ref
     S->cache.resize((size_t)nf * (1 + S->numFVarChannels));
     for (int f = 0; f < nf; ++f)
         S->firstPtex[f] = ptex.GetFaceId(f);
-    if (refiner.GetOptions().scheme == SubdivisionScheme::C2PS)
-        S->polarFace = polarFaces(refiner, far.GetLevel(0));
-    else
-        S->polarFace.assign(nf, 0);
-    markValence2Faces(far.GetLevel(0), S->polarFace);
+    S->polarFace = std::move(kinds);
     S->tablePtex.assign(ptex.GetNumFaces(), 0);
     bool guarded = false;
     for (int f = 0; f < nf; ++f)
@@ -834,8 +832,9 @@ PolarSurfaceFactory::PolarSurfaceFactory(PolarRefiner const& refiner, Options co
     : _refiner(refiner), _options(options) {
     Far::TopologyRefiner const& far = refiner.GetBaseFarRefiner();
     _bfr.reset(new Bfr::RefinerSurfaceFactory<>(far, options.GetBfrOptions()));
-    if (needsTable(refiner))
-        _shared = makeShared(refiner, options);
+    std::vector<uint8_t> kinds = faceKinds(refiner);
+    if (std::count(kinds.begin(), kinds.end(), 0) != (long)kinds.size())  // a table is needed
+        _shared = makeShared(refiner, options, std::move(kinds));
 }
 
 PolarSurfaceFactory::~PolarSurfaceFactory() {
