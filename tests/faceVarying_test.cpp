@@ -49,14 +49,7 @@ std::vector<FVarMode> AllModes() {
             Sdc::Options::FVAR_LINEAR_BOUNDARIES,    Sdc::Options::FVAR_LINEAR_ALL};
 }
 
-struct UV {
-    double v[2];
-    void Clear() { v[0] = v[1] = 0.0; }
-    void AddWithWeight(UV const& s, double w) {
-        v[0] += w * s.v[0];
-        v[1] += w * s.v[1];
-    }
-};
+using test::UV;
 
 // Far's own refiner with the channels of \p m, refined uniformly to \p level.
 std::unique_ptr<Far::TopologyRefiner> FarWithUVs(ControlMesh const& m, int level) {
@@ -407,7 +400,8 @@ std::unordered_map<long long, std::vector<EdgeUse>> EdgeUses(internal::PolarLeve
 /// Far's refiner of one far_polar level (faces, carried sharpness, holes and
 /// channel 0's value indices), refined once: the rebuild whose child
 /// numbering far_polar's next level has.
-std::unique_ptr<Far::TopologyRefiner> RebuildWithValues(internal::PolarLevel const& L, Sdc::Options sdc) {
+std::unique_ptr<Far::TopologyRefiner> RebuildWithValues(internal::PolarLevel const& L,
+                                                        Sdc::Options sdc) {
     std::vector<int> holes;
     for (size_t f = 0; f < L.faceHole.size(); ++f)
         if (L.faceHole[f])
@@ -453,8 +447,8 @@ struct LevelTrack {
 };
 
 /// Value of channel 0 at corner \p k of the face whose corners start at \p first.
-inline double const* CornerValue(std::vector<double> const& values, internal::PolarLevel const& L, int first,
-                                 int k) {
+inline double const* CornerValue(std::vector<double> const& values, internal::PolarLevel const& L,
+                                 int first, int k) {
     return &values[2 * L.fvar[0].valueIndices[first + k]];
 }
 
@@ -638,8 +632,8 @@ struct SeamResult {
     double outside = 0.0;     // the farthest a value lies outside its island's hull
 };
 
-SeamResult CheckSeams(internal::PolarLevel const& L, LevelTrack const& t, std::vector<double> const& values,
-                      std::vector<int> const& island,
+SeamResult CheckSeams(internal::PolarLevel const& L, LevelTrack const& t,
+                      std::vector<double> const& values, std::vector<int> const& island,
                       std::map<int, std::vector<std::array<double, 2>>> const& hulls) {
     SeamResult r;
     auto differ = [&](EdgeUse const& a, int ka, EdgeUse const& b, int kb) {
@@ -827,7 +821,8 @@ TEST(FaceVaryingSeams, GeneratedLayoutsHaveTheirIslandsAndSeamPoles) {
         ASSERT_NO_THROW(ValidateControlMesh(m)) << m.name;
         PolarRefiner r(m);
         ASSERT_EQ(r.GetNumPoles(), 2) << m.name;
-        EXPECT_TRUE(r.GetLevelData(0).fvar[0].configs.empty()) << m.name << ": a seam at every pole";
+        EXPECT_TRUE(r.GetLevelData(0).fvar[0].configs.empty())
+            << m.name << ": a seam at every pole";
         std::vector<LevelTrack> t = TrackLevels(r, nullptr, 0);
         std::vector<int> island = Islands(m, t[0].seams);
         EXPECT_EQ(std::set<int>(island.begin(), island.end()).size(), c.islands) << m.name;

@@ -42,14 +42,7 @@ std::unique_ptr<PolarPatchTable const> FVarTable(PolarRefiner const& r) {
     return PolarPatchTableFactory::Create(r, o);
 }
 
-struct UV {
-    double v[2];
-    void Clear() { v[0] = v[1] = 0.0; }
-    void AddWithWeight(UV const& s, double w) {
-        v[0] += w * s.v[0];
-        v[1] += w * s.v[1];
-    }
-};
+using test::UV;
 
 // Far's own refinement of channel 0 to \p level, then its LimitFaceVarying.
 std::vector<double> FarLimitUVs(ControlMesh const& m, int level) {

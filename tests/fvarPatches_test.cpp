@@ -151,15 +151,7 @@ TEST(FVarPatches, DomeUVsAreTheLimitXYNearTheContinuousPole) {
     }
 }
 
-// A UV value for Far::PrimvarRefiner.
-struct UV {
-    double v[2] = {0, 0};
-    void Clear() { v[0] = v[1] = 0; }
-    void AddWithWeight(UV const& s, double w) {
-        v[0] += w * s.v[0];
-        v[1] += w * s.v[1];
-    }
-};
+using test::UV;
 
 // Far's own face-varying values at every level (PrimvarRefiner), then its
 // local points (the patch table's face-varying local point stencils).

@@ -38,16 +38,7 @@ namespace Far = OpenSubdiv::Far;
 using Factory = LimitStencilTableFactoryReal<double>;
 using FarFactory = Far::LimitStencilTableFactoryReal<double>;
 
-double Size(ControlMesh const& m) {
-    double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
-    for (int v = 0; v < m.numVertices; ++v)
-        for (int c = 0; c < 3; ++c) {
-            lo[c] = std::min(lo[c], m.positions[3 * v + c]);
-            hi[c] = std::max(hi[c], m.positions[3 * v + c]);
-        }
-    return std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
-                     (hi[2] - lo[2]) * (hi[2] - lo[2]));
-}
+using test::MeshSize;
 
 // Stencil i's value and derivatives applied to the control positions: 18 doubles
 // (P, Du, Dv, Duu, Duv, Dvv; zero where the table has none).
@@ -125,7 +116,7 @@ TEST(LimitStencilTableFactory, EqualsFarsOwnAwayFromThePoles) {
     far->RefineAdaptive(Far::TopologyRefiner::AdaptiveOptions(6));
     Factory::Options o;
     o.generate2ndDerivatives = true;
-    double size = Size(mesh);
+    double size = MeshSize(mesh);
     // Regular: the same patch, equal to rounding. Irregular faces and the
     // sub-faces of triangles: Bfr's surface (approximation level 2) and Far's
     // adaptive patches (isolation 6, Gregory end caps) are two approximations
@@ -200,8 +191,8 @@ TEST(LimitStencilTableFactory, EqualsVertexLimitsAtRefinedVertices) {
             worstN = std::max(worstN, 1.0 - std::fabs(dot));
         }
         std::printf("%s: %zu vertices: |P - limit| %.2e of the size, 1 - |n.n_limit| %.2e\n", name,
-                    which.size(), worstP / Size(mesh), worstN);
-        EXPECT_LE(worstP, 1e-12 * Size(mesh));
+                    which.size(), worstP / MeshSize(mesh), worstN);
+        EXPECT_LE(worstP, 1e-12 * MeshSize(mesh));
         EXPECT_LE(worstN, 1e-9);
     }
 }
@@ -342,9 +333,9 @@ TEST(LimitStencilTableFactory, PreparedRefinerStencilsAreOnTheOriginalPoints) {
         }
     }
     EXPECT_GT(polar, 0);
-    EXPECT_LE(worst, 1e-12 * Size(mesh));
+    EXPECT_LE(worst, 1e-12 * MeshSize(mesh));
     std::printf("%d stencils of a prepared refiner: vs its surfaces %.2e of the size\n", row,
-                worst / Size(mesh));
+                worst / MeshSize(mesh));
 }
 
 TEST(LimitStencilTableFactory, OptionsAndErrors) {

@@ -43,16 +43,7 @@ namespace Far = OpenSubdiv::Far;
 namespace Sdc = OpenSubdiv::Sdc;
 using Vec = std::array<double, 3>;
 
-double Size(ControlMesh const& m) {
-    double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
-    for (int v = 0; v < m.numVertices; ++v)
-        for (int c = 0; c < 3; ++c) {
-            lo[c] = std::min(lo[c], m.positions[3 * v + c]);
-            hi[c] = std::max(hi[c], m.positions[3 * v + c]);
-        }
-    return std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
-                     (hi[2] - lo[2]) * (hi[2] - lo[2]));
-}
+using test::MeshSize;
 
 double Norm(double const* a) {
     return std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
@@ -202,9 +193,9 @@ TEST(PolarSurface, PolarFacesEqualVertexLimitsAtLevel3) {
             ++count;
         }
         EXPECT_GT(count, 100);
-        EXPECT_LE(worst, 1e-12 * Size(mesh));
+        EXPECT_LE(worst, 1e-12 * MeshSize(mesh));
         std::printf("%s: %d level-%d vertices on polar faces, max |P - limit| = %.2e of the size\n",
-                    name, count, L, worst / Size(mesh));
+                    name, count, L, worst / MeshSize(mesh));
     }
 }
 
@@ -314,10 +305,10 @@ TEST(PolarSurface, PoleIsClosedFormLimitPointAndNormal) {
                 }
         }
         EXPECT_GT(corners, 0);
-        EXPECT_LE(worstP, 1e-14 * Size(mesh));
+        EXPECT_LE(worstP, 1e-14 * MeshSize(mesh));
         EXPECT_LE(worstN, 1e-10);
         std::printf("%s: %d pole corners, |P - eq. 32| %.2e of the size, 1 - n.normal %.2e\n", name,
-                    corners, worstP / Size(mesh), worstN);
+                    corners, worstP / MeshSize(mesh), worstN);
     }
 }
 
@@ -470,9 +461,9 @@ TEST(PolarSurface, PolarFacesJoinBfrFacesAcrossTheirEdges) {
             ++shared;
         }
         EXPECT_GT(shared, 0);
-        EXPECT_LE(worst, 1e-13 * Size(mesh));
+        EXPECT_LE(worst, 1e-13 * MeshSize(mesh));
         std::printf("%s: %d polar/Bfr edges, max gap %.2e of the size\n", name, shared,
-                    worst / Size(mesh));
+                    worst / MeshSize(mesh));
     }
 }
 
@@ -497,7 +488,7 @@ TEST(PolarSurface, StencilsReproduceEvaluation) {
         for (int d = 0; d < 6; ++d) {
             double X[3];
             a.s.ApplyStencilFromMesh(&w[d * (size_t)n], mesh.positions.data(), 3, X);
-            worst = std::max(worst, Dist(X, D + 3 * d) / (Norm(D + 3 * d) + Size(mesh)));
+            worst = std::max(worst, Dist(X, D + 3 * d) / (Norm(D + 3 * d) + MeshSize(mesh)));
         }
     }
     EXPECT_LE(worst, 1e-11);
@@ -524,7 +515,7 @@ TEST(PolarSurface, FloatSurfacesFollowDouble) {
         a.Eval(0.3f, 0.2f, Q);
         worst = std::max(worst, Dist(Pd, Q));
     }
-    EXPECT_LE(worst, 1e-5 * Size(mesh));
+    EXPECT_LE(worst, 1e-5 * MeshSize(mesh));
 }
 
 TEST(PolarSurface, BfrTessellationOfEveryFaceIsWatertight) {
@@ -537,7 +528,7 @@ TEST(PolarSurface, BfrTessellationOfEveryFaceIsWatertight) {
     std::map<std::array<long long, 3>, int> weld;
     std::set<std::pair<int, int>> edgeSet;
     long long numFacets = 0;
-    double cell = 1e-9 * Size(mesh);
+    double cell = 1e-9 * MeshSize(mesh);
     for (int f = 0; f < factory.GetNumFaces(); ++f) {
         Evaluated a;
         ASSERT_TRUE(factory.InitVertexSurface(f, &a.s));
@@ -843,12 +834,12 @@ TEST(PolarSurface, Valence2InteriorFacesAreFarsPatchesNotBfrs) {
             }
         }
         EXPECT_GT(guarded, 0);
-        EXPECT_LE(worst, 1e-12 * Size(mesh));
-        EXPECT_LE(offLimit, 1e-3 * Size(mesh));
+        EXPECT_LE(worst, 1e-12 * MeshSize(mesh));
+        EXPECT_LE(offLimit, 1e-3 * MeshSize(mesh));
         std::printf(
             "caching %d: %d quads from Far's patches, max |P, Du, Dv - Far's| %.2e, "
             "corners off the limit %.2e of the size\n",
-            (int)caching, guarded, worst, offLimit / Size(mesh));
+            (int)caching, guarded, worst, offLimit / MeshSize(mesh));
     }
 }
 

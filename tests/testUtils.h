@@ -7,6 +7,7 @@
 #include "far_polar/controlMesh.h"
 #include "far_polar/objIO.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <string>
@@ -27,6 +28,19 @@ inline std::string DataPath(std::string const& name) {
 
 inline ControlMesh LoadShape(std::string const& name) {
     return ReadObj(ShapePath(name));
+}
+
+/// The diagonal of the control points' bounding box (the scale errors are
+/// measured against).
+inline double MeshSize(ControlMesh const& m) {
+    double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
+    for (int v = 0; v < m.numVertices; ++v)
+        for (int c = 0; c < 3; ++c) {
+            lo[c] = std::min(lo[c], m.positions[3 * v + c]);
+            hi[c] = std::max(hi[c], m.positions[3 * v + c]);
+        }
+    return std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
+                     (hi[2] - lo[2]) * (hi[2] - lo[2]));
 }
 
 /// A polar cap: a pole of valence n at the origin, `rings` rings of quads

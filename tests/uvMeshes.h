@@ -20,6 +20,16 @@
 namespace far_polar {
 namespace test {
 
+/// A UV value with Far's primvar buffer interface (Far::PrimvarRefiner).
+struct UV {
+    double v[2] = {0, 0};
+    void Clear() { v[0] = v[1] = 0.0; }
+    void AddWithWeight(UV const& s, double w) {
+        v[0] += w * s.v[0];
+        v[1] += w * s.v[1];
+    }
+};
+
 /// A dome: a pole of valence \p n at (0, 0, 2), \p rings rings of quads (ring
 /// k at radius k (1 + \p wobble sin 3a) at angle a, height 2 - 0.05 k^2,
 /// twisted by 0.1 k / n of a turn); UVs are the (x, y) of the control points

@@ -32,6 +32,7 @@
 // It exits 1 when any check fails.
 //
 #include <far_polar/error.h>
+#include <far_polar/farDescriptor.h>
 #include <far_polar/objIO.h>
 #include <far_polar/polarLimit.h>
 #include <far_polar/polarRefiner.h>
@@ -39,7 +40,6 @@
 
 #include <opensubdiv/bfr/refinerSurfaceFactory.h>
 #include <opensubdiv/bfr/tessellation.h>
-#include <opensubdiv/far/topologyDescriptor.h>
 
 #include <cmath>
 #include <cstdio>
@@ -49,7 +49,6 @@
 #include <vector>
 
 namespace Bfr = OpenSubdiv::Bfr;
-namespace Far = OpenSubdiv::Far;
 
 namespace {
 
@@ -82,26 +81,6 @@ void Cross(double const* a, double const* b, double* n) {
         n[c] /= l;
 }
 
-// Bfr's own factory on the same control mesh (for the check away from the poles).
-std::unique_ptr<Far::TopologyRefiner> FarRefiner(far_polar::ControlMesh const& m) {
-    Far::TopologyDescriptor d;
-    d.numVertices = m.numVertices;
-    d.numFaces = (int)m.faceSizes.size();
-    d.numVertsPerFace = m.faceSizes.data();
-    d.vertIndicesPerFace = m.faceVertices.data();
-    d.numCreases = (int)m.creaseSharpness.size();
-    d.creaseVertexIndexPairs = m.creaseVertexPairs.data();
-    d.creaseWeights = m.creaseSharpness.data();
-    d.numCorners = (int)m.cornerSharpness.size();
-    d.cornerVertexIndices = m.cornerVertices.data();
-    d.cornerWeights = m.cornerSharpness.data();
-    d.numHoles = (int)m.holeFaces.size();
-    d.holeIndices = m.holeFaces.data();
-    using Factory = Far::TopologyRefinerFactory<Far::TopologyDescriptor>;
-    return std::unique_ptr<Far::TopologyRefiner>(
-        Factory::Create(d, Factory::Options(OpenSubdiv::Sdc::SCHEME_CATMARK, m.sdcOptions)));
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -112,7 +91,8 @@ int main(int argc, char** argv) {
         far_polar::ControlMesh mesh = far_polar::ReadObj(path);
         far_polar::PolarRefiner refiner(mesh);  // unrefined: enough for the factory
         far_polar::PolarSurfaceFactory factory(refiner);
-        auto far = FarRefiner(mesh);
+        // Bfr's own factory on the same control mesh (the check away from the poles).
+        auto far = far_polar::CreateFarTopologyRefiner(mesh, false);
         Bfr::RefinerSurfaceFactory<> bfr(*far);
 
         double lo = 1e300, hi = -1e300;
